@@ -1,0 +1,1 @@
+"""The bundled hull files (shipped as package data ``hullsim.hulls``)."""

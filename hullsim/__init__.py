@@ -1,0 +1,47 @@
+"""hullsim: Froude-Krylov simulation of a ship heaving, swaying and rolling in waves.
+
+The physics is Thompson, Rainey & Soliman, *Mechanics of ship capsize under direct
+and parametric wave excitation* (Phil. Trans. R. Soc. A, 1992); equation numbers
+in the docstrings are that paper's.
+
+Conventions (stated once, tested in ``tests/test_conventions.py``)
+-------------------------------------------------------------------
+- SI units and radians inside; degrees only at the command line and in files for
+  people.
+- Axes: x forward, y to port, z up.  The transverse plane is (y, z): sway along y,
+  heave along z.  Hull coordinates have z = 0 at the baseline; the draught T is the
+  height of the upright waterline above it, KG the height of G.
+- Roll is positive starboard-down: right-handed about x, so a positive roll lifts
+  the port side (+y).
+- A pose is (v, theta): v the height of G above the water surface along its
+  normal, theta the roll relative to that normal (the relative roll of eq. 28).
+- GZ is the righting lever about the actual G (TCG included): positive GZ at
+  positive heel rights the ship.
+
+The public API::
+
+    import hullsim
+    hull = hullsim.load_hull("box-2to1", kg=1.2)
+    hs = hullsim.hydrostatics(hull, heel_deg=10.0)
+    curve = hullsim.gz_curve(hull, np.radians(np.arange(0, 91, 5)))
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from hullsim.errors import HullsimError  # noqa: E402
+
+__all__ = ["HullsimError", "__version__", "load_hull", "hydrostatics", "gz_curve", "list_hulls"]
+
+
+def __getattr__(name: str):  # lazy: `hullsim --help` must not import numba
+    if name in ("load_hull", "list_hulls"):
+        from hullsim import hull
+
+        return getattr(hull, name)
+    if name in ("hydrostatics", "gz_curve", "static_balance"):
+        from hullsim import hydrostatics
+
+        return getattr(hydrostatics, name)
+    raise AttributeError(f"module 'hullsim' has no attribute {name!r}")

@@ -1,0 +1,3 @@
+from hullsim.ui.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""Nonlinear-dynamics studies of the canonical and reduced models (paper §3)."""

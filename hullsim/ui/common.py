@@ -1,0 +1,105 @@
+"""Helpers shared by the command modules: ranges, hull options, JSON output."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any
+
+from hullsim.errors import HullsimError
+
+
+def parse_range(text: str, option: str = "range") -> list[float]:
+    """Parse ``START:STOP:STEP`` (STOP included when it falls on the step) or one number.
+
+    Parameters
+    ----------
+    text
+        ``"0:40:5"`` gives nine values 0, 5, ..., 40; ``"7.5"`` gives ``[7.5]``.
+    option
+        Option name, for the error message.
+
+    Returns
+    -------
+    list of float
+
+    Raises
+    ------
+    HullsimError
+        If the text is not numbers, the step is not positive, or STOP < START.
+    """
+    parts = text.split(":")
+    try:
+        nums = [float(p) for p in parts]
+    except ValueError:
+        raise HullsimError(f"{option} must be numbers START:STOP:STEP, got {text!r}") from None
+    if not all(math.isfinite(v) for v in nums):
+        raise HullsimError(f"{option} must be finite numbers, got {text!r}")
+    if len(nums) == 1:
+        return nums
+    if len(nums) != 3:
+        raise HullsimError(f"{option} must be START:STOP:STEP, got {text!r}")
+    start, stop, step = nums
+    if step <= 0:
+        raise HullsimError(f"{option}: STEP must be positive, got {text!r}")
+    if stop < start:
+        raise HullsimError(f"{option}: STOP is below START in {text!r}")
+    n = int(math.floor((stop - start) / step + 1e-9))
+    return [start + i * step for i in range(n + 1)]
+
+
+def add_hull_args(p: argparse.ArgumentParser) -> None:
+    """Add the HULL argument and the loading-condition overrides."""
+    p.add_argument("hull", metavar="HULL",
+                   help="a bundled hull name (see `hullsim hulls`), a hull .toml file, or a mesh "
+                        "(.stl/.obj/.ply)")
+    g = p.add_argument_group("loading condition overrides (SI units)")
+    g.add_argument("--mass", type=float, help="displacement mass, kg (instead of --draught)")
+    g.add_argument("--draught", type=float, help="upright draught T, m above the baseline z = 0")
+    g.add_argument("--kg", type=float, help="height of G above the baseline, m")
+    g.add_argument("--tcg", type=float, help="transverse position of G, m, positive to port")
+    g.add_argument("--gyradius", type=float, help="roll radius of gyration about G, m")
+    g.add_argument("--rho", type=float, help="water density, kg/m^3")
+    g.add_argument("--stations", type=int, help="number of stations a mesh is sliced into")
+    g.add_argument("--axes", help="mesh axes as the mesh's names of (forward, port, up), "
+                                  "e.g. 'x,y,z' (default) or '-y,x,z'")
+
+
+def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    """The loading overrides given on the command line."""
+    keys = ("mass", "draught", "kg", "tcg", "gyradius", "rho", "stations", "axes")
+    return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+
+
+def load_hull_from_args(args: argparse.Namespace):
+    """Load the hull named by ``args.hull`` with the command line's overrides."""
+    from hullsim.hull import load_hull
+
+    return load_hull(args.hull, **hull_overrides(args))
+
+
+def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
+    """Add ``--json`` (and ``--png FILE``)."""
+    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    if png:
+        p.add_argument("--png", metavar="FILE", help="write a plot to FILE")
+
+
+def provenance(args: argparse.Namespace, **extra: Any) -> dict[str, Any]:
+    """The provenance block every JSON output carries: version and inputs used."""
+    from hullsim import __version__
+
+    inputs = {k: v for k, v in vars(args).items() if k not in ("func", "json") and v is not None}
+    inputs.update(extra)
+    return {"hullsim_version": __version__, "inputs": inputs}
+
+
+def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
+    """Print JSON if ``--json`` was given, else the human-readable ``text``."""
+    from hullsim.io import dumps
+
+    if getattr(args, "json", False):
+        sys.stdout.write(dumps(result) + "\n")
+    else:
+        sys.stdout.write(text.rstrip("\n") + "\n")
