@@ -1,0 +1,482 @@
+"""Safe basins of non-capsizing starts (paper §3.2, Fig. 5).
+
+A start ``(x(0), x'(0))`` at start phase ``omega t0`` is *safe* when its trajectory
+does not escape over the hilltop (``x`` never crosses the escape threshold) within
+``cycles`` forcing cycles.  The model integrated is the canonical equation in its
+general phase, eq. (45),
+
+.. math::
+
+    \\ddot x + \\beta \\dot x + \\beta_2 \\dot x|\\dot x|
+    + R(x)\\,[1 + G\\cos(\\omega t + \\psi)] = F \\sin \\omega t,
+
+with the quadratic restoring ``R(x) = x(1 - x)`` of eq. (32) (``psi = 0``: eq. 36,
+``psi = 270°``: eq. 46) or any restoring curve given as a table
+(:class:`TabulatedRestoring`), which is how the reduced roll model of a hull plugs
+in: its GZ curve, scaled, is ``R``.
+
+The kernel :func:`_basin_kernel` is one compiled loop over all starts, threaded
+(``prange``) across the cores.  The forcing ``sin(omega t)`` and ``cos(omega t +
+psi)`` at the RK4 stage times are evaluated once per (half) step, for all starts
+together, in two periodic tables of ``2 n`` entries (the forcing repeats every
+cycle of ``n`` steps); each start then runs classical RK4 from those tables with its
+state in registers and stops as soon as it escapes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numba as nb
+import numpy as np
+
+from hullsim.errors import HullsimError
+
+#: Default window of starts, as in Fig. 5: -0.8 < x(0) < 1.2, -1 < x'(0) < 1.
+DEFAULT_WINDOW: tuple[float, float, float, float] = (-0.8, 1.2, -1.0, 1.0)
+#: Default escape threshold on x (the hilltop is at x = 1).
+DEFAULT_ESCAPE = 1.5
+#: Default RK4 steps per forcing cycle.
+DEFAULT_STEPS = 100
+#: Default number of forcing cycles.
+DEFAULT_CYCLES = 16
+
+
+@dataclass(frozen=True)
+class TabulatedRestoring:
+    """A restoring curve ``R(x)`` as a piecewise cubic on a uniform grid.
+
+    ``R(x) = ((c0 d + c1) d + c2) d + c3`` with ``d = x - x_j`` on interval ``j``
+    of width ``h`` starting at ``x_j = x0 + j h``; beyond the table the end cubics
+    are extended.  Build one with :meth:`from_samples`.
+
+    Attributes
+    ----------
+    coef
+        (4, m) polynomial coefficients, highest power first (scipy's layout).
+    x0, h
+        Left end and width of the uniform intervals.
+    """
+
+    coef: np.ndarray
+    x0: float
+    h: float
+
+    @classmethod
+    def from_samples(cls, x: np.ndarray, r: np.ndarray) -> TabulatedRestoring:
+        """Cubic-spline table through samples ``r = R(x)`` on a uniform grid ``x``.
+
+        Parameters
+        ----------
+        x
+            Uniformly spaced, increasing sample points (at least 4).
+        r
+            Restoring values at ``x`` (for a hull: the GZ curve of eq. (32), scaled).
+
+        Returns
+        -------
+        TabulatedRestoring
+        """
+        from scipy.interpolate import CubicSpline
+
+        x = np.asarray(x, dtype=float)
+        r = np.asarray(r, dtype=float)
+        if x.ndim != 1 or x.shape != r.shape or x.size < 4:
+            raise HullsimError("a restoring table needs at least 4 matching samples")
+        dx = np.diff(x)
+        if np.any(dx <= 0) or not np.allclose(dx, dx[0], rtol=1e-9, atol=0.0):
+            raise HullsimError("a restoring table needs uniformly spaced increasing x")
+        cs = CubicSpline(x, r, bc_type="not-a-knot")
+        return cls(coef=np.ascontiguousarray(cs.c), x0=float(x[0]), h=float(dx[0]))
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        """Evaluate ``R`` at ``x`` (numpy, for checks and plots)."""
+        x = np.asarray(x, dtype=float)
+        m = self.coef.shape[1]
+        j = np.clip(np.floor((x - self.x0) / self.h).astype(int), 0, m - 1)
+        d = x - (self.x0 + j * self.h)
+        c = self.coef
+        return ((c[0, j] * d + c[1, j]) * d + c[2, j]) * d + c[3, j]
+
+
+@dataclass(frozen=True)
+class RollModel:
+    """One roll equation of the family (45) with its escape thresholds.
+
+    ``x'' + beta x' + beta2 x'|x'| + R(x)[1 + G cos(omega t + psi)] = F sin(omega t)``
+
+    Attributes
+    ----------
+    F, G
+        Direct and parametric forcing magnitudes, eqs (34), (35).
+    beta
+        Linear damping coefficient (damping ratio beta / 2 for the canonical model).
+    omega
+        Forcing frequency ratio, eq. (33).
+    psi
+        Phase of the parametric term, radians (0: eq. 36, 3 pi / 2: eq. 46).
+    beta2
+        Quadratic damping coefficient (0 for the canonical model).
+    restoring
+        ``None`` for the canonical ``R(x) = x(1 - x)`` of eq. (32), else a table.
+    x_escape
+        Escape (capsize) when ``x`` exceeds this.
+    x_escape_lo
+        Escape when ``x`` falls below this (``-inf``: never, as for eq. 32, whose
+        bias rules out capsize to negative x).
+    """
+
+    F: float
+    G: float
+    beta: float = 0.1
+    omega: float = 0.85
+    psi: float = 0.0
+    beta2: float = 0.0
+    restoring: TabulatedRestoring | None = None
+    x_escape: float = DEFAULT_ESCAPE
+    x_escape_lo: float = -math.inf
+
+    @property
+    def period(self) -> float:
+        """Forcing period ``2 pi / omega`` in the model's time unit."""
+        return 2.0 * math.pi / self.omega
+
+    def unforced(self) -> RollModel:
+        """The same model with ``F = G = 0`` (the normalisation of the integrity)."""
+        return RollModel(0.0, 0.0, self.beta, self.omega, self.psi, self.beta2, self.restoring,
+                         self.x_escape, self.x_escape_lo)
+
+
+def canonical_model(F: float, G: float, beta: float = 0.1, omega: float = 0.85, psi: float = 0.0,
+                    x_escape: float = DEFAULT_ESCAPE) -> RollModel:
+    """The canonical capsize equation (36)/(46)/(45) as a :class:`RollModel`.
+
+    Parameters
+    ----------
+    F, G
+        Direct and parametric forcing, eqs (34), (35).
+    beta, omega
+        Damping coefficient and frequency ratio (paper: 0.1 and 0.85).
+    psi
+        Parametric phase in radians (see :func:`hullsim.models.canonical.psi_for`).
+    x_escape
+        Escape threshold on x (> 1, beyond the hilltop).
+
+    Returns
+    -------
+    RollModel
+    """
+    return RollModel(float(F), float(G), float(beta), float(omega), float(psi),
+                     x_escape=float(x_escape))
+
+
+@dataclass
+class Basin:
+    """A computed safe basin on a grid of starts.
+
+    Attributes
+    ----------
+    safe
+        (nv, nx) bool, ``safe[j, i]`` for the start ``(xs[i], vs[j])``.
+    xs, vs
+        Cell-centre start coordinates (x(0) along axis 1, x'(0) along axis 0).
+    escape_cycle
+        (nv, nx) float, the time of escape in forcing cycles (``nan`` if safe).
+    x_end, v_end
+        (nv, nx) state after the last cycle for safe starts (``nan`` if escaped):
+        a Poincaré point at the start phase.
+    model, cycles, steps_per_cycle, phase_deg, window
+        The inputs.
+    """
+
+    safe: np.ndarray
+    xs: np.ndarray
+    vs: np.ndarray
+    escape_cycle: np.ndarray
+    x_end: np.ndarray
+    v_end: np.ndarray
+    model: RollModel
+    cycles: int
+    steps_per_cycle: int
+    phase_deg: float
+    window: tuple[float, float, float, float] = field(default=DEFAULT_WINDOW)
+
+    @property
+    def safe_fraction(self) -> float:
+        """Fraction of the window's starts that are safe (the unnormalised GIM)."""
+        return float(self.safe.mean())
+
+    @property
+    def cell_area(self) -> float:
+        """Phase-plane area of one grid cell."""
+        return float((self.xs[1] - self.xs[0]) * (self.vs[1] - self.vs[0]))
+
+
+# --------------------------------------------------------------------------- kernel
+
+
+@nb.njit(cache=True, inline="always")
+def _restoring(x, coef, cx0, ch):
+    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table."""
+    m = coef.shape[1]
+    if m == 0:
+        return x * (1.0 - x)
+    j = int(math.floor((x - cx0) / ch))
+    if j < 0:
+        j = 0
+    elif j > m - 1:
+        j = m - 1
+    d = x - (cx0 + j * ch)
+    return ((coef[0, j] * d + coef[1, j]) * d + coef[2, j]) * d + coef[3, j]
+
+
+@nb.njit(cache=True, inline="always")
+def _acc(x, v, s, c, F, G, beta, beta2, coef, cx0, ch):
+    """x'' of the model with the forcing values s = sin(wt), c = cos(wt + psi) given."""
+    return F * s - beta * v - beta2 * v * abs(v) - _restoring(x, coef, cx0, ch) * (1.0 + G * c)
+
+
+@nb.njit(cache=True, parallel=True)
+def _basin_kernel(x0s, v0s, sin_tab, cos_tab, nper, ncycles, dt, F, G, beta, beta2, coef, cx0,
+                  ch, x_hi, x_lo, nrec, rec, esc, x_end, v_end):
+    """RK4 of every start over ``ncycles`` cycles of ``nper`` steps, early exit on escape.
+
+    ``sin_tab[k]``, ``cos_tab[k]`` (k < 2 nper) are the forcing at ``t0 + k dt / 2``;
+    they repeat every cycle.  Fills ``esc[i]`` (escape step, or -1 if safe), the end
+    state and, if ``nrec > 0``, ``rec[i, r]`` the Poincaré points (x, v) after each of
+    the last ``nrec`` cycles.
+    """
+    n = x0s.shape[0]
+    nblk = 64 if n >= 64 else n
+    nsteps = nper * ncycles
+    first_rec = ncycles - nrec
+    for b in nb.prange(nblk):
+        # block b takes starts b, b + nblk, ...: every thread gets starts from the whole
+        # window, so threads finish together whatever the shape of the basin
+        for i in range(b, n, nblk):
+            x = x0s[i]
+            v = v0s[i]
+            e = -1
+            k = 0
+            for step in range(nsteps):
+                s0 = sin_tab[2 * k]
+                c0 = cos_tab[2 * k]
+                s1 = sin_tab[2 * k + 1]
+                c1 = cos_tab[2 * k + 1]
+                kn = k + 1
+                if kn == nper:
+                    kn = 0
+                s2 = sin_tab[2 * kn]
+                c2 = cos_tab[2 * kn]
+                a1 = _acc(x, v, s0, c0, F, G, beta, beta2, coef, cx0, ch)
+                xa = x + 0.5 * dt * v
+                va = v + 0.5 * dt * a1
+                a2 = _acc(xa, va, s1, c1, F, G, beta, beta2, coef, cx0, ch)
+                xb = x + 0.5 * dt * va
+                vb = v + 0.5 * dt * a2
+                a3 = _acc(xb, vb, s1, c1, F, G, beta, beta2, coef, cx0, ch)
+                xc = x + dt * vb
+                vc = v + dt * a3
+                a4 = _acc(xc, vc, s2, c2, F, G, beta, beta2, coef, cx0, ch)
+                x = x + dt / 6.0 * (v + 2.0 * va + 2.0 * vb + vc)
+                v = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+                k = kn
+                if not (x < x_hi and x > x_lo):  # also catches nan
+                    e = step + 1
+                    break
+                if k == 0 and nrec > 0:
+                    cyc = (step + 1) // nper - 1
+                    if cyc >= first_rec:
+                        rec[i, cyc - first_rec, 0] = x
+                        rec[i, cyc - first_rec, 1] = v
+            esc[i] = e
+            if e < 0:
+                x_end[i] = x
+                v_end[i] = v
+            else:
+                x_end[i] = np.nan
+                v_end[i] = np.nan
+
+
+# --------------------------------------------------------------------------- wrappers
+
+
+def _check_run(cycles: int, steps_per_cycle: int) -> None:
+    if int(cycles) != cycles or cycles < 1:
+        raise HullsimError(f"cycles must be a positive integer, got {cycles}")
+    if int(steps_per_cycle) != steps_per_cycle or steps_per_cycle < 4:
+        raise HullsimError(f"steps per cycle must be an integer >= 4, got {steps_per_cycle}")
+
+
+def _check_model(model: RollModel) -> None:
+    for name in ("F", "G", "beta", "beta2", "omega", "psi"):
+        if not math.isfinite(getattr(model, name)):
+            raise HullsimError(f"{name} must be finite, got {getattr(model, name)}")
+    if model.omega <= 0:
+        raise HullsimError(f"omega must be positive, got {model.omega}")
+    if model.beta < 0 or model.beta2 < 0:
+        raise HullsimError("damping must not be negative")
+    if not model.x_escape > model.x_escape_lo:
+        raise HullsimError("escape threshold must lie above the lower escape threshold")
+    if model.restoring is None and not model.x_escape > 1.0:
+        raise HullsimError(f"escape threshold must lie beyond the hilltop x = 1, got "
+                           f"{model.x_escape}")
+
+
+def forcing_tables(model: RollModel, steps_per_cycle: int,
+                   phase_deg: float) -> tuple[np.ndarray, np.ndarray, float]:
+    """Forcing at the RK4 stage times of one cycle, evaluated once for all starts.
+
+    Parameters
+    ----------
+    model
+        The equation (45) whose forcing is tabulated.
+    steps_per_cycle
+        RK4 steps per forcing cycle ``n``; ``dt = 2 pi / (omega n)``.
+    phase_deg
+        Start phase ``omega t0`` in degrees.
+
+    Returns
+    -------
+    sin_tab, cos_tab : ndarray
+        ``sin(omega t)`` and ``cos(omega t + psi)`` at ``t = t0 + k dt / 2``, k < 2n.
+    dt : float
+        The step.
+    """
+    n = int(steps_per_cycle)
+    ang = math.radians(phase_deg) + np.pi * np.arange(2 * n) / n
+    return np.sin(ang), np.cos(ang + model.psi), model.period / n
+
+
+def integrate_starts(model: RollModel, x0: np.ndarray, v0: np.ndarray,
+                     cycles: int = DEFAULT_CYCLES, steps_per_cycle: int = DEFAULT_STEPS,
+                     phase_deg: float = 0.0, record: int = 0
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """Integrate many starts of eq. (45) at once with the compiled kernel.
+
+    Parameters
+    ----------
+    model
+        The roll equation.
+    x0, v0
+        Start states (any equal shapes).
+    cycles
+        Forcing cycles to integrate.
+    steps_per_cycle
+        RK4 steps per cycle.
+    phase_deg
+        Start phase ``omega t0``, degrees.
+    record
+        Keep the Poincaré points after each of the last ``record`` cycles.
+
+    Returns
+    -------
+    esc_step : ndarray of int
+        Step at which each start escaped, -1 for the safe ones.
+    x_end, v_end : ndarray
+        End state (``nan`` for escaped starts).
+    rec : ndarray or None
+        ``(n, record, 2)`` Poincaré points (only meaningful for safe starts).
+    """
+    _check_model(model)
+    _check_run(cycles, steps_per_cycle)
+    if not 0 <= record <= cycles:
+        raise HullsimError(f"record must be between 0 and cycles, got {record}")
+    x0 = np.ascontiguousarray(x0, dtype=float)
+    v0 = np.ascontiguousarray(v0, dtype=float)
+    if x0.shape != v0.shape:
+        raise HullsimError("x0 and v0 must have the same shape")
+    shape = x0.shape
+    xf, vf = x0.ravel(), v0.ravel()
+    n = xf.size
+    sin_tab, cos_tab, dt = forcing_tables(model, steps_per_cycle, phase_deg)
+    if model.restoring is None:
+        coef, cx0, ch = np.zeros((4, 0)), 0.0, 1.0
+    else:
+        coef, cx0, ch = model.restoring.coef, model.restoring.x0, model.restoring.h
+    esc = np.empty(n, dtype=np.int64)
+    xe = np.empty(n)
+    ve = np.empty(n)
+    rec = np.full((n if record else 0, max(record, 1), 2), np.nan)
+    _basin_kernel(xf, vf, sin_tab, cos_tab, int(steps_per_cycle), int(cycles), dt, model.F,
+                  model.G, model.beta, model.beta2, coef, cx0, ch, model.x_escape,
+                  model.x_escape_lo, int(record), rec, esc, xe, ve)
+    return (esc.reshape(shape), xe.reshape(shape), ve.reshape(shape),
+            rec.reshape(shape + (record, 2)) if record else None)
+
+
+def grid_axes(grid: int | tuple[int, int],
+              window: tuple[float, float, float, float] = DEFAULT_WINDOW
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """Cell-centre start coordinates of a ``grid`` of cells over ``window``.
+
+    Parameters
+    ----------
+    grid
+        Cells per side, or ``(nx, nv)``.
+    window
+        ``(xmin, xmax, vmin, vmax)``.
+
+    Returns
+    -------
+    xs, vs : ndarray
+    """
+    nx, nv = (grid, grid) if np.isscalar(grid) else grid
+    if int(nx) != nx or int(nv) != nv or nx < 2 or nv < 2:
+        raise HullsimError(f"grid must be at least 2 cells per side, got {grid}")
+    xmin, xmax, vmin, vmax = window
+    if not (xmax > xmin and vmax > vmin):
+        raise HullsimError(f"empty window {window}")
+    dx = (xmax - xmin) / nx
+    dv = (vmax - vmin) / nv
+    return xmin + dx * (np.arange(nx) + 0.5), vmin + dv * (np.arange(nv) + 0.5)
+
+
+def safe_basin(model: RollModel, grid: int | tuple[int, int] = 201,
+               cycles: int = DEFAULT_CYCLES, steps_per_cycle: int = DEFAULT_STEPS,
+               phase_deg: float = 0.0,
+               window: tuple[float, float, float, float] = DEFAULT_WINDOW) -> Basin:
+    """The safe basin of eq. (45) (§3.2, Fig. 5) on a grid of starts.
+
+    Parameters
+    ----------
+    model
+        The roll equation (see :func:`canonical_model`).
+    grid
+        Cells per side (or ``(nx, nv)``) over the window.
+    cycles
+        A start is safe if it does not escape within this many forcing cycles.
+    steps_per_cycle
+        RK4 steps per forcing cycle.
+    phase_deg
+        Start phase ``omega t0`` in degrees.
+    window
+        ``(xmin, xmax, vmin, vmax)`` of the starts (default that of Fig. 5).
+
+    Returns
+    -------
+    Basin
+    """
+    xs, vs = grid_axes(grid, window)
+    if xs[-1] >= model.x_escape or xs[0] <= model.x_escape_lo:
+        raise HullsimError("the window of starts reaches past the escape threshold")
+    X, V = np.meshgrid(xs, vs)
+    esc, xe, ve, _ = integrate_starts(model, X, V, cycles, steps_per_cycle, phase_deg)
+    safe = esc < 0
+    return Basin(safe=safe, xs=xs, vs=vs,
+                 escape_cycle=np.where(safe, np.nan, esc / float(steps_per_cycle)),
+                 x_end=xe, v_end=ve, model=model, cycles=int(cycles),
+                 steps_per_cycle=int(steps_per_cycle), phase_deg=float(phase_deg),
+                 window=tuple(float(w) for w in window))
+
+
+def homoclinic_interior(x: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Inside of the homoclinic orbit of the unforced undamped eq. (36) (§2.9, eq. 42).
+
+    ``v^2 / 2 + x^2 / 2 - x^3 / 3 < 1/6`` with ``x < 1``: the starts that never
+    escape when ``F = G = beta = 0``.
+    """
+    x = np.asarray(x, dtype=float)
+    v = np.asarray(v, dtype=float)
+    return (0.5 * v * v + 0.5 * x * x - x**3 / 3.0 < 1.0 / 6.0) & (x < 1.0)

@@ -1,0 +1,347 @@
+"""Froude-Krylov hydrostatics: buoyancy at a pose, static balance, the GZ curve.
+
+Paper §2.1-2.2 and §2.4-2.5.  At a pose (v, theta) - v the height of G above the
+water surface along its normal, theta the roll relative to that normal - every
+station is clipped against the water half-plane (the compiled kernel of
+:mod:`hullsim.clip`), giving the displaced volume W(v, theta), the buoyancy
+R = rho g_e W (eq. 1 with g -> g_e), the centre of buoyancy B and the moment
+about G, M g_e = R GZ (eq. 2).
+
+Static balance rho W(v, theta) = m (eq. 10) is solved for the slave heave
+v_s(theta) (eqs 11, 29), which has no g in it; then G_z(theta) = GZ[v_s(theta),
+theta] (eq. 12) is the GZ curve of the naval literature.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from hullsim import clip
+from hullsim.errors import HullsimError
+from hullsim.hull import G_STANDARD, Hull
+
+
+def _arrays(hull: Hull):
+    s = hull.sections
+    return s.verts, s.ring_ptr, s.ring_station, s.weight
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Hydrostatic forces on a hull at pose (v, theta) in a field g_e.
+
+    Attributes
+    ----------
+    v, theta
+        Height of G above the surface along its normal (m); relative roll (rad).
+    ge
+        Magnitude of the effective gravity, m/s^2.
+    volume
+        Displaced volume W, m^3.
+    buoyancy
+        R g_e = rho g_e W, N (eq. 1).
+    centre_of_buoyancy
+        B in hull coordinates (y, z), m.
+    moment
+        Righting moment about G, M g_e = R GZ, N m (eq. 2); positive opposes a
+        positive roll.
+    gz
+        Righting lever GZ = M g_e / (R g_e), m (the unbalanced lever if R != m g_e).
+    waterplane_area
+        Area of the waterplane, m^2 (= -dW/dv).
+    waterplane_centre
+        Offset of the waterplane's centroid from the foot of G along the
+        surface, m.
+    waterplane_inertia
+        Second moment of the waterplane about its own centroid (longitudinal
+        axis), m^4.
+    """
+
+    v: float
+    theta: float
+    ge: float
+    volume: float
+    buoyancy: float
+    centre_of_buoyancy: tuple[float, float]
+    moment: float
+    gz: float
+    waterplane_area: float
+    waterplane_centre: float
+    waterplane_inertia: float
+
+
+def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
+    """Clip the hull at pose (v, theta) against a straight surface (eqs 1, 2).
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    theta
+        Roll relative to the surface normal, rad, positive starboard-down.
+    v
+        Height of G above the surface along its normal, m.
+    ge
+        Magnitude of the effective gravity g_e, m/s^2; the forces scale with it.
+
+    Returns
+    -------
+    Pose
+    """
+    verts, ptr, rs, w = _arrays(hull)
+    out = np.empty((len(w), clip.NOUT))
+    W, My, Mz, Awp, L1, Ix = clip.uniform_clip(verts, ptr, rs, w, hull.tcg, hull.kg, theta, v, out)
+    s, c = math.sin(theta), math.cos(theta)
+    R = hull.rho * ge * W
+    lever = (Mz * s - My * c) / W if W > 0 else 0.0
+    # B relative to G in hull axes -> hull coordinates
+    by, bz = (My / W, Mz / W) if W > 0 else (math.nan, math.nan)
+    xc = L1 / Awp if Awp > 0 else 0.0
+    return Pose(v=v, theta=theta, ge=ge, volume=W, buoyancy=R,
+                centre_of_buoyancy=(hull.tcg + by, hull.kg + bz), moment=R * lever, gz=lever,
+                waterplane_area=Awp, waterplane_centre=xc,
+                waterplane_inertia=Ix - Awp * xc * xc)
+
+
+def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
+    """Slave heave v_s(theta): the v at which rho W(v, theta) = m (eqs 10, 11, 29).
+
+    There is no g in eq. (10), so v_s is the same in any effective gravity.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    theta
+        Relative roll(s), rad.
+
+    Returns
+    -------
+    float or ndarray
+        Height of G above the surface along its normal, m.
+    """
+    th = np.atleast_1d(np.asarray(theta, dtype=float))
+    _, vs, _ = _curve(hull, th)
+    return float(vs[0]) if np.ndim(theta) == 0 else vs
+
+
+def _curve(hull: Hull, thetas: np.ndarray):
+    verts, ptr, rs, w = _arrays(hull)
+    v0 = hull.kg - hull.draught
+    order = np.argsort(np.abs(thetas), kind="stable")  # continuation from upright outwards
+    gz, vs, ok = clip.gz_curve(verts, ptr, rs, w, hull.tcg, hull.kg,
+                               np.ascontiguousarray(thetas[order]), hull.volume, hull.vmax, v0)
+    if not ok.all():
+        bad = thetas[order][~ok][0]
+        raise HullsimError(f"static balance did not converge at {math.degrees(bad):.3g} deg",
+                           hull.source)
+    out_gz = np.empty_like(gz)
+    out_vs = np.empty_like(vs)
+    out_gz[order] = gz
+    out_vs[order] = vs
+    return out_gz, out_vs, ok
+
+
+@dataclass(frozen=True)
+class Upright:
+    """Upright hydrostatics at the loading condition.
+
+    Attributes
+    ----------
+    volume, draught, kb, bm, km, gm, waterplane_area, centre_of_buoyancy
+        Displaced volume (m^3), draught of the upright balance (m above the
+        baseline), KB, BM = I_T/W, KM = KB + BM, GM = KM - KG (m), waterplane area
+        (m^2), B (y, z) in hull coordinates (m).
+    """
+
+    volume: float
+    draught: float
+    kb: float
+    bm: float
+    km: float
+    gm: float
+    waterplane_area: float
+    centre_of_buoyancy: tuple[float, float]
+
+
+def upright(hull: Hull) -> Upright:
+    """Upright hydrostatics: KB, BM, GM and the waterplane at theta = 0."""
+    v = static_balance(hull, 0.0)
+    p = pose(hull, 0.0, v)
+    kb = p.centre_of_buoyancy[1]
+    bm = p.waterplane_inertia / p.volume
+    return Upright(volume=p.volume, draught=hull.kg - v, kb=kb, bm=bm, km=kb + bm,
+                   gm=kb + bm - hull.kg, waterplane_area=p.waterplane_area,
+                   centre_of_buoyancy=p.centre_of_buoyancy)
+
+
+@dataclass(frozen=True)
+class GZCurve:
+    """The static-balance GZ curve G_z(theta) of eq. (12) and its slave heave.
+
+    Attributes
+    ----------
+    hull
+        The hull it belongs to.
+    thetas
+        Heel angles, rad.
+    gz
+        G_z(theta), m: righting lever about the actual G (TCG included, so the
+        cargo bias is in it).
+    vs
+        Slave heave v_s(theta), m (eq. 29).
+    """
+
+    hull: Hull
+    thetas: np.ndarray
+    gz: np.ndarray
+    vs: np.ndarray
+
+    @property
+    def heave(self) -> np.ndarray:
+        """Rise of G from its upright height relative to the water, along g_e, m."""
+        return self.vs - static_balance(self.hull, 0.0)
+
+    def moment(self, ge: float = G_STANDARD) -> np.ndarray:
+        """Righting moment m g_e G_z(theta), N m; it scales with g_e (eq. 30a)."""
+        return self.hull.mass * ge * self.gz
+
+    @cached_property
+    def summary(self) -> GZSummary:
+        """Maximum, vanishing angle and areas (computed on a fine grid of its own)."""
+        return gz_summary(self.hull)
+
+
+def gz_curve(hull: Hull, thetas: np.ndarray | list[float]) -> GZCurve:
+    """Static-balance GZ curve at the given heel angles (eqs 10-12).
+
+    Any range is allowed: past the angle of vanishing stability and beyond 90°.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    thetas
+        Heel angles, rad (positive starboard-down).
+
+    Returns
+    -------
+    GZCurve
+    """
+    th = np.asarray(thetas, dtype=float)
+    if th.ndim != 1 or not np.all(np.isfinite(th)):
+        raise HullsimError("heel angles must be a 1-D list of finite numbers")
+    gz, vs, _ = _curve(hull, th)
+    return GZCurve(hull=hull, thetas=th, gz=gz, vs=vs)
+
+
+@dataclass(frozen=True)
+class GZSummary:
+    """Figures of merit of a GZ curve, on the side the hull heels to.
+
+    For a G to port (tcg > 0) the hull heels to negative roll: the angles are then
+    negative and the lever and areas are those of the mirrored curve -G_z(-theta).
+
+    Attributes
+    ----------
+    max_gz, angle_of_max_gz
+        Maximum G_z (m) and its angle (rad).
+    equilibrium_angle
+        First zero of G_z with positive slope (0 for an unbiased hull), rad.
+    angle_of_vanishing_stability
+        First zero of G_z with negative slope past the maximum, rad (nan if none
+        below 180°).
+    area_0_30, area_0_40
+        Areas under G_z from 0 to 30° and 40°, m rad.
+    """
+
+    max_gz: float
+    angle_of_max_gz: float
+    equilibrium_angle: float
+    angle_of_vanishing_stability: float
+    area_0_30: float
+    area_0_40: float
+
+
+def gz_summary(hull: Hull, step_deg: float = 0.25) -> GZSummary:
+    """Maximum GZ, vanishing angle and areas, refined to 1e-9 rad by root finding."""
+    from scipy.integrate import simpson
+    from scipy.optimize import brentq, minimize_scalar
+
+    # the side the hull heels to: a G to port (tcg > 0) heels it to negative roll,
+    # and the curve is then read on that side, mirrored (G_z -> -G_z(-theta))
+    side = -1.0 if hull.tcg > 0 else 1.0
+    grid = np.radians(np.arange(0.0, 180.0 + 1e-9, step_deg))
+    gz = side * _curve(hull, side * grid)[0]
+
+    def f(t: float) -> float:
+        return side * float(_curve(hull, np.array([side * t]))[0][0])
+
+    # equilibrium: first upward zero crossing (0 where G_z starts non-negative)
+    i_eq, theta_eq = 0, 0.0
+    if gz[0] < 0:
+        up = np.nonzero((gz[:-1] < 0) & (gz[1:] >= 0))[0]
+        if len(up):
+            i_eq = int(up[0])
+            theta_eq = brentq(f, grid[i_eq], grid[i_eq + 1], xtol=1e-12)
+    i_max = i_eq + int(np.argmax(gz[i_eq:]))
+    lo, hi = grid[max(i_max - 1, 0)], grid[min(i_max + 1, len(grid) - 1)]
+    res = minimize_scalar(lambda t: -f(t), bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-9})
+    theta_max, gz_max = (res.x, -res.fun) if -res.fun >= gz[i_max] else (grid[i_max], gz[i_max])
+    down = np.nonzero((gz[i_max:-1] > 0) & (gz[i_max + 1:] <= 0))[0]
+    if len(down):
+        j = i_max + int(down[0])
+        theta_v = brentq(f, grid[j], grid[j + 1], xtol=1e-12)
+    else:
+        theta_v = math.nan
+    areas = []
+    for lim in (30.0, 40.0):
+        n = int(round(lim / step_deg))
+        areas.append(float(simpson(gz[: n + 1], x=grid[: n + 1])))
+    return GZSummary(max_gz=float(gz_max), angle_of_max_gz=side * float(theta_max),
+                     equilibrium_angle=side * float(theta_eq),
+                     angle_of_vanishing_stability=side * theta_v,
+                     area_0_30=areas[0], area_0_40=areas[1])
+
+
+def hydrostatics(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict:
+    """Hydrostatic particulars and the balance at a heel, as a JSON-ready dict.
+
+    Mirrors ``hullsim hydrostatics HULL --heel DEG``.
+    """
+    up = upright(hull)
+    th = math.radians(heel_deg)
+    v = static_balance(hull, th)
+    p = pose(hull, th, v, ge)
+    return {
+        "hull": hull.name,
+        "source": hull.source,
+        "mass_kg": hull.mass,
+        "draught_m": up.draught,
+        "kg_m": hull.kg,
+        "tcg_m": hull.tcg,
+        "rho_kg_m3": hull.rho,
+        "stations": hull.sections.n_stations,
+        "gm_m": up.gm,
+        "kb_m": up.kb,
+        "bm_m": up.bm,
+        "km_m": up.km,
+        "volume_m3": up.volume,
+        "waterplane_area_m2": up.waterplane_area,
+        "centre_of_buoyancy_m": list(up.centre_of_buoyancy),
+        "heel_deg": heel_deg,
+        "ge_m_s2": ge,
+        "at_heel": {
+            "v_s_m": v,
+            "gz_m": p.gz,
+            "moment_N_m": p.moment,
+            "buoyancy_N": p.buoyancy,
+            "centre_of_buoyancy_m": list(p.centre_of_buoyancy),
+            "waterplane_area_m2": p.waterplane_area,
+        },
+    }
