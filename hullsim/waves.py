@@ -1,0 +1,614 @@
+"""Linear surface waves and the effective gravitational field g_e (paper §2.3, §2.7).
+
+Every sea is a sum of linear components; component ``j`` has elevation amplitude
+``a_j``, frequency ``omega_j``, wavenumber ``k_j`` (full dispersion relation
+``omega^2 = g k tanh(k d)``, deep water ``omega^2 = g k``, eq. 20), heading ``mu``
+(direction of travel in the horizontal plane: 0 towards +x (forward), 90° a beam sea
+travelling towards +y (port), 270° towards -y) and phase ``eps_j``.  With the phase
+
+    chi_j = k_j (x cos mu + y sin mu) - omega_j t + eps_j
+
+the surface quantities at the mean water level z = 0 are (eqs 14-16, 22-24)::
+
+    eta   =  sum a E(chi) cos chi                        (elevation, eq. 14)
+    u_h   =  omega coth(k d) eta_j                         (particle velocity along mu)
+    u_z   =  d eta / dt,   a_z = d^2 eta / dt^2            (vertical velocity, accel.)
+    a_h   =  d u_h / dt                                    (horizontal acceleration)
+
+so that the particle orbits are ellipses with horizontal acceleration amplitude
+``A_h = a omega^2 coth(k d)`` and vertical ``A_v = a omega^2`` (§2.7; circles on deep
+water).  ``E(chi)`` is 1 except for the pulse (a taper of sin^2 ramps over the first
+and last cycle, travelling with the phase).
+
+The effective gravity vector, the specific force the water (and a boat following it)
+feels, is ``g_e = a_p + g e_z`` (the pressure gradient over rho, normal to the surface,
+§2.7).  Its in-plane direction gives the angle phi of the local surface normal from
+the vertical, measured in the roll sense (right-handed about x):
+
+    phi = atan2(-g_e,y, g_e,z)            (exact; linearised: phi = -a_y / g, |g_e| = g + a_z)
+
+The linearised forms are the paper's (22)-(24); on deep water in a beam sea
+travelling towards +y, phi = (A_h/g) sin(omega t) at y = 0.
+
+The hot evaluation is a plain numba function on arrays, :func:`kinematics`, in the
+manner of :mod:`hullsim.clip`; :class:`Wave` wraps it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numba as nb
+import numpy as np
+
+from hullsim.errors import HullsimError
+
+G_STANDARD = 9.80665
+
+#: Columns of :func:`kinematics`' output.
+ETA, SLOPE_Y, UY, UZ, AY, AZ, AY1, AZ1, AY2, AZ2 = range(10)
+NKIN = 10
+
+#: Columns of :func:`roll_field`' output.
+PHI, PHI1, PHI2, GE, GEY, GEZ = range(6)
+
+
+# ----------------------------------------------------------------------------- dispersion
+
+
+def wavenumber(omega: float, depth: float | None = None, g: float = G_STANDARD) -> float:
+    """Wavenumber k from the dispersion relation omega^2 = g k tanh(k d) (eq. 20 on deep water).
+
+    Parameters
+    ----------
+    omega
+        Wave frequency omega_f, rad/s.
+    depth
+        Water depth d, m; ``None`` or ``inf`` for deep water (omega^2 = g k).
+    g
+        Gravity, m/s^2.
+
+    Returns
+    -------
+    float
+        k, rad/m.
+    """
+    if omega <= 0:
+        raise HullsimError(f"wave frequency must be positive, got {omega!r}")
+    k_deep = omega * omega / g
+    if depth is None or not math.isfinite(depth):
+        return k_deep
+    if depth <= 0:
+        raise HullsimError(f"--depth must be positive, got {depth!r}")
+    # Newton on f(k) = g k tanh(k d) - omega^2 from the shallow/deep blend
+    k = max(k_deep, omega / math.sqrt(g * depth))
+    for _ in range(100):
+        th = math.tanh(k * depth)
+        f = g * k * th - omega * omega
+        df = g * th + g * k * depth * (1.0 - th * th)
+        dk = f / df
+        k -= dk
+        if abs(dk) <= 1e-15 * k:
+            break
+    return k
+
+
+def coth_kd(k: float, depth: float | None) -> float:
+    """Orbit ratio A_h / A_v = coth(k d) at the surface (1 on deep water)."""
+    if depth is None or not math.isfinite(depth) or k * depth > 40.0:
+        return 1.0
+    return 1.0 / math.tanh(k * depth)
+
+
+# ----------------------------------------------------------------------------- kernels
+
+
+@nb.njit(cache=True, nogil=True)
+def _envelope(n: float, ncyc: float, ramp: float, out):
+    """Taper E(n) and its first four derivatives in the cycle count n; fills out[0:5]."""
+    for i in range(5):
+        out[i] = 0.0
+    if n <= 0.0 or n >= ncyc:
+        return
+    if n >= ramp and n <= ncyc - ramp:
+        out[0] = 1.0
+        return
+    # sin^2(pi u / 2) with u = n / ramp (rising) or (ncyc - n) / ramp (falling)
+    if n < ramp:
+        u = n / ramp
+        sgn = 1.0
+    else:
+        u = (ncyc - n) / ramp
+        sgn = -1.0
+    w = math.pi / ramp  # E = (1 - cos(w' u ramp))/2 with w' = pi/ramp: d/dn of cos(pi u)
+    c = math.cos(math.pi * u)
+    s = math.sin(math.pi * u)
+    out[0] = 0.5 * (1.0 - c)
+    out[1] = sgn * 0.5 * w * s
+    out[2] = 0.5 * w * w * c
+    out[3] = -sgn * 0.5 * w**3 * s
+    out[4] = -0.5 * w**4 * c
+
+
+@nb.njit(cache=True, nogil=True)
+def kinematics(amp, omega, kx, ky, cth, eps, hfac, pulse, x, y, t, out):
+    """Surface kinematics at points (x[i], y[i]) and time t; fills out (Np, NKIN).
+
+    Parameters
+    ----------
+    amp, omega, kx, ky, cth, eps, hfac
+        Per component: elevation amplitude a, frequency, wavenumber components
+        (k cos mu, k sin mu), coth(k d), phase, and the factor of the horizontal
+        motion (sin mu coth(k d) normally, 0 for the container oscillation).
+    pulse
+        (ncycles, ramp_cycles); ncycles <= 0 for no taper.
+    x, y
+        Point coordinates, m (earth frame).
+    t
+        Time, s.
+    out
+        Columns eta, slope_y, u_y, u_z, a_y, a_z, a_y', a_z', a_y'', a_z'' (time
+        derivatives at a fixed point).
+    """
+    npt = x.shape[0]
+    nc = amp.shape[0]
+    env = np.empty(5)
+    d = np.empty(5)
+    ncyc = pulse[0]
+    ramp = pulse[1]
+    for i in range(npt):
+        for c in range(NKIN):
+            out[i, c] = 0.0
+        for j in range(nc):
+            a = amp[j]
+            if a == 0.0:
+                continue
+            w = omega[j]
+            chi = kx[j] * x[i] + ky[j] * y[i] - w * t + eps[j]
+            cc = math.cos(chi)
+            ss = math.sin(chi)
+            # derivatives of P(chi) = E(chi) cos(chi) wrt chi, orders 0..4
+            d[0] = cc
+            d[1] = -ss
+            d[2] = -cc
+            d[3] = ss
+            d[4] = cc
+            if ncyc > 0.0:
+                # E depends on the cycle count n = -(chi - eps) / 2 pi
+                _envelope(-(chi - eps[j]) / (2.0 * math.pi), ncyc, ramp, env)
+                f = -1.0 / (2.0 * math.pi)  # dn/dchi
+                e0 = env[0]
+                e1 = env[1] * f
+                e2 = env[2] * f * f
+                e3 = env[3] * f**3
+                e4 = env[4] * f**4
+                p0 = e0 * cc
+                p1 = e1 * cc - e0 * ss
+                p2 = e2 * cc - 2.0 * e1 * ss - e0 * cc
+                p3 = e3 * cc - 3.0 * e2 * ss - 3.0 * e1 * cc + e0 * ss
+                p4 = e4 * cc - 4.0 * e3 * ss - 6.0 * e2 * cc + 4.0 * e1 * ss + e0 * cc
+                d[0] = p0
+                d[1] = p1
+                d[2] = p2
+                d[3] = p3
+                d[4] = p4
+            hf = hfac[j]
+            w2 = w * w
+            out[i, ETA] += a * d[0]
+            out[i, SLOPE_Y] += a * ky[j] * d[1]
+            # vertical: time derivatives of eta (d/dt = -omega d/dchi)
+            out[i, UZ] += -a * w * d[1]
+            out[i, AZ] += a * w2 * d[2]
+            out[i, AZ1] += -a * w2 * w * d[3]
+            out[i, AZ2] += a * w2 * w2 * d[4]
+            # horizontal (y component): u_y = omega hfac eta_j
+            out[i, UY] += a * w * hf * d[0]
+            out[i, AY] += -a * w2 * hf * d[1]
+            out[i, AY1] += a * w2 * w * hf * d[2]
+            out[i, AY2] += -a * w2 * w2 * hf * d[3]
+
+
+@nb.njit(cache=True, nogil=True)
+def roll_field(kin, g, linear, out):
+    """Surface-normal angle phi, its time derivatives and g_e from kinematics rows.
+
+    Parameters
+    ----------
+    kin
+        (Np, NKIN) output of :func:`kinematics`.
+    g
+        Gravity, m/s^2.
+    linear
+        False: exact g_e = a_p + g e_z, phi = atan2(-g_e,y, g_e,z) (§2.7).
+        True: the paper's linearisation phi = -a_y/g, |g_e| = g + a_z (eqs 22-24).
+    out
+        (Np, 6): phi, phi', phi'', |g_e|, g_e,y, g_e,z (the in-plane vector).
+    """
+    for i in range(kin.shape[0]):
+        ay = kin[i, AY]
+        az = kin[i, AZ]
+        if linear:
+            out[i, PHI] = -ay / g
+            out[i, PHI1] = -kin[i, AY1] / g
+            out[i, PHI2] = -kin[i, AY2] / g
+            ge = g + az
+            out[i, GE] = ge
+            out[i, GEY] = -ge * math.sin(out[i, PHI])
+            out[i, GEZ] = ge * math.cos(out[i, PHI])
+        else:
+            p = -ay
+            q = g + az
+            p1 = -kin[i, AY1]
+            q1 = kin[i, AZ1]
+            p2 = -kin[i, AY2]
+            q2 = kin[i, AZ2]
+            r2 = p * p + q * q
+            num = q * p1 - p * q1
+            out[i, PHI] = math.atan2(p, q)
+            out[i, PHI1] = num / r2
+            out[i, PHI2] = ((q * p2 - p * q2) * r2 - num * (2.0 * p * p1 + 2.0 * q * q1)) / (
+                r2 * r2
+            )
+            out[i, GE] = math.sqrt(r2)
+            out[i, GEY] = ay
+            out[i, GEZ] = q
+
+
+# ----------------------------------------------------------------------------- the Wave
+
+
+@dataclass(frozen=True)
+class Wave:
+    """A sea state: a sum of linear components, evaluated by :func:`kinematics`.
+
+    Build one with :func:`regular`, :func:`irregular`, :func:`pulse`, :func:`container`
+    or :func:`calm`.
+
+    Attributes
+    ----------
+    kind
+        ``"calm"``, ``"regular"``, ``"irregular"``, ``"pulse"`` or ``"container"``.
+    amp, omega, k, heading, eps
+        Per-component elevation amplitude (m), frequency (rad/s), wavenumber (rad/m),
+        heading (rad) and phase (rad).
+    depth
+        Water depth, m (``inf`` for deep water).
+    g
+        Gravity, m/s^2.
+    pulse_cycles, ramp_cycles
+        Number of cycles of the pulse and of each of its ramps (0: no taper).
+    linear
+        Use the paper's linearised g_e (eqs 22-24) instead of the exact vector.
+    params
+        The inputs, for provenance.
+    """
+
+    kind: str
+    amp: np.ndarray
+    omega: np.ndarray
+    k: np.ndarray
+    heading: np.ndarray
+    eps: np.ndarray
+    depth: float = math.inf
+    g: float = G_STANDARD
+    pulse_cycles: float = 0.0
+    ramp_cycles: float = 0.0
+    linear: bool = False
+    horizontal: bool = True
+    params: dict[str, Any] = field(default_factory=dict)
+
+    # --- kernel arrays
+    @property
+    def arrays(self) -> tuple:
+        """Argument tuple ``(amp, omega, kx, ky, cth, eps, hfac, pulse)`` of :func:`kinematics`."""
+        cth = np.array([coth_kd(k, self.depth) if k > 0 else 0.0 for k in self.k], dtype=float)
+        hfac = np.sin(self.heading) * cth if self.horizontal else np.zeros_like(cth)
+        return (
+            np.ascontiguousarray(self.amp, dtype=float),
+            np.ascontiguousarray(self.omega, dtype=float),
+            np.ascontiguousarray(self.k * np.cos(self.heading), dtype=float),
+            np.ascontiguousarray(self.k * np.sin(self.heading), dtype=float),
+            cth,
+            np.ascontiguousarray(self.eps, dtype=float),
+            np.ascontiguousarray(hfac, dtype=float),
+            np.array([self.pulse_cycles, self.ramp_cycles], dtype=float),
+        )
+
+    @property
+    def varies_along_x(self) -> bool:
+        """Whether stations at different x see different phases (oblique seas)."""
+        return bool(np.any(np.abs(self.k * np.cos(self.heading)) * (self.amp != 0) > 1e-15))
+
+    @property
+    def is_calm(self) -> bool:
+        """True when every component has zero amplitude."""
+        return not np.any(self.amp != 0)
+
+    # --- evaluation
+    def kinematics(self, x, y, t: float) -> np.ndarray:
+        """Kinematics at points (x, y) and time t: (Np, 10) array, columns ETA ... AZ2.
+
+        Parameters
+        ----------
+        x, y
+            Earth-frame coordinates, m (broadcast together).
+        t
+            Time, s.
+        """
+        xb, yb = np.broadcast_arrays(
+            np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
+        )
+        out = np.empty((xb.size, NKIN))
+        kinematics(
+            *self.arrays,
+            np.ascontiguousarray(xb.ravel()),
+            np.ascontiguousarray(yb.ravel()),
+            float(t),
+            out,
+        )
+        return out
+
+    def elevation(self, x, y, t: float) -> np.ndarray:
+        """Surface elevation eta, m (eq. 14)."""
+        return self.kinematics(x, y, t)[:, ETA]
+
+    def slope(self, x, y, t: float) -> np.ndarray:
+        """Transverse surface slope d eta / dy (eq. 15)."""
+        return self.kinematics(x, y, t)[:, SLOPE_Y]
+
+    def velocity(self, x, y, t: float) -> np.ndarray:
+        """In-plane particle velocity (u_y, u_z) at the surface, m/s: (Np, 2)."""
+        return self.kinematics(x, y, t)[:, [UY, UZ]]
+
+    def acceleration(self, x, y, t: float) -> np.ndarray:
+        """In-plane particle acceleration (a_y, a_z), m/s^2: (Np, 2)."""
+        return self.kinematics(x, y, t)[:, [AY, AZ]]
+
+    def roll_field(self, x, y, t: float) -> np.ndarray:
+        """phi, phi', phi'', |g_e|, g_e,y, g_e,z at points (x, y) and time t: (Np, 6).
+
+        phi is the angle of the in-plane g_e from the vertical in the roll sense
+        (eq. 22 linearised); |g_e| its magnitude (eq. 24 linearised).
+        """
+        kin = self.kinematics(x, y, t)
+        out = np.empty((kin.shape[0], 6))
+        roll_field(kin, self.g, self.linear, out)
+        return out
+
+    def effective_gravity(self, x, y, t: float) -> np.ndarray:
+        """The in-plane effective gravity vector g_e = a_p + g e_z, (Np, 2) (§2.3, §2.7)."""
+        return self.roll_field(x, y, t)[:, [GEY, GEZ]]
+
+    # --- linear-theory amplitudes (regular waves)
+    @property
+    def accel_amplitudes(self) -> tuple[float, float]:
+        """(A_h, A_v): amplitudes of the horizontal (along mu) and vertical particle acceleration.
+
+        A_h = a omega^2 coth(k d), A_v = a omega^2 (§2.7); for one component only.
+        """
+        if len(self.amp) != 1:
+            raise HullsimError("particle-acceleration amplitudes need a regular wave")
+        a, w, k = float(self.amp[0]), float(self.omega[0]), float(self.k[0])
+        cth = coth_kd(k, self.depth) if (k > 0 and self.horizontal) else 0.0
+        return a * w * w * cth, a * w * w
+
+    def with_linear(self, linear: bool = True) -> Wave:
+        """A copy using the linearised (eqs 22-24) or the exact g_e."""
+        import dataclasses
+
+        return dataclasses.replace(self, linear=linear)
+
+
+def _check_hT(height: float, period: float) -> None:
+    if not (math.isfinite(height) and height >= 0):
+        raise HullsimError(f"--wave-height must be a finite number >= 0, got {height!r}")
+    if not (math.isfinite(period) and period > 0):
+        raise HullsimError(f"--wave-period must be positive, got {period!r}")
+
+
+def calm(g: float = G_STANDARD) -> Wave:
+    """Calm water: no components."""
+    z = np.zeros(0)
+    return Wave("calm", z, z, z, z, z, g=g, params={"kind": "calm"})
+
+
+def regular(
+    height: float,
+    period: float,
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    phase: float = 0.0,
+    g: float = G_STANDARD,
+    linear: bool = False,
+) -> Wave:
+    """A regular linear wave of height H = 2A and period T (eqs 14-20; §2.7 finite depth).
+
+    Parameters
+    ----------
+    height
+        Crest-to-trough height H = 2A, m (0 gives calm water).
+    period
+        Period T = 2 pi / omega_f, s (eq. 17).
+    heading_deg
+        Direction of travel: 90 beam sea towards +y (port), 270 towards -y; others oblique.
+    depth
+        Water depth, m; None for deep water.
+    phase
+        eps: at t = 0 the crest is at the origin for eps = 0 (eta = A cos(k.r - omega t + eps)).
+    g
+        Gravity.
+    linear
+        Use the paper's linearised g_e (eqs 22-24).
+
+    Returns
+    -------
+    Wave
+    """
+    _check_hT(height, period)
+    if height == 0:
+        return calm(g)
+    w = 2.0 * math.pi / period
+    k = wavenumber(w, depth, g)
+    d = math.inf if depth is None else float(depth)
+    mu = math.radians(heading_deg)
+    if depth is not None and height / 2.0 >= d:
+        raise HullsimError(f"wave amplitude {height / 2:g} m is not below the depth {d:g} m")
+    return Wave(
+        "regular",
+        np.array([height / 2.0]),
+        np.array([w]),
+        np.array([k]),
+        np.array([mu]),
+        np.array([phase]),
+        depth=d,
+        g=g,
+        linear=linear,
+        params={
+            "kind": "regular",
+            "wave_height_m": height,
+            "wave_period_s": period,
+            "heading_deg": heading_deg,
+            "depth_m": depth,
+            "wavenumber": k,
+            "wavelength_m": 2 * math.pi / k,
+            "steepness_Ak": height / 2 * k,
+        },
+    )
+
+
+def pulse(
+    height: float,
+    period: float,
+    cycles: float,
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    g: float = G_STANDARD,
+    linear: bool = False,
+) -> Wave:
+    """A pulse of ``cycles`` regular waves with sin^2 ramps at both ends (§1, 'worst-case pulse').
+
+    The taper travels with the phase: at the origin it starts at t = 0, rises over the
+    first cycle (half the pulse if cycles < 2), holds, and falls over the last cycle.
+    The taper is an approximation (a modulated linear wave, moving at the phase speed).
+    """
+    if not (math.isfinite(cycles) and cycles > 0):
+        raise HullsimError(f"--pulse-cycles must be positive, got {cycles!r}")
+    w = regular(height, period, heading_deg, depth, 0.0, g, linear)
+    if w.kind == "calm":
+        return w
+    import dataclasses
+
+    ramp = min(1.0, cycles / 2.0)
+    params = dict(w.params, kind="pulse", pulse_cycles=cycles, ramp_cycles=ramp)
+    return dataclasses.replace(
+        w, kind="pulse", pulse_cycles=float(cycles), ramp_cycles=ramp, params=params
+    )
+
+
+def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
+    """The container of §2.8: a uniform vertical oscillation eta = A cos(omega t), no slope.
+
+    The water moves up and down as a rigid body with acceleration -A omega^2 cos(omega t):
+    g_e is vertical and varies in magnitude only.
+    """
+    _check_hT(height, period)
+    w = 2.0 * math.pi / period
+    return Wave(
+        "container",
+        np.array([height / 2.0]),
+        np.array([w]),
+        np.array([0.0]),
+        np.array([0.5 * math.pi]),
+        np.array([0.0]),
+        g=g,
+        horizontal=False,
+        params={"kind": "container", "wave_height_m": height, "wave_period_s": period},
+    )
+
+
+def spectrum(
+    omega: np.ndarray, hs: float, tp: float, kind: str = "jonswap", gamma: float = 3.3
+) -> np.ndarray:
+    """JONSWAP or Pierson-Moskowitz spectral density S(omega), m^2 s/rad, with 4 sqrt(m0) = Hs.
+
+    S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r, r = exp(-(omega -
+    omega_p)^2 / (2 sigma^2 omega_p^2)), sigma = 0.07 below omega_p and 0.09 above;
+    Pierson-Moskowitz is gamma = 1.  alpha is set so that the integral is (Hs/4)^2.
+    """
+    kind = kind.lower()
+    if kind not in ("jonswap", "pm"):
+        raise HullsimError(f"unknown spectrum {kind!r}: choose jonswap or pm")
+    g_ = 1.0 if kind == "pm" else gamma
+    wp = 2 * math.pi / tp
+
+    def shape(w):
+        w = np.asarray(w, float)
+        sig = np.where(w <= wp, 0.07, 0.09)
+        r = np.exp(-((w - wp) ** 2) / (2 * sig**2 * wp**2))
+        return w**-5.0 * np.exp(-1.25 * (wp / w) ** 4) * g_**r
+
+    from scipy.integrate import quad
+
+    m0, _ = quad(shape, 0.2 * wp, 20 * wp, points=[wp], limit=200)
+    return (hs / 4.0) ** 2 / m0 * shape(omega)
+
+
+def irregular(
+    hs: float,
+    tp: float,
+    seed: int,
+    kind: str = "jonswap",
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    n_components: int = 120,
+    g: float = G_STANDARD,
+    linear: bool = False,
+) -> Wave:
+    """An irregular sea: a sum of ``n_components`` from a JONSWAP or PM spectrum (Hs, Tp).
+
+    Frequencies are drawn one per band over [0.5, 3.5] omega_p (at a random point
+    inside each band, so the record does not repeat), with random phases, both from
+    ``numpy.random.default_rng(seed)``: the same seed gives the same sea.  The
+    amplitudes a_j = sqrt(2 S(omega_j) d omega) are rescaled so that sum a_j^2 / 2 =
+    (Hs/4)^2 exactly.
+    """
+    _check_hT(hs, tp)
+    if hs == 0:
+        return calm(g)
+    if seed is None:
+        raise HullsimError("an irregular sea needs --seed N")
+    rng = np.random.default_rng(int(seed))
+    wp = 2 * math.pi / tp
+    edges = np.linspace(0.5 * wp, 3.5 * wp, n_components + 1)
+    dw = np.diff(edges)
+    w = edges[:-1] + rng.uniform(0, 1, n_components) * dw
+    eps = rng.uniform(0, 2 * math.pi, n_components)
+    s = spectrum(w, hs, tp, kind)
+    a = np.sqrt(2 * s * dw)
+    a *= (hs / 4.0) / math.sqrt(0.5 * np.sum(a**2))
+    k = np.array([wavenumber(wi, depth, g) for wi in w])
+    mu = np.full(n_components, math.radians(heading_deg))
+    d = math.inf if depth is None else float(depth)
+    return Wave(
+        "irregular",
+        a,
+        w,
+        k,
+        mu,
+        eps,
+        depth=d,
+        g=g,
+        linear=linear,
+        params={
+            "kind": "irregular",
+            "spectrum": kind,
+            "hs_m": hs,
+            "tp_s": tp,
+            "seed": int(seed),
+            "n_components": n_components,
+            "heading_deg": heading_deg,
+            "depth_m": depth,
+        },
+    )
