@@ -203,8 +203,9 @@ def solve_heave(verts, ring_ptr, ring_station, weight, gy, gz, theta, vol, vmax,
     v = min(max(v0, lo), hi)
     tol_v = 1e-13 * vmax
     for _ in range(200):
-        W, My, Mz, Awp, Lx1, Ix = uniform_clip(verts, ring_ptr, ring_station, weight, gy, gz,
-                                               theta, v, out)
+        W, My, Mz, Awp, Lx1, Ix = uniform_clip(
+            verts, ring_ptr, ring_station, weight, gy, gz, theta, v, out
+        )
         f = W - vol
         if f > 0.0:  # too deep: G must rise
             lo = v
@@ -247,8 +248,9 @@ def gz_curve(verts, ring_ptr, ring_station, weight, gy, gz, thetas, vol, vmax, v
     for i in range(n):
         th = thetas[i]
         v, conv = solve_heave(verts, ring_ptr, ring_station, weight, gy, gz, th, vol, vmax, v, out)
-        W, My, Mz, Awp, Lx1, Ix = uniform_clip(verts, ring_ptr, ring_station, weight, gy, gz,
-                                               th, v, out)
+        W, My, Mz, Awp, Lx1, Ix = uniform_clip(
+            verts, ring_ptr, ring_station, weight, gy, gz, th, v, out
+        )
         # lever of the buoyancy about G, perpendicular to the normal n = (sin, cos)
         gzs[i] = (Mz * np.sin(th) - My * np.cos(th)) / W
         vs[i] = v

@@ -55,15 +55,21 @@ class Sections:
     def bounds(self) -> tuple[float, float, float, float]:
         """(ymin, zmin, ymax, zmax) over all stations."""
         v = self.verts
-        return float(v[:, 0].min()), float(v[:, 1].min()), float(v[:, 0].max()), float(v[:, 1].max())
+        return (
+            float(v[:, 0].min()),
+            float(v[:, 1].min()),
+            float(v[:, 0].max()),
+            float(v[:, 1].max()),
+        )
 
     def total_volume(self) -> float:
         """Enclosed volume of the whole hull, m^3 (sum of weight x area)."""
         return float(sum(w * p.area for w, p in zip(self.weight, self.polygons)))
 
 
-def build_sections(x: Sequence[float], weight: Sequence[float], polygons: Sequence,
-                   where: str) -> Sections:
+def build_sections(
+    x: Sequence[float], weight: Sequence[float], polygons: Sequence, where: str
+) -> Sections:
     """Validate station polygons and flatten them into kernel arrays.
 
     Parameters
@@ -120,9 +126,9 @@ def check_polygon(poly, where: str, what: str) -> None:
 
 
 def polygon_from_points(points, where: str, what: str) -> Polygon:
-    """A shapely Polygon from a list of [y, z] points, with clear errors.
+    """A shapely Polygon from a closed ring of [y, z] points, with clear errors.
 
-    The ring may be given closed (last point = first) or open; it is closed here.
+    The ring must be closed: its last point repeats the first (as in GeoJSON).
     """
     try:
         arr = np.asarray(points, dtype=float)
@@ -132,11 +138,17 @@ def polygon_from_points(points, where: str, what: str) -> Polygon:
         raise HullsimError(f"{what} must be a list of [y, z] number pairs", where)
     if not np.all(np.isfinite(arr)):
         raise HullsimError(f"{what} has non-finite coordinates", where)
-    if len(arr) >= 2 and np.array_equal(arr[0], arr[-1]):
-        arr = arr[:-1]
-    if len(arr) < 3:
-        raise HullsimError(f"{what} needs at least 3 points to close a polygon", where)
-    return Polygon(arr)
+    if len(arr) < 4:
+        raise HullsimError(
+            f"{what} needs at least 4 points (3 corners and the first repeated to close it)", where
+        )
+    if not np.array_equal(arr[0], arr[-1]):
+        raise HullsimError(
+            f"{what} is open: its last point {arr[-1].tolist()} does not repeat "
+            f"the first {arr[0].tolist()}",
+            where,
+        )
+    return Polygon(arr[:-1])
 
 
 def prismatic(polygons: list[Polygon], length: float, n_stations: int, where: str) -> Sections:
@@ -173,8 +185,9 @@ def offsets(xs: Sequence[float], polygons: list, where: str) -> Sections:
     return build_sections(xs, w, polygons, where)
 
 
-def wigley_polygon(xi: float, beam: float, draught: float, depth: float,
-                   n_vertical: int = 24) -> Polygon:
+def wigley_polygon(
+    xi: float, beam: float, draught: float, depth: float, n_vertical: int = 24
+) -> Polygon:
     """Wigley section at ``xi = 2x/L``: y = (B/2)(1 - xi^2)(1 - zeta^2) below the waterline.
 
     ``zeta = (T - z)/T`` runs from 0 at the waterline to 1 at the keel; above the
@@ -190,8 +203,15 @@ def wigley_polygon(xi: float, beam: float, draught: float, depth: float,
     return Polygon(pts)
 
 
-def wigley(length: float, beam: float, draught: float, depth: float, n_stations: int,
-           where: str, n_vertical: int = 24) -> Sections:
+def wigley(
+    length: float,
+    beam: float,
+    draught: float,
+    depth: float,
+    n_stations: int,
+    where: str,
+    n_vertical: int = 24,
+) -> Sections:
     """The Wigley hull, midpoint stations along ``length`` (centred on x = 0)."""
     dx = length / n_stations
     x = -0.5 * length + dx * (np.arange(n_stations) + 0.5)
@@ -218,8 +238,9 @@ def axes_matrix(axes: str, where: str) -> np.ndarray:
             sign = -1.0 if p.startswith("-") else 1.0
             m[row, _AXIS[p.lstrip("+-")]] = sign
     except (KeyError, ValueError):
-        raise HullsimError(f"axes must be three of x,y,z with signs, e.g. 'x,y,z' or "
-                           f"'-y,x,z'; got {axes!r}", where) from None
+        raise HullsimError(
+            f"axes must be three of x,y,z with signs, e.g. 'x,y,z' or '-y,x,z'; got {axes!r}", where
+        ) from None
     if abs(abs(np.linalg.det(m)) - 1.0) > 1e-12:
         raise HullsimError(f"axes {axes!r} repeat an axis", where)
     return m
@@ -240,8 +261,9 @@ def load_mesh(path: Path, axes: str, scale: float, where: str):
     if not np.all(np.isfinite(mesh.vertices)):
         raise HullsimError(f"mesh {path.name} has non-finite vertices", where)
     if not mesh.is_watertight:
-        raise HullsimError(f"mesh {path.name} is not watertight (it must be a closed surface)",
-                           where)
+        raise HullsimError(
+            f"mesh {path.name} is not watertight (it must be a closed surface)", where
+        )
     m = axes_matrix(axes, where)
     if scale != 1.0 or not np.array_equal(m, np.eye(3)):
         t = np.eye(4)
@@ -260,8 +282,9 @@ def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
     x0, x1 = float(mesh.bounds[0, 0]), float(mesh.bounds[1, 0])
     dx = (x1 - x0) / n_stations
     xs = x0 + dx * (np.arange(n_stations) + 0.5)
-    paths = mesh.section_multiplane(plane_origin=[0.0, 0.0, 0.0], plane_normal=[1.0, 0.0, 0.0],
-                                    heights=list(xs))
+    paths = mesh.section_multiplane(
+        plane_origin=[0.0, 0.0, 0.0], plane_normal=[1.0, 0.0, 0.0], heights=list(xs)
+    )
     keep_x, keep_p = [], []
     for xi, path in zip(xs, paths):
         if path is None:
@@ -293,5 +316,6 @@ def _to_yz(poly: Polygon, to_3d: np.ndarray) -> Polygon:
 def circle_polygon(radius: float, centre: tuple[float, float], n: int) -> Polygon:
     """A regular ``n``-gon inscribed in a circle (test and generator helper)."""
     a = 2.0 * math.pi * np.arange(n) / n
-    return Polygon(np.column_stack([centre[0] + radius * np.cos(a),
-                                    centre[1] + radius * np.sin(a)]))
+    return Polygon(
+        np.column_stack([centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a)])
+    )

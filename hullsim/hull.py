@@ -9,7 +9,8 @@ A hull file is TOML (SI units) with three required tables and two optional ones:
     type = "section"      # prismatic: one cross-section and a length
     length = 50.0
     stations = 20         # stations along the length (default 20)
-    polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 10.0], [-5.0, 10.0]]   # [y, z] points
+    # a closed ring of [y, z] points: the last repeats the first
+    polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 10.0], [-5.0, 10.0], [-5.0, 0.0]]
     # polygons = [[...], [...]]   several parts instead (a catamaran)
 
     # type = "offsets": a table of stations, each with x and either a full
@@ -205,10 +206,18 @@ def list_hulls() -> dict[str, str]:
 _LOADING_KEYS = ("mass", "draught", "kg", "tcg", "gyradius", "rho")
 
 
-def load_hull(spec: str | Path, *, mass: float | None = None, draught: float | None = None,
-              kg: float | None = None, tcg: float | None = None, gyradius: float | None = None,
-              rho: float | None = None, stations: int | None = None,
-              axes: str | None = None) -> Hull:
+def load_hull(
+    spec: str | Path,
+    *,
+    mass: float | None = None,
+    draught: float | None = None,
+    kg: float | None = None,
+    tcg: float | None = None,
+    gyradius: float | None = None,
+    rho: float | None = None,
+    stations: int | None = None,
+    axes: str | None = None,
+) -> Hull:
     """Load a hull by bundled name, hull-file path or mesh path, with overrides.
 
     Parameters
@@ -236,13 +245,22 @@ def load_hull(spec: str | Path, *, mass: float | None = None, draught: float | N
     HullsimError
         For every problem with the file or the loading, naming the file.
     """
-    overrides = {k: v for k, v in dict(mass=mass, draught=draught, kg=kg, tcg=tcg,
-                                       gyradius=gyradius, rho=rho).items() if v is not None}
+    overrides = {
+        k: v
+        for k, v in dict(
+            mass=mass, draught=draught, kg=kg, tcg=tcg, gyradius=gyradius, rho=rho
+        ).items()
+        if v is not None
+    }
     text_spec = str(spec)
     path = Path(text_spec)
     if path.suffix.lower() in MESH_SUFFIXES:
-        data = {"name": path.stem, "description": f"mesh {path.name}",
-                "geometry": {"type": "mesh", "file": str(path.resolve())}, "loading": {}}
+        data = {
+            "name": path.stem,
+            "description": f"mesh {path.name}",
+            "geometry": {"type": "mesh", "file": str(path.resolve())},
+            "loading": {},
+        }
         where, base = str(path), path.parent
     elif path.suffix.lower() == ".toml" or path.exists():
         if not path.is_file():
@@ -252,8 +270,10 @@ def load_hull(spec: str | Path, *, mass: float | None = None, draught: float | N
     else:
         known = list_hulls()
         if text_spec not in known:
-            raise HullsimError(f"unknown hull {text_spec!r}; known hulls: {', '.join(known)} "
-                               "(or give a .toml or mesh path)")
+            raise HullsimError(
+                f"unknown hull {text_spec!r}; known hulls: {', '.join(known)} "
+                "(or give a .toml or mesh path)"
+            )
         entry = bundled_dir() / f"{text_spec}.toml"
         data = _read_toml(entry.read_bytes(), f"{text_spec}.toml")
         where, base = text_spec, None
@@ -274,14 +294,25 @@ def _check_keys(table: dict, allowed: set[str], where: str, name: str) -> None:
         raise HullsimError(f"[{name}] must be a table", where)
     unknown = sorted(set(table) - allowed)
     if unknown:
-        raise HullsimError(f"unknown field{'s' if len(unknown) > 1 else ''} "
-                           f"{', '.join(unknown)} in [{name}]; allowed: "
-                           f"{', '.join(sorted(allowed))}", where)
+        raise HullsimError(
+            f"unknown field{'s' if len(unknown) > 1 else ''} "
+            f"{', '.join(unknown)} in [{name}]; allowed: "
+            f"{', '.join(sorted(allowed))}",
+            where,
+        )
 
 
-def _number(table: dict, key: str, where: str, name: str, *, required: bool = False,
-            default: float | None = None, positive: bool = False,
-            nonneg: bool = False) -> float | None:
+def _number(
+    table: dict,
+    key: str,
+    where: str,
+    name: str,
+    *,
+    required: bool = False,
+    default: float | None = None,
+    positive: bool = False,
+    nonneg: bool = False,
+) -> float | None:
     if key not in table:
         if required:
             raise HullsimError(f"missing field {key} in [{name}]", where)
@@ -306,10 +337,20 @@ def _int(table: dict, key: str, where: str, name: str, default: int) -> int:
     return val
 
 
-def _build(data: dict, where: str, base: Path | None, overrides: dict,
-           stations: int | None, axes: str | None) -> Hull:
-    _check_keys(data, {"name", "description", "geometry", "loading", "hydrodynamics", "wind"},
-                where, "top level")
+def _build(
+    data: dict,
+    where: str,
+    base: Path | None,
+    overrides: dict,
+    stations: int | None,
+    axes: str | None,
+) -> Hull:
+    _check_keys(
+        data,
+        {"name", "description", "geometry", "loading", "hydrodynamics", "wind"},
+        where,
+        "top level",
+    )
     for req in ("geometry", "loading"):
         if req not in data:
             raise HullsimError(f"missing table [{req}]", where)
@@ -351,16 +392,21 @@ def _build(data: dict, where: str, base: Path | None, overrides: dict,
     if "draught" in loading:
         draught = loading["draught"]
         if not zmin < draught <= zmax:
-            raise HullsimError(f"draught {draught:g} m is outside the hull's height "
-                               f"({zmin:g} to {zmax:g} m above the baseline)", where)
+            raise HullsimError(
+                f"draught {draught:g} m is outside the hull's height "
+                f"({zmin:g} to {zmax:g} m above the baseline)",
+                where,
+            )
         mass = rho * _volume_below(sections, draught)
     else:
         mass = loading["mass"]
         if not mass > 0:
             raise HullsimError(f"mass must be positive, got {mass:g} kg", where)
         if mass >= rho * full:
-            raise HullsimError(f"mass {mass:g} kg cannot float: the whole hull displaces only "
-                               f"{rho * full:g} kg", where)
+            raise HullsimError(
+                f"mass {mass:g} kg cannot float: the whole hull displaces only {rho * full:g} kg",
+                where,
+            )
         draught = _draught_for(sections, mass / rho)
     gyradius = loading.get("gyradius", 0.4 * (ymax - ymin))
     if not gyradius > 0:
@@ -371,9 +417,20 @@ def _build(data: dict, where: str, base: Path | None, overrides: dict,
     hydro = _table(data.get("hydrodynamics", {}), HydroCoefficients, where, "hydrodynamics")
     wind = _table(data.get("wind", {}), WindLever, where, "wind")
     name = data.get("name", Path(where).stem)
-    return Hull(name=str(name), source=where, description=str(data.get("description", "")),
-                sections=sections, mass=float(mass), draught=float(draught), kg=float(kg),
-                tcg=float(tcg), gyradius=float(gyradius), rho=float(rho), hydro=hydro, wind=wind)
+    return Hull(
+        name=str(name),
+        source=where,
+        description=str(data.get("description", "")),
+        sections=sections,
+        mass=float(mass),
+        draught=float(draught),
+        kg=float(kg),
+        tcg=float(tcg),
+        gyradius=float(gyradius),
+        rho=float(rho),
+        hydro=hydro,
+        wind=wind,
+    )
 
 
 def _table(table: dict, cls, where: str, name: str):
@@ -396,8 +453,9 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
         parts = [geo["polygon"]] if "polygon" in geo else geo["polygons"]
         if not isinstance(parts, list) or not parts:
             raise HullsimError("geometry.polygons must be a list of polygons", where)
-        polys = [geometry.polygon_from_points(p, where, f"section part {i}")
-                 for i, p in enumerate(parts)]
+        polys = [
+            geometry.polygon_from_points(p, where, f"section part {i}") for i, p in enumerate(parts)
+        ]
         for i, p in enumerate(polys):
             geometry.check_polygon(p, where, f"section part {i}")
         return geometry.prismatic(polys, length, n, where)
@@ -422,6 +480,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
                 keep = np.ones(len(pts), bool)
                 keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
                 pts = pts[keep]
+                pts = np.vstack([pts, pts[:1]])
             polys.append(geometry.polygon_from_points(pts, where, f"station {i} (x = {xs[-1]:g})"))
         return geometry.offsets(xs, polys, where)
     if kind == "mesh":
@@ -436,17 +495,22 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
         mesh = geometry.load_mesh(path, str(geo.get("axes", "x,y,z")), scale, where)
         return geometry.mesh_sections(mesh, n, where)
     if kind == "wigley":
-        _check_keys(geo, {"type", "length", "beam", "draught", "depth", "stations"}, where,
-                    "geometry")
-        vals = {k: _number(geo, k, where, "geometry", required=True, positive=True)
-                for k in ("length", "beam", "draught", "depth")}
+        _check_keys(
+            geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"
+        )
+        vals = {
+            k: _number(geo, k, where, "geometry", required=True, positive=True)
+            for k in ("length", "beam", "draught", "depth")
+        }
         if vals["depth"] < vals["draught"]:
             raise HullsimError("geometry.depth must not be below geometry.draught", where)
         n = _int(geo, "stations", where, "geometry", 40)
-        return geometry.wigley(vals["length"], vals["beam"], vals["draught"], vals["depth"], n,
-                               where)
-    raise HullsimError(f"geometry.type must be section, offsets, mesh or wigley, got {kind!r}",
-                       where)
+        return geometry.wigley(
+            vals["length"], vals["beam"], vals["draught"], vals["depth"], n, where
+        )
+    raise HullsimError(
+        f"geometry.type must be section, offsets, mesh or wigley, got {kind!r}", where
+    )
 
 
 def _pairs(val, where: str, what: str) -> list:
@@ -466,8 +530,17 @@ def _volume_below(sections: geometry.Sections, z: float) -> float:
     from hullsim import clip
 
     out = np.empty((sections.n_stations, clip.NOUT))
-    return clip.uniform_clip(sections.verts, sections.ring_ptr, sections.ring_station,
-                             sections.weight, 0.0, z, 0.0, 0.0, out)[0]
+    return clip.uniform_clip(
+        sections.verts,
+        sections.ring_ptr,
+        sections.ring_station,
+        sections.weight,
+        0.0,
+        z,
+        0.0,
+        0.0,
+        out,
+    )[0]
 
 
 def _draught_for(sections: geometry.Sections, volume: float) -> float:
@@ -476,7 +549,17 @@ def _draught_for(sections: geometry.Sections, volume: float) -> float:
 
     _, zmin, _, zmax = sections.bounds
     out = np.empty((sections.n_stations, clip.NOUT))
-    v, ok = clip.solve_heave(sections.verts, sections.ring_ptr, sections.ring_station,
-                             sections.weight, 0.0, 0.0, 0.0, volume,
-                             1.001 * max(abs(zmin), abs(zmax)) + 1e-9, 0.5 * (zmin + zmax), out)
+    v, ok = clip.solve_heave(
+        sections.verts,
+        sections.ring_ptr,
+        sections.ring_station,
+        sections.weight,
+        0.0,
+        0.0,
+        0.0,
+        volume,
+        1.001 * max(abs(zmin), abs(zmax)) + 1e-9,
+        0.5 * (zmin + zmax),
+        out,
+    )
     return -v

@@ -101,10 +101,19 @@ def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
     # B relative to G in hull axes -> hull coordinates
     by, bz = (My / W, Mz / W) if W > 0 else (math.nan, math.nan)
     xc = L1 / Awp if Awp > 0 else 0.0
-    return Pose(v=v, theta=theta, ge=ge, volume=W, buoyancy=R,
-                centre_of_buoyancy=(hull.tcg + by, hull.kg + bz), moment=R * lever, gz=lever,
-                waterplane_area=Awp, waterplane_centre=xc,
-                waterplane_inertia=Ix - Awp * xc * xc)
+    return Pose(
+        v=v,
+        theta=theta,
+        ge=ge,
+        volume=W,
+        buoyancy=R,
+        centre_of_buoyancy=(hull.tcg + by, hull.kg + bz),
+        moment=R * lever,
+        gz=lever,
+        waterplane_area=Awp,
+        waterplane_centre=xc,
+        waterplane_inertia=Ix - Awp * xc * xc,
+    )
 
 
 def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
@@ -133,12 +142,23 @@ def _curve(hull: Hull, thetas: np.ndarray):
     verts, ptr, rs, w = _arrays(hull)
     v0 = hull.kg - hull.draught
     order = np.argsort(np.abs(thetas), kind="stable")  # continuation from upright outwards
-    gz, vs, ok = clip.gz_curve(verts, ptr, rs, w, hull.tcg, hull.kg,
-                               np.ascontiguousarray(thetas[order]), hull.volume, hull.vmax, v0)
+    gz, vs, ok = clip.gz_curve(
+        verts,
+        ptr,
+        rs,
+        w,
+        hull.tcg,
+        hull.kg,
+        np.ascontiguousarray(thetas[order]),
+        hull.volume,
+        hull.vmax,
+        v0,
+    )
     if not ok.all():
         bad = thetas[order][~ok][0]
-        raise HullsimError(f"static balance did not converge at {math.degrees(bad):.3g} deg",
-                           hull.source)
+        raise HullsimError(
+            f"static balance did not converge at {math.degrees(bad):.3g} deg", hull.source
+        )
     out_gz = np.empty_like(gz)
     out_vs = np.empty_like(vs)
     out_gz[order] = gz
@@ -174,9 +194,16 @@ def upright(hull: Hull) -> Upright:
     p = pose(hull, 0.0, v)
     kb = p.centre_of_buoyancy[1]
     bm = p.waterplane_inertia / p.volume
-    return Upright(volume=p.volume, draught=hull.kg - v, kb=kb, bm=bm, km=kb + bm,
-                   gm=kb + bm - hull.kg, waterplane_area=p.waterplane_area,
-                   centre_of_buoyancy=p.centre_of_buoyancy)
+    return Upright(
+        volume=p.volume,
+        draught=hull.kg - v,
+        kb=kb,
+        bm=bm,
+        km=kb + bm,
+        gm=kb + bm - hull.kg,
+        waterplane_area=p.waterplane_area,
+        centre_of_buoyancy=p.centre_of_buoyancy,
+    )
 
 
 @dataclass(frozen=True)
@@ -288,25 +315,28 @@ def gz_summary(hull: Hull, step_deg: float = 0.25) -> GZSummary:
         if len(up):
             i_eq = int(up[0])
             theta_eq = brentq(f, grid[i_eq], grid[i_eq + 1], xtol=1e-12)
-    i_max = i_eq + int(np.argmax(gz[i_eq:]))
+    # the first hump: from the equilibrium to the first downward zero crossing
+    down = np.nonzero((gz[i_eq:-1] > 0) & (gz[i_eq + 1 :] <= 0))[0]
+    j = i_eq + int(down[0]) if len(down) else len(grid) - 1
+    i_max = i_eq + int(np.argmax(gz[i_eq : j + 1]))
     lo, hi = grid[max(i_max - 1, 0)], grid[min(i_max + 1, len(grid) - 1)]
-    res = minimize_scalar(lambda t: -f(t), bounds=(lo, hi), method="bounded",
-                          options={"xatol": 1e-9})
+    res = minimize_scalar(
+        lambda t: -f(t), bounds=(lo, hi), method="bounded", options={"xatol": 1e-9}
+    )
     theta_max, gz_max = (res.x, -res.fun) if -res.fun >= gz[i_max] else (grid[i_max], gz[i_max])
-    down = np.nonzero((gz[i_max:-1] > 0) & (gz[i_max + 1:] <= 0))[0]
-    if len(down):
-        j = i_max + int(down[0])
-        theta_v = brentq(f, grid[j], grid[j + 1], xtol=1e-12)
-    else:
-        theta_v = math.nan
+    theta_v = brentq(f, grid[j], grid[j + 1], xtol=1e-12) if len(down) else math.nan
     areas = []
     for lim in (30.0, 40.0):
         n = int(round(lim / step_deg))
         areas.append(float(simpson(gz[: n + 1], x=grid[: n + 1])))
-    return GZSummary(max_gz=float(gz_max), angle_of_max_gz=side * float(theta_max),
-                     equilibrium_angle=side * float(theta_eq),
-                     angle_of_vanishing_stability=side * theta_v,
-                     area_0_30=areas[0], area_0_40=areas[1])
+    return GZSummary(
+        max_gz=float(gz_max),
+        angle_of_max_gz=side * float(theta_max),
+        equilibrium_angle=side * float(theta_eq),
+        angle_of_vanishing_stability=side * theta_v,
+        area_0_30=areas[0],
+        area_0_40=areas[1],
+    )
 
 
 def hydrostatics(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict:

@@ -55,33 +55,57 @@ def psi_for(eq: str, psi_deg: float | None = None) -> float:
 
 
 @nb.njit(cache=True, fastmath=False)
-def accel(x: float, v: float, t: float, beta: float, omega: float, F: float, G: float,
-          psi: float) -> float:
+def accel(
+    x: float, v: float, t: float, beta: float, omega: float, F: float, G: float, psi: float
+) -> float:
     """Acceleration x'' of eq. (45) at state (x, v = x') and scaled time t."""
-    return F * math.sin(omega * t) - beta * v - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi))
+    return (
+        F * math.sin(omega * t) - beta * v - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi))
+    )
 
 
-def rhs(t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float,
-        psi: float) -> np.ndarray:
+def rhs(
+    t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float, psi: float
+) -> np.ndarray:
     """First-order form of eq. (45) for :func:`scipy.integrate.solve_ivp`."""
     x, v = y
-    return np.array([v, F * math.sin(omega * t) - beta * v
-                     - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi))])
+    return np.array(
+        [
+            v,
+            F * math.sin(omega * t)
+            - beta * v
+            - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi)),
+        ]
+    )
 
 
 @nb.njit(cache=True)
-def rk4(x0: float, v0: float, t0: float, dt: float, nsteps: int, beta: float, omega: float,
-        F: float, G: float, psi: float) -> np.ndarray:
+def rk4(
+    x0: float,
+    v0: float,
+    t0: float,
+    dt: float,
+    nsteps: int,
+    beta: float,
+    omega: float,
+    F: float,
+    G: float,
+    psi: float,
+) -> np.ndarray:
     """Classical RK4 trajectory of eq. (45); returns an (nsteps + 1, 2) array of (x, x')."""
     out = np.empty((nsteps + 1, 2))
     x, v, t = x0, v0, t0
     out[0, 0], out[0, 1] = x, v
     for i in range(nsteps):
         k1x, k1v = v, accel(x, v, t, beta, omega, F, G, psi)
-        k2x, k2v = v + 0.5 * dt * k1v, accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt,
-                                             beta, omega, F, G, psi)
-        k3x, k3v = v + 0.5 * dt * k2v, accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt,
-                                             beta, omega, F, G, psi)
+        k2x, k2v = (
+            v + 0.5 * dt * k1v,
+            accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt, beta, omega, F, G, psi),
+        )
+        k3x, k3v = (
+            v + 0.5 * dt * k2v,
+            accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt, beta, omega, F, G, psi),
+        )
         k4x, k4v = v + dt * k3v, accel(x + dt * k3x, v + dt * k3v, t + dt, beta, omega, F, G, psi)
         x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
         v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)

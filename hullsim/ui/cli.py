@@ -34,8 +34,10 @@ def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with every registered command."""
     from hullsim import __version__
 
-    parser = _Parser(prog="hullsim", description="Froude-Krylov ship capsize simulation "
-                     "(Thompson, Rainey & Soliman 1992).")
+    parser = _Parser(
+        prog="hullsim",
+        description="Froude-Krylov ship capsize simulation (Thompson, Rainey & Soliman 1992).",
+    )
     parser.add_argument("--version", action="version", version=f"hullsim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in COMMAND_MODULES:

@@ -51,9 +51,12 @@ def parse_range(text: str, option: str = "range") -> list[float]:
 
 def add_hull_args(p: argparse.ArgumentParser) -> None:
     """Add the HULL argument and the loading-condition overrides."""
-    p.add_argument("hull", metavar="HULL",
-                   help="a bundled hull name (see `hullsim hulls`), a hull .toml file, or a mesh "
-                        "(.stl/.obj/.ply)")
+    p.add_argument(
+        "hull",
+        metavar="HULL",
+        help="a bundled hull name (see `hullsim hulls`), a hull .toml file, or a mesh "
+        "(.stl/.obj/.ply)",
+    )
     g = p.add_argument_group("loading condition overrides (SI units)")
     g.add_argument("--mass", type=float, help="displacement mass, kg (instead of --draught)")
     g.add_argument("--draught", type=float, help="upright draught T, m above the baseline z = 0")
@@ -62,8 +65,11 @@ def add_hull_args(p: argparse.ArgumentParser) -> None:
     g.add_argument("--gyradius", type=float, help="roll radius of gyration about G, m")
     g.add_argument("--rho", type=float, help="water density, kg/m^3")
     g.add_argument("--stations", type=int, help="number of stations a mesh is sliced into")
-    g.add_argument("--axes", help="mesh axes as the mesh's names of (forward, port, up), "
-                                  "e.g. 'x,y,z' (default) or '-y,x,z'")
+    g.add_argument(
+        "--axes",
+        help="mesh axes as the mesh's names of (forward, port, up), "
+        "e.g. 'x,y,z' (default) or '-y,x,z'",
+    )
 
 
 def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:

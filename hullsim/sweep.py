@@ -1,0 +1,231 @@
+"""Resumable parameter sweeps as Dask distributed tasks.
+
+A sweep is a list of independent *points*, each a call ``fn(**params)`` returning
+a JSON-serialisable dict (one basin's integrity, say).  :func:`run_sweep` submits
+the points not yet done to a Dask cluster (a :class:`distributed.LocalCluster` by
+default, or an existing scheduler at ``scheduler``), shows a tqdm progress bar,
+and writes each point, as soon as it completes, to ``out_dir/<key>.json``
+atomically (:func:`hullsim.io.write_json`), so a sweep killed at any moment leaves
+only complete point files.  Run again with the same ``out_dir`` it recomputes only
+the missing points.  The results handed back are always read back from the point
+files, so an interrupted-and-resumed sweep returns exactly what an uninterrupted
+one does.
+
+``out_dir/sweep.json`` records what the sweep is (its description and the
+points' parameters); a directory holding a different sweep is refused rather
+than mixed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import re
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from hullsim.errors import HullsimError
+from hullsim.io import dumps, write_json
+
+_KEY = re.compile(r"^[A-Za-z0-9_.+-]+$")
+
+
+@dataclass
+class Point:
+    """One point of a sweep: ``fn(**params)`` stored under ``key``."""
+
+    key: str
+    fn: Callable[..., dict[str, Any]]
+    params: dict[str, Any]
+
+
+@dataclass
+class SweepStats:
+    """What a run of :func:`run_sweep` did."""
+
+    computed: list[str] = field(default_factory=list)
+    reused: list[str] = field(default_factory=list)
+
+
+def _fingerprint(description: dict[str, Any], points: list[Point]) -> str:
+    blob = dumps(
+        {
+            "description": description,
+            "points": [[p.key, f"{p.fn.__module__}.{p.fn.__qualname__}", p.params] for p in points],
+        }
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _read_point(path: Path, fingerprint: str) -> dict[str, Any] | None:
+    try:
+        data = json.loads(path.read_text())
+    except (FileNotFoundError, json.JSONDecodeError):
+        return None
+    if data.get("sweep") != fingerprint:
+        return None
+    return data["result"]
+
+
+def _start_client(scheduler: str | None, workers: int | None):
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            return Client(scheduler, timeout="20s"), None
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise HullsimError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
+    if workers is None:
+        # one in-process worker running one point at a time: each point is itself
+        # a threaded numba kernel using all the cores
+        cluster = LocalCluster(
+            n_workers=1,
+            threads_per_worker=1,
+            processes=False,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
+    else:
+        if workers < 1:
+            raise HullsimError(f"--workers must be positive, got {workers}")
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+            local_directory=tempfile.gettempdir(),
+        )
+    return Client(cluster), cluster
+
+
+def run_sweep(
+    points: list[Point],
+    out_dir: str | os.PathLike[str] | None = None,
+    description: dict[str, Any] | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    progress: bool = True,
+    label: str = "sweep",
+) -> tuple[dict[str, dict[str, Any]], SweepStats]:
+    """Run the points of a sweep on Dask, keeping each finished one in ``out_dir``.
+
+    Parameters
+    ----------
+    points
+        The sweep's points (distinct keys made of letters, digits, ``_.+-``).
+    out_dir
+        Where finished points are kept; a rerun with the same directory resumes.
+        ``None``: a temporary directory, removed afterwards.
+    description
+        What the sweep is, stored in ``out_dir/sweep.json``; a directory that holds
+        a sweep with another description or other points is refused.
+    scheduler
+        Address of an existing Dask scheduler (``tcp://host:8786``); default a
+        LocalCluster on this machine.
+    workers
+        LocalCluster worker processes (default: one in-process worker).
+    progress
+        Show a tqdm progress bar (on stderr, only when it is a terminal).
+    label
+        Progress bar label.
+
+    Returns
+    -------
+    results : dict
+        ``key -> result`` for every point, read back from the point files.
+    stats : SweepStats
+        Which points were computed now and which were reused.
+    """
+    description = description or {}
+    keys = [p.key for p in points]
+    if len(set(keys)) != len(keys):
+        raise HullsimError("sweep points must have distinct keys")
+    for k in keys:
+        if not _KEY.match(k) or k == "sweep":
+            raise HullsimError(f"bad sweep point key {k!r}")
+    fp = _fingerprint(description, points)
+    tmp = None
+    if out_dir is None:
+        tmp = tempfile.TemporaryDirectory(prefix="hullsim-sweep-")
+        out = Path(tmp.name)
+    else:
+        out = Path(out_dir)
+        if out.exists() and not out.is_dir():
+            raise HullsimError(f"--out {out} exists and is not a directory")
+    try:
+        return _run(points, out, description, fp, scheduler, workers, progress, label)
+    finally:
+        if tmp is not None:
+            tmp.cleanup()
+
+
+def _run(points, out, description, fp, scheduler, workers, progress, label):
+    manifest = out / "sweep.json"
+    if manifest.exists():
+        try:
+            old = json.loads(manifest.read_text()).get("sweep")
+        except json.JSONDecodeError:
+            old = None
+        if old != fp:
+            raise HullsimError(
+                f"{out} holds the points of a different sweep; use another --out directory"
+            )
+    else:
+        write_json(
+            manifest,
+            {"sweep": fp, "description": description, "points": {p.key: p.params for p in points}},
+        )
+    stats = SweepStats()
+    todo = []
+    for p in points:
+        if _read_point(out / f"{p.key}.json", fp) is not None:
+            stats.reused.append(p.key)
+        else:
+            todo.append(p)
+    if todo:
+        from tqdm import tqdm
+
+        client, cluster = _start_client(scheduler, workers)
+        try:
+            from distributed import as_completed
+
+            futures = {
+                client.submit(p.fn, pure=False, key=f"{label}-{p.key}-{fp[:12]}", **p.params): p
+                for p in todo
+            }
+            bar = tqdm(
+                total=len(points),
+                initial=len(stats.reused),
+                desc=label,
+                unit="point",
+                disable=not progress or None,
+            )
+            try:
+                for fut in as_completed(futures):
+                    p = futures[fut]
+                    result = fut.result()
+                    write_json(
+                        out / f"{p.key}.json",
+                        {"sweep": fp, "key": p.key, "params": p.params, "result": result},
+                    )
+                    stats.computed.append(p.key)
+                    bar.update(1)
+            finally:
+                bar.close()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    results = {}
+    for p in points:
+        r = _read_point(out / f"{p.key}.json", fp)
+        if r is None:  # pragma: no cover - a point file removed under our feet
+            raise HullsimError(f"point {p.key} of the sweep in {out} went missing")
+        results[p.key] = r
+    return results, stats

@@ -1,0 +1,131 @@
+"""Commands ``hulls``, ``hydrostatics`` and ``gz``."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from hullsim.ui.common import (
+    add_hull_args,
+    add_output_args,
+    emit,
+    load_hull_from_args,
+    parse_range,
+    provenance,
+)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the hydrostatics commands to the ``hullsim`` parser."""
+    p = sub.add_parser("hulls", help="list the bundled hulls")
+    p.add_argument("--json", action="store_true", help="print the list as JSON")
+    p.set_defaults(func=cmd_hulls)
+
+    p = sub.add_parser("hydrostatics", help="upright particulars and the balance at a heel")
+    add_hull_args(p)
+    p.add_argument(
+        "--heel",
+        type=float,
+        default=0.0,
+        metavar="DEG",
+        help="heel angle for the balance, degrees (default 0)",
+    )
+    add_output_args(p, png=False)
+    p.set_defaults(func=cmd_hydrostatics)
+
+    p = sub.add_parser("gz", help="static-balance GZ curve (eq. 12) with the slave heave")
+    add_hull_args(p)
+    p.add_argument(
+        "--angles",
+        default="0:90:5",
+        metavar="START:STOP:STEP",
+        help="heel angles, degrees (default 0:90:5; STOP included)",
+    )
+    add_output_args(p)
+    p.set_defaults(func=cmd_gz)
+
+
+def cmd_hulls(args: argparse.Namespace) -> int:
+    from hullsim.hull import list_hulls
+
+    hulls = list_hulls()
+    width = max(len(n) for n in hulls)
+    text = "\n".join(f"{n:<{width}}  {d}" for n, d in hulls.items())
+    emit({"hulls": hulls, **provenance(args)}, args, text)
+    return 0
+
+
+def cmd_hydrostatics(args: argparse.Namespace) -> int:
+    from hullsim.hydrostatics import hydrostatics
+
+    hull = load_hull_from_args(args)
+    res = hydrostatics(hull, heel_deg=args.heel)
+    res.update(provenance(args, gyradius=hull.gyradius, rho=hull.rho))
+    a = res["at_heel"]
+    text = (
+        f"{hull.name}: {hull.description}\n"
+        f"  mass        {res['mass_kg']:.6g} kg   volume {res['volume_m3']:.6g} m^3\n"
+        f"  draught     {res['draught_m']:.4f} m   KG {res['kg_m']:.4f} m   "
+        f"TCG {res['tcg_m']:.4f} m\n"
+        f"  KB {res['kb_m']:.4f} m   BM {res['bm_m']:.4f} m   KM {res['km_m']:.4f} m   "
+        f"GM {res['gm_m']:.4f} m\n"
+        f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}\n"
+        f"  at {args.heel:g} deg: v_s {a['v_s_m']:.4f} m   GZ {a['gz_m']:.4f} m"
+    )
+    emit(res, args, text)
+    return 0
+
+
+def cmd_gz(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from hullsim.hydrostatics import gz_curve, upright
+
+    angles = parse_range(args.angles, "--angles")
+    hull = load_hull_from_args(args)
+    curve = gz_curve(hull, np.radians(angles))
+    up = upright(hull)
+    s = curve.summary
+    deg = math.degrees
+    res = {
+        "hull": hull.name,
+        "source": hull.source,
+        "mass_kg": hull.mass,
+        "draught_m": up.draught,
+        "kg_m": hull.kg,
+        "tcg_m": hull.tcg,
+        "gm_m": up.gm,
+        "kb_m": up.kb,
+        "bm_m": up.bm,
+        "volume_m3": up.volume,
+        "stations": hull.sections.n_stations,
+        "angles_deg": angles,
+        "gz_m": curve.gz.tolist(),
+        "heave_m": curve.heave.tolist(),
+        "max_gz_m": s.max_gz,
+        "angle_of_max_gz_deg": deg(s.angle_of_max_gz),
+        "equilibrium_angle_deg": deg(s.equilibrium_angle),
+        "angle_of_vanishing_stability_deg": (
+            None
+            if math.isnan(s.angle_of_vanishing_stability)
+            else deg(s.angle_of_vanishing_stability)
+        ),
+        "area_0_30_mrad": s.area_0_30,
+        "area_0_40_mrad": s.area_0_40,
+        **provenance(args, gyradius=hull.gyradius, rho=hull.rho),
+    }
+    if args.png:
+        from viz.gz_plot import plot_gz
+
+        plot_gz(curve, up.gm, args.png)
+    avs = res["angle_of_vanishing_stability_deg"]
+    lines = [
+        f"{hull.name}: GM {up.gm:.4f} m, max GZ {s.max_gz:.4f} m at "
+        f"{deg(s.angle_of_max_gz):.2f} deg, vanishing stability at "
+        + ("none below 180 deg" if avs is None else f"{avs:.2f} deg"),
+        f"areas: 0-30 deg {s.area_0_30:.4f} m rad, 0-40 deg {s.area_0_40:.4f} m rad",
+        f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9}",
+    ]
+    lines += [f"{a:9.2f} {g:9.4f} {h:9.4f}" for a, g, h in zip(angles, curve.gz, curve.heave)]
+    emit(res, args, "\n".join(lines))
+    return 0

@@ -1,0 +1,26 @@
+"""Shared test fixtures: where the reference data lives, small hull factories."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = Path(os.environ.get("HULLSIM_SHARED", REPO.parent / "shared"))
+DTMB = SHARED / "data" / "dtmb5415.stl"
+
+
+@pytest.fixture(scope="session")
+def dtmb_path() -> Path:
+    if not DTMB.is_file():
+        pytest.fail(f"reference mesh missing: {DTMB} (../shared/data beside the repository)")
+    return DTMB
+
+
+def write_hull(tmp_path: Path, name: str, text: str) -> Path:
+    """Write a hull TOML file for a test and return its path."""
+    p = tmp_path / f"{name}.toml"
+    p.write_text(text)
+    return p
