@@ -144,12 +144,27 @@ class RollModel:
 
     def unforced(self) -> RollModel:
         """The same model with ``F = G = 0`` (the normalisation of the integrity)."""
-        return RollModel(0.0, 0.0, self.beta, self.omega, self.psi, self.beta2, self.restoring,
-                         self.x_escape, self.x_escape_lo)
+        return RollModel(
+            0.0,
+            0.0,
+            self.beta,
+            self.omega,
+            self.psi,
+            self.beta2,
+            self.restoring,
+            self.x_escape,
+            self.x_escape_lo,
+        )
 
 
-def canonical_model(F: float, G: float, beta: float = 0.1, omega: float = 0.85, psi: float = 0.0,
-                    x_escape: float = DEFAULT_ESCAPE) -> RollModel:
+def canonical_model(
+    F: float,
+    G: float,
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    x_escape: float = DEFAULT_ESCAPE,
+) -> RollModel:
     """The canonical capsize equation (36)/(46)/(45) as a :class:`RollModel`.
 
     Parameters
@@ -167,8 +182,9 @@ def canonical_model(F: float, G: float, beta: float = 0.1, omega: float = 0.85, 
     -------
     RollModel
     """
-    return RollModel(float(F), float(G), float(beta), float(omega), float(psi),
-                     x_escape=float(x_escape))
+    return RollModel(
+        float(F), float(G), float(beta), float(omega), float(psi), x_escape=float(x_escape)
+    )
 
 
 @dataclass
@@ -238,8 +254,29 @@ def _acc(x, v, s, c, F, G, beta, beta2, coef, cx0, ch):
 
 
 @nb.njit(cache=True, parallel=True)
-def _basin_kernel(x0s, v0s, sin_tab, cos_tab, nper, ncycles, dt, F, G, beta, beta2, coef, cx0,
-                  ch, x_hi, x_lo, nrec, rec, esc, x_end, v_end):
+def _basin_kernel(
+    x0s,
+    v0s,
+    sin_tab,
+    cos_tab,
+    nper,
+    ncycles,
+    dt,
+    F,
+    G,
+    beta,
+    beta2,
+    coef,
+    cx0,
+    ch,
+    x_hi,
+    x_lo,
+    nrec,
+    rec,
+    esc,
+    x_end,
+    v_end,
+):
     """RK4 of every start over ``ncycles`` cycles of ``nper`` steps, early exit on escape.
 
     ``sin_tab[k]``, ``cos_tab[k]`` (k < 2 nper) are the forcing at ``t0 + k dt / 2``;
@@ -320,12 +357,14 @@ def _check_model(model: RollModel) -> None:
     if not model.x_escape > model.x_escape_lo:
         raise HullsimError("escape threshold must lie above the lower escape threshold")
     if model.restoring is None and not model.x_escape > 1.0:
-        raise HullsimError(f"escape threshold must lie beyond the hilltop x = 1, got "
-                           f"{model.x_escape}")
+        raise HullsimError(
+            f"escape threshold must lie beyond the hilltop x = 1, got {model.x_escape}"
+        )
 
 
-def forcing_tables(model: RollModel, steps_per_cycle: int,
-                   phase_deg: float) -> tuple[np.ndarray, np.ndarray, float]:
+def forcing_tables(
+    model: RollModel, steps_per_cycle: int, phase_deg: float
+) -> tuple[np.ndarray, np.ndarray, float]:
     """Forcing at the RK4 stage times of one cycle, evaluated once for all starts.
 
     Parameters
@@ -349,10 +388,15 @@ def forcing_tables(model: RollModel, steps_per_cycle: int,
     return np.sin(ang), np.cos(ang + model.psi), model.period / n
 
 
-def integrate_starts(model: RollModel, x0: np.ndarray, v0: np.ndarray,
-                     cycles: int = DEFAULT_CYCLES, steps_per_cycle: int = DEFAULT_STEPS,
-                     phase_deg: float = 0.0, record: int = 0
-                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+def integrate_starts(
+    model: RollModel,
+    x0: np.ndarray,
+    v0: np.ndarray,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    record: int = 0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """Integrate many starts of eq. (45) at once with the compiled kernel.
 
     Parameters
@@ -399,16 +443,40 @@ def integrate_starts(model: RollModel, x0: np.ndarray, v0: np.ndarray,
     xe = np.empty(n)
     ve = np.empty(n)
     rec = np.full((n if record else 0, max(record, 1), 2), np.nan)
-    _basin_kernel(xf, vf, sin_tab, cos_tab, int(steps_per_cycle), int(cycles), dt, model.F,
-                  model.G, model.beta, model.beta2, coef, cx0, ch, model.x_escape,
-                  model.x_escape_lo, int(record), rec, esc, xe, ve)
-    return (esc.reshape(shape), xe.reshape(shape), ve.reshape(shape),
-            rec.reshape(shape + (record, 2)) if record else None)
+    _basin_kernel(
+        xf,
+        vf,
+        sin_tab,
+        cos_tab,
+        int(steps_per_cycle),
+        int(cycles),
+        dt,
+        model.F,
+        model.G,
+        model.beta,
+        model.beta2,
+        coef,
+        cx0,
+        ch,
+        model.x_escape,
+        model.x_escape_lo,
+        int(record),
+        rec,
+        esc,
+        xe,
+        ve,
+    )
+    return (
+        esc.reshape(shape),
+        xe.reshape(shape),
+        ve.reshape(shape),
+        rec.reshape(shape + (record, 2)) if record else None,
+    )
 
 
-def grid_axes(grid: int | tuple[int, int],
-              window: tuple[float, float, float, float] = DEFAULT_WINDOW
-              ) -> tuple[np.ndarray, np.ndarray]:
+def grid_axes(
+    grid: int | tuple[int, int], window: tuple[float, float, float, float] = DEFAULT_WINDOW
+) -> tuple[np.ndarray, np.ndarray]:
     """Cell-centre start coordinates of a ``grid`` of cells over ``window``.
 
     Parameters
@@ -433,10 +501,14 @@ def grid_axes(grid: int | tuple[int, int],
     return xmin + dx * (np.arange(nx) + 0.5), vmin + dv * (np.arange(nv) + 0.5)
 
 
-def safe_basin(model: RollModel, grid: int | tuple[int, int] = 201,
-               cycles: int = DEFAULT_CYCLES, steps_per_cycle: int = DEFAULT_STEPS,
-               phase_deg: float = 0.0,
-               window: tuple[float, float, float, float] = DEFAULT_WINDOW) -> Basin:
+def safe_basin(
+    model: RollModel,
+    grid: int | tuple[int, int] = 201,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+) -> Basin:
     """The safe basin of eq. (45) (§3.2, Fig. 5) on a grid of starts.
 
     Parameters
@@ -458,17 +530,26 @@ def safe_basin(model: RollModel, grid: int | tuple[int, int] = 201,
     -------
     Basin
     """
+    _check_model(model)
     xs, vs = grid_axes(grid, window)
     if xs[-1] >= model.x_escape or xs[0] <= model.x_escape_lo:
         raise HullsimError("the window of starts reaches past the escape threshold")
     X, V = np.meshgrid(xs, vs)
     esc, xe, ve, _ = integrate_starts(model, X, V, cycles, steps_per_cycle, phase_deg)
     safe = esc < 0
-    return Basin(safe=safe, xs=xs, vs=vs,
-                 escape_cycle=np.where(safe, np.nan, esc / float(steps_per_cycle)),
-                 x_end=xe, v_end=ve, model=model, cycles=int(cycles),
-                 steps_per_cycle=int(steps_per_cycle), phase_deg=float(phase_deg),
-                 window=tuple(float(w) for w in window))
+    return Basin(
+        safe=safe,
+        xs=xs,
+        vs=vs,
+        escape_cycle=np.where(safe, np.nan, esc / float(steps_per_cycle)),
+        x_end=xe,
+        v_end=ve,
+        model=model,
+        cycles=int(cycles),
+        steps_per_cycle=int(steps_per_cycle),
+        phase_deg=float(phase_deg),
+        window=tuple(float(w) for w in window),
+    )
 
 
 def homoclinic_interior(x: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -1,0 +1,588 @@
+"""Integrity measures of safe basins and integrity diagrams (paper §3.2, Fig. 6).
+
+Three measures of a safe basin (:mod:`hullsim.dynamics.basins`), each normalised by
+its value for the same model unforced (``F = G = 0``) at the same start phase:
+
+GIM
+    global integrity measure: the safe area (fraction of the window), the
+    'normalized area of the safe basin' of Fig. 6.
+LIM
+    local integrity measure, per attractor: the distance from the attractor's
+    Poincaré point(s) to the boundary of that attractor's own basin.
+IF
+    integrity factor of Lenci & Rega: the radius of the largest disc that fits
+    anywhere inside the safe basin (the compact core, insensitive to thin
+    fractal fingers).
+
+Distances are in the phase-plane units of the window (x and x'); the outside of
+the window counts as unsafe, so the measures are those of the window's view of the
+basin, as in Fig. 5.
+
+An integrity diagram follows a control ray ``G = alpha F`` of Fig. 3, computing the
+basin at each F; it marks the Melnikov estimate ``F_M`` of the first homoclinic
+tangency (erosion cannot start before it) and the steady-state escape, the lowest
+F of the sweep with no attractor left in the well.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from hullsim.dynamics.basins import (
+    DEFAULT_CYCLES,
+    DEFAULT_STEPS,
+    DEFAULT_WINDOW,
+    Basin,
+    RollModel,
+    integrate_starts,
+    safe_basin,
+)
+from hullsim.errors import HullsimError
+from hullsim.sweep import SweepStats
+
+#: Cycles an attractor candidate is run on (after the basin's own cycles) to settle.
+SETTLE_CYCLES = 120
+#: Poincaré points kept to find the period of an attractor (period up to half of it).
+RECORD_CYCLES = 16
+
+
+@dataclass
+class Attractor:
+    """A bounded attractor of the stroboscopic (Poincaré) map at the start phase.
+
+    Attributes
+    ----------
+    points
+        (p, 2) its Poincaré points (x, x'): ``p`` is the period in cycles, or
+        :data:`RECORD_CYCLES` recorded points of an attractor with no period found
+        (chaotic, or still settling).
+    period
+        Period in forcing cycles, ``0`` when none was found.
+    basin_fraction
+        Fraction of the window's starts that settle on it.
+    lim
+        Distance from its Poincaré points to the boundary of its basin.
+    """
+
+    points: np.ndarray
+    period: int
+    basin_fraction: float = 0.0
+    lim: float = 0.0
+
+
+def _padded_cells(basin: Basin, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cell centres with one ring of (unsafe) cells around the window, and the mask."""
+    dx = basin.xs[1] - basin.xs[0]
+    dv = basin.vs[1] - basin.vs[0]
+    xs = np.concatenate([[basin.xs[0] - dx], basin.xs, [basin.xs[-1] + dx]])
+    vs = np.concatenate([[basin.vs[0] - dv], basin.vs, [basin.vs[-1] + dv]])
+    pm = np.zeros((mask.shape[0] + 2, mask.shape[1] + 2), dtype=bool)
+    pm[1:-1, 1:-1] = mask
+    return xs, vs, pm
+
+
+def integrity_factor(basin: Basin, mask: np.ndarray | None = None) -> float:
+    """Integrity factor IF (Lenci & Rega): radius of the largest disc inside the basin.
+
+    Parameters
+    ----------
+    basin
+        A safe basin (§3.2).
+    mask
+        The set to measure (default ``basin.safe``).
+
+    Returns
+    -------
+    float
+        The largest distance from a safe cell centre to the nearest unsafe cell
+        centre (outside of the window unsafe), by
+        :func:`scipy.ndimage.distance_transform_edt`.
+    """
+    from scipy.ndimage import distance_transform_edt
+
+    mask = basin.safe if mask is None else mask
+    if not mask.any():
+        return 0.0
+    _, _, pm = _padded_cells(basin, mask)
+    d = distance_transform_edt(pm, sampling=(basin.vs[1] - basin.vs[0], basin.xs[1] - basin.xs[0]))
+    return float(d.max())
+
+
+def _distance_to_outside(basin: Basin, mask: np.ndarray, points: np.ndarray) -> float:
+    """Smallest distance from ``points`` to the centre of a cell outside ``mask``."""
+    from scipy.spatial import cKDTree
+
+    xs, vs, pm = _padded_cells(basin, mask)
+    X, V = np.meshgrid(xs, vs)
+    out = ~pm
+    tree = cKDTree(np.column_stack([X[out], V[out]]))
+    d, _ = tree.query(points)
+    return float(np.min(d))
+
+
+def find_attractors(
+    basin: Basin,
+    settle_cycles: int = SETTLE_CYCLES,
+    max_candidates: int = 4000,
+    match_tol: float = 1e-3,
+) -> list[Attractor]:
+    """The bounded attractors reached from the safe starts of a basin.
+
+    The end states of the safe starts (Poincaré points after ``basin.cycles``)
+    are binned; one candidate per bin is run ``settle_cycles`` more cycles and its
+    last :data:`RECORD_CYCLES` Poincaré points give its period; candidates whose
+    points coincide (within ``match_tol``) are one attractor.  Each safe start is
+    then assigned to the attractor with the Poincaré point nearest its end state.
+
+    Parameters
+    ----------
+    basin
+        A safe basin (:func:`hullsim.dynamics.basins.safe_basin`).
+    settle_cycles
+        Extra cycles a candidate runs before its points are recorded.
+    max_candidates
+        At most this many candidates (bins are coarsened until they fit).
+    match_tol
+        Distance under which two Poincaré points are the same.
+
+    Returns
+    -------
+    list of Attractor
+        Largest basin first; ``lim`` filled in.  Empty when nothing survives.
+    """
+    safe = basin.safe
+    if not safe.any():
+        return []
+    xe, ve = basin.x_end[safe], basin.v_end[safe]
+    width = 0.005
+    while True:
+        keys = np.round(np.column_stack([xe, ve]) / width).astype(np.int64)
+        _, idx = np.unique(keys, axis=0, return_index=True)
+        if idx.size <= max_candidates:
+            break
+        width *= 2.0
+    esc, _, _, rec = integrate_starts(
+        basin.model,
+        xe[idx],
+        ve[idx],
+        cycles=settle_cycles + RECORD_CYCLES,
+        steps_per_cycle=basin.steps_per_cycle,
+        phase_deg=basin.phase_deg,
+        record=RECORD_CYCLES,
+    )
+    attractors: list[Attractor] = []
+    for c in np.flatnonzero(esc < 0):
+        pts = rec[c]
+        last = pts[-1]
+        if any(np.min(np.hypot(*(a.points - last).T)) < 10 * match_tol for a in attractors):
+            continue
+        period = 0
+        for p in range(1, RECORD_CYCLES // 2 + 1):
+            if np.max(np.hypot(*(pts[-p:] - pts[-2 * p : -p]).T)) < match_tol:
+                period = p
+                break
+        attractors.append(Attractor(points=pts[-period:] if period else pts, period=period))
+    if not attractors:
+        return []
+    # assign every safe start to the attractor nearest its end state
+    allpts = np.concatenate([a.points for a in attractors])
+    owner = np.concatenate([np.full(len(a.points), k) for k, a in enumerate(attractors)])
+    d2 = (xe[:, None] - allpts[None, :, 0]) ** 2 + (ve[:, None] - allpts[None, :, 1]) ** 2
+    label = np.full(safe.shape, -1, dtype=np.int64)
+    label[safe] = owner[np.argmin(d2, axis=1)]
+    for k, a in enumerate(attractors):
+        own = label == k
+        a.basin_fraction = float(own.mean())
+        a.lim = _distance_to_outside(basin, own, a.points)
+    attractors.sort(key=lambda a: -a.basin_fraction)
+    return attractors
+
+
+@dataclass
+class Integrity:
+    """Integrity measures of one basin, raw and normalised by the unforced basin.
+
+    Attributes
+    ----------
+    gim, lim, if_
+        Normalised GIM (safe area), per-attractor LIM (largest basin first) and IF.
+    gim_raw, lim_raw, if_raw
+        The same unnormalised (safe fraction of the window; phase-plane distances).
+    attractors
+        The attractors found (see :func:`find_attractors`).
+    """
+
+    gim: float
+    lim: list[float]
+    if_: float
+    gim_raw: float
+    lim_raw: list[float]
+    if_raw: float
+    attractors: list[Attractor]
+
+    def to_json(self) -> dict:
+        """Plain-JSON form (attractor points as lists)."""
+        return {
+            "GIM": self.gim,
+            "LIM": self.lim,
+            "IF": self.if_,
+            "GIM_raw": self.gim_raw,
+            "LIM_raw": self.lim_raw,
+            "IF_raw": self.if_raw,
+            "attractors": [
+                {
+                    "points": a.points.tolist(),
+                    "period": a.period,
+                    "basin_fraction": a.basin_fraction,
+                    "lim": a.lim,
+                }
+                for a in self.attractors
+            ],
+        }
+
+
+@dataclass
+class Reference:
+    """The unforced (F = G = 0) values that normalise the integrity measures."""
+
+    gim: float
+    lim: float
+    if_: float
+
+
+def reference(
+    model: RollModel,
+    grid: int | tuple[int, int] = 201,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+) -> Reference:
+    """GIM, LIM and IF of the unforced model (``F = G = 0``), same start phase.
+
+    Parameters
+    ----------
+    model
+        The forced model; its damping, frequency and restoring are kept.
+    grid, cycles, steps_per_cycle, phase_deg, window
+        As for :func:`hullsim.dynamics.basins.safe_basin`.
+
+    Returns
+    -------
+    Reference
+        LIM is that of the attractor with the largest basin.
+    """
+    b = safe_basin(model.unforced(), grid, cycles, steps_per_cycle, phase_deg, window)
+    if not b.safe.any():
+        raise HullsimError(
+            "the unforced model has no safe starts in the window: "
+            "nothing to normalise the integrity by"
+        )
+    att = find_attractors(b)
+    return Reference(
+        gim=b.safe_fraction, lim=att[0].lim if att else float("nan"), if_=integrity_factor(b)
+    )
+
+
+def measure(basin: Basin, ref: Reference, attractors: bool = True) -> Integrity:
+    """GIM, LIM (per attractor) and IF of a basin, normalised by ``ref``.
+
+    Parameters
+    ----------
+    basin
+        The forced basin.
+    ref
+        The unforced values (:func:`reference`) at the same start phase and grid.
+    attractors
+        Find the attractors and their LIM (costs a further integration).
+
+    Returns
+    -------
+    Integrity
+    """
+    att = find_attractors(basin) if attractors else []
+    if_raw = integrity_factor(basin)
+    lim_raw = [a.lim for a in att]
+    return Integrity(
+        gim=basin.safe_fraction / ref.gim,
+        lim=[v / ref.lim for v in lim_raw],
+        if_=if_raw / ref.if_,
+        gim_raw=basin.safe_fraction,
+        lim_raw=lim_raw,
+        if_raw=if_raw,
+        attractors=att,
+    )
+
+
+def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) -> float | None:
+    """Melnikov estimate ``F_M`` of the first homoclinic tangency on the ray G = alpha F.
+
+    Uses :mod:`hullsim.dynamics.melnikov` when present; otherwise the closed form
+    for direct forcing alone (``alpha = 0``) of eq. (36),
+    ``F_M = beta sinh(pi omega) / (5 pi omega^2)``, and ``None`` for other rays.
+
+    Parameters
+    ----------
+    beta, omega
+        Damping and frequency ratio.
+    alpha
+        Slope of the control ray ``G = alpha F``.
+    psi
+        Parametric phase (radians).
+
+    Returns
+    -------
+    float or None
+    """
+    try:
+        from hullsim.dynamics import melnikov as _mel  # written alongside; optional
+    except ModuleNotFoundError as exc:
+        if exc.name != "hullsim.dynamics.melnikov":
+            raise
+        _mel = None
+    if _mel is not None:
+        fn = getattr(_mel, "melnikov_F", None) or getattr(_mel, "critical_F", None)
+        if fn is not None:
+            try:
+                return float(fn(beta=beta, omega=omega, alpha=alpha, psi=psi))
+            except TypeError:
+                pass
+    if alpha == 0.0:
+        return beta * math.sinh(math.pi * omega) / (5.0 * math.pi * omega**2)
+    return None
+
+
+@dataclass
+class RayPoint:
+    """One point of an integrity diagram."""
+
+    F: float
+    G: float
+    integrity: Integrity
+
+
+def ray_point(
+    model: RollModel,
+    ref: Reference,
+    grid: int | tuple[int, int] = 201,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+    attractors: bool = True,
+) -> Integrity:
+    """Integrity of the basin of one model (one point of a diagram, Fig. 6)."""
+    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, window)
+    return measure(b, ref, attractors=attractors)
+
+
+def steady_escape_F(Fs: list[float], n_attractors: list[int]) -> float | None:
+    """The lowest swept F with no attractor left in the well (steady-state escape).
+
+    Parameters
+    ----------
+    Fs
+        Swept forcing magnitudes, increasing.
+    n_attractors
+        Number of attractors found at each F.
+
+    Returns
+    -------
+    float or None
+        ``None`` when an attractor survives at every F of the sweep.
+    """
+    for F, n in zip(Fs, n_attractors):
+        if F > 0 and n == 0:
+            return float(F)
+    return None
+
+
+def cliff(
+    Fs: np.ndarray, gim: np.ndarray, hi: float = 0.85, lo: float = 0.15
+) -> tuple[float, float]:
+    """Where an integrity curve falls through the 'Dover cliff' (Fig. 6).
+
+    Parameters
+    ----------
+    Fs, gim
+        The curve, F increasing.
+    hi, lo
+        Levels bracketing the cliff.
+
+    Returns
+    -------
+    (F_hi, F_lo)
+        The last F with ``gim > hi`` before the first F with ``gim < lo``, and
+        that first F (``nan`` if the curve never falls below ``lo``).
+    """
+    Fs = np.asarray(Fs, dtype=float)
+    gim = np.asarray(gim, dtype=float)
+    below = np.flatnonzero(gim < lo)
+    if below.size == 0:
+        return float("nan"), float("nan")
+    j = below[0]
+    above = np.flatnonzero(gim[:j] > hi)
+    return (float(Fs[above[-1]]) if above.size else float("nan")), float(Fs[j])
+
+
+# --------------------------------------------------------------------------- diagrams
+
+
+def canonical_point(
+    F: float,
+    G: float,
+    beta: float,
+    omega: float,
+    psi: float,
+    grid: int,
+    cycles: int,
+    steps_per_cycle: int,
+    phase_deg: float,
+    x_escape: float,
+    window: list[float],
+    attractors: bool = True,
+) -> dict:
+    """Raw integrity of one basin of eq. (45): a sweep point (plain JSON in and out).
+
+    Returns
+    -------
+    dict
+        ``safe_fraction`` (raw GIM), ``IF`` (raw), ``attractors`` (points, period,
+        basin fraction and raw LIM of each, largest basin first).
+    """
+    from hullsim.dynamics.basins import canonical_model
+
+    model = canonical_model(F, G, beta, omega, psi, x_escape)
+    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, tuple(window))
+    att = find_attractors(b) if attractors else []
+    return {
+        "safe_fraction": b.safe_fraction,
+        "IF": integrity_factor(b),
+        "attractors": [
+            {
+                "points": a.points.tolist(),
+                "period": a.period,
+                "basin_fraction": a.basin_fraction,
+                "lim": a.lim,
+            }
+            for a in att
+        ],
+    }
+
+
+def integrity_diagram(
+    alpha: float,
+    Fs: list[float],
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    grid: int = 201,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    x_escape: float = 1.5,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+    out_dir: str | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    progress: bool = True,
+    attractors: bool = True,
+) -> tuple[dict, SweepStats]:
+    """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
+
+    Each F is one point of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`),
+    and so is the unforced basin that normalises the measures.
+
+    Parameters
+    ----------
+    alpha
+        Slope of the ray (paper: +5 and -5).
+    Fs
+        Direct forcing magnitudes, increasing.
+    beta, omega, psi
+        Damping, frequency ratio, parametric phase (radians) of eq. (45).
+    grid, cycles, steps_per_cycle, phase_deg, x_escape, window
+        Basin options (:func:`hullsim.dynamics.basins.safe_basin`).
+    out_dir, scheduler, workers, progress
+        Sweep options (:func:`hullsim.sweep.run_sweep`).
+    attractors
+        Find attractors (LIM and the steady-state escape); costs extra integration.
+
+    Returns
+    -------
+    result : dict
+        ``F``, ``G``, ``integrity`` (normalised GIM), ``IF``, ``LIM`` (per F, a list
+        per attractor), ``safe_fraction``, ``n_attractors``, ``F_M`` (Melnikov, or
+        ``None``), ``F_escape`` (steady-state escape, or ``None``), ``cliff``
+        (the F bracket where GIM falls from above 0.85 to below 0.15).
+    stats : SweepStats
+        Which points were computed by this call and which were reused from ``out_dir``.
+    """
+    from hullsim.sweep import Point, run_sweep
+
+    Fs = [float(f) for f in Fs]
+    if not Fs or any(b <= a for a, b in zip(Fs, Fs[1:])):
+        raise HullsimError("the F values of an integrity diagram must be increasing")
+    if not math.isfinite(alpha):
+        raise HullsimError(f"the ray slope must be finite, got {alpha}")
+    common = {
+        "beta": float(beta),
+        "omega": float(omega),
+        "psi": float(psi),
+        "grid": int(grid),
+        "cycles": int(cycles),
+        "steps_per_cycle": int(steps_per_cycle),
+        "phase_deg": float(phase_deg),
+        "x_escape": float(x_escape),
+        "window": [float(w) for w in window],
+        "attractors": bool(attractors),
+    }
+    # validate options here, in the caller, rather than in a worker
+    from hullsim.dynamics.basins import _check_model, _check_run, canonical_model, grid_axes
+
+    _check_model(canonical_model(Fs[-1], alpha * Fs[-1], beta, omega, psi, x_escape))
+    _check_run(cycles, steps_per_cycle)
+    grid_axes(grid, window)
+    pts = [Point("ref", canonical_point, {"F": 0.0, "G": 0.0, **common})]
+    pts += [
+        Point(f"F{i:04d}", canonical_point, {"F": F, "G": alpha * F, **common})
+        for i, F in enumerate(Fs)
+    ]
+    res, stats = run_sweep(
+        pts,
+        out_dir,
+        {"kind": "integrity", "alpha": float(alpha)},
+        scheduler=scheduler,
+        workers=workers,
+        progress=progress,
+        label="integrity",
+    )
+    ref = res["ref"]
+    if ref["safe_fraction"] == 0.0:
+        raise HullsimError("the unforced model has no safe starts in the window")
+    ref_lim = ref["attractors"][0]["lim"] if ref["attractors"] else None
+    rows = [res[f"F{i:04d}"] for i in range(len(Fs))]
+    gim = [r["safe_fraction"] / ref["safe_fraction"] for r in rows]
+    natt = [len(r["attractors"]) for r in rows]
+    f_hi, f_lo = cliff(np.array(Fs), np.array(gim))
+    return {
+        "alpha": float(alpha),
+        "F": Fs,
+        "G": [alpha * F for F in Fs],
+        "integrity": gim,
+        "IF": [r["IF"] / ref["IF"] for r in rows],
+        "LIM": [[a["lim"] / ref_lim if ref_lim else None for a in r["attractors"]] for r in rows],
+        "safe_fraction": [r["safe_fraction"] for r in rows],
+        "n_attractors": natt,
+        "attractors": [r["attractors"] for r in rows],
+        "reference": ref,
+        "F_M": melnikov_F(beta, omega, alpha, psi),
+        "F_escape": steady_escape_F(Fs, natt) if attractors else None,
+        "cliff": {
+            "F_above_0.85": None if math.isnan(f_hi) else f_hi,
+            "F_below_0.15": None if math.isnan(f_lo) else f_lo,
+        },
+    }, stats

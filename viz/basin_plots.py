@@ -1,0 +1,165 @@
+"""Figures of safe basins (Fig. 5) and integrity diagrams (Fig. 6) of the paper.
+
+Imported only by the command line, lazily; writes through
+:func:`hullsim.io.atomic_path` so a figure file is complete or absent.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+
+def _figure(figsize: tuple[float, float]):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt.figure(figsize=figsize)
+
+
+def _save(fig, path: str | os.PathLike[str]) -> None:
+    import matplotlib.pyplot as plt
+
+    from hullsim.io import atomic_path
+
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=150, format="png")
+    plt.close(fig)
+
+
+def basin_portrait(
+    safe: np.ndarray,
+    window: Sequence[float],
+    path: str | os.PathLike[str],
+    title: str = "",
+    attractors: Sequence[np.ndarray] = (),
+    xlabel: str = "x(0)",
+    vlabel: str = "x'(0)",
+) -> None:
+    """Black-and-white portrait of a safe basin, as in Fig. 5.
+
+    Parameters
+    ----------
+    safe
+        (nv, nx) bool: black where the start is safe, white where it capsizes.
+    window
+        ``(xmin, xmax, vmin, vmax)`` of the starts.
+    path
+        PNG file to write.
+    title
+        Figure title (e.g. the F value).
+    attractors
+        Poincaré points of the attractors, each (p, 2), drawn as red dots.
+    xlabel, vlabel
+        Axis labels.
+    """
+    fig = _figure((5.0, 5.0))
+    ax = fig.add_subplot(1, 1, 1)
+    ax.imshow(
+        np.where(safe, 0.0, 1.0),
+        cmap="gray",
+        vmin=0.0,
+        vmax=1.0,
+        origin="lower",
+        extent=tuple(window),
+        aspect="auto",
+        interpolation="nearest",
+    )
+    for pts in attractors:
+        pts = np.asarray(pts)
+        ax.plot(pts[:, 0], pts[:, 1], "o", color="red", ms=3)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(vlabel)
+    if title:
+        ax.set_title(title)
+    _save(fig, path)
+
+
+def integrity_diagram(
+    curves: Sequence[dict[str, Any]], path: str | os.PathLike[str], title: str = ""
+) -> None:
+    """Integrity diagram (Fig. 6): normalised safe area against F for control rays.
+
+    Parameters
+    ----------
+    curves
+        One dict per ray with ``label``, ``F``, ``GIM`` and optionally ``IF``,
+        ``LIM`` (first attractor's, per F), ``F_M`` (Melnikov) and ``F_escape``
+        (steady-state escape), marked as vertical lines.
+    path
+        PNG file to write.
+    title
+        Figure title.
+    """
+    fig = _figure((6.5, 4.5))
+    ax = fig.add_subplot(1, 1, 1)
+    styles = ["-", "--", "-.", ":"]
+    for k, c in enumerate(curves):
+        ls = styles[k % len(styles)]
+        ax.plot(c["F"], c["GIM"], "k" + ls, label=f"GIM, {c['label']}")
+        if c.get("IF") is not None:
+            ax.plot(c["F"], c["IF"], color="tab:blue", ls=ls, lw=0.8, label=f"IF, {c['label']}")
+        if c.get("LIM") is not None:
+            ax.plot(c["F"], c["LIM"], color="tab:green", ls=ls, lw=0.8, label=f"LIM, {c['label']}")
+        if c.get("F_M") is not None:
+            ax.axvline(c["F_M"], color="tab:orange", ls=ls, lw=0.8)
+            ax.text(c["F_M"], 1.02, "$F_M$", color="tab:orange", ha="center", fontsize=8)
+        if c.get("F_escape") is not None:
+            ax.axvline(c["F_escape"], color="tab:red", ls=ls, lw=0.8)
+            ax.text(c["F_escape"], 1.02, "$F^E$", color="tab:red", ha="center", fontsize=8)
+    ax.set_xlabel("F")
+    ax.set_ylabel("normalised integrity")
+    ax.set_ylim(0.0, 1.1)
+    ax.legend(fontsize=7, loc="lower left")
+    if title:
+        ax.set_title(title)
+    _save(fig, path)
+
+
+def capsize_diagram(
+    periods: Sequence[float],
+    heights: Sequence[float | None],
+    path: str | os.PathLike[str],
+    title: str = "",
+    index: tuple[float, float] | None = None,
+) -> None:
+    """Transient capsize diagram: critical wave height against wave period.
+
+    Parameters
+    ----------
+    periods
+        Wave periods, s.
+    heights
+        Critical wave height at each period, m (``None`` where none was found).
+    path
+        PNG file to write.
+    title
+        Figure title.
+    index
+        ``(period, steepness)`` of the index of capsizability, marked.
+    """
+    fig = _figure((6.5, 4.5))
+    ax = fig.add_subplot(1, 1, 1)
+    p = np.array([t for t, h in zip(periods, heights) if h is not None], dtype=float)
+    h = np.array([h for h in heights if h is not None], dtype=float)
+    ax.plot(p, h, "k-o", ms=3, label="critical wave height (integrity 0.5)")
+    ax.fill_between(p, h, h.max() * 1.2 if h.size else 1.0, color="0.85", label="potential capsize")
+    if index is not None:
+        ax.axvline(
+            index[0],
+            color="tab:red",
+            lw=0.8,
+            label=f"index of capsizability H/lambda = {index[1]:.4f}",
+        )
+    ax.set_xlabel("wave period T, s")
+    ax.set_ylabel("wave height H, m")
+    ax.legend(fontsize=7)
+    if title:
+        ax.set_title(title)
+    _save(fig, path)
