@@ -343,13 +343,8 @@ def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) 
         if exc.name != "hullsim.dynamics.melnikov":
             raise
         _mel = None
-    if _mel is not None:
-        fn = getattr(_mel, "melnikov_F", None) or getattr(_mel, "critical_F", None)
-        if fn is not None:
-            try:
-                return float(fn(beta=beta, omega=omega, alpha=alpha, psi=psi))
-            except TypeError:
-                pass
+    if _mel is not None and hasattr(_mel, "melnikov_threshold"):
+        return float(_mel.melnikov_threshold(beta=beta, omega=omega, psi=psi, alpha=alpha))
     if alpha == 0.0:
         return beta * math.sinh(math.pi * omega) / (5.0 * math.pi * omega**2)
     return None
