@@ -1,4 +1,4 @@
-"""Benchmark of the clip kernel: run with `python -m pytest -m benchmark -s tests/bench_hydrostatics.py`.
+"""Benchmark of the clip kernel (run: `python -m pytest -m benchmark -s tests/bench_*.py`).
 
 Prints, in one run:
 - one hydrostatic evaluation of a 60-station hull against shapely's vectorised
@@ -59,15 +59,20 @@ def test_kernel_against_shapely():
         a = shapely.area(wet)
         c = shapely.get_coordinates(shapely.centroid(wet))
         W = float(np.dot(s.weight, a))
-        return W, float(np.dot(s.weight, a * (c[:, 0] - hull.tcg))), float(
-            np.dot(s.weight, a * (c[:, 1] - hull.kg)))
+        return (
+            W,
+            float(np.dot(s.weight, a * (c[:, 0] - hull.tcg))),
+            float(np.dot(s.weight, a * (c[:, 1] - hull.kg))),
+        )
 
     ours, ref = kernel(), reference()
     t_k, t_s = _best(kernel), _best(reference, number=10)
     rel = max(abs(ours[i] - ref[i]) / abs(ref[0]) for i in range(3))
-    print(f"\n60-station Wigley, one hydrostatic evaluation at 25 deg:"
-          f"\n  kernel  {t_k * 1e6:9.2f} us\n  shapely {t_s * 1e6:9.2f} us (vectorised intersection)"
-          f"\n  speed-up {t_s / t_k:.1f}x (target >= 20x); max relative difference {rel:.2e}")
+    print(
+        f"\n60-station Wigley, one hydrostatic evaluation at 25 deg:"
+        f"\n  kernel  {t_k * 1e6:9.2f} us\n  shapely {t_s * 1e6:9.2f} us (vectorised intersection)"
+        f"\n  speed-up {t_s / t_k:.1f}x (target >= 20x); max relative difference {rel:.2e}"
+    )
     assert rel < 1e-9
 
 
@@ -78,5 +83,8 @@ def test_dtmb_gz_curve(dtmb_path):
     th = np.radians(np.arange(0.0, 61.0, 5.0))
     gz_curve(hull, th)
     t_gz = _best(lambda: gz_curve(hull, th), number=20)
-    print(f"\nDTMB 5415, {hull.sections.n_stations} stations: mesh load + slice {t_load * 1e3:.1f} ms;"
-          f" 13-point GZ curve {t_gz * 1e3:.2f} ms (target <= 10 ms)")
+    print(
+        f"\nDTMB 5415, {hull.sections.n_stations} stations: "
+        f"mesh load + slice {t_load * 1e3:.1f} ms;"
+        f" 13-point GZ curve {t_gz * 1e3:.2f} ms (target <= 10 ms)"
+    )
