@@ -70,17 +70,18 @@ def clip_sections(verts, ring_ptr, ring_station, gy, gz, ny, nz, h, out):
         i0 = ring_ptr[r]
         i1 = ring_ptr[r + 1]
         a2 = 0.0  # twice the signed area
-        my6 = 0.0  # 6 * first moment about y (times area)
+        my6 = 0.0  # six times the first moments
         mz6 = 0.0
-        c0 = 0.0
+        c0 = 0.0  # chord integrals: sum F(s_exit) - sum F(s_entry)
         c1 = 0.0
         c2 = 0.0
+        # the output polygon is accumulated edge by edge from its first point (fy, fz);
+        # (oy, oz) is the last point emitted
         have = False
         fy = 0.0
         fz = 0.0
-        py_out = 0.0
-        pz_out = 0.0
-        # previous vertex: the last of the ring
+        oy = 0.0
+        oz = 0.0
         qy = verts[i1 - 1, 0] - gy
         qz = verts[i1 - 1, 1] - gz
         dq = nys * qy + nzs * qz - hs
@@ -88,52 +89,51 @@ def clip_sections(verts, ring_ptr, ring_station, gy, gz, ny, nz, h, out):
             py = verts[i, 0] - gy
             pz = verts[i, 1] - gz
             dp = nys * py + nzs * pz - hs
-            qin = dq < 0.0
-            pin = dp < 0.0
-            for k in range(2):
-                # k = 0: the crossing point (if the edge q -> p crosses); k = 1: p itself
-                emit = False
-                ey = 0.0
-                ez = 0.0
-                if k == 0:
-                    if qin != pin:
-                        f = dq / (dq - dp)
-                        ey = qy + f * (py - qy)
-                        ez = qz + f * (pz - qz)
-                        emit = True
-                        sc = nzs * ey - nys * ez
-                        if qin:  # leaving the water
-                            c0 += sc
-                            c1 += 0.5 * sc * sc
-                            c2 += sc * sc * sc / 3.0
-                        else:  # entering the water
-                            c0 -= sc
-                            c1 -= 0.5 * sc * sc
-                            c2 -= sc * sc * sc / 3.0
-                elif pin:
-                    ey = py
-                    ez = pz
-                    emit = True
-                if emit:
-                    if have:
-                        cr = py_out * ez - ey * pz_out
-                        a2 += cr
-                        my6 += (py_out + ey) * cr
-                        mz6 += (pz_out + ez) * cr
-                    else:
-                        fy = ey
-                        fz = ez
-                        have = True
-                    py_out = ey
-                    pz_out = ez
+            if (dq < 0.0) != (dp < 0.0):
+                f = dq / (dq - dp)
+                ey = qy + f * (py - qy)
+                ez = qz + f * (pz - qz)
+                sc = nzs * ey - nys * ez
+                sc2 = sc * sc
+                if dq < 0.0:  # leaving the water
+                    c0 += sc
+                    c1 += 0.5 * sc2
+                    c2 += sc2 * sc / 3.0
+                else:  # entering it
+                    c0 -= sc
+                    c1 -= 0.5 * sc2
+                    c2 -= sc2 * sc / 3.0
+                if have:
+                    cr = oy * ez - ey * oz
+                    a2 += cr
+                    my6 += (oy + ey) * cr
+                    mz6 += (oz + ez) * cr
+                else:
+                    fy = ey
+                    fz = ez
+                    have = True
+                oy = ey
+                oz = ez
+            if dp < 0.0:
+                if have:
+                    cr = oy * pz - py * oz
+                    a2 += cr
+                    my6 += (oy + py) * cr
+                    mz6 += (oz + pz) * cr
+                else:
+                    fy = py
+                    fz = pz
+                    have = True
+                oy = py
+                oz = pz
             qy = py
             qz = pz
             dq = dp
         if have:
-            cr = py_out * fz - fy * pz_out
+            cr = oy * fz - fy * oz
             a2 += cr
-            my6 += (py_out + fy) * cr
-            mz6 += (pz_out + fz) * cr
+            my6 += (oy + fy) * cr
+            mz6 += (oz + fz) * cr
         out[s, A] += 0.5 * a2
         out[s, SY] += my6 / 6.0
         out[s, SZ] += mz6 / 6.0
