@@ -1,0 +1,1169 @@
+"""Periodic orbits of the canonical equation and their bifurcations (paper §3.1, §3.3).
+
+Everything here is for the general-phase canonical equation (45),
+
+.. math::
+
+    \\ddot x + \\beta \\dot x + x(1 - x)[1 + G\\cos(\\omega t + \\psi)] = F \\sin \\omega t ,
+
+(``psi = 0`` is eq. 36, ``psi = 270°`` is eq. 46), sampled stroboscopically at
+``t = k T``, ``T = 2 pi / omega`` (the Poincaré map ``P`` of Fig. 3's inset).
+
+* :func:`period_map` integrates the state together with its variational equations
+  (monodromy matrix ``dP/dy``, whose eigenvalues are the Floquet multipliers) and the
+  sensitivity to the continuation parameter, by classical RK4 with ``nsteps`` steps a
+  forcing period, in a numba kernel.
+* :func:`shoot` finds a period-``m`` orbit ``P^m(y) = y`` by Newton's method.
+* :func:`continue_branch` follows a branch of period-``m`` orbits along a line in the
+  ``(F, G)`` plane (a ray ``G = alpha F``) by pseudo-arclength continuation, and
+  detects and locates saddle-node folds (a multiplier through +1, A and B of Fig. 3)
+  and flips (a multiplier through -1, C).
+* :func:`period_doubling_cascade` switches to the period-doubled branch at a flip and
+  follows the cascade; :func:`locate_crisis` finds the boundary crisis E at which the
+  bounded attractor is lost under slowly increasing forcing; :func:`jump_outcome`
+  says where the jump from a fold ends (a cloud of starts about the fold).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numba as nb
+import numpy as np
+
+from hullsim.models.canonical import accel
+
+#: |x| beyond which a trajectory counts as escaped (capsized); far past the hilltop x = 1.
+XESC = 20.0
+
+
+class ConvergenceError(RuntimeError):
+    """Newton's method or the continuation failed to converge."""
+
+
+# --------------------------------------------------------------------------------------
+# numba kernels
+# --------------------------------------------------------------------------------------
+
+
+@nb.njit(cache=True)
+def _var_rhs(t, y, out, beta, omega, F, G, psi, dF, dG):
+    """Eq. (45) with its variational equations and parameter sensitivity (8 states)."""
+    x = y[0]
+    v = y[1]
+    sw = math.sin(omega * t)
+    cw = math.cos(omega * t + psi)
+    k = 1.0 + G * cw
+    out[0] = v
+    out[1] = F * sw - beta * v - x * (1.0 - x) * k
+    j21 = -(1.0 - 2.0 * x) * k
+    out[2] = y[4]
+    out[3] = y[5]
+    out[4] = j21 * y[2] - beta * y[4]
+    out[5] = j21 * y[3] - beta * y[5]
+    out[6] = y[7]
+    out[7] = j21 * y[6] - beta * y[7] + dF * sw - dG * x * (1.0 - x) * cw
+
+
+@nb.njit(cache=True)
+def _flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
+    """Integrate state + monodromy + sensitivity over ``nper`` forcing periods from t = 0.
+
+    Returns ``[x, v, P11, P12, P21, P22, s1, s2]``; NaN everywhere on escape.
+    """
+    y = np.zeros(8)
+    y[0] = x0
+    y[1] = v0
+    y[2] = 1.0
+    y[5] = 1.0
+    k1 = np.empty(8)
+    k2 = np.empty(8)
+    k3 = np.empty(8)
+    k4 = np.empty(8)
+    tmp = np.empty(8)
+    T = 2.0 * math.pi / omega
+    dt = T / nsteps
+    for _p in range(nper):
+        for i in range(nsteps):
+            t = i * dt
+            _var_rhs(t, y, k1, beta, omega, F, G, psi, dF, dG)
+            for j in range(8):
+                tmp[j] = y[j] + 0.5 * dt * k1[j]
+            _var_rhs(t + 0.5 * dt, tmp, k2, beta, omega, F, G, psi, dF, dG)
+            for j in range(8):
+                tmp[j] = y[j] + 0.5 * dt * k2[j]
+            _var_rhs(t + 0.5 * dt, tmp, k3, beta, omega, F, G, psi, dF, dG)
+            for j in range(8):
+                tmp[j] = y[j] + dt * k3[j]
+            _var_rhs(t + dt, tmp, k4, beta, omega, F, G, psi, dF, dG)
+            for j in range(8):
+                y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            if not abs(y[0]) < XESC:
+                y[:] = np.nan
+                return y
+    return y
+
+
+@nb.njit(cache=True)
+def _cycle(x, v, nsteps, beta, omega, F, G, psi):
+    """One forcing period of eq. (45) from t = 0 by RK4 (state only)."""
+    T = 2.0 * math.pi / omega
+    dt = T / nsteps
+    for i in range(nsteps):
+        t = i * dt
+        k1x = v
+        k1v = accel(x, v, t, beta, omega, F, G, psi)
+        k2x = v + 0.5 * dt * k1v
+        k2v = accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt, beta, omega, F, G, psi)
+        k3x = v + 0.5 * dt * k2v
+        k3v = accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt, beta, omega, F, G, psi)
+        k4x = v + dt * k3v
+        k4v = accel(x + dt * k3x, v + dt * k3v, t + dt, beta, omega, F, G, psi)
+        x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
+        v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        if not abs(x) < XESC:
+            return np.nan, np.nan
+    return x, v
+
+
+@nb.njit(cache=True)
+def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi):
+    """Stroboscopic samples under per-cycle forcing ``Fs[k], Gs[k]``; stops at escape.
+
+    Returns ``(samples (n + 1, 2), k_escape)`` with ``k_escape = -1`` if none; samples
+    after an escape are NaN.
+    """
+    n = Fs.shape[0]
+    out = np.full((n + 1, 2), np.nan)
+    out[0, 0] = x0
+    out[0, 1] = v0
+    x, v = x0, v0
+    for k in range(n):
+        x, v = _cycle(x, v, nsteps, beta, omega, Fs[k], Gs[k], psi)
+        if x != x:
+            return out, k
+        out[k + 1, 0] = x
+        out[k + 1, 1] = v
+    return out, -1
+
+
+@nb.njit(cache=True)
+def _cloud(xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi):
+    """Integrate many starts for ``ncycles``; keep the last ``nkeep`` stroboscopic points.
+
+    Returns ``(tail (npts, nkeep, 2), escaped (npts,) bool)``.
+    """
+    npts = xs.shape[0]
+    tail = np.full((npts, nkeep, 2), np.nan)
+    esc = np.zeros(npts, dtype=np.bool_)
+    for i in range(npts):
+        x, v = xs[i], vs[i]
+        for k in range(ncycles):
+            x, v = _cycle(x, v, nsteps, beta, omega, F, G, psi)
+            if x != x:
+                esc[i] = True
+                break
+            j = k - (ncycles - nkeep)
+            if j >= 0:
+                tail[i, j, 0] = x
+                tail[i, j, 1] = v
+    return tail, esc
+
+
+# --------------------------------------------------------------------------------------
+# systems, lines in the (F, G) plane, the period map
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class System:
+    """Eq. (45) at fixed damping, frequency and phase, with its integration step.
+
+    Attributes
+    ----------
+    beta, omega, psi
+        Damping, forcing frequency (eq. 33) and phase of the parametric term.
+    nsteps
+        RK4 steps per forcing period.
+    """
+
+    beta: float = 0.1
+    omega: float = 0.85
+    psi: float = 0.0
+    nsteps: int = 200
+
+    @property
+    def period(self) -> float:
+        """Forcing period ``T = 2 pi / omega``."""
+        return 2.0 * math.pi / self.omega
+
+
+@dataclass(frozen=True)
+class Line:
+    """A straight line ``(F, G) = (F0 + lam dF, G0 + lam dG)`` in the control plane.
+
+    :meth:`ray` gives ``G = alpha F`` with ``lam = F``; :meth:`g_axis` gives ``F = F0``
+    with ``lam = G``.
+    """
+
+    F0: float = 0.0
+    G0: float = 0.0
+    dF: float = 1.0
+    dG: float = 0.0
+
+    @classmethod
+    def ray(cls, alpha: float) -> Line:
+        """The ray ``G = alpha F`` parameterised by F."""
+        return cls(0.0, 0.0, 1.0, float(alpha))
+
+    @classmethod
+    def g_axis(cls, F0: float = 0.0) -> Line:
+        """The line ``F = F0`` parameterised by G."""
+        return cls(float(F0), 0.0, 0.0, 1.0)
+
+    def at(self, lam: float) -> tuple[float, float]:
+        """``(F, G)`` at parameter ``lam``."""
+        return self.F0 + lam * self.dF, self.G0 + lam * self.dG
+
+
+def period_map(
+    sys: System,
+    y: np.ndarray,
+    F: float,
+    G: float,
+    m: int = 1,
+    dF: float = 0.0,
+    dG: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The stroboscopic map ``P^m`` of eq. (45) with its derivatives.
+
+    Parameters
+    ----------
+    sys
+        The equation and its step.
+    y
+        ``(x, x')`` at ``t = 0``.
+    F, G
+        Forcing magnitudes.
+    m
+        Number of forcing periods.
+    dF, dG
+        Direction in the (F, G) plane of the parameter derivative returned.
+
+    Returns
+    -------
+    Py : ndarray (2,)
+        ``P^m(y)`` (NaN if the trajectory escapes).
+    Phi : ndarray (2, 2)
+        Monodromy matrix ``dP^m/dy``; its eigenvalues are the Floquet multipliers.
+    Pp : ndarray (2,)
+        ``dP^m/dlam`` along ``(dF, dG)``.
+    """
+    r = _flow_var(
+        float(y[0]),
+        float(y[1]),
+        int(m),
+        int(sys.nsteps),
+        sys.beta,
+        sys.omega,
+        float(F),
+        float(G),
+        sys.psi,
+        float(dF),
+        float(dG),
+    )
+    return r[:2].copy(), r[2:6].reshape(2, 2).copy(), r[6:8].copy()
+
+
+def floquet_multipliers(Phi: np.ndarray) -> np.ndarray:
+    """Eigenvalues of the monodromy matrix, largest modulus first."""
+    mu = np.linalg.eigvals(Phi)
+    return mu[np.argsort(-np.abs(mu))]
+
+
+def shoot(
+    sys: System,
+    y0: np.ndarray,
+    F: float,
+    G: float,
+    m: int = 1,
+    tol: float = 1e-12,
+    maxit: int = 40,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Newton shooting for a period-``m`` orbit ``P^m(y) = y`` at fixed (F, G).
+
+    Returns
+    -------
+    y : ndarray (2,)
+        Stroboscopic point of the orbit.
+    Phi : ndarray (2, 2)
+        Its monodromy matrix.
+
+    Raises
+    ------
+    ConvergenceError
+        If Newton's method does not converge.
+    """
+    y = np.array(y0, dtype=float)
+    for _ in range(maxit):
+        Py, Phi, _ = period_map(sys, y, F, G, m)
+        r = Py - y
+        if not np.all(np.isfinite(r)):
+            break
+        dy = np.linalg.solve(Phi - np.eye(2), -r)
+        step = np.linalg.norm(dy)
+        if step > 0.5:
+            dy *= 0.5 / step
+        y = y + dy
+        if step < tol:
+            Py, Phi, _ = period_map(sys, y, F, G, m)
+            return y, Phi
+    raise ConvergenceError(
+        f"shooting for a period-{m} orbit did not converge at F={F:.6g}, G={G:.6g}"
+    )
+
+
+# --------------------------------------------------------------------------------------
+# pseudo-arclength continuation
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Point:
+    """A periodic orbit on a branch: stroboscopic point, parameters, multipliers."""
+
+    lam: float
+    F: float
+    G: float
+    x: float
+    xdot: float
+    multipliers: np.ndarray
+    m: int = 1
+
+    @property
+    def stable(self) -> bool:
+        """All Floquet multipliers inside the unit circle."""
+        return bool(np.all(np.abs(self.multipliers) < 1.0))
+
+    def as_dict(self) -> dict:
+        """JSON-friendly dict: F, G, x, xdot, multipliers as [re, im] pairs."""
+        return {
+            "F": self.F,
+            "G": self.G,
+            "x": self.x,
+            "xdot": self.xdot,
+            "multipliers": [[float(np.real(u)), float(np.imag(u))] for u in self.multipliers],
+            "period": self.m,
+        }
+
+
+@dataclass
+class Special(Point):
+    """A located bifurcation: ``kind`` is ``"fold"`` or ``"flip"``.
+
+    ``sense`` is +1 for a fold at which the branch turns back towards smaller ``lam``
+    (an upper fold such as A: the lower branch ends and the response jumps on
+    increasing forcing) and -1 for a lower fold such as B; 0 for a flip.
+    """
+
+    kind: str = "fold"
+    sense: int = 0
+    index: int = 0
+    tangent: np.ndarray | None = None
+    eigvec: np.ndarray | None = None
+    label: str = ""
+
+    def as_dict(self) -> dict:
+        d = super().as_dict()
+        d.update({"kind": self.kind, "label": self.label})
+        return d
+
+
+@dataclass
+class Branch:
+    """A branch of period-``m`` orbits from :func:`continue_branch`."""
+
+    line: Line
+    m: int
+    z: np.ndarray  # (n, 3): x, xdot, lam
+    multipliers: np.ndarray  # (n, 2) complex
+    specials: list[Special] = field(default_factory=list)
+    stop_reason: str = ""
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Stability flag of each point."""
+        return np.all(np.abs(self.multipliers) < 1.0, axis=1)
+
+    def FG(self) -> tuple[np.ndarray, np.ndarray]:
+        """F and G along the branch."""
+        lam = self.z[:, 2]
+        return self.line.F0 + lam * self.line.dF, self.line.G0 + lam * self.line.dG
+
+
+def _residual(sys: System, line: Line, z: np.ndarray, m: int):
+    F, G = line.at(z[2])
+    Py, Phi, Pp = period_map(sys, z[:2], F, G, m, line.dF, line.dG)
+    R = Py - z[:2]
+    J = np.empty((2, 3))
+    J[:, :2] = Phi - np.eye(2)
+    J[:, 2] = Pp
+    return R, J, Phi
+
+
+def _tangent(J: np.ndarray, ref: np.ndarray | None, lam_sign: float = 1.0) -> np.ndarray:
+    t = np.cross(J[0], J[1])
+    nt = np.linalg.norm(t)
+    if nt == 0 or not np.isfinite(nt):
+        raise ConvergenceError("singular continuation Jacobian")
+    t /= nt
+    if ref is not None:
+        if np.dot(t, ref) < 0:
+            t = -t
+    elif t[2] * lam_sign < 0:
+        t = -t
+    return t
+
+
+def _correct(
+    sys: System,
+    line: Line,
+    z_prev: np.ndarray,
+    t_prev: np.ndarray,
+    h: float,
+    m: int,
+    tol: float = 1e-11,
+    maxit: int = 12,
+):
+    """Pseudo-arclength corrector from ``z_prev + h t_prev``; returns (z, J, Phi, iters)."""
+    z = z_prev + h * t_prev
+    for it in range(maxit):
+        R, J, Phi = _residual(sys, line, z, m)
+        if not np.all(np.isfinite(R)):
+            raise ConvergenceError("trajectory escaped during correction")
+        A = np.vstack([J, t_prev])
+        b = -np.concatenate([R, [np.dot(t_prev, z - z_prev) - h]])
+        dz = np.linalg.solve(A, b)
+        z = z + dz
+        if np.linalg.norm(dz) < tol:
+            R, J, Phi = _residual(sys, line, z, m)
+            return z, J, Phi, it + 1
+    raise ConvergenceError("corrector did not converge")
+
+
+def _fold_test(Phi: np.ndarray) -> float:
+    return float(np.linalg.det(Phi - np.eye(2)))
+
+
+def _flip_test(Phi: np.ndarray) -> float:
+    return float(np.linalg.det(Phi + np.eye(2)))
+
+
+def continue_branch(
+    sys: System,
+    line: Line,
+    y0: np.ndarray,
+    lam0: float,
+    *,
+    m: int = 1,
+    lam_min: float = -math.inf,
+    lam_max: float = math.inf,
+    direction: float = 1.0,
+    h0: float = 1e-3,
+    hmax: float = 0.02,
+    hmin: float = 1e-9,
+    max_points: int = 2000,
+    x_max: float = 1.5,
+    tangent: np.ndarray | None = None,
+    locate_tol: float = 1e-12,
+    stop: Callable[[Branch, Special], bool] | None = None,
+) -> Branch:
+    """Follow a branch of period-``m`` orbits by pseudo-arclength continuation in ``lam``.
+
+    The unknowns are ``z = (x, x', lam)``; the equations ``P^m(x, x'; lam) = (x, x')``
+    plus the arclength condition.  After each step the test functions
+    ``det(Phi - I)`` (fold: a multiplier through +1) and ``det(Phi + I)`` (flip: through
+    -1) are checked for a sign change, and a bifurcation found between two points is
+    located by Brent's method on the arclength step (to ``locate_tol``).
+
+    Parameters
+    ----------
+    sys, line
+        Equation and the line in the (F, G) plane.
+    y0, lam0
+        A starting orbit (corrected by :func:`shoot` first).
+    m
+        Period of the orbits (in forcing periods).
+    lam_min, lam_max
+        Stop when ``lam`` leaves this interval.
+    direction
+        Initial sense of ``lam`` (+1 or -1), unless ``tangent`` is given.
+    h0, hmax, hmin
+        Initial, largest and smallest arclength step.
+    max_points
+        Largest number of points.
+    x_max
+        Stop when ``|x|`` exceeds this (the orbit has left the well).
+    tangent
+        Initial tangent (overrides ``direction``), for branch switching.
+    locate_tol
+        Tolerance of the bifurcation location in arclength.
+    stop
+        Called on each new bifurcation; the continuation ends when it returns True.
+
+    Returns
+    -------
+    Branch
+    """
+    F, G = line.at(lam0)
+    if tangent is None:
+        y, _ = shoot(sys, y0, F, G, m)
+    else:
+        y = np.array(y0, dtype=float)
+    z = np.array([y[0], y[1], lam0])
+    R, J, Phi = _residual(sys, line, z, m)
+    t = _tangent(J, tangent, direction)
+    zs, mus = [z.copy()], [floquet_multipliers(Phi)]
+    branch = Branch(line, m, np.empty((0, 3)), np.empty((0, 2), complex))
+    h = h0
+    fold_prev, flip_prev = _fold_test(Phi), _flip_test(Phi)
+    reason = "max_points"
+    while len(zs) < max_points:
+        try:
+            zn, Jn, Phin, its = _correct(sys, line, z, t, h, m)
+            tn = _tangent(Jn, t)
+            if np.dot(tn, t) < 0.95:
+                raise ConvergenceError("tangent turned too sharply")
+        except (ConvergenceError, np.linalg.LinAlgError):
+            h *= 0.5
+            if h < hmin:
+                reason = "step_too_small"
+                break
+            continue
+        fold_new, flip_new = _fold_test(Phin), _flip_test(Phin)
+        found: list[Special] = []
+        for kind, a, b, fun in (
+            ("fold", fold_prev, fold_new, _fold_test),
+            ("flip", flip_prev, flip_new, _flip_test),
+        ):
+            if a * b < 0:
+                found.append(_locate(sys, line, z, t, h, m, kind, fun, locate_tol, len(zs)))
+        found.sort(key=lambda s: s.index)
+        for s in found:
+            if s.kind == "fold":
+                s.sense = 1 if t[2] > 0 else -1
+                # sense relative to |lam|: an upper fold (A-like) turns towards smaller |lam|
+                if s.lam < 0:
+                    s.sense = -s.sense
+            branch.specials.append(s)
+        z, t, fold_prev, flip_prev = zn, tn, fold_new, flip_new
+        zs.append(z.copy())
+        mus.append(floquet_multipliers(Phin))
+        if stop is not None and any(stop(branch, s) for s in found):
+            reason = "stop"
+            break
+        if not (lam_min <= z[2] <= lam_max):
+            reason = "lam_range"
+            break
+        if abs(z[0]) > x_max:
+            reason = "x_max"
+            break
+        if its <= 3:
+            h = min(h * 1.5, hmax)
+        elif its >= 6:
+            h *= 0.5
+    branch.z = np.array(zs)
+    branch.multipliers = np.array(mus)
+    branch.stop_reason = reason
+    return branch
+
+
+def _locate(sys, line, z, t, h, m, kind, fun, tol, index) -> Special:
+    from scipy.optimize import brentq
+
+    cache: dict[float, tuple] = {}
+
+    def g(s: float) -> float:
+        if s == 0.0:
+            R, J, Phi = _residual(sys, line, z, m)
+            cache[s] = (z, J, Phi)
+            return fun(Phi)
+        zs, J, Phi, _ = _correct(sys, line, z, t, s, m)
+        cache[s] = (zs, J, Phi)
+        return fun(Phi)
+
+    s = brentq(g, 0.0, h, xtol=tol, rtol=4 * np.finfo(float).eps, maxiter=200)
+    if s not in cache:
+        g(s)
+    zs, J, Phi = cache[s]
+    F, G = line.at(zs[2])
+    mu = floquet_multipliers(Phi)
+    target = 1.0 if kind == "fold" else -1.0
+    w, V = np.linalg.eig(Phi)
+    k = int(np.argmin(np.abs(w - target)))
+    ev = np.real(V[:, k])
+    ev /= np.linalg.norm(ev)
+    return Special(
+        lam=float(zs[2]),
+        F=F,
+        G=G,
+        x=float(zs[0]),
+        xdot=float(zs[1]),
+        multipliers=mu,
+        m=m,
+        kind=kind,
+        index=index,
+        tangent=_tangent(J, t),
+        eigvec=ev,
+    )
+
+
+# --------------------------------------------------------------------------------------
+# the main sequence along a ray: folds A, B, flip C
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class MainSequence:
+    """Result of :func:`main_sequence`: the branch from rest and its labelled bifurcations."""
+
+    branch: Branch
+    folds: list[Special]
+    flips: list[Special]
+    A: Special | None
+    B: Special | None
+    C: Special | None
+
+
+def main_sequence(
+    sys: System,
+    line: Line,
+    lam_max: float = 0.5,
+    *,
+    direction: float = 1.0,
+    hmax: float = 0.01,
+    max_points: int = 3000,
+) -> MainSequence:
+    """Continue the harmonic (period-1) branch from rest and label A, B and C (Fig. 3 inset).
+
+    The branch starts at ``x = x' = 0`` at ``lam = 0`` (rest, ``F = G = 0`` on a ray)
+    and is followed in the sense ``direction`` of ``lam``.  A is the first upper fold
+    (the non-resonant branch ends; jump to resonance), B the first lower fold after it
+    (the resonant branch ends on decreasing forcing), C the first flip after B on the
+    resonant branch (start of the period-doubling cascade).  The continuation stops at C
+    (or when ``|lam| > lam_max``, or the orbit leaves the well).
+    """
+
+    def _stop(br: Branch, s: Special) -> bool:
+        folds = [q for q in br.specials if q.kind == "fold"]
+        if s.kind == "flip" and len(folds) >= 2:
+            return True
+        if s.kind == "flip" and not folds:
+            # a flip before any fold: the harmonic branch itself period-doubles
+            return True
+        return False
+
+    lam0 = 0.0
+    y0 = np.zeros(2)
+    if line.F0 != 0.0 or line.G0 != 0.0:
+        raise ValueError("main_sequence starts at rest: use a ray through the origin")
+    br = continue_branch(
+        sys,
+        line,
+        y0,
+        lam0,
+        direction=direction,
+        lam_max=lam_max,
+        lam_min=-lam_max,
+        hmax=hmax,
+        max_points=max_points,
+        stop=_stop,
+    )
+    folds = [s for s in br.specials if s.kind == "fold"]
+    flips = [s for s in br.specials if s.kind == "flip"]
+    A = B = C = None
+    for s in folds:
+        if A is None and s.sense > 0:
+            A = s
+        elif A is not None and B is None and s.sense < 0:
+            B = s
+    if B is not None:
+        later = [s for s in flips if s.index >= B.index]
+        C = later[0] if later else None
+    elif A is None and flips:
+        C = flips[0]
+    for s, name in ((A, "A"), (B, "B"), (C, "C")):
+        if s is not None:
+            s.label = name
+    return MainSequence(br, folds, flips, A, B, C)
+
+
+# --------------------------------------------------------------------------------------
+# period doubling
+# --------------------------------------------------------------------------------------
+
+
+def switch_at_flip(
+    sys: System,
+    line: Line,
+    flip: Special,
+    amplitude: float = 1e-3,
+) -> tuple[np.ndarray, float, np.ndarray]:
+    """A point on the period-doubled branch born at a flip.
+
+    Solves ``P^{2m}(y) = y`` with ``(y - y_flip) . e = a`` (``e`` the eigenvector of the
+    multiplier -1) for ``(y, lam)`` by Newton from ``(y_flip + a e, lam_flip)``; the
+    period-``m`` branch meets that plane only ``O(a)`` away in ``lam``, the doubled one
+    ``O(a^2)``.
+
+    Returns
+    -------
+    y, lam, tangent
+        The point, its parameter and the tangent pointing away from the flip.
+    """
+    m2 = 2 * flip.m
+    e = flip.eigvec
+    y_f = np.array([flip.x, flip.xdot])
+    for a in (amplitude, -amplitude, 3 * amplitude, -3 * amplitude, 0.3 * amplitude):
+        z = np.array([y_f[0] + a * e[0], y_f[1] + a * e[1], flip.lam])
+        ok = False
+        for _ in range(40):
+            R, J, _ = _residual(sys, line, z, m2)
+            if not np.all(np.isfinite(R)):
+                break
+            A = np.vstack([J, [e[0], e[1], 0.0]])
+            b = -np.concatenate([R, [np.dot(z[:2] - y_f, e) - a]])
+            try:
+                dz = np.linalg.solve(A, b)
+            except np.linalg.LinAlgError:
+                break
+            z = z + dz
+            if np.linalg.norm(dz) < 1e-12:
+                ok = True
+                break
+        if not ok:
+            continue
+        F, G = line.at(z[2])
+        Py, _, _ = period_map(sys, z[:2], F, G, flip.m)
+        if np.linalg.norm(Py - z[:2]) < 0.1 * abs(a):
+            continue  # fell back onto the period-m branch
+        R, J, _ = _residual(sys, line, z, m2)
+        away = np.concatenate([z[:2] - y_f, [z[2] - flip.lam]])
+        t = _tangent(J, away)
+        return z[:2], float(z[2]), t
+    raise ConvergenceError(f"no period-{m2} branch found at the flip lam={flip.lam:.8g}")
+
+
+def period_doubling_cascade(
+    sys: System,
+    line: Line,
+    C: Special,
+    levels: int = 5,
+    progress: Callable[[int], None] | None = None,
+) -> list[Special]:
+    """Follow the period-doubling cascade from the flip C.
+
+    At each flip of the period-``m`` branch, switch to the period-``2m`` branch and
+    continue it to its own flip.  Returns the flips of periods ``1, 2, 4, ...``
+    (``levels`` of them, or fewer if a branch cannot be followed).
+    """
+    flips = [C]
+    interval = None
+    while len(flips) < levels:
+        f = flips[-1]
+        amp = 1e-3 if interval is None else min(1e-3, 0.3 * math.sqrt(interval))
+        try:
+            y, lam, t = switch_at_flip(sys, line, f, amplitude=amp)
+        except ConvergenceError:
+            break
+        span = 0.05 if interval is None else 2.0 * interval
+        hmax = 2e-3 if interval is None else max(interval / 20.0, 1e-7)
+        sgn = 1.0 if lam > f.lam else -1.0
+        lo, hi = (f.lam - 1e-12, f.lam + sgn * span) if sgn > 0 else (f.lam - span, f.lam + 1e-12)
+        br = continue_branch(
+            sys,
+            line,
+            y,
+            lam,
+            m=2 * f.m,
+            tangent=t,
+            lam_min=min(lo, hi),
+            lam_max=max(lo, hi),
+            h0=min(hmax, abs(lam - f.lam) + 1e-9),
+            hmax=hmax,
+            max_points=4000,
+            stop=lambda b, s: s.kind == "flip",
+        )
+        nxt = [s for s in br.specials if s.kind == "flip"]
+        if not nxt:
+            break
+        nxt[0].label = f"C{len(flips) + 1}"
+        interval = abs(nxt[0].lam - f.lam)
+        flips.append(nxt[0])
+        if progress is not None:
+            progress(len(flips))
+    return flips
+
+
+def feigenbaum_ratios(lams: list[float]) -> list[float]:
+    """Ratios ``(l_k - l_{k-1}) / (l_{k+1} - l_k)`` of successive period-doubling intervals."""
+    d = np.diff(np.asarray(lams, dtype=float))
+    return [float(d[i] / d[i + 1]) for i in range(len(d) - 1)]
+
+
+# --------------------------------------------------------------------------------------
+# ramps, jumps and the crisis
+# --------------------------------------------------------------------------------------
+
+
+def ramp(
+    sys: System,
+    line: Line,
+    lam_start: float,
+    lam_end: float,
+    rate: float,
+    y0: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, float | None]:
+    """Quasi-static sweep: ``lam`` changed by ``rate`` every forcing period.
+
+    The forcing is held constant during each period and stepped between periods; the
+    stroboscopic point is recorded after every period (Fig. 3 inset).
+
+    Returns
+    -------
+    lam : ndarray
+        Parameter during each recorded period (``lam[k]`` is the value that produced
+        ``samples[k + 1]``).
+    samples : ndarray (n + 1, 2)
+        Stroboscopic points (NaN after an escape).
+    lam_escape : float or None
+        Parameter at which the trajectory escaped, if it did.
+    """
+    n = max(1, int(math.ceil(abs(lam_end - lam_start) / rate)))
+    lam = np.linspace(lam_start, lam_end, n)
+    F = line.F0 + lam * line.dF
+    G = line.G0 + lam * line.dG
+    y = np.zeros(2) if y0 is None else np.asarray(y0, float)
+    samples, kesc = _strobe_ramp(
+        float(y[0]), float(y[1]), F, G, int(sys.nsteps), sys.beta, sys.omega, sys.psi
+    )
+    return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
+
+
+def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.ndarray:
+    """Stroboscopic points over ``n`` periods at fixed forcing (NaN after escape)."""
+    s, _ = _strobe_ramp(
+        float(y[0]),
+        float(y[1]),
+        np.full(n, float(F)),
+        np.full(n, float(G)),
+        int(sys.nsteps),
+        sys.beta,
+        sys.omega,
+        sys.psi,
+    )
+    return s
+
+
+def attractor_period(tail: np.ndarray, tol: float = 1e-6, max_period: int = 64) -> int | None:
+    """Smallest period ``p`` of a stroboscopic tail (``None`` if none up to ``max_period``)."""
+    n = tail.shape[0]
+    for p in range(1, min(max_period, n // 2) + 1):
+        if np.max(np.abs(tail[p:] - tail[:-p])) < tol:
+            return p
+    return None
+
+
+@dataclass
+class JumpOutcome:
+    """Where the jump from a fold ends: ``ends`` is one of ``"resonant"`` (restabilises
+    on a bounded attractor in the well: safe), ``"non_resonant"`` (the jump down from B),
+    ``"escape"`` (out of the well) or ``"indeterminate"`` (the cloud of starts splits:
+    the fold lies on a fractal basin boundary)."""
+
+    ends: str
+    fraction_escaped: float
+    n_starts: int
+    F: float
+    G: float
+    attractor_period: int | None
+    attractor_x_range: tuple[float, float] | None
+
+    def as_dict(self) -> dict:
+        return {
+            "ends": self.ends,
+            "fraction_escaped": self.fraction_escaped,
+            "n_starts": self.n_starts,
+            "F": self.F,
+            "G": self.G,
+            "attractor_period": self.attractor_period,
+            "attractor_x_range": self.attractor_x_range,
+        }
+
+
+def jump_outcome(
+    sys: System,
+    line: Line,
+    fold: Special,
+    *,
+    dlam: float = 1e-4,
+    radius: float = 1e-3,
+    n_starts: int = 24,
+    ncycles: int = 1500,
+    nkeep: int = 64,
+    seed: int = 0,
+) -> JumpOutcome:
+    """Integrate a cloud of starts about the fold just past it and classify the end state.
+
+    The forcing is set ``dlam`` beyond the fold (in the sense in which the fold's branch
+    ends: larger ``|lam|`` for an upper fold A, smaller for a lower fold B); the starts are
+    the fold's stroboscopic point and ``n_starts - 1`` points in a disc of ``radius``
+    about it.  All starts bounded: the end is ``"resonant"`` for an upper fold and
+    ``"non_resonant"`` for a lower one; all escaped: ``"escape"``; a mixture:
+    ``"indeterminate"``.
+    """
+    sgn = 1.0 if fold.lam >= 0 else -1.0
+    lam = fold.lam + sgn * fold.sense * dlam
+    F, G = line.at(lam)
+    rng = np.random.default_rng(seed)
+    r = radius * np.sqrt(rng.random(n_starts - 1))
+    th = 2 * np.pi * rng.random(n_starts - 1)
+    xs = np.concatenate([[fold.x], fold.x + r * np.cos(th)])
+    vs = np.concatenate([[fold.xdot], fold.xdot + r * np.sin(th)])
+    tail, esc = _cloud(
+        xs,
+        vs,
+        int(ncycles),
+        int(nkeep),
+        int(sys.nsteps),
+        sys.beta,
+        sys.omega,
+        float(F),
+        float(G),
+        sys.psi,
+    )
+    frac = float(np.mean(esc))
+    period = None
+    xr = None
+    if frac < 1.0:
+        good = tail[~esc]
+        period = attractor_period(good[0])
+        xr = (float(np.nanmin(good[:, :, 0])), float(np.nanmax(good[:, :, 0])))
+    if frac == 0.0:
+        ends = "resonant" if fold.sense > 0 else "non_resonant"
+    elif frac == 1.0:
+        ends = "escape"
+    else:
+        ends = "indeterminate"
+    return JumpOutcome(ends, frac, n_starts, F, G, period, xr)
+
+
+@dataclass
+class Crisis:
+    """Boundary crisis E located by :func:`locate_crisis`."""
+
+    lam: float
+    F: float
+    G: float
+    bracket: tuple[float, float]
+    ncycles: int
+
+
+def locate_crisis(
+    sys: System,
+    line: Line,
+    lam_start: float,
+    y_start: np.ndarray,
+    *,
+    lam_max: float = 1.0,
+    dlam: float = 5e-4,
+    ncycles: int = 1000,
+    tol: float = 1e-6,
+    progress: Callable[[float], None] | None = None,
+) -> Crisis | None:
+    """Locate the crisis E at which the bounded attractor is lost under increasing forcing.
+
+    From ``y_start`` (an orbit at ``lam_start``, e.g. the resonant orbit at the flip C),
+    ``|lam|`` is increased in steps of ``dlam``, running ``ncycles`` forcing periods at
+    each value and carrying the state over (a slow quasi-static sweep), until the
+    trajectory escapes.  The last bounded value and the escaping one bracket E, which is
+    then bisected to ``tol``, each trial starting from the attractor at the current lower
+    bound.  A trajectory still bounded after ``ncycles`` counts as on the attractor:
+    transient chaos just past E lives longer than ``ncycles`` there, so the convergence in
+    ``ncycles`` should be checked.
+
+    Returns
+    -------
+    Crisis or None
+        ``None`` if nothing escapes up to ``lam_max``.
+    """
+    sgn = 1.0 if lam_max >= lam_start else -1.0
+    lam_lo = lam_start
+    y = np.asarray(y_start, float)
+    hi = None
+    lam = lam_start
+    while sgn * (lam - lam_max) < 0:
+        lam = lam + sgn * dlam
+        F, G = line.at(lam)
+        s = run_cycles(sys, y, F, G, ncycles)
+        if not np.all(np.isfinite(s[-1])):
+            hi = lam
+            break
+        y = s[-1]
+        lam_lo = lam
+        if progress is not None:
+            progress(lam)
+    if hi is None:
+        return None
+    lo = lam_lo
+    y_lo = y
+    while abs(hi - lo) > tol:
+        mid = 0.5 * (lo + hi)
+        F, G = line.at(mid)
+        s = run_cycles(sys, y_lo, F, G, ncycles)
+        if np.all(np.isfinite(s[-1])):
+            lo, y_lo = mid, s[-1]
+        else:
+            hi = mid
+    lam_e = 0.5 * (lo + hi)
+    F, G = line.at(lam_e)
+    return Crisis(lam_e, F, G, (min(lo, hi), max(lo, hi)), ncycles)
+
+
+# --------------------------------------------------------------------------------------
+# everything along one ray
+# --------------------------------------------------------------------------------------
+
+
+def _first_jump(lam: np.ndarray, samples: np.ndarray, threshold: float) -> float | None:
+    """First parameter at which the stroboscopic point moves more than ``threshold``
+    in one period (a jump, as opposed to quasi-static tracking)."""
+    d = np.linalg.norm(np.diff(samples, axis=0), axis=1)
+    bad = np.nonzero(~(d < threshold))[0]
+    return float(lam[bad[0]]) if bad.size else None
+
+
+def analyse_ray(
+    sys: System,
+    alpha: float,
+    *,
+    lam_max: float = 0.5,
+    cascade_levels: int = 4,
+    crisis_cycles: int = 1000,
+    crisis_step: float = 5e-4,
+    crisis_tol: float = 1e-6,
+    ramp_rate: float | None = 1e-5,
+    jump_starts: int = 24,
+    jump_cycles: int = 1500,
+    hmax: float = 0.01,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """Folds, flips, period doubling, crisis and jumps along the ray ``G = alpha F``.
+
+    Parameters
+    ----------
+    sys
+        Equation (45) at its beta, omega, psi and RK4 step.
+    alpha
+        Slope of the ray (``F >= 0`` half; the other half is its image under
+        ``(F, G) -> (-F, -G)``, a shift of half a period).
+    lam_max
+        Largest F followed.
+    cascade_levels
+        Number of period-doubling flips to locate (C, C2, C4, ...); 0 or 1 for C only.
+    crisis_cycles, crisis_step, crisis_tol
+        Periods run at each F, the sweep step and the bisection tolerance for E
+        (:func:`locate_crisis`); ``crisis_cycles = 0`` skips the crisis.
+    ramp_rate
+        Increase of F per forcing period of the quasi-static sweeps from rest and down
+        from C (``None`` skips them).
+    jump_starts, jump_cycles
+        Cloud size and length of :func:`jump_outcome`.
+
+    Returns
+    -------
+    dict
+        ``folds`` and ``flips`` (lists of dicts with F, G, x, xdot, multipliers, label and,
+        for folds, ``jump``), ``A``/``B``/``C``/``E`` (F values or None),
+        ``period_doubling`` (flip F values and Feigenbaum ratios), ``crisis_F``,
+        ``crisis_G``, ``ramp`` and the ``branch`` arrays.
+    """
+    say = progress or (lambda s: None)
+    line = Line.ray(alpha)
+    say("continuation")
+    ms = main_sequence(sys, line, lam_max, hmax=hmax)
+    out: dict = {"alpha": alpha}
+    folds = []
+    for s in ms.folds:
+        d = s.as_dict()
+        say(f"jump from fold {s.label or '?'}")
+        d["jump"] = jump_outcome(sys, line, s, n_starts=jump_starts, ncycles=jump_cycles).as_dict()
+        d["sense"] = "upper" if s.sense > 0 else "lower"
+        folds.append(d)
+    out["folds"] = folds
+    out["flips"] = [s.as_dict() for s in ms.flips]
+    for name in "ABC":
+        s = getattr(ms, name)
+        out[name] = None if s is None else s.F
+    # period doubling
+    pd = {"F": [], "G": [], "ratios": []}
+    if ms.C is not None and cascade_levels > 1:
+        say("period-doubling cascade")
+        flips = period_doubling_cascade(sys, line, ms.C, levels=cascade_levels)
+        pd["F"] = [f.F for f in flips]
+        pd["G"] = [f.G for f in flips]
+        pd["period"] = [f.m for f in flips]
+        pd["ratios"] = feigenbaum_ratios([f.lam for f in flips])
+    elif ms.C is not None:
+        pd["F"], pd["G"], pd["period"] = [ms.C.F], [ms.C.G], [1]
+    out["period_doubling"] = pd
+    # crisis
+    out["E"] = out["crisis_F"] = out["crisis_G"] = None
+    if ms.C is not None and crisis_cycles > 0:
+        say("crisis")
+        cr = locate_crisis(
+            sys,
+            line,
+            ms.C.lam,
+            np.array([ms.C.x, ms.C.xdot]),
+            lam_max=lam_max,
+            dlam=crisis_step,
+            ncycles=crisis_cycles,
+            tol=crisis_tol,
+        )
+        if cr is not None:
+            out["E"] = out["crisis_F"] = cr.F
+            out["crisis_G"] = cr.G
+            out["crisis_bracket_F"] = list(cr.bracket)
+    # quasi-static sweeps
+    if ramp_rate:
+        say("ramps")
+        lam_up, s_up, esc_up = ramp(sys, line, 0.0, lam_max, ramp_rate)
+        r = {
+            "rate_dF_per_cycle": ramp_rate,
+            "up_escape_F": esc_up,
+            "up_first_jump_F": _first_jump(lam_up, s_up, 0.02),
+        }
+        if ms.C is not None:
+            lam_dn, s_dn, esc_dn = ramp(
+                sys, line, ms.C.lam * (1 - 1e-3), 0.0, ramp_rate, np.array([ms.C.x, ms.C.xdot])
+            )
+            r["down_escape_F"] = esc_dn
+            r["down_first_jump_F"] = _first_jump(lam_dn, s_dn, 0.02)
+        else:
+            lam_dn = s_dn = None
+        out["ramp"] = r
+        out["_ramp_arrays"] = (lam_up, s_up, lam_dn, s_dn)
+    br = ms.branch
+    F, G = br.FG()
+    out["branch"] = {
+        "F": F,
+        "G": G,
+        "x": br.z[:, 0],
+        "xdot": br.z[:, 1],
+        "stable": br.stable,
+        "stop_reason": br.stop_reason,
+    }
+    return out

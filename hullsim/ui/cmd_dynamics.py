@@ -1,0 +1,463 @@
+"""Commands ``bifurcation``, ``bifurcation-diagram``, ``melnikov`` and ``mathieu`` (paper §3.1,
+§3.3, Figs 3, 4, 7).
+
+numba, scipy and matplotlib are imported inside the command functions only, so
+``hullsim --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+from hullsim.errors import HullsimError
+from hullsim.ui.common import add_output_args, emit, parse_range, provenance
+
+
+def _add_equation_args(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("canonical equation (36)/(46)/(45)")
+    g.add_argument(
+        "--eq",
+        choices=["36", "46", "45"],
+        default="36",
+        help="36: cos/sin (psi 0), 46: sin/sin (psi 270), 45: general phase --psi",
+    )
+    g.add_argument("--psi", type=float, metavar="DEG", help="parametric phase for --eq 45, deg")
+    g.add_argument("--beta", type=float, default=0.1, help="damping coefficient (default 0.1)")
+    g.add_argument("--omega", type=float, default=0.85, help="frequency ratio (default 0.85)")
+
+
+def _equation(args: argparse.Namespace) -> tuple[float, float, float]:
+    """(beta, omega, psi) from the options, validated."""
+    from hullsim.models.canonical import psi_for
+
+    if not (math.isfinite(args.beta) and args.beta >= 0):
+        raise HullsimError(f"--beta must be a finite number >= 0, got {args.beta}")
+    if not (math.isfinite(args.omega) and args.omega > 0):
+        raise HullsimError(f"--omega must be a finite number > 0, got {args.omega}")
+    if args.psi is not None and not math.isfinite(args.psi):
+        raise HullsimError(f"--psi must be finite, got {args.psi}")
+    return args.beta, args.omega, psi_for(args.eq, args.psi)
+
+
+def _steps(n: int) -> int:
+    if n < 20:
+        raise HullsimError(f"--steps must be at least 20 RK4 steps a period, got {n}")
+    return n
+
+
+def _positive(name: str, value: float) -> float:
+    if not (math.isfinite(value) and value > 0):
+        raise HullsimError(f"{name} must be a finite number > 0, got {value}")
+    return value
+
+
+def _ray(text: str) -> float:
+    try:
+        a = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"ALPHA must be a number (or inf), got {text!r}") from None
+    if math.isnan(a):
+        raise argparse.ArgumentTypeError("ALPHA must not be nan")
+    return a
+
+
+def register(sub) -> None:
+    """Add the ``bifurcation``, ``bifurcation-diagram``, ``melnikov`` and ``mathieu`` commands."""
+    p = sub.add_parser(
+        "bifurcation",
+        help="folds, flips, period doubling and crisis along a ray (Fig. 3 inset)",
+        description="Periodic orbits of the canonical equation by shooting, continued along the "
+        "control ray G = ALPHA F: saddle-node folds A, B, flips C (with the "
+        "period-doubling cascade), the boundary crisis E, and where each jump ends.",
+    )
+    p.add_argument(
+        "hull",
+        nargs="?",
+        metavar="HULL",
+        help="a hull (needs --wave-period; not available yet, see README)",
+    )
+    p.add_argument("--wave-period", type=float, metavar="T", help="wave period for a HULL, s")
+    p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
+    _add_equation_args(p)
+    g = p.add_argument_group("numerics")
+    g.add_argument("--F-max", type=float, default=0.5, help="largest F followed (default 0.5)")
+    g.add_argument("--steps", type=int, default=200, help="RK4 steps per period (default 200)")
+    g.add_argument(
+        "--cascade",
+        type=int,
+        default=4,
+        help="period-doubling flips to locate, C included (default 4)",
+    )
+    g.add_argument(
+        "--crisis-cycles",
+        type=int,
+        default=1000,
+        help="periods an attractor must survive at each F (default 1000; 0: skip E)",
+    )
+    g.add_argument(
+        "--ramp-rate",
+        type=float,
+        default=1e-5,
+        help="increase of F per period in the quasi-static sweeps (default 1e-5)",
+    )
+    add_output_args(p)
+    p.set_defaults(func=cmd_bifurcation)
+
+    p = sub.add_parser(
+        "bifurcation-diagram",
+        help="(F, G) bifurcation diagram (Figs 3, 7)",
+        description="Loci of the folds A, B, the flip C and the crisis E in the (F, G) plane, "
+        "from the analysis of a fan of rays, with the Mathieu (transcritical) "
+        "points on the G axis and the Melnikov threshold.",
+    )
+    _add_equation_args(p)
+    g = p.add_argument_group("numerics")
+    g.add_argument(
+        "--rays",
+        type=int,
+        default=48,
+        help="rays over half a turn (the other half by (F,G)->(-F,-G); default 48)",
+    )
+    g.add_argument(
+        "--F-max",
+        type=float,
+        default=0.4,
+        help="largest |F| (and |G|/|alpha|) followed on a ray (default 0.4)",
+    )
+    g.add_argument("--steps", type=int, default=200, help="RK4 steps per period (default 200)")
+    g.add_argument(
+        "--crisis-cycles",
+        type=int,
+        default=500,
+        help="periods an attractor must survive at each F (default 500)",
+    )
+    add_output_args(p)
+    p.set_defaults(func=cmd_bifurcation_diagram)
+
+    p = sub.add_parser(
+        "melnikov",
+        help="Melnikov threshold F_M of the hilltop homoclinic tangency",
+        description="Melnikov threshold for the homoclinic tangency of the hilltop saddle "
+        "along the ray G = ALPHA F, by quadrature along the homoclinic orbit of "
+        "x'' + x - x^2 = 0; ALPHA = inf gives the threshold |G| on the G axis.",
+    )
+    p.add_argument(
+        "--ray",
+        type=_ray,
+        default=0.0,
+        metavar="ALPHA",
+        help="control ray G = ALPHA F (default 0: direct forcing only)",
+    )
+    _add_equation_args(p)
+    add_output_args(p)
+    p.set_defaults(func=cmd_melnikov)
+
+    p = sub.add_parser(
+        "mathieu",
+        help="parametric stability of x = 0: G_critical and the Ince-Strutt chart",
+        description="Floquet stability of the tilted equilibrium x = 0 under parametric "
+        "excitation (F = 0): the critical |G| at the given beta and omega and, "
+        "with --png, the Ince-Strutt chart.  Independent of psi and of the sign "
+        "of G.",
+    )
+    _add_equation_args(p)
+    p.add_argument(
+        "--G-max", type=float, default=5.0, help="largest |G| searched for G_critical (default 5)"
+    )
+    p.add_argument("--steps", type=int, default=400, help="RK4 steps per period (default 400)")
+    p.add_argument(
+        "--chart-omega",
+        default="0.2:2.6:0.01",
+        metavar="START:STOP:STEP",
+        help="frequencies of the chart (default 0.2:2.6:0.01)",
+    )
+    p.add_argument(
+        "--chart-G",
+        default="0:2.5:0.01",
+        metavar="START:STOP:STEP",
+        help="parametric magnitudes of the chart (default 0:2.5:0.01)",
+    )
+    add_output_args(p)
+    p.set_defaults(func=cmd_mathieu)
+
+
+# --------------------------------------------------------------------------------------
+
+
+def _eq_block(args: argparse.Namespace, beta: float, omega: float, psi: float) -> dict:
+    return {"equation": args.eq, "psi_deg": math.degrees(psi), "beta": beta, "omega": omega}
+
+
+def cmd_melnikov(args: argparse.Namespace) -> int:
+    """``hullsim melnikov``: the Melnikov threshold along a ray."""
+    from hullsim.dynamics.melnikov import (
+        closed_form_integrals,
+        melnikov_curve,
+        melnikov_integrals,
+        melnikov_threshold,
+    )
+
+    beta, omega, psi = _equation(args)
+    I = melnikov_integrals(omega)
+    alpha = args.ray
+    thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
+    on_g_axis = math.isinf(alpha)
+    F_M = 0.0 if on_g_axis else thr
+    G_M = thr if on_g_axis else alpha * thr
+    cf = closed_form_integrals(omega)
+    result = {
+        **_eq_block(args, beta, omega, psi),
+        "ray_alpha": None if on_g_axis else alpha,
+        "F_M": F_M,
+        "G_M": G_M,
+        "F_M_direct_only_closed_form": beta * math.sinh(math.pi * omega) / (5 * math.pi * omega**2),
+        "integrals": {
+            "damping": I.damping,
+            "direct_sin": I.direct_sin,
+            "param_sin": I.param_sin,
+            "closed_form": {
+                "damping": cf.damping,
+                "direct_sin": cf.direct_sin,
+                "param_sin": cf.param_sin,
+            },
+        },
+        "provenance": provenance(args),
+    }
+    if args.png:
+        from viz.dynamics_plots import plot_melnikov
+
+        curve = melnikov_curve(beta, omega, psi, integrals=I)
+        plot_melnikov(
+            args.png,
+            curve,
+            (F_M, G_M),
+            title=f"Melnikov threshold, eq. ({args.eq}), beta={beta:g}, omega={omega:g}",
+        )
+    where = "G_M" if on_g_axis else "F_M"
+    emit(
+        result,
+        args,
+        f"{where} = {thr:.8g}  (eq. {args.eq}, psi = {math.degrees(psi):g} deg, "
+        f"ray alpha = {alpha:g}, beta = {beta:g}, omega = {omega:g})",
+    )
+    return 0
+
+
+def cmd_mathieu(args: argparse.Namespace) -> int:
+    """``hullsim mathieu``: critical |G| of x = 0 and the Ince-Strutt chart."""
+    from hullsim.dynamics.mathieu import critical_G, ince_strutt_chart
+
+    beta, omega, psi = _equation(args)
+    _positive("--G-max", args.G_max)
+    nsteps = _steps(args.steps)
+    crit = critical_G(beta, omega, G_max=args.G_max, nsteps=nsteps)
+    result = {
+        **_eq_block(args, beta, omega, psi),
+        "G_critical": None if crit is None else crit.G_critical,
+        "multiplier_crossing": None if crit is None else crit.multiplier,
+        "mode": None
+        if crit is None
+        else ("harmonic (transcritical)" if crit.multiplier > 0 else "subharmonic (period 2T)"),
+        "multipliers": None
+        if crit is None
+        else [[float(m.real), float(m.imag)] for m in crit.multipliers],
+        "note": "independent of psi and of the sign of G",
+        "provenance": provenance(args),
+    }
+    if args.png:
+        import numpy as np
+
+        from viz.dynamics_plots import plot_ince_strutt
+
+        omegas = np.array(parse_range(args.chart_omega, "--chart-omega"))
+        Gs = np.array(parse_range(args.chart_G, "--chart-G"))
+        if len(omegas) < 2 or len(Gs) < 2 or omegas[0] <= 0:
+            raise HullsimError(
+                "--chart-omega and --chart-G need ranges START:STOP:STEP with omega > 0"
+            )
+        chart = ince_strutt_chart(omegas, Gs, beta, nsteps=min(nsteps, 200))
+        plot_ince_strutt(
+            args.png,
+            omegas,
+            Gs,
+            chart,
+            None if crit is None else (omega, crit.G_critical),
+            title=f"Ince-Strutt chart of x = 0, beta = {beta:g}",
+        )
+    if crit is None:
+        text = f"x = 0 stays stable up to |G| = {args.G_max:g} (beta = {beta:g}, omega = {omega:g})"
+    else:
+        text = (
+            f"G_critical = {crit.G_critical:.8g}: a Floquet multiplier of x = 0 crosses "
+            f"{crit.multiplier:+d} ({result['mode']}; beta = {beta:g}, omega = {omega:g})"
+        )
+    emit(result, args, text)
+    return 0
+
+
+def _progress(desc: str):
+    """A tqdm bar on stderr (silent when stderr is not a terminal)."""
+    from tqdm import tqdm
+
+    return tqdm(desc=desc, file=sys.stderr, disable=not sys.stderr.isatty(), leave=False)
+
+
+def cmd_bifurcation(args: argparse.Namespace) -> int:
+    """``hullsim bifurcation``: folds, flips, cascade, crisis and jumps along a ray."""
+    if args.hull is not None or args.wave_period is not None:
+        return _bifurcation_hull(args)
+    if args.ray is None:
+        raise HullsimError(
+            "give --ray ALPHA (the control ray G = ALPHA F), or HULL --wave-period T"
+        )
+    if math.isinf(args.ray):
+        raise HullsimError("--ray must be finite for bifurcation (the G axis is `hullsim mathieu`)")
+    beta, omega, psi = _equation(args)
+    nsteps = _steps(args.steps)
+    _positive("--F-max", args.F_max)
+    _positive("--ramp-rate", args.ramp_rate)
+    if args.cascade < 0 or args.crisis_cycles < 0:
+        raise HullsimError("--cascade and --crisis-cycles must be >= 0")
+    from hullsim.dynamics.melnikov import melnikov_threshold
+    from hullsim.dynamics.orbits import System, analyse_ray
+
+    system = System(beta, omega, psi, nsteps)
+    bar = _progress("bifurcation")
+
+    def say(stage: str) -> None:
+        bar.set_postfix_str(stage)
+        bar.update(1)
+
+    try:
+        res = analyse_ray(
+            system,
+            args.ray,
+            lam_max=args.F_max,
+            cascade_levels=args.cascade,
+            crisis_cycles=args.crisis_cycles,
+            ramp_rate=args.ramp_rate,
+            progress=say,
+        )
+    finally:
+        bar.close()
+    arrays = res.pop("_ramp_arrays", None)
+    branch = res.pop("branch")
+    res["branch_stop_reason"] = branch["stop_reason"]
+    res["melnikov_F"] = melnikov_threshold(beta, omega, psi, args.ray)
+    result = {
+        **_eq_block(args, beta, omega, psi),
+        "ray_alpha": args.ray,
+        **res,
+        "numerics": {
+            "rk4_steps_per_period": nsteps,
+            "newton_tol": 1e-12,
+            "crisis_cycles": args.crisis_cycles,
+        },
+        "provenance": provenance(args),
+    }
+    if args.png:
+        from viz.dynamics_plots import plot_branch
+
+        plot_branch(
+            args.png,
+            branch,
+            res,
+            arrays,
+            title=f"eq. ({args.eq}), G = {args.ray:g} F, beta = {beta:g}, omega = {omega:g}",
+        )
+    emit(result, args, _bifurcation_text(result))
+    return 0
+
+
+def _bifurcation_text(r: dict) -> str:
+    def f(v):
+        return "-" if v is None else f"{v:.6f}"
+
+    lines = [
+        f"eq. ({r['equation']}) along G = {r['ray_alpha']:g} F, beta = {r['beta']:g}, "
+        f"omega = {r['omega']:g}"
+    ]
+    for d in r["folds"]:
+        j = d["jump"]
+        lines.append(
+            f"  fold {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}  "
+            f"jump ends: {j['ends']} (escaped {j['fraction_escaped']:.0%} of "
+            f"{j['n_starts']})"
+        )
+    for d in r["flips"]:
+        lines.append(f"  flip {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}")
+    pd = r["period_doubling"]
+    if len(pd["F"]) > 1:
+        lines.append("  period doubling F: " + ", ".join(f"{v:.7f}" for v in pd["F"]))
+        lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]))
+    lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
+    lines.append(f"  Melnikov F_M = {r['melnikov_F']:.6f}")
+    if "ramp" in r:
+        rp = r["ramp"]
+        lines.append(
+            f"  sweep up from rest at dF = {rp['rate_dF_per_cycle']:g}/period: first "
+            f"jump at F = {f(rp['up_first_jump_F'])}, escape at F = "
+            f"{f(rp['up_escape_F'])}"
+        )
+    return "\n".join(lines)
+
+
+def _bifurcation_hull(args: argparse.Namespace) -> int:
+    import importlib
+
+    if args.hull is None or args.wave_period is None:
+        raise HullsimError("a hull needs both HULL and --wave-period T")
+    try:
+        importlib.import_module("hullsim.models.mapping")
+    except ModuleNotFoundError:
+        raise HullsimError(
+            "the hull form needs the hull -> canonical mapping "
+            "(hullsim.models.mapping), which is not available yet"
+        ) from None
+    raise HullsimError("the hull form is not wired to hullsim.models.mapping yet")
+
+
+def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
+    """``hullsim bifurcation-diagram``: the (F, G) diagram of Fig. 3 / Fig. 7."""
+    beta, omega, psi = _equation(args)
+    nsteps = _steps(args.steps)
+    _positive("--F-max", args.F_max)
+    if args.rays < 2:
+        raise HullsimError(f"--rays must be at least 2, got {args.rays}")
+    if args.crisis_cycles < 0:
+        raise HullsimError("--crisis-cycles must be >= 0")
+    from tqdm import tqdm
+
+    from hullsim.dynamics.fg_diagram import fg_diagram
+    from hullsim.dynamics.orbits import System
+
+    system = System(beta, omega, psi, nsteps)
+    bar = tqdm(total=args.rays, desc="rays", file=sys.stderr, disable=not sys.stderr.isatty())
+    try:
+        diag = fg_diagram(
+            system,
+            n_rays=args.rays,
+            r_max=args.F_max,
+            crisis_cycles=args.crisis_cycles,
+            progress=lambda: bar.update(1),
+        )
+    finally:
+        bar.close()
+    result = {**_eq_block(args, beta, omega, psi), **diag, "provenance": provenance(args)}
+    if args.png:
+        from viz.dynamics_plots import plot_fg_diagram
+
+        plot_fg_diagram(
+            args.png, diag, title=f"eq. ({args.eq}), beta = {beta:g}, omega = {omega:g}"
+        )
+    n = {k: sum(1 for r in diag["rays"] if r.get(k) is not None) for k in "ABCE"}
+    emit(
+        result,
+        args,
+        f"(F, G) diagram of eq. ({args.eq}): {args.rays} rays, located "
+        f"A on {n['A']}, B on {n['B']}, C on {n['C']}, E on {n['E']}; "
+        f"Mathieu point G = +-{diag['mathieu_G']}",
+    )
+    return 0
