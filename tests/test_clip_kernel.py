@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import shapely
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, MultiPolygon, Polygon
 
@@ -111,3 +111,69 @@ def test_waterplane_moments_of_a_box():
     out = _kernel(poly, 0.0, 3.0, 0.0, 1.0, 2.0)
     np.testing.assert_allclose(out[3:], [10.0, 0.0, 1000 / 12], rtol=1e-14, atol=1e-12)
     assert shapely.area(poly) == 100.0
+
+
+@settings(max_examples=150, deadline=None)
+@given(poly=polygons, ang=st.floats(-math.pi, math.pi), h=st.floats(-6, 6))
+def test_kernel_equals_shapely_on_convex_polygons(poly, ang, h):
+    hull = poly.convex_hull
+    ny, nz = math.sin(ang), math.cos(ang)
+    ref = _reference(hull, 0.0, 0.0, ny, nz, h)
+    out = _kernel(hull, 0.0, 0.0, ny, nz, h)
+    np.testing.assert_allclose(out[:4], ref, rtol=1e-9, atol=1e-9 * hull.area * 10)
+
+
+half_sections = st.integers(2, 10).flatmap(
+    lambda n: st.tuples(
+        st.lists(st.floats(0.3, 4.0), min_size=n, max_size=n),
+        st.lists(st.floats(0.05, 1.0), min_size=n, max_size=n),
+    )
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    half=half_sections,
+    theta=st.floats(0.01, 3.1),
+    kg_frac=st.floats(0.2, 0.8),
+    t_frac=st.floats(0.2, 0.8),
+)
+def test_symmetric_sections_give_odd_gz(half, theta, kg_frac, t_frac):
+    """A random section mirrored about the centreline: G_z(-theta) = -G_z(theta)."""
+    from test_hydrostatics import make_hull
+
+    widths, dz = half
+    z = np.concatenate([[0.0], np.cumsum(dz)])
+    y = np.concatenate([[0.0], widths])
+    port = np.column_stack([y, z])
+    ring = np.vstack([port, [[0.0, z[-1]]], (port * [-1, 1])[:0:-1]])
+    poly = Polygon(ring)
+    assume(poly.is_valid and poly.area > 1e-3)
+    hull = make_hull([poly], draught=t_frac * z[-1], kg=kg_frac * z[-1])
+    from hullsim.hydrostatics import gz_curve
+
+    g = gz_curve(hull, [theta, -theta]).gz
+    assert abs(g[0] + g[1]) <= 1e-9 * max(1.0, abs(g[0]))
+
+
+@settings(max_examples=40, deadline=None)
+@given(theta=st.floats(-3.1, 3.1), ge=st.floats(0.5, 20.0))
+def test_balance_is_independent_of_ge_and_moment_scales(theta, ge):
+    """Eq. (10) has no g, so v_s(theta) holds at any g_e; the moment is proportional to g_e."""
+    from scipy.optimize import brentq
+
+    import hullsim
+    from hullsim.hydrostatics import pose, static_balance
+
+    hull = hullsim.load_hull("vee")
+    v = brentq(
+        lambda v: pose(hull, theta, v, ge).buoyancy - hull.mass * ge,
+        -hull.vmax,
+        hull.vmax,
+        xtol=1e-12,
+    )
+    vs = static_balance(hull, theta)
+    assert abs(v - vs) < 1e-9
+    m1 = pose(hull, theta, vs, ge).moment
+    m0 = pose(hull, theta, vs, 1.0).moment
+    assert abs(m1 - ge * m0) <= 1e-12 * max(1.0, abs(ge * m0))
