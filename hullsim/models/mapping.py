@@ -1,0 +1,377 @@
+"""From a hull and a wave to the canonical parameters beta, omega, F, G, theta_v (§2.6, §2.7).
+
+The biased restoring moment about the tilted equilibrium theta_e is fitted by the
+quadratic of eq. (32),
+
+    s m g [G_z(theta_e + s X) - l_w(theta_e + s X)]  ~  c X (1 - X / theta_v),
+
+with X the roll from the equilibrium towards the heeled side (s = +1 when the hull
+heels starboard-down, to positive roll; -1 to port), c = m g G_z'(theta_e) the exact
+linear stiffness and theta_v the exact distance to the angle of vanishing stability;
+the fit error is the largest misfit over [0, theta_v] as a fraction of the largest
+moment.  Then (33)-(35) with (34a)/(35a) and the signs of (34)-(35):
+
+    omega_n^2 = c / (I + a44),   omega = omega_f / omega_n,   beta = b44 / ((I + a44) omega_n)
+    F = s sin(mu) (I / (I + a44)) A_h omega^2 / (g theta_v),    G = -A_v / g
+
+The sign s sin(mu) makes F and G of the same sign when the wave travels towards the
+heeled side (§2.8: wind and wave in the same direction), opposite otherwise: a beam
+sea towards port (mu = 90°) travels towards a hull heeled to port (s = -1) and gives
+F = -|F|, G = -|G|, exactly (34)-(35).  The paper's (34a)/(35a) drop the minus signs.
+Time is scaled by t = omega_n tau with the crest at the hull at t = 0.
+
+An unbiased hull maps to the symmetric form x'' + beta x' + x(1 - x^2)[1 + G cos wt] =
+F sin wt with c theta (1 - theta^2/theta_v^2) fitted the same way (s = +1).
+
+Not representable exactly (reported, with their size in the canonical equation's
+units): the wind moment, which does not scale with g_e and acts on the absolute
+roll, and quadratic roll damping, which becomes q theta_v |x'| x'.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from hullsim.errors import HullsimError
+
+
+@dataclass(frozen=True)
+class Restoring:
+    """The fitted restoring curve about the equilibrium (eq. 32).
+
+    Attributes
+    ----------
+    form
+        ``"biased"`` (c X (1 - X/theta_v)) or ``"symmetric"`` (c X (1 - X^2/theta_v^2)).
+    side
+        +1 if the hull heels to positive (starboard-down) roll, -1 to port; +1 unbiased.
+    theta_e
+        Equilibrium relative roll, rad.
+    theta_vanish
+        Angle of vanishing stability on the heeled side, rad (absolute roll angle).
+    theta_v
+        |theta_vanish - theta_e|, rad: the canonical theta_v (nan, like theta_vanish,
+        when the hull is stable to 180°).
+    c
+        Linear stiffness m g G_z'(theta_e), N m/rad.
+    fit_error
+        Max |moment - fit| / max |moment| over [0, theta_v].
+    wind_moment
+        m g l_w(theta_e), N m.
+    """
+
+    form: str
+    side: float
+    theta_e: float
+    theta_vanish: float
+    theta_v: float
+    c: float
+    fit_error: float
+    wind_moment: float
+    theta_vanish_other: float = math.nan
+
+
+def _moment_fn(hull, gz_table):
+    m, g = hull.mass, hull.g
+    lw, nw = hull.wind.lever, hull.wind.exponent
+
+    def f(th):
+        th = np.asarray(th, float)
+        return m * g * (gz_table(th) - lw * np.cos(th) ** nw)
+
+    return f
+
+
+def _first_root(f, start, direction, rising, limit=math.pi, step=math.radians(0.25)):
+    """First zero of f moving from ``start`` in ``direction``; rising/falling along it."""
+    from scipy.optimize import brentq
+
+    n = int((limit - abs(start)) / step) + 1
+    grid = start + direction * step * np.arange(n + 1)
+    grid = grid[np.abs(grid) <= limit + 1e-12]
+    vals = direction * f(grid)  # moment in the direction of travel
+    for i in range(len(grid) - 1):
+        a, b = vals[i], vals[i + 1]
+        ok = (a < 0 <= b) if rising else (a > 0 >= b)
+        if ok:
+            return brentq(lambda t: float(direction * f(t)), grid[i], grid[i + 1], xtol=1e-13)
+    return math.nan
+
+
+def restoring_fit(hull, gz_table=None) -> Restoring:
+    """Equilibrium, stiffness, vanishing angle and quadratic fit of the biased GZ (eq. 32).
+
+    Parameters
+    ----------
+    hull
+        The hull (TCG and wind lever included).
+    gz_table
+        A :class:`hullsim.models.reduced.Table` of G_z; built if not given.
+
+    Returns
+    -------
+    Restoring
+    """
+    from hullsim.models.reduced import gz_tables
+
+    if gz_table is None:
+        gz_table = gz_tables(hull)[0]
+    f = _moment_fn(hull, gz_table)
+    scale = hull.mass * hull.g * max(abs(float(gz_table(math.radians(30)))), 1e-6 * hull.beam)
+    m0 = float(f(0.0))
+    if abs(m0) <= 1e-10 * scale:
+        side, th_e, form = 1.0, 0.0, "symmetric"
+    else:
+        side = 1.0 if m0 < 0 else -1.0  # a heeling moment (negative righting) to +roll
+        form = "biased"
+        # read along the heel side, the righting moment rises through zero at theta_e
+        th_e = _first_root(f, 0.0, side, rising=True)
+        if not math.isfinite(th_e):
+            raise HullsimError(
+                "no tilted equilibrium: the bias capsizes the hull in calm water", hull.source
+            )
+    # vanishing angle: the moment, read along the heel side, falls through zero
+    th_vn = _first_root(f, th_e + side * 1e-6, side, rising=False)
+    other = _first_root(f, th_e - side * 1e-6, -side, rising=False)
+    theta_v = abs(th_vn - th_e)  # nan when the hull is stable to 180°
+    c = hull.mass * hull.g * gz_table.derivative(th_e)
+    if hull.wind.lever != 0.0:
+        n = hull.wind.exponent
+        c += hull.mass * hull.g * hull.wind.lever * n * math.cos(th_e) ** (n - 1) * math.sin(th_e)
+    err = math.nan
+    if math.isfinite(theta_v):
+        X = np.linspace(0.0, theta_v, 401)
+        mom = side * f(th_e + side * X)
+        fit = c * X * (1 - X / theta_v) if form == "biased" else c * X * (1 - (X / theta_v) ** 2)
+        err = float(np.max(np.abs(mom - fit)) / np.max(np.abs(mom)))
+    wm = hull.mass * hull.g * float(hull.wind(th_e))
+    return Restoring(
+        form=form,
+        side=side,
+        theta_e=float(th_e),
+        theta_vanish=float(th_vn),
+        theta_v=float(theta_v),
+        c=float(c),
+        fit_error=err,
+        wind_moment=wm,
+        theta_vanish_other=float(other),
+    )
+
+
+@dataclass(frozen=True)
+class Linear:
+    """Linear natural frequencies and damping coefficients (with added mass).
+
+    Attributes
+    ----------
+    omega_roll
+        sqrt(c / (I + a44)) about the equilibrium, rad/s (the canonical omega_n).
+    omega_heave
+        sqrt(rho g A_wp / (m + a33)) at the equilibrium, rad/s.
+    b22, b33, b44
+        2 zeta (m + a22) omega_heave, 2 zeta (m + a33) omega_heave, 2 zeta (I + a44) omega_roll.
+    a22, a33, a44
+        Added masses (kg) and inertia (kg m^2).
+    waterplane_area
+        A_wp at the equilibrium, m^2.
+    """
+
+    omega_roll: float
+    omega_heave: float
+    b22: float
+    b33: float
+    b44: float
+    a22: float
+    a33: float
+    a44: float
+    waterplane_area: float
+
+    @property
+    def roll_period(self) -> float:
+        """2 pi / omega_roll, s."""
+        return 2 * math.pi / self.omega_roll
+
+    @property
+    def heave_period(self) -> float:
+        """2 pi / omega_heave, s."""
+        return 2 * math.pi / self.omega_heave
+
+
+def linear_coefficients(hull, restoring: Restoring | None = None, gz_table=None) -> Linear:
+    """Natural frequencies and b22, b33, b44 from the hull's fractions of critical damping."""
+    from hullsim.hydrostatics import pose, static_balance
+
+    if restoring is None:
+        restoring = restoring_fit(hull, gz_table)
+    hy = hull.hydro
+    m, inertia = hull.mass, hull.inertia
+    a22, a33, a44 = hy.added_mass_sway * m, hy.added_mass_heave * m, hy.added_inertia_roll * inertia
+    c = restoring.c
+    if not c > 0:
+        raise HullsimError(
+            "the equilibrium is unstable (G_z' <= 0): no roll natural frequency", hull.source
+        )
+    w44 = math.sqrt(c / (inertia + a44))
+    th = restoring.theta_e
+    awp = pose(hull, th, static_balance(hull, th)).waterplane_area
+    w33 = math.sqrt(hull.rho * hull.g * awp / (m + a33))
+    return Linear(
+        omega_roll=w44,
+        omega_heave=w33,
+        b22=2 * hy.sway_damping_ratio * (m + a22) * w33,
+        b33=2 * hy.heave_damping_ratio * (m + a33) * w33,
+        b44=2 * hy.roll_damping_ratio * (inertia + a44) * w44,
+        a22=a22,
+        a33=a33,
+        a44=a44,
+        waterplane_area=awp,
+    )
+
+
+@dataclass(frozen=True)
+class Canonical:
+    """Parameters of the canonical equation (36) (or its symmetric form) for a hull and wave.
+
+    Attributes
+    ----------
+    form
+        ``"biased"`` (eq. 36, x(1 - x)) or ``"symmetric"`` (x(1 - x^2)).
+    beta, omega, F, G, psi
+        Damping, frequency ratio, direct and parametric forcing, phase of (45) (0 here).
+    theta_v, theta_e, side
+        Canonical theta_v (rad), the equilibrium (rad) and the heel side (+1 starboard).
+    omega_n
+        Roll natural frequency sqrt(c/(I + a44)), rad/s: the time scale t = omega_n tau.
+    A_h, A_v
+        Horizontal (transverse component) and vertical particle-acceleration amplitudes.
+    fit_error
+        Of the quadratic fit (32).
+    not_represented
+        What the canonical equation leaves out, each with its size.
+    """
+
+    form: str
+    beta: float
+    omega: float
+    F: float
+    G: float
+    psi: float
+    theta_v: float
+    theta_e: float
+    side: float
+    omega_n: float
+    A_h: float
+    A_v: float
+    fit_error: float
+    envelope: str = "none"
+    not_represented: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        """The JSON ``canonical_parameters`` block (angles also in degrees)."""
+        d = asdict(self)
+        d["theta_v_deg"] = math.degrees(self.theta_v)
+        d["theta_e_deg"] = math.degrees(self.theta_e)
+        return d
+
+    def x_of_theta(self, theta):
+        """Canonical x of a relative roll theta (rad)."""
+        return self.side * (np.asarray(theta) - self.theta_e) / self.theta_v
+
+    def theta_of_x(self, x):
+        """Relative roll (rad) of a canonical x."""
+        return self.theta_e + self.side * self.theta_v * np.asarray(x)
+
+
+def canonical_parameters(
+    hull, wave, restoring: Restoring | None = None, lin: Linear | None = None
+) -> Canonical:
+    """Map a hull and a regular wave to beta, omega, F, G, theta_v (eqs 32-35, 34a, 35a).
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    wave
+        A regular wave, pulse, container or calm :class:`hullsim.waves.Wave`.
+    restoring, lin
+        Precomputed :func:`restoring_fit` and :func:`linear_coefficients`.
+
+    Returns
+    -------
+    Canonical
+
+    Raises
+    ------
+    HullsimError
+        For an irregular sea (no single omega, F, G) or a hull with no vanishing angle.
+    """
+    if wave.kind == "irregular":
+        raise HullsimError("an irregular sea has no canonical parameters")
+    if restoring is None:
+        restoring = restoring_fit(hull)
+    if not math.isfinite(restoring.theta_v):
+        raise HullsimError(
+            "the hull has no angle of vanishing stability below 180°: the "
+            "quadratic fit (32) and the canonical form do not apply"
+        )
+    if lin is None:
+        lin = linear_coefficients(hull, restoring)
+    inertia = hull.inertia
+    ia = inertia + lin.a44
+    wn = lin.omega_roll
+    beta = lin.b44 / (ia * wn)
+    if wave.is_calm:
+        wf, ah, av, mu = wn, 0.0, 0.0, 0.5 * math.pi
+    else:
+        wf = float(wave.omega[0])
+        ah, av = wave.accel_amplitudes
+        mu = float(wave.heading[0])
+    omega = wf / wn
+    g = wave.g
+    s = restoring.side
+    F = s * math.sin(mu) * (inertia / ia) * ah * omega**2 / (g * restoring.theta_v)
+    G = -av / g
+    notes = []
+    if hull.wind.lever != 0.0:
+        th = restoring.theta_e
+        n = hull.wind.exponent
+        dl = -hull.wind.lever * n * math.cos(th) ** (n - 1) * math.sin(th)
+        size = (
+            abs(G) * abs(restoring.wind_moment)
+            + hull.mass * hull.g * abs(dl) * ah * abs(math.sin(mu)) / g
+        ) / (restoring.c * restoring.theta_v)
+        notes.append(
+            f"wind moment: not scaled by g_e and acting on the absolute roll; the "
+            f"canonical form multiplies it by (1 + G cos wt): misfit up to {size:.3g} "
+            f"(units of c theta_v)"
+        )
+    q = hull.hydro.roll_damping_quadratic
+    if q != 0.0:
+        notes.append(
+            f"quadratic roll damping q theta_v |x'|x' = {q * restoring.theta_v:.3g} "
+            f"|x'|x' is dropped"
+        )
+    if restoring.form == "symmetric":
+        notes.append(
+            "unbiased hull: symmetric form x'' + beta x' + x(1 - x^2)[1 + G cos wt] = F sin wt"
+        )
+    return Canonical(
+        form=restoring.form,
+        beta=beta,
+        omega=omega,
+        F=F,
+        G=G,
+        psi=0.0,
+        theta_v=restoring.theta_v,
+        theta_e=restoring.theta_e,
+        side=s,
+        omega_n=wn,
+        A_h=ah * abs(math.sin(mu)),
+        A_v=av,
+        fit_error=restoring.fit_error,
+        envelope="pulse" if wave.kind == "pulse" else "none",
+        not_represented=notes,
+    )

@@ -1,0 +1,482 @@
+"""The reduced (static-balance, G_z) roll equation in waves, eqs (30a)/(31a) (§2.5, §2.7).
+
+.. math::
+
+    (I + a_{44})\\theta'' + b_{44}\\theta' + q (I + a_{44})|\\theta'|\\theta'
+        + m g_e(\\tau) G_z(\\theta) - m g\\, l_w(\\theta + \\phi) = -I \\phi''
+
+theta is the roll relative to the local surface normal (eq. 28), phi the angle of the
+in-plane g_e from the vertical and g_e its magnitude, both from
+:mod:`hullsim.waves` at the hull's mean position (the same functions the coupled
+model uses).  G_z is the hull's static-balance GZ curve about the actual G, so a
+cargo (TCG) bias is inside it and scales with g_e; the wind lever l_w acts on the
+absolute roll and does not scale with g_e.  The added inertia a44 multiplies the
+relative acceleration only: (I + a44)(theta'' + phi'') = ... + a44 phi'' gives the
+-I phi'' on the right, so damping acts on the relative roll rate.
+
+The GZ curve is tabulated once on a uniform grid over [-pi, pi] and interpolated by a
+not-a-knot cubic spline (exact for cubics, so a quadratic restoring curve is
+reproduced to rounding) in a compiled RK4 loop.  The slave heave v_s(theta) (eq. 29)
+is tabulated the same way, for the heave the reduced model implies.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba as nb
+import numpy as np
+
+from hullsim.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
+
+#: Columns of the reduced model's output.
+R_T, R_TH, R_OM, R_PHI, R_GE, R_GZ, R_ETA, R_SWAY, R_HEAVE = range(9)
+R_NCOL = 9
+
+OK, CAPSIZED, NONFINITE = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class Table:
+    """A function tabulated on a uniform grid with cubic-spline coefficients.
+
+    ``coef[i]`` holds the polynomial in ``u = theta - (theta0 + i h)`` on cell i:
+    ``c0 + c1 u + c2 u^2 + c3 u^3``.
+    """
+
+    theta0: float
+    h: float
+    coef: np.ndarray
+
+    @classmethod
+    def from_samples(cls, thetas: np.ndarray, values: np.ndarray) -> Table:
+        """Not-a-knot cubic spline through samples on a uniform grid."""
+        from scipy.interpolate import CubicSpline
+
+        th = np.asarray(thetas, float)
+        h = float(th[1] - th[0])
+        if not np.allclose(np.diff(th), h, rtol=1e-9, atol=0):
+            raise ValueError("Table needs a uniform grid")
+        cs = CubicSpline(th, np.asarray(values, float), bc_type="not-a-knot")
+        coef = np.ascontiguousarray(cs.c[::-1].T)  # (n-1, 4): c0..c3
+        return cls(float(th[0]), h, coef)
+
+    def __call__(self, theta):
+        """Evaluate at angle(s)."""
+        th = np.atleast_1d(np.asarray(theta, float))
+        out = np.array([table_eval(self.coef, self.theta0, self.h, t) for t in th])
+        return out if np.ndim(theta) else float(out[0])
+
+    def derivative(self, theta: float) -> float:
+        """First derivative at theta."""
+        return table_deriv(self.coef, self.theta0, self.h, float(theta))
+
+
+@nb.njit(cache=True, nogil=True)
+def table_eval(coef, theta0, h, theta):
+    """Evaluate a :class:`Table` at theta (clamped to its range)."""
+    n = coef.shape[0]
+    s = (theta - theta0) / h
+    i = int(math.floor(s))
+    if i < 0:
+        i = 0
+    elif i >= n:
+        i = n - 1
+    u = theta - (theta0 + i * h)
+    return coef[i, 0] + u * (coef[i, 1] + u * (coef[i, 2] + u * coef[i, 3]))
+
+
+@nb.njit(cache=True, nogil=True)
+def table_deriv(coef, theta0, h, theta):
+    """Derivative of a :class:`Table` at theta."""
+    n = coef.shape[0]
+    i = int(math.floor((theta - theta0) / h))
+    if i < 0:
+        i = 0
+    elif i >= n:
+        i = n - 1
+    u = theta - (theta0 + i * h)
+    return coef[i, 1] + u * (2.0 * coef[i, 2] + 3.0 * u * coef[i, 3])
+
+
+def gz_tables(hull, step_deg: float = 0.25) -> tuple[Table, Table]:
+    """G_z(theta) and v_s(theta) of the hull over [-180°, 180°] (eqs 12, 29) as tables.
+
+    Uses :func:`hullsim.hydrostatics.gz_curve` (the biased curve about the actual G).
+    """
+    from hullsim.hydrostatics import gz_curve
+
+    n = int(round(360.0 / step_deg))
+    th = np.linspace(-math.pi, math.pi, n + 1)
+    c = gz_curve(hull, th)
+    return Table.from_samples(th, c.gz), Table.from_samples(th, c.vs)
+
+
+@dataclass(frozen=True)
+class ReducedParams:
+    """Coefficients of the reduced equation (30a)/(31a) with the empirical terms.
+
+    Attributes
+    ----------
+    mass, inertia, added_inertia
+        m (kg), I and a44 (kg m^2).
+    b44, quad
+        Linear roll damping (N m s) and the dimensionless quadratic coefficient q
+        (moment q (I + a44) |theta'| theta').
+    wind_lever, wind_exponent
+        l_w(theta) = lever cos^n(theta), m.
+    g
+        Gravity (for the wind moment, which is not scaled by g_e).
+    x0, y0
+        Where the wave is evaluated (midship x, the hull's mean sway position).
+    theta_lo, theta_hi
+        Capsize limits on the relative roll, rad.
+    gz, vs
+        The G_z and v_s tables.
+    """
+
+    mass: float
+    inertia: float
+    added_inertia: float
+    b44: float
+    quad: float
+    wind_lever: float
+    wind_exponent: float
+    g: float
+    x0: float
+    y0: float
+    theta_lo: float
+    theta_hi: float
+    gz: Table
+    vs: Table
+
+
+@nb.njit(cache=True, nogil=True)
+def _reduced_acc(
+    t,
+    th,
+    om,
+    m,
+    I,
+    Ia,
+    b44,
+    quad,
+    lw,
+    nw,
+    g,
+    x0,
+    y0,
+    gzc,
+    gz0,
+    gzh,
+    wv,
+    pulse,
+    lin,
+    px,
+    py,
+    kin,
+    rf,
+):
+    amp, omg, kx, ky, cth, eps, hfac = wv
+    kinematics(amp, omg, kx, ky, cth, eps, hfac, pulse, px, py, t, kin)
+    roll_field(kin, g, lin, rf)
+    phi = rf[0, PHI]
+    ge = rf[0, GE]
+    gzv = table_eval(gzc, gz0, gzh, th)
+    mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - inertia_term(I, rf[0, PHI2])
+    if lw != 0.0:
+        mom += m * g * lw * math.cos(th + phi) ** nw
+    return mom / Ia, phi, ge, gzv
+
+
+@nb.njit(cache=True, nogil=True)
+def inertia_term(I, phi2):
+    """The direct forcing I phi'' of eq. (30a), moved to the left-hand side."""
+    return I * phi2
+
+
+@nb.njit(cache=True, nogil=True)
+def reduced_rk4(
+    state,
+    t0,
+    dt,
+    nsteps,
+    out,
+    i0,
+    m,
+    I,
+    Ia,
+    b44,
+    quad,
+    lw,
+    nw,
+    g,
+    x0,
+    y0,
+    gzc,
+    gz0,
+    gzh,
+    vsc,
+    vs0,
+    vsh,
+    wv,
+    pulse,
+    lin,
+    th_lo,
+    th_hi,
+):
+    """Integrate eq. (30a) with classical RK4; writes rows i0+1 .. into ``out``.
+
+    ``state`` = [theta, theta', sway_particle] is updated in place.  Returns
+    (steps done, status) with status OK, CAPSIZED or NONFINITE.
+    """
+    px = np.array([x0])
+    py = np.array([y0])
+    kin = np.empty((1, NKIN))
+    rf = np.empty((1, 6))
+    th = state[0]
+    om = state[1]
+    sw = state[2]
+    t = t0
+    a1, _, _, _ = _reduced_acc(
+        t,
+        th,
+        om,
+        m,
+        I,
+        Ia,
+        b44,
+        quad,
+        lw,
+        nw,
+        g,
+        x0,
+        y0,
+        gzc,
+        gz0,
+        gzh,
+        wv,
+        pulse,
+        lin,
+        px,
+        py,
+        kin,
+        rf,
+    )
+    u1 = kin[0, UY]
+    for n in range(nsteps):
+        th2 = th + 0.5 * dt * om
+        om2 = om + 0.5 * dt * a1
+        a2, _, _, _ = _reduced_acc(
+            t + 0.5 * dt,
+            th2,
+            om2,
+            m,
+            I,
+            Ia,
+            b44,
+            quad,
+            lw,
+            nw,
+            g,
+            x0,
+            y0,
+            gzc,
+            gz0,
+            gzh,
+            wv,
+            pulse,
+            lin,
+            px,
+            py,
+            kin,
+            rf,
+        )
+        u2 = kin[0, UY]
+        th3 = th + 0.5 * dt * om2
+        om3 = om + 0.5 * dt * a2
+        a3, _, _, _ = _reduced_acc(
+            t + 0.5 * dt,
+            th3,
+            om3,
+            m,
+            I,
+            Ia,
+            b44,
+            quad,
+            lw,
+            nw,
+            g,
+            x0,
+            y0,
+            gzc,
+            gz0,
+            gzh,
+            wv,
+            pulse,
+            lin,
+            px,
+            py,
+            kin,
+            rf,
+        )
+        th4 = th + dt * om3
+        om4 = om + dt * a3
+        a4, _, _, _ = _reduced_acc(
+            t + dt,
+            th4,
+            om4,
+            m,
+            I,
+            Ia,
+            b44,
+            quad,
+            lw,
+            nw,
+            g,
+            x0,
+            y0,
+            gzc,
+            gz0,
+            gzh,
+            wv,
+            pulse,
+            lin,
+            px,
+            py,
+            kin,
+            rf,
+        )
+        u4 = kin[0, UY]
+        th = th + dt / 6.0 * (om + 2.0 * om2 + 2.0 * om3 + om4)
+        om = om + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        sw = sw + dt / 6.0 * (u1 + 4.0 * u2 + u4)
+        t = t0 + (n + 1) * dt
+        a1, phi, ge, gzv = _reduced_acc(
+            t,
+            th,
+            om,
+            m,
+            I,
+            Ia,
+            b44,
+            quad,
+            lw,
+            nw,
+            g,
+            x0,
+            y0,
+            gzc,
+            gz0,
+            gzh,
+            wv,
+            pulse,
+            lin,
+            px,
+            py,
+            kin,
+            rf,
+        )
+        u1 = kin[0, UY]
+        r = i0 + n + 1
+        out[r, R_T] = t
+        out[r, R_TH] = th
+        out[r, R_OM] = om
+        out[r, R_PHI] = phi
+        out[r, R_GE] = ge
+        out[r, R_GZ] = gzv
+        out[r, R_ETA] = kin[0, 0]
+        out[r, R_SWAY] = sw
+        out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, th) / math.cos(phi)
+        state[0] = th
+        state[1] = om
+        state[2] = sw
+        if not (math.isfinite(th) and math.isfinite(om)):
+            return n + 1, NONFINITE
+        if th > th_hi or th < th_lo:
+            return n + 1, CAPSIZED
+    return nsteps, OK
+
+
+def initial_row(p: ReducedParams, wave, theta0: float, t0: float = 0.0) -> np.ndarray:
+    """Output row of the starting state (relative roll theta0 at rest relative to the surface)."""
+    rf = wave.roll_field(p.x0, p.y0, t0)[0]
+    kin = wave.kinematics(p.x0, p.y0, t0)[0]
+    row = np.zeros(R_NCOL)
+    row[R_T] = t0
+    row[R_TH] = theta0
+    row[R_OM] = 0.0
+    row[R_PHI] = rf[PHI]
+    row[R_GE] = rf[GE]
+    row[R_GZ] = p.gz(theta0)
+    row[R_ETA] = kin[0]
+    row[R_SWAY] = 0.0
+    row[R_HEAVE] = kin[0] + p.vs(theta0) / math.cos(rf[PHI])
+    return row
+
+
+def integrate(
+    p: ReducedParams,
+    wave,
+    theta0: float,
+    duration: float,
+    dt: float,
+    omega0: float = 0.0,
+    chunk: int | None = None,
+    progress=None,
+):
+    """Integrate the reduced model from relative roll theta0 (rad), rate omega0 (rad/s).
+
+    Returns
+    -------
+    (out, status)
+        ``out`` (n, R_NCOL) rows t, theta, theta', phi, g_e, G_z, eta, sway of the
+        particle, height of G (earth z, m); status OK, CAPSIZED or NONFINITE.
+    """
+    nsteps = int(round(duration / dt))
+    out = np.empty((nsteps + 1, R_NCOL))
+    out[0] = initial_row(p, wave, theta0)
+    out[0, R_OM] = omega0
+    state = np.array([theta0, omega0, 0.0])
+    arrs = wave.arrays
+    wv = arrs[:7]
+    pulse = arrs[7]
+    done = 0
+    chunk = chunk or nsteps
+    status = OK
+    while done < nsteps and status == OK:
+        n = min(chunk, nsteps - done)
+        k, status = reduced_rk4(
+            state,
+            done * dt,
+            dt,
+            n,
+            out,
+            done,
+            p.mass,
+            p.inertia,
+            p.inertia + p.added_inertia,
+            p.b44,
+            p.quad,
+            p.wind_lever,
+            p.wind_exponent,
+            p.g,
+            p.x0,
+            p.y0,
+            p.gz.coef,
+            p.gz.theta0,
+            p.gz.h,
+            p.vs.coef,
+            p.vs.theta0,
+            p.vs.h,
+            wv,
+            pulse,
+            wave.linear,
+            p.theta_lo,
+            p.theta_hi,
+        )
+        done += k
+        if progress is not None:
+            progress(k)
+    return out[: done + 1], status
