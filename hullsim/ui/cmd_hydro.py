@@ -60,7 +60,7 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
 
     hull = load_hull_from_args(args)
     res = hydrostatics(hull, heel_deg=args.heel)
-    res.update(provenance(args, gyradius=hull.gyradius, rho=hull.rho))
+    res.update(provenance(args, hull))
     a = res["at_heel"]
     text = (
         f"{hull.name}: {hull.description}\n"
@@ -112,7 +112,7 @@ def cmd_gz(args: argparse.Namespace) -> int:
         ),
         "area_0_30_mrad": s.area_0_30,
         "area_0_40_mrad": s.area_0_40,
-        **provenance(args, gyradius=hull.gyradius, rho=hull.rho),
+        **provenance(args, hull),
     }
     if args.png:
         from viz.gz_plot import plot_gz

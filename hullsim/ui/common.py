@@ -92,11 +92,33 @@ def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
         p.add_argument("--png", metavar="FILE", help="write a plot to FILE")
 
 
-def provenance(args: argparse.Namespace, **extra: Any) -> dict[str, Any]:
-    """The provenance block every JSON output carries: version and inputs used."""
+def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, Any]:
+    """The provenance block every JSON output carries: version and the inputs used.
+
+    Parameters
+    ----------
+    args
+        The parsed command line (options left at None are omitted).
+    hull
+        The hull the command ran on: its resolved loading condition is added
+        (so that defaults and values derived from a draught are recorded too).
+    **extra
+        Further inputs, such as a time step chosen by the program.
+    """
     from hullsim import __version__
 
     inputs = {k: v for k, v in vars(args).items() if k not in ("func", "json") and v is not None}
+    if hull is not None:
+        inputs["loading"] = {
+            "source": hull.source,
+            "mass_kg": hull.mass,
+            "draught_m": hull.draught,
+            "kg_m": hull.kg,
+            "tcg_m": hull.tcg,
+            "gyradius_m": hull.gyradius,
+            "rho_kg_m3": hull.rho,
+            "stations": hull.sections.n_stations,
+        }
     inputs.update(extra)
     return {"hullsim_version": __version__, "inputs": inputs}
 
