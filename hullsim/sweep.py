@@ -72,12 +72,12 @@ def _read_point(path: Path, fingerprint: str) -> dict[str, Any] | None:
     return data["result"]
 
 
-def _start_client(scheduler: str | None, workers: int | None):
+def _start_client(scheduler: str | None, workers: int | None, connect_timeout: float):
     from distributed import Client, LocalCluster
 
     if scheduler:
         try:
-            return Client(scheduler, timeout="20s"), None
+            return Client(scheduler, timeout=f"{connect_timeout}s"), None
         except (OSError, TimeoutError, ValueError) as exc:
             raise HullsimError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
     if workers is None:
@@ -112,6 +112,7 @@ def run_sweep(
     workers: int | None = None,
     progress: bool = True,
     label: str = "sweep",
+    connect_timeout: float = 20.0,
 ) -> tuple[dict[str, dict[str, Any]], SweepStats]:
     """Run the points of a sweep on Dask, keeping each finished one in ``out_dir``.
 
@@ -134,6 +135,8 @@ def run_sweep(
         Show a tqdm progress bar (on stderr, only when it is a terminal).
     label
         Progress bar label.
+    connect_timeout
+        Seconds to wait for the scheduler at ``scheduler``.
 
     Returns
     -------
@@ -159,13 +162,15 @@ def run_sweep(
         if out.exists() and not out.is_dir():
             raise HullsimError(f"--out {out} exists and is not a directory")
     try:
-        return _run(points, out, description, fp, scheduler, workers, progress, label)
+        return _run(
+            points, out, description, fp, scheduler, workers, progress, label, connect_timeout
+        )
     finally:
         if tmp is not None:
             tmp.cleanup()
 
 
-def _run(points, out, description, fp, scheduler, workers, progress, label):
+def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout):
     manifest = out / "sweep.json"
     if manifest.exists():
         try:
@@ -191,7 +196,7 @@ def _run(points, out, description, fp, scheduler, workers, progress, label):
     if todo:
         from tqdm import tqdm
 
-        client, cluster = _start_client(scheduler, workers)
+        client, cluster = _start_client(scheduler, workers, connect_timeout)
         try:
             from distributed import as_completed
 

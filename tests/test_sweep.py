@@ -1,0 +1,152 @@
+"""Resumable Dask sweeps (issue 7, item 5): kill and resume, existing scheduler, refusals."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from hullsim.dynamics.integrity import integrity_diagram
+from hullsim.errors import HullsimError
+from hullsim.sweep import Point, run_sweep
+from hullsim.ui.cli import main
+
+# 25 points on G = 5F across the cliff, small grid: a few seconds of work
+SWEEP = ["integrity", "--ray", "5", "--F", "0.04:0.10:0.0025", "--grid", "81", "--cycles", "16"]
+N_POINTS = 25 + 1  # and the unforced reference
+
+
+def _point_files(d: Path) -> list[Path]:
+    return sorted(
+        p for p in d.glob("*.json") if p.name != "sweep.json" and not p.name.startswith(".")
+    )
+
+
+def _result(out: str) -> dict:
+    d = json.loads(out)
+    d.pop("provenance")
+    d.pop("sweep")
+    return d
+
+
+def test_kill_and_resume_is_identical_without_recomputing(tmp_path, capsys):
+    killed = tmp_path / "killed"
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "hullsim", *SWEEP, "--out", str(killed)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=env,
+        start_new_session=True,
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while len(_point_files(killed)) < 4 if killed.exists() else True:
+            assert proc.poll() is None, "the sweep ended before it could be interrupted"
+            assert time.monotonic() < deadline
+            time.sleep(0.01)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    done = {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in _point_files(killed)}
+    assert 4 <= len(done) < N_POINTS  # interrupted part-way
+    for p in _point_files(killed):  # every point file left behind is complete
+        assert "result" in json.loads(p.read_text())
+
+    assert main([*SWEEP, "--out", str(killed), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["sweep"]["reused"] == len(done)
+    assert out["sweep"]["computed"] == N_POINTS - len(done)
+    for p in _point_files(killed):  # finished points were not recomputed nor rewritten
+        if p.name in done:
+            assert (p.stat().st_ino, p.stat().st_mtime_ns) == done[p.name]
+    assert len(_point_files(killed)) == N_POINTS
+
+    fresh = tmp_path / "fresh"
+    assert main([*SWEEP, "--out", str(fresh), "--json"]) == 0
+    uninterrupted = capsys.readouterr().out
+    assert json.loads(uninterrupted)["sweep"]["computed"] == N_POINTS
+    resumed = out
+    resumed.pop("provenance")
+    resumed.pop("sweep")
+    assert resumed == _result(uninterrupted)
+    for p in _point_files(fresh):
+        assert json.loads(p.read_text()) == json.loads((killed / p.name).read_text())
+    # and a third run reuses everything
+    assert main([*SWEEP, "--out", str(killed), "--json"]) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["sweep"] == {"computed": 0, "reused": N_POINTS, "out": str(killed)}
+    # the sweep shows the cliff of Fig. 6 (a sweep that computed nonsense would not)
+    assert resumed["integrity"][0] > 0.85 and resumed["integrity"][-1] < 0.15
+
+
+def test_sweep_on_existing_local_cluster(tmp_path):
+    import logging
+
+    from distributed import LocalCluster
+
+    Fs = [0.05, 0.07, 0.09]
+    base, _ = integrity_diagram(-5.0, Fs, grid=61, progress=False)
+    with LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=False,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    ) as cluster:
+        res, stats = integrity_diagram(
+            -5.0,
+            Fs,
+            grid=61,
+            scheduler=cluster.scheduler_address,
+            out_dir=str(tmp_path / "s"),
+            progress=False,
+        )
+    assert len(stats.computed) == 4 and not stats.reused
+    assert res == base
+    assert res["G"] == [-5.0 * F for F in Fs]
+    assert res["F_M"] == pytest.approx(0.0616, abs=1e-4)
+
+
+def _square(x: float) -> dict:
+    return {"y": x * x}
+
+
+def test_run_sweep_refuses_a_different_sweep_in_the_same_dir(tmp_path):
+    pts = [Point(f"p{i}", _square, {"x": float(i)}) for i in range(3)]
+    res, stats = run_sweep(pts, tmp_path, {"kind": "square"}, progress=False)
+    assert res == {"p0": {"y": 0.0}, "p1": {"y": 1.0}, "p2": {"y": 4.0}}
+    assert sorted(stats.computed) == ["p0", "p1", "p2"]
+    other = [Point(f"p{i}", _square, {"x": float(i) + 1}) for i in range(3)]
+    with pytest.raises(HullsimError, match="different sweep"):
+        run_sweep(other, tmp_path, {"kind": "square"}, progress=False)
+    with pytest.raises(HullsimError, match="distinct"):
+        run_sweep([pts[0], pts[0]], None, progress=False)
+    with pytest.raises(HullsimError, match="key"):
+        run_sweep([Point("a/b", _square, {"x": 1.0})], None, progress=False)
+
+
+def test_unreachable_scheduler_is_a_user_error(tmp_path):
+    pts = [Point("p0", _square, {"x": 1.0})]
+    with pytest.raises(HullsimError, match="cannot reach the Dask scheduler"):
+        run_sweep(pts, tmp_path, scheduler="tcp://127.0.0.1:9", progress=False, connect_timeout=1.0)
+
+
+@pytest.mark.parametrize(
+    "argv,msg",
+    [
+        (["integrity", "--ray", "5", "--F", "0.1:0.05:0.01"], "STOP"),
+        (["integrity", "--ray", "nan", "--F", "0.05"], "finite"),
+        (["integrity", "--ray", "5", "--F", "0.05", "--steps", "2"], "steps"),
+    ],
+)
+def test_integrity_bad_options(argv, msg, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert msg in err and err.count("\n") == 1
