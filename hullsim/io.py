@@ -43,6 +43,9 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
         dir=target.parent,
     )
     os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; give it a normal file's mode
     tmp_path = Path(tmp)
     try:
         yield tmp_path
