@@ -74,15 +74,16 @@ def plot_branch(path, branch: dict[str, Any], res: dict[str, Any], arrays, title
     ax.plot(F, np.where(~st, x, np.nan), "k--", lw=0.8, label="unstable period 1")
     if arrays is not None:
         lam_up, s_up, lam_dn, s_dn = arrays
-        k = max(1, len(lam_up) // 4000)
+        k = max(1, len(lam_up) // 40000) | 1  # odd: keep every branch of a period-2^n orbit
         ax.plot(lam_up[::k], s_up[1::k, 0], ",", color="tab:blue", label="sweep up from rest")
         if lam_dn is not None:
-            k = max(1, len(lam_dn) // 4000)
+            k = max(1, len(lam_dn) // 40000) | 1
             ax.plot(lam_dn[::k], s_dn[1::k, 0], ",", color="tab:orange", label="sweep down from C")
     for d in res["folds"] + res["flips"]:
         ax.plot([d["F"]], [d["x"]], "ro" if d["kind"] == "fold" else "bs")
         if d.get("label"):
             ax.annotate(d["label"], (d["F"], d["x"]), textcoords="offset points", xytext=(4, 4))
+    ax.set_ylim(min(-0.6, np.nanmin(x) - 0.1), 1.2)  # the well: -0.5 < x < 1 (hilltop)
     if res.get("crisis_F") is not None:
         ax.axvline(res["crisis_F"], color="r", lw=0.8, ls=":")
         ax.annotate(

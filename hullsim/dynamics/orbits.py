@@ -773,13 +773,19 @@ def period_doubling_cascade(
     interval = None
     while len(flips) < levels:
         f = flips[-1]
-        amp = 1e-3 if interval is None else min(1e-3, 0.3 * math.sqrt(interval))
+        # the doubled orbit grows like sqrt(lam - lam_f): start it well inside the next
+        # interval, expected ~ interval / 4.67
+        amp = 1e-3
         try:
-            y, lam, t = switch_at_flip(sys, line, f, amplitude=amp)
+            for _ in range(12):
+                y, lam, t = switch_at_flip(sys, line, f, amplitude=amp)
+                if interval is None or abs(lam - f.lam) < 0.02 * interval:
+                    break
+                amp /= 3.0
         except ConvergenceError:
             break
         span = 0.05 if interval is None else 2.0 * interval
-        hmax = 2e-3 if interval is None else max(interval / 20.0, 1e-7)
+        hmax = 2e-3 if interval is None else max(0.05 * math.sqrt(interval), 1e-6)
         sgn = 1.0 if lam > f.lam else -1.0
         lo, hi = (f.lam - 1e-12, f.lam + sgn * span) if sgn > 0 else (f.lam - span, f.lam + 1e-12)
         br = continue_branch(
@@ -791,7 +797,7 @@ def period_doubling_cascade(
             tangent=t,
             lam_min=min(lo, hi),
             lam_max=max(lo, hi),
-            h0=min(hmax, abs(lam - f.lam) + 1e-9),
+            h0=min(hmax, amp),
             hmax=hmax,
             max_points=4000,
             stop=lambda b, s: s.kind == "flip",
@@ -799,7 +805,7 @@ def period_doubling_cascade(
         nxt = [s for s in br.specials if s.kind == "flip"]
         if not nxt:
             break
-        nxt[0].label = f"C{len(flips) + 1}"
+        nxt[0].label = f"C{nxt[0].m}"
         interval = abs(nxt[0].lam - f.lam)
         flips.append(nxt[0])
         if progress is not None:
@@ -890,6 +896,7 @@ class JumpOutcome:
     G: float
     attractor_period: int | None
     attractor_x_range: tuple[float, float] | None
+    final: tuple[float, float] | None = None
 
     def as_dict(self) -> dict:
         return {
@@ -900,6 +907,7 @@ class JumpOutcome:
             "G": self.G,
             "attractor_period": self.attractor_period,
             "attractor_x_range": self.attractor_x_range,
+            "final": self.final,
         }
 
 
@@ -947,17 +955,40 @@ def jump_outcome(
     frac = float(np.mean(esc))
     period = None
     xr = None
+    final = None
     if frac < 1.0:
         good = tail[~esc]
         period = attractor_period(good[0])
         xr = (float(np.nanmin(good[:, :, 0])), float(np.nanmax(good[:, :, 0])))
+        final = (float(good[0, -1, 0]), float(good[0, -1, 1]))
     if frac == 0.0:
         ends = "resonant" if fold.sense > 0 else "non_resonant"
     elif frac == 1.0:
         ends = "escape"
     else:
         ends = "indeterminate"
-    return JumpOutcome(ends, frac, n_starts, F, G, period, xr)
+    return JumpOutcome(ends, frac, n_starts, F, G, period, xr, final)
+
+
+def lower_branch(ms: MainSequence) -> Callable[[float], np.ndarray | None]:
+    """Stroboscopic point of the non-resonant orbit (the branch from rest up to fold A),
+    interpolated along the continuation; ``None`` beyond A."""
+    if ms.A is None:
+        return lambda lam: None
+    z = ms.branch.z[: ms.A.index]
+    lam_a = ms.A.lam
+    sgn = 1.0 if lam_a >= 0 else -1.0
+    lams = sgn * np.append(z[:, 2], lam_a)
+    xs = np.append(z[:, 0], ms.A.x)
+    vs = np.append(z[:, 1], ms.A.xdot)
+
+    def at(lam: float) -> np.ndarray | None:
+        u = sgn * lam
+        if u > lams[-1] or u < lams[0]:
+            return None
+        return np.array([np.interp(u, lams, xs), np.interp(u, lams, vs)])
+
+    return at
 
 
 @dataclass
@@ -981,6 +1012,8 @@ def locate_crisis(
     dlam: float = 5e-4,
     ncycles: int = 1000,
     tol: float = 1e-6,
+    other: Callable[[float], np.ndarray | None] | None = None,
+    other_tol: float = 1e-4,
     progress: Callable[[float], None] | None = None,
 ) -> Crisis | None:
     """Locate the crisis E at which the bounded attractor is lost under increasing forcing.
@@ -992,13 +1025,26 @@ def locate_crisis(
     then bisected to ``tol``, each trial starting from the attractor at the current lower
     bound.  A trajectory still bounded after ``ncycles`` counts as on the attractor:
     transient chaos just past E lives longer than ``ncycles`` there, so the convergence in
-    ``ncycles`` should be checked.
+    ``ncycles`` should be checked.  The attractor also counts as lost when the trajectory
+    settles within ``other_tol`` of ``other(lam)``, the stroboscopic point of another
+    attractor (the non-resonant orbit below fold A): a jump down within the well rather
+    than an escape.
 
     Returns
     -------
     Crisis or None
         ``None`` if nothing escapes up to ``lam_max``.
     """
+
+    def lost(lam: float, s: np.ndarray) -> bool:
+        if not np.all(np.isfinite(s[-1])):
+            return True
+        if other is not None:
+            y_o = other(lam)
+            if y_o is not None and np.linalg.norm(s[-1] - y_o) < other_tol:
+                return True
+        return False
+
     sgn = 1.0 if lam_max >= lam_start else -1.0
     lam_lo = lam_start
     y = np.asarray(y_start, float)
@@ -1008,7 +1054,7 @@ def locate_crisis(
         lam = lam + sgn * dlam
         F, G = line.at(lam)
         s = run_cycles(sys, y, F, G, ncycles)
-        if not np.all(np.isfinite(s[-1])):
+        if lost(lam, s):
             hi = lam
             break
         y = s[-1]
@@ -1023,7 +1069,7 @@ def locate_crisis(
         mid = 0.5 * (lo + hi)
         F, G = line.at(mid)
         s = run_cycles(sys, y_lo, F, G, ncycles)
-        if np.all(np.isfinite(s[-1])):
+        if not lost(mid, s):
             lo, y_lo = mid, s[-1]
         else:
             hi = mid
@@ -1132,6 +1178,7 @@ def analyse_ray(
             dlam=crisis_step,
             ncycles=crisis_cycles,
             tol=crisis_tol,
+            other=lower_branch(ms),
         )
         if cr is not None:
             out["E"] = out["crisis_F"] = cr.F

@@ -1,0 +1,240 @@
+"""Periodic orbits, folds, flips, period doubling, crisis and jumps (issue 6, paper §3.1, §3.3)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hullsim.dynamics import orbits as o
+from hullsim.models.canonical import rk4
+from hullsim.ui.cli import main
+
+BETA, OMEGA = 0.1, 0.85
+PSI_46 = 1.5 * math.pi
+FEIGENBAUM = 4.669201609
+
+
+@pytest.fixture(scope="module")
+def seq():
+    """Main sequence on the three rays of the paper at the default step (200 a period)."""
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    return {a: o.main_sequence(s, o.Line.ray(a), 0.3) for a in (0.0, 5.0, -5.0)}
+
+
+def test_variational_equations_match_finite_differences():
+    s = o.System(BETA, OMEGA, 0.7, 200)
+    y = np.array([0.2, -0.1])
+    F, G, dF, dG = 0.06, 0.3, 1.0, 5.0
+    Py, Phi, Pp = o.period_map(s, y, F, G, 1, dF, dG)
+    h = 1e-6
+    for j in range(2):
+        e = np.zeros(2)
+        e[j] = h
+        fd = (o.period_map(s, y + e, F, G)[0] - o.period_map(s, y - e, F, G)[0]) / (2 * h)
+        assert np.allclose(Phi[:, j], fd, atol=1e-8)
+    fd = (
+        o.period_map(s, y, F + h * dF, G + h * dG)[0]
+        - o.period_map(s, y, F - h * dF, G - h * dG)[0]
+    ) / (2 * h)
+    assert np.allclose(Pp, fd, atol=1e-8)
+
+
+def test_small_forcing_gives_the_linear_harmonic_response():
+    # x'' + beta x' + x = F sin wt: x = A sin(wt - phi), A = F / |1 - w^2 + i beta w|
+    F = 1e-5
+    y, Phi = o.shoot(o.System(BETA, OMEGA, 0.0, 200), np.zeros(2), F, 0.0)
+    amp = F / math.hypot(1 - OMEGA**2, BETA * OMEGA)
+    phi = math.atan2(BETA * OMEGA, 1 - OMEGA**2)
+    assert y[0] == pytest.approx(-amp * math.sin(phi), rel=1e-3)
+    assert y[1] == pytest.approx(amp * OMEGA * math.cos(phi), rel=1e-3)
+    # damped linear oscillator: multipliers exp((-beta/2 +- i sqrt(1 - beta^2/4)) T)
+    T = 2 * math.pi / OMEGA
+    assert np.allclose(np.abs(o.floquet_multipliers(Phi)), math.exp(-BETA * T / 2), rtol=1e-4)
+
+
+@pytest.mark.parametrize("alpha", [0.0, 5.0])
+def test_order_B_A_C_E_with_convergence_study(alpha):
+    """B < A < C < E on G = 0 and G = 5F, each converged to well below 1e-4 in F.
+
+    Study: RK4 steps per period 100/200/400 for the folds and flip (Newton to 1e-12,
+    bifurcations located by Brent to 1e-12 in arclength); for the crisis, periods an
+    attractor must survive 500/1000/2000 and steps 200/400, bisection to 1e-7.
+    """
+    line = o.Line.ray(alpha)
+    vals = {}
+    for n in (100, 200, 400):
+        ms = o.main_sequence(o.System(BETA, OMEGA, 0.0, n), line, 0.3)
+        vals[n] = (ms.B.F, ms.A.F, ms.C.F)
+        assert ms.B.F < ms.A.F < ms.C.F
+    for k in range(3):
+        assert abs(vals[200][k] - vals[400][k]) < 1e-6
+        # RK4: the error falls ~16-fold per halving of the step
+        assert abs(vals[100][k] - vals[400][k]) > 4 * abs(vals[200][k] - vals[400][k])
+    E = {}
+    for n, nc in ((200, 500), (200, 1000), (200, 2000), (400, 1000)):
+        s = o.System(BETA, OMEGA, 0.0, n)
+        ms = o.main_sequence(s, line, 0.3)
+        cr = o.locate_crisis(
+            s,
+            line,
+            ms.C.lam,
+            np.array([ms.C.x, ms.C.xdot]),
+            lam_max=0.3,
+            ncycles=nc,
+            tol=1e-7,
+            other=o.lower_branch(ms),
+        )
+        E[(n, nc)] = cr.F
+    spread = max(E.values()) - min(E.values())
+    assert spread < 1e-4
+    B, A, C = vals[400]
+    assert B < A < C < min(E.values())
+    # the separations are far larger than the location errors
+    assert min(A - B, C - A, min(E.values()) - C) > 50 * max(spread, 1e-6)
+
+
+def test_multipliers_at_bifurcations_and_stability_of_branches(seq):
+    for ms in seq.values():
+        for f in (ms.A, ms.B):
+            mu = np.sort(np.real(f.multipliers))
+            assert mu[1] == pytest.approx(1.0, abs=1e-8)
+            assert mu[0] == pytest.approx(math.exp(-BETA * 2 * math.pi / OMEGA), rel=1e-6)
+        assert np.min(np.real(ms.C.multipliers)) == pytest.approx(-1.0, abs=1e-8)
+        st = ms.branch.stable
+        a, b, c = ms.A.index, ms.B.index, ms.C.index
+        assert st[:a].all()  # non-resonant branch from rest up to A
+        assert not st[a:b].any()  # saddle branch from A back to B
+        assert st[b:c].all()  # resonant branch from B up to C
+        assert not st[c:].any()
+
+
+def test_folds_on_both_half_rays_are_images_under_F_G_to_minus():
+    # (F, G) -> (-F, -G) is a shift of half a period for every psi: the same A, B, C
+    for psi in (0.0, PSI_46, 1.0):
+        s = o.System(BETA, OMEGA, psi, 200)
+        line = o.Line.ray(5.0)
+        up = o.main_sequence(s, line, 0.3, direction=1.0)
+        dn = o.main_sequence(s, line, 0.3, direction=-1.0)
+        for key in "AB":
+            p, q = getattr(up, key), getattr(dn, key)
+            assert q.F == pytest.approx(-p.F, abs=1e-9)
+            assert q.G == pytest.approx(-p.G, abs=1e-9)
+            # the orbit is the same, sampled half a period later
+            T = 2 * math.pi / OMEGA
+            half = rk4(p.x, p.xdot, 0.0, T / 200, 100, BETA, OMEGA, p.F, p.G, psi)[-1]
+            assert np.allclose(half, [q.x, q.xdot], atol=1e-7)
+            assert np.allclose(
+                np.sort_complex(p.multipliers), np.sort_complex(q.multipliers), atol=1e-7
+            )
+        if up.C is not None:
+            assert dn.C.F == pytest.approx(-up.C.F, abs=1e-9)
+
+
+def test_jumps_on_G0_and_G5F_restabilise_on_resonance(seq):
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    for alpha in (0.0, 5.0):
+        ms, line = seq[alpha], o.Line.ray(alpha)
+        ja = o.jump_outcome(s, line, ms.A, radius=1e-3)
+        assert ja.ends == "resonant" and ja.fraction_escaped == 0.0
+        assert ja.attractor_period == 1
+        # it lands on the resonant branch: the orbit it settles on is stable and far from A
+        y, Phi = o.shoot(s, np.array(ja.final), ja.F, ja.G)
+        assert np.allclose(y, ja.final, atol=1e-6)
+        assert np.all(np.abs(o.floquet_multipliers(Phi)) < 1)
+        assert abs(y[0] - ms.A.x) > 0.1
+        jb = o.jump_outcome(s, line, ms.B, radius=1e-3)
+        assert jb.ends == "non_resonant" and jb.attractor_period == 1
+        # slowly increasing forcing from rest: jump to resonance near A, escape only near E
+        lam, smp, esc = o.ramp(s, line, 0.0, 0.3, 1e-5)
+        assert o._first_jump(lam, smp, 0.02) == pytest.approx(ms.A.F, abs=1e-3)
+        E = o.locate_crisis(
+            s, line, ms.C.lam, np.array([ms.C.x, ms.C.xdot]), lam_max=0.3, other=o.lower_branch(ms)
+        ).F
+        assert esc == pytest.approx(E, abs=2e-3) and esc > ms.C.F
+
+
+def test_G_minus_5F_jump_from_A_leaves_the_well(seq):
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    ms, line = seq[-5.0], o.Line.ray(-5.0)
+    # the resonant branch exists, stable from B up to its flip C, above A
+    assert ms.B.F < ms.A.F < ms.C.F
+    assert ms.branch.stable[ms.B.index : ms.C.index].all()
+    # but the jump from A does not reliably reach it: starts about the fold escape
+    for radius in (1e-4, 1e-3):
+        j = o.jump_outcome(s, line, ms.A, radius=radius, n_starts=32)
+        assert j.fraction_escaped >= 0.25 and j.ends in ("indeterminate", "escape")
+    # and slowly increasing forcing from rest (dF = 1e-5 a period) escapes at A, below C
+    _, _, esc = o.ramp(s, line, 0.0, 0.3, 1e-5)
+    assert ms.A.F < esc < ms.A.F + 1e-3 < ms.C.F
+
+
+def test_escape_suppression_for_eq46():
+    s = o.System(BETA, OMEGA, PSI_46, 200)
+    _, smp, esc = o.ramp(s, o.Line.ray(5.0), 0.0, 0.3, 1e-5)
+    assert esc is None and np.all(np.isfinite(smp)) and np.max(smp[:, 0]) < 1.0
+    _, _, esc = o.ramp(s, o.Line.ray(-5.0), 0.0, 0.3, 1e-5)
+    assert esc is not None and esc < 0.15
+
+
+@pytest.mark.parametrize("alpha", [0.0, 5.0])
+def test_feigenbaum_ratios(seq, alpha):
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    flips = o.period_doubling_cascade(s, o.Line.ray(alpha), seq[alpha].C, levels=6)
+    assert [f.m for f in flips] == [1, 2, 4, 8, 16, 32]
+    lams = [f.lam for f in flips]
+    assert np.all(np.diff(lams) > 0)
+    for f in flips:
+        assert np.min(np.real(f.multipliers)) == pytest.approx(-1.0, abs=1e-7)
+    r = o.feigenbaum_ratios(lams)
+    for d in r[-2:]:
+        assert abs(d / FEIGENBAUM - 1) < 0.10
+    assert abs(r[-1] - FEIGENBAUM) < abs(r[0] - FEIGENBAUM)
+
+
+def test_cli_bifurcation_json(tmp_path, capsys):
+    png = tmp_path / "b.png"
+    argv = [
+        "bifurcation",
+        "--ray",
+        "5",
+        "--cascade",
+        "3",
+        "--crisis-cycles",
+        "500",
+        "--json",
+        "--png",
+        str(png),
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    labels = [f["label"] for f in out["folds"]]
+    assert labels[:2] == ["A", "B"]
+    for f in out["folds"]:
+        assert {"F", "G", "x", "xdot", "multipliers", "jump"} <= set(f)
+        assert f["G"] == pytest.approx(5 * f["F"])
+    assert out["folds"][0]["jump"]["ends"] == "resonant"
+    assert out["folds"][1]["jump"]["ends"] == "non_resonant"
+    assert out["flips"][0]["label"] == "C"
+    assert out["B"] < out["A"] < out["C"] < out["crisis_F"]
+    assert len(out["period_doubling"]["F"]) == 3
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize(
+    "argv,msg",
+    [
+        (["bifurcation"], "--ray"),
+        (["bifurcation", "--ray", "inf"], "--ray"),
+        (["bifurcation", "--ray", "1", "--steps", "3"], "--steps"),
+        (["bifurcation", "--ray", "1", "--F-max", "-1"], "--F-max"),
+        (["bifurcation", "box", "--ray", "1"], "--wave-period"),
+        (["bifurcation", "--ray", "1", "--eq", "45"], "--psi"),
+    ],
+)
+def test_cli_bifurcation_errors(argv, msg, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert msg in err and len(err.strip().splitlines()) == 1
