@@ -1,4 +1,4 @@
-"""The coupled heave-sway-roll Froude-Krylov model, eqs (25)-(28) in their general form (§2.4, §2.7).
+"""The coupled heave-sway-roll Froude-Krylov model, eqs (25)-(28) in general form (§2.4, §2.7).
 
 The state is earth-fixed: sway y and heave z of G, absolute roll theta_a (positive
 starboard-down), and their rates.  At every evaluation each station s is clipped
@@ -51,10 +51,25 @@ from hullsim.waves import (
 )
 
 #: Columns of the coupled model's output.
-(C_T, C_Y, C_Z, C_TH, C_VY, C_VZ, C_OM, C_REL, C_PHI, C_GE, C_GZ, C_ETA, C_V, C_UY, C_UZ) = range(
-    15
-)
-C_NCOL = 15
+(
+    C_T,
+    C_Y,
+    C_Z,
+    C_TH,
+    C_VY,
+    C_VZ,
+    C_OM,
+    C_REL,
+    C_PHI,
+    C_GE,
+    C_GZ,
+    C_ETA,
+    C_V,
+    C_UY,
+    C_UZ,
+    C_PHI1,
+) = range(16)
+C_NCOL = 16
 
 OK, CAPSIZED, NONFINITE = 0, 1, 2
 
@@ -199,10 +214,10 @@ def _rhs(
     acc,
     diag,
 ):
-    """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[8].
+    """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[9].
 
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
-    eta (midship), v (height of G above the midship surface), u_p,y, u_p,z.
+    eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
     """
     amp, omg, kx, ky, cth, eps, hfac = wv
     gy = ph[0]
@@ -305,6 +320,7 @@ def _rhs(
     diag[5] = math.cos(phi) * (zG - kinm[0, ETA])
     diag[6] = uy
     diag[7] = uz
+    diag[8] = phi1
     return fy, fz, mom
 
 
@@ -326,14 +342,14 @@ def _work(ns):
 
 @nb.njit(cache=True, nogil=True)
 def rhs_at(t, st, verts, ring_ptr, ring_station, weight, xs, ph, wv, pulse, lin, spatial):
-    """One evaluation: returns (acc[3], diag[8], (F_y, F_z, M)) for tests and diagnostics."""
+    """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics."""
     ns = weight.shape[0]
     px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out = _work(ns)
     for s in range(ns):
         px[s] = xs[s]
     pm[0, 0] = ph[15]
     acc = np.empty(3)
-    diag = np.empty(8)
+    diag = np.empty(9)
     f = _rhs(
         t,
         st,
@@ -397,7 +413,7 @@ def coupled_rk4(
     th_lo = ph[16]
     th_hi = ph[17]
     acc = np.empty(3)
-    diag = np.empty(8)
+    diag = np.empty(9)
     k1 = np.empty(6)
     k2 = np.empty(6)
     k3 = np.empty(6)
@@ -568,7 +584,7 @@ def coupled_rk4(
         out[r, C_T] = tn
         for i in range(6):
             out[r, 1 + i] = st[i]
-        for i in range(8):
+        for i in range(9):
             out[r, C_REL + i] = diag[i]
         for i in range(6):
             state[i] = st[i]
@@ -644,7 +660,7 @@ class Coupled:
         -------
         (out, status)
             ``out`` (n, C_NCOL): t, y, z, theta_a, y', z', theta_a', relative roll, phi,
-            |g_e|, righting lever, eta, v, u_p,y, u_p,z (midship); status OK, CAPSIZED or
+            |g_e|, righting lever, eta, v, u_p,y, u_p,z, phi' (midship); status OK, CAPSIZED or
             NONFINITE.
         """
         nsteps = int(round(duration / dt))

@@ -85,9 +85,16 @@ def _moment_fn(hull, gz_table):
     return f
 
 
-def _first_root(f, start, direction, rising, limit=math.pi, step=math.radians(0.25)):
-    """First zero of f moving from ``start`` in ``direction``; rising/falling along it."""
+def _first_root(
+    f, start, direction, rising, limit=math.pi, step=0.25 * math.pi / 180, f_polish=None
+):
+    """First zero of f moving from ``start`` in ``direction``; rising/falling along it.
+
+    The bracket found on f (a table) is refined on ``f_polish`` (the exact curve) if given.
+    """
     from scipy.optimize import brentq
+
+    fp = f_polish or f
 
     n = int((limit - abs(start)) / step) + 1
     grid = start + direction * step * np.arange(n + 1)
@@ -97,7 +104,12 @@ def _first_root(f, start, direction, rising, limit=math.pi, step=math.radians(0.
         a, b = vals[i], vals[i + 1]
         ok = (a < 0 <= b) if rising else (a > 0 >= b)
         if ok:
-            return brentq(lambda t: float(direction * f(t)), grid[i], grid[i + 1], xtol=1e-13)
+            a_, b_ = grid[i], grid[i + 1]
+            if f_polish is not None:  # widen by a cell: the table's zero may sit off by a hair
+                a_, b_ = a_ - direction * step, b_ + direction * step
+                if not (direction * fp(a_) * direction * fp(b_) <= 0):
+                    a_, b_ = grid[i], grid[i + 1]
+            return brentq(lambda t: float(direction * fp(t)), a_, b_, xtol=1e-13)
     return math.nan
 
 
@@ -117,9 +129,22 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
     """
     from hullsim.models.reduced import gz_tables
 
-    if gz_table is None:
+    exact = gz_table is None
+    if exact:
         gz_table = gz_tables(hull)[0]
     f = _moment_fn(hull, gz_table)
+    if exact:
+        # scan the table, then polish the roots on the exact static balance (eq. 12)
+        from hullsim.hydrostatics import gz_curve
+
+        m, g, lw, nw = hull.mass, hull.g, hull.wind.lever, hull.wind.exponent
+
+        def f_exact(th):
+            th = np.atleast_1d(np.asarray(th, float))
+            val = m * g * (gz_curve(hull, th).gz - lw * np.cos(th) ** nw)
+            return val if val.size > 1 else float(val[0])
+    else:
+        f_exact = f
     scale = hull.mass * hull.g * max(abs(float(gz_table(math.radians(30)))), 1e-6 * hull.beam)
     m0 = float(f(0.0))
     if abs(m0) <= 1e-10 * scale:
@@ -128,17 +153,21 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
         side = 1.0 if m0 < 0 else -1.0  # a heeling moment (negative righting) to +roll
         form = "biased"
         # read along the heel side, the righting moment rises through zero at theta_e
-        th_e = _first_root(f, 0.0, side, rising=True)
+        th_e = _first_root(f, 0.0, side, rising=True, limit=0.5 * math.pi, f_polish=f_exact)
         if not math.isfinite(th_e):
             raise HullsimError(
                 "no tilted equilibrium: the bias capsizes the hull in calm water", hull.source
             )
     # vanishing angle: the moment, read along the heel side, falls through zero
-    th_vn = _first_root(f, th_e + side * 1e-6, side, rising=False)
-    other = _first_root(f, th_e - side * 1e-6, -side, rising=False)
+    th_vn = _first_root(f, th_e + side * 1e-6, side, rising=False, f_polish=f_exact)
+    other = _first_root(f, th_e - side * 1e-6, -side, rising=False, f_polish=f_exact)
     theta_v = abs(th_vn - th_e)  # nan when the hull is stable to 180°
-    c = hull.mass * hull.g * gz_table.derivative(th_e)
-    if hull.wind.lever != 0.0:
+    if exact:  # central difference on the exact curve
+        dh = 1e-5
+        c = (f_exact(th_e + dh) - f_exact(th_e - dh)) / (2 * dh)
+    else:
+        c = hull.mass * hull.g * gz_table.derivative(th_e)
+    if hull.wind.lever != 0.0 and not exact:
         n = hull.wind.exponent
         c += hull.mass * hull.g * hull.wind.lever * n * math.cos(th_e) ** (n - 1) * math.sin(th_e)
     err = math.nan

@@ -1,0 +1,247 @@
+"""``hullsim simulate``: one hull in one sea through the coupled, reduced and canonical models."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+from hullsim.errors import HullsimError
+from hullsim.ui.common import add_hull_args, load_hull_from_args, provenance
+
+
+def register(sub) -> None:
+    """Add the ``simulate`` command to the CLI's subparsers."""
+    p = sub.add_parser(
+        "simulate",
+        help="simulate heave, sway and roll in waves (coupled, reduced, canonical models)",
+        description="Simulate a hull in a sea with the coupled Froude-Krylov model (eqs 25-28), "
+        "the reduced GZ model (30a/31a) and the canonical equation (36); report roll (relative "
+        "to the wave normal, from upright), heave, sway and capsize.",
+    )
+    add_hull_args(p)
+    w = p.add_argument_group("sea")
+    w.add_argument(
+        "--wave-height",
+        type=float,
+        required=True,
+        metavar="H",
+        help="crest-to-trough height H = 2A, m (Hs for a spectrum; 0 = calm water)",
+    )
+    w.add_argument(
+        "--wave-period",
+        type=float,
+        metavar="T",
+        help="wave period, s (Tp for a spectrum); required unless --wave-height 0",
+    )
+    w.add_argument(
+        "--heading",
+        type=float,
+        default=90.0,
+        metavar="DEG",
+        help="direction of travel: 90 = beam sea towards port (+y), 270 towards "
+        "starboard; others oblique (default 90)",
+    )
+    w.add_argument("--depth", type=float, metavar="D", help="water depth, m (default deep)")
+    w.add_argument(
+        "--spectrum",
+        choices=["jonswap", "pm"],
+        help="irregular sea from a JONSWAP or Pierson-Moskowitz spectrum",
+    )
+    w.add_argument("--seed", type=int, help="random seed of the irregular sea")
+    w.add_argument(
+        "--pulse-cycles",
+        type=float,
+        metavar="N",
+        help="a pulse of N regular waves with ramped ends instead of a steady sea",
+    )
+    r = p.add_argument_group("run")
+    r.add_argument("--model", choices=["coupled", "reduced", "canonical", "all"], default="all")
+    r.add_argument(
+        "--duration", type=float, default=300.0, metavar="S", help="simulated time, s (default 300)"
+    )
+    r.add_argument("--dt", type=float, default=0.02, metavar="S", help="RK4 step, s (0.02)")
+    r.add_argument(
+        "--initial-roll",
+        type=float,
+        metavar="DEG",
+        help="initial relative roll, deg (default the calm-water equilibrium)",
+    )
+    r.add_argument(
+        "--initial-heave",
+        type=float,
+        default=0.0,
+        metavar="M",
+        help="initial rise of G above static balance, m (coupled model)",
+    )
+    r.add_argument(
+        "--capsize-angle",
+        type=float,
+        metavar="DEG",
+        help="capsize at this relative roll (default: angle of vanishing stability)",
+    )
+    r.add_argument(
+        "--linear-ge",
+        action="store_true",
+        help="use the paper's linearised g_e (eqs 22-24) instead of the exact vector",
+    )
+    p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
+    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    p.set_defaults(func=run)
+
+
+def make_wave(args: argparse.Namespace, g: float):
+    """The :class:`hullsim.waves.Wave` the options describe."""
+    from hullsim import waves
+
+    H = args.wave_height
+    if H is None or not math.isfinite(H) or H < 0:
+        raise HullsimError(f"--wave-height must be >= 0, got {H!r}")
+    if H == 0:
+        if args.spectrum or args.pulse_cycles:
+            raise HullsimError("--wave-height 0 is calm water: no --spectrum or --pulse-cycles")
+        return waves.calm(g)
+    if args.wave_period is None:
+        raise HullsimError("--wave-period is required for a sea")
+    if args.depth is not None and not (math.isfinite(args.depth) and args.depth > 0):
+        raise HullsimError(f"--depth must be positive, got {args.depth!r}")
+    if args.spectrum:
+        if args.pulse_cycles:
+            raise HullsimError("--pulse-cycles and --spectrum cannot be combined")
+        if args.seed is None:
+            raise HullsimError("--spectrum needs --seed N (the sea is reproducible from it)")
+        return waves.irregular(
+            H,
+            args.wave_period,
+            args.seed,
+            args.spectrum,
+            args.heading,
+            args.depth,
+            g=g,
+            linear=args.linear_ge,
+        )
+    if args.seed is not None:
+        raise HullsimError("--seed applies to --spectrum only")
+    if args.pulse_cycles is not None:
+        return waves.pulse(
+            H,
+            args.wave_period,
+            args.pulse_cycles,
+            args.heading,
+            args.depth,
+            g=g,
+            linear=args.linear_ge,
+        )
+    return waves.regular(H, args.wave_period, args.heading, args.depth, g=g, linear=args.linear_ge)
+
+
+def _progress(total: int, enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        unit="step",
+        unit_scale=True,
+        desc="simulate",
+        leave=False,
+        disable=not enabled,
+        file=sys.stderr,
+        mininterval=0.5,
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Execute ``hullsim simulate``."""
+    from hullsim.io import dumps, write_text
+    from hullsim.models.simulate import MODELS, simulate
+
+    hull = load_hull_from_args(args)
+    wave = make_wave(args, hull.g)
+    models = list(MODELS) if args.model == "all" else [args.model]
+    for name, val in (
+        ("--initial-roll", args.initial_roll),
+        ("--capsize-angle", args.capsize_angle),
+    ):
+        if val is not None and not math.isfinite(val):
+            raise HullsimError(f"{name} must be finite")
+    theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
+    cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
+    # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s
+    steps = int(round(args.duration / args.dt)) if args.dt and args.dt > 0 else 0
+    work = steps * (hull.sections.n_stations if "coupled" in models else 1)
+    enabled = work > 5_000_000 and sys.stderr.isatty()
+    sim = simulate(
+        hull,
+        wave,
+        models,
+        args.duration,
+        args.dt,
+        theta0,
+        args.initial_heave,
+        cap,
+        progress_factory=lambda n: _progress(n, enabled),
+    )
+    result = sim.to_json()
+    prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
+    result.update(prov)
+    result["seed"] = args.seed
+    if args.csv:
+        comment = "hullsim simulate: " + dumps(prov).replace("\n", " ")
+        write_text(args.csv, sim.csv_text(comment))
+    if args.json:
+        sys.stdout.write(dumps(result) + "\n")
+        return 0
+    lines = [
+        f"{hull.name} in {wave.kind} sea ({_wave_text(wave)}), dt {args.dt:g} s, "
+        f"{args.duration:g} s; capsize: {sim.setup.capsize_rule}"
+    ]
+    cp = sim.setup.canonical
+    if cp is not None and wave.kind != "irregular":
+        lines.append(
+            f"canonical ({cp.form}): beta {cp.beta:.4g}  omega {cp.omega:.4g}  "
+            f"F {cp.F:.4g}  G {cp.G:.4g}  theta_v {math.degrees(cp.theta_v):.3g}°  "
+            f"(quadratic fit error {cp.fit_error:.2%})"
+        )
+        for n in cp.not_represented:
+            lines.append(f"  not represented: {n}")
+    elif sim.setup.canonical_note:
+        lines.append(f"canonical: {sim.setup.canonical_note}")
+    lines.append(
+        f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} "
+        f"{'heave amp':>10s} {'sway amp':>9s}"
+    )
+    for name, r in sim.runs.items():
+        s = r.summary
+        cap_txt = f"{s['capsize_time_s']:.1f} s" if s["capsized"] else "no"
+        lines.append(
+            f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° "
+            f"{_f(s['roll_amplitude_deg'], '°'):>9s} {_f(s['heave_amplitude_m'], ' m'):>10s} "
+            f"{_f(s['sway_amplitude_m'], ' m'):>9s}"
+        )
+    first = next(iter(sim.runs.values())).summary
+    lines.append(
+        f"natural periods (linear, with added mass): roll "
+        f"{first['roll_natural_period_s']:.3f} s, heave {first['heave_natural_period_s']:.3f} s"
+    )
+    for k, why in sim.skipped.items():
+        lines.append(f"{k}: not run ({why})")
+    if args.csv:
+        lines.append(f"time series written to {args.csv}")
+    sys.stdout.write("\n".join(lines) + "\n")
+    return 0
+
+
+def _f(v, unit: str) -> str:
+    return "-" if v is None else f"{v:.3g}{unit}"
+
+
+def _wave_text(w) -> str:
+    p = w.params
+    if w.kind == "calm":
+        return "H 0"
+    if w.kind == "irregular":
+        return f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
+    return (
+        f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
+        f"{p.get('heading_deg', 90):g}°"
+    )

@@ -1,0 +1,158 @@
+"""Mapping a hull and a wave to the canonical beta, omega, F, G, theta_v (eqs 32-35, 34a-37a)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import hullsim.hydrostatics as hs
+from hullsim import waves
+from hullsim.errors import HullsimError
+from hullsim.hull import WindLever, load_hull
+from hullsim.models import mapping, reduced
+
+
+@pytest.fixture(scope="module")
+def box():
+    return load_hull("box-2to1")
+
+
+def test_unbiased_hull_symmetric_form(box):
+    r = mapping.restoring_fit(box)
+    assert r.form == "symmetric"
+    assert r.theta_e == 0.0
+    up = hs.upright(box)
+    assert r.c == pytest.approx(box.mass * box.g * up.gm, rel=1e-8)
+    summ = hs.gz_summary(box)
+    assert r.theta_vanish == pytest.approx(summ.angle_of_vanishing_stability, abs=1e-8)
+    assert r.theta_vanish_other == pytest.approx(-r.theta_vanish, abs=1e-8)
+    c = mapping.canonical_parameters(box, waves.regular(1.0, 10.0))
+    assert c.form == "symmetric"
+    assert any("symmetric" in n for n in c.not_represented)
+
+
+@pytest.mark.parametrize("tcg", [-0.2, 0.2])
+def test_biased_equilibrium_and_vanishing_angle(box, tcg):
+    h = box.with_loading(tcg=tcg)
+    r = mapping.restoring_fit(h)
+    summ = hs.gz_summary(h)
+    assert r.form == "biased"
+    assert r.side == (1.0 if tcg < 0 else -1.0)  # G to starboard heels starboard-down
+    assert r.theta_e == pytest.approx(summ.equilibrium_angle, abs=1e-8)
+    assert r.theta_vanish == pytest.approx(summ.angle_of_vanishing_stability, abs=1e-8)
+    assert r.theta_v == pytest.approx(abs(r.theta_vanish - r.theta_e), rel=1e-12)
+    # wall-sided (deck edge dry at theta_e): GZ = sin(t) (GM + BM tan^2(t) / 2) + tcg cos(t)
+    assert box.beam / 2 * math.tan(abs(r.theta_e)) < box.deck_height - box.draught
+    up = hs.upright(box)
+    t = r.theta_e
+    gm0 = up.gm
+    assert math.sin(t) * (gm0 + 0.5 * up.bm * math.tan(t) ** 2) + tcg * math.cos(t) == (
+        pytest.approx(0.0, abs=1e-9)
+    )
+
+
+def test_fit_error_zero_for_a_quadratic_curve(box):
+    """A G_z that is exactly c X (1 - X/theta_v) about theta_e is fitted exactly (eq. 32)."""
+    th = np.linspace(-math.pi, math.pi, 1441)
+    te, tv, c = 0.2, 0.7, 2.0e7
+    X = th - te
+    gz = c * X * (1 - X / tv) / (box.mass * box.g)
+    tab = reduced.Table.from_samples(th, gz)
+    r = mapping.restoring_fit(box, tab)
+    assert r.theta_e == pytest.approx(te, abs=1e-12)
+    assert r.theta_v == pytest.approx(tv, abs=1e-12)
+    assert r.c == pytest.approx(c, rel=1e-10)
+    assert r.fit_error < 1e-10
+
+
+def _both(hull, wave):
+    c = mapping.canonical_parameters(hull, wave)
+    r = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, r)
+    return c, r, lin
+
+
+def test_G_over_F_eq37_deep_water(box):
+    """G/F = ((I + a44)/I) theta_v / omega^2 in linear deep-water beam waves (37)."""
+    h = box.with_loading(tcg=-0.25)  # heels to starboard
+    wave = waves.regular(1.5, 9.0, 270.0)  # travelling towards starboard: the heeled side
+    c, r, lin = _both(h, wave)
+    ratio = (h.inertia + lin.a44) / h.inertia
+    assert c.G / c.F == pytest.approx(ratio * r.theta_v / c.omega**2, rel=1e-12)
+    # magnitudes from the paper's definitions with A_h = A_v = A omega_f^2
+    w = 2 * math.pi / 9.0
+    A = 0.75
+    assert c.G == pytest.approx(-A * w * w / h.g, rel=1e-12)  # (35): -A omega^2/g = -Ak
+    assert c.G == pytest.approx(-A * waves.wavenumber(w), rel=1e-12)
+    assert c.F == pytest.approx(
+        -(h.inertia / (h.inertia + lin.a44)) * A * w * w * c.omega**2 / (h.g * r.theta_v), rel=1e-12
+    )
+    assert c.omega == pytest.approx(w / lin.omega_roll, rel=1e-14)
+    assert c.beta == pytest.approx(2 * h.hydro.roll_damping_ratio, rel=1e-12)
+
+
+def test_G_over_F_eq37a_finite_depth(box):
+    """(37a) on finite depth: G/F = ((I + a44)/I) theta_v A_v / (A_h omega^2), A_v/A_h = tanh kd."""
+    h = box.with_loading(tcg=-0.25)
+    d = 15.0
+    wave = waves.regular(1.0, 9.0, 270.0, depth=d)
+    c, r, lin = _both(h, wave)
+    w = 2 * math.pi / 9.0
+    # k from omega^2 = g k tanh(k d), solved here independently by bisection
+    lo, hi = 1e-6, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if h.g * mid * math.tanh(mid * d) < w * w else (lo, mid)
+    k = 0.5 * (lo + hi)
+    ratio = (h.inertia + lin.a44) / h.inertia
+    assert c.A_v / c.A_h == pytest.approx(math.tanh(k * d), rel=1e-10)
+    assert c.G / c.F == pytest.approx(ratio * r.theta_v * math.tanh(k * d) / c.omega**2, rel=1e-10)
+    assert abs(c.G / c.F) < ratio * r.theta_v / c.omega**2  # horizontally elongated orbits
+
+
+@pytest.mark.parametrize("heading", [90.0, 270.0])
+@pytest.mark.parametrize("tcg", [-0.3, 0.3])
+def test_sign_rule_four_combinations(box, heading, tcg):
+    """F and G have the same sign iff the wave travels towards the heeled side (§2.8).
+
+    G to port (tcg > 0) heels the hull to port; heading 90° travels towards port.
+    """
+    h = box.with_loading(tcg=tcg)
+    c = mapping.canonical_parameters(h, waves.regular(1.0, 9.0, heading))
+    towards_heel = (tcg > 0) == (heading == 90.0)
+    assert c.G < 0
+    assert (np.sign(c.F) == np.sign(c.G)) == towards_heel
+
+
+def test_oblique_wave_sees_transverse_component(box):
+    h = box.with_loading(tcg=-0.3)
+    beam = mapping.canonical_parameters(h, waves.regular(1.0, 9.0, 270.0))
+    obl = mapping.canonical_parameters(h, waves.regular(1.0, 9.0, 270.0 - 40.0))
+    assert obl.F == pytest.approx(beam.F * math.cos(math.radians(40.0)), rel=1e-12)
+    assert obl.G == pytest.approx(beam.G, rel=1e-12)
+
+
+def test_not_representable_terms_reported(box):
+    h = box.with_loading(tcg=-0.1, wind=WindLever(lever=0.05, exponent=2.0))
+    import dataclasses
+
+    h = dataclasses.replace(h, hydro=dataclasses.replace(h.hydro, roll_damping_quadratic=0.2))
+    c = mapping.canonical_parameters(h, waves.regular(1.0, 9.0))
+    text = " ".join(c.not_represented)
+    assert "wind" in text and "quadratic" in text
+    r = mapping.restoring_fit(h)
+    assert f"{0.2 * r.theta_v:.3g}" in text
+    assert r.wind_moment == pytest.approx(h.mass * h.g * 0.05 * math.cos(r.theta_e) ** 2)
+    # the wind shifts the equilibrium where the total moment vanishes
+    gz = reduced.gz_tables(h)[0]
+    assert gz(r.theta_e) == pytest.approx(0.05 * math.cos(r.theta_e) ** 2, abs=1e-9)
+
+
+def test_irregular_and_unmappable(box):
+    with pytest.raises(HullsimError):
+        mapping.canonical_parameters(box, waves.irregular(2.0, 9.0, seed=1))
+    wig = load_hull("wigley")
+    with pytest.raises(HullsimError, match="vanishing"):
+        mapping.canonical_parameters(wig, waves.regular(1.0, 9.0))
