@@ -106,42 +106,42 @@ def coth_kd(k: float, depth: float | None) -> float:
 
 
 @nb.njit(cache=True, nogil=True)
-def _envelope(n: float, ncyc: float, ramp: float, out):
-    """Taper E(n) and its first four derivatives in the cycle count n; fills out[0:5]."""
-    for i in range(5):
-        out[i] = 0.0
+def _envelope(n: float, ncyc: float, ramp: float):
+    """Taper E(n) and its first four derivatives in the cycle count n (a 5-tuple)."""
     if n <= 0.0 or n >= ncyc:
-        return
+        return 0.0, 0.0, 0.0, 0.0, 0.0
     if n >= ramp and n <= ncyc - ramp:
-        out[0] = 1.0
-        return
-    # sin^2(pi u / 2) with u = n / ramp (rising) or (ncyc - n) / ramp (falling)
+        return 1.0, 0.0, 0.0, 0.0, 0.0
+    # E = sin^2(pi u / 2) = (1 - cos(pi u)) / 2, u = n / ramp (rising) or (ncyc - n) / ramp
     if n < ramp:
         u = n / ramp
         sgn = 1.0
     else:
         u = (ncyc - n) / ramp
         sgn = -1.0
-    w = math.pi / ramp  # E = (1 - cos(w' u ramp))/2 with w' = pi/ramp: d/dn of cos(pi u)
+    w = math.pi / ramp
     c = math.cos(math.pi * u)
     s = math.sin(math.pi * u)
-    out[0] = 0.5 * (1.0 - c)
-    out[1] = sgn * 0.5 * w * s
-    out[2] = 0.5 * w * w * c
-    out[3] = -sgn * 0.5 * w**3 * s
-    out[4] = -0.5 * w**4 * c
+    return (
+        0.5 * (1.0 - c),
+        sgn * 0.5 * w * s,
+        0.5 * w * w * c,
+        -sgn * 0.5 * w**3 * s,
+        -0.5 * w**4 * c,
+    )
 
 
-@nb.njit(cache=True, nogil=True)
-def kinematics(amp, omega, kx, ky, cth, eps, hfac, pulse, x, y, t, out):
+@nb.njit(cache=True, nogil=True, inline="always")
+def kinematics(comp, pulse, x, y, t, out):
     """Surface kinematics at points (x[i], y[i]) and time t; fills out (Np, NKIN).
 
     Parameters
     ----------
-    amp, omega, kx, ky, cth, eps, hfac
-        Per component: elevation amplitude a, frequency, wavenumber components
+    comp
+        (Nc, 7) per component: elevation amplitude a, frequency, wavenumber components
         (k cos mu, k sin mu), coth(k d), phase, and the factor of the horizontal
-        motion (sin mu coth(k d) normally, 0 for the container oscillation).
+        motion (sin mu coth(k d) normally, 0 for the container oscillation).  One
+        array rather than seven keeps the call cheap in compiled loops.
     pulse
         (ncycles, ramp_cycles); ncycles <= 0 for no taper.
     x, y
@@ -153,64 +153,59 @@ def kinematics(amp, omega, kx, ky, cth, eps, hfac, pulse, x, y, t, out):
         derivatives at a fixed point).
     """
     npt = x.shape[0]
-    nc = amp.shape[0]
-    env = np.empty(5)
-    d = np.empty(5)
+    nc = comp.shape[0]
     ncyc = pulse[0]
     ramp = pulse[1]
     for i in range(npt):
         for c in range(NKIN):
             out[i, c] = 0.0
         for j in range(nc):
-            a = amp[j]
+            a = comp[j, 0]
             if a == 0.0:
                 continue
-            w = omega[j]
-            chi = kx[j] * x[i] + ky[j] * y[i] - w * t + eps[j]
+            w = comp[j, 1]
+            kyj = comp[j, 3]
+            epsj = comp[j, 5]
+            chi = comp[j, 2] * x[i] + kyj * y[i] - w * t + epsj
             cc = math.cos(chi)
             ss = math.sin(chi)
             # derivatives of P(chi) = E(chi) cos(chi) wrt chi, orders 0..4
-            d[0] = cc
-            d[1] = -ss
-            d[2] = -cc
-            d[3] = ss
-            d[4] = cc
+            d0 = cc
+            d1 = -ss
+            d2 = -cc
+            d3 = ss
+            d4 = cc
             if ncyc > 0.0:
                 # E depends on the cycle count n = -(chi - eps) / 2 pi
-                _envelope(-(chi - eps[j]) / (2.0 * math.pi), ncyc, ramp, env)
+                en0, en1, en2, en3, en4 = _envelope(-(chi - epsj) / (2.0 * math.pi), ncyc, ramp)
                 f = -1.0 / (2.0 * math.pi)  # dn/dchi
-                e0 = env[0]
-                e1 = env[1] * f
-                e2 = env[2] * f * f
-                e3 = env[3] * f**3
-                e4 = env[4] * f**4
-                p0 = e0 * cc
-                p1 = e1 * cc - e0 * ss
-                p2 = e2 * cc - 2.0 * e1 * ss - e0 * cc
-                p3 = e3 * cc - 3.0 * e2 * ss - 3.0 * e1 * cc + e0 * ss
-                p4 = e4 * cc - 4.0 * e3 * ss - 6.0 * e2 * cc + 4.0 * e1 * ss + e0 * cc
-                d[0] = p0
-                d[1] = p1
-                d[2] = p2
-                d[3] = p3
-                d[4] = p4
-            hf = hfac[j]
+                e0 = en0
+                e1 = en1 * f
+                e2 = en2 * f * f
+                e3 = en3 * f**3
+                e4 = en4 * f**4
+                d0 = e0 * cc
+                d1 = e1 * cc - e0 * ss
+                d2 = e2 * cc - 2.0 * e1 * ss - e0 * cc
+                d3 = e3 * cc - 3.0 * e2 * ss - 3.0 * e1 * cc + e0 * ss
+                d4 = e4 * cc - 4.0 * e3 * ss - 6.0 * e2 * cc + 4.0 * e1 * ss + e0 * cc
+            hf = comp[j, 6]
             w2 = w * w
-            out[i, ETA] += a * d[0]
-            out[i, SLOPE_Y] += a * ky[j] * d[1]
+            out[i, ETA] += a * d0
+            out[i, SLOPE_Y] += a * kyj * d1
             # vertical: time derivatives of eta (d/dt = -omega d/dchi)
-            out[i, UZ] += -a * w * d[1]
-            out[i, AZ] += a * w2 * d[2]
-            out[i, AZ1] += -a * w2 * w * d[3]
-            out[i, AZ2] += a * w2 * w2 * d[4]
+            out[i, UZ] += -a * w * d1
+            out[i, AZ] += a * w2 * d2
+            out[i, AZ1] += -a * w2 * w * d3
+            out[i, AZ2] += a * w2 * w2 * d4
             # horizontal (y component): u_y = omega hfac eta_j
-            out[i, UY] += a * w * hf * d[0]
-            out[i, AY] += -a * w2 * hf * d[1]
-            out[i, AY1] += a * w2 * w * hf * d[2]
-            out[i, AY2] += -a * w2 * w2 * hf * d[3]
+            out[i, UY] += a * w * hf * d0
+            out[i, AY] += -a * w2 * hf * d1
+            out[i, AY1] += a * w2 * w * hf * d2
+            out[i, AY2] += -a * w2 * w2 * hf * d3
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def roll_field(kin, g, linear, out):
     """Surface-normal angle phi, its time derivatives and g_e from kinematics rows.
 
@@ -301,18 +296,27 @@ class Wave:
 
     # --- kernel arrays
     @property
-    def arrays(self) -> tuple:
-        """Argument tuple ``(amp, omega, kx, ky, cth, eps, hfac, pulse)`` of :func:`kinematics`."""
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Arguments ``(comp, pulse)`` of :func:`kinematics`: (Nc, 7) components, taper."""
         cth = np.array([coth_kd(k, self.depth) if k > 0 else 0.0 for k in self.k], dtype=float)
         hfac = np.sin(self.heading) * cth if self.horizontal else np.zeros_like(cth)
+        comp = (
+            np.column_stack(
+                [
+                    np.asarray(self.amp, float),
+                    np.asarray(self.omega, float),
+                    self.k * np.cos(self.heading),
+                    self.k * np.sin(self.heading),
+                    cth,
+                    np.asarray(self.eps, float),
+                    hfac,
+                ]
+            )
+            if len(self.amp)
+            else np.zeros((0, 7))
+        )
         return (
-            np.ascontiguousarray(self.amp, dtype=float),
-            np.ascontiguousarray(self.omega, dtype=float),
-            np.ascontiguousarray(self.k * np.cos(self.heading), dtype=float),
-            np.ascontiguousarray(self.k * np.sin(self.heading), dtype=float),
-            cth,
-            np.ascontiguousarray(self.eps, dtype=float),
-            np.ascontiguousarray(hfac, dtype=float),
+            np.ascontiguousarray(comp, dtype=float),
             np.array([self.pulse_cycles, self.ramp_cycles], dtype=float),
         )
 

@@ -219,7 +219,6 @@ def _rhs(
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
     eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
     """
-    amp, omg, kx, ky, cth, eps, hfac = wv
     gy = ph[0]
     gzc = ph[1]
     m = ph[2]
@@ -244,7 +243,7 @@ def _rhs(
     ns = weight.shape[0]
     # the wave at midship, where G is now
     pm[0, 1] = yG
-    kinematics(amp, omg, kx, ky, cth, eps, hfac, pulse, pm[:, 0], pm[:, 1], t, kinm)
+    kinematics(wv, pulse, pm[:, 0], pm[:, 1], t, kinm)
     roll_field(kinm, g, lin, rfm)
     wsum = 0.0
     uy = 0.0
@@ -254,7 +253,7 @@ def _rhs(
     if spatial:
         for s in range(ns):
             py[s] = yG
-        kinematics(amp, omg, kx, ky, cth, eps, hfac, pulse, px, py, t, kin)
+        kinematics(wv, pulse, px, py, t, kin)
         roll_field(kin, g, lin, rf)
         for s in range(ns):
             phs = rf[s, PHI]
@@ -613,9 +612,7 @@ class Coupled:
     def __init__(self, params: CoupledParams, wave) -> None:
         self.p = params
         self.wave = wave
-        arrs = wave.arrays
-        self._wv = arrs[:7]
-        self._pulse = arrs[7]
+        self._wv, self._pulse = wave.arrays
         self._spatial = wave.varies_along_x
         self._ph = params.phys
 

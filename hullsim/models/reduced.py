@@ -73,7 +73,7 @@ class Table:
         return table_deriv(self.coef, self.theta0, self.h, float(theta))
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def table_eval(coef, theta0, h, theta):
     """Evaluate a :class:`Table` at theta (clamped to its range)."""
     n = coef.shape[0]
@@ -152,7 +152,7 @@ class ReducedParams:
     vs: Table
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def _reduced_acc(
     t,
     th,
@@ -178,8 +178,7 @@ def _reduced_acc(
     kin,
     rf,
 ):
-    amp, omg, kx, ky, cth, eps, hfac = wv
-    kinematics(amp, omg, kx, ky, cth, eps, hfac, pulse, px, py, t, kin)
+    kinematics(wv, pulse, px, py, t, kin)
     roll_field(kin, g, lin, rf)
     phi = rf[0, PHI]
     ge = rf[0, GE]
@@ -190,7 +189,7 @@ def _reduced_acc(
     return mom / Ia, phi, ge, gzv
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def inertia_term(I, phi2):
     """The direct forcing I phi'' of eq. (30a), moved to the left-hand side."""
     return I * phi2
@@ -439,9 +438,7 @@ def integrate(
     out[0] = initial_row(p, wave, theta0)
     out[0, R_OM] = omega0
     state = np.array([theta0, omega0, 0.0])
-    arrs = wave.arrays
-    wv = arrs[:7]
-    pulse = arrs[7]
+    wv, pulse = wave.arrays
     done = 0
     chunk = chunk or nsteps
     status = OK
