@@ -233,24 +233,29 @@ class Basin:
 
 
 @nb.njit(cache=True, inline="always")
-def _restoring(x, coef, cx0, ch):
-    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table."""
-    m = coef.shape[1]
+def _restoring(x, coef, cx0, ch, cih):
+    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table.
+
+    ``coef`` is (m, 4), row j the cubic of interval j (lowest power first), ``ch``
+    the interval width and ``cih`` its reciprocal.
+    """
+    m = coef.shape[0]
     if m == 0:
         return x * (1.0 - x)
-    j = int(math.floor((x - cx0) / ch))
-    if j < 0:
-        j = 0
-    elif j > m - 1:
+    s = (x - cx0) * cih
+    if s < 0.0:
+        s = 0.0
+    j = int(s)
+    if j > m - 1:
         j = m - 1
-    d = x - (cx0 + j * ch)
-    return ((coef[0, j] * d + coef[1, j]) * d + coef[2, j]) * d + coef[3, j]
+    d = (s - j) * ch
+    return coef[j, 0] + d * (coef[j, 1] + d * (coef[j, 2] + d * coef[j, 3]))
 
 
 @nb.njit(cache=True, inline="always")
-def _acc(x, v, s, c, F, G, beta, beta2, coef, cx0, ch):
+def _acc(x, v, s, c, F, G, beta, beta2, coef, cx0, ch, cih):
     """x'' of the model with the forcing values s = sin(wt), c = cos(wt + psi) given."""
-    return F * s - beta * v - beta2 * v * abs(v) - _restoring(x, coef, cx0, ch) * (1.0 + G * c)
+    return F * s - beta * v - beta2 * v * abs(v) - _restoring(x, coef, cx0, ch, cih) * (1.0 + G * c)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -269,6 +274,7 @@ def _basin_kernel(
     coef,
     cx0,
     ch,
+    cih,
     x_hi,
     x_lo,
     nrec,
@@ -306,16 +312,16 @@ def _basin_kernel(
                     kn = 0
                 s2 = sin_tab[2 * kn]
                 c2 = cos_tab[2 * kn]
-                a1 = _acc(x, v, s0, c0, F, G, beta, beta2, coef, cx0, ch)
+                a1 = _acc(x, v, s0, c0, F, G, beta, beta2, coef, cx0, ch, cih)
                 xa = x + 0.5 * dt * v
                 va = v + 0.5 * dt * a1
-                a2 = _acc(xa, va, s1, c1, F, G, beta, beta2, coef, cx0, ch)
+                a2 = _acc(xa, va, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
                 xb = x + 0.5 * dt * va
                 vb = v + 0.5 * dt * a2
-                a3 = _acc(xb, vb, s1, c1, F, G, beta, beta2, coef, cx0, ch)
+                a3 = _acc(xb, vb, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
                 xc = x + dt * vb
                 vc = v + dt * a3
-                a4 = _acc(xc, vc, s2, c2, F, G, beta, beta2, coef, cx0, ch)
+                a4 = _acc(xc, vc, s2, c2, F, G, beta, beta2, coef, cx0, ch, cih)
                 x = x + dt / 6.0 * (v + 2.0 * va + 2.0 * vb + vc)
                 v = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
                 k = kn
@@ -436,9 +442,11 @@ def integrate_starts(
     n = xf.size
     sin_tab, cos_tab, dt = forcing_tables(model, steps_per_cycle, phase_deg)
     if model.restoring is None:
-        coef, cx0, ch = np.zeros((4, 0)), 0.0, 1.0
+        coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
     else:
-        coef, cx0, ch = model.restoring.coef, model.restoring.x0, model.restoring.h
+        r = model.restoring
+        # the kernel's layout: (m, 4), lowest power first; reciprocal width
+        coef, cx0, ch = np.ascontiguousarray(r.coef[::-1].T), r.x0, r.h
     esc = np.empty(n, dtype=np.int64)
     xe = np.empty(n)
     ve = np.empty(n)
@@ -458,6 +466,7 @@ def integrate_starts(
         coef,
         cx0,
         ch,
+        1.0 / ch,
         model.x_escape,
         model.x_escape_lo,
         int(record),

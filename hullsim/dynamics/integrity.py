@@ -107,7 +107,8 @@ def integrity_factor(basin: Basin, mask: np.ndarray | None = None) -> float:
     if not mask.any():
         return 0.0
     _, _, pm = _padded_cells(basin, mask)
-    d = distance_transform_edt(pm, sampling=(basin.vs[1] - basin.vs[0], basin.xs[1] - basin.xs[0]))
+    cell = (abs(basin.vs[1] - basin.vs[0]), abs(basin.xs[1] - basin.xs[0]))
+    d = distance_transform_edt(pm, sampling=cell)
     return float(d.max())
 
 

@@ -10,7 +10,15 @@ import argparse
 import math
 
 from hullsim.errors import HullsimError
-from hullsim.ui.common import add_output_args, emit, parse_range, provenance
+from hullsim.ui.common import (
+    add_hull_args,
+    add_output_args,
+    emit,
+    hull_overrides,
+    load_hull_from_args,
+    parse_range,
+    provenance,
+)
 
 
 def _window(text: str) -> tuple[float, float, float, float]:
@@ -92,12 +100,18 @@ def register(sub) -> None:
     p = sub.add_parser(
         "basin",
         help="safe basin of non-capsizing starts (Fig. 5)",
-        description="Safe basin of the canonical equation (36)/(46)/(45): the "
-        "starts (x(0), x'(0)) that do not escape within N cycles.",
+        description="Safe basin of the canonical equation (36)/(46)/(45), or with HULL of "
+        "the hull's reduced roll model in a regular beam wave: the starts that do not "
+        "capsize within N cycles.",
     )
-    p.add_argument("--F", type=float, default=0.0, help="direct forcing F (eq. 34)")
-    p.add_argument("--G", type=float, default=0.0, help="parametric forcing G (eq. 35)")
+    add_hull_args(p)
+    for a in p._actions:  # HULL is optional here: without it, the canonical equation
+        if a.dest == "hull":
+            a.nargs, a.required, a.default = "?", False, None
+    p.add_argument("--F", type=float, help="direct forcing F (eq. 34), default 0")
+    p.add_argument("--G", type=float, help="parametric forcing G (eq. 35), default 0")
     _add_equation_args(p)
+    _add_wave_args(p)
     _add_basin_args(p)
     add_output_args(p)
     p.set_defaults(func=cmd_basin)
@@ -127,6 +141,65 @@ def register(sub) -> None:
     add_output_args(p)
     p.set_defaults(func=cmd_integrity)
 
+    p = sub.add_parser(
+        "capsize-diagram",
+        help="transient capsize diagram and index of capsizability of a hull",
+        description="Critical wave height (integrity through 0.5 under a pulse of regular "
+        "waves) against wave period, and the index of capsizability (lowest critical H/lambda).",
+    )
+    add_hull_args(p)
+    p.add_argument(
+        "--periods",
+        metavar="START:STOP:STEP",
+        help="wave periods, s (default: roll period / 1.3 ... / 0.7)",
+    )
+    p.add_argument(
+        "--heights",
+        metavar="START:STOP:STEP",
+        help="wave heights, m (default: 24 steps up to steepness 1/10 at the roll period)",
+    )
+    p.add_argument(
+        "--pulse-cycles",
+        type=int,
+        default=8,
+        metavar="N",
+        help="regular waves in the pulse (default 8)",
+    )
+    p.add_argument(
+        "--measure",
+        choices=["GIM", "IF"],
+        default="GIM",
+        help="integrity measure for the critical level (default GIM)",
+    )
+    p.add_argument("--grid", type=int, default=101, help="starts per side (default 101)")
+    p.add_argument("--steps", type=int, help="RK4 steps per wave period (default 100)")
+    p.add_argument(
+        "--phase",
+        type=float,
+        default=0.0,
+        metavar="DEG",
+        help="wave phase at the start, deg (default 0: crest at the hull)",
+    )
+    _add_wave_args(p, single=False)
+    _add_sweep_args(p)
+    p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
+    add_output_args(p)
+    p.set_defaults(func=cmd_capsize_diagram)
+
+
+def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
+    g = p.add_argument_group("wave (with HULL)")
+    if single:
+        g.add_argument("--wave-height", type=float, metavar="H", help="wave height H, m")
+        g.add_argument("--wave-period", type=float, metavar="T", help="wave period T, s")
+    g.add_argument(
+        "--heading",
+        type=float,
+        default=90.0,
+        metavar="DEG",
+        help="wave direction of travel, deg (default 90: beam sea towards port)",
+    )
+
 
 def _add_sweep_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("sweep (Dask)")
@@ -153,16 +226,43 @@ def _psi(args) -> float:
     return psi_for(args.eq, args.psi)
 
 
-def cmd_basin(args: argparse.Namespace) -> int:
-    """``hullsim basin``: safe basin, safe fraction and normalised integrity."""
+def _attractors_json(att) -> list[dict]:
+    return [
+        {
+            "points": a.points.tolist(),
+            "period": a.period,
+            "basin_fraction": a.basin_fraction,
+            "lim": a.lim,
+        }
+        for a in att
+    ]
+
+
+def _save_npz(path: str, **arrays) -> None:
     import numpy as np
 
+    from hullsim.io import atomic_path
+
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
+
+
+def cmd_basin(args: argparse.Namespace) -> int:
+    """``hullsim basin``: safe basin, safe fraction and normalised integrity."""
+    if args.hull is not None:
+        return _cmd_hull_basin(args)
+    for opt in ("wave_height", "wave_period"):
+        if getattr(args, opt) is not None:
+            raise HullsimError(f"--{opt.replace('_', '-')} needs a HULL")
     from hullsim.dynamics.basins import canonical_model, safe_basin
     from hullsim.dynamics.integrity import find_attractors, integrity_factor, reference
 
     _resolve(args)
+    F = 0.0 if args.F is None else args.F
+    G = 0.0 if args.G is None else args.G
     window = args.window
-    model = canonical_model(args.F, args.G, args.beta, args.omega, _psi(args), args.escape)
+    model = canonical_model(F, G, args.beta, args.omega, _psi(args), args.escape)
     kw = {
         "grid": args.grid,
         "cycles": args.cycles,
@@ -179,33 +279,21 @@ def cmd_basin(args: argparse.Namespace) -> int:
         "integrity": b.safe_fraction / ref.gim,
         "IF": if_raw / ref.if_,
         "LIM": [a.lim / ref.lim for a in att],
-        "attractors": [
-            {
-                "points": a.points.tolist(),
-                "period": a.period,
-                "basin_fraction": a.basin_fraction,
-                "lim": a.lim,
-            }
-            for a in att
-        ],
+        "attractors": _attractors_json(att),
         "reference": {"safe_fraction": ref.gim, "IF": ref.if_, "LIM": ref.lim},
         "window": list(window),
         "provenance": provenance(args, psi_rad=model.psi),
     }
     if args.npz:
-        from hullsim.io import atomic_path
-
-        with atomic_path(args.npz) as tmp:
-            with open(tmp, "wb") as fh:
-                np.savez_compressed(
-                    fh,
-                    safe=b.safe,
-                    x0=b.xs,
-                    v0=b.vs,
-                    escape_cycle=b.escape_cycle,
-                    x_end=b.x_end,
-                    v_end=b.v_end,
-                )
+        _save_npz(
+            args.npz,
+            safe=b.safe,
+            x0=b.xs,
+            v0=b.vs,
+            escape_cycle=b.escape_cycle,
+            x_end=b.x_end,
+            v_end=b.v_end,
+        )
     if args.png:
         from viz.basin_plots import basin_portrait
 
@@ -213,12 +301,113 @@ def cmd_basin(args: argparse.Namespace) -> int:
             b.safe,
             window,
             args.png,
-            title=f"eq. ({args.eq}) F = {args.F:g}, G = {args.G:g}, phase {args.phase:g} deg",
+            title=f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg",
             attractors=[a.points for a in att],
         )
     text = (
         f"safe fraction {b.safe_fraction:.4f} of the window, integrity (GIM) "
         f"{result['integrity']:.4f}, IF {result['IF']:.4f}, {len(att)} attractor(s)"
+    )
+    emit(result, args, text)
+    return 0
+
+
+def _hull_window(roll, text_window) -> tuple[float, float, float, float]:
+    """A --window in deg and deg/s as the canonical window (x, x') of the kernel."""
+    import math
+
+    from hullsim.dynamics.basins import DEFAULT_WINDOW
+
+    if text_window is None:
+        return DEFAULT_WINDOW
+    t0, t1, r0, r1 = text_window
+    xa = sorted(float(v) for v in roll.x_of_theta([math.radians(t0), math.radians(t1)]))
+    va = sorted(float(v) for v in roll.v_of_rate([math.radians(r0), math.radians(r1)]))
+    return (xa[0], xa[1], va[0], va[1])
+
+
+def _cmd_hull_basin(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from hullsim.dynamics import basins as B
+    from hullsim.dynamics.capsize_diagram import hull_basin, hull_roll
+    from hullsim.dynamics.integrity import find_attractors, integrity_factor
+
+    for opt in ("F", "G", "psi", "escape"):
+        if getattr(args, opt) is not None:
+            raise HullsimError(f"--{opt} applies to the canonical equation, not to a HULL")
+    if args.eq != "36" or args.beta != 0.1 or args.omega != 0.85:
+        raise HullsimError(
+            "--eq, --beta and --omega apply to the canonical equation; a HULL "
+            "takes its own from the mapping (33)-(35)"
+        )
+    if args.wave_height is None or args.wave_period is None:
+        raise HullsimError("a HULL basin needs --wave-height H and --wave-period T")
+    roll = hull_roll(load_hull_from_args(args))
+    window = _hull_window(roll, args.window)
+    cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
+    steps = B.DEFAULT_STEPS if args.steps is None else args.steps
+    kw = dict(
+        grid=args.grid,
+        pulse_cycles=cycles,
+        steps_per_cycle=steps,
+        phase_deg=args.phase,
+        heading_deg=args.heading,
+        window=window,
+    )
+    hb = hull_basin(roll, args.wave_height, args.wave_period, **kw)
+    calm = hull_basin(roll, args.wave_height, args.wave_period, unforced=True, **kw)
+    if not calm.basin.safe.any():
+        raise HullsimError("no safe starts in calm water in this window")
+    att = find_attractors(hb.basin)
+    if_raw, if_ref = integrity_factor(hb.basin), integrity_factor(calm.basin)
+    result = {
+        "safe_fraction": hb.basin.safe_fraction,
+        "integrity": hb.basin.safe_fraction / calm.basin.safe_fraction,
+        "IF": if_raw / if_ref,
+        "attractors_deg": [
+            np.degrees(
+                np.column_stack([roll.theta_of_x(a.points[:, 0]), roll.rate_of_v(a.points[:, 1])])
+            ).tolist()
+            for a in att
+        ],
+        "window_deg": list(hb.window_deg),
+        "canonical_parameters": hb.canonical.to_json(),
+        "escape_roll_deg": sorted(
+            float(np.degrees(roll.theta_of_x(x))) for x in (roll.x_escape, roll.x_escape_lo)
+        ),
+        "reference": {"safe_fraction": calm.basin.safe_fraction, "IF": if_ref},
+        "provenance": provenance(args),
+    }
+    if args.npz:
+        _save_npz(
+            args.npz,
+            safe=hb.basin.safe,
+            theta0_deg=hb.theta_deg,
+            rate0_deg_s=hb.rate_deg_s,
+            x0=hb.basin.xs,
+            v0=hb.basin.vs,
+            escape_cycle=hb.basin.escape_cycle,
+        )
+    if args.png:
+        from viz.basin_plots import basin_portrait
+
+        pts = [np.array(p) for p in result["attractors_deg"]]
+        basin_portrait(
+            hb.basin.safe,
+            hb.window_deg,
+            args.png,
+            title=f"{roll.hull.name}: H = {args.wave_height:g} m, "
+            f"T = {args.wave_period:g} s, {cycles} waves",
+            attractors=pts,
+            xlabel="roll angle at start, deg",
+            vlabel="roll rate at start, deg/s",
+        )
+    text = (
+        f"{roll.hull.name}: safe fraction {hb.basin.safe_fraction:.4f} of the window, "
+        f"integrity (GIM) {result['integrity']:.4f}, IF {result['IF']:.4f} "
+        f"(canonical F = {hb.canonical.F:.4g}, G = {hb.canonical.G:.4g}, "
+        f"omega = {hb.canonical.omega:.4g}, beta = {hb.canonical.beta:.4g})"
     )
     emit(result, args, text)
     return 0
@@ -291,6 +480,71 @@ def cmd_integrity(args: argparse.Namespace) -> int:
     lines.append(
         f"Melnikov F_M: {res['F_M']}, steady-state escape F: {res['F_escape']}, "
         f"cliff: {res['cliff']}"
+    )
+    emit(out, args, "\n".join(lines))
+    return 0
+
+
+def cmd_capsize_diagram(args: argparse.Namespace) -> int:
+    """``hullsim capsize-diagram``: transient capsize diagram and index of capsizability."""
+    import numpy as np
+
+    from hullsim.dynamics import basins as B
+    from hullsim.dynamics.capsize_diagram import capsize_diagram
+
+    load_hull_from_args(args)  # a bad hull or loading fails here, in one line
+    res, stats = capsize_diagram(
+        args.hull,
+        hull_overrides(args),
+        periods=None if args.periods is None else parse_range(args.periods, "--periods"),
+        heights=None if args.heights is None else parse_range(args.heights, "--heights"),
+        pulse_cycles=args.pulse_cycles,
+        grid=args.grid,
+        steps_per_cycle=B.DEFAULT_STEPS if args.steps is None else args.steps,
+        phase_deg=args.phase,
+        heading_deg=args.heading,
+        measure=args.measure,
+        out_dir=args.out,
+        scheduler=args.scheduler,
+        workers=args.workers,
+    )
+    if args.npz:
+        crit = [np.nan if h is None else h for h in res["critical_height_m"]]
+        _save_npz(
+            args.npz,
+            periods_s=np.array(res["periods_s"]),
+            heights_m=np.array(res["heights_m"]),
+            integrity=np.array(res["integrity"]),
+            critical_height_m=np.array(crit),
+        )
+    if args.png:
+        from viz.basin_plots import capsize_diagram as plot
+
+        idx = res["index"]
+        plot(
+            res["periods_s"],
+            res["critical_height_m"],
+            args.png,
+            title=f"{args.hull}: transient capsize diagram, {args.pulse_cycles} waves",
+            index=None if idx is None else (idx["period_s"], idx["steepness"]),
+        )
+    out = dict(res)
+    out["sweep"] = {"computed": len(stats.computed), "reused": len(stats.reused), "out": args.out}
+    out["provenance"] = provenance(args)
+    lines = [f"{'T, s':>8} {'H_crit, m':>10} {'H/lambda':>9}"]
+    for T, h, st in zip(res["periods_s"], res["critical_height_m"], res["critical_steepness"]):
+        lines.append(
+            f"{T:8.3f} {'-' if h is None else f'{h:.3f}':>10} "
+            f"{'-' if st is None else f'{st:.4f}':>9}"
+        )
+    idx = res["index"]
+    lines.append(
+        "index of capsizability: "
+        + (
+            "none (no critical height in the heights swept)"
+            if idx is None
+            else f"H/lambda = {idx['steepness']:.4f} at T = {idx['period_s']:.3f} s"
+        )
     )
     emit(out, args, "\n".join(lines))
     return 0

@@ -1,0 +1,260 @@
+"""Hull basins of the reduced roll model, transient capsize diagrams, index of capsizability."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hullsim.dynamics.basins import integrate_starts
+from hullsim.dynamics.capsize_diagram import (
+    capsize_diagram,
+    critical_height,
+    hull_basin,
+    hull_model,
+    hull_roll,
+)
+from hullsim.errors import HullsimError
+from hullsim.ui.cli import main
+
+BOX = """name = "box-{lam}"
+description = "box section, bias to starboard, scale {lam}"
+
+[geometry]
+type = "section"
+length = {length}
+stations = 8
+polygon = [[-{b}, 0.0], [{b}, 0.0], [{b}, {d}], [-{b}, {d}], [-{b}, 0.0]]
+
+[loading]
+draught = {t}
+kg = {kg}
+tcg = {tcg}
+gyradius = {r}
+rho = 1025.0
+"""
+
+
+def _box(tmp_path, lam: float, tcg: float = -0.1) -> str:
+    text = BOX.format(
+        lam=lam,
+        length=50.0 * lam,
+        b=5.0 * lam,
+        d=7.0 * lam,
+        t=5.0 * lam,
+        kg=3.6 * lam,
+        tcg=tcg * lam,
+        r=4.0 * lam,
+    )
+    path = tmp_path / f"box-{lam:g}.toml"
+    path.write_text(text)
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def box_roll(tmp_path_factory):
+    from hullsim import load_hull
+
+    return hull_roll(load_hull(_box(tmp_path_factory.mktemp("hull"), 1.0)))
+
+
+def test_hull_kernel_is_the_reduced_model(box_roll):
+    """The kernel with the hull's tabulated moment reproduces reduced.integrate (eq. 30a)
+    in the paper's linearised wave: same RK4 steps, same capsizes, to rounding."""
+    from hullsim.models import reduced as R
+    from hullsim.waves import regular
+
+    roll = box_roll
+    h = roll.hull
+    T = 2 * math.pi / roll.omega_n / 0.85
+    H = 12.0
+    model, _ = hull_model(roll, H, T)
+    gz, vs = R.gz_tables(h)
+    p = R.ReducedParams(
+        mass=h.mass,
+        inertia=h.inertia,
+        added_inertia=roll.linear.a44,
+        b44=roll.linear.b44,
+        quad=h.hydro.roll_damping_quadratic,
+        wind_lever=h.wind.lever,
+        wind_exponent=h.wind.exponent,
+        g=h.g,
+        x0=0.5 * (float(h.sections.x.min()) + float(h.sections.x.max())),
+        y0=0.0,
+        theta_lo=float(roll.theta_of_x(roll.x_escape_lo)),
+        theta_hi=float(roll.theta_of_x(roll.x_escape)),
+        gz=gz,
+        vs=vs,
+    )
+    wave = regular(H, T, linear=True, g=h.g)
+    n, cycles = 100, 8
+    rng = np.random.default_rng(3)
+    x0, v0 = rng.uniform(-0.8, 1.2, 24), rng.uniform(-1.0, 1.0, 24)
+    esc, xe, ve, _ = integrate_starts(model, x0, v0, cycles, n)
+    assert 0 < np.sum(esc < 0) < 24  # both outcomes are exercised
+    for i in range(24):
+        out, status = R.integrate(
+            p,
+            wave,
+            float(roll.theta_of_x(x0[i])),
+            cycles * T,
+            T / n,
+            omega0=float(roll.rate_of_v(v0[i])),
+        )
+        if esc[i] < 0:
+            assert status == R.OK
+            np.testing.assert_allclose(
+                [roll.x_of_theta(out[-1, R.R_TH]), roll.v_of_rate(out[-1, R.R_OM])],
+                [xe[i], ve[i]],
+                rtol=0,
+                atol=1e-9,
+            )
+        else:
+            assert status == R.CAPSIZED and len(out) - 1 == esc[i]
+
+
+def test_hull_basin_axes_and_calm_water(box_roll):
+    hb = hull_basin(box_roll, 0.0, 10.0, grid=41)
+    r = box_roll.restoring
+    assert np.all(np.diff(hb.theta_deg) > 0) and np.all(np.diff(hb.rate_deg_s) > 0)
+    lo, hi, rlo, rhi = hb.window_deg
+    assert lo == pytest.approx(math.degrees(r.theta_e - 0.8 * r.theta_v))
+    assert hi == pytest.approx(math.degrees(r.theta_e + 1.2 * r.theta_v))
+    assert rhi == pytest.approx(-rlo) == pytest.approx(math.degrees(r.theta_v * box_roll.omega_n))
+    # the equilibrium start is safe in calm water, and so is everything near it
+    j = np.argmin(np.abs(hb.rate_deg_s))
+    i = np.argmin(np.abs(hb.theta_deg - math.degrees(r.theta_e)))
+    assert hb.basin.safe[j - 3 : j + 4, i - 3 : i + 4].all()
+    assert hb.canonical.F == 0.0 and hb.canonical.G == 0.0
+
+
+def test_critical_height_interpolation():
+    assert critical_height([1.0, 2.0, 3.0], [0.9, 0.7, 0.3]) == pytest.approx(2.5)
+    assert critical_height([1.0, 2.0], [0.0, 0.0]) == pytest.approx(0.5)
+    assert critical_height([1.0, 2.0], [0.9, 0.6]) is None
+
+
+def test_froude_scaling_of_the_capsize_diagram(tmp_path):
+    """A hull scaled by lambda (damping as fractions of critical): critical heights scale
+    by lambda at periods scaled by sqrt(lambda); the index of capsizability is unchanged."""
+    lam = 4.0
+    periods = [9.0, 10.5, 12.0]
+    heights = [float(h) for h in np.arange(1.0, 22.0, 1.0)]
+    kw = dict(pulse_cycles=8, grid=41, progress=False)
+    a, _ = capsize_diagram(_box(tmp_path, 1.0), periods=periods, heights=heights, **kw)
+    b, _ = capsize_diagram(
+        _box(tmp_path, lam),
+        periods=[t * math.sqrt(lam) for t in periods],
+        heights=[h * lam for h in heights],
+        **kw,
+    )
+    assert all(h is not None for h in a["critical_height_m"])
+    for ha, hb in zip(a["critical_height_m"], b["critical_height_m"]):
+        assert hb == pytest.approx(lam * ha, rel=1e-9)
+    np.testing.assert_allclose(b["integrity"], a["integrity"], rtol=0, atol=1e-12)
+    assert b["index"]["steepness"] == pytest.approx(a["index"]["steepness"], rel=1e-9)
+    assert b["index"]["period_s"] == pytest.approx(math.sqrt(lam) * a["index"]["period_s"])
+    assert b["roll_period_s"] == pytest.approx(math.sqrt(lam) * a["roll_period_s"], rel=1e-9)
+    # the index is the lowest critical steepness, at its period
+    st = a["critical_steepness"]
+    k = int(np.argmin(st))
+    assert a["index"] == {"steepness": st[k], "period_s": periods[k]}
+    lam_k = 9.80665 * periods[k] ** 2 / (2 * math.pi)
+    assert st[k] == pytest.approx(a["critical_height_m"][k] / lam_k, rel=1e-6)
+
+
+def test_cli_capsize_diagram_and_hull_basin(tmp_path, capsys):
+    hull = _box(tmp_path, 1.0)
+    npz = tmp_path / "cd.npz"
+    png = tmp_path / "cd.png"
+    argv = [
+        "capsize-diagram",
+        hull,
+        "--periods",
+        "9:12:1.5",
+        "--heights",
+        "2:20:2",
+        "--grid",
+        "31",
+        "--out",
+        str(tmp_path / "sweep"),
+        "--json",
+        "--npz",
+        str(npz),
+        "--png",
+        str(png),
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["periods_s"] == [9.0, 10.5, 12.0] and len(out["critical_height_m"]) == 3
+    assert out["sweep"]["computed"] == 3 * (1 + 10)
+    assert np.load(npz)["integrity"].shape == (3, 10)
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert main(argv) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["sweep"]["reused"] == 33 and again["critical_height_m"] == out["critical_height_m"]
+
+    assert (
+        main(
+            [
+                "basin",
+                hull,
+                "--wave-height",
+                "8",
+                "--wave-period",
+                "10",
+                "--grid",
+                "31",
+                "--cycles",
+                "8",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    res = json.loads(capsys.readouterr().out)
+    # forcing may save a few starts that calm water loses, so no bound at 1
+    assert res["integrity"] == pytest.approx(
+        res["safe_fraction"] / res["reference"]["safe_fraction"], rel=1e-12
+    )
+    assert res["safe_fraction"] != res["reference"]["safe_fraction"]  # the wave acts
+    assert res["canonical_parameters"]["F"] != 0.0
+
+
+@pytest.mark.parametrize(
+    "argv,msg",
+    [
+        (["basin", "box-2to1", "--tcg", "-0.1", "--wave-height", "2"], "--wave-period"),
+        (
+            [
+                "basin",
+                "box-2to1",
+                "--tcg",
+                "-0.1",
+                "--wave-height",
+                "2",
+                "--wave-period",
+                "9",
+                "--F",
+                "0.1",
+            ],
+            "--F",
+        ),
+        (["basin", "--wave-height", "2"], "HULL"),
+        (["capsize-diagram", "box-2to1", "--tcg", "-0.1", "--heights", "0:4:1"], "heights"),
+        (["capsize-diagram", "box-2to1", "--tcg", "-0.1", "--periods", "-1"], "periods"),
+    ],
+)
+def test_cli_hull_bad_options(argv, msg, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert msg in err and err.count("\n") == 1
+
+
+def test_bad_wave():
+    with pytest.raises(HullsimError):
+        capsize_diagram(
+            "box-2to1", {"tcg": -0.1}, periods=[10.0], heights=[2.0, 1.0], progress=False
+        )
