@@ -238,3 +238,57 @@ def test_cli_bifurcation_errors(argv, msg, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert msg in err and len(err.strip().splitlines()) == 1
+
+
+def test_fold_A_emanates_from_the_mathieu_transcritical_point():
+    # Fig. 4: small F unfolds the transcritical bifurcation of x = 0 at G_critical into the
+    # fold A; on rays approaching the G axis (G > 0 for F > 0) A tends to G_critical with
+    # a deviation ~ sqrt(F)
+    from hullsim.dynamics.mathieu import critical_G
+
+    gc = critical_G(BETA, OMEGA, nsteps=200).G_critical
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    dev = []
+    for deg in (89.9, 89.99):
+        phi = math.radians(deg)
+        ms = o.main_sequence(s, o.Line(0.0, 0.0, math.cos(phi), 8 * math.sin(phi)), 0.4)
+        assert ms.A.F < 2.5e-4
+        dev.append((ms.A.F, gc - ms.A.G))
+    assert 0 < dev[1][1] < 5e-3
+    assert dev[0][1] / dev[1][1] == pytest.approx(math.sqrt(dev[0][0] / dev[1][0]), rel=0.2)
+
+
+def test_cli_bifurcation_diagram(tmp_path, capsys):
+    png = tmp_path / "fg.png"
+    argv = [
+        "bifurcation-diagram",
+        "--rays",
+        "2",
+        "--crisis-cycles",
+        "300",
+        "--json",
+        "--png",
+        str(png),
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["rays"]) == 4
+    assert out["mathieu_G"] == pytest.approx(0.906442, abs=1e-5)
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    for r in out["rays"]:
+        assert abs(r["B"]["F"]) < abs(r["A"]["F"]) and abs(r["B"]["F"]) < abs(r["C"]["F"])
+        assert abs(r["C"]["F"]) < abs(r["E"]["F"])
+        if r.get("mirrored"):
+            continue
+        # the mirrored half-plane holds true orbits of (-F, -G): P(y) = y there
+        m = next(
+            q
+            for q in out["rays"]
+            if q.get("mirrored") and q["theta"] == pytest.approx(r["theta"] + math.pi)
+        )
+        for key in "AB":
+            y = np.array([m[key]["x"], m[key]["xdot"]])
+            Py = o.period_map(s, y, m[key]["F"], m[key]["G"])[0]
+            assert np.allclose(Py, y, atol=1e-7)
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert main(["bifurcation-diagram", "--rays", "1"]) == 2

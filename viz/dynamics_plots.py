@@ -101,6 +101,7 @@ def plot_fg_diagram(path, diag: dict[str, Any], title: str = "") -> None:
     region with no main-sequence attractor (beyond max(A, E) on each ray) shaded."""
     plt, fig, ax = _figure((7, 6))
     rays = sorted(diag["rays"], key=lambda r: r["theta"])
+    rays = rays + rays[:1]  # close the loop round the origin
     outer = 3.0 * diag["r_max"]
     for a, b in zip(rays[:-1], rays[1:]):
         if a.get("lost_r") is None or b.get("lost_r") is None:

@@ -536,20 +536,20 @@ def continue_branch(
             tn = _tangent(Jn, t)
             if np.dot(tn, t) < 0.95:
                 raise ConvergenceError("tangent turned too sharply")
-        except (ConvergenceError, np.linalg.LinAlgError):
+            fold_new, flip_new = _fold_test(Phin), _flip_test(Phin)
+            found: list[Special] = []
+            for kind, a, b, fun in (
+                ("fold", fold_prev, fold_new, _fold_test),
+                ("flip", flip_prev, flip_new, _flip_test),
+            ):
+                if a * b < 0:
+                    found.append(_locate(sys, line, z, t, h, m, kind, fun, locate_tol, len(zs)))
+        except (ConvergenceError, np.linalg.LinAlgError, ValueError):
             h *= 0.5
             if h < hmin:
                 reason = "step_too_small"
                 break
             continue
-        fold_new, flip_new = _fold_test(Phin), _flip_test(Phin)
-        found: list[Special] = []
-        for kind, a, b, fun in (
-            ("fold", fold_prev, fold_new, _fold_test),
-            ("flip", flip_prev, flip_new, _flip_test),
-        ):
-            if a * b < 0:
-                found.append(_locate(sys, line, z, t, h, m, kind, fun, locate_tol, len(zs)))
         found.sort(key=lambda s: s.index)
         for s in found:
             if s.kind == "fold":
@@ -1013,7 +1013,8 @@ def locate_crisis(
     ncycles: int = 1000,
     tol: float = 1e-6,
     other: Callable[[float], np.ndarray | None] | None = None,
-    other_tol: float = 1e-4,
+    other_tol: float = 2e-2,
+    period1_tol: float | None = 1e-6,
     progress: Callable[[float], None] | None = None,
 ) -> Crisis | None:
     """Locate the crisis E at which the bounded attractor is lost under increasing forcing.
@@ -1025,10 +1026,11 @@ def locate_crisis(
     then bisected to ``tol``, each trial starting from the attractor at the current lower
     bound.  A trajectory still bounded after ``ncycles`` counts as on the attractor:
     transient chaos just past E lives longer than ``ncycles`` there, so the convergence in
-    ``ncycles`` should be checked.  The attractor also counts as lost when the trajectory
-    settles within ``other_tol`` of ``other(lam)``, the stroboscopic point of another
-    attractor (the non-resonant orbit below fold A): a jump down within the well rather
-    than an escape.
+    ``ncycles`` should be checked.  The attractor also counts as lost when the last ten
+    stroboscopic points lie within ``other_tol`` of ``other(lam)``, the stroboscopic point
+    of another attractor (the non-resonant orbit below fold A), or, with ``period1_tol``,
+    when the trajectory settles on any period-1 orbit (past C the resonant family has
+    none): a jump to another attractor within the well rather than an escape.
 
     Returns
     -------
@@ -1039,9 +1041,13 @@ def locate_crisis(
     def lost(lam: float, s: np.ndarray) -> bool:
         if not np.all(np.isfinite(s[-1])):
             return True
+        if period1_tol is not None and np.all(
+            np.linalg.norm(np.diff(s[-4:], axis=0), axis=1) < period1_tol
+        ):
+            return True
         if other is not None:
             y_o = other(lam)
-            if y_o is not None and np.linalg.norm(s[-1] - y_o) < other_tol:
+            if y_o is not None and np.all(np.linalg.norm(s[-10:] - y_o, axis=1) < other_tol):
                 return True
         return False
 
