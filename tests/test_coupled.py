@@ -207,3 +207,32 @@ def test_oblique_sea_stations_see_their_own_phase():
     out, st = head.integrate(head.initial_state(0.0, v0), 20.0, 0.05)
     assert np.abs(out[:, coupled.C_TH]).max() < 1e-12
     assert np.abs(out[:, coupled.C_Y]).max() < 1e-12
+
+
+def test_coupled_and_reduced_part_as_amplitude_squared():
+    """Same wave field, same start, same damped quantities (design notes): the coupled and
+    reduced roll amplitudes differ only by the dynamic (non-static-balance) heave and sway,
+    which for a symmetric hull is second order in the amplitude, and smaller when heave is
+    faster than roll.
+    """
+    from hullsim.models import simulate
+
+    gaps = {}
+    for kg in (3.6, 4.1):
+        h = load_hull("box-2to1", kg=kg)
+        r = mapping.restoring_fit(h)
+        lin = mapping.linear_coefficients(h, r)
+        ratio = lin.omega_heave / lin.omega_roll
+        T = 1.1 * lin.roll_period
+        for H in (0.2, 0.4):
+            sim = simulate.simulate(
+                h, waves.regular(H, T, 90.0), ["coupled", "reduced"], duration=40 * T, dt=T / 400
+            )
+            a = sim.runs["coupled"].summary["roll_amplitude_deg"]
+            b = sim.runs["reduced"].summary["roll_amplitude_deg"]
+            gaps[(round(ratio, 2), H)] = abs(a - b) / b
+    print(f"relative roll-amplitude gap coupled vs reduced (heave/roll frequency ratio, H): {gaps}")
+    (r1, r2) = sorted({k[0] for k in gaps})
+    for rr in (r1, r2):
+        assert math.log2(gaps[(rr, 0.4)] / gaps[(rr, 0.2)]) == pytest.approx(2.0, abs=0.05)
+    assert gaps[(r2, 0.2)] < gaps[(r1, 0.2)] / 4
