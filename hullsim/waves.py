@@ -323,7 +323,7 @@ class Wave:
     @property
     def varies_along_x(self) -> bool:
         """Whether stations at different x see different phases (oblique seas)."""
-        return bool(np.any(np.abs(self.k * np.cos(self.heading)) * (self.amp != 0) > 1e-15))
+        return bool(np.any((np.abs(np.cos(self.heading)) > 1e-12) & (self.amp != 0) & (self.k > 0)))
 
     @property
     def is_calm(self) -> bool:
