@@ -82,8 +82,15 @@ def test_energy_conservation_100_roll_periods():
     eq_row[0, coupled.C_Z] = hs.static_balance(hull, 0.0)
     e_eq = c.energy(eq_row)[0]
     drift = np.abs(e - e[0]).max() / (e[0] - e_eq)
-    print(f"energy drift over 100 roll periods at dt = 0.04 s: {drift:.3g}")
+    out2, _ = c.integrate(s0, 100 * lin.roll_period, 0.08)
+    e2 = c.energy(out2[::5])
+    drift2 = np.abs(e2 - e2[0]).max() / (e2[0] - e_eq)
+    print(
+        f"energy drift over 100 roll periods: {drift2:.3g} at dt = 0.08 s, {drift:.3g} at "
+        f"0.04 s (order {math.log2(drift2 / drift):.2f})"
+    )
     assert drift < 1e-6
+    assert math.log2(drift2 / drift) > 3.5  # RK4's dissipation, not a modelling leak
     # the hull really does roll through large angles and heave
     assert np.abs(out[:, coupled.C_REL]).max() == pytest.approx(th0, rel=1e-3)
 

@@ -296,3 +296,18 @@ def test_cli_irregular_null_canonical_and_user_errors(capsys):
         err = capsys.readouterr().err
         assert rc == 2, bad
         assert err.count("\n") == 1 and "error" in err
+
+
+@pytest.mark.parametrize("heading", [90.0, 270.0])
+def test_three_models_roll_in_phase_biased_hull(box, heading):
+    """The time series, not just the amplitudes, agree: the direct forcing has one sign.
+
+    A sign error in phi or F would put one model in antiphase (a difference of twice
+    the amplitude); the heave transient of the coupled model leaves a few per cent.
+    """
+    h = box.with_loading(tcg=-0.2)
+    sim = simulate.simulate(h, waves.regular(0.5, 14.0, heading), duration=200.0, dt=0.05)
+    r = {k: v.columns["roll_deg"] for k, v in sim.runs.items()}
+    amp = np.ptp(r["reduced"][-600:]) / 2
+    for other in ("coupled", "canonical"):
+        assert np.abs(r[other] - r["reduced"]).max() < 0.1 * amp
