@@ -292,3 +292,40 @@ def test_cli_bifurcation_diagram(tmp_path, capsys):
             assert np.allclose(Py, y, atol=1e-7)
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert main(["bifurcation-diagram", "--rays", "1"]) == 2
+
+
+def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
+    from hullsim import waves
+    from hullsim.hull import load_hull
+    from hullsim.models.mapping import canonical_parameters
+
+    argv = [
+        "bifurcation",
+        "box-2to1",
+        "--tcg",
+        "0.2",
+        "--wave-period",
+        "8",
+        "--cascade",
+        "1",
+        "--crisis-cycles",
+        "500",
+        "--json",
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["ray_alpha"] == pytest.approx(out["G_per_m"] / out["F_per_m"], rel=1e-12)
+    H = out["crisis_wave_height_m"]
+    assert H > 0
+    # the mapping at that wave height gives the crisis F and G (F, G grow linearly with H)
+    hull = load_hull("box-2to1", tcg=0.2)
+    can = canonical_parameters(hull, waves.regular(H, 8.0, 90.0, g=hull.g))
+    assert abs(can.F) == pytest.approx(out["crisis_F"], rel=1e-9)
+    assert abs(can.G) == pytest.approx(abs(out["crisis_G"]), rel=1e-9)
+    assert out["omega"] == pytest.approx(can.omega, rel=1e-12)
+    assert main(["bifurcation", "box-2to1", "--wave-period", "8"]) == 2  # unbiased hull
+    assert "unbiased" in capsys.readouterr().err
+    assert (
+        main(["bifurcation", "box-2to1", "--tcg", "0.2", "--wave-period", "8", "--beta", "0.2"])
+        == 2
+    )

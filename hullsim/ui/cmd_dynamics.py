@@ -63,6 +63,19 @@ def _ray(text: str) -> float:
     return a
 
 
+def _add_hull_overrides(p: argparse.ArgumentParser) -> None:
+    """The loading overrides of :func:`hullsim.ui.common.add_hull_args`, without HULL."""
+    g = p.add_argument_group("loading condition overrides for a HULL (SI units)")
+    g.add_argument("--mass", type=float, help="displacement mass, kg (instead of --draught)")
+    g.add_argument("--draught", type=float, help="upright draught T, m above the baseline z = 0")
+    g.add_argument("--kg", type=float, help="height of G above the baseline, m")
+    g.add_argument("--tcg", type=float, help="transverse position of G, m, positive to port")
+    g.add_argument("--gyradius", type=float, help="roll radius of gyration about G, m")
+    g.add_argument("--rho", type=float, help="water density, kg/m^3")
+    g.add_argument("--stations", type=int, help="number of stations a mesh is sliced into")
+    g.add_argument("--axes", help="mesh axes as the mesh's names of (forward, port, up)")
+
+
 def register(sub) -> None:
     """Add the ``bifurcation``, ``bifurcation-diagram``, ``melnikov`` and ``mathieu`` commands."""
     p = sub.add_parser(
@@ -79,6 +92,15 @@ def register(sub) -> None:
         help="a hull (needs --wave-period; not available yet, see README)",
     )
     p.add_argument("--wave-period", type=float, metavar="T", help="wave period for a HULL, s")
+    p.add_argument(
+        "--heading",
+        type=float,
+        default=90.0,
+        metavar="DEG",
+        help="wave direction for a HULL: 90 beam sea towards port (default 90)",
+    )
+    p.add_argument("--depth", type=float, metavar="D", help="water depth for a HULL, m")
+    _add_hull_overrides(p)
     p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
     _add_equation_args(p)
     g = p.add_argument_group("numerics")
@@ -405,18 +427,115 @@ def _bifurcation_text(r: dict) -> str:
 
 
 def _bifurcation_hull(args: argparse.Namespace) -> int:
-    import importlib
-
+    """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T."""
     if args.hull is None or args.wave_period is None:
         raise HullsimError("a hull needs both HULL and --wave-period T")
-    try:
-        importlib.import_module("hullsim.models.mapping")
-    except ModuleNotFoundError:
+    if args.ray is not None:
         raise HullsimError(
-            "the hull form needs the hull -> canonical mapping "
-            "(hullsim.models.mapping), which is not available yet"
-        ) from None
-    raise HullsimError("the hull form is not wired to hullsim.models.mapping yet")
+            "--ray applies to the canonical equation; a HULL's ray is set by "
+            "the wave (G/F at the given --wave-period)"
+        )
+    if args.eq != "36" or args.psi is not None or args.beta != 0.1 or args.omega != 0.85:
+        raise HullsimError(
+            "--eq, --psi, --beta and --omega apply to the canonical equation; a "
+            "HULL takes its own from the mapping (33)-(35)"
+        )
+    _positive("--wave-period", args.wave_period)
+    nsteps = _steps(args.steps)
+    _positive("--F-max", args.F_max)
+    _positive("--ramp-rate", args.ramp_rate)
+    from hullsim import waves
+    from hullsim.dynamics.melnikov import melnikov_threshold
+    from hullsim.dynamics.orbits import System, analyse_ray
+    from hullsim.models.mapping import canonical_parameters
+    from hullsim.ui.common import load_hull_from_args
+
+    hull = load_hull_from_args(args)
+    wave = waves.regular(1.0, args.wave_period, args.heading, args.depth, g=hull.g)
+    can = canonical_parameters(hull, wave)
+    if can.form != "biased":
+        raise HullsimError(
+            "the hull is unbiased (symmetric restoring x(1 - x^2)): the "
+            "bifurcation analysis is for the biased form (36); give it a bias "
+            "(--tcg or a wind lever)"
+        )
+    if can.F == 0.0:
+        raise HullsimError("this wave gives no direct forcing (F = 0): see `hullsim mathieu`")
+    F1, G1 = can.F, can.G  # per metre of wave height (linear waves)
+    alpha = G1 / F1
+    system = System(can.beta, can.omega, can.psi, nsteps)
+    bar = _progress("bifurcation")
+
+    def say(stage: str) -> None:
+        bar.set_postfix_str(stage)
+        bar.update(1)
+
+    try:
+        res = analyse_ray(
+            system,
+            alpha,
+            lam_max=args.F_max,
+            cascade_levels=args.cascade,
+            crisis_cycles=args.crisis_cycles,
+            ramp_rate=args.ramp_rate,
+            progress=say,
+        )
+    finally:
+        bar.close()
+    arrays = res.pop("_ramp_arrays", None)
+    branch = res.pop("branch")
+
+    def height(F):
+        return None if F is None else abs(F) / abs(F1)
+
+    for d in res["folds"] + res["flips"]:
+        d["wave_height_m"] = height(d["F"])
+    res["crisis_wave_height_m"] = height(res["crisis_F"])
+    res["period_doubling"]["wave_height_m"] = [height(F) for F in res["period_doubling"]["F"]]
+    res["melnikov_F"] = melnikov_threshold(can.beta, can.omega, can.psi, alpha)
+    res["melnikov_wave_height_m"] = height(res["melnikov_F"])
+    res["branch_stop_reason"] = branch["stop_reason"]
+    result = {
+        "hull": getattr(hull, "name", args.hull),
+        "wave_period_s": args.wave_period,
+        "heading_deg": args.heading,
+        "equation": "36",
+        "beta": can.beta,
+        "omega": can.omega,
+        "ray_alpha": alpha,
+        "F_per_m": F1,
+        "G_per_m": G1,
+        "canonical_parameters": can.to_json(),
+        "note": "F and G are per the canonical equation; H = |F| / |F_per_m| is the wave "
+        "height (linear waves); on F < 0 the results are those of F > 0 by (F, G) -> "
+        "(-F, -G)",
+        **res,
+        "numerics": {
+            "rk4_steps_per_period": nsteps,
+            "newton_tol": 1e-12,
+            "crisis_cycles": args.crisis_cycles,
+        },
+        "provenance": provenance(args),
+    }
+    if args.png:
+        from viz.dynamics_plots import plot_branch
+
+        plot_branch(
+            args.png,
+            branch,
+            res,
+            arrays,
+            title=f"{args.hull}, T = {args.wave_period:g} s: G = {alpha:.3g} F, "
+            f"beta = {can.beta:.3g}, omega = {can.omega:.3g}",
+        )
+    text = _bifurcation_text(result)
+    lines = [text, f"  wave height per unit F: {1 / abs(F1):.4g} m"]
+    for d in result["folds"]:
+        lines.append(f"  fold {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m")
+    if result["crisis_wave_height_m"] is not None:
+        lines.append(f"  crisis E at H = {result['crisis_wave_height_m']:.4g} m")
+    emit(result, args, "\n".join(lines))
+    return 0
 
 
 def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
