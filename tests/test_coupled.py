@@ -247,3 +247,32 @@ def test_coupled_and_reduced_part_as_amplitude_squared():
     for rr in (r1, r2):
         assert math.log2(gaps[(rr, 0.4)] / gaps[(rr, 0.2)]) == pytest.approx(2.0, abs=0.05)
     assert gaps[(r2, 0.2)] < gaps[(r1, 0.2)] / 4
+
+
+def test_sway_damping_acts_on_motion_relative_to_the_water():
+    """A hull pushed sideways at v0 drifts v0 tau (1 - exp(-t/tau)), tau = (m + a22)/b22.
+
+    Exact in calm water; in a beam sea the drift relative to the water particle stays
+    bounded by the same figure (the wave is evaluated where the hull is now).
+    """
+    hull = load_hull("box-2to1")
+    v0 = 1.0
+    drift = {}
+    for wave in (waves.calm(), waves.regular(2.0, 10.0, 90.0)):
+        c, lin = _model(hull, wave)
+        s0 = c.initial_state(0.0, hs.static_balance(hull, 0.0))
+        s0[3] += v0
+        out, st = c.integrate(s0, 400.0, 0.02)
+        tau = (hull.mass + lin.a22) / lin.b22
+        t = out[:, 0]
+        uy = out[:, coupled.C_UY]
+        xi = np.concatenate([[0.0], np.cumsum(0.5 * (uy[1:] + uy[:-1]) * np.diff(t))])
+        rel = out[:, coupled.C_Y] - xi
+        drift[wave.kind] = rel[-1]
+        if wave.kind == "calm":
+            np.testing.assert_allclose(
+                rel, v0 * tau * (1 - np.exp(-t / tau)), rtol=1e-9, atol=1e-12
+            )
+            assert abs(out[-1, coupled.C_VY]) < 1e-9 * v0
+    print(f"sway drift relative to the water: {drift}")
+    assert 0 < drift["regular"] < drift["calm"] * 1.01
