@@ -28,6 +28,9 @@ from hullsim.errors import HullsimError
 
 MODELS = ("coupled", "reduced", "canonical")
 
+#: Most steps one run keeps (16 columns of float64: 256 MB for the coupled model).
+MAX_STEPS = 2_000_000
+
 
 @nb.njit(cache=True)
 def canonical_general_rk4(
@@ -452,8 +455,11 @@ def simulate(
             raise HullsimError(f"{name} must be positive, got {val!r}")
     if dt > duration:
         raise HullsimError("--dt is longer than --duration")
-    if int(round(duration / dt)) > 20_000_000:
-        raise HullsimError("more than 2e7 steps: increase --dt or shorten --duration")
+    if int(round(duration / dt)) > MAX_STEPS:
+        raise HullsimError(
+            f"more than {MAX_STEPS:.0e} steps (every step is kept in memory): "
+            f"increase --dt or shorten --duration"
+        )
     if initial_heave is None:
         initial_heave = 0.0
     if not math.isfinite(initial_heave) or abs(initial_heave) >= hull.vmax:

@@ -155,6 +155,11 @@ def run(args: argparse.Namespace) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.models.simulate import MODELS, simulate
 
+    for name, val in (("--duration", args.duration), ("--dt", args.dt)):
+        if not (math.isfinite(val) and val > 0):
+            raise HullsimError(f"{name} must be a positive number of seconds, got {val!r}")
+    if not math.isfinite(args.heading):
+        raise HullsimError(f"--heading must be finite, got {args.heading!r}")
     hull = load_hull_from_args(args)
     wave = make_wave(args, hull.g)
     models = list(MODELS) if args.model == "all" else [args.model]
@@ -167,7 +172,7 @@ def run(args: argparse.Namespace) -> int:
     theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
     cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
     # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s
-    steps = int(round(args.duration / args.dt)) if args.dt and args.dt > 0 else 0
+    steps = int(round(args.duration / args.dt))
     work = steps * (hull.sections.n_stations if "coupled" in models else 1)
     enabled = work > 5_000_000 and sys.stderr.isatty()
     sim = simulate(
