@@ -329,3 +329,43 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
         main(["bifurcation", "box-2to1", "--tcg", "0.2", "--wave-period", "8", "--beta", "0.2"])
         == 2
     )
+
+
+def _crossings(P: np.ndarray, alpha: float) -> list[float]:
+    """F where the polyline (x, x', F, G) crosses the ray G = alpha F (F > 0)."""
+    g = P[:, 3] - alpha * P[:, 2]
+    out = []
+    for i in np.nonzero(np.sign(g[:-1]) != np.sign(g[1:]))[0]:
+        w = g[i] / (g[i] - g[i + 1])
+        F = P[i, 2] + w * (P[i + 1, 2] - P[i, 2])
+        if F > 0:
+            out.append(F)
+    return out
+
+
+def test_two_parameter_loci_agree_with_rays(seq):
+    from hullsim.dynamics.fg_diagram import continue_locus
+    from hullsim.dynamics.mathieu import critical_G
+
+    s = o.System(BETA, OMEGA, 0.0, 200)
+    start, target = seq[0.0], seq[5.0]
+    for key, kind in (("A", "fold"), ("B", "fold"), ("C", "flip")):
+        q = getattr(start, key)
+        P = continue_locus(s, kind, q.x, q.xdot, q.F, q.G, direction=1.0, hmax=0.01)
+        # every point is a periodic orbit with a multiplier at +1 (fold) or -1 (flip)
+        for u in P[:: max(1, len(P) // 5)]:
+            Py, Phi, _ = o.period_map(s, u[:2], u[2], u[3])
+            assert np.allclose(Py, u[:2], atol=1e-9)
+            mu = np.real(o.floquet_multipliers(Phi))
+            assert np.min(np.abs(mu - (1.0 if kind == "fold" else -1.0))) < 1e-7
+        # the locus meets the ray G = 5F where the one-parameter continuation put the point
+        # (to the error of interpolating linearly between locus points, ~1e-6 at h = 0.01)
+        cr = _crossings(P, 5.0)
+        assert cr, key
+        assert min(abs(c - getattr(target, key).F) for c in cr) < 1e-5
+        if key == "A":
+            # and the fold locus A reaches the G axis at the Mathieu (transcritical) point
+            gc = critical_G(BETA, OMEGA, nsteps=200).G_critical
+            near = np.abs(P[:, 2]) < 2e-3
+            assert near.any()
+            assert np.min(np.abs(P[near, 3] - gc)) < 5e-3

@@ -124,12 +124,16 @@ def plot_fg_diagram(path, diag: dict[str, Any], title: str = "") -> None:
     for key, (col, lab) in styles.items():
         F = np.array([np.nan if r.get(key) is None else r[key]["F"] for r in rays])
         G = np.array([np.nan if r.get(key) is None else r[key]["G"] for r in rays])
-        ax.plot(F, G, "-", color=col, lw=1.2, marker=".", ms=3, label=lab)
+        ax.plot(F, G, ls="none", color=col, marker="o", ms=2.5, label=lab + " (rays)")
         allF += list(F[np.isfinite(F)])
         allG += list(G[np.isfinite(G)])
     for r in rays:
         if r.get("A_jump") == "escape" and r.get("A") is not None:
             ax.plot([r["A"]["F"]], [r["A"]["G"]], "rx", ms=4)
+    for key, curve in diag.get("curves", {}).items():
+        c = np.asarray(curve)
+        if c.size:
+            ax.plot(c[:, 0], c[:, 1], "-", color=styles[key[0]][0], lw=0.6, alpha=0.7)
     mel = np.asarray(diag["melnikov_curve"])
     ax.plot(mel[:, 0], mel[:, 1], color="g", lw=0.8, ls="--", label="Melnikov")
     gm = diag.get("mathieu_G")
@@ -144,6 +148,9 @@ def plot_fg_diagram(path, diag: dict[str, Any], title: str = "") -> None:
     ax.set_ylim(-lg, lg)
     ax.set_xlabel("F")
     ax.set_ylabel("G")
-    ax.set_title(title + "  (x: jump from A escapes)")
+    ax.set_title(
+        title + "\nlines: fold/flip loci by two-parameter continuation; x: jump from A escapes",
+        fontsize=9,
+    )
     ax.legend(loc="upper right", fontsize=7)
     _save(plt, fig, path)

@@ -134,7 +134,9 @@ def fg_diagram(
     -------
     dict
         ``rays`` (one :func:`ray_summary` each, both half-planes, the ``F < 0`` half
-        mirrored), ``loci`` ({A, B, C, E: list of [F, G]}), ``mathieu_G``,
+        mirrored), ``loci`` ({A, B, C, E: list of [F, G]} through the ray points),
+        ``curves`` (:func:`fold_flip_loci`: the fold and flip loci by two-parameter
+        continuation), ``mathieu_G``,
         ``melnikov_curve``, ``r_max``, ``scale``.
     """
     from hullsim.dynamics.mathieu import critical_G
@@ -166,7 +168,9 @@ def fg_diagram(
         for k in "ABCE"
     }
     crit = critical_G(sys.beta, sys.omega)
+    curves = fold_flip_loci(sys, F_max=r_max, G_max=scale * r_max)
     return {
+        "curves": curves,
         "rays": allrays,
         "loci": loci,
         "mathieu_G": None if crit is None else crit.G_critical,
@@ -179,3 +183,166 @@ def fg_diagram(
 
 
 __all__ = ["fg_diagram", "ray_summary", "analyse_ray"]
+
+
+# --------------------------------------------------------------------------------------
+# two-parameter continuation of fold and flip loci
+# --------------------------------------------------------------------------------------
+
+
+def _locus_residual(sys: System, u: np.ndarray, kind: str, m: int):
+    """Residual and Jacobian of ``P^m(y) = y, det(Phi -+ I) = 0`` at ``u = (x, x', F, G)``."""
+    from hullsim.dynamics.orbits import period_map
+
+    y, F, G = u[:2], u[2], u[3]
+    sgn = -1.0 if kind == "fold" else 1.0
+    Py, Phi, PF = period_map(sys, y, F, G, m, 1.0, 0.0)
+    _, _, PG = period_map(sys, y, F, G, m, 0.0, 1.0)
+    R = np.empty(3)
+    R[:2] = Py - y
+    R[2] = np.linalg.det(Phi + sgn * np.eye(2))
+    J = np.zeros((3, 4))
+    J[:2, :2] = Phi - np.eye(2)
+    J[:2, 2] = PF
+    J[:2, 3] = PG
+    eps = 1e-6
+    for k in range(4):
+        du = np.zeros(4)
+        du[k] = eps
+        a = period_map(sys, (u + du)[:2], *(u + du)[2:], m)[1]
+        b = period_map(sys, (u - du)[:2], *(u - du)[2:], m)[1]
+        J[2, k] = (np.linalg.det(a + sgn * np.eye(2)) - np.linalg.det(b + sgn * np.eye(2))) / (
+            2 * eps
+        )
+    return R, J
+
+
+def _null4(J: np.ndarray, ref: np.ndarray | None) -> np.ndarray:
+    _, _, vt = np.linalg.svd(J)
+    t = vt[-1]
+    if ref is not None and np.dot(t, ref) < 0:
+        t = -t
+    return t / np.linalg.norm(t)
+
+
+def continue_locus(
+    sys: System,
+    kind: str,
+    x: float,
+    xdot: float,
+    F: float,
+    G: float,
+    *,
+    m: int = 1,
+    direction: float = 1.0,
+    h0: float = 2e-3,
+    hmax: float = 0.02,
+    max_points: int = 600,
+    F_max: float = 0.3,
+    G_max: float = 2.0,
+    x_max: float = 1.2,
+    tol: float = 1e-10,
+) -> np.ndarray:
+    """Continue a fold (multiplier +1) or flip (-1) locus in the (F, G) plane.
+
+    Pseudo-arclength continuation of the period-``m`` orbits on which
+    ``det(Phi - I) = 0`` (fold) or ``det(Phi + I) = 0`` (flip), unknowns
+    ``(x, x', F, G)``, from a located bifurcation (e.g. on a ray); the derivative of the
+    determinant is by central differences, the rest from the variational equations.
+
+    Parameters
+    ----------
+    sys
+        Equation (45).
+    kind
+        ``"fold"`` or ``"flip"``.
+    x, xdot, F, G
+        A point of the locus (a located bifurcation).
+    direction
+        +1 or -1: which way to set off (sign of the initial G increment).
+    F_max, G_max, x_max
+        Stop when ``|F|``, ``|G|`` or ``|x|`` exceed these.
+
+    Returns
+    -------
+    ndarray (n, 4)
+        ``(x, x', F, G)`` along the locus.
+    """
+    from hullsim.dynamics.orbits import ConvergenceError
+
+    if kind not in ("fold", "flip"):
+        raise ValueError(f"kind must be 'fold' or 'flip', not {kind!r}")
+    u = np.array([x, xdot, F, G], dtype=float)
+    _, J = _locus_residual(sys, u, kind, m)
+    t = _null4(J, None)
+    if t[3] * direction < 0:
+        t = -t
+    pts = [u.copy()]
+    h = h0
+    while len(pts) < max_points:
+        try:
+            v = u + h * t
+            for _ in range(12):
+                R, J = _locus_residual(sys, v, kind, m)
+                if not np.all(np.isfinite(R)):
+                    raise ConvergenceError("escaped")
+                A = np.vstack([J, t])
+                b = -np.concatenate([R, [np.dot(t, v - u) - h]])
+                dv = np.linalg.solve(A, b)
+                v = v + dv
+                if np.linalg.norm(dv) < tol:
+                    break
+            else:
+                raise ConvergenceError("corrector did not converge")
+            tn = _null4(J, t)
+            if np.dot(tn, t) < 0.9:
+                raise ConvergenceError("sharp turn")
+        except (ConvergenceError, np.linalg.LinAlgError):
+            h *= 0.5
+            if h < 1e-7:
+                break
+            continue
+        u, t = v, tn
+        pts.append(u.copy())
+        if abs(u[2]) > F_max or abs(u[3]) > G_max or abs(u[0]) > x_max:
+            break
+        if len(pts) > 10 and np.linalg.norm(u - pts[0]) < 0.5 * h:
+            break  # closed loop
+        h = min(1.4 * h, hmax)
+    return np.array(pts)
+
+
+def fold_flip_loci(
+    sys: System,
+    *,
+    F_max: float = 0.4,
+    G_max: float = 3.0,
+    alpha0: float = 0.0,
+) -> dict[str, list[list[float]]]:
+    """The fold loci A, B and the flip locus C by two-parameter continuation.
+
+    Each starts from the bifurcation located on the ray ``G = alpha0 F`` and is continued
+    both ways (:func:`continue_locus`); the images under ``(F, G) -> (-F, -G)`` are added
+    as separate curves (``"A'"`` etc.).
+
+    Returns
+    -------
+    dict
+        ``{"A": [[F, G], ...], "A'": ..., "B": ..., "B'": ..., "C": ..., "C'": ...}``
+        (a curve is missing if its bifurcation is not found on the starting ray).
+    """
+    ms = main_sequence(sys, Line.ray(alpha0), F_max, hmax=0.01)
+    out: dict[str, list[list[float]]] = {}
+    for key in "ABC":
+        q = getattr(ms, key)
+        if q is None:
+            continue
+        kind = "flip" if key == "C" else "fold"
+        parts = [
+            continue_locus(sys, kind, q.x, q.xdot, q.F, q.G, direction=d, F_max=F_max, G_max=G_max)
+            for d in (-1.0, 1.0)
+        ]
+        P = np.vstack([parts[0][::-1], parts[1][1:]])
+        out[key] = P[:, 2:4].tolist()
+        out[key + "'"] = (-P[:, 2:4]).tolist()
+    return out
