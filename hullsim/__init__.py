@@ -22,7 +22,8 @@ The public API::
 
     import hullsim
     hull = hullsim.load_hull("box-2to1", kg=1.2)
-    hs = hullsim.hydrostatics(hull, heel_deg=10.0)
+    p = hullsim.pose(hull, theta, v, ge)           # forces at a pose
+    d = hullsim.particulars(hull, heel_deg=10.0)   # the dict of `hullsim hydrostatics`
     curve = hullsim.gz_curve(hull, np.radians(np.arange(0, 91, 5)))
 """
 
@@ -32,16 +33,32 @@ __version__ = "0.1.0"
 
 from hullsim.errors import HullsimError  # noqa: E402
 
-__all__ = ["HullsimError", "__version__", "load_hull", "hydrostatics", "gz_curve", "list_hulls"]
+__all__ = [
+    "HullsimError",
+    "__version__",
+    "gz_curve",
+    "list_hulls",
+    "load_hull",
+    "particulars",
+    "pose",
+    "static_balance",
+    "upright",
+]
+
+_API = {
+    "load_hull": "hullsim.hull",
+    "list_hulls": "hullsim.hull",
+    "particulars": "hullsim.hydrostatics",
+    "pose": "hullsim.hydrostatics",
+    "static_balance": "hullsim.hydrostatics",
+    "upright": "hullsim.hydrostatics",
+    "gz_curve": "hullsim.hydrostatics",
+}
 
 
-def __getattr__(name: str):  # lazy: `hullsim --help` must not import numba
-    if name in ("load_hull", "list_hulls"):
-        from hullsim import hull
+def __getattr__(name: str):  # lazy, so that `hullsim --help` does not import numba
+    if name in _API:
+        import importlib
 
-        return getattr(hull, name)
-    if name in ("hydrostatics", "gz_curve", "static_balance"):
-        from hullsim import hydrostatics
-
-        return getattr(hydrostatics, name)
+        return getattr(importlib.import_module(_API[name]), name)
     raise AttributeError(f"module 'hullsim' has no attribute {name!r}")

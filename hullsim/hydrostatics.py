@@ -339,7 +339,7 @@ def gz_summary(hull: Hull, step_deg: float = 0.25) -> GZSummary:
     )
 
 
-def hydrostatics(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict:
+def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict:
     """Hydrostatic particulars and the balance at a heel, as a JSON-ready dict.
 
     Mirrors ``hullsim hydrostatics HULL --heel DEG``.

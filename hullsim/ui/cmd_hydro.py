@@ -56,10 +56,10 @@ def cmd_hulls(args: argparse.Namespace) -> int:
 
 
 def cmd_hydrostatics(args: argparse.Namespace) -> int:
-    from hullsim.hydrostatics import hydrostatics
+    from hullsim.hydrostatics import particulars
 
     hull = load_hull_from_args(args)
-    res = hydrostatics(hull, heel_deg=args.heel)
+    res = particulars(hull, heel_deg=args.heel)
     res.update(provenance(args, hull))
     a = res["at_heel"]
     text = (

@@ -20,6 +20,18 @@ def register(sub) -> None:
         "to the wave normal, from upright), heave, sway and capsize.",
     )
     add_hull_args(p)
+    add_sea_args(p)
+    r = p.add_argument_group("run")
+    r.add_argument("--model", choices=["coupled", "reduced", "canonical", "all"], default="all")
+    add_run_args(r)
+    p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
+    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    add_recording_args(p)
+    p.set_defaults(func=run)
+
+
+def add_sea_args(p: argparse.ArgumentParser) -> None:
+    """The sea options shared by ``simulate`` and ``validate``."""
     w = p.add_argument_group("sea")
     w.add_argument(
         "--wave-height",
@@ -55,8 +67,15 @@ def register(sub) -> None:
         metavar="N",
         help="a pulse of N regular waves with ramped ends instead of a steady sea",
     )
-    r = p.add_argument_group("run")
-    r.add_argument("--model", choices=["coupled", "reduced", "canonical", "all"], default="all")
+    w.add_argument(
+        "--linear-ge",
+        action="store_true",
+        help="use the paper's linearised g_e (eqs 22-24) instead of the exact vector",
+    )
+
+
+def add_run_args(r) -> None:
+    """The run options shared by ``simulate`` and ``validate`` (duration, dt, start, capsize)."""
     r.add_argument(
         "--duration", type=float, default=300.0, metavar="S", help="simulated time, s (default 300)"
     )
@@ -80,14 +99,38 @@ def register(sub) -> None:
         metavar="DEG",
         help="capsize at this relative roll (default: angle of vanishing stability)",
     )
-    r.add_argument(
-        "--linear-ge",
+
+
+def add_recording_args(p: argparse.ArgumentParser) -> None:
+    """``--rrd FILE``, ``--spawn`` and ``--fps`` (a rerun recording of the run)."""
+    g = p.add_argument_group("rerun recording")
+    g.add_argument("--rrd", metavar="FILE", help="write a rerun recording (.rrd) of the motions")
+    g.add_argument(
+        "--spawn",
         action="store_true",
-        help="use the paper's linearised g_e (eqs 22-24) instead of the exact vector",
+        help="open the recording in a rerun viewer (where a display exists)",
     )
-    p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
-    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
-    p.set_defaults(func=run)
+    g.add_argument(
+        "--fps",
+        type=float,
+        default=60.0,
+        metavar="N",
+        help="section frames per simulated second in the recording, at most (60)",
+    )
+
+
+def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = None) -> dict:
+    """Write the recording asked for by ``--rrd`` (viz is imported here only)."""
+    if not (math.isfinite(args.fps) and args.fps > 0):
+        raise HullsimError(f"--fps must be positive, got {args.fps!r}")
+    from hullsim.io import dumps
+    from viz.recording import record_simulation
+
+    props = {
+        "provenance": {"hullsim_version": prov["hullsim_version"], "inputs": dumps(prov["inputs"])}
+    }
+    props.update(extra or {})
+    return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
 
 
 def make_wave(args: argparse.Namespace, g: float):
@@ -193,6 +236,10 @@ def run(args: argparse.Namespace) -> int:
     if args.csv:
         comment = "hullsim simulate: " + dumps(prov).replace("\n", " ")
         write_text(args.csv, sim.csv_text(comment))
+    if args.rrd:
+        result["recording"] = write_rrd(args, sim, prov)
+    elif args.spawn:
+        raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
     if args.json:
         sys.stdout.write(dumps(result) + "\n")
         return 0
@@ -232,6 +279,11 @@ def run(args: argparse.Namespace) -> int:
         lines.append(f"{k}: not run ({why})")
     if args.csv:
         lines.append(f"time series written to {args.csv}")
+    if args.rrd:
+        lines.append(
+            f"rerun recording written to {args.rrd} ({result['recording']['frames']} "
+            "frames): open it with `rerun " + str(args.rrd) + "`"
+        )
     sys.stdout.write("\n".join(lines) + "\n")
     return 0
 

@@ -1,0 +1,465 @@
+"""Rerun recordings of hullsim runs, for review without explanation.
+
+One recording shows, on one timeline ``time`` (simulated seconds):
+
+Entity paths
+------------
+``/section/wave``                  the wave surface across the ship (midship station)
+``/section/<model>/hull``          the hull outline: the midship section, and for a hull
+                                   whose sections vary, the bow and stern stations
+``/section/<model>/waterline``     the local straight surface at the hull (normal to g_e)
+``/section/<model>/G``, ``/B``     centre of gravity and centre of buoyancy
+``/section/<model>/buoyancy``      buoyancy force at B (arrow, 1 hull-beam = m g)
+``/section/<model>/g_e``           effective gravity at G (arrow, 1 hull-beam = g)
+``/section/<model>/gz``            the righting lever from G to the line of action of B
+``/series/<quantity>/<model>``     time series: ``roll_deg`` (relative, eq. 28),
+                                   ``abs_roll_deg``, ``heave_m``, ``sway_m``, ``gz_m``,
+                                   ``ge_over_g``, ``r_over_mg``
+``/series/wave_elevation_m``       the wave elevation at the hull
+``/events``                        the capsize instants (text log)
+
+Recording properties: ``hull``, ``wave``, ``models``, ``provenance``.  A blueprint is
+stored in the file, so that a reviewer who opens it sees all views at once.
+
+The file is written to a temporary name beside the target and renamed only when
+complete; the SDK writes to the file only (no viewer, no network), unless ``spawn``.
+Written with rerun-sdk 0.41; ``rerun rrd migrate`` updates a file for a later viewer.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from hullsim.io import atomic_path
+
+#: Colours of the models (RGB).
+COLOURS = {
+    "coupled": (230, 120, 20),
+    "reduced": (40, 120, 230),
+    "canonical": (40, 170, 80),
+}
+SERIES = ("roll_deg", "abs_roll_deg", "heave_m", "sway_m", "gz_m", "ge_over_g", "r_over_mg")
+
+
+@dataclass
+class Track:
+    """The motion of one model, sampled at the simulation's steps.
+
+    Attributes
+    ----------
+    t
+        Time, s.
+    sway, heave
+        Earth-fixed position of G (y, z), m; heave is the height of G above the
+        mean water level.
+    roll_abs, roll_rel, phi
+        Absolute roll, relative roll (eq. 28) and the surface normal's angle, rad.
+    ge
+        |g_e|, m/s^2.
+    gz
+        Righting lever, m.
+    capsize_time
+        Time of capsize, s (None: no capsize).
+    """
+
+    t: np.ndarray
+    sway: np.ndarray
+    heave: np.ndarray
+    roll_abs: np.ndarray
+    roll_rel: np.ndarray
+    phi: np.ndarray
+    ge: np.ndarray
+    gz: np.ndarray
+    capsize_time: float | None = None
+    extra: dict = field(default_factory=dict)
+
+
+def frame_indices(t: np.ndarray, fps: float) -> np.ndarray:
+    """Indices of the samples drawn as frames: at most ``fps`` per simulated second."""
+    if fps <= 0:
+        raise ValueError("fps must be positive")
+    step = 1.0 / fps
+    out = [0]
+    for i in range(1, len(t)):
+        if t[i] - t[out[-1]] >= step - 1e-9 * step:
+            out.append(i)
+    return np.asarray(out, dtype=int)
+
+
+def _outline_stations(hull) -> list[int]:
+    """Midship station, plus the end stations where the sections vary."""
+    s = hull.sections
+    mid = int(np.argmin(np.abs(s.x - 0.5 * (s.x.min() + s.x.max()))))
+    areas = np.array([p.area for p in s.polygons])
+    if np.ptp(areas) <= 1e-9 * areas.max():
+        return [mid]
+    return [mid, int(np.argmax(s.x)), 0]
+
+
+def _rings(poly) -> list[np.ndarray]:
+    parts = list(poly.geoms) if hasattr(poly, "geoms") else [poly]
+    return [np.asarray(p.exterior.coords) for p in parts]
+
+
+def write_recording(
+    path: str | os.PathLike[str],
+    hull,
+    wave,
+    tracks: Mapping[str, Track],
+    *,
+    fps: float = 60.0,
+    properties: Mapping[str, Mapping] | None = None,
+    spawn: bool = False,
+    application_id: str = "hullsim",
+) -> dict:
+    """Write a recording of one or more models of the same hull in the same wave.
+
+    Parameters
+    ----------
+    path
+        Target ``.rrd`` file (written atomically).
+    hull
+        The :class:`hullsim.hull.Hull`.
+    wave
+        The :class:`hullsim.waves.Wave` the models ran in.
+    tracks
+        Model name -> :class:`Track`.
+    fps
+        At most this many section frames per simulated second (default 60).
+    properties
+        Extra recording properties (name -> flat mapping of values).
+    spawn
+        Also open a viewer (where a display exists).
+
+    Returns
+    -------
+    dict
+        ``frames`` (section frames written), ``entities`` (entity paths), ``path``.
+    """
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    from hullsim.hydrostatics import pose
+
+    rec = rr.RecordingStream(application_id, send_properties=True)
+    names = list(tracks)
+    blueprint = rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.Spatial2DView(origin="/section", name="cross-section in the wave"),
+                rrb.TextLogView(origin="/events", name="events"),
+                row_shares=[5, 1],
+            ),
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="/series/roll_deg", name="relative roll, deg"),
+                rrb.TimeSeriesView(origin="/series/heave_m", name="heave of G, m"),
+                rrb.TimeSeriesView(origin="/series/sway_m", name="sway of G, m"),
+                rrb.TimeSeriesView(origin="/series/gz_m", name="GZ, m"),
+                rrb.Grid(
+                    rrb.TimeSeriesView(origin="/series/ge_over_g", name="g_e / g"),
+                    rrb.TimeSeriesView(origin="/series/r_over_mg", name="R / (m g)"),
+                    rrb.TimeSeriesView(origin="/series/abs_roll_deg", name="absolute roll, deg"),
+                    rrb.TimeSeriesView(origin="/series/wave_elevation_m", name="wave, m"),
+                ),
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
+    entities: set[str] = set()
+    target = Path(path)
+    with atomic_path(target, suffix=".rrd") as tmp:
+        rec.save(tmp, default_blueprint=blueprint)
+        props = {
+            "hull": {
+                "name": hull.name,
+                "source": hull.source,
+                "mass_kg": hull.mass,
+                "kg_m": hull.kg,
+                "tcg_m": hull.tcg,
+                "draught_m": hull.draught,
+                "gyradius_m": hull.gyradius,
+                "stations": hull.sections.n_stations,
+            },
+            "wave": {
+                k: (float(v) if isinstance(v, (int, float, np.floating)) else str(v))
+                for k, v in getattr(wave, "params", {}).items()
+            },
+            "models": {"names": ",".join(names)},
+        }
+        props.update(properties or {})
+        for name, values in props.items():
+            vals = {k: v for k, v in values.items() if v is not None}
+            if vals:
+                rec.send_property(name, rr.AnyValues(**vals))
+
+        mg = hull.mass * hull.g
+        beam = hull.beam
+        stations = _outline_stations(hull)
+        outlines = [
+            r - np.array([hull.tcg, hull.kg])
+            for s in stations
+            for r in _rings(hull.sections.polygons[s])
+        ]
+        n_frames = 0
+        for name, tr in tracks.items():
+            colour = COLOURS.get(name, (200, 200, 200))
+            # full-resolution time series, one column each
+            eta = tr.extra.get("eta")
+            r_over_mg = tr.extra.get("r_over_mg")
+            series = {
+                "roll_deg": np.degrees(tr.roll_rel),
+                "abs_roll_deg": np.degrees(tr.roll_abs),
+                "heave_m": tr.heave,
+                "sway_m": tr.sway,
+                "gz_m": tr.gz,
+                "ge_over_g": tr.ge / hull.g,
+            }
+            if r_over_mg is not None:
+                series["r_over_mg"] = r_over_mg
+            idx = [rr.TimeColumn("time", duration=tr.t)]
+            for q, vals in series.items():
+                ent = f"/series/{q}/{name}"
+                rec.log(ent, rr.SeriesLines(colors=[colour], names=[name]), static=True)
+                rec.send_columns(
+                    ent, indexes=idx, columns=rr.Scalars.columns(scalars=np.asarray(vals, float))
+                )
+                entities.add(ent)
+            if name == names[0] and eta is not None:
+                ent = "/series/wave_elevation_m"
+                rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=eta))
+                entities.add(ent)
+            if tr.capsize_time is not None:
+                rec.set_time("time", duration=float(tr.capsize_time))
+                rec.log(
+                    "/events",
+                    rr.TextLog(
+                        f"{name} model capsized at t = "
+                        f"{tr.capsize_time:.2f} s (relative roll "
+                        f"{math.degrees(tr.roll_rel[-1]):.1f}°)",
+                        level="WARN",
+                    ),
+                )
+                entities.add("/events")
+
+            # animated cross-section: one column per entity, one row per frame
+            frames = frame_indices(tr.t, fps)
+            n_frames = max(n_frames, len(frames))
+            base = f"/section/{name}"
+            tf = [rr.TimeColumn("time", duration=tr.t[frames])]
+            ones = np.ones(len(frames), dtype=int)
+            g_pts = np.column_stack([tr.sway[frames], tr.heave[frames]])
+            hull_strips, water, b_pts, buoy, gevec, levers = [], [], [], [], [], []
+            for j, i in enumerate(frames):
+                c, s = math.cos(tr.roll_abs[i]), math.sin(tr.roll_abs[i])
+                rot = np.array([[c, -s], [s, c]])
+                g_pt = g_pts[j]
+                hull_strips.extend(r @ rot.T + g_pt for r in outlines)
+                ph = tr.phi[i]
+                n_e = np.array([-math.sin(ph), math.cos(ph)])
+                t_e = np.array([n_e[1], -n_e[0]])
+                surf = np.array([tr.sway[i], float(eta[i]) if eta is not None else 0.0])
+                v = float(np.dot(g_pt - surf, n_e))
+                p = pose(hull, float(tr.roll_rel[i]), v, float(tr.ge[i]))
+                b_pt = g_pt + rot @ (np.array(p.centre_of_buoyancy) - [hull.tcg, hull.kg])
+                b_pts.append(b_pt)
+                water.append([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e])
+                buoy.append(n_e * beam * p.buoyancy / mg)
+                gevec.append(-n_e * beam * tr.ge[i] / hull.g)
+                levers.append([g_pt, g_pt + float(np.dot(b_pt - g_pt, t_e)) * t_e])
+            b_pts = np.asarray(b_pts)
+            static = {
+                "hull": rr.LineStrips2D.from_fields(colors=[colour], radii=0.04),
+                "waterline": rr.LineStrips2D.from_fields(colors=[(90, 160, 255)], radii=0.02),
+                "G": rr.Points2D.from_fields(colors=[colour], radii=0.15, labels=["G"]),
+                "B": rr.Points2D.from_fields(colors=[(0, 90, 200)], radii=0.15, labels=["B"]),
+                "buoyancy": rr.Arrows2D.from_fields(colors=[(0, 90, 200)]),
+                "g_e": rr.Arrows2D.from_fields(colors=[(200, 40, 40)]),
+                "gz": rr.LineStrips2D.from_fields(colors=[(0, 0, 0)], radii=0.05),
+            }
+            for ent, arch in static.items():
+                rec.log(f"{base}/{ent}", arch, static=True)
+            cols = {
+                "hull": rr.LineStrips2D.columns(strips=hull_strips).partition(ones * len(outlines)),
+                "waterline": rr.LineStrips2D.columns(strips=water).partition(ones),
+                "G": rr.Points2D.columns(positions=g_pts).partition(ones),
+                "B": rr.Points2D.columns(positions=b_pts).partition(ones),
+                "buoyancy": rr.Arrows2D.columns(origins=b_pts, vectors=buoy).partition(ones),
+                "g_e": rr.Arrows2D.columns(origins=g_pts, vectors=gevec).partition(ones),
+                "gz": rr.LineStrips2D.columns(strips=levers).partition(ones),
+            }
+            for ent, col in cols.items():
+                rec.send_columns(f"{base}/{ent}", indexes=tf, columns=col)
+            if name == names[0]:
+                profiles = []
+                for i in frames:
+                    ys = np.linspace(tr.sway[i] - 2.0 * beam, tr.sway[i] + 2.0 * beam, 81)
+                    zs = wave.elevation(np.zeros_like(ys), ys, float(tr.t[i]))
+                    profiles.append(np.column_stack([ys, zs]))
+                rec.log(
+                    "/section/wave",
+                    rr.LineStrips2D.from_fields(colors=[(30, 110, 220)], radii=0.03),
+                    static=True,
+                )
+                rec.send_columns(
+                    "/section/wave",
+                    indexes=tf,
+                    columns=rr.LineStrips2D.columns(strips=profiles).partition(ones),
+                )
+            entities.update(
+                f"{base}/{e}" for e in ("hull", "waterline", "G", "B", "buoyancy", "g_e", "gz")
+            )
+        entities.add("/section/wave")
+        rec.flush()
+        rec.disconnect()
+    if spawn:
+        _spawn_viewer(target)
+    return {"path": str(target), "frames": n_frames, "entities": sorted(entities)}
+
+
+def _spawn_viewer(path: Path) -> None:
+    """Open the finished file in a viewer where a display exists (analytics off first)."""
+    import shutil
+    import subprocess
+
+    exe = shutil.which("rerun")
+    if exe is None or not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        import warnings
+
+        warnings.warn(
+            "--spawn: no display (or no rerun viewer) here; the file is written", stacklevel=2
+        )
+        return
+    subprocess.run([exe, "analytics", "disable"], capture_output=True, check=False)
+    subprocess.Popen([exe, str(path)], start_new_session=True)
+
+
+def read_series(path: str | os.PathLike[str], entity: str) -> tuple[np.ndarray, np.ndarray]:
+    """Read a scalar series back from a recording: (time in s, values).
+
+    Uses ``rerun.chunk.RrdReader`` of rerun-sdk 0.41.
+    """
+    from rerun.chunk import RrdReader
+
+    ts, vs = [], []
+    for ch in RrdReader(str(path)).stream():
+        if ch.entity_path != entity:
+            continue
+        b = ch.to_record_batch()
+        names = b.schema.names
+        if "time" not in names or "Scalars:scalars" not in names:
+            continue
+        t = b.column(names.index("time")).cast("int64").to_numpy()
+        v = np.array([x[0] for x in b.column(names.index("Scalars:scalars")).to_pylist()])
+        ts.append(t * 1e-9)
+        vs.append(v)
+    if not ts:
+        raise KeyError(f"no scalar series at {entity} in {path}")
+    t = np.concatenate(ts)
+    v = np.concatenate(vs)
+    order = np.argsort(t, kind="stable")
+    return t[order], v[order]
+
+
+def tracks_from_simulation(sim) -> dict[str, Track]:
+    """Build one :class:`Track` per model of a :class:`hullsim.models.simulate.Simulation`.
+
+    The earth-fixed height of G is its heave plus the calm-water equilibrium height
+    v_s(theta_e); the canonical model (no heave or sway) is drawn in static balance on
+    the water particle at the hull's mean position, like the reduced model.
+    """
+    from hullsim.hydrostatics import pose, static_balance
+    from hullsim.waves import PHI
+
+    s = sim.setup
+    hull, wave = s.hull, s.wave
+    z_eq = static_balance(hull, s.restoring.theta_e)
+    mg = hull.mass * hull.g
+    xm = 0.5 * (float(hull.sections.x.min()) + float(hull.sections.x.max()))
+    out: dict[str, Track] = {}
+    for name, run in sim.runs.items():
+        c = run.columns
+        t = np.asarray(c["t_s"], float)
+        rel = np.radians(c["roll_deg"])
+        if "phi_deg" in c:
+            phi = np.radians(c["phi_deg"])
+            eta = np.asarray(c["eta_m"], float)
+        else:
+            rf = np.array([wave.roll_field(np.array([xm]), np.zeros(1), ti)[0] for ti in t])
+            phi = rf[:, PHI]
+            eta = np.array([wave.elevation(np.array([xm]), np.zeros(1), ti)[0] for ti in t])
+        if "heave_m" in c:
+            heave = np.asarray(c["heave_m"], float) + z_eq
+            sway = np.asarray(c["sway_m"], float)
+        else:  # static balance on the surface at the hull's mean position
+            vs = static_balance(hull, rel)
+            heave = eta + vs / np.cos(phi)
+            sway = np.zeros_like(t)
+        ge = np.asarray(c["ge_m_s2"], float)
+        if name == "coupled":
+            v = np.asarray(c["v_m"], float)
+            r_over_mg = np.array([pose(hull, a, b, g).buoyancy / mg for a, b, g in zip(rel, v, ge)])
+        else:  # static balance: R = m g_e
+            r_over_mg = ge / hull.g
+        out[name] = Track(
+            t=t,
+            sway=sway,
+            heave=heave,
+            roll_abs=rel + phi,
+            roll_rel=rel,
+            phi=phi,
+            ge=ge,
+            gz=np.asarray(c["gz_m"], float),
+            capsize_time=run.capsize_time_s,
+            extra={"eta": eta, "r_over_mg": r_over_mg},
+        )
+    return out
+
+
+def record_simulation(
+    path: str | os.PathLike[str],
+    sim,
+    *,
+    fps: float = 60.0,
+    properties: Mapping[str, Mapping] | None = None,
+    spawn: bool = False,
+) -> dict:
+    """Write the recording of a :class:`hullsim.models.simulate.Simulation` (see module doc).
+
+    Parameters
+    ----------
+    path
+        Target ``.rrd``.
+    sim
+        The simulation (one hull, one sea, one or more models).
+    fps
+        Section frames per simulated second, at most (default 60).
+    properties
+        Extra recording properties, e.g. ``{"provenance": {...}}``.
+    spawn
+        Open a viewer on the finished file where a display exists.
+    """
+    s = sim.setup
+    props = {
+        "run": {
+            "dt_s": sim.dt,
+            "duration_s": sim.duration,
+            "initial_roll_deg": math.degrees(sim.theta0),
+            "capsize_rule": s.capsize_rule,
+        }
+    }
+    if s.canonical is not None:
+        cp = s.canonical.to_json()
+        props["canonical_parameters"] = {
+            k: v for k, v in cp.items() if isinstance(v, (int, float, str))
+        }
+    props.update(properties or {})
+    return write_recording(
+        path, s.hull, s.wave, tracks_from_simulation(sim), fps=fps, properties=props, spawn=spawn
+    )
