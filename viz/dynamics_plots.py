@@ -75,10 +75,23 @@ def plot_branch(path, branch: dict[str, Any], res: dict[str, Any], arrays, title
     if arrays is not None:
         lam_up, s_up, lam_dn, s_dn = arrays
         k = max(1, len(lam_up) // 40000) | 1  # odd: keep every branch of a period-2^n orbit
-        ax.plot(lam_up[::k], s_up[1::k, 0], ",", color="tab:blue", label="sweep up from rest")
+        rate = res["ramp"]["rate_dF_per_cycle"]
+        ax.plot(
+            lam_up[::k],
+            s_up[1::k, 0],
+            ",",
+            color="tab:blue",
+            label=f"sweep up from rest, dF = {rate:g} a period",
+        )
         if lam_dn is not None:
             k = max(1, len(lam_dn) // 40000) | 1
-            ax.plot(lam_dn[::k], s_dn[1::k, 0], ",", color="tab:orange", label="sweep down from C")
+            ax.plot(
+                lam_dn[::k],
+                s_dn[1::k, 0],
+                ",",
+                color="tab:orange",
+                label=f"sweep down from C, dF = -{rate:g} a period",
+            )
     for d in res["folds"] + res["flips"]:
         ax.plot([d["F"]], [d["x"]], "ro" if d["kind"] == "fold" else "bs")
         if d.get("label"):
