@@ -374,6 +374,7 @@ class Special(Point):
     tangent: np.ndarray | None = None
     eigvec: np.ndarray | None = None
     label: str = ""
+    arc: float = 0.0
 
     def as_dict(self) -> dict:
         d = super().as_dict()
@@ -550,7 +551,7 @@ def continue_branch(
                 reason = "step_too_small"
                 break
             continue
-        found.sort(key=lambda s: s.index)
+        found.sort(key=lambda s: s.arc)
         for s in found:
             if s.kind == "fold":
                 s.sense = 1 if t[2] > 0 else -1
@@ -617,6 +618,7 @@ def _locate(sys, line, z, t, h, m, kind, fun, tol, index) -> Special:
         index=index,
         tangent=_tangent(J, t),
         eigvec=ev,
+        arc=float(s),
     )
 
 
