@@ -19,8 +19,9 @@ The kernel :func:`_basin_kernel` is one compiled loop over all starts, threaded
 (``prange``) across the cores.  The forcing ``sin(omega t)`` and ``cos(omega t +
 psi)`` at the RK4 stage times are evaluated once per (half) step, for all starts
 together, in two periodic tables of ``2 n`` entries (the forcing repeats every
-cycle of ``n`` steps); each start then runs classical RK4 from those tables with its
-state in registers and stops as soon as it escapes.
+cycle of ``n`` steps).  Each thread runs :data:`LANES` starts side by side, one
+vectorised classical RK4 step for all of them at a time, and a start leaves its
+lane, for the next, as soon as it escapes.
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ DEFAULT_ESCAPE = 1.5
 DEFAULT_STEPS = 100
 #: Default number of forcing cycles.
 DEFAULT_CYCLES = 16
+#: Starts a kernel thread integrates side by side (one vectorised RK4 step for all).
+LANES = 16
 
 
 @dataclass(frozen=True)
@@ -289,57 +292,98 @@ def _basin_kernel(
     they repeat every cycle.  Fills ``esc[i]`` (escape step, or -1 if safe), the end
     state and, if ``nrec > 0``, ``rec[i, r]`` the Poincaré points (x, v) after each of
     the last ``nrec`` cycles.
+
+    Each of (up to) 64 chunks, spread over the threads, takes the starts ``b, b +
+    nchunk, ...`` (so that every thread gets starts from the whole window and they
+    finish together) and runs them :data:`LANES` at a time: one RK4 step of all lanes
+    is a loop without branches (the compiler vectorises it), then a lane whose start
+    escaped or finished takes the next start of the chunk.  Each lane does exactly the
+    arithmetic of a one-start RK4 loop, so the results do not depend on the lanes.
     """
     n = x0s.shape[0]
-    nblk = 64 if n >= 64 else n
+    nchunk = 64 if n >= 64 * LANES else max(1, n // LANES)
     nsteps = nper * ncycles
     first_rec = ncycles - nrec
-    for b in nb.prange(nblk):
-        # block b takes starts b, b + nblk, ...: every thread gets starts from the whole
-        # window, so threads finish together whatever the shape of the basin
-        for i in range(b, n, nblk):
-            x = x0s[i]
-            v = v0s[i]
-            e = -1
-            k = 0
-            for step in range(nsteps):
+    h = 0.5 * dt
+    d6 = dt / 6.0
+    for b in nb.prange(nchunk):
+        x = np.zeros(LANES)
+        v = np.zeros(LANES)
+        idx = np.full(LANES, -1, dtype=np.int64)
+        stp = np.zeros(LANES, dtype=np.int64)
+        kk = np.zeros(LANES, dtype=np.int64)
+        q = b * 1 + 0  # the next start of this chunk (a copy: numba forbids writing b)
+        nact = 0
+        for lane in range(LANES):
+            if q < n:
+                idx[lane] = q
+                x[lane] = x0s[q]
+                v[lane] = v0s[q]
+                q += nchunk
+                nact += 1
+        while nact > 0:
+            for lane in range(LANES):  # one RK4 step of every lane
+                k = kk[lane]
+                kn = k + 1
+                if kn == nper:
+                    kn = 0
                 s0 = sin_tab[2 * k]
                 c0 = cos_tab[2 * k]
                 s1 = sin_tab[2 * k + 1]
                 c1 = cos_tab[2 * k + 1]
-                kn = k + 1
-                if kn == nper:
-                    kn = 0
                 s2 = sin_tab[2 * kn]
                 c2 = cos_tab[2 * kn]
-                a1 = _acc(x, v, s0, c0, F, G, beta, beta2, coef, cx0, ch, cih)
-                xa = x + 0.5 * dt * v
-                va = v + 0.5 * dt * a1
+                xl = x[lane]
+                vl = v[lane]
+                a1 = _acc(xl, vl, s0, c0, F, G, beta, beta2, coef, cx0, ch, cih)
+                xa = xl + h * vl
+                va = vl + h * a1
                 a2 = _acc(xa, va, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
-                xb = x + 0.5 * dt * va
-                vb = v + 0.5 * dt * a2
+                xb = xl + h * va
+                vb = vl + h * a2
                 a3 = _acc(xb, vb, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
-                xc = x + dt * vb
-                vc = v + dt * a3
+                xc = xl + dt * vb
+                vc = vl + dt * a3
                 a4 = _acc(xc, vc, s2, c2, F, G, beta, beta2, coef, cx0, ch, cih)
-                x = x + dt / 6.0 * (v + 2.0 * va + 2.0 * vb + vc)
-                v = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
-                k = kn
-                if not (x < x_hi and x > x_lo):  # also catches nan
-                    e = step + 1
-                    break
-                if k == 0 and nrec > 0:
-                    cyc = (step + 1) // nper - 1
-                    if cyc >= first_rec:
-                        rec[i, cyc - first_rec, 0] = x
-                        rec[i, cyc - first_rec, 1] = v
-            esc[i] = e
-            if e < 0:
-                x_end[i] = x
-                v_end[i] = v
-            else:
-                x_end[i] = np.nan
-                v_end[i] = np.nan
+                x[lane] = xl + d6 * (vl + 2.0 * va + 2.0 * vb + vc)
+                v[lane] = vl + d6 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+                kk[lane] = kn
+                stp[lane] += 1
+            for lane in range(LANES):  # escapes, records, finished starts, refills
+                i = idx[lane]
+                if i < 0:
+                    x[lane] = 0.0
+                    v[lane] = 0.0
+                    continue
+                xl = x[lane]
+                st = stp[lane]
+                if not (xl < x_hi and xl > x_lo):  # escaped (also catches nan)
+                    esc[i] = st
+                    x_end[i] = np.nan
+                    v_end[i] = np.nan
+                else:
+                    if nrec > 0 and kk[lane] == 0:
+                        cyc = st // nper - 1
+                        if cyc >= first_rec:
+                            rec[i, cyc - first_rec, 0] = xl
+                            rec[i, cyc - first_rec, 1] = v[lane]
+                    if st < nsteps:
+                        continue
+                    esc[i] = -1
+                    x_end[i] = xl
+                    v_end[i] = v[lane]
+                if q < n:
+                    idx[lane] = q
+                    x[lane] = x0s[q]
+                    v[lane] = v0s[q]
+                    q += nchunk
+                else:
+                    idx[lane] = -1
+                    x[lane] = 0.0
+                    v[lane] = 0.0
+                    nact -= 1
+                stp[lane] = 0
+                kk[lane] = 0
 
 
 # --------------------------------------------------------------------------- wrappers
