@@ -358,6 +358,11 @@ def _build(
     if stations is not None:
         if stations < 1:
             raise HullsimError(f"--stations must be a positive integer, got {stations}")
+        if isinstance(geo, dict) and geo.get("type") == "offsets":
+            raise HullsimError(
+                "--stations does not apply to an offsets table (its stations are the table's)",
+                where,
+            )
         geo["stations"] = stations
     if axes is not None:
         geo["axes"] = axes

@@ -81,15 +81,18 @@ class Track:
 
 
 def frame_indices(t: np.ndarray, fps: float) -> np.ndarray:
-    """Indices of the samples drawn as frames: at most ``fps`` per simulated second."""
-    if fps <= 0:
+    """Indices of the samples drawn as frames: at most ``fps`` per simulated second.
+
+    With a uniform step dt, one frame every k = ceil(1 / (fps dt)) samples from
+    t = 0, so a run of n samples gives ceil(n / k) frames.
+    """
+    if not fps > 0:
         raise ValueError("fps must be positive")
-    step = 1.0 / fps
-    out = [0]
-    for i in range(1, len(t)):
-        if t[i] - t[out[-1]] >= step - 1e-9 * step:
-            out.append(i)
-    return np.asarray(out, dtype=int)
+    if len(t) < 2:
+        return np.arange(len(t))
+    dt = float(t[1] - t[0])
+    k = max(1, math.ceil(1.0 / (fps * dt) - 1e-9))
+    return np.arange(0, len(t), k)
 
 
 def _outline_stations(hull) -> list[int]:
@@ -223,6 +226,7 @@ def write_recording(
             }
             if r_over_mg is not None:
                 series["r_over_mg"] = r_over_mg
+            series.update(tr.extra.get("series", {}))  # a run's own columns, as they are
             idx = [rr.TimeColumn("time", duration=tr.t)]
             for q, vals in series.items():
                 ent = f"/series/{q}/{name}"
@@ -417,7 +421,11 @@ def tracks_from_simulation(sim) -> dict[str, Track]:
             ge=ge,
             gz=np.asarray(c["gz_m"], float),
             capsize_time=run.capsize_time_s,
-            extra={"eta": eta, "r_over_mg": r_over_mg},
+            extra={
+                "eta": eta,
+                "r_over_mg": r_over_mg,
+                "series": {q: np.asarray(c[q], float) for q in ("roll_deg", "abs_roll_deg")},
+            },
         )
     return out
 

@@ -1,0 +1,168 @@
+"""Rerun recordings: verified by the rerun CLI, documented entities, exact read-back."""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+import hullsim
+from hullsim import waves
+from hullsim.models.simulate import simulate
+
+SECTION = ("hull", "waterline", "G", "B", "buoyancy", "g_e", "gz")
+SERIES = ("roll_deg", "abs_roll_deg", "heave_m", "sway_m", "gz_m", "ge_over_g", "r_over_mg")
+
+
+def _rerun_cli(*args):
+    exe = shutil.which("rerun")
+    assert exe, "the rerun CLI comes with rerun-sdk"
+    env = dict(os.environ, CI="true")  # no analytics prompt
+    return subprocess.run([exe, *args], capture_output=True, text=True, env=env, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    from viz.recording import record_simulation
+
+    hull = hullsim.load_hull("box-2to1", stations=4, tcg=-0.1)
+    wave = waves.regular(2.5, 9.0, 90.0)
+    sim = simulate(hull, wave, duration=20.0, dt=0.02)
+    path = tmp_path_factory.mktemp("rrd") / "run.rrd"
+    info = record_simulation(path, sim, fps=20.0)
+    return sim, path, info
+
+
+def _entities(path):
+    from rerun.chunk import RrdReader
+
+    return {ch.entity_path for ch in RrdReader(str(path)).stream()}
+
+
+def test_recording_verifies(recorded):
+    _, path, _ = recorded
+    out = _rerun_cli("rrd", "verify", str(path))
+    assert out.returncode == 0, out.stderr
+    assert "verified without error" in (out.stdout + out.stderr)
+
+
+def test_entities_and_frames_as_documented(recorded):
+    from viz.recording import read_series
+
+    sim, path, info = recorded
+    ents = _entities(path)
+    expected = {"/section/wave", "/series/wave_elevation_m"}
+    for m in sim.runs:
+        expected |= {f"/section/{m}/{e}" for e in SECTION}
+        expected |= {f"/series/{q}/{m}" for q in SERIES}
+    assert expected <= ents, expected - ents
+    assert set(info["entities"]) == expected
+    # fps 20 at dt 0.02: one frame every ceil(1 / (20 * 0.02)) = 3 samples; 1001 samples
+    n = len(sim.runs["coupled"].columns["t_s"])
+    assert info["frames"] == math.ceil(n / 3) == 334
+    t_hull, _ = _frame_times(path, "/section/coupled/G")
+    assert len(t_hull) == info["frames"]
+    assert np.all(np.diff(t_hull) >= 1 / 20 - 1e-9)
+    # the properties carry hull and provenance
+    assert {"/__properties/hull", "/__properties/wave", "/__properties/models"} <= ents
+    del read_series
+
+
+def _frame_times(path, entity):
+    from rerun.chunk import RrdReader
+
+    ts = []
+    for ch in RrdReader(str(path)).stream():
+        if ch.entity_path == entity and not ch.is_static:
+            b = ch.to_record_batch()
+            ts.append(b.column(b.schema.names.index("time")).cast("int64").to_numpy() * 1e-9)
+    return np.sort(np.concatenate(ts)), None
+
+
+def test_roll_read_back_equals_the_simulation(recorded):
+    from viz.recording import read_series
+
+    sim, path, _ = recorded
+    for m, run in sim.runs.items():
+        t, roll = read_series(path, f"/series/roll_deg/{m}")
+        np.testing.assert_array_equal(roll, run.columns["roll_deg"])
+        np.testing.assert_allclose(t, run.columns["t_s"], atol=1e-9)  # ns timeline
+
+
+def test_capsize_is_an_event(tmp_path):
+    """A capsizing run logs the capsize instant on /events."""
+    from rerun.chunk import RrdReader
+
+    from viz.recording import record_simulation
+
+    hull = hullsim.load_hull("trawler")
+    sim = simulate(hull, waves.regular(6.0, 6.7, 90.0), models=["reduced"], duration=60.0, dt=0.02)
+    assert sim.runs["reduced"].capsized
+    path = tmp_path / "capsize.rrd"
+    record_simulation(path, sim, fps=10)
+    logs = [ch for ch in RrdReader(str(path)).stream() if ch.entity_path == "/events"]
+    text = str(logs[0].to_record_batch().to_pylist())
+    assert "capsized at t =" in text
+    tc = sim.runs["reduced"].capsize_time_s
+    assert f"{tc:.2f} s" in text
+
+
+def _start(tmp_path, target):
+    cmd = [
+        sys.executable,
+        "-m",
+        "hullsim",
+        "simulate",
+        "box-2to1",
+        "--stations",
+        "4",
+        "--wave-height",
+        "1",
+        "--wave-period",
+        "7",
+        "--duration",
+        "3000",
+        "--dt",
+        "0.02",
+        "--model",
+        "reduced",
+        "--rrd",
+        str(target),
+    ]
+    return subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+
+def _wait_for_temp(tmp_path, proc, timeout=120.0):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        if list(tmp_path.glob(".run.rrd.*")):
+            return True
+        if proc.poll() is not None:
+            return False
+        time.sleep(0.02)
+    return False
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_killed_run_leaves_no_rrd(tmp_path, sig):
+    """Killed while the recording is being written: nothing at the target path."""
+    target = tmp_path / "run.rrd"
+    proc = _start(tmp_path, target)
+    try:
+        assert _wait_for_temp(tmp_path, proc), "the recording never started"
+        proc.send_signal(sig)
+        proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert not target.exists()
+    if sig == signal.SIGTERM:  # unwound: the temporary is removed too
+        assert not list(tmp_path.glob(".run.rrd.*"))
+        assert proc.returncode == 130
