@@ -369,3 +369,32 @@ def test_two_parameter_loci_agree_with_rays(seq):
             near = np.abs(P[:, 2]) < 2e-3
             assert near.any()
             assert np.min(np.abs(P[near, 3] - gc)) < 5e-3
+
+
+def test_located_folds_are_orbits_for_an_independent_integrator(seq):
+    # the fold orbits from the RK4 shooting, re-integrated over one period by scipy's DOP853
+    # at rtol 1e-12: periodic, and the monodromy (by finite differences of that map) has a
+    # multiplier at +1 (fold) / -1 (flip); a fold misplaced by dF moves it by ~sqrt(dF)
+    from scipy.integrate import solve_ivp
+
+    from hullsim.models.canonical import rhs
+
+    T = 2 * math.pi / OMEGA
+
+    def P(y, F, G):
+        r = solve_ivp(
+            rhs, (0, T), y, method="DOP853", rtol=1e-12, atol=1e-13, args=(BETA, OMEGA, F, G, 0.0)
+        )
+        return r.y[:, -1]
+
+    ms = seq[5.0]
+    for q, target in ((ms.A, 1.0), (ms.B, 1.0), (ms.C, -1.0)):
+        y = np.array([q.x, q.xdot])
+        # RK4 at 200 steps a period misplaces the stroboscopic point by ~5e-8
+        assert np.allclose(P(y, q.F, q.G), y, rtol=0, atol=2e-7)
+        h = 1e-6
+        Phi = np.column_stack(
+            [(P(y + h * e, q.F, q.G) - P(y - h * e, q.F, q.G)) / (2 * h) for e in np.eye(2)]
+        )
+        mu = np.real(np.linalg.eigvals(Phi))
+        assert np.min(np.abs(mu - target)) < 1e-5
