@@ -471,3 +471,68 @@ def record_simulation(
     return write_recording(
         path, s.hull, s.wave, tracks_from_simulation(sim), fps=fps, properties=props, spawn=spawn
     )
+
+
+def record_study(
+    path: str | os.PathLike[str],
+    study: str,
+    *,
+    images: Mapping[str, np.ndarray] | None = None,
+    figures: Mapping[str, str | os.PathLike[str]] | None = None,
+    properties: Mapping[str, Mapping] | None = None,
+    application_id: str = "hullsim",
+) -> dict:
+    """Log the pictures of a dynamics study (basins, integrity curves, bifurcation diagrams).
+
+    Entity paths: ``/<study>/image/<name>`` for each array (a safe basin drawn black on
+    white as in Fig. 5, first row of the grid at the bottom) and ``/<study>/figure/<name>``
+    for each rendered figure (a PNG written by the study's ``--png``), each in its own
+    view of the stored blueprint.
+
+    Parameters
+    ----------
+    path
+        Target ``.rrd`` (written atomically).
+    study
+        Name of the study (``basin``, ``integrity``, ``bifurcation``...).
+    images
+        Name -> 2-D array (bool: True, safe, is drawn black) or an RGB(A) uint8 image.
+    figures
+        Name -> PNG file.
+    properties
+        Recording properties (name -> flat mapping).
+
+    Returns
+    -------
+    dict
+        ``path`` and ``entities``.
+    """
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    images = dict(images or {})
+    figures = dict(figures or {})
+    views = [rrb.Spatial2DView(origin=f"/{study}/image/{n}", name=n) for n in images]
+    views += [rrb.Spatial2DView(origin=f"/{study}/figure/{n}", name=n) for n in figures]
+    rec = rr.RecordingStream(application_id, send_properties=True)
+    entities = []
+    with atomic_path(path, suffix=".rrd") as tmp:
+        rec.save(tmp, default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
+        for name, values in (properties or {}).items():
+            vals = {k: v for k, v in values.items() if v is not None}
+            if vals:
+                rec.send_property(name, rr.AnyValues(**vals))
+        for name, img in images.items():
+            a = np.asarray(img)
+            if a.ndim == 2:
+                a = np.where(a.astype(bool), 0, 255).astype(np.uint8)[::-1]
+            ent = f"/{study}/image/{name}"
+            rec.log(ent, rr.Image(a), static=True)
+            entities.append(ent)
+        for name, png in figures.items():
+            ent = f"/{study}/figure/{name}"
+            rec.log(ent, rr.EncodedImage(path=png, media_type="image/png"), static=True)
+            entities.append(ent)
+        rec.flush()
+        rec.disconnect()
+    return {"path": str(path), "entities": entities}
