@@ -177,6 +177,16 @@ def test_escape_suppression_for_eq46():
     assert esc is None and np.all(np.isfinite(smp)) and np.max(smp[:, 0]) < 1.0
     _, _, esc = o.ramp(s, o.Line.ray(-5.0), 0.0, 0.3, 1e-5)
     assert esc is not None and esc < 0.15
+    # along G = 5F the resonant branch has no flip; it ends at a further upper fold A2 beyond
+    # F = 0.3, whose jump leaves the well, and that is where the slow sweep finally escapes
+    ms = o.main_sequence(s, o.Line.ray(5.0), 0.45)
+    assert ms.C is None and ms.B.F < ms.A.F
+    a2 = [f for f in ms.folds if f.label == "A2"]
+    assert len(a2) == 1 and a2[0].F > 0.3
+    assert ms.branch.stable[ms.B.index : a2[0].index].all()
+    assert o.jump_outcome(s, o.Line.ray(5.0), a2[0]).ends == "escape"
+    _, _, esc = o.ramp(s, o.Line.ray(5.0), 0.0, 0.45, 1e-5)
+    assert esc == pytest.approx(a2[0].F, abs=1e-3)
 
 
 @pytest.mark.parametrize("alpha", [0.0, 5.0])

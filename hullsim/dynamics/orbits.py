@@ -654,8 +654,10 @@ def main_sequence(
     and is followed in the sense ``direction`` of ``lam``.  A is the first upper fold
     (the non-resonant branch ends; jump to resonance), B the first lower fold after it
     (the resonant branch ends on decreasing forcing), C the first flip after B on the
-    resonant branch (start of the period-doubling cascade).  The continuation stops at C
-    (or when ``|lam| > lam_max``, or the orbit leaves the well).
+    resonant branch (start of the period-doubling cascade); further folds are labelled
+    A2, B2, ... by their sense (an upper fold A2 can end the resonant branch where there is
+    no flip, as for eq. 46 along G = 5F).  The continuation stops at C (or when
+    ``|lam| > lam_max``, or the orbit leaves the well).
     """
 
     def _stop(br: Branch, s: Special) -> bool:
@@ -699,6 +701,11 @@ def main_sequence(
     for s, name in ((A, "A"), (B, "B"), (C, "C")):
         if s is not None:
             s.label = name
+    n = {1: 1, -1: 1}
+    for s in folds:  # further folds: A2, B2, ... by their sense
+        if not s.label:
+            n[s.sense] += 1
+            s.label = f"{'A' if s.sense > 0 else 'B'}{n[s.sense]}"
     return MainSequence(br, folds, flips, A, B, C)
 
 
