@@ -258,3 +258,53 @@ def test_bad_wave():
         capsize_diagram(
             "box-2to1", {"tcg": -0.1}, periods=[10.0], heights=[2.0, 1.0], progress=False
         )
+
+
+def test_coupled_basin_small_grid(box_roll):
+    """The coupled model (heave dynamic, eqs 25-28) on a small grid: the equilibrium
+    start survives, a start rolling fast towards the heeled side past theta_v capsizes,
+    in both models; the reduced basin of the same call is hull_basin's."""
+    from hullsim.dynamics.capsize_diagram import coupled_basin
+
+    T = 2 * math.pi / box_roll.omega_n / 0.85
+    window = (-0.2, 1.2, -0.6, 1.0)
+    safe, red = coupled_basin(box_roll, 6.0, T, grid=8, cycles=4, window=window)
+    assert safe.shape == red.basin.safe.shape == (8, 8)
+    again = hull_basin(box_roll, 6.0, T, grid=8, pulse_cycles=4, window=window)
+    assert np.array_equal(again.basin.safe, red.basin.safe)
+    i = np.argmin(np.abs(red.theta_deg - math.degrees(box_roll.restoring.theta_e)))
+    j = np.argmin(np.abs(red.rate_deg_s))
+    assert safe[j, i] and red.basin.safe[j, i]
+    assert not safe[-1, -1] and not red.basin.safe[-1, -1]
+
+
+def test_cli_coupled_basin(tmp_path, capsys):
+    hull = _box(tmp_path, 1.0)
+    assert (
+        main(
+            [
+                "basin",
+                hull,
+                "--model",
+                "coupled",
+                "--wave-height",
+                "6",
+                "--wave-period",
+                "12",
+                "--grid",
+                "6",
+                "--cycles",
+                "3",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    res = json.loads(capsys.readouterr().out)
+    assert res["model"] == "coupled"
+    assert res["integrity"] == pytest.approx(
+        res["safe_fraction"] / res["reference"]["safe_fraction"], rel=1e-12
+    )
+    assert 0.0 <= res["agreement_with_reduced"] <= 1.0
+    assert main(["basin", "--model", "coupled"]) == 2
+    assert "HULL" in capsys.readouterr().err

@@ -312,6 +312,75 @@ def hull_basin(
     return HullBasin(b, np.degrees(roll.theta_of_x(xs)), np.degrees(roll.rate_of_v(vs)), can)
 
 
+def coupled_basin(
+    roll: HullRoll,
+    height: float,
+    period: float,
+    grid: int = 21,
+    cycles: int = DEFAULT_PULSE,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    heading_deg: float = 90.0,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+    threads: int = 2,
+) -> tuple[np.ndarray, HullBasin]:
+    """Safe basin of the coupled heave-sway-roll model (eqs 25-28) on a small grid.
+
+    The same starts as :func:`hull_basin` (roll angle and rate relative to the
+    surface), each with the heave at static balance for its roll and the sway at the
+    water particle's velocity (:meth:`hullsim.models.coupled.Coupled.initial_state`),
+    in the full (not linearised) regular wave, with the same capsize angles.  One
+    compiled integration per start, ``threads`` at a time (the kernel releases the GIL).
+
+    Parameters
+    ----------
+    roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+        As for :func:`hull_basin`.
+    threads
+        Starts integrated at once.
+
+    Returns
+    -------
+    safe : ndarray
+        (nv, nx) bool on the grid of the returned basin.
+    reduced : HullBasin
+        The reduced model's basin on the same grid, for comparison and the axes.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    from hullsim.hydrostatics import static_balance
+    from hullsim.models import coupled as C
+    from hullsim.waves import regular
+
+    red = hull_basin(
+        roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+    )
+    hull = roll.hull
+    lo, hi = sorted(float(roll.theta_of_x(x)) for x in (roll.x_escape, roll.x_escape_lo))
+    params = C.params_for(hull, roll.linear, lo, hi)
+    # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
+    wave = regular(
+        height, period, heading_deg=heading_deg, phase=-math.radians(phase_deg), g=hull.g
+    )
+    model = C.Coupled(params, wave)
+    th = np.radians(red.theta_deg)
+    rates = np.radians(red.rate_deg_s)
+    duration = cycles * period
+    dt = period / steps_per_cycle
+
+    def one(ij: tuple[int, int]) -> bool:
+        j, i = ij
+        st = model.initial_state(float(th[i]), static_balance(hull, float(th[i])))
+        st[5] += rates[j]  # relative roll rate on top of the surface's
+        _, status = model.integrate(st, duration, dt)
+        return status == 0  # OK; capsized or non-finite count as unsafe
+
+    cells = [(j, i) for j in range(len(rates)) for i in range(len(th))]
+    with ThreadPoolExecutor(max_workers=max(1, int(threads))) as ex:
+        ok = list(ex.map(one, cells))
+    return np.array(ok, dtype=bool).reshape(len(rates), len(th)), red
+
+
 # --------------------------------------------------------------------------- diagram
 
 

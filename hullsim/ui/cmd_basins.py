@@ -53,7 +53,9 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
     # defaults are None and resolved from hullsim.dynamics.basins inside the commands, so
     # that registering the commands does not import numba
     g = p.add_argument_group("basin")
-    g.add_argument("--grid", type=int, default=201, help="starts per side (default 201)")
+    g.add_argument(
+        "--grid", type=int, help="starts per side (default 201; 21 with --model coupled)"
+    )
     g.add_argument("--cycles", type=int, help="forcing cycles a safe start survives (default 16)")
     g.add_argument("--steps", type=int, help="RK4 steps per forcing cycle (default 100)")
     g.add_argument(
@@ -86,6 +88,8 @@ def _resolve(args: argparse.Namespace) -> None:
         args.escape = b.DEFAULT_ESCAPE
     if args.window is None:
         args.window = b.DEFAULT_WINDOW
+    if args.grid is None:
+        args.grid = 201
 
 
 def _window_arg(text: str):
@@ -112,6 +116,13 @@ def register(sub) -> None:
     p.add_argument("--G", type=float, help="parametric forcing G (eq. 35), default 0")
     _add_equation_args(p)
     _add_wave_args(p)
+    p.add_argument(
+        "--model",
+        choices=["reduced", "coupled"],
+        default="reduced",
+        help="with HULL: the reduced roll model (30a), or the coupled heave-sway-roll "
+        "model (25-28) on a small grid",
+    )
     _add_basin_args(p)
     add_output_args(p)
     p.set_defaults(func=cmd_basin)
@@ -255,6 +266,8 @@ def cmd_basin(args: argparse.Namespace) -> int:
     for opt in ("wave_height", "wave_period"):
         if getattr(args, opt) is not None:
             raise HullsimError(f"--{opt.replace('_', '-')} needs a HULL")
+    if args.model != "reduced":
+        raise HullsimError("--model applies to a HULL")
     from hullsim.dynamics.basins import canonical_model, safe_basin
     from hullsim.dynamics.integrity import find_attractors, integrity_factor, reference
 
@@ -347,6 +360,10 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
     window = _hull_window(roll, args.window)
     cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
     steps = B.DEFAULT_STEPS if args.steps is None else args.steps
+    if args.model == "coupled":
+        return _cmd_coupled_basin(args, roll, window, cycles, steps)
+    if args.grid is None:
+        args.grid = 201
     kw = dict(
         grid=args.grid,
         pulse_cycles=cycles,
@@ -547,4 +564,63 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
         )
     )
     emit(out, args, "\n".join(lines))
+    return 0
+
+
+def _cmd_coupled_basin(args, roll, window, cycles: int, steps: int) -> int:
+    import numpy as np
+
+    from hullsim.dynamics.capsize_diagram import coupled_basin
+
+    grid = 21 if args.grid is None else args.grid
+    kw = dict(
+        grid=grid,
+        cycles=cycles,
+        steps_per_cycle=steps,
+        phase_deg=args.phase,
+        heading_deg=args.heading,
+        window=window,
+    )
+    safe, red = coupled_basin(roll, args.wave_height, args.wave_period, **kw)
+    calm, _ = coupled_basin(roll, 0.0, args.wave_period, **kw)
+    if not calm.any():
+        raise HullsimError("no safe starts of the coupled model in calm water in this window")
+    result = {
+        "model": "coupled",
+        "safe_fraction": float(safe.mean()),
+        "integrity": float(safe.mean() / calm.mean()),
+        "reduced_safe_fraction": red.basin.safe_fraction,
+        "agreement_with_reduced": float(np.mean(safe == red.basin.safe)),
+        "window_deg": list(red.window_deg),
+        "canonical_parameters": red.canonical.to_json(),
+        "reference": {"safe_fraction": float(calm.mean())},
+        "provenance": provenance(args),
+    }
+    if args.npz:
+        _save_npz(
+            args.npz,
+            safe=safe,
+            reduced_safe=red.basin.safe,
+            theta0_deg=red.theta_deg,
+            rate0_deg_s=red.rate_deg_s,
+        )
+    if args.png:
+        from viz.basin_plots import basin_portrait
+
+        basin_portrait(
+            safe,
+            red.window_deg,
+            args.png,
+            title=f"{roll.hull.name} (coupled): H = {args.wave_height:g} m, "
+            f"T = {args.wave_period:g} s, {cycles} waves",
+            xlabel="roll angle at start, deg",
+            vlabel="roll rate at start, deg/s",
+        )
+    text = (
+        f"{roll.hull.name} (coupled model, {grid}x{grid}): safe fraction "
+        f"{result['safe_fraction']:.4f}, integrity (GIM) {result['integrity']:.4f}; "
+        f"reduced model {red.basin.safe_fraction:.4f}, same verdict on "
+        f"{result['agreement_with_reduced'] * 100:.1f} % of the starts"
+    )
+    emit(result, args, text)
     return 0
