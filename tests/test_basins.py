@@ -163,6 +163,8 @@ def test_cli_eq46_and_45_differ(capsys):
         (["basin", "--eq", "36", "--psi", "10"], "--psi"),
         (["basin", "--grid", "1"], "grid"),
         (["basin", "--escape", "1.0"], "escape"),
+        (["basin", "--tcg", "0.1"], "HULL"),
+        (["basin", "--window", "-0.8,1.6,-1,1"], "escape threshold"),
     ],
 )
 def test_cli_bad_options_one_line_exit_2(argv, msg, capsys):

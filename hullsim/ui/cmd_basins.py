@@ -71,7 +71,8 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
         type=_window_arg,
         default=None,
         metavar="XMIN,XMAX,VMIN,VMAX",
-        help="window of starts (default -0.8,1.2,-1,1 as in Fig. 5)",
+        help="window of starts x, x' (default -0.8,1.2,-1,1 as in Fig. 5); with HULL roll "
+        "angle and rate, deg and deg/s (default that window mapped by (32)-(35))",
     )
     p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
 
@@ -268,6 +269,8 @@ def cmd_basin(args: argparse.Namespace) -> int:
             raise HullsimError(f"--{opt.replace('_', '-')} needs a HULL")
     if args.model != "reduced":
         raise HullsimError("--model applies to a HULL")
+    if args.heading != 90.0 or hull_overrides(args):
+        raise HullsimError("--heading and the loading overrides apply to a HULL")
     from hullsim.dynamics.basins import canonical_model, safe_basin
     from hullsim.dynamics.integrity import find_attractors, integrity_factor, reference
 
