@@ -164,7 +164,7 @@ def test_cli_eq46_and_45_differ(capsys):
         (["basin", "--grid", "1"], "grid"),
         (["basin", "--escape", "1.0"], "escape"),
         (["basin", "--tcg", "0.1"], "HULL"),
-        (["basin", "--window", "-0.8,1.6,-1,1"], "escape threshold"),
+        (["basin", "--window=-0.8,1.6,-1,1"], "escape threshold"),
     ],
 )
 def test_cli_bad_options_one_line_exit_2(argv, msg, capsys):
