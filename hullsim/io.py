@@ -12,9 +12,14 @@ import contextlib
 import json
 import os
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
+
+#: Set when the process is asked to terminate: no file is completed after that, even
+#: where a library swallowed the KeyboardInterrupt that the signal raised.
+TERMINATING = threading.Event()
 
 
 @contextlib.contextmanager
@@ -49,6 +54,8 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     tmp_path = Path(tmp)
     try:
         yield tmp_path
+        if TERMINATING.is_set():
+            raise KeyboardInterrupt
         os.replace(tmp_path, target)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):

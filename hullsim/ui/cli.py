@@ -57,6 +57,9 @@ def _warning_line(message, category, filename, lineno, file=None, line=None) -> 
 
 
 def _terminate(signum, frame) -> None:
+    from hullsim.io import TERMINATING
+
+    TERMINATING.set()
     raise KeyboardInterrupt
 
 
