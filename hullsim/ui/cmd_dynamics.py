@@ -12,7 +12,7 @@ import math
 import sys
 
 from hullsim.errors import HullsimError
-from hullsim.ui.common import add_output_args, emit, parse_range, provenance
+from hullsim.ui.common import add_hull_args, add_output_args, emit, parse_range, provenance
 
 
 def _add_equation_args(p: argparse.ArgumentParser) -> None:
@@ -63,19 +63,6 @@ def _ray(text: str) -> float:
     return a
 
 
-def _add_hull_overrides(p: argparse.ArgumentParser) -> None:
-    """The loading overrides of :func:`hullsim.ui.common.add_hull_args`, without HULL."""
-    g = p.add_argument_group("loading condition overrides for a HULL (SI units)")
-    g.add_argument("--mass", type=float, help="displacement mass, kg (instead of --draught)")
-    g.add_argument("--draught", type=float, help="upright draught T, m above the baseline z = 0")
-    g.add_argument("--kg", type=float, help="height of G above the baseline, m")
-    g.add_argument("--tcg", type=float, help="transverse position of G, m, positive to port")
-    g.add_argument("--gyradius", type=float, help="roll radius of gyration about G, m")
-    g.add_argument("--rho", type=float, help="water density, kg/m^3")
-    g.add_argument("--stations", type=int, help="number of stations a mesh is sliced into")
-    g.add_argument("--axes", help="mesh axes as the mesh's names of (forward, port, up)")
-
-
 def register(sub) -> None:
     """Add the ``bifurcation``, ``bifurcation-diagram``, ``melnikov`` and ``mathieu`` commands."""
     p = sub.add_parser(
@@ -85,12 +72,7 @@ def register(sub) -> None:
         "control ray G = ALPHA F: saddle-node folds A, B, flips C (with the "
         "period-doubling cascade), the boundary crisis E, and where each jump ends.",
     )
-    p.add_argument(
-        "hull",
-        nargs="?",
-        metavar="HULL",
-        help="a hull (needs --wave-period; not available yet, see README)",
-    )
+    add_hull_args(p, optional=True)
     p.add_argument("--wave-period", type=float, metavar="T", help="wave period for a HULL, s")
     p.add_argument(
         "--heading",
@@ -100,7 +82,6 @@ def register(sub) -> None:
         help="wave direction for a HULL: 90 beam sea towards port (default 90)",
     )
     p.add_argument("--depth", type=float, metavar="D", help="water depth for a HULL, m")
-    _add_hull_overrides(p)
     p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
     _add_equation_args(p)
     g = p.add_argument_group("numerics")

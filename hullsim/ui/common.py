@@ -49,11 +49,20 @@ def parse_range(text: str, option: str = "range") -> list[float]:
     return [start + i * step for i in range(n + 1)]
 
 
-def add_hull_args(p: argparse.ArgumentParser) -> None:
-    """Add the HULL argument and the loading-condition overrides."""
+def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
+    """Add the HULL argument and the loading-condition overrides.
+
+    Parameters
+    ----------
+    p
+        The command's parser.
+    optional
+        HULL may be left out (the command then studies the canonical equation).
+    """
     p.add_argument(
         "hull",
         metavar="HULL",
+        nargs="?" if optional else None,
         help="a bundled hull name (see `hullsim hulls`), a hull .toml file, or a mesh "
         "(.stl/.obj/.ply)",
     )
