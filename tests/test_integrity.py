@@ -159,3 +159,19 @@ def test_dover_cliff_on_both_rays():
         found[alpha] = (f_hi, f_lo)
     assert found[5.0][1] < found[-5.0][1]
     assert found[5.0][0] < found[-5.0][0]
+
+
+def test_escape_suppression_under_sin_sin_forcing():
+    """§3.3: under eq. (46) with F and G of the same sign (G = +5F) escape is suppressed: a
+    period-1 attractor survives at F = 0.15, where none is left along G = -5F, nor along
+    G = +5F under the cos/sin eq. (36)."""
+    from hullsim.models.canonical import psi_for
+
+    def attractors(eq, alpha, F):
+        b = safe_basin(canonical_model(F, alpha * F, BETA, OMEGA, psi_for(eq)), grid=101)
+        return find_attractors(b)
+
+    kept = attractors("46", 5.0, 0.15)
+    assert any(a.period == 1 for a in kept)
+    assert attractors("46", -5.0, 0.15) == []
+    assert attractors("36", 5.0, 0.15) == []
