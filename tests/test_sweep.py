@@ -150,3 +150,30 @@ def test_integrity_bad_options(argv, msg, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert msg in err and err.count("\n") == 1
+
+
+def test_cli_integrity_png_npz_text(tmp_path, capsys):
+    import numpy as np
+
+    png, npz = tmp_path / "i.png", tmp_path / "i.npz"
+    argv = [
+        "integrity",
+        "--ray",
+        "-5",
+        "--F",
+        "0.05:0.09:0.02",
+        "--grid",
+        "31",
+        "--png",
+        str(png),
+        "--npz",
+        str(npz),
+    ]
+    assert main(argv) == 0
+    text = capsys.readouterr().out
+    assert "Melnikov F_M" in text and len(text.splitlines()) == 1 + 3 + 1
+    d = np.load(npz)
+    np.testing.assert_allclose(d["F"], [0.05, 0.07, 0.09])
+    np.testing.assert_allclose(d["G"], -5 * d["F"])
+    assert d["GIM"][0] > d["GIM"][-1]
+    assert png.read_bytes()[:4] == b"\x89PNG"
