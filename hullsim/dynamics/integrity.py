@@ -47,6 +47,8 @@ from hullsim.sweep import SweepStats
 SETTLE_CYCLES = 120
 #: Poincaré points kept to find the period of an attractor (period up to half of it).
 RECORD_CYCLES = 16
+#: Distance under which the Poincaré points of two aperiodic candidates are one attractor.
+CHAOS_TOL = 0.05
 
 
 @dataclass
@@ -185,6 +187,20 @@ def find_attractors(
             if np.max(np.hypot(*(pts[-p:] - pts[-2 * p : -p]).T)) < match_tol:
                 period = p
                 break
+        if period == 0:
+            # no period: a chaotic attractor (or one still settling); candidates whose
+            # points come near each other's are taken as one, and pool their points
+            near = [
+                a
+                for a in attractors
+                if a.period == 0
+                and np.min(np.hypot(*(a.points[:, None, :] - pts[None, :, :]).T)) < CHAOS_TOL
+            ]
+            if near:
+                a = near[0]
+                if len(a.points) < 16 * RECORD_CYCLES:
+                    a.points = np.concatenate([a.points, pts])
+                continue
         attractors.append(Attractor(points=pts[-period:] if period else pts, period=period))
     if not attractors:
         return []
