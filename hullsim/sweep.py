@@ -11,9 +11,9 @@ the missing points.  The results handed back are always read back from the point
 files, so an interrupted-and-resumed sweep returns exactly what an uninterrupted
 one does.
 
-``out_dir/sweep.json`` records what the sweep is (its description and the
-points' parameters); a directory holding a different sweep is refused rather
-than mixed.
+``out_dir/sweep.json`` records what the sweep is (its description, the points'
+functions and parameters, and the hullsim version); a directory holding a
+different sweep is refused rather than mixed.
 """
 
 from __future__ import annotations
@@ -53,8 +53,11 @@ class SweepStats:
 
 
 def _fingerprint(description: dict[str, Any], points: list[Point]) -> str:
+    from hullsim import __version__
+
     blob = dumps(
         {
+            "hullsim_version": __version__,
             "description": description,
             "points": [[p.key, f"{p.fn.__module__}.{p.fn.__qualname__}", p.params] for p in points],
         }
