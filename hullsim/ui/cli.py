@@ -20,6 +20,7 @@ COMMAND_MODULES = [
     "hullsim.ui.cmd_motion",
     "hullsim.ui.cmd_dynamics",
     "hullsim.ui.cmd_basins",
+    "hullsim.ui.cmd_validate",
 ]
 
 

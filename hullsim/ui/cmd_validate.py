@@ -1,0 +1,309 @@
+"""``hullsim validate``: where does the static-balance G_z reduction hold (coupled vs reduced)?"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import math
+import sys
+
+from hullsim.errors import HullsimError
+from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args
+from hullsim.ui.common import add_hull_args, load_hull_from_args, parse_range, provenance
+
+
+def register(sub) -> None:
+    """Add the ``validate`` command to the CLI's subparsers."""
+    p = sub.add_parser(
+        "validate",
+        help="compare the coupled and the reduced (static-balance GZ) roll models",
+        description="Run the coupled heave-sway-roll model (eqs 25-28), the reduced GZ model "
+        "(30a/31a) and the canonical equation (36) in the same sea from the same state, and "
+        "report where the static-balance reduction (§2.2, §2.5, A6) holds: steady roll "
+        "amplitudes and their relative difference, phase, max roll difference, capsize "
+        "disagreement, heave slave error max|v - v_s(theta)|, and the frequency ratios. "
+        "With --sweep-period/--sweep-height, a family of seas as a table and a plot.",
+    )
+    add_hull_args(p)
+    add_sea_args(p)
+    r = p.add_argument_group("run")
+    add_run_args(r)
+    s = p.add_argument_group("sweep")
+    s.add_argument(
+        "--sweep-period",
+        metavar="START:STOP:STEP",
+        help="wave periods to sweep, s (STOP included); replaces --wave-period",
+    )
+    s.add_argument(
+        "--sweep-height",
+        metavar="START:STOP:STEP",
+        help="wave heights to sweep, m (STOP included); replaces --wave-height",
+    )
+    p.add_argument(
+        "--csv", metavar="FILE", help="write the sweep table (or one run's time series) to FILE"
+    )
+    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    p.add_argument(
+        "--png",
+        metavar="FILE",
+        help="plot: discrepancy against encounter frequency / wave height (sweep), or the "
+        "roll and heave histories (one run)",
+    )
+    add_recording_args(p)
+    p.set_defaults(func=run)
+
+
+def _check(args: argparse.Namespace) -> tuple[float | None, float | None]:
+    for name, val in (("--duration", args.duration), ("--dt", args.dt)):
+        if not (math.isfinite(val) and val > 0):
+            raise HullsimError(f"{name} must be a positive number of seconds, got {val!r}")
+    if not math.isfinite(args.heading):
+        raise HullsimError(f"--heading must be finite, got {args.heading!r}")
+    for name, val in (
+        ("--initial-roll", args.initial_roll),
+        ("--capsize-angle", args.capsize_angle),
+    ):
+        if val is not None and not math.isfinite(val):
+            raise HullsimError(f"{name} must be finite")
+    theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
+    cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
+    return theta0, cap
+
+
+def run(args: argparse.Namespace) -> int:
+    """Execute ``hullsim validate``."""
+    theta0, cap = _check(args)
+    sweeping = args.sweep_period is not None or args.sweep_height is not None
+    if sweeping:
+        if args.rrd or args.spawn:
+            raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
+        return _run_sweep(args, theta0, cap)
+    return _run_one(args, theta0, cap)
+
+
+def _run_one(args: argparse.Namespace, theta0, cap) -> int:
+    from hullsim.io import dumps, write_text
+    from hullsim.ui.cmd_motion import _progress, make_wave, write_rrd
+    from hullsim.validate import validate
+
+    hull = load_hull_from_args(args)
+    wave = make_wave(args, hull.g)
+    steps = int(round(args.duration / args.dt))
+    enabled = steps * hull.sections.n_stations > 5_000_000 and sys.stderr.isatty()
+    sim, metrics = validate(
+        hull,
+        wave,
+        args.duration,
+        args.dt,
+        theta0,
+        args.initial_heave,
+        cap,
+        progress_factory=lambda n: _progress(n, enabled),
+    )
+    prov = provenance(args, hull, seed=args.seed, dt=args.dt)
+    result = {"models": {k: r.summary for k, r in sim.runs.items()}}
+    result.update(metrics)
+    result["skipped_models"] = sim.skipped
+    result["capsize_rule"] = sim.setup.capsize_rule
+    result["wave"] = wave.params
+    result.update(prov)
+    if args.csv:
+        comment = "hullsim validate: " + dumps(prov).replace("\n", " ")
+        write_text(args.csv, sim.csv_text(comment))
+    if args.png:
+        from viz.validate_plots import plot_histories
+
+        plot_histories(sim, metrics, args.png, title=f"{hull.name}: coupled vs reduced")
+    if args.rrd:
+        result["recording"] = write_rrd(args, sim, prov, {"validate": _scalars(metrics)})
+    elif args.spawn:
+        raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
+    if args.json:
+        sys.stdout.write(dumps(result) + "\n")
+        return 0
+    sys.stdout.write(_text_one(hull, wave, sim, metrics, args) + "\n")
+    return 0
+
+
+def _scalars(metrics: dict) -> dict:
+    """The metrics as recording properties (numbers and flags only)."""
+    return {k: v for k, v in metrics.items() if isinstance(v, (int, float, bool)) and v is not None}
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{100 * v:+.2f} %"
+
+
+def _text_one(hull, wave, sim, m: dict, args) -> str:
+    from hullsim.ui.cmd_motion import _wave_text
+
+    lines = [
+        f"{hull.name} in {wave.kind} sea ({_wave_text(wave)}), dt {args.dt:g} s, "
+        f"{args.duration:g} s; capsize: {sim.setup.capsize_rule}",
+        f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} {'heave amp':>10s}",
+    ]
+    for name, r in sim.runs.items():
+        s = r.summary
+        cap_txt = f"{s['capsize_time_s']:.1f} s" if s["capsized"] else "no"
+        amp = "-" if s["roll_amplitude_deg"] is None else f"{s['roll_amplitude_deg']:.3f}°"
+        ha = "-" if s["heave_amplitude_m"] is None else f"{s['heave_amplitude_m']:.3g} m"
+        lines.append(f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° {amp:>9s} {ha:>10s}")
+    ph = "-" if m["phase_diff_deg"] is None else f"{m['phase_diff_deg']:+.2f}°"
+    lines += [
+        f"roll amplitude (coupled - reduced)/coupled: {_pct(m['roll_amplitude_rel_diff'])}"
+        f"   max|diff|/max|coupled|: {100 * m['max_roll_diff_rel']:.2f} %   phase: {ph}",
+        f"heave slave error max|v - v_s(theta)|: {m['heave_slave_error_m']:.4g} m "
+        f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
+        f"frequency ratios: heave/roll {m['heave_roll_frequency_ratio']:.3f}, "
+        + (
+            "calm water"
+            if m["encounter_frequency_rad_s"] is None
+            else f"encounter/heave {m['encounter_heave_frequency_ratio']:.3f} "
+            f"(roll-induced heave resonance at 0.5), "
+            f"encounter/roll {m['encounter_roll_frequency_ratio']:.3f}"
+        ),
+    ]
+    if m["capsize_disagreement"]:
+        which = "coupled" if sim.runs["coupled"].capsized else "reduced"
+        lines.append(f"CAPSIZE DISAGREEMENT: only the {which} model capsized")
+    if m.get("capsize_disagreement_canonical"):
+        lines.append("capsize: the canonical model disagrees with the coupled one")
+    for k, why in sim.skipped.items():
+        lines.append(f"{k}: not run ({why})")
+    if args.csv:
+        lines.append(f"time series written to {args.csv}")
+    if args.png:
+        lines.append(f"plot written to {args.png}")
+    if args.rrd:
+        lines.append(f"rerun recording written to {args.rrd}")
+    return "\n".join(lines)
+
+
+def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
+    from tqdm import tqdm
+
+    from hullsim.io import dumps, write_text
+    from hullsim.models import mapping
+    from hullsim.ui.cmd_motion import make_wave
+    from hullsim.validate import SWEEP_COLUMNS, sweep
+
+    periods = (
+        parse_range(args.sweep_period, "--sweep-period")
+        if args.sweep_period is not None
+        else [args.wave_period]
+    )
+    heights = (
+        parse_range(args.sweep_height, "--sweep-height")
+        if args.sweep_height is not None
+        else [args.wave_height]
+    )
+    if any(h is None or not h > 0 for h in heights):
+        raise HullsimError("a sweep needs positive wave heights (no calm water)")
+    if any(t is None or not t > 0 for t in periods):
+        raise HullsimError("a sweep needs positive wave periods (--wave-period or --sweep-period)")
+    hull = load_hull_from_args(args)
+
+    def wave_of(H: float, T: float):
+        a = copy.copy(args)
+        a.wave_height, a.wave_period = H, T
+        return make_wave(a, hull.g)
+
+    wave_of(heights[0], periods[0])  # option errors before any work
+    n = len(heights) * len(periods)
+    with tqdm(
+        total=n,
+        unit="run",
+        desc="validate sweep",
+        leave=False,
+        disable=not sys.stderr.isatty(),
+        file=sys.stderr,
+    ) as bar:
+        rows = sweep(
+            hull,
+            wave_of,
+            heights,
+            periods,
+            args.duration,
+            args.dt,
+            theta0,
+            args.initial_heave,
+            cap,
+            progress=bar.update,
+        )
+    rest = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, rest)
+    prov = provenance(args, hull, seed=args.seed, dt=args.dt)
+    result = {
+        "sweep": rows,
+        "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
+        "roll_natural_frequency_rad_s": lin.omega_roll,
+        "heave_natural_frequency_rad_s": lin.omega_heave,
+        "half_heave_natural_frequency_rad_s": 0.5 * lin.omega_heave,
+        "capsize_disagreements": sum(bool(r["capsize_disagreement"]) for r in rows),
+    }
+    result.update(prov)
+    if args.csv:
+        write_text(args.csv, _csv(rows, SWEEP_COLUMNS, "hullsim validate: " + dumps(prov)))
+    if args.png:
+        from viz.validate_plots import plot_sweep
+
+        plot_sweep(
+            rows,
+            lin.omega_roll,
+            lin.omega_heave,
+            args.png,
+            title=f"{hull.name}: coupled vs reduced "
+            f"(heave/roll {lin.omega_heave / lin.omega_roll:.2f})",
+        )
+    if args.json:
+        sys.stdout.write(dumps(result) + "\n")
+        return 0
+    lines = [
+        f"{hull.name}: heave/roll frequency ratio {result['heave_roll_frequency_ratio']:.3f}; "
+        f"omega_roll {lin.omega_roll:.4f}, omega_heave {lin.omega_heave:.4f}, "
+        f"omega_heave/2 {0.5 * lin.omega_heave:.4f} rad/s",
+        f"{'H m':>6s} {'T s':>7s} {'we/wr':>6s} {'we/wh':>6s} {'coupled':>8s} {'reduced':>8s} "
+        f"{'rel diff':>9s} {'max diff':>9s} {'phase':>7s} {'slave m':>8s}  capsize",
+    ]
+    for r in rows:
+        ca = r["coupled_roll_amplitude_deg"]
+        ra = r["reduced_roll_amplitude_deg"]
+        ph = r["phase_diff_deg"]
+        capt = "-"
+        if r["coupled_capsized"] or r["reduced_capsized"]:
+            capt = "coupled" if r["coupled_capsized"] else ""
+            capt += ("+" if capt else "") + "reduced" if r["reduced_capsized"] else ""
+            capt += " DISAGREE" if r["capsize_disagreement"] else ""
+        lines.append(
+            f"{r['wave_height_m']:6.3g} {r['wave_period_s']:7.3f} "
+            f"{r['encounter_roll_frequency_ratio']:6.3f} "
+            f"{r['encounter_heave_frequency_ratio']:6.3f} "
+            f"{'-' if ca is None else f'{ca:.2f}°':>8s} {'-' if ra is None else f'{ra:.2f}°':>8s} "
+            f"{_pct(r['roll_amplitude_rel_diff']):>9s} {100 * r['max_roll_diff_rel']:8.2f}% "
+            f"{'-' if ph is None else f'{ph:+.1f}°':>7s} {r['heave_slave_error_m']:8.4f}  {capt}"
+        )
+    if args.csv:
+        lines.append(f"table written to {args.csv}")
+    if args.png:
+        lines.append(f"plot written to {args.png}")
+    sys.stdout.write("\n".join(lines) + "\n")
+    return 0
+
+
+def _csv(rows: list[dict], columns, comment: str) -> str:
+    out = [f"# {line}" for line in comment.splitlines()]
+    out.append(",".join(columns))
+    for r in rows:
+        cells = []
+        for c in columns:
+            v = r.get(c)
+            if v is None:
+                cells.append("")
+            elif isinstance(v, bool):
+                cells.append("true" if v else "false")
+            elif isinstance(v, float):
+                cells.append(f"{v:.10g}" if math.isfinite(v) else "")
+            else:
+                cells.append(str(v))
+        out.append(",".join(cells))
+    return "\n".join(out) + "\n"

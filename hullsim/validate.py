@@ -1,0 +1,388 @@
+"""Where does the static-balance G_z reduction hold?  Coupled against reduced roll.
+
+The reduced roll equation (13)/(30a)/(31a) rests on static balance in heave (§2.2, §2.5):
+``y'' = 0`` in the heave equation (4) gives ``m = R(v, theta)`` (eq. 10), solved as the
+slave relation ``v = v_s(theta)`` (eqs 11, 29), and substituted into the roll moment
+(eq. 12).  That is good while the heave natural frequency is well above the roll
+frequency and the excitation well below heave resonance (§2.2; Appendix A6: stiffness
+terms dominate inertia terms in heave).  This module measures how far the coupled
+heave-sway-roll model (eqs 25-28) departs from it, for one hull and sea
+(:func:`compare`, :func:`validate`) and for a family of seas (:func:`sweep`).
+
+Both models come from :func:`hullsim.models.simulate.simulate`: the same wave field, the
+same start (the coupled hull at static balance with the water particle's velocity), the
+same damped quantities, and the same relative roll theta of eq. (28) (design notes,
+"Comparing the coupled and the reduced model fairly").
+
+Two mechanisms separate them, both of second order in the roll amplitude for a
+symmetric hull (v_s is even in theta, so the slave heave is at twice the roll
+frequency):
+
+- the dynamic heave: the coupled hull's heave lags the slave value v_s(theta(t)) and
+  resonates when twice the roll frequency meets the heave natural frequency, i.e. at an
+  encounter frequency of half the heave natural frequency (§2.8 and A6: no direct heave
+  resonance, but a roll-induced one);
+- the kinetic energy of the slave heave itself, ``(m + a33) (dv_s/dtheta)^2 theta'^2 / 2``,
+  which (13) leaves out even when heave is infinitely stiff: it adds
+  ``(m + a33) v_s'(theta)^2`` to the roll inertia.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any
+
+import numpy as np
+
+from hullsim.errors import HullsimError
+
+#: Columns of a sweep table, in order.
+SWEEP_COLUMNS = (
+    "wave_height_m",
+    "wave_period_s",
+    "encounter_frequency_rad_s",
+    "encounter_roll_frequency_ratio",
+    "encounter_heave_frequency_ratio",
+    "coupled_roll_amplitude_deg",
+    "reduced_roll_amplitude_deg",
+    "canonical_roll_amplitude_deg",
+    "roll_amplitude_rel_diff",
+    "max_roll_diff_rel",
+    "phase_diff_deg",
+    "heave_slave_error_m",
+    "slave_heave_amplitude_m",
+    "coupled_capsized",
+    "coupled_capsize_time_s",
+    "reduced_capsized",
+    "reduced_capsize_time_s",
+    "canonical_capsized",
+    "canonical_capsize_time_s",
+    "capsize_disagreement",
+)
+
+
+def table_values(table, theta: np.ndarray) -> np.ndarray:
+    """Evaluate a :class:`hullsim.models.reduced.Table` (cubic spline) on an array at once.
+
+    Parameters
+    ----------
+    table
+        The tabulated function (here v_s(theta) of eq. 29).
+    theta
+        Angles, rad.
+
+    Returns
+    -------
+    ndarray
+        The spline's values (clamped to the table's end cells outside it).
+    """
+    th = np.asarray(theta, float)
+    n = table.coef.shape[0]
+    i = np.clip(np.floor((th - table.theta0) / table.h).astype(int), 0, n - 1)
+    u = th - (table.theta0 + i * table.h)
+    c = table.coef[i]
+    return c[..., 0] + u * (c[..., 1] + u * (c[..., 2] + u * c[..., 3]))
+
+
+def encounter_frequency(wave) -> float | None:
+    """Encounter frequency omega_e of a sea, rad/s (the hull has no forward speed).
+
+    The wave frequency omega_f of a regular sea or pulse (eq. 17), the spectral peak of
+    an irregular one; ``None`` in calm water.
+    """
+    if wave.is_calm:
+        return None
+    if wave.kind == "irregular":
+        return float(wave.omega[int(np.argmax(wave.amp))])
+    return float(wave.omega[0])
+
+
+def _fundamental(t: np.ndarray, x: np.ndarray, omega: float) -> complex:
+    """Complex amplitude c of x(t) ~ mean + Re(c e^{i omega t}) by least squares."""
+    a = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(a, x, rcond=None)
+    return complex(coef[1], -coef[2])
+
+
+def _wrap(deg: float) -> float:
+    """An angle in degrees wrapped to (-180, 180]."""
+    d = (deg + 180.0) % 360.0 - 180.0
+    return 180.0 if d == -180.0 else d
+
+
+def compare(sim) -> dict[str, Any]:
+    """The discrepancy between the coupled and the reduced model of one simulation.
+
+    Parameters
+    ----------
+    sim
+        A :class:`hullsim.models.simulate.Simulation` with at least the ``coupled`` and
+        ``reduced`` runs (the ``canonical`` one is compared too when present).
+
+    Returns
+    -------
+    dict
+        ``roll_amplitude_rel_diff``
+            (a_coupled - a_reduced) / a_coupled of the steady relative-roll amplitudes
+            (half the peak-to-peak over the last three wave periods, as in simulate);
+            ``None`` when either capsized.
+        ``max_roll_diff_rel``
+            max |theta_coupled - theta_reduced| / max |theta_coupled| over the time both
+            ran (the whole history, transient and capsize included).
+        ``phase_diff_deg``
+            Phase lead of the coupled roll's fundamental (at omega_e; at the roll natural
+            frequency in calm water) over the reduced one's, over the steady window,
+            each taken against the wave slope phi at its own hull (the coupled hull
+            drifts in sway and meets the wave later), wrapped to (-180, 180].
+        ``phase_diff_raw_deg``, ``coupled_sway_drift_m``
+            The same without that correction (against a common clock), and the coupled
+            hull's sway over the run, which explains the difference.
+        ``capsize_disagreement``
+            True when exactly one of coupled and reduced capsized.
+        ``heave_slave_error_m``
+            max |v(t) - v_s(theta(t))| of the coupled run: how far its height of G above
+            the surface (along the normal) strays from static balance (eqs 10, 11, 29).
+        ``slave_heave_amplitude_m``
+            Half the peak-to-peak of v_s(theta(t)) over the steady window: the
+            roll-induced heave the static balance predicts, for scale.
+        ``heave_roll_frequency_ratio``
+            omega_heave / omega_roll, linear with added mass (§2.2: want it large).
+        ``encounter_heave_frequency_ratio``, ``encounter_roll_frequency_ratio``
+            omega_e / omega_heave (A6: want it small; the roll-induced heave resonates
+            at 1/2) and omega_e / omega_roll; ``None`` in calm water.
+        ``kinetic_inertia_rel``
+            (m + a33) max v_s'(theta)^2 / (I + a44) over the coupled roll range: the
+            relative roll inertia the slave heave's kinetic energy adds, which (13)
+            drops even with infinitely stiff heave.
+        ``capsize``
+            Per model ``{"capsized", "capsize_time_s"}``; and, with the canonical run,
+            ``canonical_roll_amplitude_rel_diff`` and ``capsize_disagreement_canonical``.
+    """
+    runs = sim.runs
+    for name in ("coupled", "reduced"):
+        if name not in runs:
+            raise HullsimError(f"validate needs the {name} model run")
+    s = sim.setup
+    c, r = runs["coupled"], runs["reduced"]
+    lin = s.lin
+    we = encounter_frequency(s.wave)
+    wf = we if we is not None else lin.omega_roll
+    a_c = c.summary.get("roll_amplitude_deg")
+    a_r = r.summary.get("roll_amplitude_deg")
+    rel = None if (a_c is None or a_r is None or a_c == 0) else (a_c - a_r) / a_c
+    # the whole common history
+    th_c = c.columns["roll_deg"]
+    th_r = r.columns["roll_deg"]
+    n = min(len(th_c), len(th_r))
+    peak = float(np.abs(th_c[:n]).max())
+    max_rel = float(np.abs(th_c[:n] - th_r[:n]).max() / peak) if peak > 0 else 0.0
+    # phase of the fundamental over the steady window (whole periods at the end)
+    phase = raw = None
+    if not (c.capsized or r.capsized):
+        t = c.columns["t_s"]
+        per = 2 * math.pi / wf
+        win = min(3 * per, float(t[-1]))
+        sel = t >= t[-1] - win
+        zc = _fundamental(t[sel], np.radians(th_c[sel]), wf)
+        zr = _fundamental(t[sel], np.radians(th_r[: len(t)][sel]), wf)
+        if abs(zc) > 0 and abs(zr) > 0:
+            raw = _wrap(math.degrees(np.angle(zc / zr)))
+            phase = raw
+            if not s.wave.is_calm:
+                # each roll against the wave slope phi its own hull sees (eq. 28): the
+                # coupled hull drifts in sway and meets the wave at another phase
+                pc = _fundamental(t[sel], np.radians(c.columns["phi_deg"][sel]), wf)
+                pr = _fundamental(t[sel], np.radians(r.columns["phi_deg"][: len(t)][sel]), wf)
+                if abs(pc) > 0 and abs(pr) > 0:
+                    phase = _wrap(math.degrees(np.angle((zc / pc) / (zr / pr))))
+    # heave slave error: v(t) against v_s(theta(t)) (eq. 29)
+    th_rad = np.radians(th_c)
+    vs = table_values(s.vs_table, th_rad)
+    slave_err = float(np.abs(c.columns["v_m"] - vs).max())
+    t = c.columns["t_s"]
+    sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
+    slave_amp = float(0.5 * np.ptp(vs[sel]))
+    # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
+    h = s.hull
+    grid = np.linspace(th_rad.min(), th_rad.max(), 201)
+    eps = 1e-4
+    dvs = (table_values(s.vs_table, grid + eps) - table_values(s.vs_table, grid - eps)) / (2 * eps)
+    kin = float((h.mass + lin.a33) * np.max(dvs**2) / (h.inertia + lin.a44))
+    out: dict[str, Any] = {
+        "roll_amplitude_rel_diff": rel,
+        "max_roll_diff_rel": max_rel,
+        "phase_diff_deg": phase,
+        "phase_diff_raw_deg": raw,
+        "coupled_sway_drift_m": float(c.columns["sway_m"][-1] - c.columns["sway_m"][0]),
+        "capsize_disagreement": bool(c.capsized != r.capsized),
+        "heave_slave_error_m": slave_err,
+        "slave_heave_amplitude_m": slave_amp,
+        "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
+        "encounter_frequency_rad_s": we,
+        "encounter_heave_frequency_ratio": None if we is None else we / lin.omega_heave,
+        "encounter_roll_frequency_ratio": None if we is None else we / lin.omega_roll,
+        "roll_natural_frequency_rad_s": lin.omega_roll,
+        "heave_natural_frequency_rad_s": lin.omega_heave,
+        "kinetic_inertia_rel": kin,
+        "capsize": {
+            k: {"capsized": bool(v.capsized), "capsize_time_s": v.capsize_time_s}
+            for k, v in runs.items()
+        },
+    }
+    if "canonical" in runs:
+        k = runs["canonical"]
+        a_k = k.summary.get("roll_amplitude_deg")
+        out["canonical_roll_amplitude_rel_diff"] = (
+            None if (a_c is None or a_k is None or a_c == 0) else (a_c - a_k) / a_c
+        )
+        out["capsize_disagreement_canonical"] = bool(c.capsized != k.capsized)
+    return out
+
+
+def validate(
+    hull,
+    wave,
+    duration: float = 300.0,
+    dt: float = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle: float | None = None,
+    canonical: bool = True,
+    progress_factory=None,
+):
+    """Run the coupled, reduced (and canonical) models from the same state and compare.
+
+    Parameters
+    ----------
+    hull, wave
+        The hull and a :class:`hullsim.waves.Wave`.
+    duration, dt, initial_roll, initial_heave, capsize_angle, progress_factory
+        As for :func:`hullsim.models.simulate.simulate` (angles in rad).
+    canonical
+        Also run the canonical equation (36) (skipped where it does not apply).
+
+    Returns
+    -------
+    (Simulation, dict)
+        The simulation and :func:`compare`'s metrics.
+    """
+    from hullsim.models.simulate import simulate
+
+    models = ["coupled", "reduced"] + (["canonical"] if canonical else [])
+    sim = simulate(
+        hull,
+        wave,
+        models,
+        duration,
+        dt,
+        initial_roll,
+        initial_heave,
+        capsize_angle,
+        progress_factory=progress_factory,
+    )
+    return sim, compare(sim)
+
+
+def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dict[str, Any]:
+    """One row of a sweep table (:data:`SWEEP_COLUMNS`) from a validated simulation."""
+    row: dict[str, Any] = {
+        "wave_height_m": height,
+        "wave_period_s": period,
+        "encounter_frequency_rad_s": metrics["encounter_frequency_rad_s"],
+        "encounter_roll_frequency_ratio": metrics["encounter_roll_frequency_ratio"],
+        "encounter_heave_frequency_ratio": metrics["encounter_heave_frequency_ratio"],
+    }
+    for name in ("coupled", "reduced", "canonical"):
+        r = sim.runs.get(name)
+        row[f"{name}_roll_amplitude_deg"] = None if r is None else r.summary["roll_amplitude_deg"]
+    for key in (
+        "roll_amplitude_rel_diff",
+        "max_roll_diff_rel",
+        "phase_diff_deg",
+        "heave_slave_error_m",
+        "slave_heave_amplitude_m",
+    ):
+        row[key] = metrics[key]
+    for name in ("coupled", "reduced", "canonical"):
+        r = sim.runs.get(name)
+        row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
+        row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
+    row["capsize_disagreement"] = metrics["capsize_disagreement"]
+    return row
+
+
+def sweep(
+    hull,
+    make_wave: Callable[[float, float], Any],
+    heights: Sequence[float],
+    periods: Sequence[float],
+    duration: float | Callable[[float], float] = 300.0,
+    dt: float | Callable[[float], float] = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle: float | None = None,
+    canonical: bool = True,
+    progress: Callable[[int], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Validate a family of seas: every wave height with every wave period.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    make_wave
+        ``(H, T) -> Wave``: the sea of height H (m) and period T (s), with the heading,
+        depth and form of the base case.
+    heights, periods
+        The family (m, s); the table runs heights outer, periods inner.
+    duration, dt
+        Seconds, or ``T -> seconds`` (e.g. a number of wave periods).
+    initial_roll, initial_heave, capsize_angle, canonical
+        As for :func:`validate`.
+    progress
+        Called with 1 after each point (a progress bar's ``update``).
+
+    Returns
+    -------
+    list of dict
+        One row per point, keys :data:`SWEEP_COLUMNS`.
+    """
+    rows = []
+    for H in heights:
+        for T in periods:
+            dur = duration(T) if callable(duration) else duration
+            step = dt(T) if callable(dt) else dt
+            sim, m = validate(
+                hull,
+                make_wave(H, T),
+                dur,
+                step,
+                initial_roll,
+                initial_heave,
+                capsize_angle,
+                canonical,
+            )
+            rows.append(sweep_row(sim, m, H, T))
+            if progress is not None:
+                progress(1)
+    return rows
+
+
+def local_maxima(x: Iterable[float], y: Iterable[float | None]) -> list[tuple[float, float]]:
+    """Interior local maxima (x, y) of a sampled curve, skipping missing values.
+
+    A point is a local maximum when it is above both neighbours among the valid points;
+    its position is refined by the parabola through the three points.
+    """
+    pts = [(float(a), float(b)) for a, b in zip(x, y) if b is not None and math.isfinite(b)]
+    out = []
+    for i in range(1, len(pts) - 1):
+        (x0, y0), (x1, y1), (x2, y2) = pts[i - 1], pts[i], pts[i + 1]
+        if y1 > y0 and y1 > y2:
+            den = (x0 - x1) * (x0 - x2) * (x1 - x2)
+            a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / den
+            b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / den
+            xv = -b / (2 * a) if a < 0 else x1
+            out.append((min(max(xv, x0), x2), y1))
+    return out

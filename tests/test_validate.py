@@ -1,0 +1,241 @@
+"""Where the static-balance G_z reduction holds (issue 4): coupled against reduced roll.
+
+Physics behind the numbers (§2.2, §2.5, §2.8, A6): for a symmetric hull the slave heave
+v_s(theta) is even in theta, so roll drives heave at twice the roll frequency; the
+coupled hull's heave lags that slave value by the heave dynamics, which matter less as
+the heave natural frequency rises above the roll frequency and resonate at an encounter
+frequency of half the heave natural frequency.  All the gaps are second order in the
+roll amplitude, so the waves are chosen to give 10-25° of roll.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hullsim import waves
+from hullsim.hull import load_hull
+from hullsim.models import mapping
+from hullsim.validate import compare, local_maxima, sweep, table_values, validate
+from tests.conftest import write_hull
+
+#: A 2:1 box (beam 10 m, draught 5 m) with a deep freeboard, so that 25° of roll keeps the
+#: deck dry (wall-sided G_z), and light roll damping, so that a gentle wave (slope
+#: 1.3°, far from the steepness at which the wave's own non-uniformity matters) gives
+#: 10-20° of roll near resonance.
+DEEP_BOX = """
+name = "deep-box"
+description = "2:1 box, deep freeboard, light roll damping (validate tests)"
+[geometry]
+type = "section"
+length = 50.0
+stations = 4
+polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 9.0], [-5.0, 9.0], [-5.0, 0.0]]
+[loading]
+draught = 5.0
+kg = 3.6
+tcg = 0.0
+gyradius = 4.0
+rho = 1025.0
+[hydrodynamics]
+roll_damping_ratio = 0.02
+"""
+
+
+def _freqs(h):
+    lin = mapping.linear_coefficients(h, mapping.restoring_fit(h))
+    return lin
+
+
+def test_table_values_match_the_spline():
+    h = load_hull("box-2to1", stations=4)
+    from hullsim.models.reduced import gz_tables
+
+    _, vs = gz_tables(h)
+    th = np.radians(np.linspace(-170, 170, 57))
+    assert np.allclose(table_values(vs, th), vs(th), rtol=0, atol=1e-12)
+
+
+def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
+    """Raising G slows the roll alone (GM falls, A_wp and heave stay): the coupled/reduced
+    gap in steady roll amplitude shrinks as omega_heave/omega_roll grows, below 2 % at a
+    ratio of 4 or more, in regular beam waves near roll resonance with 10-25° of roll.
+
+    Measured (ratio: gap): 2.15: -11.8 %, 2.98: 2.0 %, 3.62: 1.5 %, 4.24: 1.1 %.  The first
+    sits near 2 omega_e = omega_heave (roll-induced heave resonance), where the heave
+    response is out of phase (the sign flips).  What is left at high ratio (about 1 % at
+    11° here) is the slave heave's own kinetic energy, (m + a33) v_s'^2, which eq. (13)
+    drops even for infinitely stiff heave: for a wall-sided box v_s' = (T - KG) sin(theta),
+    and T - KG hardly changes along this family.
+    """
+    path = write_hull(tmp_path, "deep-box", DEEP_BOX)
+    rows = []
+    for kg in (3.75, 3.95, 4.02, 4.06):
+        h = load_hull(path, kg=kg)
+        lin = _freqs(h)
+        T = 0.95 * lin.roll_period  # the hardening G_z moves the peak above omega_roll
+        k = (2 * math.pi / T) ** 2 / h.g
+        H = 2 * math.radians(1.3) / k  # the same wave slope kA = 1.3° for every loading
+        sim, m = validate(
+            h, waves.regular(H, T, 90.0), 60 * T, T / 200, canonical=False
+        )  # 60 periods: transients e^-(2 pi 0.02 60) = 5e-4 of the start
+        assert not m["capsize_disagreement"]
+        assert not sim.runs["coupled"].capsized and not sim.runs["reduced"].capsized
+        rows.append(
+            (
+                m["heave_roll_frequency_ratio"],
+                m["roll_amplitude_rel_diff"],
+                sim.runs["reduced"].summary["roll_amplitude_deg"],
+                m["heave_slave_error_m"],
+            )
+        )
+    print("ratio, rel diff, reduced roll amplitude (deg), slave error (m):", rows)
+    ratios = [r[0] for r in rows]
+    gaps = [abs(r[1]) for r in rows]
+    assert ratios == sorted(ratios) and ratios[0] < 2.3 and ratios[-1] >= 4.0
+    assert all(10.0 <= r[2] <= 25.0 for r in rows)  # substantial roll, no capsize
+    # the gap falls monotonically, by an order of magnitude over the family
+    assert all(a > b for a, b in zip(gaps, gaps[1:]))
+    assert gaps[-1] < gaps[0] / 8
+    for ratio, gap in zip(ratios, gaps):
+        if ratio >= 4.0:
+            assert gap < 0.02
+    # the heave slave error falls with the ratio too (the heave keeps up with roll)
+    errs = [r[3] for r in rows]
+    assert errs[-1] < errs[0] / 2
+
+
+def test_gap_peaks_at_half_the_heave_natural_frequency():
+    """Roll at omega_e drives the slave heave at 2 omega_e, which resonates with heave at
+    omega_e = omega_heave / 2: a sweep of encounter frequency on a hull with
+    omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there.
+
+    Measured: the peak at omega_e/omega_heave = 0.52 (2.8 %) against 0.18 % at roll
+    resonance (0.455) and 1.1 % at 0.64.  Tolerance +-10 % of omega_heave/2: the grid step
+    is 4.5 % of it, heave damping (zeta 0.1) and the fall of roll amplitude with frequency
+    above roll resonance move the peak of (roll amplitude)^2 x heave response a little.
+    """
+    h = load_hull("box-2to1", kg=3.77, stations=4)
+    lin = _freqs(h)
+    ratio = lin.omega_heave / lin.omega_roll
+    assert ratio == pytest.approx(2.2, abs=0.05)
+    fr = np.arange(0.8, 1.501, 0.05)
+    periods = [2 * math.pi / (f * lin.omega_roll) for f in fr]
+    rows = sweep(
+        h,
+        lambda H, T: waves.regular(H, T, 90.0),
+        [1.5],
+        periods,
+        duration=lambda T: 50 * T,
+        dt=lambda T: T / 200,
+        canonical=False,
+    )
+    x = [r["encounter_heave_frequency_ratio"] for r in rows]
+    gap = [abs(r["roll_amplitude_rel_diff"]) for r in rows]
+    print("omega_e/omega_heave, |gap|:", [(round(a, 3), round(b, 4)) for a, b in zip(x, gap)])
+    peaks = local_maxima(x, gap)
+    near = [p for p in peaks if abs(p[0] - 0.5) < 0.05]
+    assert near, f"no local maximum of the gap near omega_heave/2: {peaks}"
+    xp, yp = max(near, key=lambda p: p[1])
+    # the peak is the largest gap above roll resonance, well clear of its neighbours
+    above = [g for a, g in zip(x, gap) if a > 1 / ratio]
+    assert yp == max(above)
+    i_res = int(np.argmin(np.abs(np.array(x) - 1 / ratio)))
+    assert yp > 5 * gap[i_res]
+    assert yp > 2 * gap[-1]
+    # and the roll amplitude itself has no maximum there: it falls steadily above resonance
+    amp = [
+        r["reduced_roll_amplitude_deg"]
+        for r in rows
+        if r["encounter_heave_frequency_ratio"] > xp - 0.05
+    ]
+    assert all(a >= b for a, b in zip(amp, amp[1:4]))
+
+
+def test_capsize_disagreement_is_flagged():
+    """The trawler just off roll resonance in 4 m beam waves: the reduced model capsizes
+    (past the vanishing angle, within the first two wave periods) while the coupled hull,
+    whose heave and sway take up part of the motion, rolls to about 41° and survives.
+    The same hull in 2 m waves: both survive, no flag."""
+    h = load_hull("trawler")
+    lin = _freqs(h)
+    T = 0.9 * lin.roll_period
+    sim, m = validate(h, waves.regular(4.0, T, 90.0), 30 * T, T / 200, canonical=False)
+    print(m["capsize"], sim.runs["coupled"].summary["max_roll_deg"])
+    assert sim.runs["reduced"].capsized and not sim.runs["coupled"].capsized
+    assert m["capsize_disagreement"] is True
+    assert m["roll_amplitude_rel_diff"] is None and m["phase_diff_deg"] is None
+    assert m["capsize"]["reduced"]["capsize_time_s"] < 3 * T
+    sim2, m2 = validate(h, waves.regular(2.0, T, 90.0), 30 * T, T / 200, canonical=False)
+    assert not sim2.runs["reduced"].capsized and not sim2.runs["coupled"].capsized
+    assert m2["capsize_disagreement"] is False
+
+
+def test_small_roll_agreement_and_metrics():
+    """At small roll the models agree to O(theta^2): 1° of roll at ratio 2.2 gives a gap
+    far below 1 %; the phase, corrected for the coupled hull's sway drift, agrees to a
+    fraction of a degree, and the fundamental-phase measure sees a known shift."""
+    h = load_hull("box-2to1", kg=3.77, stations=4)
+    lin = _freqs(h)
+    T = 2 * math.pi / (0.8 * lin.omega_roll)
+    sim, m = validate(h, waves.regular(0.5, T, 90.0), 40 * T, T / 200)
+    a = sim.runs["reduced"].summary["roll_amplitude_deg"]
+    assert 0.1 < a < 1.0
+    assert abs(m["roll_amplitude_rel_diff"]) < 2e-3
+    assert abs(m["phase_diff_deg"]) < 0.5
+    assert m["encounter_heave_frequency_ratio"] == pytest.approx(
+        2 * math.pi / T / lin.omega_heave, rel=1e-12
+    )
+    assert m["heave_roll_frequency_ratio"] == pytest.approx(lin.omega_heave / lin.omega_roll)
+    # delay the reduced roll by 10° of phase: compare() reports the coupled leading by 10°
+    r = sim.runs["reduced"]
+    w = 2 * math.pi / T
+    t = r.columns["t_s"]
+    shifted = np.interp(t - math.radians(10) / w, t, r.columns["roll_deg"])
+    r.columns["roll_deg"] = shifted
+    m2 = compare(sim)
+    assert m2["phase_diff_deg"] == pytest.approx(m["phase_diff_deg"] + 10.0, abs=0.2)
+
+
+def test_cli_json_and_sweep_outputs(tmp_path, capsys):
+    from hullsim.ui.cli import main
+
+    args = ["validate", "box-2to1", "--stations", "4", "--wave-height", "1", "--wave-period"]
+    rc = main(args + ["12", "--duration", "120", "--dt", "0.05", "--json"])
+    assert rc == 0
+    d = json.loads(capsys.readouterr().out)
+    for key in (
+        "models",
+        "roll_amplitude_rel_diff",
+        "max_roll_diff_rel",
+        "phase_diff_deg",
+        "capsize_disagreement",
+        "heave_slave_error_m",
+        "heave_roll_frequency_ratio",
+        "encounter_heave_frequency_ratio",
+        "hullsim_version",
+        "inputs",
+    ):
+        assert key in d, key
+    assert set(d["models"]) == {"coupled", "reduced", "canonical"}
+    assert "roll_amplitude_deg" in d["models"]["coupled"]
+    c, r = (d["models"][k]["roll_amplitude_deg"] for k in ("coupled", "reduced"))
+    assert d["roll_amplitude_rel_diff"] == pytest.approx((c - r) / c, rel=1e-12)
+    csv, png = tmp_path / "s.csv", tmp_path / "s.png"
+    rc = main(
+        args
+        + ["12", "--sweep-period", "10:14:2", "--sweep-height", "0.5:1:0.5"]
+        + ["--duration", "60", "--dt", "0.1", "--csv", str(csv), "--png", str(png)]
+    )
+    assert rc == 0
+    lines = [ln for ln in csv.read_text().splitlines() if not ln.startswith("#")]
+    assert len(lines) == 1 + 6 and lines[0].startswith("wave_height_m,wave_period_s")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    capsys.readouterr()
+    # user errors: one line, exit 2
+    assert main(args + ["12", "--sweep-period", "14:10:1"]) == 2
+    assert main(args + ["12", "--sweep-period", "10:12:1", "--rrd", str(tmp_path / "x.rrd")]) == 2
+    assert not (tmp_path / "x.rrd").exists()

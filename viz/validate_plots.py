@@ -1,0 +1,171 @@
+"""Figures of ``hullsim validate --png``: where the static-balance G_z reduction holds."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hullsim.io import atomic_path
+
+
+def _mark_frequencies(ax, omega_roll: float, omega_heave: float) -> None:
+    """Vertical lines at roll resonance, heave resonance and half the heave frequency."""
+    ax.axvline(omega_roll, color="tab:blue", ls="--", lw=1, label=f"ω_roll {omega_roll:.3f}")
+    ax.axvline(
+        0.5 * omega_heave,
+        color="tab:red",
+        ls=":",
+        lw=1.4,
+        label=f"ω_heave/2 {0.5 * omega_heave:.3f} (roll-induced heave resonance)",
+    )
+    ax.axvline(omega_heave, color="tab:red", ls="--", lw=1, label=f"ω_heave {omega_heave:.3f}")
+
+
+def _val(r, key):
+    v = r.get(key)
+    return np.nan if v is None else float(v)
+
+
+def plot_sweep(
+    rows: list[dict], omega_roll: float, omega_heave: float, path: str, title: str = ""
+) -> None:
+    """Discrepancy against encounter frequency (and against wave height, if swept).
+
+    Parameters
+    ----------
+    rows
+        :func:`hullsim.validate.sweep` rows.
+    omega_roll, omega_heave
+        Linear natural frequencies (rad/s), marked with half the heave frequency.
+    path
+        PNG written atomically.
+    title
+        Figure title.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    heights = sorted({r["wave_height_m"] for r in rows})
+    periods = sorted({r["wave_period_s"] for r in rows})
+    by_freq = len(periods) > 1
+    by_height = len(heights) > 1
+    ncol = int(by_freq) + int(by_height) or 1
+    fig, axes = plt.subplots(3, ncol, figsize=(6.5 * ncol, 8.5), dpi=110, squeeze=False)
+    metrics = (
+        ("roll_amplitude_rel_diff", "(a_coupled − a_reduced)/a_coupled, %", 100.0),
+        ("max_roll_diff_rel", "max|θ_c − θ_r| / max|θ_c|, %", 100.0),
+        ("heave_slave_error_m", "max|v − v_s(θ)|, m", 1.0),
+    )
+    col = 0
+    if by_freq:
+        for i, (key, lab, sc) in enumerate(metrics):
+            ax = axes[i, col]
+            for H in heights:
+                sel = sorted(
+                    (r for r in rows if r["wave_height_m"] == H),
+                    key=lambda r: r["encounter_frequency_rad_s"],
+                )
+                w = [r["encounter_frequency_rad_s"] for r in sel]
+                y = [sc * _val(r, key) for r in sel]
+                ax.plot(w, y, "o-", ms=3, label=f"H {H:g} m")
+                cap = [r for r in sel if r["capsize_disagreement"]]
+                if cap:
+                    ax.plot(
+                        [r["encounter_frequency_rad_s"] for r in cap],
+                        [0.0] * len(cap),
+                        "kx",
+                        ms=8,
+                        label="capsize disagreement",
+                    )
+            _mark_frequencies(ax, omega_roll, omega_heave)
+            ax.axhline(0.0, color="0.6", lw=0.6)
+            ax.set_ylabel(lab)
+            ax.grid(alpha=0.3)
+            if i == 0:
+                ax.legend(fontsize=7, loc="best")
+        axes[-1, col].set_xlabel("encounter frequency ω_e, rad/s")
+        col += 1
+    if by_height:
+        for i, (key, lab, sc) in enumerate(metrics):
+            ax = axes[i, col]
+            for T in periods:
+                sel = sorted(
+                    (r for r in rows if r["wave_period_s"] == T), key=lambda r: r["wave_height_m"]
+                )
+                ax.plot(
+                    [r["wave_height_m"] for r in sel],
+                    [sc * _val(r, key) for r in sel],
+                    "o-",
+                    ms=3,
+                    label=f"T {T:g} s (ω_e/ω_heave "
+                    f"{sel[0]['encounter_heave_frequency_ratio']:.2f})",
+                )
+            ax.axhline(0.0, color="0.6", lw=0.6)
+            ax.set_ylabel(lab)
+            ax.grid(alpha=0.3)
+            if i == 0:
+                ax.legend(fontsize=7, loc="best")
+        axes[-1, col].set_xlabel("wave height H, m")
+    if not by_freq and not by_height:
+        ax = axes[0, 0]
+        ax.text(0.5, 0.5, "one point: no sweep", ha="center", transform=ax.transAxes)
+    fig.suptitle(title or "coupled vs reduced")
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+
+
+def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
+    """Relative roll of each model and the coupled heave against its slave value v_s(θ).
+
+    Parameters
+    ----------
+    sim
+        A :class:`hullsim.models.simulate.Simulation` with coupled and reduced runs.
+    metrics
+        :func:`hullsim.validate.compare` of it.
+    path
+        PNG written atomically.
+    title
+        Figure title.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from hullsim.validate import table_values
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), dpi=110, sharex=True)
+    for name, r in sim.runs.items():
+        a1.plot(r.columns["t_s"], r.columns["roll_deg"], lw=1, label=name)
+    a1.set_ylabel("relative roll θ, deg")
+    rel = metrics["roll_amplitude_rel_diff"]
+    a1.set_title(
+        (title + "\n" if title else "")
+        + f"amplitude diff {'-' if rel is None else f'{100 * rel:+.2f} %'}, "
+        f"heave/roll {metrics['heave_roll_frequency_ratio']:.2f}"
+        + (
+            ""
+            if metrics["encounter_heave_frequency_ratio"] is None
+            else f", ω_e/ω_heave {metrics['encounter_heave_frequency_ratio']:.3f}"
+        ),
+        fontsize=9,
+    )
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    c = sim.runs["coupled"].columns
+    vs = table_values(sim.setup.vs_table, np.radians(c["roll_deg"]))
+    a2.plot(c["t_s"], c["v_m"], "k-", lw=1, label="coupled v (G above the surface)")
+    a2.plot(c["t_s"], vs, "r--", lw=1, label="slave v_s(θ) (eq. 29)")
+    a2.set_ylabel("m")
+    a2.set_xlabel("t, s")
+    a2.set_title(f"heave slave error {metrics['heave_slave_error_m']:.3g} m", fontsize=9)
+    a2.legend(fontsize=8)
+    a2.grid(alpha=0.3)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
