@@ -109,10 +109,7 @@ def register(sub) -> None:
         "the hull's reduced roll model in a regular beam wave: the starts that do not "
         "capsize within N cycles.",
     )
-    add_hull_args(p)
-    for a in p._actions:  # HULL is optional here: without it, the canonical equation
-        if a.dest == "hull":
-            a.nargs, a.required, a.default = "?", False, None
+    add_hull_args(p, optional=True)  # without HULL: the canonical equation
     p.add_argument("--F", type=float, help="direct forcing F (eq. 34), default 0")
     p.add_argument("--G", type=float, help="parametric forcing G (eq. 35), default 0")
     _add_equation_args(p)
