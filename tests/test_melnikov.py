@@ -103,7 +103,8 @@ def test_cli_json(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["F_M"] == pytest.approx(melnikov_threshold(0.1, 0.85, PSI_46, 5.0), rel=1e-12)
     assert out["G_M"] == pytest.approx(5 * out["F_M"], rel=1e-12)
-    assert out["provenance"]["inputs"]["eq"] == "46"
+    assert out["inputs"]["eq"] == "46"
+    assert "hullsim_version" in out
 
 
 def test_cli_png(tmp_path, capsys):

@@ -30,8 +30,8 @@ def _point_files(d: Path) -> list[Path]:
 
 def _result(out: str) -> dict:
     d = json.loads(out)
-    d.pop("provenance")
-    d.pop("sweep")
+    for key in ("hullsim_version", "inputs", "sweep"):
+        d.pop(key)
     return d
 
 
@@ -73,8 +73,8 @@ def test_kill_and_resume_is_identical_without_recomputing(tmp_path, capsys):
     uninterrupted = capsys.readouterr().out
     assert json.loads(uninterrupted)["sweep"]["computed"] == N_POINTS
     resumed = out
-    resumed.pop("provenance")
-    resumed.pop("sweep")
+    for key in ("hullsim_version", "inputs", "sweep"):
+        resumed.pop(key)
     assert resumed == _result(uninterrupted)
     for p in _point_files(fresh):
         assert json.loads(p.read_text()) == json.loads((killed / p.name).read_text())

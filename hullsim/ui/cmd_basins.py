@@ -13,11 +13,13 @@ from hullsim.errors import HullsimError
 from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
+    add_study_recording,
     emit,
     hull_overrides,
     load_hull_from_args,
     parse_range,
     provenance,
+    study_command,
 )
 
 
@@ -123,7 +125,8 @@ def register(sub) -> None:
     )
     _add_basin_args(p)
     add_output_args(p)
-    p.set_defaults(func=cmd_basin)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_basin))
 
     p = sub.add_parser(
         "integrity",
@@ -148,7 +151,8 @@ def register(sub) -> None:
         help="skip the attractor search (no LIM, no steady-state escape)",
     )
     add_output_args(p)
-    p.set_defaults(func=cmd_integrity)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_integrity))
 
     p = sub.add_parser(
         "capsize-diagram",
@@ -193,7 +197,8 @@ def register(sub) -> None:
     _add_sweep_args(p)
     p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
     add_output_args(p)
-    p.set_defaults(func=cmd_capsize_diagram)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_capsize_diagram))
 
 
 def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
@@ -307,6 +312,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
             x_end=b.x_end,
             v_end=b.v_end,
         )
+    args.rrd_images = {"safe_basin": b.safe}
     if args.png:
         from viz.basin_plots import basin_portrait
 
@@ -406,6 +412,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
             v0=hb.basin.vs,
             escape_cycle=hb.basin.escape_cycle,
         )
+    args.rrd_images = {"safe_basin": hb.basin.safe}
     if args.png:
         from viz.basin_plots import basin_portrait
 

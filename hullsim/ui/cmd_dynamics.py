@@ -12,7 +12,15 @@ import math
 import sys
 
 from hullsim.errors import HullsimError
-from hullsim.ui.common import add_hull_args, add_output_args, emit, parse_range, provenance
+from hullsim.ui.common import (
+    add_hull_args,
+    add_output_args,
+    add_study_recording,
+    emit,
+    parse_range,
+    provenance,
+    study_command,
+)
 
 
 def _add_equation_args(p: argparse.ArgumentParser) -> None:
@@ -106,7 +114,8 @@ def register(sub) -> None:
         help="increase of F per period in the quasi-static sweeps (default 1e-5)",
     )
     add_output_args(p)
-    p.set_defaults(func=cmd_bifurcation)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_bifurcation))
 
     p = sub.add_parser(
         "bifurcation-diagram",
@@ -137,7 +146,8 @@ def register(sub) -> None:
         help="periods an attractor must survive at each F (default 500)",
     )
     add_output_args(p)
-    p.set_defaults(func=cmd_bifurcation_diagram)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_bifurcation_diagram))
 
     p = sub.add_parser(
         "melnikov",
@@ -155,7 +165,8 @@ def register(sub) -> None:
     )
     _add_equation_args(p)
     add_output_args(p)
-    p.set_defaults(func=cmd_melnikov)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_melnikov))
 
     p = sub.add_parser(
         "mathieu",
@@ -183,7 +194,8 @@ def register(sub) -> None:
         help="parametric magnitudes of the chart (default 0:2.5:0.01)",
     )
     add_output_args(p)
-    p.set_defaults(func=cmd_mathieu)
+    add_study_recording(p)
+    p.set_defaults(func=study_command(cmd_mathieu))
 
 
 # --------------------------------------------------------------------------------------

@@ -133,10 +133,70 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
 
 
 def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
-    """Print JSON if ``--json`` was given, else the human-readable ``text``."""
+    """Print JSON if ``--json`` was given, else the human-readable ``text``.
+
+    A ``provenance`` block (see :func:`provenance`) is written at the top level, as
+    ``hullsim_version`` and ``inputs``, the same in every command's JSON.
+    """
     from hullsim.io import dumps
 
+    if "provenance" in result:
+        result = {k: v for k, v in result.items() if k != "provenance"} | result["provenance"]
     if getattr(args, "json", False):
         sys.stdout.write(dumps(result) + "\n")
     else:
         sys.stdout.write(text.rstrip("\n") + "\n")
+
+
+def add_study_recording(p: argparse.ArgumentParser) -> None:
+    """``--rrd FILE``: log a study's figure (and its arrays) into a rerun recording."""
+    p.add_argument(
+        "--rrd",
+        metavar="FILE",
+        help="also log the figure (and a basin's array) into a rerun recording",
+    )
+
+
+def study_command(func):
+    """Wrap a study command so that ``--rrd FILE`` logs its picture into a recording.
+
+    The command draws its figure for ``--png`` (a temporary one when only ``--rrd`` is
+    given) and may leave arrays to log in ``args.rrd_images`` (name -> array); the
+    recording is written by :func:`viz.recording.record_study`, after the command
+    succeeded.
+    """
+    import functools
+
+    @functools.wraps(func)
+    def run(args: argparse.Namespace) -> int:
+        import os
+        import tempfile
+
+        rrd = getattr(args, "rrd", None)
+        own_png = None
+        if rrd and not getattr(args, "png", None):
+            fd, own_png = tempfile.mkstemp(suffix=".png", prefix="hullsim-figure-")
+            os.close(fd)
+            args.png = own_png
+        try:
+            code = func(args)
+            if rrd and code == 0:
+                from hullsim import __version__
+                from hullsim.io import dumps
+                from viz.recording import record_study
+
+                prov = {"hullsim_version": __version__, "inputs": dumps(provenance(args)["inputs"])}
+                record_study(
+                    rrd,
+                    args.command,
+                    images=getattr(args, "rrd_images", None),
+                    figures={"figure": args.png},
+                    properties={"provenance": prov},
+                )
+            return code
+        finally:
+            if own_png:
+                os.unlink(own_png)
+                args.png = None
+
+    return run
