@@ -52,6 +52,9 @@ SWEEP_COLUMNS = (
     "phase_diff_deg",
     "heave_slave_error_m",
     "slave_heave_amplitude_m",
+    "heave_error_2w_m",
+    "slave_heave_2w_m",
+    "orbit_surface_offset_2w_m",
     "coupled_capsized",
     "coupled_capsize_time_s",
     "reduced_capsized",
@@ -146,6 +149,16 @@ def compare(sim) -> dict[str, Any]:
         ``slave_heave_amplitude_m``
             Half the peak-to-peak of v_s(theta(t)) over the steady window: the
             roll-induced heave the static balance predicts, for scale.
+        ``heave_error_2w_m``, ``slave_heave_2w_m``
+            Amplitudes at twice the encounter frequency, over the steady window, of
+            v - v_s(theta) and of the roll-induced slave heave v_s(theta(t)) itself.
+        ``orbit_surface_offset_2w_m``
+            k A^2 / 2 (regular wave): the second-harmonic amplitude by which the linear
+            surface elevation at a point moving on the particle orbit differs from the
+            particle's own height, eta(y_p(t), t) - z_p(t) = (k A^2 / 2)(1 - cos 2 omega t).
+            The coupled hull, evaluated where it is, sees it as a heave forcing at
+            2 omega_e; the reduced model, at a fixed point, does not.  When it is large
+            against ``slave_heave_2w_m`` the heave error is wave-driven, not roll-driven.
         ``heave_roll_frequency_ratio``
             omega_heave / omega_roll, linear with added mass (§2.2: want it large).
         ``encounter_heave_frequency_ratio``, ``encounter_roll_frequency_ratio``
@@ -203,6 +216,14 @@ def compare(sim) -> dict[str, Any]:
     t = c.columns["t_s"]
     sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
     slave_amp = float(0.5 * np.ptp(vs[sel]))
+    # the error's second harmonic against the roll-induced slave heave's (both at 2 omega)
+    e2 = s2 = None
+    if not c.capsized:
+        e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
+        s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
+    orbit = None
+    if s.wave.kind in ("regular", "pulse") and len(s.wave.amp) == 1:
+        orbit = 0.5 * float(s.wave.k[0]) * float(s.wave.amp[0]) ** 2
     # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
     h = s.hull
     grid = np.linspace(th_rad.min(), th_rad.max(), 201)
@@ -218,6 +239,9 @@ def compare(sim) -> dict[str, Any]:
         "capsize_disagreement": bool(c.capsized != r.capsized),
         "heave_slave_error_m": slave_err,
         "slave_heave_amplitude_m": slave_amp,
+        "heave_error_2w_m": e2,
+        "slave_heave_2w_m": s2,
+        "orbit_surface_offset_2w_m": orbit,
         "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
         "encounter_frequency_rad_s": we,
         "encounter_heave_frequency_ratio": None if we is None else we / lin.omega_heave,
@@ -302,6 +326,9 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         "phase_diff_deg",
         "heave_slave_error_m",
         "slave_heave_amplitude_m",
+        "heave_error_2w_m",
+        "slave_heave_2w_m",
+        "orbit_surface_offset_2w_m",
     ):
         row[key] = metrics[key]
     for name in ("coupled", "reduced", "canonical"):

@@ -45,6 +45,9 @@ roll_damping_ratio = 0.02
 """
 
 
+ORBIT = "orbit_surface_offset_2w_m"
+
+
 def _freqs(h):
     lin = mapping.linear_coefficients(h, mapping.restoring_fit(h))
     return lin
@@ -111,12 +114,18 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
 def test_gap_peaks_at_half_the_heave_natural_frequency():
     """Roll at omega_e drives the slave heave at 2 omega_e, which resonates with heave at
     omega_e = omega_heave / 2: a sweep of encounter frequency on a hull with
-    omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there.
+    omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there, and the
+    heave error at 2 omega_e peaks there too.
 
     Measured: the peak at omega_e/omega_heave = 0.52 (2.8 %) against 0.18 % at roll
     resonance (0.455) and 1.1 % at 0.64.  Tolerance +-10 % of omega_heave/2: the grid step
     is 4.5 % of it, heave damping (zeta 0.1) and the fall of roll amplitude with frequency
     above roll resonance move the peak of (roll amplitude)^2 x heave response a little.
+
+    At this height the 2 omega_e heave forcing is not the roll's alone: the coupled hull,
+    riding the particle orbit, also sees the linear surface k A^2/2 off its particle's
+    height at 2 omega_e (about 5 times the roll-induced slave heave at the peak; printed).
+    Both resonate at omega_heave/2; the calm-water test below isolates the roll's part.
     """
     h = load_hull("box-2to1", kg=3.77, stations=4)
     lin = _freqs(h)
@@ -146,6 +155,20 @@ def test_gap_peaks_at_half_the_heave_natural_frequency():
     i_res = int(np.argmin(np.abs(np.array(x) - 1 / ratio)))
     assert yp > 5 * gap[i_res]
     assert yp > 2 * gap[-1]
+    # the heave error at 2 omega_e resonates there as well
+    e2 = [r["heave_error_2w_m"] for r in rows]
+    print(
+        "2w heave error, roll-induced slave heave, orbit offset (m):",
+        [
+            tuple(round(r[k], 4) for k in ("heave_error_2w_m", "slave_heave_2w_m", ORBIT))
+            for r in rows
+        ],
+    )
+    # the wave's share at the peak: the orbit offset outweighs the roll-induced slave heave
+    i_pk = int(np.argmax(gap))
+    assert rows[i_pk]["orbit_surface_offset_2w_m"] > 2 * rows[i_pk]["slave_heave_2w_m"]
+    near_e = [p for p in local_maxima(x, e2) if abs(p[0] - 0.5) < 0.05]
+    assert near_e, local_maxima(x, e2)
     # and the roll amplitude itself has no maximum there: it falls steadily above resonance
     amp = [
         r["reduced_roll_amplitude_deg"]
@@ -153,6 +176,46 @@ def test_gap_peaks_at_half_the_heave_natural_frequency():
         if r["encounter_heave_frequency_ratio"] > xp - 0.05
     ]
     assert all(a >= b for a, b in zip(amp, amp[1:4]))
+
+
+def test_calm_water_roll_induced_heave_resonance(tmp_path):
+    """Without waves only the roll drives heave: free roll from 10° in calm water.  The
+    coupled roll period, against the reduced one, is shorter while 2 omega_roll is above
+    omega_heave (heave answers out of phase) and longer once it is below; the change of
+    sign is where twice the (amplitude-dependent) roll frequency crosses the heave
+    natural frequency, ratio 2, and the largest gap is just above it.
+
+    Measured (ratio: P_c/P_r - 1): 1.70: -0.14 %, 1.93: -0.08 %, 2.03: +0.06 %,
+    2.15: +0.17 %, 2.29: +0.18 %, 2.68: +0.12 %, 3.39: +0.08 %.  The hardening wall-sided
+    G_z raises the roll frequency at 10°, which moves the crossing a little above the
+    linear ratio 2 (tolerance: between 1.93 and 2.15).
+    """
+    path = write_hull(tmp_path, "deep-box", DEEP_BOX)
+
+    def period(t, x):
+        i = np.where((x[:-1] < 0) & (x[1:] >= 0))[0]
+        tc = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+        return float(np.diff(tc).mean())
+
+    res = []
+    for kg in (3.5, 3.65, 3.75, 3.8, 4.0):
+        h = load_hull(path, kg=kg)
+        lin = _freqs(h)
+        Tr = lin.roll_period
+        sim, m = validate(
+            h, waves.calm(h.g), 8 * Tr, Tr / 400, initial_roll=math.radians(10), canonical=False
+        )
+        pc = period(sim.runs["coupled"].columns["t_s"], sim.runs["coupled"].columns["roll_deg"])
+        pr = period(sim.runs["reduced"].columns["t_s"], sim.runs["reduced"].columns["roll_deg"])
+        res.append((m["heave_roll_frequency_ratio"], pc / pr - 1))
+    print("calm water, ratio: coupled/reduced period - 1:", res)
+    below = [d for r, d in res if r < 1.95]
+    above = [d for r, d in res if r > 2.1]
+    assert below and above and all(d < 0 for d in below) and all(d > 0 for d in above)
+    # largest just above the crossing, smaller far from it
+    big = max(res, key=lambda p: abs(p[1]))
+    assert 2.1 < big[0] < 2.4
+    assert abs(res[-1][1]) < abs(big[1])
 
 
 def test_capsize_disagreement_is_flagged():
