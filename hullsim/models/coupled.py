@@ -413,10 +413,8 @@ def coupled_rk4(
     th_hi = ph[17]
     acc = np.empty(3)
     diag = np.empty(9)
-    k1 = np.empty(6)
-    k2 = np.empty(6)
-    k3 = np.empty(6)
-    k4 = np.empty(6)
+    kj = np.empty(6)
+    ksum = np.empty(6)
     s2 = np.empty(6)
     st = state.copy()
     h = dt
@@ -449,136 +447,59 @@ def coupled_rk4(
     )
     for n in range(nsteps):
         t = t0 + n * h
+        # stage 1 from the evaluation at st; stages 2-4 at the intermediate states;
+        # a last evaluation at the new state gives its diagnostics and the next k1
         for i in range(3):
-            k1[i] = st[3 + i]
-            k1[3 + i] = acc[i]
+            kj[i] = st[3 + i]
+            kj[3 + i] = acc[i]
         for i in range(6):
-            s2[i] = st[i] + 0.5 * h * k1[i]
-        _rhs(
-            t + 0.5 * h,
-            s2,
-            verts,
-            ring_ptr,
-            ring_station,
-            weight,
-            xs,
-            ph,
-            wv,
-            pulse,
-            lin,
-            spatial,
-            px,
-            py,
-            kin,
-            rf,
-            pm,
-            kinm,
-            rfm,
-            ny,
-            nz,
-            hh,
-            clip_out,
-            acc,
-            diag,
-        )
-        for i in range(3):
-            k2[i] = s2[3 + i]
-            k2[3 + i] = acc[i]
-        for i in range(6):
-            s2[i] = st[i] + 0.5 * h * k2[i]
-        _rhs(
-            t + 0.5 * h,
-            s2,
-            verts,
-            ring_ptr,
-            ring_station,
-            weight,
-            xs,
-            ph,
-            wv,
-            pulse,
-            lin,
-            spatial,
-            px,
-            py,
-            kin,
-            rf,
-            pm,
-            kinm,
-            rfm,
-            ny,
-            nz,
-            hh,
-            clip_out,
-            acc,
-            diag,
-        )
-        for i in range(3):
-            k3[i] = s2[3 + i]
-            k3[3 + i] = acc[i]
-        for i in range(6):
-            s2[i] = st[i] + h * k3[i]
-        _rhs(
-            t + h,
-            s2,
-            verts,
-            ring_ptr,
-            ring_station,
-            weight,
-            xs,
-            ph,
-            wv,
-            pulse,
-            lin,
-            spatial,
-            px,
-            py,
-            kin,
-            rf,
-            pm,
-            kinm,
-            rfm,
-            ny,
-            nz,
-            hh,
-            clip_out,
-            acc,
-            diag,
-        )
-        for i in range(3):
-            k4[i] = s2[3 + i]
-            k4[3 + i] = acc[i]
-        for i in range(6):
-            st[i] = st[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            ksum[i] = kj[i]
+        for j in range(1, 5):
+            if j < 4:
+                c = 0.5 if j < 3 else 1.0
+                for i in range(6):
+                    s2[i] = st[i] + c * h * kj[i]
+                tj = t + c * h
+            else:
+                for i in range(6):
+                    st[i] = st[i] + h / 6.0 * ksum[i]
+                    s2[i] = st[i]
+                tj = t0 + (n + 1) * h
+            _rhs(
+                tj,
+                s2,
+                verts,
+                ring_ptr,
+                ring_station,
+                weight,
+                xs,
+                ph,
+                wv,
+                pulse,
+                lin,
+                spatial,
+                px,
+                py,
+                kin,
+                rf,
+                pm,
+                kinm,
+                rfm,
+                ny,
+                nz,
+                hh,
+                clip_out,
+                acc,
+                diag,
+            )
+            if j < 4:
+                for i in range(3):
+                    kj[i] = s2[3 + i]
+                    kj[3 + i] = acc[i]
+                w = 2.0 if j < 3 else 1.0
+                for i in range(6):
+                    ksum[i] += w * kj[i]
         tn = t0 + (n + 1) * h
-        # evaluation at the new state: its diagnostics, and k1 of the next step
-        _rhs(
-            tn,
-            st,
-            verts,
-            ring_ptr,
-            ring_station,
-            weight,
-            xs,
-            ph,
-            wv,
-            pulse,
-            lin,
-            spatial,
-            px,
-            py,
-            kin,
-            rf,
-            pm,
-            kinm,
-            rfm,
-            ny,
-            nz,
-            hh,
-            clip_out,
-            acc,
-            diag,
-        )
         r = i0 + n + 1
         out[r, C_T] = tn
         for i in range(6):

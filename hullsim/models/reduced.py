@@ -265,92 +265,51 @@ def reduced_rk4(
     )
     u1 = kin[0, UY]
     for n in range(nsteps):
-        th2 = th + 0.5 * dt * om
-        om2 = om + 0.5 * dt * a1
-        a2, _, _, _ = _reduced_acc(
-            t + 0.5 * dt,
-            th2,
-            om2,
-            m,
-            I,
-            Ia,
-            b44,
-            quad,
-            lw,
-            nw,
-            g,
-            x0,
-            y0,
-            gzc,
-            gz0,
-            gzh,
-            wv,
-            pulse,
-            lin,
-            px,
-            py,
-            kin,
-            rf,
-        )
-        u2 = kin[0, UY]
-        th3 = th + 0.5 * dt * om2
-        om3 = om + 0.5 * dt * a2
-        a3, _, _, _ = _reduced_acc(
-            t + 0.5 * dt,
-            th3,
-            om3,
-            m,
-            I,
-            Ia,
-            b44,
-            quad,
-            lw,
-            nw,
-            g,
-            x0,
-            y0,
-            gzc,
-            gz0,
-            gzh,
-            wv,
-            pulse,
-            lin,
-            px,
-            py,
-            kin,
-            rf,
-        )
-        th4 = th + dt * om3
-        om4 = om + dt * a3
-        a4, _, _, _ = _reduced_acc(
-            t + dt,
-            th4,
-            om4,
-            m,
-            I,
-            Ia,
-            b44,
-            quad,
-            lw,
-            nw,
-            g,
-            x0,
-            y0,
-            gzc,
-            gz0,
-            gzh,
-            wv,
-            pulse,
-            lin,
-            px,
-            py,
-            kin,
-            rf,
-        )
-        u4 = kin[0, UY]
-        th = th + dt / 6.0 * (om + 2.0 * om2 + 2.0 * om3 + om4)
-        om = om + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
-        sw = sw + dt / 6.0 * (u1 + 4.0 * u2 + u4)
+        # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
+        kth = om
+        kom = a1
+        sth = kth
+        som = kom
+        su = u1
+        for j in range(1, 4):
+            c = 0.5 if j < 3 else 1.0
+            thj = th + c * dt * kth
+            omj = om + c * dt * kom
+            aj, _, _, _ = _reduced_acc(
+                t + c * dt,
+                thj,
+                omj,
+                m,
+                I,
+                Ia,
+                b44,
+                quad,
+                lw,
+                nw,
+                g,
+                x0,
+                y0,
+                gzc,
+                gz0,
+                gzh,
+                wv,
+                pulse,
+                lin,
+                px,
+                py,
+                kin,
+                rf,
+            )
+            kth = omj
+            kom = aj
+            w = 2.0 if j < 3 else 1.0
+            sth += w * kth
+            som += w * kom
+            if j != 2:  # the particle's sway by Simpson's rule: u(t), u(t + dt/2), u(t + dt)
+                su += (4.0 if j == 1 else 1.0) * kin[0, UY]
+        th = th + dt / 6.0 * sth
+        om = om + dt / 6.0 * som
+        sw = sw + dt / 6.0 * su
         t = t0 + (n + 1) * dt
         a1, phi, ge, gzv = _reduced_acc(
             t,
