@@ -22,18 +22,18 @@ from hullsim.models import mapping
 from hullsim.validate import compare, local_maxima, sweep, table_values, validate
 from tests.conftest import write_hull
 
-#: A 2:1 box (beam 10 m, draught 5 m) with a deep freeboard, so that 25° of roll keeps the
-#: deck dry (wall-sided G_z), and light roll damping, so that a gentle wave (slope
-#: 1.3°, far from the steepness at which the wave's own non-uniformity matters) gives
-#: 10-20° of roll near resonance.
-DEEP_BOX = """
+
+def box_toml(half_beam: float = 5.0, roll_damping: float = 0.02) -> str:
+    """A prismatic box 50 m long, draught 5 m, depth 9 m, gyradius 4 m, 4 stations."""
+    b = half_beam
+    return f"""
 name = "deep-box"
-description = "2:1 box, deep freeboard, light roll damping (validate tests)"
+description = "box, deep freeboard (validate tests)"
 [geometry]
 type = "section"
 length = 50.0
 stations = 4
-polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 9.0], [-5.0, 9.0], [-5.0, 0.0]]
+polygon = [[{-b}, 0.0], [{b}, 0.0], [{b}, 9.0], [{-b}, 9.0], [{-b}, 0.0]]
 [loading]
 draught = 5.0
 kg = 3.6
@@ -41,8 +41,15 @@ tcg = 0.0
 gyradius = 4.0
 rho = 1025.0
 [hydrodynamics]
-roll_damping_ratio = 0.02
+roll_damping_ratio = {roll_damping}
 """
+
+
+#: A 2:1 box (beam 10 m, draught 5 m) with a deep freeboard, so that 25° of roll keeps the
+#: deck dry (wall-sided G_z), and light roll damping, so that a gentle wave (slope
+#: 1.3°, far from the steepness at which the wave's own non-uniformity matters) gives
+#: 10-20° of roll near resonance.
+DEEP_BOX = box_toml()
 
 
 ORBIT = "orbit_surface_offset_2w_m"
@@ -111,7 +118,7 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
     assert errs[-1] < errs[0] / 2
 
 
-def test_gap_peaks_at_half_the_heave_natural_frequency():
+def test_gap_peaks_at_half_the_heave_natural_frequency(tmp_path):
     """Roll at omega_e drives the slave heave at 2 omega_e, which resonates with heave at
     omega_e = omega_heave / 2: a sweep of encounter frequency on a hull with
     omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there, and the
@@ -122,10 +129,13 @@ def test_gap_peaks_at_half_the_heave_natural_frequency():
     is 4.5 % of it, heave damping (zeta 0.1) and the fall of roll amplitude with frequency
     above roll resonance move the peak of (roll amplitude)^2 x heave response a little.
 
-    At this height the 2 omega_e heave forcing is not the roll's alone: the coupled hull,
-    riding the particle orbit, also sees the linear surface k A^2/2 off its particle's
-    height at 2 omega_e (about 5 times the roll-induced slave heave at the peak; printed).
-    Both resonate at omega_heave/2; the calm-water test below isolates the roll's part.
+    The heave error at 2 omega_e is not the roll's alone: the coupled hull, riding the
+    particle orbit, also sees the linear surface k A^2/2 off its particle's height at
+    2 omega_e (5 times the roll-induced slave heave at the peak; printed), and that heave
+    resonates at omega_heave/2 too.  The control separates them: a wall-sided box with G
+    on the waterline has v_s constant (no roll-induced heave) and, at the same ratio 2.2,
+    the same resonant heave error, yet a roll gap below 0.2 % there (measured 0.09 %):
+    the peak of the roll gap is the roll-induced heave's.
     """
     h = load_hull("box-2to1", kg=3.77, stations=4)
     lin = _freqs(h)
@@ -176,6 +186,20 @@ def test_gap_peaks_at_half_the_heave_natural_frequency():
         if r["encounter_heave_frequency_ratio"] > xp - 0.05
     ]
     assert all(a >= b for a, b in zip(amp, amp[1:4]))
+    # control: G on the waterline of a wall-sided box, beam 13.18 m for GM 0.397 m, so that
+    # omega_heave/omega_roll is 2.2 again; v_s(theta) is constant
+    ctl = load_hull(
+        write_hull(tmp_path, "g-on-waterline", box_toml(half_beam=6.59, roll_damping=0.05)),
+        kg=5.0,
+    )
+    lc = _freqs(ctl)
+    assert lc.omega_heave / lc.omega_roll == pytest.approx(2.2, abs=0.02)
+    T = 2 * math.pi / (0.5 * lc.omega_heave)
+    sim, m = validate(ctl, waves.regular(1.5, T, 90.0), 50 * T, T / 200, canonical=False)
+    print("control at omega_heave/2:", m["roll_amplitude_rel_diff"], m["heave_error_2w_m"])
+    assert m["slave_heave_2w_m"] < 1e-5
+    assert m["heave_error_2w_m"] > 0.5 * max(e2)  # the wave-driven heave resonates as before
+    assert abs(m["roll_amplitude_rel_diff"]) < 0.002 < yp / 10
 
 
 def test_calm_water_roll_induced_heave_resonance(tmp_path):
