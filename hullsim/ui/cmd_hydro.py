@@ -79,48 +79,40 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
 def cmd_gz(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from hullsim.hydrostatics import gz_curve, upright
+    from hullsim.hydrostatics import gz_curve, particulars
 
     angles = parse_range(args.angles, "--angles")
     hull = load_hull_from_args(args)
     curve = gz_curve(hull, np.radians(angles))
-    up = upright(hull)
     s = curve.summary
     deg = math.degrees
-    res = {
-        "hull": hull.name,
-        "source": hull.source,
-        "mass_kg": hull.mass,
-        "draught_m": up.draught,
-        "kg_m": hull.kg,
-        "tcg_m": hull.tcg,
-        "gm_m": up.gm,
-        "kb_m": up.kb,
-        "bm_m": up.bm,
-        "volume_m3": up.volume,
-        "stations": hull.sections.n_stations,
-        "angles_deg": angles,
-        "gz_m": curve.gz.tolist(),
-        "heave_m": curve.heave.tolist(),
-        "max_gz_m": s.max_gz,
-        "angle_of_max_gz_deg": deg(s.angle_of_max_gz),
-        "equilibrium_angle_deg": deg(s.equilibrium_angle),
-        "angle_of_vanishing_stability_deg": (
-            None
-            if math.isnan(s.angle_of_vanishing_stability)
-            else deg(s.angle_of_vanishing_stability)
-        ),
-        "area_0_30_mrad": s.area_0_30,
-        "area_0_40_mrad": s.area_0_40,
-        **provenance(args, hull),
-    }
+    upright = particulars(hull)
+    res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
+    res.update(
+        {
+            "angles_deg": angles,
+            "gz_m": curve.gz.tolist(),
+            "heave_m": curve.heave.tolist(),
+            "max_gz_m": s.max_gz,
+            "angle_of_max_gz_deg": deg(s.angle_of_max_gz),
+            "equilibrium_angle_deg": deg(s.equilibrium_angle),
+            "angle_of_vanishing_stability_deg": (
+                None
+                if math.isnan(s.angle_of_vanishing_stability)
+                else deg(s.angle_of_vanishing_stability)
+            ),
+            "area_0_30_mrad": s.area_0_30,
+            "area_0_40_mrad": s.area_0_40,
+        }
+    )
+    res.update(provenance(args, hull))
     if args.png:
         from viz.gz_plot import plot_gz
 
-        plot_gz(curve, up.gm, args.png)
+        plot_gz(curve, res["gm_m"], args.png)
     avs = res["angle_of_vanishing_stability_deg"]
     lines = [
-        f"{hull.name}: GM {up.gm:.4f} m, max GZ {s.max_gz:.4f} m at "
+        f"{hull.name}: GM {res['gm_m']:.4f} m, max GZ {s.max_gz:.4f} m at "
         f"{deg(s.angle_of_max_gz):.2f} deg, vanishing stability at "
         + ("none below 180 deg" if avs is None else f"{avs:.2f} deg"),
         f"areas: 0-30 deg {s.area_0_30:.4f} m rad, 0-40 deg {s.area_0_40:.4f} m rad",
