@@ -118,6 +118,40 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
     assert errs[-1] < errs[0] / 2
 
 
+def test_gyradius_family_gap_falls_towards_zero(tmp_path):
+    """Raising the roll gyradius also slows the roll alone, but leaves G, v_s(theta) and the
+    stiffnesses as they are: then the gap does fall towards zero with the ratio, about as
+    1/ratio.  Same wave slope (1.3°) at 0.95 T_roll: 21.4° of reduced roll for every
+    member (the reduced equation scales exactly with the inertia).
+
+    Measured (ratio: gap): 2.76: 1.19 %, 3.68: 0.96 %, 4.60: 0.68 %.  In the KG family the
+    gap levels off at about 1 % instead: there the heave/roll stiffness ratio grows with the
+    frequency ratio squared and G stays about 1 m below the waterline.
+    """
+    path = write_hull(tmp_path, "deep-box", DEEP_BOX)
+    res = []
+    for k in (6.0, 8.0, 10.0):
+        h = load_hull(path, gyradius=k)
+        lin = _freqs(h)
+        T = 0.95 * lin.roll_period
+        H = 2 * math.radians(1.3) / ((2 * math.pi / T) ** 2 / h.g)
+        sim, m = validate(h, waves.regular(H, T, 90.0), 60 * T, T / 200, canonical=False)
+        res.append(
+            (
+                m["heave_roll_frequency_ratio"],
+                m["roll_amplitude_rel_diff"],
+                sim.runs["reduced"].summary["roll_amplitude_deg"],
+            )
+        )
+    print("gyradius family (ratio, gap, reduced roll):", res)
+    assert all(20.0 < r[2] < 23.0 for r in res)
+    gaps = [abs(r[1]) for r in res]
+    assert all(a > b for a, b in zip(gaps, gaps[1:]))
+    # at least as fast as 1/ratio (10 % slack for the hardening G_z at 21°)
+    assert gaps[-1] * res[-1][0] < 1.1 * gaps[0] * res[0][0]
+    assert gaps[-1] < 0.01
+
+
 def test_gap_peaks_at_half_the_heave_natural_frequency(tmp_path):
     """Roll at omega_e drives the slave heave at 2 omega_e, which resonates with heave at
     omega_e = omega_heave / 2: a sweep of encounter frequency on a hull with
