@@ -587,6 +587,23 @@ def safe_basin(
     xs, vs = grid_axes(grid, window)
     if xs[-1] >= model.x_escape or xs[0] <= model.x_escape_lo:
         raise HullsimError("the window of starts reaches past the escape threshold")
+    return basin_on_axes(model, xs, vs, cycles, steps_per_cycle, phase_deg, window)
+
+
+def basin_on_axes(
+    model: RollModel,
+    xs: np.ndarray,
+    vs: np.ndarray,
+    cycles: int,
+    steps_per_cycle: int,
+    phase_deg: float,
+    window: tuple[float, float, float, float],
+) -> Basin:
+    """The safe basin on given axes of starts (x(0) along ``xs``, x'(0) along ``vs``).
+
+    The work of :func:`safe_basin`, for callers that order the axes themselves (the
+    hull basins put the physical roll angle increasing along ``xs``).
+    """
     X, V = np.meshgrid(xs, vs)
     esc, xe, ve, _ = integrate_starts(model, X, V, cycles, steps_per_cycle, phase_deg)
     safe = esc < 0

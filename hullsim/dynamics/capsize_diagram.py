@@ -47,7 +47,6 @@ from hullsim.dynamics.basins import (
     Basin,
     RollModel,
     TabulatedRestoring,
-    integrate_starts,
 )
 from hullsim.errors import HullsimError
 
@@ -281,7 +280,7 @@ def hull_basin(
     -------
     HullBasin
     """
-    from hullsim.dynamics.basins import _check_model, grid_axes
+    from hullsim.dynamics.basins import _check_model, basin_on_axes, grid_axes
 
     model, can = hull_model(roll, height, period, heading_deg)
     if unforced:
@@ -293,22 +292,7 @@ def hull_basin(
     s = roll.restoring.side
     if s < 0:  # physical axes increasing: flip the canonical ones
         xs, vs = xs[::-1].copy(), vs[::-1].copy()
-    X, V = np.meshgrid(xs, vs)
-    esc, xe, ve, _ = integrate_starts(model, X, V, pulse_cycles, steps_per_cycle, phase_deg)
-    safe = esc < 0
-    b = Basin(
-        safe=safe,
-        xs=xs,
-        vs=vs,
-        escape_cycle=np.where(safe, np.nan, esc / float(steps_per_cycle)),
-        x_end=xe,
-        v_end=ve,
-        model=model,
-        cycles=int(pulse_cycles),
-        steps_per_cycle=int(steps_per_cycle),
-        phase_deg=float(phase_deg),
-        window=tuple(float(w) for w in window),
-    )
+    b = basin_on_axes(model, xs, vs, pulse_cycles, steps_per_cycle, phase_deg, window)
     return HullBasin(b, np.degrees(roll.theta_of_x(xs)), np.degrees(roll.rate_of_v(vs)), can)
 
 
