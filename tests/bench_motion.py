@@ -44,21 +44,8 @@ def test_bench_coupled_vs_reduced(heading):
     n = int(round(duration / dt))
     model.integrate(s0, 1.0, dt)  # compile / load the cache
     t_c = _best(lambda: model.integrate(s0, duration, dt), repeat=2)
-    p = reduced.ReducedParams(
-        hull.mass,
-        hull.inertia,
-        setup.lin.a44,
-        setup.lin.b44,
-        0.0,
-        0.0,
-        2.0,
-        hull.g,
-        0.0,
-        0.0,
-        setup.theta_lo,
-        setup.theta_hi,
-        setup.gz_table,
-        setup.vs_table,
+    p = reduced.ReducedParams.for_hull(
+        hull, setup.lin, setup.gz_table, setup.vs_table, setup.theta_lo, setup.theta_hi
     )
     reduced.integrate(p, wave, th0, 1.0, dt)
     t_r = _best(lambda: reduced.integrate(p, wave, th0, duration, dt), repeat=5)

@@ -72,21 +72,13 @@ def test_hull_kernel_is_the_reduced_model(box_roll):
     H = 12.0
     model, _ = hull_model(roll, H, T)
     gz, vs = R.gz_tables(h)
-    p = R.ReducedParams(
-        mass=h.mass,
-        inertia=h.inertia,
-        added_inertia=roll.linear.a44,
-        b44=roll.linear.b44,
-        quad=h.hydro.roll_damping_quadratic,
-        wind_lever=h.wind.lever,
-        wind_exponent=h.wind.exponent,
-        g=h.g,
-        x0=0.5 * (float(h.sections.x.min()) + float(h.sections.x.max())),
-        y0=0.0,
-        theta_lo=float(roll.theta_of_x(roll.x_escape_lo)),
-        theta_hi=float(roll.theta_of_x(roll.x_escape)),
-        gz=gz,
-        vs=vs,
+    p = R.ReducedParams.for_hull(
+        h,
+        roll.linear,
+        gz,
+        vs,
+        float(roll.theta_of_x(roll.x_escape_lo)),
+        float(roll.theta_of_x(roll.x_escape)),
     )
     wave = regular(H, T, linear=True, g=h.g)
     n, cycles = 100, 8

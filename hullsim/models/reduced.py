@@ -151,6 +151,30 @@ class ReducedParams:
     gz: Table
     vs: Table
 
+    @classmethod
+    def for_hull(
+        cls, hull, lin, gz: Table, vs: Table, theta_lo: float, theta_hi: float
+    ) -> ReducedParams:
+        """The coefficients of a hull: its mass properties, the added inertia and
+        damping of ``lin`` (:class:`hullsim.models.mapping.Linear`), its quadratic
+        damping and wind lever, the wave taken at midship on the mean sway position."""
+        return cls(
+            mass=hull.mass,
+            inertia=hull.inertia,
+            added_inertia=lin.a44,
+            b44=lin.b44,
+            quad=hull.hydro.roll_damping_quadratic,
+            wind_lever=hull.wind.lever,
+            wind_exponent=hull.wind.exponent,
+            g=hull.g,
+            x0=0.5 * (float(hull.sections.x.min()) + float(hull.sections.x.max())),
+            y0=0.0,
+            theta_lo=theta_lo,
+            theta_hi=theta_hi,
+            gz=gz,
+            vs=vs,
+        )
+
 
 @nb.njit(cache=True, nogil=True, inline="always")
 def _reduced_acc(

@@ -211,22 +211,7 @@ def run_reduced(s: Setup, theta0: float, duration: float, dt: float, progress=No
     from hullsim.models import reduced as R
 
     h = s.hull
-    p = R.ReducedParams(
-        mass=h.mass,
-        inertia=h.inertia,
-        added_inertia=s.lin.a44,
-        b44=s.lin.b44,
-        quad=h.hydro.roll_damping_quadratic,
-        wind_lever=h.wind.lever,
-        wind_exponent=h.wind.exponent,
-        g=h.g,
-        x0=0.5 * (float(h.sections.x.min()) + float(h.sections.x.max())),
-        y0=0.0,
-        theta_lo=s.theta_lo,
-        theta_hi=s.theta_hi,
-        gz=s.gz_table,
-        vs=s.vs_table,
-    )
+    p = R.ReducedParams.for_hull(h, s.lin, s.gz_table, s.vs_table, s.theta_lo, s.theta_hi)
     out, status = R.integrate(p, s.wave, theta0, duration, dt, chunk=20000, progress=progress)
     z_eq = static_balance(h, s.restoring.theta_e)
     cols = {
