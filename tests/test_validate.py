@@ -345,6 +345,10 @@ def test_cli_json_and_sweep_outputs(tmp_path, capsys):
     assert "roll_amplitude_deg" in d["models"]["coupled"]
     c, r = (d["models"][k]["roll_amplitude_deg"] for k in ("coupled", "reduced"))
     assert d["roll_amplitude_rel_diff"] == pytest.approx((c - r) / c, rel=1e-12)
+    rrd = tmp_path / "one.rrd"
+    rc = main(args + ["12", "--duration", "20", "--dt", "0.1", "--rrd", str(rrd), "--json"])
+    assert rc == 0 and rrd.stat().st_size > 0
+    assert json.loads(capsys.readouterr().out)["recording"]
     csv, png = tmp_path / "s.csv", tmp_path / "s.png"
     rc = main(
         args
