@@ -76,10 +76,13 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
 
     Measured (ratio: gap): 2.15: -11.8 %, 2.98: 2.0 %, 3.62: 1.5 %, 4.24: 1.1 %.  The first
     sits near 2 omega_e = omega_heave (roll-induced heave resonance), where the heave
-    response is out of phase (the sign flips).  What is left at high ratio (about 1 % at
-    11° here) is the slave heave's own kinetic energy, (m + a33) v_s'^2, which eq. (13)
-    drops even for infinitely stiff heave: for a wall-sided box v_s' = (T - KG) sin(theta),
-    and T - KG hardly changes along this family.
+    response is out of phase (the sign flips).  The gap levels off at about 1 % at high
+    ratio (1.1 % at 5.37): along a KG family T - KG, and so the roll-induced heave
+    v_s(theta) = -(T - KG) cos(theta) of a wall-sided box, hardly changes.  One part of that
+    residual that no ratio removes is the slave heave's own kinetic energy,
+    (m + a33) v_s'^2, which eq. (13) drops even for infinitely stiff heave; it does not
+    account for all of it (calm-water free roll at 10°: period +0.08 % at ratio 4.06
+    against an estimated +0.04 %).  The gyradius family below does go to zero.
     """
     path = write_hull(tmp_path, "deep-box", DEEP_BOX)
     rows = []
