@@ -14,8 +14,8 @@ same start (the coupled hull at static balance with the water particle's velocit
 same damped quantities, and the same relative roll theta of eq. (28) (design notes,
 "Comparing the coupled and the reduced model fairly").
 
-Two mechanisms separate them, both of second order in the roll amplitude for a
-symmetric hull (v_s is even in theta, so the slave heave is at twice the roll
+Two mechanisms of the roll-induced heave separate them, both of second order in the
+roll amplitude for a symmetric hull (v_s is even in theta, so the slave heave is at twice the roll
 frequency):
 
 - the dynamic heave: the coupled hull's heave lags the slave value v_s(theta(t)) and
@@ -25,6 +25,11 @@ frequency):
 - the kinetic energy of the slave heave itself, ``(m + a33) (dv_s/dtheta)^2 theta'^2 / 2``,
   which (13) leaves out even when heave is infinitely stiff: it adds
   ``(m + a33) v_s'(theta)^2`` to the roll inertia.
+
+The coupled hull also heaves at 2 omega_e for a reason of the wave alone: riding the
+linear particle orbit it sees the linear surface elevation k A^2/2 off its particle's
+height (reported as ``orbit_surface_offset_2w_m``); that heave resonates at
+omega_heave/2 too but, in the tests, moves the roll little.
 """
 
 from __future__ import annotations
