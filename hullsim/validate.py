@@ -26,10 +26,11 @@ frequency):
   which (13) leaves out even when heave is infinitely stiff: it adds
   ``(m + a33) v_s'(theta)^2`` to the roll inertia.
 
-The coupled hull also heaves at 2 omega_e for a reason of the wave alone: riding the
-linear particle orbit it sees the linear surface elevation k A^2/2 off its particle's
-height (reported as ``orbit_surface_offset_2w_m``); that heave resonates at
-omega_heave/2 too but, in the tests, moves the roll little.
+Both models see the same wave: the coupled hull takes the wave quantities of the surface
+particle that is where it is now (at that particle's label, :func:`hullsim.waves.labels`),
+the reduced one those of the particle it rides, so that the heave the coupled hull makes
+at 2 omega_e is the roll's, not an artefact of mixing the particle orbit with the
+surface elevation at a moving point.
 """
 
 from __future__ import annotations
@@ -59,7 +60,6 @@ SWEEP_COLUMNS = (
     "slave_heave_amplitude_m",
     "heave_error_2w_m",
     "slave_heave_2w_m",
-    "orbit_surface_offset_2w_m",
     "coupled_capsized",
     "coupled_capsize_time_s",
     "reduced_capsized",
@@ -157,13 +157,6 @@ def compare(sim) -> dict[str, Any]:
         ``heave_error_2w_m``, ``slave_heave_2w_m``
             Amplitudes at twice the encounter frequency, over the steady window, of
             v - v_s(theta) and of the roll-induced slave heave v_s(theta(t)) itself.
-        ``orbit_surface_offset_2w_m``
-            k A^2 / 2 (regular wave): the second-harmonic amplitude by which the linear
-            surface elevation at a point moving on the particle orbit differs from the
-            particle's own height, eta(y_p(t), t) - z_p(t) = (k A^2 / 2)(1 - cos 2 omega t).
-            The coupled hull, evaluated where it is, sees it as a heave forcing at
-            2 omega_e; the reduced model, at a fixed point, does not.  When it is large
-            against ``slave_heave_2w_m`` the heave error is wave-driven, not roll-driven.
         ``heave_roll_frequency_ratio``
             omega_heave / omega_roll, linear with added mass (§2.2: want it large).
         ``encounter_heave_frequency_ratio``, ``encounter_roll_frequency_ratio``
@@ -226,9 +219,6 @@ def compare(sim) -> dict[str, Any]:
     if not c.capsized:
         e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
         s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
-    orbit = None
-    if s.wave.kind in ("regular", "pulse") and len(s.wave.amp) == 1:
-        orbit = 0.5 * float(s.wave.k[0]) * float(s.wave.amp[0]) ** 2
     # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
     h = s.hull
     grid = np.linspace(th_rad.min(), th_rad.max(), 201)
@@ -246,7 +236,6 @@ def compare(sim) -> dict[str, Any]:
         "slave_heave_amplitude_m": slave_amp,
         "heave_error_2w_m": e2,
         "slave_heave_2w_m": s2,
-        "orbit_surface_offset_2w_m": orbit,
         "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
         "encounter_frequency_rad_s": we,
         "encounter_heave_frequency_ratio": None if we is None else we / lin.omega_heave,
@@ -333,7 +322,6 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         "slave_heave_amplitude_m",
         "heave_error_2w_m",
         "slave_heave_2w_m",
-        "orbit_surface_offset_2w_m",
     ):
         row[key] = metrics[key]
     for name in ("coupled", "reduced", "canonical"):

@@ -206,6 +206,93 @@ def kinematics(comp, pulse, x, y, t, out):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
+def _displacement_at(comp, pulse, ax, ay, t):
+    """Displacement (xi_x, xi_y) of the particle labelled (ax, ay) and its Jacobian
+    d xi / d a, as (xi_x, xi_y, d_xx, d_xy, d_yy) (the Jacobian is symmetric)."""
+    ncyc = pulse[0]
+    ramp = pulse[1]
+    dx = 0.0
+    dy = 0.0
+    jxx = 0.0
+    jxy = 0.0
+    jyy = 0.0
+    for j in range(comp.shape[0]):
+        a = comp[j, 0]
+        if a == 0.0 or comp[j, 6] == 0.0:
+            continue
+        kx = comp[j, 2]
+        ky = comp[j, 3]
+        k = math.sqrt(kx * kx + ky * ky)
+        if k == 0.0:
+            continue
+        chi = kx * ax + ky * ay - comp[j, 1] * t + comp[j, 5]
+        e = 1.0
+        if ncyc > 0.0:
+            e = _envelope(-(chi - comp[j, 5]) / (2.0 * math.pi), ncyc, ramp)[0]
+        f = -a * comp[j, 4] * e / k
+        sn = f * math.sin(chi)
+        cs = f * math.cos(chi)
+        dx += sn * kx
+        dy += sn * ky
+        jxx += cs * kx * kx
+        jxy += cs * kx * ky
+        jyy += cs * ky * ky
+    return dx, dy, jxx, jxy, jyy
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def displacement(comp, pulse, x, y, t, out):
+    """Horizontal displacement of the surface particles labelled (x[i], y[i]); fills out (Np, 2).
+
+    Linear theory: a particle of mean position (label) a moves on its orbit
+    a + xi(a, t), xi = -a_j coth(k d) (k / |k|) sin(chi) summed over the components, the
+    time integral of the horizontal particle velocity of :func:`kinematics` (tapered
+    by the pulse envelope, whose slow variation is neglected).  Components without
+    horizontal motion (the container oscillation) add nothing.
+    """
+    for i in range(x.shape[0]):
+        d = _displacement_at(comp, pulse, x[i], y[i], t)
+        out[i, 0] = d[0]
+        out[i, 1] = d[1]
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def labels(comp, pulse, x, y, t, out, warm):
+    """Labels (mean positions) of the surface particles now at (x[i], y[i]); fills out (Np, 2).
+
+    Solves a + xi(a, t) = p by Newton's method to rounding (the map is invertible for
+    k A coth(k d) < 1, below breaking).  The wave quantities of the particle that is at
+    p now are those of :func:`kinematics` at its label: its height is then the surface
+    height at p, consistent with its orbit, with no O(k A^2) offset between the two
+    (which would drive a spurious heave at twice the wave frequency and a drift).
+    With ``warm`` the iteration starts from the labels already in ``out`` (those of a
+    nearby time, in a time-stepping loop), else from p.
+    """
+    for i in range(x.shape[0]):
+        px = x[i]
+        py = y[i]
+        ax = out[i, 0] if warm else px
+        ay = out[i, 1] if warm else py
+        tol = 1e-13 * (1.0 + abs(px) + abs(py))
+        for _ in range(12):
+            dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
+            rx = ax + dx - px
+            ry = ay + dy - py
+            # Newton step with J = I + d xi / d a (2 x 2, symmetric)
+            a11 = 1.0 + jxx
+            a22 = 1.0 + jyy
+            det = a11 * a22 - jxy * jxy
+            sx = (a22 * rx - jxy * ry) / det
+            sy = (a11 * ry - jxy * rx) / det
+            ax -= sx
+            ay -= sy
+            if abs(sx) + abs(sy) < tol:
+                break
+        out[i, 0] = ax
+        out[i, 1] = ay
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
 def roll_field(kin, g, linear, out):
     """Surface-normal angle phi, its time derivatives and g_e from kinematics rows.
 
@@ -331,6 +418,30 @@ class Wave:
         return not np.any(self.amp != 0)
 
     # --- evaluation
+    def displacement(self, x, y, t: float) -> np.ndarray:
+        """Horizontal displacement (xi_x, xi_y) of the surface particles labelled (x, y).
+
+        Returns an (Np, 2) array, m (see :func:`displacement`).
+        """
+        xb, yb = self._points(x, y)
+        out = np.empty((xb.size, 2))
+        displacement(*self.arrays, xb, yb, float(t), out)
+        return out
+
+    def labels(self, x, y, t: float) -> np.ndarray:
+        """Labels (mean positions) of the surface particles now at (x, y): (Np, 2), m."""
+        xb, yb = self._points(x, y)
+        out = np.empty((xb.size, 2))
+        labels(*self.arrays, xb, yb, float(t), out, False)
+        return out
+
+    @staticmethod
+    def _points(x, y) -> tuple[np.ndarray, np.ndarray]:
+        xb, yb = np.broadcast_arrays(
+            np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
+        )
+        return np.ascontiguousarray(xb.ravel()), np.ascontiguousarray(yb.ravel())
+
     def kinematics(self, x, y, t: float) -> np.ndarray:
         """Kinematics at points (x, y) and time t: (Np, 10) array, columns ETA ... AZ2.
 

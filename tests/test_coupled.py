@@ -133,9 +133,12 @@ def test_force_level_reduction_to_eqs_25_28(heading):
         rf = wave.roll_field(0.0, 0.0, t)[0]
         kin = wave.kinematics(0.0, 0.0, t)[0]
         phi, ge = rf[waves.PHI], rf[waves.GE]
+        # on the particle of label 0: the model takes the wave at the label of the
+        # particle that is where the hull is (hullsim.waves.labels)
+        y_p = wave.displacement(0.0, 0.0, t)[0, 1]
         state = np.array(
             [
-                0.0,
+                y_p,
                 kin[waves.ETA] + v / math.cos(phi),
                 rel + phi,
                 kin[waves.UY],
@@ -224,7 +227,9 @@ def test_coupled_and_reduced_part_as_amplitude_squared():
     """Same wave field, same start, same damped quantities (design notes): the coupled and
     reduced roll amplitudes differ only by the dynamic (non-static-balance) heave and sway,
     which for a symmetric hull is second order in the amplitude, and smaller when heave is
-    faster than roll.
+    faster than roll.  The heights give gaps of 1e-7 to 1e-3, well above the RK4 and
+    sampling error of the amplitudes (the exponent at H = 0.1/0.2 m on the stiff-heave
+    hull, a gap of 1e-8, still carries a constant part of that error: 2.3).
     """
     from hullsim.models import simulate
 
@@ -235,7 +240,7 @@ def test_coupled_and_reduced_part_as_amplitude_squared():
         lin = mapping.linear_coefficients(h, r)
         ratio = lin.omega_heave / lin.omega_roll
         T = 1.1 * lin.roll_period
-        for H in (0.2, 0.4):
+        for H in (0.4, 0.8):
             sim = simulate.simulate(
                 h, waves.regular(H, T, 90.0), ["coupled", "reduced"], duration=40 * T, dt=T / 400
             )
@@ -245,8 +250,8 @@ def test_coupled_and_reduced_part_as_amplitude_squared():
     print(f"relative roll-amplitude gap coupled vs reduced (heave/roll frequency ratio, H): {gaps}")
     (r1, r2) = sorted({k[0] for k in gaps})
     for rr in (r1, r2):
-        assert math.log2(gaps[(rr, 0.4)] / gaps[(rr, 0.2)]) == pytest.approx(2.0, abs=0.05)
-    assert gaps[(r2, 0.2)] < gaps[(r1, 0.2)] / 4
+        assert math.log2(gaps[(rr, 0.8)] / gaps[(rr, 0.4)]) == pytest.approx(2.0, abs=0.05)
+    assert gaps[(r2, 0.4)] < gaps[(r1, 0.4)] / 4
 
 
 def test_sway_damping_acts_on_motion_relative_to_the_water():
@@ -276,3 +281,46 @@ def test_sway_damping_acts_on_motion_relative_to_the_water():
             assert abs(out[-1, coupled.C_VY]) < 1e-9 * v0
     print(f"sway drift relative to the water: {drift}")
     assert 0 < drift["regular"] < drift["calm"] * 1.01
+
+
+def test_hull_that_cannot_heave_from_roll_rides_its_particle(tmp_path):
+    """A wall-sided box with G on the waterline has v_s(theta) = 0 at every heel, so roll
+    drives no heave and no net force: the exact solution of (25)-(28) is the hull riding
+    its water particle at static balance (v = 0, sway = the particle's orbit).
+
+    The wave quantities are those of the particle where the hull is (hullsim.waves.labels);
+    evaluating the linear surface at the moving hull's position instead puts it k A^2/2 off
+    the particle's height at 2 omega and drifts it down-wave (here 1.3 cm and 0.3 m).
+    """
+    p = tmp_path / "g-on-waterline.toml"
+    p.write_text(
+        """
+name = "g-on-waterline"
+[geometry]
+type = "section"
+length = 50.0
+stations = 2
+polygon = [[-6.59, 0.0], [6.59, 0.0], [6.59, 9.0], [-6.59, 9.0], [-6.59, 0.0]]
+[loading]
+draught = 5.0
+kg = 5.0
+gyradius = 4.0
+"""
+    )
+    hull = load_hull(p)
+    wave = waves.regular(2.0, 7.0, 90.0)
+    c, _ = _model(hull, wave)
+    T = 7.0
+    errs = []
+    for n in (100, 200):
+        out, status = c.integrate(c.initial_state(0.0, 0.0), 20 * T, T / n)
+        assert status == 0
+        roll = np.degrees(np.abs(out[:, coupled.C_REL]))
+        assert 1.0 < roll.max() < 25.0  # rolls, inside the wall-sided range (31°)
+        v = out[:, coupled.C_V]  # height of G above the surface along its normal
+        y_particle = np.array([wave.displacement(0.0, 0.0, t)[0, 1] for t in out[:, 0]])
+        errs.append(max(np.abs(v).max(), np.abs(out[:, coupled.C_Y] - y_particle).max()))
+    print(f"hull off its particle over 20 waves, T/100 and T/200: {errs} m")
+    # integration error only: RK4's fourth order, and micrometres at the default T/200
+    assert errs[1] < errs[0] / 10
+    assert errs[1] < 1e-5

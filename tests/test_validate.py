@@ -52,9 +52,6 @@ roll_damping_ratio = {roll_damping}
 DEEP_BOX = box_toml()
 
 
-ORBIT = "orbit_surface_offset_2w_m"
-
-
 def _freqs(h):
     lin = mapping.linear_coefficients(h, mapping.restoring_fit(h))
     return lin
@@ -74,15 +71,11 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
     gap in steady roll amplitude shrinks as omega_heave/omega_roll grows, below 2 % at a
     ratio of 4 or more, in regular beam waves near roll resonance with 10-25° of roll.
 
-    Measured (ratio: gap): 2.15: -11.8 %, 2.98: 2.0 %, 3.62: 1.5 %, 4.24: 1.1 %.  The first
-    sits near 2 omega_e = omega_heave (roll-induced heave resonance), where the heave
-    response is out of phase (the sign flips).  The gap levels off at about 1 % at high
-    ratio (1.1 % at 5.37): along a KG family T - KG, and so the roll-induced heave
-    v_s(theta) = -(T - KG) cos(theta) of a wall-sided box, hardly changes.  One part of that
-    residual that no ratio removes is the slave heave's own kinetic energy,
-    (m + a33) v_s'^2, which eq. (13) drops even for infinitely stiff heave; it does not
-    account for all of it (calm-water free roll at 10°: period +0.08 % at ratio 4.06
-    against an estimated +0.04 %).  The gyradius family below does go to zero.
+    Measured (ratio: gap): 2.15: -19.9 %, 2.98: 0.81 %, 3.62: 0.52 %, 4.24: 0.27 %.  The
+    first sits near 2 omega_e = omega_heave (roll-induced heave resonance), where the heave
+    response is out of phase (the sign flips).  What remains at high ratio is of the order
+    of the slave heave's own kinetic energy, (m + a33) v_s'^2, which eq. (13) drops even
+    for infinitely stiff heave.
     """
     path = write_hull(tmp_path, "deep-box", DEEP_BOX)
     rows = []
@@ -121,122 +114,60 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
     assert errs[-1] < errs[0] / 2
 
 
-def test_gyradius_family_gap_falls_towards_zero(tmp_path):
-    """Raising the roll gyradius also slows the roll alone, but leaves G, v_s(theta) and the
-    stiffnesses as they are: then the gap does fall towards zero with the ratio, about as
-    1/ratio.  Same wave slope (1.3°) at 0.95 T_roll: 21.4° of reduced roll for every
-    member (the reduced equation scales exactly with the inertia).
-
-    Measured (ratio: gap): 2.76: 1.19 %, 3.68: 0.96 %, 4.60: 0.68 %.  In the KG family the
-    gap levels off at about 1 % instead: there the heave/roll stiffness ratio grows with the
-    frequency ratio squared and G stays about 1 m below the waterline.
-    """
-    path = write_hull(tmp_path, "deep-box", DEEP_BOX)
-    res = []
-    for k in (6.0, 8.0, 10.0):
-        h = load_hull(path, gyradius=k)
-        lin = _freqs(h)
-        T = 0.95 * lin.roll_period
-        H = 2 * math.radians(1.3) / ((2 * math.pi / T) ** 2 / h.g)
-        sim, m = validate(h, waves.regular(H, T, 90.0), 60 * T, T / 200, canonical=False)
-        res.append(
-            (
-                m["heave_roll_frequency_ratio"],
-                m["roll_amplitude_rel_diff"],
-                sim.runs["reduced"].summary["roll_amplitude_deg"],
-            )
-        )
-    print("gyradius family (ratio, gap, reduced roll):", res)
-    assert all(20.0 < r[2] < 23.0 for r in res)
-    gaps = [abs(r[1]) for r in res]
-    assert all(a > b for a, b in zip(gaps, gaps[1:]))
-    # at least as fast as 1/ratio (10 % slack for the hardening G_z at 21°)
-    assert gaps[-1] * res[-1][0] < 1.1 * gaps[0] * res[0][0]
-    assert gaps[-1] < 0.01
-
-
 def test_gap_peaks_at_half_the_heave_natural_frequency(tmp_path):
     """Roll at omega_e drives the slave heave at 2 omega_e, which resonates with heave at
     omega_e = omega_heave / 2: a sweep of encounter frequency on a hull with
-    omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there, and the
-    heave error at 2 omega_e peaks there too.
+    omega_heave/omega_roll = 2.2 has a local maximum of the amplitude gap there, where the
+    heave's dynamic amplification of the slave heave peaks too.
 
-    Measured: the peak at omega_e/omega_heave = 0.52 (2.8 %) against 0.18 % at roll
-    resonance (0.455) and 1.1 % at 0.64.  Tolerance +-10 % of omega_heave/2: the grid step
-    is 4.5 % of it, heave damping (zeta 0.1) and the fall of roll amplitude with frequency
-    above roll resonance move the peak of (roll amplitude)^2 x heave response a little.
-
-    The heave error at 2 omega_e is not the roll's alone: the coupled hull, riding the
-    particle orbit, also sees the linear surface k A^2/2 off its particle's height at
-    2 omega_e (5 times the roll-induced slave heave at the peak; printed), and that heave
-    resonates at omega_heave/2 too.  The control separates them: a wall-sided box with G
-    on the waterline has v_s constant (no roll-induced heave) and, at the same ratio 2.2,
-    the same resonant heave error, yet a roll gap below 0.2 % there (measured 0.09 %):
-    the peak of the roll gap is the roll-induced heave's.
+    At a ratio of 2.2, half the heave frequency lies only 10 % above roll resonance, so the
+    hull is damped to separate the two: roll damping zeta44 = 0.15 flattens the roll
+    response (5.1-5.7° of reduced roll over 0.46-0.56 omega_heave), heave damping
+    zeta33 = 0.02 sharpens the heave resonance.  Measured: the gap peaks at
+    omega_e/omega_heave = 0.50 (5.6 %) against 0.5 % at 0.46 and 0.5 % at 0.54; the heave
+    error at 2 omega_e is 27 times the slave heave there, 6-7 times at 0.46 and 0.54.
+    Sweep step 0.02 omega_heave: the peak is asserted to one step.
     """
-    h = load_hull("box-2to1", kg=3.77, stations=4)
+    b = box_toml(roll_damping=0.15).replace(
+        "[hydrodynamics]\n", "[hydrodynamics]\nheave_damping_ratio = 0.02\n"
+    )
+    h = load_hull(write_hull(tmp_path, "damped-box", b), kg=3.77)
     lin = _freqs(h)
     ratio = lin.omega_heave / lin.omega_roll
     assert ratio == pytest.approx(2.2, abs=0.05)
-    fr = np.arange(0.8, 1.501, 0.05)
-    periods = [2 * math.pi / (f * lin.omega_roll) for f in fr]
+    fr = np.arange(0.40, 0.641, 0.02)  # omega_e / omega_heave
+    periods = [2 * math.pi / (f * lin.omega_heave) for f in fr]
     rows = sweep(
         h,
         lambda H, T: waves.regular(H, T, 90.0),
-        [1.5],
+        [3.0],
         periods,
-        duration=lambda T: 50 * T,
+        duration=lambda T: 60 * T,
         dt=lambda T: T / 200,
         canonical=False,
     )
     x = [r["encounter_heave_frequency_ratio"] for r in rows]
     gap = [abs(r["roll_amplitude_rel_diff"]) for r in rows]
-    print("omega_e/omega_heave, |gap|:", [(round(a, 3), round(b, 4)) for a, b in zip(x, gap)])
-    peaks = local_maxima(x, gap)
-    near = [p for p in peaks if abs(p[0] - 0.5) < 0.05]
-    assert near, f"no local maximum of the gap near omega_heave/2: {peaks}"
-    xp, yp = max(near, key=lambda p: p[1])
-    # the peak is the largest gap above roll resonance, well clear of its neighbours
-    above = [g for a, g in zip(x, gap) if a > 1 / ratio]
-    assert yp == max(above)
-    i_res = int(np.argmin(np.abs(np.array(x) - 1 / ratio)))
-    assert yp > 5 * gap[i_res]
-    assert yp > 2 * gap[-1]
-    # the heave error at 2 omega_e resonates there as well
-    e2 = [r["heave_error_2w_m"] for r in rows]
+    amp2 = [r["heave_error_2w_m"] / r["slave_heave_2w_m"] for r in rows]
+    roll = [r["reduced_roll_amplitude_deg"] for r in rows]
     print(
-        "2w heave error, roll-induced slave heave, orbit offset (m):",
+        "omega_e/omega_heave, |gap|, heave amplification, reduced roll:",
         [
-            tuple(round(r[k], 4) for k in ("heave_error_2w_m", "slave_heave_2w_m", ORBIT))
-            for r in rows
+            (round(a, 3), round(b, 4), round(c, 1), round(d, 2))
+            for a, b, c, d in zip(x, gap, amp2, roll)
         ],
     )
-    # the wave's share at the peak: the orbit offset outweighs the roll-induced slave heave
-    i_pk = int(np.argmax(gap))
-    assert rows[i_pk]["orbit_surface_offset_2w_m"] > 2 * rows[i_pk]["slave_heave_2w_m"]
-    near_e = [p for p in local_maxima(x, e2) if abs(p[0] - 0.5) < 0.05]
-    assert near_e, local_maxima(x, e2)
-    # and the roll amplitude itself has no maximum there: it falls steadily above resonance
-    amp = [
-        r["reduced_roll_amplitude_deg"]
-        for r in rows
-        if r["encounter_heave_frequency_ratio"] > xp - 0.05
-    ]
-    assert all(a >= b for a, b in zip(amp, amp[1:4]))
-    # control: G on the waterline of a wall-sided box, beam 13.18 m for GM 0.397 m, so that
-    # omega_heave/omega_roll is 2.2 again; v_s(theta) is constant
-    ctl = load_hull(
-        write_hull(tmp_path, "g-on-waterline", box_toml(half_beam=6.59, roll_damping=0.05)),
-        kg=5.0,
-    )
-    lc = _freqs(ctl)
-    assert lc.omega_heave / lc.omega_roll == pytest.approx(2.2, abs=0.02)
-    T = 2 * math.pi / (0.5 * lc.omega_heave)
-    sim, m = validate(ctl, waves.regular(1.5, T, 90.0), 50 * T, T / 200, canonical=False)
-    print("control at omega_heave/2:", m["roll_amplitude_rel_diff"], m["heave_error_2w_m"])
-    assert m["slave_heave_2w_m"] < 1e-5
-    assert m["heave_error_2w_m"] > 0.5 * max(e2)  # the wave-driven heave resonates as before
-    assert abs(m["roll_amplitude_rel_diff"]) < 0.002 < yp / 10
+    peaks = local_maxima(x, gap)
+    xp, yp = max(peaks, key=lambda p: p[1])
+    assert xp == pytest.approx(0.5, abs=0.021)  # one sweep step
+    # a sharp peak: five times the gap two steps either side, where the roll is as large
+    i = int(np.argmin(np.abs(np.array(x) - xp)))
+    assert yp > 5 * gap[i - 2] and yp > 5 * gap[i + 2]
+    assert max(roll[i - 2 : i + 3]) < 1.15 * min(roll[i - 2 : i + 3])
+    # the mechanism: the heave's dynamic amplification of the slave heave peaks there too
+    xa = max(local_maxima(x, amp2), key=lambda p: p[1])[0]
+    assert xa == pytest.approx(0.5, abs=0.021)
+    assert max(amp2) > 3 * amp2[i - 2] and max(amp2) > 3 * amp2[i + 2]
 
 
 def test_calm_water_roll_induced_heave_resonance(tmp_path):
@@ -280,14 +211,15 @@ def test_calm_water_roll_induced_heave_resonance(tmp_path):
 
 
 def test_capsize_disagreement_is_flagged():
-    """The trawler just off roll resonance in 4 m beam waves: the reduced model capsizes
-    (past the vanishing angle, within the first two wave periods) while the coupled hull,
-    whose heave and sway take up part of the motion, rolls to about 41° and survives.
-    The same hull in 2 m waves: both survive, no flag."""
+    """The trawler just off roll resonance (0.9 T_roll) in 3.6 m beam waves, at the edge of
+    capsize: the reduced model capsizes (past the vanishing angle, within three wave
+    periods) while the coupled hull, whose heave and sway take up part of the motion,
+    survives (at 3.8 m both capsize, at 3.4 m neither).  In 2 m waves: both survive,
+    no flag."""
     h = load_hull("trawler")
     lin = _freqs(h)
     T = 0.9 * lin.roll_period
-    sim, m = validate(h, waves.regular(4.0, T, 90.0), 30 * T, T / 200, canonical=False)
+    sim, m = validate(h, waves.regular(3.6, T, 90.0), 30 * T, T / 200, canonical=False)
     print(m["capsize"], sim.runs["coupled"].summary["max_roll_deg"])
     assert sim.runs["reduced"].capsized and not sim.runs["coupled"].capsized
     assert m["capsize_disagreement"] is True

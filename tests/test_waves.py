@@ -211,3 +211,28 @@ def test_bad_inputs():
     with pytest.raises(HullsimError):
         waves.pulse(1.0, 5.0, 0)
     assert waves.regular(0.0, 5.0).is_calm
+
+
+@pytest.mark.parametrize(
+    "wave",
+    [
+        waves.regular(3.0, 8.0, 90.0),
+        waves.regular(3.0, 8.0, 60.0, depth=15.0),
+        waves.irregular(4.0, 9.0, 7, "jonswap", 270.0),
+    ],
+    ids=["deep beam", "shallow oblique", "irregular"],
+)
+def test_labels_invert_the_particle_orbit(wave):
+    """labels(a + xi(a, t), t) = a: the particle now at p is found to rounding, and its
+    horizontal velocity is the time derivative of its displacement."""
+    rng = np.random.default_rng(5)
+    a = rng.uniform(-30, 30, (50, 2))
+    for t in (0.0, 3.3, 17.1):
+        p = a + wave.displacement(a[:, 0], a[:, 1], t)
+        np.testing.assert_allclose(wave.labels(p[:, 0], p[:, 1], t), a, rtol=0, atol=1e-10)
+        h = 1e-4
+        dxi = (
+            wave.displacement(a[:, 0], a[:, 1], t + h) - wave.displacement(a[:, 0], a[:, 1], t - h)
+        ) / (2 * h)
+        uy = wave.kinematics(a[:, 0], a[:, 1], t)[:, waves.UY]
+        np.testing.assert_allclose(dxi[:, 1], uy, rtol=0, atol=1e-6 * max(1.0, np.abs(uy).max()))

@@ -46,7 +46,9 @@ from hullsim.waves import (
     PHI2,
     UY,
     UZ,
+    displacement,
     kinematics,
+    labels,
     roll_field,
 )
 
@@ -211,6 +213,7 @@ def _rhs(
     nz,
     hh,
     clip_out,
+    lab,
     acc,
     diag,
 ):
@@ -241,9 +244,14 @@ def _rhs(
     vz = st[4]
     om = st[5]
     ns = weight.shape[0]
-    # the wave at midship, where G is now
+    # the wave at midship, where G is now: the quantities of the surface particle that
+    # is there now, evaluated at its label (mean position), see hullsim.waves.labels
+    # (lab holds the previous evaluation's labels, a close start for Newton's method;
+    # row ns is midship's)
+    warm = not math.isnan(lab[ns, 0])
     pm[0, 1] = yG
-    kinematics(wv, pulse, pm[:, 0], pm[:, 1], t, kinm)
+    labels(wv, pulse, pm[:, 0], pm[:, 1], t, lab[ns:], warm)
+    kinematics(wv, pulse, lab[ns:, 0], lab[ns:, 1], t, kinm)
     roll_field(kinm, g, lin, rfm)
     wsum = 0.0
     uy = 0.0
@@ -253,7 +261,8 @@ def _rhs(
     if spatial:
         for s in range(ns):
             py[s] = yG
-        kinematics(wv, pulse, px, py, t, kin)
+        labels(wv, pulse, px, py, t, lab[:ns], warm)
+        kinematics(wv, pulse, lab[:ns, 0], lab[:ns, 1], t, kin)
         roll_field(kin, g, lin, rf)
         for s in range(ns):
             phs = rf[s, PHI]
@@ -336,14 +345,15 @@ def _work(ns):
     nz = np.empty(ns)
     hh = np.empty(ns)
     clip_out = np.empty((ns, NOUT))
-    return px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out
+    lab = np.full((ns + 1, 2), np.nan)  # Lagrangian labels of the stations and midship
+    return px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab
 
 
 @nb.njit(cache=True, nogil=True)
 def rhs_at(t, st, verts, ring_ptr, ring_station, weight, xs, ph, wv, pulse, lin, spatial):
     """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics."""
     ns = weight.shape[0]
-    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out = _work(ns)
+    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = _work(ns)
     for s in range(ns):
         px[s] = xs[s]
     pm[0, 0] = ph[15]
@@ -373,6 +383,7 @@ def rhs_at(t, st, verts, ring_ptr, ring_station, weight, xs, ph, wv, pulse, lin,
         nz,
         hh,
         clip_out,
+        lab,
         acc,
         diag,
     )
@@ -405,7 +416,7 @@ def coupled_rk4(
     [ph[16], ph[17]]) or NONFINITE.
     """
     ns = weight.shape[0]
-    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out = _work(ns)
+    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = _work(ns)
     for s in range(ns):
         px[s] = xs[s]
     pm[0, 0] = ph[15]
@@ -442,6 +453,7 @@ def coupled_rk4(
         nz,
         hh,
         clip_out,
+        lab,
         acc,
         diag,
     )
@@ -489,6 +501,7 @@ def coupled_rk4(
                 nz,
                 hh,
                 clip_out,
+                lab,
                 acc,
                 diag,
             )
@@ -567,7 +580,10 @@ class Coupled:
         kin = self.wave.kinematics(p.xm, 0.0, t0)[0]
         phi = rf[PHI]
         z = kin[ETA] + v / math.cos(phi)
-        return np.array([0.0, z, theta0 + phi, kin[UY], kin[UZ], rf[PHI1]])
+        # on the particle of label (xm, 0), the one the reduced model rides
+        xi = np.empty((1, 2))
+        displacement(self._wv, self._pulse, np.array([p.xm]), np.zeros(1), t0, xi)
+        return np.array([xi[0, 1], z, theta0 + phi, kin[UY], kin[UZ], rf[PHI1]])
 
     def integrate(
         self, state0, duration: float, dt: float, chunk: int | None = None, progress=None

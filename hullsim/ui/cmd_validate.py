@@ -156,11 +156,9 @@ def _text_one(hull, wave, sim, m: dict, args) -> str:
         f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
     ]
     if m["heave_error_2w_m"] is not None:
-        orb = m["orbit_surface_offset_2w_m"]
         lines.append(
             f"  at 2 omega_e: heave error {m['heave_error_2w_m']:.3g} m, roll-induced slave heave "
             f"{m['slave_heave_2w_m']:.3g} m"
-            + ("" if orb is None else f", wave-orbit surface offset k A^2/2 {orb:.3g} m")
         )
     lines += [
         f"frequency ratios: heave/roll {m['heave_roll_frequency_ratio']:.3f}, "
