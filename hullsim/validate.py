@@ -141,8 +141,9 @@ def compare(sim) -> dict[str, Any]:
         ``phase_diff_deg``
             Phase lead of the coupled roll's fundamental (at omega_e; at the roll natural
             frequency in calm water) over the reduced one's, over the steady window,
-            each taken against the wave slope phi at its own hull (the coupled hull
-            drifts in sway and meets the wave later), wrapped to (-180, 180].
+            each taken against the wave slope phi at its own hull (the coupled hull may
+            sway off its particle, in oblique or irregular seas or after a push, and meet
+            the wave at another phase), wrapped to (-180, 180].
         ``phase_diff_raw_deg``, ``coupled_sway_drift_m``
             The same without that correction (against a common clock), and the coupled
             hull's sway over the run, which explains the difference.

@@ -232,7 +232,7 @@ def test_capsize_disagreement_is_flagged():
 
 def test_small_roll_agreement_and_metrics():
     """At small roll the models agree to O(theta^2): 1° of roll at ratio 2.2 gives a gap
-    far below 1 %; the phase, corrected for the coupled hull's sway drift, agrees to a
+    far below 1 %; the phase, each against the slope its own hull sees, agrees to a
     fraction of a degree, and the fundamental-phase measure sees a known shift."""
     h = load_hull("box-2to1", kg=3.77, stations=4)
     lin = _freqs(h)
