@@ -189,39 +189,16 @@ def params_for(
 
 
 @nb.njit(cache=True, nogil=True)
-def _rhs(
-    t,
-    st,
-    verts,
-    ring_ptr,
-    ring_station,
-    weight,
-    xs,
-    ph,
-    wv,
-    pulse,
-    lin,
-    spatial,
-    px,
-    py,
-    kin,
-    rf,
-    pm,
-    kinm,
-    rfm,
-    ny,
-    nz,
-    hh,
-    clip_out,
-    lab,
-    acc,
-    diag,
-):
+def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag):
     """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[9].
 
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
     eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
+    ``geo`` is the sections (verts, ring_ptr, ring_station, weight, xs), ``wk`` the
+    scratch of :func:`_work`.
     """
+    verts, ring_ptr, ring_station, weight, xs = geo
+    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = wk
     gy = ph[0]
     gzc = ph[1]
     m = ph[2]
@@ -350,76 +327,33 @@ def _work(ns):
 
 
 @nb.njit(cache=True, nogil=True)
-def rhs_at(t, st, verts, ring_ptr, ring_station, weight, xs, ph, wv, pulse, lin, spatial):
+def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial):
     """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics."""
-    ns = weight.shape[0]
-    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = _work(ns)
-    for s in range(ns):
-        px[s] = xs[s]
-    pm[0, 0] = ph[15]
+    xs = geo[4]
+    ns = xs.shape[0]
+    wk = _work(ns)
+    wk[0][:] = xs  # the stations' x
+    wk[4][0, 0] = ph[15]  # midship
     acc = np.empty(3)
     diag = np.empty(9)
-    f = _rhs(
-        t,
-        st,
-        verts,
-        ring_ptr,
-        ring_station,
-        weight,
-        xs,
-        ph,
-        wv,
-        pulse,
-        lin,
-        spatial,
-        px,
-        py,
-        kin,
-        rf,
-        pm,
-        kinm,
-        rfm,
-        ny,
-        nz,
-        hh,
-        clip_out,
-        lab,
-        acc,
-        diag,
-    )
+    f = _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
     return acc, diag, f
 
 
 @nb.njit(cache=True, nogil=True)
-def coupled_rk4(
-    state,
-    t0,
-    dt,
-    nsteps,
-    out,
-    i0,
-    verts,
-    ring_ptr,
-    ring_station,
-    weight,
-    xs,
-    ph,
-    wv,
-    pulse,
-    lin,
-    spatial,
-):
+def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial):
     """Integrate the coupled model with classical RK4, writing rows i0+1 .. of ``out``.
 
     ``state`` = [y, z, theta_a, y', z', theta_a'] is updated in place.  Returns
     (steps done, status) with status OK, CAPSIZED (relative roll outside
-    [ph[16], ph[17]]) or NONFINITE.
+    [ph[16], ph[17]]) or NONFINITE.  ``geo`` is (verts, ring_ptr, ring_station, weight,
+    xs).
     """
-    ns = weight.shape[0]
-    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = _work(ns)
-    for s in range(ns):
-        px[s] = xs[s]
-    pm[0, 0] = ph[15]
+    xs = geo[4]
+    ns = xs.shape[0]
+    wk = _work(ns)
+    wk[0][:] = xs  # the stations' x
+    wk[4][0, 0] = ph[15]  # midship
     th_lo = ph[16]
     th_hi = ph[17]
     acc = np.empty(3)
@@ -429,34 +363,7 @@ def coupled_rk4(
     s2 = np.empty(6)
     st = state.copy()
     h = dt
-    _rhs(
-        t0,
-        st,
-        verts,
-        ring_ptr,
-        ring_station,
-        weight,
-        xs,
-        ph,
-        wv,
-        pulse,
-        lin,
-        spatial,
-        px,
-        py,
-        kin,
-        rf,
-        pm,
-        kinm,
-        rfm,
-        ny,
-        nz,
-        hh,
-        clip_out,
-        lab,
-        acc,
-        diag,
-    )
+    _rhs(t0, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
     for n in range(nsteps):
         t = t0 + n * h
         # stage 1 from the evaluation at st; stages 2-4 at the intermediate states;
@@ -477,34 +384,7 @@ def coupled_rk4(
                     st[i] = st[i] + h / 6.0 * ksum[i]
                     s2[i] = st[i]
                 tj = t0 + (n + 1) * h
-            _rhs(
-                tj,
-                s2,
-                verts,
-                ring_ptr,
-                ring_station,
-                weight,
-                xs,
-                ph,
-                wv,
-                pulse,
-                lin,
-                spatial,
-                px,
-                py,
-                kin,
-                rf,
-                pm,
-                kinm,
-                rfm,
-                ny,
-                nz,
-                hh,
-                clip_out,
-                lab,
-                acc,
-                diag,
-            )
+            _rhs(tj, s2, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
             if j < 4:
                 for i in range(3):
                     kj[i] = s2[3 + i]
@@ -553,11 +433,7 @@ class Coupled:
     def _args(self):
         p = self.p
         return (
-            p.verts,
-            p.ring_ptr,
-            p.ring_station,
-            p.weight,
-            p.xs,
+            (p.verts, p.ring_ptr, p.ring_station, p.weight, p.xs),
             self._ph,
             self._wv,
             self._pulse,
