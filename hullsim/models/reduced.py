@@ -177,31 +177,17 @@ class ReducedParams:
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _reduced_acc(
-    t,
-    th,
-    om,
-    m,
-    I,
-    Ia,
-    b44,
-    quad,
-    lw,
-    nw,
-    g,
-    x0,
-    y0,
-    gzc,
-    gz0,
-    gzh,
-    wv,
-    pulse,
-    lin,
-    px,
-    py,
-    kin,
-    rf,
-):
+def _reduced_acc(t, th, om, coef, gzt, wave, buf):
+    """Roll acceleration of eq. (30a) and (phi, |g_e|, G_z) at time t, state (th, om).
+
+    ``coef`` = (m, I, I + a44, b44, q, wind lever, wind exponent, g), ``gzt`` the G_z
+    table (coefficients, theta0, step), ``wave`` = (components, pulse, linear), ``buf``
+    the scratch (px, py, kin, rf) with the wave's point in px, py.
+    """
+    m, I, Ia, b44, quad, lw, nw, g = coef
+    gzc, gz0, gzh = gzt
+    wv, pulse, lin = wave
+    px, py, kin, rf = buf
     kinematics(wv, pulse, px, py, t, kin)
     roll_field(kin, g, lin, rf)
     phi = rf[0, PHI]
@@ -258,35 +244,15 @@ def reduced_rk4(
     py = np.array([y0])
     kin = np.empty((1, NKIN))
     rf = np.empty((1, 6))
+    coef = (m, I, Ia, b44, quad, lw, nw, g)
+    gzt = (gzc, gz0, gzh)
+    wave = (wv, pulse, lin)
+    buf = (px, py, kin, rf)
     th = state[0]
     om = state[1]
     sw = state[2]
     t = t0
-    a1, _, _, _ = _reduced_acc(
-        t,
-        th,
-        om,
-        m,
-        I,
-        Ia,
-        b44,
-        quad,
-        lw,
-        nw,
-        g,
-        x0,
-        y0,
-        gzc,
-        gz0,
-        gzh,
-        wv,
-        pulse,
-        lin,
-        px,
-        py,
-        kin,
-        rf,
-    )
+    a1, _, _, _ = _reduced_acc(t, th, om, coef, gzt, wave, buf)
     u1 = kin[0, UY]
     for n in range(nsteps):
         # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
@@ -299,31 +265,7 @@ def reduced_rk4(
             c = 0.5 if j < 3 else 1.0
             thj = th + c * dt * kth
             omj = om + c * dt * kom
-            aj, _, _, _ = _reduced_acc(
-                t + c * dt,
-                thj,
-                omj,
-                m,
-                I,
-                Ia,
-                b44,
-                quad,
-                lw,
-                nw,
-                g,
-                x0,
-                y0,
-                gzc,
-                gz0,
-                gzh,
-                wv,
-                pulse,
-                lin,
-                px,
-                py,
-                kin,
-                rf,
-            )
+            aj, _, _, _ = _reduced_acc(t + c * dt, thj, omj, coef, gzt, wave, buf)
             kth = omj
             kom = aj
             w = 2.0 if j < 3 else 1.0
@@ -335,31 +277,7 @@ def reduced_rk4(
         om = om + dt / 6.0 * som
         sw = sw + dt / 6.0 * su
         t = t0 + (n + 1) * dt
-        a1, phi, ge, gzv = _reduced_acc(
-            t,
-            th,
-            om,
-            m,
-            I,
-            Ia,
-            b44,
-            quad,
-            lw,
-            nw,
-            g,
-            x0,
-            y0,
-            gzc,
-            gz0,
-            gzh,
-            wv,
-            pulse,
-            lin,
-            px,
-            py,
-            kin,
-            rf,
-        )
+        a1, phi, ge, gzv = _reduced_acc(t, th, om, coef, gzt, wave, buf)
         u1 = kin[0, UY]
         r = i0 + n + 1
         out[r, R_T] = t
