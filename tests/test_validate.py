@@ -299,3 +299,40 @@ def test_cli_json_and_sweep_outputs(tmp_path, capsys):
     assert main(args + ["12", "--sweep-period", "14:10:1"]) == 2
     assert main(args + ["12", "--sweep-period", "10:12:1", "--rrd", str(tmp_path / "x.rrd")]) == 2
     assert not (tmp_path / "x.rrd").exists()
+
+
+def test_sweep_keeps_finished_points_and_resumes(tmp_path, capsys):
+    """--out DIR keeps each finished point; a rerun (after losing one point, as an
+    interrupted sweep would) recomputes only the missing one and gives the same table."""
+    from hullsim.ui.cli import main
+
+    out = tmp_path / "points"
+    argv = [
+        "validate",
+        "box-2to1",
+        "--stations",
+        "2",
+        "--wave-height",
+        "1",
+        "--sweep-period",
+        "10:12:2",
+        "--duration",
+        "40",
+        "--dt",
+        "0.1",
+        "--out",
+        str(out),
+        "--json",
+    ]
+    assert main(argv) == 0
+    first = json.loads(capsys.readouterr().out)
+    assert first["sweep_points"] == {"computed": 2, "reused": 0}
+    files = sorted(p for p in out.glob("H*.json"))
+    assert len(files) == 2
+    files[1].unlink()
+    assert main(argv) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["sweep_points"] == {"computed": 1, "reused": 1}
+    assert again["sweep"] == first["sweep"]
+    # --out is for sweeps
+    assert main(argv[:6] + ["--wave-period", "10", "--out", str(tmp_path / "o")]) == 2

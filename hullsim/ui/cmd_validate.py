@@ -39,6 +39,14 @@ def register(sub) -> None:
         metavar="START:STOP:STEP",
         help="wave heights to sweep, m (STOP included); replaces --wave-height",
     )
+    s.add_argument(
+        "--out",
+        metavar="DIR",
+        help="keep each finished sweep point in DIR; a rerun with the same DIR resumes",
+    )
+    s.add_argument(
+        "--scheduler", metavar="ADDR", help="run the sweep on an existing Dask scheduler"
+    )
     p.add_argument(
         "--csv", metavar="FILE", help="write the sweep table (or one run's time series) to FILE"
     )
@@ -78,6 +86,8 @@ def run(args: argparse.Namespace) -> int:
         if args.rrd or args.spawn:
             raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
         return _run_sweep(args, theta0, cap)
+    if args.out or args.scheduler:
+        raise HullsimError("--out and --scheduler apply to a sweep (--sweep-period/--sweep-height)")
     return _run_one(args, theta0, cap)
 
 
@@ -186,13 +196,64 @@ def _text_one(hull, wave, sim, m: dict, args) -> str:
     return "\n".join(lines)
 
 
-def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
-    from tqdm import tqdm
+#: The options a sweep point needs to rebuild its hull and sea (JSON-serialisable).
+_POINT_OPTIONS = (
+    "hull",
+    "mass",
+    "draught",
+    "kg",
+    "tcg",
+    "gyradius",
+    "rho",
+    "stations",
+    "axes",
+    "wave_height",
+    "wave_period",
+    "heading",
+    "depth",
+    "spectrum",
+    "seed",
+    "pulse_cycles",
+    "linear_ge",
+    "duration",
+    "dt",
+    "initial_heave",
+)
 
+
+def sweep_point(
+    options: dict,
+    height: float,
+    period: float,
+    initial_roll: float | None,
+    capsize_angle: float | None,
+) -> dict:
+    """One point of a validate sweep (a Dask task): rebuild the hull and the sea from the
+    command-line options, validate at (height, period), return the table row."""
+    from hullsim.ui.cmd_motion import make_wave
+    from hullsim.validate import sweep_row, validate
+
+    args = argparse.Namespace(**options)
+    args.wave_height, args.wave_period = height, period
+    hull = load_hull_from_args(args)
+    sim, m = validate(
+        hull,
+        make_wave(args, hull.g),
+        args.duration,
+        args.dt,
+        initial_roll,
+        args.initial_heave,
+        capsize_angle,
+    )
+    return sweep_row(sim, m, height, period)
+
+
+def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.models import mapping
+    from hullsim.sweep import Point, run_sweep
     from hullsim.ui.cmd_motion import make_wave
-    from hullsim.validate import SWEEP_COLUMNS, sweep
+    from hullsim.validate import SWEEP_COLUMNS
 
     periods = (
         parse_range(args.sweep_period, "--sweep-period")
@@ -209,34 +270,30 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
     if any(t is None or not t > 0 for t in periods):
         raise HullsimError("a sweep needs positive wave periods (--wave-period or --sweep-period)")
     hull = load_hull_from_args(args)
-
-    def wave_of(H: float, T: float):
-        a = copy.copy(args)
-        a.wave_height, a.wave_period = H, T
-        return make_wave(a, hull.g)
-
-    wave_of(heights[0], periods[0])  # option errors before any work
-    n = len(heights) * len(periods)
-    with tqdm(
-        total=n,
-        unit="run",
-        desc="validate sweep",
-        leave=False,
-        disable=not sys.stderr.isatty(),
-        file=sys.stderr,
-    ) as bar:
-        rows = sweep(
-            hull,
-            wave_of,
-            heights,
-            periods,
-            args.duration,
-            args.dt,
-            theta0,
-            args.initial_heave,
-            cap,
-            progress=bar.update,
+    first = copy.copy(args)
+    first.wave_height, first.wave_period = heights[0], periods[0]
+    make_wave(first, hull.g)  # option errors before any work
+    options = {k: getattr(args, k) for k in _POINT_OPTIONS}
+    # heights outer, periods inner (the table's order)
+    points = [
+        Point(
+            f"H{i:03d}_T{j:03d}",
+            sweep_point,
+            {
+                "options": options,
+                "height": H,
+                "period": T,
+                "initial_roll": theta0,
+                "capsize_angle": cap,
+            },
         )
+        for i, H in enumerate(heights)
+        for j, T in enumerate(periods)
+    ]
+    res, stats = run_sweep(
+        points, args.out, {"kind": "validate"}, scheduler=args.scheduler, label="validate sweep"
+    )
+    rows = [res[p.key] for p in points]
     rest = mapping.restoring_fit(hull)
     lin = mapping.linear_coefficients(hull, rest)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
@@ -247,6 +304,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
         "heave_natural_frequency_rad_s": lin.omega_heave,
         "half_heave_natural_frequency_rad_s": 0.5 * lin.omega_heave,
         "capsize_disagreements": sum(bool(r["capsize_disagreement"]) for r in rows),
+        "sweep_points": {"computed": len(stats.computed), "reused": len(stats.reused)},
     }
     result.update(prov)
     if args.csv:
