@@ -20,8 +20,11 @@ g_e at midship and G's current sway position.  For a hull that moves with the wa
 particle these are (25)-(27) exactly: m (y'' - a_p) = (R - m) g_e n.  The empirical
 added masses and damping (the paper leaves them to be added) act on the motion
 relative to the local water particle (station-length average of its velocity and
-acceleration), so that sway relative to the water stays bounded.  Time derivatives
-of phi are taken at a fixed point (Eulerian), as in the reduced model.
+acceleration), so that sway relative to the water stays bounded.  The wave quantities
+are those of the surface particle that is at the hull now, at its Lagrangian label
+(:func:`hullsim.waves.labels`); the time derivatives of phi are those following that
+particle (at a fixed label), as in the reduced model, which rides one particle: the
+change of label as the hull sways relative to the water is left out of phi'.
 
 Classical RK4 in a compiled loop (numba); the clip is :func:`hullsim.clip.clip_sections`.
 """
