@@ -98,8 +98,11 @@ class HydroCoefficients:
 class WindLever:
     """Wind heeling lever l_w(theta) = lever * cos(theta)^exponent, m (§2.6).
 
-    The wind's moment m g l_w(theta) does not scale with g_e (it is not a
-    gravity force), unlike the cargo bias of a TCG offset.
+    A positive lever heels the ship to starboard (positive roll).  The wind's moment
+    m g l_w(theta) does not scale with g_e (it is not a gravity force), unlike the cargo
+    bias of a TCG offset.  Past 90° the power is taken of |cos theta| with the sign of
+    cos theta, so that any exponent gives a real lever that reverses with the side the
+    wind meets (the same in the compiled models).
     """
 
     lever: float = 0.0
@@ -107,7 +110,13 @@ class WindLever:
 
     def __call__(self, theta):
         """Lever at roll angle ``theta`` (radians)."""
-        return self.lever * np.cos(theta) ** self.exponent
+        c = np.cos(theta)
+        return self.lever * np.sign(c) * np.abs(c) ** self.exponent
+
+    def derivative(self, theta):
+        """d l_w / d theta (radians)."""
+        c = np.cos(theta)
+        return -self.lever * self.exponent * np.abs(c) ** (self.exponent - 1) * np.sin(theta)
 
 
 @dataclass(frozen=True)

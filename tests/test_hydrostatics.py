@@ -201,3 +201,21 @@ def test_upright_of_a_wigley_hull_against_its_formula():
     assert upright(hullsim.load_hull("wigley", stations=80)).volume == pytest.approx(
         4 / 9 * L * B * T, rel=5e-4
     )
+
+
+def test_wind_lever_any_exponent():
+    """l_w = lever cos^n(theta) (§2.6) is real for any n and reverses past 90°."""
+    from hullsim.hull import WindLever
+
+    w = WindLever(0.1, 1.5)
+    th = np.radians(np.linspace(-180.0, 180.0, 73))
+    lw = w(th)
+    assert np.all(np.isfinite(lw))
+    np.testing.assert_allclose(
+        lw[np.abs(th) < math.pi / 2], 0.1 * np.cos(th[np.abs(th) < math.pi / 2]) ** 1.5
+    )
+    assert w(np.radians(120.0)) == pytest.approx(-0.1 * 0.5**1.5)
+    h = 1e-6
+    t = np.radians(np.array([-150.0, -30.0, 10.0, 70.0, 130.0]))
+    np.testing.assert_allclose(w.derivative(t), (w(t + h) - w(t - h)) / (2 * h), rtol=1e-6)
+    assert WindLever(0.2, 2.0)(0.3) == pytest.approx(0.2 * math.cos(0.3) ** 2)

@@ -297,7 +297,8 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag):
     ia = inertia + a44
     mw = 0.0
     if lw != 0.0:
-        mw = m * g * lw * math.cos(th) ** nw
+        c = math.cos(th)  # the lever of hullsim.hull.WindLever, any exponent
+        mw = m * g * lw * math.copysign(abs(c) ** nw, c)
     acc[2] = (mom + a44 * phi2 - b44 * rel_rate - quad * ia * abs(rel_rate) * rel_rate + mw) / ia
     ge_m = rfm[0, GE]
     diag[0] = th - phi

@@ -75,12 +75,11 @@ class Restoring:
 
 
 def _moment_fn(hull, gz_table):
-    m, g = hull.mass, hull.g
-    lw, nw = hull.wind.lever, hull.wind.exponent
+    m, g, wind = hull.mass, hull.g, hull.wind
 
     def f(th):
         th = np.asarray(th, float)
-        return m * g * (gz_table(th) - lw * np.cos(th) ** nw)
+        return m * g * (gz_table(th) - wind(th))
 
     return f
 
@@ -137,11 +136,11 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
         # scan the table, then polish the roots on the exact static balance (eq. 12)
         from hullsim.hydrostatics import gz_curve
 
-        m, g, lw, nw = hull.mass, hull.g, hull.wind.lever, hull.wind.exponent
+        m, g, wind = hull.mass, hull.g, hull.wind
 
         def f_exact(th):
             th = np.atleast_1d(np.asarray(th, float))
-            val = m * g * (gz_curve(hull, th).gz - lw * np.cos(th) ** nw)
+            val = m * g * (gz_curve(hull, th).gz - wind(th))
             return val if val.size > 1 else float(val[0])
     else:
         f_exact = f
@@ -168,8 +167,7 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
     else:
         c = hull.mass * hull.g * gz_table.derivative(th_e)
     if hull.wind.lever != 0.0 and not exact:
-        n = hull.wind.exponent
-        c += hull.mass * hull.g * hull.wind.lever * n * math.cos(th_e) ** (n - 1) * math.sin(th_e)
+        c -= hull.mass * hull.g * float(hull.wind.derivative(th_e))
     err = math.nan
     if math.isfinite(theta_v):
         X = np.linspace(0.0, theta_v, 401)
@@ -365,9 +363,7 @@ def canonical_parameters(
     G = -av / g
     notes = []
     if hull.wind.lever != 0.0:
-        th = restoring.theta_e
-        n = hull.wind.exponent
-        dl = -hull.wind.lever * n * math.cos(th) ** (n - 1) * math.sin(th)
+        dl = float(hull.wind.derivative(restoring.theta_e))
         size = (
             abs(G) * abs(restoring.wind_moment)
             + hull.mass * hull.g * abs(dl) * ah * abs(math.sin(mu)) / g

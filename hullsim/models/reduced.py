@@ -195,7 +195,8 @@ def _reduced_acc(t, th, om, coef, gzt, wave, buf):
     gzv = table_eval(gzc, gz0, gzh, th)
     mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - inertia_term(I, rf[0, PHI2])
     if lw != 0.0:
-        mom += m * g * lw * math.cos(th + phi) ** nw
+        c = math.cos(th + phi)  # the lever of hullsim.hull.WindLever, any exponent
+        mom += m * g * lw * math.copysign(abs(c) ** nw, c)
     return mom / Ia, phi, ge, gzv
 
 
