@@ -265,6 +265,7 @@ def labels(comp, pulse, x, y, t, out, warm):
     p now are those of :func:`kinematics` at its label: its height is then the surface
     height at p, consistent with its orbit, with no O(k A^2) offset between the two
     (which would drive a spurious heave at twice the wave frequency and a drift).
+    Where Newton's method does not converge (crossing orbits) the label is NaN.
     With ``warm`` the iteration starts from the labels already in ``out`` (those of a
     nearby time, in a time-stepping loop), else from p.
     """
@@ -274,6 +275,7 @@ def labels(comp, pulse, x, y, t, out, warm):
         ax = out[i, 0] if warm else px
         ay = out[i, 1] if warm else py
         tol = 1e-13 * (1.0 + abs(px) + abs(py))
+        converged = False
         for _ in range(12):
             dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
             rx = ax + dx - px
@@ -287,7 +289,11 @@ def labels(comp, pulse, x, y, t, out, warm):
             ax -= sx
             ay -= sy
             if abs(sx) + abs(sy) < tol:
+                converged = True
                 break
+        if not converged:  # orbits that cross (a breaking sea): no label; the model stops
+            ax = math.nan
+            ay = math.nan
         out[i, 0] = ax
         out[i, 1] = ay
 
@@ -516,6 +522,25 @@ class Wave:
         return dataclasses.replace(self, linear=linear)
 
 
+#: Miche's breaking limit on the steepness H / lambda of a regular wave, times tanh(k d).
+BREAKING_STEEPNESS = 0.142
+
+
+def _check_steepness(height: float, k: float, depth: float, what: str = "wave") -> None:
+    """Refuse a wave steeper than breaking: H/lambda > 0.142 tanh(k d) (Miche).
+
+    Below it k A coth(k d) < 0.45, so the linear particle orbits never cross and the
+    Lagrangian labels of :func:`labels` exist.
+    """
+    limit = BREAKING_STEEPNESS * (math.tanh(k * depth) if math.isfinite(depth) else 1.0)
+    steep = height * k / (2.0 * math.pi)
+    if steep > limit:
+        raise HullsimError(
+            f"the {what} is steeper than breaking: H/lambda = {steep:.3g} above the limit "
+            f"{limit:.3g} (Miche, 0.142 tanh kd); lower --wave-height or lengthen --wave-period"
+        )
+
+
 def _check_hT(height: float, period: float) -> None:
     if not (math.isfinite(height) and height >= 0):
         raise HullsimError(f"--wave-height must be a finite number >= 0, got {height!r}")
@@ -570,6 +595,7 @@ def regular(
     mu = math.radians(heading_deg)
     if depth is not None and height / 2.0 >= d:
         raise HullsimError(f"wave amplitude {height / 2:g} m is not below the depth {d:g} m")
+    _check_steepness(height, k, d)
     return Wave(
         "regular",
         np.array([height / 2.0]),
@@ -706,6 +732,7 @@ def irregular(
     k = np.array([wavenumber(wi, depth, g) for wi in w])
     mu = np.full(n_components, math.radians(heading_deg))
     d = math.inf if depth is None else float(depth)
+    _check_steepness(hs, wavenumber(wp, depth, g), d, "sea (Hs over the peak wavelength)")
     return Wave(
         "irregular",
         a,

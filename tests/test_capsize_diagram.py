@@ -145,7 +145,9 @@ def test_froude_scaling_of_the_capsize_diagram(tmp_path):
     assert all(h is not None for h in a["critical_height_m"])
     for ha, hb in zip(a["critical_height_m"], b["critical_height_m"]):
         assert hb == pytest.approx(lam * ha, rel=1e-9)
-    np.testing.assert_allclose(b["integrity"], a["integrity"], rtol=0, atol=1e-12)
+    ia, ib = (np.array(x["integrity"], dtype=float) for x in (a, b))  # NaN above breaking
+    np.testing.assert_array_equal(np.isnan(ia), np.isnan(ib))
+    np.testing.assert_allclose(ib, ia, rtol=0, atol=1e-12)
     assert b["index"]["steepness"] == pytest.approx(a["index"]["steepness"], rel=1e-9)
     assert b["index"]["period_s"] == pytest.approx(math.sqrt(lam) * a["index"]["period_s"])
     assert b["roll_period_s"] == pytest.approx(math.sqrt(lam) * a["roll_period_s"], rel=1e-9)
@@ -181,12 +183,20 @@ def test_cli_capsize_diagram_and_hull_basin(tmp_path, capsys):
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["periods_s"] == [9.0, 10.5, 12.0] and len(out["critical_height_m"]) == 3
-    assert out["sweep"]["computed"] == 3 * (1 + 10)
-    assert np.load(npz)["integrity"].shape == (3, 10)
+    # heights above breaking, H > 0.142 lambda (Miche), are not run: 18 and 20 m at 9 s
+    lam = [9.80665 * T**2 / (2 * math.pi) for T in (9.0, 10.5, 12.0)]
+    n_pts = sum(1 + sum(h <= 0.142 * L for h in range(2, 21, 2)) for L in lam)
+    assert n_pts == 3 * (1 + 10) - 2
+    assert out["sweep"]["computed"] == n_pts
+    integ = np.load(npz)["integrity"]
+    assert integ.shape == (3, 10) and np.isnan(integ).sum() == 2
+    assert out["breaking_height_m"] == pytest.approx([0.142 * L for L in lam])
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert main(argv) == 0
     again = json.loads(capsys.readouterr().out)
-    assert again["sweep"]["reused"] == 33 and again["critical_height_m"] == out["critical_height_m"]
+    assert (
+        again["sweep"]["reused"] == n_pts and again["critical_height_m"] == out["critical_height_m"]
+    )
 
     assert (
         main(

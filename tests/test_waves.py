@@ -236,3 +236,21 @@ def test_labels_invert_the_particle_orbit(wave):
         ) / (2 * h)
         uy = wave.kinematics(a[:, 0], a[:, 1], t)[:, waves.UY]
         np.testing.assert_allclose(dxi[:, 1], uy, rtol=0, atol=1e-6 * max(1.0, np.abs(uy).max()))
+
+
+def test_waves_steeper_than_breaking_are_refused():
+    """H/lambda above Miche's 0.142 tanh(kd) is no wave: a one-line user error."""
+    lam = 9.80665 * 8.0**2 / (2 * math.pi)
+    waves.regular(0.14 * lam, 8.0)  # just below the limit: a wave
+    with pytest.raises(HullsimError, match="steeper than breaking"):
+        waves.regular(0.145 * lam, 8.0)
+    with pytest.raises(HullsimError, match="steeper than breaking"):
+        waves.pulse(0.145 * lam, 8.0, 6)
+    # on finite depth the limit falls with tanh(kd)
+    k = waves.wavenumber(2 * math.pi / 8.0, 10.0)
+    h_lim = 0.142 * math.tanh(k * 10.0) * 2 * math.pi / k
+    waves.regular(0.99 * h_lim, 8.0, depth=10.0)
+    with pytest.raises(HullsimError, match="steeper than breaking"):
+        waves.regular(1.01 * h_lim, 8.0, depth=10.0)
+    with pytest.raises(HullsimError, match="Hs over the peak wavelength"):
+        waves.irregular(0.2 * lam, 8.0, 1)

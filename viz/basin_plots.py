@@ -128,6 +128,7 @@ def capsize_diagram(
     path: str | os.PathLike[str],
     title: str = "",
     index: tuple[float, float] | None = None,
+    breaking: Sequence[float] | None = None,
 ) -> None:
     """Transient capsize diagram: critical wave height against wave period.
 
@@ -143,13 +144,19 @@ def capsize_diagram(
         Figure title.
     index
         ``(period, steepness)`` of the index of capsizability, marked.
+    breaking
+        The breaking height (H/lambda = 0.142) at each period, m, drawn as a limit.
     """
     fig = _figure((6.5, 4.5))
     ax = fig.add_subplot(1, 1, 1)
     p = np.array([t for t, h in zip(periods, heights) if h is not None], dtype=float)
     h = np.array([h for h in heights if h is not None], dtype=float)
     ax.plot(p, h, "k-o", ms=3, label="critical wave height (integrity 0.5)")
-    ax.fill_between(p, h, h.max() * 1.2 if h.size else 1.0, color="0.85", label="potential capsize")
+    top = np.full(p.shape, h.max() * 1.2 if h.size else 1.0)
+    if breaking is not None:  # no waves above breaking: the region ends there
+        top = np.minimum(top, np.interp(p, periods, breaking))
+        ax.plot(periods, breaking, "b--", lw=0.8, label="breaking, H/lambda = 0.142")
+    ax.fill_between(p, h, np.maximum(top, h), color="0.85", label="potential capsize")
     if index is not None:
         ax.axvline(
             index[0],

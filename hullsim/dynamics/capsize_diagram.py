@@ -427,7 +427,7 @@ def critical_height(
     heights
         Increasing wave heights, m.
     integrity
-        Normalised integrity at each.
+        Normalised integrity at each (``None`` above breaking: the search stops there).
     level
         The level (0.5).
 
@@ -438,6 +438,8 @@ def critical_height(
     """
     h_prev, g_prev = 0.0, 1.0
     for h, g in zip(heights, integrity):
+        if g is None:  # above breaking: no wave
+            break
         if g < level:
             if g_prev == g:
                 return float(h)
@@ -510,7 +512,7 @@ def capsize_diagram(
     """
     from hullsim.dynamics.basins import _check_run
     from hullsim.sweep import Point, run_sweep
-    from hullsim.waves import wavenumber
+    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
@@ -535,12 +537,16 @@ def capsize_diagram(
         "heading_deg": float(heading_deg),
         "window": [float(w) for w in window],
     }
+    # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
+    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g) for T in periods]
+    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
     pts = []
     for i, T in enumerate(periods):
         pts.append(Point(f"T{i:03d}_calm", capsize_point, {"height": 0.0, "period": T, **common}))
         pts += [
             Point(f"T{i:03d}_H{j:03d}", capsize_point, {"height": H, "period": T, **common})
             for j, H in enumerate(heights)
+            if H <= h_break[i]
         ]
     res, stats = run_sweep(
         pts,
@@ -552,18 +558,19 @@ def capsize_diagram(
         label="capsize-diagram",
     )
     key = "safe_fraction" if measure == "GIM" else "IF"
-    integ, crit, steep, lams = [], [], [], []
+    integ, crit, steep = [], [], []
     for i, T in enumerate(periods):
         calm = res[f"T{i:03d}_calm"][key]
         if calm <= 0:
             raise HullsimError(f"no safe starts in calm water at T = {T:g} s")
-        row = [res[f"T{i:03d}_H{j:03d}"][key] / calm for j in range(len(heights))]
+        row = [
+            res[f"T{i:03d}_H{j:03d}"][key] / calm if f"T{i:03d}_H{j:03d}" in res else None
+            for j in range(len(heights))
+        ]
         integ.append(row)
-        lam = 2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g)
         hc = critical_height(heights, row)
         crit.append(hc)
-        steep.append(None if hc is None else hc / lam)
-        lams.append(lam)
+        steep.append(None if hc is None else hc / lams[i])
     found = [(s, T) for s, T in zip(steep, periods) if s is not None]
     index = None
     if found:
@@ -580,6 +587,7 @@ def capsize_diagram(
         "critical_height_m": crit,
         "critical_steepness": steep,
         "wavelength_m": lams,
+        "breaking_height_m": h_break,
         "index": index,
         "roll_period_s": 2 * math.pi / roll.omega_n,
         "theta_e_deg": math.degrees(r.theta_e),

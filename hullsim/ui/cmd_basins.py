@@ -538,8 +538,9 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
             args.npz,
             periods_s=np.array(res["periods_s"]),
             heights_m=np.array(res["heights_m"]),
-            integrity=np.array(res["integrity"]),
+            integrity=np.array(res["integrity"], dtype=float),  # NaN above breaking
             critical_height_m=np.array(crit),
+            breaking_height_m=np.array(res["breaking_height_m"]),
         )
     if args.png:
         from viz.basin_plots import capsize_diagram as plot
@@ -551,6 +552,7 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
             args.png,
             title=f"{args.hull}: transient capsize diagram, {args.pulse_cycles} waves",
             index=None if idx is None else (idx["period_s"], idx["steepness"]),
+            breaking=res["breaking_height_m"],
         )
     out = dict(res)
     out["sweep"] = {"computed": len(stats.computed), "reused": len(stats.reused), "out": args.out}
