@@ -17,6 +17,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from hullsim.errors import HullsimError
+
 #: Set when the process is asked to terminate: no file is completed after that, even
 #: where a library swallowed the KeyboardInterrupt that the signal raised.
 TERMINATING = threading.Event()
@@ -39,14 +41,28 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     Path
         Where to write.  On an exception the temporary file is removed and the
         target is left untouched.
+
+    Raises
+    ------
+    HullsimError
+        When the target's directory does not exist (it is not created: a mistyped
+        path is an error) or cannot be written.
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(
-        prefix=f".{target.name}.",
-        suffix=suffix if suffix is not None else target.suffix,
-        dir=target.parent,
-    )
+    if not target.parent.exists():
+        raise HullsimError(f"cannot write {target}: no directory {target.parent}")
+    if not target.parent.is_dir():
+        raise HullsimError(f"cannot write {target}: {target.parent} is not a directory")
+    if target.is_dir():
+        raise HullsimError(f"cannot write {target}: it is a directory")
+    try:
+        fd, tmp = tempfile.mkstemp(
+            prefix=f".{target.name}.",
+            suffix=suffix if suffix is not None else target.suffix,
+            dir=target.parent,
+        )
+    except OSError as exc:
+        raise HullsimError(f"cannot write {target}: {exc.strerror}") from None
     os.close(fd)
     umask = os.umask(0)
     os.umask(umask)
@@ -56,7 +72,10 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
         yield tmp_path
         if TERMINATING.is_set():
             raise KeyboardInterrupt
-        os.replace(tmp_path, target)
+        try:
+            os.replace(tmp_path, target)
+        except OSError as exc:
+            raise HullsimError(f"cannot write {target}: {exc.strerror}") from None
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
             tmp_path.unlink()

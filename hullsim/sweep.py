@@ -174,6 +174,10 @@ def run_sweep(
 
 
 def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout):
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise HullsimError(f"cannot make the sweep directory {out}: {exc.strerror}") from None
     manifest = out / "sweep.json"
     if manifest.exists():
         try:

@@ -200,3 +200,28 @@ def test_exit_status_from_the_real_command(tmp_path):
     )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize("heel", ["nan", "inf", "-inf", "ten"])
+def test_heel_must_be_a_finite_number(capsys, heel):
+    with pytest.raises(SystemExit) as exc:
+        main(["hydrostatics", "box-2to1", "--heel", heel])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "--heel" in err
+
+
+def test_range_with_too_many_values(capsys):
+    assert_one_line(
+        *run(capsys, ["gz", "box-2to1", "--angles", "0:1e9:1"]), "--angles", "more than"
+    )
+
+
+@pytest.mark.parametrize("where", ["missing-dir/gz.png", "file-not-dir/gz.png", "a-dir"])
+def test_unwritable_output_is_one_line(tmp_path, capsys, where):
+    (tmp_path / "file-not-dir").write_text("x")
+    (tmp_path / "a-dir").mkdir()
+    target = tmp_path / where
+    code, err = run(capsys, ["gz", "box-2to1", "--angles", "0:10:10", "--png", str(target)])
+    assert_one_line(code, err, "cannot write", where.split("/")[-1])
+    assert not (tmp_path / "missing-dir").exists()  # a mistyped directory is not created

@@ -15,6 +15,7 @@ from hullsim.ui.common import (
     add_output_args,
     add_study_recording,
     emit,
+    finite_float,
     hull_overrides,
     load_hull_from_args,
     parse_range,
@@ -62,7 +63,7 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
     g.add_argument("--steps", type=int, help="RK4 steps per forcing cycle (default 100)")
     g.add_argument(
         "--phase",
-        type=float,
+        type=finite_float,
         default=0.0,
         metavar="DEG",
         help="start phase omega t0, degrees (default 0)",
@@ -176,7 +177,9 @@ def register(sub) -> None:
         type=int,
         default=8,
         metavar="N",
-        help="regular waves in the pulse (default 8)",
+        help="the pulse: N whole cycles (an integer) of the regular wave at full amplitude "
+        "from the start, no ramps, each start judged over those N cycles (default 8); not "
+        "the tapered pulse of simulate --pulse-cycles",
     )
     p.add_argument(
         "--measure",
@@ -188,7 +191,7 @@ def register(sub) -> None:
     p.add_argument("--steps", type=int, help="RK4 steps per wave period (default 100)")
     p.add_argument(
         "--phase",
-        type=float,
+        type=finite_float,
         default=0.0,
         metavar="DEG",
         help="wave phase at the start, deg (default 0: crest at the hull)",

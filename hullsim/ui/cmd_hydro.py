@@ -9,6 +9,7 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     emit,
+    finite_float,
     load_hull_from_args,
     parse_range,
     provenance,
@@ -25,7 +26,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_hull_args(p)
     p.add_argument(
         "--heel",
-        type=float,
+        type=finite_float,
         default=0.0,
         metavar="DEG",
         help="heel angle for the balance, degrees (default 0)",

@@ -10,6 +10,21 @@ from typing import Any
 from hullsim.errors import HullsimError
 
 
+def finite_float(text: str) -> float:
+    """An argparse type: a finite number (no nan or inf)."""
+    try:
+        val = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(val):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    return val
+
+
+#: The most values a START:STOP:STEP range may hold.
+MAX_RANGE = 100_000
+
+
 def parse_range(text: str, option: str = "range") -> list[float]:
     """Parse ``START:STOP:STEP`` (STOP included when it falls on the step) or one number.
 
@@ -46,6 +61,8 @@ def parse_range(text: str, option: str = "range") -> list[float]:
     if stop < start:
         raise HullsimError(f"{option}: STOP is below START in {text!r}")
     n = int(math.floor((stop - start) / step + 1e-9))
+    if n + 1 > MAX_RANGE:
+        raise HullsimError(f"{option}: {text!r} is {n + 1:.3g} values, more than {MAX_RANGE:,}")
     return [start + i * step for i in range(n + 1)]
 
 
