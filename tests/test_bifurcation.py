@@ -306,6 +306,7 @@ def test_cli_bifurcation_diagram(tmp_path, capsys):
 
 def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     from hullsim import waves
+    from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.hull import load_hull
     from hullsim.models.mapping import canonical_parameters
 
@@ -329,7 +330,10 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     assert H > 0
     # the mapping at that wave height gives the crisis F and G (F, G grow linearly with H)
     hull = load_hull("box-2to1", tcg=0.2)
-    can = canonical_parameters(hull, waves.regular(H, 8.0, 90.0, g=hull.g))
+    roll = hull_roll(hull)
+    can = canonical_parameters(
+        hull, waves.regular(H, 8.0, 90.0, g=hull.g), roll.restoring, roll.linear
+    )
     assert abs(can.F) == pytest.approx(out["crisis_F"], rel=1e-9)
     assert abs(can.G) == pytest.approx(abs(out["crisis_G"]), rel=1e-9)
     assert out["omega"] == pytest.approx(can.omega, rel=1e-12)
@@ -339,6 +343,120 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
         main(["bifurcation", "box-2to1", "--tcg", "0.2", "--wave-period", "8", "--beta", "0.2"])
         == 2
     )
+
+
+def _quadratic_table(lo: float = -3.0, hi: float = 3.0, n: int = 241):
+    from hullsim.dynamics.basins import TabulatedRestoring
+
+    x = np.linspace(lo, hi, n)
+    return TabulatedRestoring.from_samples(x, x * (1.0 - x))
+
+
+def test_tabulated_quadratic_restoring_reproduces_eq36():
+    """A restoring table of exactly x(1 - x) (a not-a-knot cubic spline reproduces a
+    quadratic to rounding) gives the folds A, B and flip C of eq. (36) along G = 5 F:
+    the only difference is the rounding of the spline coefficients (~1e-15), so the
+    located F agree far inside the location tolerance of 1e-10 used here."""
+    s0 = o.System(BETA, OMEGA, 0.0, 200)
+    s1 = o.System(BETA, OMEGA, 0.0, 200, restoring=_quadratic_table())
+    line = o.Line.ray(5.0)
+    m0 = o.main_sequence(s0, line, 0.3)
+    m1 = o.main_sequence(s1, line, 0.3)
+    for k in "ABC":
+        a, b = getattr(m0, k), getattr(m1, k)
+        assert a is not None and b is not None
+        assert b.F == pytest.approx(a.F, abs=1e-10)
+        assert np.allclose([b.x, b.xdot], [a.x, a.xdot], atol=1e-8)
+    c0 = o.period_doubling_cascade(s0, line, m0.C, levels=3)
+    c1 = o.period_doubling_cascade(s1, line, m1.C, levels=3)
+    assert [f.F for f in c1] == pytest.approx([f.F for f in c0], abs=1e-9)
+
+
+def test_variational_equations_with_table_and_quadratic_damping():
+    """The monodromy and parameter sensitivity of the tabulated model with quadratic
+    damping beta2 x'|x'| (Jacobian -R'(x)(1 + G cos) and -beta - 2 beta2 |x'|) agree
+    with central differences of the map (h = 1e-6: truncation ~1e-12, rounding
+    ~1e-10 in the quotient)."""
+    from hullsim.dynamics.capsize_diagram import hull_roll
+    from hullsim.hull import load_hull
+
+    roll = hull_roll(load_hull("box-2to1", tcg=0.2))
+    s = o.System(0.1, 1.2, 0.0, 200, beta2=0.3, restoring=roll.table, x_escape=1.5)
+    y = np.array([0.3, -0.2])
+    F, G, dF, dG = 0.2, 0.15, 1.0, 0.9
+    Py, Phi, Pp = o.period_map(s, y, F, G, 1, dF, dG)
+    assert np.all(np.isfinite(Py))
+    h = 1e-6
+    for j in range(2):
+        e = np.zeros(2)
+        e[j] = h
+        fd = (o.period_map(s, y + e, F, G)[0] - o.period_map(s, y - e, F, G)[0]) / (2 * h)
+        assert np.allclose(Phi[:, j], fd, atol=1e-8)
+    fd = (
+        o.period_map(s, y, F + h * dF, G + h * dG)[0]
+        - o.period_map(s, y, F - h * dF, G - h * dG)[0]
+    ) / (2 * h)
+    assert np.allclose(Pp, fd, atol=1e-8)
+
+
+def test_cli_bifurcation_hull_analyses_the_reduced_model_of_basin_hull(capsys):
+    """``bifurcation HULL`` analyses the same equation as ``basin HULL``: the flip C it
+    reports, at its wave height, is a period-1 orbit of the basin kernel's reduced model
+    (hull_model: tabulated G_z, escape thresholds), integrated by that independent
+    kernel over one period with the same RK4 step (agreement to rounding; 1e-9 leaves
+    room for the Newton tolerance 1e-12 amplified by 1/|1 - mu| ~ 1)."""
+    from hullsim.dynamics.basins import integrate_starts
+    from hullsim.dynamics.capsize_diagram import hull_model, hull_roll
+    from hullsim.hull import load_hull
+
+    base = ["bifurcation", "box-2to1", "--tcg", "0.2", "--wave-period", "8"]
+    fast = ["--cascade", "1", "--crisis-cycles", "0", "--json"]
+    assert main(base + fast) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["restoring"] == "tabulated" and "tabulated" in out["model"]
+    assert 0.09 < out["fit_error"] < 0.11  # the quadratic fit's 9.8 %, reported, not used
+    inputs = out["inputs"]
+    assert "beta" not in inputs and "omega" not in inputs  # the canonical defaults, unused
+    assert inputs["mapped"]["omega"] == pytest.approx(out["omega"])
+    assert inputs["loading"]["tcg_m"] == 0.2
+    C = out["flips"][0]
+    roll = hull_roll(load_hull("box-2to1", tcg=0.2))
+    model, _ = hull_model(roll, C["wave_height_m"], 8.0)
+    # this wave gives F, G < 0: the F > 0 half-ray is the same wave half a period on
+    assert model.F == pytest.approx(-C["F"], rel=1e-12)
+    assert model.G == pytest.approx(-C["G"], rel=1e-12)
+    _, xe, ve, _ = integrate_starts(
+        model,
+        np.array([C["x"]]),
+        np.array([C["xdot"]]),
+        cycles=1,
+        steps_per_cycle=200,
+        phase_deg=180.0,
+    )
+    assert np.allclose([xe[0], ve[0]], [C["x"], C["xdot"]], atol=1e-9)
+    # the quadratic model is the other equation, and says so
+    assert main(base + fast + ["--restoring", "quadratic"]) == 0
+    q = json.loads(capsys.readouterr().out)
+    assert q["model"].startswith("quadratic fit (32)") and q["fit_error"] == out["fit_error"]
+    # their flips differ by about the fit error (here 0.304 against 0.337, 10 %)
+    assert abs(q["flips"][0]["F"] / C["F"] - 1) > 0.05
+    assert main(base + ["--restoring", "quadratic", "--cascade", "1"]) == 0
+    text = capsys.readouterr().out
+    assert "fit error of (32): 9.8%" in text and "(quadratic model)" in text
+    assert main(["bifurcation", "--ray", "1", "--restoring", "quadratic"]) == 2
+
+
+def test_cli_feigenbaum_ratios_labelled_unconverged_below_five_flips(capsys):
+    argv = ["bifurcation", "--ray", "5", "--crisis-cycles", "0"]
+    assert main(argv + ["--cascade", "4", "--json"]) == 0
+    pd = json.loads(capsys.readouterr().out)["period_doubling"]
+    assert len(pd["ratios"]) == 2 and pd["feigenbaum_converged"] is False
+    assert main(argv + ["--cascade", "4"]) == 0
+    assert "UNCONVERGED" in capsys.readouterr().out
+    assert main(argv + ["--json"]) == 0  # the default, 6 flips
+    pd = json.loads(capsys.readouterr().out)["period_doubling"]
+    assert pd["feigenbaum_converged"] is True and len(pd["F"]) == 6
+    assert abs(pd["ratios"][-1] / FEIGENBAUM - 1) < 0.01  # 4.666 against 4.669
 
 
 def _crossings(P: np.ndarray, alpha: float) -> list[float]:

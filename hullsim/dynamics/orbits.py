@@ -26,6 +26,7 @@ Everything here is for the general-phase canonical equation (45),
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -33,7 +34,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from hullsim.models.canonical import accel
+from hullsim.dynamics.basins import RollModel, TabulatedRestoring
 
 #: |x| beyond which a trajectory counts as escaped (capsized); far past the hilltop x = 1.
 XESC = 20.0
@@ -48,30 +49,68 @@ class ConvergenceError(RuntimeError):
 # --------------------------------------------------------------------------------------
 
 
+@nb.njit(cache=True, inline="always")
+def _rest(x, coef, cx0, ch, cih):
+    """Restoring ``R(x)`` and its slope ``R'(x)``.
+
+    ``x(1 - x)`` of eq. (32) when ``coef`` is empty, else the piecewise cubic of a
+    :class:`~hullsim.dynamics.basins.TabulatedRestoring` in the kernel layout of
+    :func:`hullsim.dynamics.basins.integrate_starts` (``(m, 4)``, lowest power first,
+    interval width ``ch``, reciprocal ``cih``); beyond the table the end cubics extend.
+    """
+    m = coef.shape[0]
+    if m == 0:
+        return x * (1.0 - x), 1.0 - 2.0 * x
+    s = (x - cx0) * cih
+    j = 0
+    if s > 0.0:
+        j = int(s)
+        if j > m - 1:
+            j = m - 1
+    d = x - (cx0 + j * ch)
+    c0 = coef[j, 0]
+    c1 = coef[j, 1]
+    c2 = coef[j, 2]
+    c3 = coef[j, 3]
+    return c0 + d * (c1 + d * (c2 + d * c3)), c1 + d * (2.0 * c2 + 3.0 * d * c3)
+
+
 @nb.njit(cache=True)
-def _var_rhs(t, y, out, beta, omega, F, G, psi, dF, dG):
-    """Eq. (45) with its variational equations and parameter sensitivity (8 states)."""
+def _var_rhs(t, y, out, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih):
+    """Eq. (45) with its variational equations and parameter sensitivity (8 states).
+
+    With a restoring table and quadratic damping ``beta2 x'|x'|`` this is the reduced
+    roll model of a hull (:mod:`hullsim.dynamics.capsize_diagram`).
+    """
     x = y[0]
     v = y[1]
     sw = math.sin(omega * t)
     cw = math.cos(omega * t + psi)
     k = 1.0 + G * cw
+    r, dr = _rest(x, coef, cx0, ch, cih)
     out[0] = v
-    out[1] = F * sw - beta * v - x * (1.0 - x) * k
-    j21 = -(1.0 - 2.0 * x) * k
+    out[1] = F * sw - beta * v - beta2 * v * abs(v) - r * k
+    j21 = -dr * k
+    j22 = -beta - 2.0 * beta2 * abs(v)
     out[2] = y[4]
     out[3] = y[5]
-    out[4] = j21 * y[2] - beta * y[4]
-    out[5] = j21 * y[3] - beta * y[5]
+    out[4] = j21 * y[2] + j22 * y[4]
+    out[5] = j21 * y[3] + j22 * y[5]
     out[6] = y[7]
-    out[7] = j21 * y[6] - beta * y[7] + dF * sw - dG * x * (1.0 - x) * cw
+    if coef.shape[0] == 0:  # eq. (32), in the operation order of the quadratic kernel
+        out[7] = j21 * y[6] + j22 * y[7] + dF * sw - dG * x * (1.0 - x) * cw
+    else:
+        out[7] = j21 * y[6] + j22 * y[7] + dF * sw - dG * r * cw
 
 
 @nb.njit(cache=True)
-def _flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
+def _flow_var_t(
+    x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih, xhi, xlo
+):
     """Integrate state + monodromy + sensitivity over ``nper`` forcing periods from t = 0.
 
-    Returns ``[x, v, P11, P12, P21, P22, s1, s2]``; NaN everywhere on escape.
+    Returns ``[x, v, P11, P12, P21, P22, s1, s2]``; NaN everywhere on escape (``x``
+    leaves ``(xlo, xhi)``).
     """
     y = np.zeros(8)
     y[0] = x0
@@ -88,48 +127,89 @@ def _flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
     for _p in range(nper):
         for i in range(nsteps):
             t = i * dt
-            _var_rhs(t, y, k1, beta, omega, F, G, psi, dF, dG)
+            _var_rhs(t, y, k1, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih)
             for j in range(8):
                 tmp[j] = y[j] + 0.5 * dt * k1[j]
-            _var_rhs(t + 0.5 * dt, tmp, k2, beta, omega, F, G, psi, dF, dG)
+            _var_rhs(
+                t + 0.5 * dt, tmp, k2, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih
+            )
             for j in range(8):
                 tmp[j] = y[j] + 0.5 * dt * k2[j]
-            _var_rhs(t + 0.5 * dt, tmp, k3, beta, omega, F, G, psi, dF, dG)
+            _var_rhs(
+                t + 0.5 * dt, tmp, k3, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih
+            )
             for j in range(8):
                 tmp[j] = y[j] + dt * k3[j]
-            _var_rhs(t + dt, tmp, k4, beta, omega, F, G, psi, dF, dG)
+            _var_rhs(t + dt, tmp, k4, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih)
             for j in range(8):
                 y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-            if not abs(y[0]) < XESC:
+            if not (xlo < y[0] < xhi):
                 y[:] = np.nan
                 return y
     return y
 
 
 @nb.njit(cache=True)
-def _cycle(x, v, nsteps, beta, omega, F, G, psi):
-    """One forcing period of eq. (45) from t = 0 by RK4 (state only)."""
+def _flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
+    """:func:`_flow_var_t` for the canonical eq. (45): ``x(1 - x)``, linear damping."""
+    return _flow_var_t(
+        x0,
+        v0,
+        nper,
+        nsteps,
+        beta,
+        omega,
+        F,
+        G,
+        psi,
+        dF,
+        dG,
+        0.0,
+        np.zeros((0, 4)),
+        0.0,
+        1.0,
+        1.0,
+        XESC,
+        -XESC,
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def _acc(x, v, t, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih):
+    r, _ = _rest(x, coef, cx0, ch, cih)
+    return (
+        F * math.sin(omega * t)
+        - beta * v
+        - beta2 * v * abs(v)
+        - r * (1.0 + G * math.cos(omega * t + psi))
+    )
+
+
+@nb.njit(cache=True)
+def _cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo):
+    """One forcing period of the model from t = 0 by RK4 (state only)."""
     T = 2.0 * math.pi / omega
     dt = T / nsteps
     for i in range(nsteps):
         t = i * dt
+        th = t + 0.5 * dt
         k1x = v
-        k1v = accel(x, v, t, beta, omega, F, G, psi)
+        k1v = _acc(x, v, t, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
         k2x = v + 0.5 * dt * k1v
-        k2v = accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt, beta, omega, F, G, psi)
+        k2v = _acc(x + 0.5 * dt * k1x, k2x, th, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
         k3x = v + 0.5 * dt * k2v
-        k3v = accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt, beta, omega, F, G, psi)
+        k3v = _acc(x + 0.5 * dt * k2x, k3x, th, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
         k4x = v + dt * k3v
-        k4v = accel(x + dt * k3x, v + dt * k3v, t + dt, beta, omega, F, G, psi)
+        k4v = _acc(x + dt * k3x, k4x, t + dt, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
         x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
         v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-        if not abs(x) < XESC:
+        if not (xlo < x < xhi):
             return np.nan, np.nan
     return x, v
 
 
 @nb.njit(cache=True)
-def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi):
+def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi, beta2, coef, cx0, ch, cih, xhi, xlo):
     """Stroboscopic samples under per-cycle forcing ``Fs[k], Gs[k]``; stops at escape.
 
     Returns ``(samples (n + 1, 2), k_escape)`` with ``k_escape = -1`` if none; samples
@@ -141,7 +221,9 @@ def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi):
     out[0, 1] = v0
     x, v = x0, v0
     for k in range(n):
-        x, v = _cycle(x, v, nsteps, beta, omega, Fs[k], Gs[k], psi)
+        x, v = _cycle(
+            x, v, nsteps, beta, omega, Fs[k], Gs[k], psi, beta2, coef, cx0, ch, cih, xhi, xlo
+        )
         if x != x:
             return out, k
         out[k + 1, 0] = x
@@ -150,7 +232,9 @@ def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi):
 
 
 @nb.njit(cache=True)
-def _cloud(xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi):
+def _cloud(
+    xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo
+):
     """Integrate many starts for ``ncycles``; keep the last ``nkeep`` stroboscopic points.
 
     Returns ``(tail (npts, nkeep, 2), escaped (npts,) bool)``.
@@ -161,7 +245,7 @@ def _cloud(xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi):
     for i in range(npts):
         x, v = xs[i], vs[i]
         for k in range(ncycles):
-            x, v = _cycle(x, v, nsteps, beta, omega, F, G, psi)
+            x, v = _cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo)
             if x != x:
                 esc[i] = True
                 break
@@ -193,11 +277,44 @@ class System:
     omega: float = 0.85
     psi: float = 0.0
     nsteps: int = 200
+    beta2: float = 0.0
+    restoring: TabulatedRestoring | None = field(default=None, compare=False)
+    x_escape: float = XESC
+    x_escape_lo: float = -XESC
 
     @property
     def period(self) -> float:
         """Forcing period ``T = 2 pi / omega``."""
         return 2.0 * math.pi / self.omega
+
+    @classmethod
+    def from_model(cls, model: RollModel, nsteps: int = 200) -> System:
+        """The system of a :class:`~hullsim.dynamics.basins.RollModel` (its F, G dropped):
+        the same restoring (table or eq. 32), damping and escape thresholds, so that the
+        orbits are those of the model that the basins integrate (e.g. a hull's reduced
+        roll model from :func:`hullsim.dynamics.capsize_diagram.hull_model`)."""
+        lo = model.x_escape_lo if math.isfinite(model.x_escape_lo) else -XESC
+        hi = model.x_escape if model.restoring is not None else max(model.x_escape, XESC)
+        return cls(model.beta, model.omega, model.psi, nsteps, model.beta2, model.restoring, hi, lo)
+
+    @functools.cached_property
+    def kernel_args(self) -> tuple:
+        """``(beta2, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for the
+        kernels (the table in the layout of :func:`hullsim.dynamics.basins.integrate_starts`)."""
+        if self.restoring is None:
+            coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
+        else:
+            r = self.restoring
+            coef, cx0, ch = np.ascontiguousarray(r.coef[::-1].T), float(r.x0), float(r.h)
+        return (
+            float(self.beta2),
+            coef,
+            cx0,
+            ch,
+            1.0 / ch,
+            float(self.x_escape),
+            float(self.x_escape_lo),
+        )
 
 
 @dataclass(frozen=True)
@@ -261,7 +378,7 @@ def period_map(
     Pp : ndarray (2,)
         ``dP^m/dlam`` along ``(dF, dG)``.
     """
-    r = _flow_var(
+    r = _flow_var_t(
         float(y[0]),
         float(y[1]),
         int(m),
@@ -273,6 +390,7 @@ def period_map(
         sys.psi,
         float(dF),
         float(dG),
+        *sys.kernel_args,
     )
     return r[:2].copy(), r[2:6].reshape(2, 2).copy(), r[6:8].copy()
 
@@ -862,7 +980,15 @@ def ramp(
     G = line.G0 + lam * line.dG
     y = np.zeros(2) if y0 is None else np.asarray(y0, float)
     samples, kesc = _strobe_ramp(
-        float(y[0]), float(y[1]), F, G, int(sys.nsteps), sys.beta, sys.omega, sys.psi
+        float(y[0]),
+        float(y[1]),
+        F,
+        G,
+        int(sys.nsteps),
+        sys.beta,
+        sys.omega,
+        sys.psi,
+        *sys.kernel_args,
     )
     return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
 
@@ -878,6 +1004,7 @@ def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.nda
         sys.beta,
         sys.omega,
         sys.psi,
+        *sys.kernel_args,
     )
     return s
 
@@ -960,6 +1087,7 @@ def jump_outcome(
         float(F),
         float(G),
         sys.psi,
+        *sys.kernel_args,
     )
     frac = float(np.mean(esc))
     period = None

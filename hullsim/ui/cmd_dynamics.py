@@ -83,6 +83,12 @@ def register(sub) -> None:
     add_hull_args(p, optional=True)
     p.add_argument("--wave-period", type=float, metavar="T", help="wave period for a HULL, s")
     p.add_argument(
+        "--restoring",
+        choices=list(HULL_MODELS),
+        help="a HULL's restoring: tabulated (its reduced roll model, as basin HULL; default) "
+        "or quadratic (the fit (32): eq. 36)",
+    )
+    p.add_argument(
         "--heading",
         type=float,
         default=90.0,
@@ -98,8 +104,9 @@ def register(sub) -> None:
     g.add_argument(
         "--cascade",
         type=int,
-        default=4,
-        help="period-doubling flips to locate, C included (default 4)",
+        default=6,
+        help="period-doubling flips to locate, C included (default 6; the Feigenbaum "
+        f"ratios count as converged from {FEIGENBAUM_MIN_LEVELS} flips on)",
     )
     g.add_argument(
         "--crisis-cycles",
@@ -199,6 +206,24 @@ def register(sub) -> None:
 
 
 # --------------------------------------------------------------------------------------
+
+
+#: Fewest period-doubling flips (C included) from which the Feigenbaum ratios are
+#: reported as converged: along G = 5 F of eq. (36) the ratios of 6 flips are 6.48, 5.06,
+#: 4.674, 4.666, so the third (from 5 flips) is the first within 0.2 % of 4.6692.
+FEIGENBAUM_MIN_LEVELS = 5
+
+
+def _label_feigenbaum(res: dict) -> None:
+    """Say in ``period_doubling`` whether its ratios come from enough flips to count."""
+    pd = res["period_doubling"]
+    if pd["ratios"]:
+        pd["feigenbaum_converged"] = len(pd["F"]) >= FEIGENBAUM_MIN_LEVELS
+        pd["feigenbaum_note"] = (
+            f"ratios from {len(pd['F'])} flips; the early ratios of a cascade are far "
+            f"from 4.6692 and only those from {FEIGENBAUM_MIN_LEVELS} or more flips on "
+            "approach it (the last is the estimate)"
+        )
 
 
 def _eq_block(args: argparse.Namespace, beta: float, omega: float, psi: float) -> dict:
@@ -327,6 +352,8 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
         raise HullsimError(
             "give --ray ALPHA (the control ray G = ALPHA F), or HULL --wave-period T"
         )
+    if args.restoring is not None:
+        raise HullsimError("--restoring applies to a HULL (the canonical equation has x(1 - x))")
     if math.isinf(args.ray):
         raise HullsimError("--ray must be finite for bifurcation (the G axis is `hullsim mathieu`)")
     beta, omega, psi = _equation(args)
@@ -359,6 +386,7 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
         bar.close()
     arrays = res.pop("_ramp_arrays", None)
     branch = res.pop("branch")
+    _label_feigenbaum(res)
     res["branch_stop_reason"] = branch["stop_reason"]
     res["melnikov_F"] = melnikov_threshold(beta, omega, psi, args.ray)
     result = {
@@ -386,12 +414,13 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
     return 0
 
 
-def _bifurcation_text(r: dict) -> str:
+def _bifurcation_text(r: dict, head: str | None = None, melnikov: str = "Melnikov F_M") -> str:
     def f(v):
         return "-" if v is None else f"{v:.6f}"
 
     lines = [
-        f"eq. ({r['equation']}) along G = {r['ray_alpha']:g} F, beta = {r['beta']:g}, "
+        head
+        or f"eq. ({r['equation']}) along G = {r['ray_alpha']:g} F, beta = {r['beta']:g}, "
         f"omega = {r['omega']:g}"
     ]
     for d in r["folds"]:
@@ -406,9 +435,16 @@ def _bifurcation_text(r: dict) -> str:
     pd = r["period_doubling"]
     if len(pd["F"]) > 1:
         lines.append("  period doubling F: " + ", ".join(f"{v:.7f}" for v in pd["F"]))
-        lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]))
+    if pd["ratios"]:
+        tag = (
+            ""
+            if pd.get("feigenbaum_converged", True)
+            else f"  (UNCONVERGED: {len(pd['F'])} flips; give --cascade "
+            f"{FEIGENBAUM_MIN_LEVELS} or more)"
+        )
+        lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]) + tag)
     lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
-    lines.append(f"  Melnikov F_M = {r['melnikov_F']:.6f}")
+    lines.append(f"  {melnikov} = {r['melnikov_F']:.6f}")
     if "ramp" in r:
         rp = r["ramp"]
         lines.append(
@@ -419,8 +455,22 @@ def _bifurcation_text(r: dict) -> str:
     return "\n".join(lines)
 
 
+#: ``--restoring`` choices of ``bifurcation HULL``: what the JSON ``model`` says.
+HULL_MODELS = {
+    "tabulated": "reduced roll model: tabulated biased G_z, quadratic damping (as basin HULL)",
+    "quadratic": "quadratic fit (32): eq. (36), linear damping",
+}
+
+
 def _bifurcation_hull(args: argparse.Namespace) -> int:
-    """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T."""
+    """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T.
+
+    By default the orbits are those of the hull's reduced roll model in canonical units,
+    the same equation ``basin HULL`` and ``capsize-diagram`` integrate
+    (:func:`hullsim.dynamics.capsize_diagram.hull_model`: the tabulated biased righting
+    moment and the quadratic damping); ``--restoring quadratic`` analyses eq. (36) with
+    the quadratic fit (32) instead.
+    """
     if args.hull is None or args.wave_period is None:
         raise HullsimError("a hull needs both HULL and --wave-period T")
     if args.ray is not None:
@@ -437,7 +487,11 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
     nsteps = _steps(args.steps)
     _positive("--F-max", args.F_max)
     _positive("--ramp-rate", args.ramp_rate)
+    if args.cascade < 0 or args.crisis_cycles < 0:
+        raise HullsimError("--cascade and --crisis-cycles must be >= 0")
     from hullsim import waves
+    from hullsim.dynamics.basins import RollModel
+    from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.dynamics.orbits import System, analyse_ray
     from hullsim.models.mapping import canonical_parameters
@@ -445,7 +499,8 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
 
     hull = load_hull_from_args(args)
     wave = waves.regular(1.0, args.wave_period, args.heading, args.depth, g=hull.g)
-    can = canonical_parameters(hull, wave)
+    roll = hull_roll(hull)
+    can = canonical_parameters(hull, wave, roll.restoring, roll.linear)
     if can.form != "biased":
         raise HullsimError(
             "the hull is unbiased (symmetric restoring x(1 - x^2)): the "
@@ -456,7 +511,26 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
         raise HullsimError("this wave gives no direct forcing (F = 0): see `hullsim mathieu`")
     F1, G1 = can.F, can.G  # per metre of wave height (linear waves)
     alpha = G1 / F1
-    system = System(can.beta, can.omega, can.psi, nsteps)
+    if args.restoring is None:
+        args.restoring = "tabulated"
+    tabulated = args.restoring == "tabulated"
+    if tabulated:
+        beta2 = hull.hydro.roll_damping_quadratic * roll.theta_v
+        model = RollModel(
+            0.0,
+            0.0,
+            can.beta,
+            can.omega,
+            can.psi,
+            beta2,
+            roll.table,
+            roll.x_escape,
+            roll.x_escape_lo,
+        )
+        system = System.from_model(model, nsteps)
+    else:
+        beta2 = 0.0
+        system = System(can.beta, can.omega, can.psi, nsteps)
     bar = _progress("bifurcation")
 
     def say(stage: str) -> None:
@@ -477,6 +551,7 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
         bar.close()
     arrays = res.pop("_ramp_arrays", None)
     branch = res.pop("branch")
+    _label_feigenbaum(res)
 
     def height(F):
         return None if F is None else abs(F) / abs(F1)
@@ -487,28 +562,53 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
     res["period_doubling"]["wave_height_m"] = [height(F) for F in res["period_doubling"]["F"]]
     res["melnikov_F"] = melnikov_threshold(can.beta, can.omega, can.psi, alpha)
     res["melnikov_wave_height_m"] = height(res["melnikov_F"])
+    res["melnikov_model"] = HULL_MODELS["quadratic"]
     res["branch_stop_reason"] = branch["stop_reason"]
+    cp = can.to_json()
+    if tabulated:  # the quadratic damping is in this model, not dropped
+        cp["not_represented"] = [
+            n for n in cp["not_represented"] if not n.startswith("quadratic roll damping")
+        ]
+    escape = [roll.x_escape_lo, roll.x_escape] if tabulated else [None, system.x_escape]
     result = {
         "hull": getattr(hull, "name", args.hull),
         "wave_period_s": args.wave_period,
         "heading_deg": args.heading,
-        "equation": "36",
+        "model": HULL_MODELS[args.restoring],
+        "restoring": args.restoring,
+        "fit_error": can.fit_error,
+        "fit_error_note": "max |moment - quadratic fit (32)| / max |moment| over [0, theta_v]; "
+        + (
+            "not used: the restoring is the tabulated moment"
+            if tabulated
+            else "the restoring analysed is this fit"
+        ),
+        "equation": "reduced" if tabulated else "36",
         "beta": can.beta,
+        "beta2": beta2,
         "omega": can.omega,
+        "x_escape": escape,
         "ray_alpha": alpha,
         "F_per_m": F1,
         "G_per_m": G1,
-        "canonical_parameters": can.to_json(),
+        "canonical_parameters": cp,
         "note": "F and G are per the canonical equation; H = |F| / |F_per_m| is the wave "
-        "height (linear waves); on F < 0 the results are those of F > 0 by (F, G) -> "
-        "(-F, -G)",
+        "height (linear waves)"
+        + ("" if tabulated else " of the quadratic model (32)")
+        + "; on F < 0 the results are those of F > 0 by (F, G) -> (-F, -G)",
         **res,
         "numerics": {
             "rk4_steps_per_period": nsteps,
             "newton_tol": 1e-12,
             "crisis_cycles": args.crisis_cycles,
         },
-        "provenance": provenance(args),
+        "provenance": provenance(
+            argparse.Namespace(
+                **{k: v for k, v in vars(args).items() if k not in ("eq", "psi", "beta", "omega")}
+            ),
+            hull,
+            mapped={"beta": can.beta, "beta2": beta2, "omega": can.omega, "psi": can.psi},
+        ),
     }
     if args.png:
         from viz.dynamics_plots import plot_branch
@@ -518,15 +618,31 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
             branch,
             res,
             arrays,
-            title=f"{args.hull}, T = {args.wave_period:g} s: G = {alpha:.3g} F, "
-            f"beta = {can.beta:.3g}, omega = {can.omega:.3g}",
+            title=f"{args.hull}, T = {args.wave_period:g} s, {args.restoring} restoring: "
+            f"G = {alpha:.3g} F, beta = {can.beta:.3g}, omega = {can.omega:.3g}",
         )
-    text = _bifurcation_text(result)
-    lines = [text, f"  wave height per unit F: {1 / abs(F1):.4g} m"]
+    if tabulated:
+        head = (
+            f"{args.hull}, reduced roll model (tabulated G_z, beta2 = {beta2:.4g}; as basin "
+            f"HULL) along G = {alpha:.5g} F, beta = {can.beta:.4g}, omega = {can.omega:.4g}"
+        )
+        fit = f"  (quadratic fit (32), not used here: error {can.fit_error:.1%})"
+        of = ""
+    else:
+        head = (
+            f"{args.hull}, quadratic fit (32) of the restoring: eq. (36) along "
+            f"G = {alpha:.5g} F, beta = {can.beta:.4g}, omega = {can.omega:.4g}"
+        )
+        fit = f"  fit error of (32): {can.fit_error:.1%} of the largest moment up to theta_v"
+        of = " (quadratic model)"
+    text = _bifurcation_text(result, head, "Melnikov F_M (quadratic fit 32)")
+    lines = [text, fit, f"  wave height per unit F: {1 / abs(F1):.4g} m"]
     for d in result["folds"]:
-        lines.append(f"  fold {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m")
+        lines.append(f"  fold {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m{of}")
+    for d in result["flips"]:
+        lines.append(f"  flip {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m{of}")
     if result["crisis_wave_height_m"] is not None:
-        lines.append(f"  crisis E at H = {result['crisis_wave_height_m']:.4g} m")
+        lines.append(f"  crisis E at H = {result['crisis_wave_height_m']:.4g} m{of}")
     emit(result, args, "\n".join(lines))
     return 0
 
