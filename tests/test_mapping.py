@@ -156,3 +156,48 @@ def test_irregular_and_unmappable(box):
     wig = load_hull("wigley")
     with pytest.raises(HullsimError, match="vanishing"):
         mapping.canonical_parameters(wig, waves.regular(1.0, 9.0))
+
+
+def test_wave_point_and_phase_off_centre_hull(tmp_path):
+    """The mapping takes the wave where the reduced and coupled models do, midship (x0, 0),
+    and returns its phase there, k cos(mu) x0 + eps: the canonical forcing's time origin."""
+    from conftest import write_hull
+
+    from hullsim.models import coupled
+
+    ring = "polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 7.0], [-5.0, 7.0], [-5.0, 0.0]]"
+    st = "\n".join(f"[[geometry.station]]\nx = {x}\n{ring}" for x in (20.0, 35.0, 50.0, 80.0))
+    text = (
+        'name = "off"\ndescription = "box stations from 20 to 80 m"\n'
+        f'[geometry]\ntype = "offsets"\n{st}\n'
+        "[loading]\ndraught = 5.0\nkg = 3.6\ntcg = -0.3\ngyradius = 4.0\n"
+    )
+    h = load_hull(str(write_hull(tmp_path, "off", text)))
+    x0, y0 = mapping.wave_point(h)
+    assert (x0, y0) == (50.0, 0.0)  # the middle of the stations' range, not their mean
+    r = mapping.restoring_fit(h)
+    lin = mapping.linear_coefficients(h, r)
+    gz, vs = reduced.gz_tables(h)
+    assert reduced.ReducedParams.for_hull(h, lin, gz, vs, -1.0, 1.0).x0 == x0
+    assert coupled.params_for(h, lin, -1.0, 1.0).xm == x0
+    T, eps = 9.0, 0.4
+    w = 2 * math.pi / T
+    k = waves.wavenumber(w)
+    for heading in (30.0, 240.0, 300.0):
+        c = mapping.canonical_parameters(h, waves.regular(1.0, T, heading, phase=eps), r, lin)
+        chi0 = k * math.cos(math.radians(heading)) * x0 + eps
+        assert c.wave_x == x0
+        assert c.wave_phase == pytest.approx(chi0, rel=1e-14)
+        assert c.t0 == pytest.approx(chi0 / c.omega, rel=1e-14)
+        j = c.to_json()
+        assert j["wave_phase"] == c.wave_phase and j["t0_s"] == pytest.approx(chi0 / w)
+        # the crest is at midship at tau = t0 / omega_n
+        assert waves.regular(1.0, T, heading, phase=eps).elevation(x0, 0.0, j["t0_s"])[
+            0
+        ] == pytest.approx(0.5, rel=1e-12)
+    # beam sea: no phase along the hull; a pulse has eps = 0; calm water has no wave
+    beam = mapping.canonical_parameters(h, waves.regular(1.0, T, 270.0), r, lin)
+    assert beam.t0 == pytest.approx(0.0, abs=1e-14)  # k cos(270°) x0: rounding
+    p = mapping.canonical_parameters(h, waves.pulse(1.0, T, 3.0, 240.0), r, lin)
+    assert p.wave_phase == pytest.approx(-0.5 * k * x0, rel=1e-12) and p.envelope == "pulse"
+    assert mapping.canonical_parameters(h, waves.calm(), r, lin).wave_phase == 0.0

@@ -53,8 +53,7 @@ def _quadratic_setup(hull, wave):
         0.0,
         2.0,
         hull.g,
-        0.0,
-        0.0,
+        *mapping.wave_point(hull),  # midship, where every model takes the wave
         -4.0,
         4.0,
         quad,
@@ -72,8 +71,9 @@ def _gap(hull, wave, x0=0.2, periods=10):
     out, st = reduced.integrate(p, wave, th0, dur, dt)
     assert st == reduced.OK
     x_red = r.side * (out[:, reduced.R_TH] - r.theta_e) / r.theta_v
+    # (45) started at t = -t0: the forcing F sin(omega (t - t0)) of the wave at midship
     x_can = canonical.rk4(
-        x0, 0.0, 0.0, dt * cp.omega_n, len(out) - 1, cp.beta, cp.omega, cp.F, cp.G, 0.0
+        x0, 0.0, -cp.t0, dt * cp.omega_n, len(out) - 1, cp.beta, cp.omega, cp.F, cp.G, 0.0
     )[:, 0]
     return np.abs(x_red - x_can).max(), np.abs(x_can).max()
 
@@ -92,6 +92,116 @@ def test_identity_with_eq36_linearised_wave(box, heading, tcg):
     print(f"heading {heading}, tcg {tcg}: |x_reduced - x_36| = {gap:.2g} (x up to {amp:.2f})")
     assert amp > 0.1  # a real forced response, twice the start
     assert gap < 1e-8
+
+
+OFF_CENTRE_BOX = """
+name = "box-off-centre"
+description = "The box-2to1 section on stations from x = 20 to 80 m: midship at x = 50 m, not 0."
+
+[geometry]
+type = "offsets"
+{stations}
+
+[loading]
+draught = 5.0
+kg = 3.6
+tcg = 0.0
+gyradius = 4.0
+rho = 1025.0
+"""
+
+
+@pytest.fixture(scope="module")
+def offbox(tmp_path_factory):
+    """A prismatic box whose stations run from x = 20 to 80 m (x0 = 50 m): an oblique sea
+    reaches midship with the phase k cos(mu) x0, +-1.57 rad at T = 8 s and 60°/240°."""
+    st = "\n".join(
+        f"[[geometry.station]]\nx = {x:.1f}\n"
+        "polygon = [[-5.0, 0.0], [5.0, 0.0], [5.0, 7.0], [-5.0, 7.0], [-5.0, 0.0]]"
+        for x in np.linspace(20.0, 80.0, 13)
+    )
+    path = tmp_path_factory.mktemp("offbox") / "box-off-centre.toml"
+    path.write_text(OFF_CENTRE_BOX.format(stations=st))
+    return load_hull(str(path))
+
+
+def _canonical_setup(hull, wave, r, lin, cp):
+    """A :class:`simulate.Setup` on the exact fit ``r`` (the one the quadratic table uses)."""
+    return simulate.Setup(hull, wave, r, lin, None, None, cp, None, -4.0, 4.0, "test")
+
+
+@pytest.mark.parametrize("heading", [60.0, 240.0])
+@pytest.mark.parametrize("tcg", [-0.3, 0.3])
+def test_identity_with_eq36_oblique_off_centre_hull(offbox, heading, tcg):
+    """Oblique sea, hull off the origin: the reduced model (wave at midship x0 = 50 m) with
+    the quadratic G_z, linear damping and linearised g_e is the runner's (36) to 1e-8 in x.
+
+    The wave's phase at midship, k cos(mu) x0 + eps = +-1.57 + 0.7 rad, is the time origin
+    of the canonical forcing; with the origin at t = 0 (the wave at x = 0, as before) the
+    two differ by most of the amplitude.  Both integrate the same equation with the same
+    RK4 stages (the time only scaled by omega_n), so what is left is rounding: about
+    1e-12 over the ten roll periods; 1e-8 is the tolerance of the beam-sea identity.
+    """
+    h = offbox.with_loading(tcg=tcg)
+    assert mapping.wave_point(h) == (50.0, 0.0)
+    wave = waves.regular(1.5, 8.0, heading, phase=0.7, linear=True)
+    r, lin, p = _quadratic_setup(h, wave)
+    assert p.x0 == reduced.ReducedParams.for_hull(h, lin, p.gz, p.vs, -1.0, 1.0).x0 == 50.0
+    cp = mapping.canonical_parameters(h, wave, r, lin)
+    k = waves.wavenumber(2 * math.pi / 8.0)
+    assert cp.wave_phase == pytest.approx(k * math.cos(math.radians(heading)) * 50.0 + 0.7)
+    dt, x0 = 0.01, 0.05
+    dur = 10 * 2 * math.pi / lin.omega_roll
+    th0 = r.theta_e + r.side * r.theta_v * x0
+    out, st = reduced.integrate(p, wave, th0, dur, dt)
+    assert st == reduced.OK
+    x_red = r.side * (out[:, reduced.R_TH] - r.theta_e) / r.theta_v
+    run = simulate.run_canonical(_canonical_setup(h, wave, r, lin, cp), th0, dur, dt)
+    assert not run.capsized
+    x_run = run.columns["x"]
+    gap = np.abs(x_red - x_run).max()
+    amp = np.abs(x_run).max()
+    # phi (the absolute roll less the relative) at midship, the same as the reduced model's
+    phi_run = np.radians(run.columns["abs_roll_deg"] - run.columns["roll_deg"])
+    dphi = np.abs(phi_run - out[:, reduced.R_PHI]).max()
+    # eq. (45) of hullsim.models.canonical, started at t = -t0, and started at t = 0
+    n, dts = len(out) - 1, dt * cp.omega_n
+    args = (cp.beta, cp.omega, cp.F, cp.G, 0.0)
+    gap45 = np.abs(x_red - canonical.rk4(x0, 0.0, -cp.t0, dts, n, *args)[:, 0]).max()
+    gap_old = np.abs(x_red - canonical.rk4(x0, 0.0, 0.0, dts, n, *args)[:, 0]).max()
+    print(
+        f"heading {heading}, tcg {tcg}: phase at midship {cp.wave_phase:.3f} rad; "
+        f"|x_reduced - x_36| = {gap:.2g} (runner), {gap45:.2g} (eq. 45 from -t0), "
+        f"{gap_old:.2g} with the origin at x = 0; |phi gap| {dphi:.2g}; x up to {amp:.2f}"
+    )
+    assert amp > 0.1
+    assert gap < 1e-8 and gap45 < 1e-8
+    assert dphi < 1e-12
+    assert gap_old > 0.5 * amp  # what the test guards against
+
+
+def test_pulse_reaches_midship_at_the_same_time_off_centre_hull(offbox):
+    """A pulse in an oblique sea on the off-centre hull: the canonical run's taper and
+    carrier are those midship sees.  (g_e/g - 1)/G of the canonical run is E cos(chi) at
+    midship, the reduced model's eta/A there, to rounding; the taper starts at
+    tau = k cos(mu) x0 / omega_f = 1.6 s, not at 0.
+    """
+    h = offbox.with_loading(tcg=-0.3)
+    wave = waves.pulse(1.0, 10.0, 3.0, 300.0, linear=True)
+    sim = simulate.simulate(h, wave, models=("reduced", "canonical"), duration=40.0, dt=0.01)
+    cp = sim.setup.canonical
+    red, can = sim.runs["reduced"].columns, sim.runs["canonical"].columns
+    e_cos = (can["ge_m_s2"] / h.g - 1.0) / cp.G
+    np.testing.assert_allclose(e_cos, red["eta_m"] / 0.5, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        can["abs_roll_deg"] - can["roll_deg"], red["phi_deg"], rtol=0, atol=1e-10
+    )
+    t = can["t_s"]
+    t_arrive = waves.wavenumber(2 * math.pi / 10.0) * math.cos(math.radians(300.0)) * 50.0
+    t_arrive /= 2 * math.pi / 10.0
+    assert t_arrive == pytest.approx(1.6, abs=0.01)
+    assert np.all(e_cos[t <= t_arrive - 0.01] == 0.0) and np.any(e_cos[t < t_arrive + 1] != 0)
+    assert np.all(e_cos[t >= t_arrive + 30.0 + 0.01] == 0.0)  # three cycles of 10 s
 
 
 def test_exact_ge_gap_shrinks_as_Ak_squared(box):
@@ -306,6 +416,21 @@ def test_three_models_roll_in_phase_biased_hull(box, heading):
     the amplitude); the heave transient of the coupled model leaves a few per cent.
     """
     h = box.with_loading(tcg=-0.2)
+    sim = simulate.simulate(h, waves.regular(0.5, 14.0, heading), duration=200.0, dt=0.05)
+    r = {k: v.columns["roll_deg"] for k, v in sim.runs.items()}
+    amp = np.ptp(r["reduced"][-600:]) / 2
+    for other in ("coupled", "canonical"):
+        assert np.abs(r[other] - r["reduced"]).max() < 0.1 * amp
+
+
+@pytest.mark.parametrize("heading", [240.0, 300.0])
+def test_three_models_roll_in_phase_oblique_off_centre_hull(offbox, heading):
+    """Oblique sea on the hull with midship at x = 50 m (phase -+0.51 rad there at T = 14 s):
+    the three models take the wave there and their roll time series agree as in beam
+    seas (canonical 1.7 %, coupled 8 % of the amplitude, its heave transient).  With the
+    canonical forcing timed by the wave at x = 0 the canonical gap was 81 % at 240°.
+    """
+    h = offbox.with_loading(tcg=-0.2)
     sim = simulate.simulate(h, waves.regular(0.5, 14.0, heading), duration=200.0, dt=0.05)
     r = {k: v.columns["roll_deg"] for k, v in sim.runs.items()}
     amp = np.ptp(r["reduced"][-600:]) / 2

@@ -18,7 +18,15 @@ The sign s sin(mu) makes F and G of the same sign when the wave travels towards 
 heeled side (§2.8: wind and wave in the same direction), opposite otherwise: a beam
 sea towards port (mu = 90°) travels towards a hull heeled to port (s = -1) and gives
 F = -|F|, G = -|G|, exactly (34)-(35).  The paper's (34a)/(35a) drop the minus signs.
-Time is scaled by t = omega_n tau with the crest at the hull at t = 0.
+Time is scaled by t = omega_n tau.  The forcing is that of the wave at the point where
+the reduced and coupled models take it, midship on the centreline (x0, 0) with x0 the
+middle of the stations' range (:func:`wave_point`): there the wave's phase is
+chi(tau) = chi0 - omega_f tau, chi0 = k cos(mu) x0 + eps (:attr:`Canonical.wave_phase`),
+so the canonical time origin of the forcing is t0 = chi0 / omega (the crest at midship
+at t = t0) and (36) reads x'' + beta x' + x(1 - x)[1 + G cos(omega (t - t0) + psi)] =
+F sin(omega (t - t0)) (:func:`hullsim.models.simulate.run_canonical`); a pulse's taper
+starts at midship at tau = k cos(mu) x0 / omega_f.  In a beam sea, or a wave of phase 0
+with the origin at midship, t0 = 0.
 
 An unbiased hull maps to the symmetric form x'' + beta x' + x(1 - x^2)[1 + G cos wt] =
 F sin wt with c theta (1 - theta^2/theta_v^2) fitted the same way (s = +1).
@@ -72,6 +80,17 @@ class Restoring:
     fit_error: float
     wind_moment: float
     theta_vanish_other: float = math.nan
+
+
+def wave_point(hull) -> tuple[float, float]:
+    """Where every model takes the wave: midship on the centreline (x0, 0), m.
+
+    x0 = (min + max) / 2 of the stations' x, the point of
+    :meth:`hullsim.models.reduced.ReducedParams.for_hull` and of the coupled model's
+    ``xm`` (:func:`hullsim.models.coupled.params_for`).
+    """
+    xs = hull.sections.x
+    return 0.5 * (float(np.min(xs)) + float(np.max(xs))), 0.0
 
 
 def _moment_fn(hull, gz_table):
@@ -276,6 +295,14 @@ class Canonical:
         Horizontal (transverse component) and vertical particle-acceleration amplitudes.
     fit_error
         Of the quadratic fit (32).
+    envelope
+        ``"pulse"`` (the taper of :func:`hullsim.waves.pulse`) or ``"none"``.
+    wave_x
+        x of the point where the wave is taken, midship (:func:`wave_point`), m.
+    wave_phase
+        The wave's phase chi0 = k cos(mu) wave_x + eps at that point at tau = 0, rad
+        (not reduced modulo 2 pi: a pulse's taper starts there at tau = (chi0 - eps) /
+        omega_f); the forcing's time origin is t0 = wave_phase / omega (:attr:`t0`).
     not_represented
         What the canonical equation leaves out, each with its size.
     """
@@ -294,13 +321,22 @@ class Canonical:
     A_v: float
     fit_error: float
     envelope: str = "none"
+    wave_x: float = 0.0
+    wave_phase: float = 0.0
     not_represented: list[str] = field(default_factory=list)
+
+    @property
+    def t0(self) -> float:
+        """Time origin of the forcing in the scaled time, wave_phase / omega (crest at midship)."""
+        return self.wave_phase / self.omega
 
     def to_json(self) -> dict:
         """The JSON ``canonical_parameters`` block (angles also in degrees)."""
         d = asdict(self)
         d["theta_v_deg"] = math.degrees(self.theta_v)
         d["theta_e_deg"] = math.degrees(self.theta_e)
+        d["t0"] = self.t0
+        d["t0_s"] = self.t0 / self.omega_n
         return d
 
     def x_of_theta(self, theta):
@@ -350,12 +386,17 @@ def canonical_parameters(
     ia = inertia + lin.a44
     wn = lin.omega_roll
     beta = lin.b44 / (ia * wn)
+    xw, yw = wave_point(hull)
     if wave.is_calm:
-        wf, ah, av, mu = wn, 0.0, 0.0, 0.5 * math.pi
+        wf, ah, av, mu, chi0 = wn, 0.0, 0.0, 0.5 * math.pi, 0.0
     else:
         wf = float(wave.omega[0])
         ah, av = wave.accel_amplitudes
         mu = float(wave.heading[0])
+        # the component's phase k.r + eps at (xw, yw) from the kernel's own (Nc, 7) array
+        # (amplitude, omega, k cos mu, k sin mu, coth kd, eps, hfac), as kinematics forms it
+        comp = wave.arrays[0]
+        chi0 = float(comp[0, 2] * xw + comp[0, 3] * yw + comp[0, 5])
     omega = wf / wn
     g = wave.g
     s = restoring.side
@@ -398,5 +439,7 @@ def canonical_parameters(
         A_v=av,
         fit_error=restoring.fit_error,
         envelope="pulse" if wave.kind == "pulse" else "none",
+        wave_x=xw,
+        wave_phase=chi0,
         not_represented=notes,
     )

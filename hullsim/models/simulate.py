@@ -34,13 +34,16 @@ MAX_STEPS = 2_000_000
 
 @nb.njit(cache=True)
 def canonical_general_rk4(
-    x0, v0, dt, nsteps, beta, omega, F, G, psi, symmetric, ncyc, ramp, x_lo, x_hi
+    x0, v0, dt, nsteps, beta, omega, F, G, psi, symmetric, ncyc, ramp, x_lo, x_hi, chi0, cyc0
 ):
-    """RK4 of x'' + beta x' + r(x)[1 + E G cos(omega t + psi)] = E F sin(omega t).
+    """RK4 of x'' + beta x' + r(x)[1 + E G cos(omega t - chi0 + psi)] = E F sin(omega t - chi0).
 
-    r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric); E(t) the pulse taper of
-    :func:`hullsim.waves.pulse` (1 when ncyc <= 0).  Stops when x leaves (x_lo, x_hi).
-    Returns (out (n, 2), status) with status 0 ok, 1 escaped (capsize), 2 non-finite.
+    r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric); chi0 the wave's phase where
+    the hull takes it (:attr:`hullsim.models.mapping.Canonical.wave_phase`: the forcing's
+    time origin is t0 = chi0 / omega); E(t) the pulse taper of :func:`hullsim.waves.pulse`
+    at the cycle count omega t / 2 pi + cyc0 (1 when ncyc <= 0).  Stops when x leaves
+    (x_lo, x_hi).  Returns (out (n, 2), status) with status 0 ok, 1 escaped (capsize),
+    2 non-finite.
     """
     out = np.empty((nsteps + 1, 2))
     out[0, 0] = x0
@@ -60,7 +63,7 @@ def canonical_general_rk4(
                 tt, xx, vv = t + 0.5 * dt, x + 0.5 * dt * kx[j - 1], v + 0.5 * dt * kv[j - 1]
             e = 1.0
             if ncyc > 0.0:
-                cyc = omega * tt / (2.0 * math.pi)
+                cyc = omega * tt / (2.0 * math.pi) + cyc0
                 if cyc <= 0.0 or cyc >= ncyc:
                     e = 0.0
                 elif cyc < ramp:
@@ -68,12 +71,9 @@ def canonical_general_rk4(
                 elif cyc > ncyc - ramp:
                     e = 0.5 * (1.0 - math.cos(math.pi * (ncyc - cyc) / ramp))
             r = xx * (1.0 - xx * xx) if symmetric else xx * (1.0 - xx)
+            ph = omega * tt - chi0
             kx[j] = vv
-            kv[j] = (
-                e * F * math.sin(omega * tt)
-                - beta * vv
-                - r * (1.0 + e * G * math.cos(omega * tt + psi))
-            )
+            kv[j] = e * F * math.sin(ph) - beta * vv - r * (1.0 + e * G * math.cos(ph + psi))
         x = x + dt / 6.0 * (kx[0] + 2.0 * kx[1] + 2.0 * kx[2] + kx[3])
         v = v + dt / 6.0 * (kv[0] + 2.0 * kv[1] + 2.0 * kv[2] + kv[3])
         out[n + 1, 0] = x
@@ -231,7 +231,13 @@ def run_reduced(s: Setup, theta0: float, duration: float, dt: float, progress=No
 
 
 def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelRun:
-    """Integrate eq. (36) (or the symmetric form) and map x back to the relative roll."""
+    """Integrate eq. (36) (or the symmetric form) and map x back to the relative roll.
+
+    The forcing is the wave's at the point where the reduced and coupled models take
+    it, midship (``wave_x``, 0): its time origin is t0 = wave_phase / omega (the crest
+    at midship), the pulse's taper is the one midship sees (it starts there at
+    tau = k cos(mu) wave_x / omega_f), and phi is taken there too.
+    """
     c = s.canonical
     if c is None:
         raise HullsimError(f"canonical model: {s.canonical_note}")
@@ -245,6 +251,10 @@ def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelR
     x_lo, x_hi = min(xa, xb), max(xa, xb)
     w = s.wave
     ncyc = w.pulse_cycles if w.kind == "pulse" else 0.0
+    chi0 = c.wave_phase
+    # the taper's cycle count at midship, (omega_f tau - (chi0 - eps)) / 2 pi, at tau = 0
+    eps = float(w.eps[0]) if len(w.eps) else 0.0
+    cyc0 = -(chi0 - eps) / (2 * math.pi)
     out, status = canonical_general_rk4(
         x0,
         0.0,
@@ -260,22 +270,24 @@ def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelR
         w.ramp_cycles,
         x_lo,
         x_hi,
+        chi0,
+        cyc0,
     )
     t = np.arange(len(out)) * dt
     th = c.theta_of_x(out[:, 0])
-    phi = np.array([w.roll_field(0.0, 0.0, ti)[0, 0] for ti in t]) if not w.is_calm else 0 * t
+    phi = np.array([w.roll_field(c.wave_x, 0.0, ti)[0, 0] for ti in t]) if not w.is_calm else 0 * t
     r = out[:, 0] * (1 - out[:, 0] ** 2) if sym else out[:, 0] * (1 - out[:, 0])
     h = s.hull
     gz = c.side * s.restoring.c * c.theta_v * r / (h.mass * h.g)
     env = np.ones_like(t)
     if ncyc > 0:
-        cyc = c.omega * wn * t / (2 * math.pi)
+        cyc = c.omega * wn * t / (2 * math.pi) + cyc0
         env = np.where((cyc <= 0) | (cyc >= ncyc), 0.0, 1.0)
         up = (cyc > 0) & (cyc < w.ramp_cycles)
         dn = (cyc > ncyc - w.ramp_cycles) & (cyc < ncyc)
         env[up] = 0.5 * (1 - np.cos(math.pi * cyc[up] / w.ramp_cycles))
         env[dn] = 0.5 * (1 - np.cos(math.pi * (ncyc - cyc[dn]) / w.ramp_cycles))
-    ge = h.g * (1 + env * c.G * np.cos(c.omega * wn * t + c.psi))
+    ge = h.g * (1 + env * c.G * np.cos(c.omega * wn * t - chi0 + c.psi))
     cols = {
         "t_s": t,
         "roll_deg": np.degrees(th),

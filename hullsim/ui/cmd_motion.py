@@ -65,7 +65,9 @@ def add_sea_args(p: argparse.ArgumentParser) -> None:
         "--pulse-cycles",
         type=float,
         metavar="N",
-        help="a pulse of N regular waves with ramped ends instead of a steady sea",
+        help="a pulse of N regular waves (N > 0, not necessarily whole) instead of a steady "
+        "sea, its amplitude tapered by sin^2 ramps over the first and the last cycle (over "
+        "half the pulse each if N < 2) and travelling with the wave (hullsim.waves.pulse)",
     )
     w.add_argument(
         "--linear-ge",
