@@ -59,8 +59,7 @@ def test_melnikov_closed_form_and_rays():
     assert _melnikov_reference(BETA, OMEGA, 0.0) == pytest.approx(closed, rel=1e-6)
     for alpha in (5.0, -5.0):
         fm = melnikov_F(BETA, OMEGA, alpha)
-        if fm is not None:  # hullsim.dynamics.melnikov present
-            assert fm == pytest.approx(_melnikov_reference(BETA, OMEGA, alpha), rel=1e-6)
+        assert fm == pytest.approx(_melnikov_reference(BETA, OMEGA, alpha), rel=1e-6)
 
 
 def test_normalisation_is_one_unforced():

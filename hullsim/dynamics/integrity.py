@@ -334,12 +334,11 @@ def measure(basin: Basin, ref: Reference, attractors: bool = True) -> Integrity:
     )
 
 
-def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) -> float | None:
+def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) -> float:
     """Melnikov estimate ``F_M`` of the first homoclinic tangency on the ray G = alpha F.
 
-    Uses :mod:`hullsim.dynamics.melnikov` when present; otherwise the closed form
-    for direct forcing alone (``alpha = 0``) of eq. (36),
-    ``F_M = beta sinh(pi omega) / (5 pi omega^2)``, and ``None`` for other rays.
+    :func:`hullsim.dynamics.melnikov.melnikov_threshold`; for direct forcing alone
+    (``alpha = 0``) it is ``beta sinh(pi omega) / (5 pi omega^2)`` (eq. 36).
 
     Parameters
     ----------
@@ -349,46 +348,10 @@ def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) 
         Slope of the control ray ``G = alpha F``.
     psi
         Parametric phase (radians).
-
-    Returns
-    -------
-    float or None
     """
-    try:
-        from hullsim.dynamics import melnikov as _mel  # written alongside; optional
-    except ModuleNotFoundError as exc:
-        if exc.name != "hullsim.dynamics.melnikov":
-            raise
-        _mel = None
-    if _mel is not None and hasattr(_mel, "melnikov_threshold"):
-        return float(_mel.melnikov_threshold(beta=beta, omega=omega, psi=psi, alpha=alpha))
-    if alpha == 0.0:
-        return beta * math.sinh(math.pi * omega) / (5.0 * math.pi * omega**2)
-    return None
+    from hullsim.dynamics.melnikov import melnikov_threshold
 
-
-@dataclass
-class RayPoint:
-    """One point of an integrity diagram."""
-
-    F: float
-    G: float
-    integrity: Integrity
-
-
-def ray_point(
-    model: RollModel,
-    ref: Reference,
-    grid: int | tuple[int, int] = 201,
-    cycles: int = DEFAULT_CYCLES,
-    steps_per_cycle: int = DEFAULT_STEPS,
-    phase_deg: float = 0.0,
-    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
-    attractors: bool = True,
-) -> Integrity:
-    """Integrity of the basin of one model (one point of a diagram, Fig. 6)."""
-    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, window)
-    return measure(b, ref, attractors=attractors)
+    return float(melnikov_threshold(beta=beta, omega=omega, psi=psi, alpha=alpha))
 
 
 def steady_escape_F(Fs: list[float], n_attractors: list[int]) -> float | None:
