@@ -242,10 +242,16 @@ def test_small_roll_agreement_and_metrics():
     assert 0.1 < a < 1.0
     assert abs(m["roll_amplitude_rel_diff"]) < 2e-3
     assert abs(m["phase_diff_deg"]) < 0.5
+    # the box's linear frequencies by hand: A_wp = B L, m = rho B T L, a33 = m, and
+    # I + a44 = 1.2 m k^2 (k = 4 m), GM = T/2 + B^2/(12 T) - KG
+    g, B, T_d, kg = 9.80665, 10.0, 5.0, 3.77
+    w_heave = math.sqrt(g * B / (2 * B * T_d))
+    gm = T_d / 2 + B**2 / (12 * T_d) - kg
+    w_roll = math.sqrt(g * gm / (1.2 * 4.0**2))
     assert m["encounter_heave_frequency_ratio"] == pytest.approx(
-        2 * math.pi / T / lin.omega_heave, rel=1e-12
+        2 * math.pi / T / w_heave, rel=1e-9
     )
-    assert m["heave_roll_frequency_ratio"] == pytest.approx(lin.omega_heave / lin.omega_roll)
+    assert m["heave_roll_frequency_ratio"] == pytest.approx(w_heave / w_roll, rel=1e-9)
     # delay the reduced roll by 10° of phase: compare() reports the coupled leading by 10°
     r = sim.runs["reduced"]
     w = 2 * math.pi / T
