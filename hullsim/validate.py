@@ -70,29 +70,6 @@ SWEEP_COLUMNS = (
 )
 
 
-def table_values(table, theta: np.ndarray) -> np.ndarray:
-    """Evaluate a :class:`hullsim.models.reduced.Table` (cubic spline) on an array at once.
-
-    Parameters
-    ----------
-    table
-        The tabulated function (here v_s(theta) of eq. 29).
-    theta
-        Angles, rad.
-
-    Returns
-    -------
-    ndarray
-        The spline's values (clamped to the table's end cells outside it).
-    """
-    th = np.asarray(theta, float)
-    n = table.coef.shape[0]
-    i = np.clip(np.floor((th - table.theta0) / table.h).astype(int), 0, n - 1)
-    u = th - (table.theta0 + i * table.h)
-    c = table.coef[i]
-    return c[..., 0] + u * (c[..., 1] + u * (c[..., 2] + u * c[..., 3]))
-
-
 def encounter_frequency(wave) -> float | None:
     """Encounter frequency omega_e of a sea, rad/s (the hull has no forward speed).
 
@@ -210,7 +187,7 @@ def compare(sim) -> dict[str, Any]:
                     phase = _wrap(math.degrees(np.angle((zc / pc) / (zr / pr))))
     # heave slave error: v(t) against v_s(theta(t)) (eq. 29)
     th_rad = np.radians(th_c)
-    vs = table_values(s.vs_table, th_rad)
+    vs = s.vs_table(th_rad)
     slave_err = float(np.abs(c.columns["v_m"] - vs).max())
     t = c.columns["t_s"]
     sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
@@ -223,8 +200,7 @@ def compare(sim) -> dict[str, Any]:
     # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
     h = s.hull
     grid = np.linspace(th_rad.min(), th_rad.max(), 201)
-    eps = 1e-4
-    dvs = (table_values(s.vs_table, grid + eps) - table_values(s.vs_table, grid - eps)) / (2 * eps)
+    dvs = s.vs_table.derivative(grid)
     kin = float((h.mass + lin.a33) * np.max(dvs**2) / (h.inertia + lin.a44))
     out: dict[str, Any] = {
         "roll_amplitude_rel_diff": rel,

@@ -19,7 +19,7 @@ import pytest
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import mapping
-from hullsim.validate import compare, local_maxima, sweep, table_values, validate
+from hullsim.validate import compare, local_maxima, sweep, validate
 from tests.conftest import write_hull
 
 
@@ -58,12 +58,17 @@ def _freqs(h):
 
 
 def test_table_values_match_the_spline():
-    h = load_hull("box-2to1", stations=4)
-    from hullsim.models.reduced import gz_tables
+    """The vectorised Table evaluation equals the compiled table_eval/table_deriv."""
+    from hullsim.models.reduced import gz_tables, table_deriv, table_eval
 
+    h = load_hull("box-2to1", stations=4)
     _, vs = gz_tables(h)
-    th = np.radians(np.linspace(-170, 170, 57))
-    assert np.allclose(table_values(vs, th), vs(th), rtol=0, atol=1e-12)
+    th = np.radians(np.linspace(-190, 190, 57))  # past the ends: clamped the same way
+    ref = [table_eval(vs.coef, vs.theta0, vs.h, t) for t in th]
+    np.testing.assert_allclose(vs(th), ref, rtol=0, atol=1e-14)
+    dref = [table_deriv(vs.coef, vs.theta0, vs.h, t) for t in th]
+    np.testing.assert_allclose(vs.derivative(th), dref, rtol=0, atol=1e-13)
+    assert vs(0.3) == table_eval(vs.coef, vs.theta0, vs.h, 0.3)
 
 
 def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):

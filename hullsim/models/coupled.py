@@ -502,7 +502,7 @@ class Coupled:
         U = rho g W S with S the depth of B: U = -rho g integral(z dV) over the
         displaced water (surface at z = 0).
         """
-        from hullsim.clip import integrate, uniform_clip
+        from hullsim.clip import uniform_clip
 
         p = self.p
         e = np.empty(len(out))
@@ -512,7 +512,6 @@ class Coupled:
             W, My, Mz, *_ = uniform_clip(
                 p.verts, p.ring_ptr, p.ring_station, p.weight, p.gy, p.gz, th, z, buf
             )
-            _ = integrate
             zint = W * z + My * math.sin(th) + Mz * math.cos(th)
             ke = 0.5 * (
                 (p.mass + p.a22) * row[C_VY] ** 2

@@ -62,15 +62,22 @@ class Table:
         coef = np.ascontiguousarray(cs.c[::-1].T)  # (n-1, 4): c0..c3
         return cls(float(th[0]), h, coef)
 
-    def __call__(self, theta):
-        """Evaluate at angle(s)."""
-        th = np.atleast_1d(np.asarray(theta, float))
-        out = np.array([table_eval(self.coef, self.theta0, self.h, t) for t in th])
-        return out if np.ndim(theta) else float(out[0])
+    def _cells(self, theta):
+        th = np.asarray(theta, float)
+        i = np.clip(np.floor((th - self.theta0) / self.h).astype(int), 0, len(self.coef) - 1)
+        return th - (self.theta0 + i * self.h), self.coef[i]
 
-    def derivative(self, theta: float) -> float:
-        """First derivative at theta."""
-        return table_deriv(self.coef, self.theta0, self.h, float(theta))
+    def __call__(self, theta):
+        """Evaluate at angle(s), vectorised (as :func:`table_eval`, clamped to the range)."""
+        u, c = self._cells(theta)
+        out = c[..., 0] + u * (c[..., 1] + u * (c[..., 2] + u * c[..., 3]))
+        return out if np.ndim(theta) else float(out)
+
+    def derivative(self, theta):
+        """First derivative at angle(s), vectorised (as :func:`table_deriv`)."""
+        u, c = self._cells(theta)
+        out = c[..., 1] + u * (2.0 * c[..., 2] + 3.0 * u * c[..., 3])
+        return out if np.ndim(theta) else float(out)
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
@@ -193,17 +200,11 @@ def _reduced_acc(t, th, om, coef, gzt, wave, buf):
     phi = rf[0, PHI]
     ge = rf[0, GE]
     gzv = table_eval(gzc, gz0, gzh, th)
-    mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - inertia_term(I, rf[0, PHI2])
+    mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - I * rf[0, PHI2]  # I phi'' (30a)
     if lw != 0.0:
         c = math.cos(th + phi)  # the lever of hullsim.hull.WindLever, any exponent
         mom += m * g * lw * math.copysign(abs(c) ** nw, c)
     return mom / Ia, phi, ge, gzv
-
-
-@nb.njit(cache=True, nogil=True, inline="always")
-def inertia_term(I, phi2):
-    """The direct forcing I phi'' of eq. (30a), moved to the left-hand side."""
-    return I * phi2
 
 
 @nb.njit(cache=True, nogil=True)
