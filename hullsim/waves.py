@@ -205,7 +205,7 @@ def kinematics(comp, pulse, x, y, t, out):
             out[i, AY2] += -a * w2 * w2 * hf * d3
 
 
-@nb.njit(cache=True, nogil=True, inline="always")
+@nb.njit(cache=True, nogil=True)
 def _displacement_at(comp, pulse, ax, ay, t):
     """Displacement (xi_x, xi_y) of the particle labelled (ax, ay) and its Jacobian
     d xi / d a, as (xi_x, xi_y, d_xx, d_xy, d_yy) (the Jacobian is symmetric)."""
@@ -240,7 +240,7 @@ def _displacement_at(comp, pulse, ax, ay, t):
     return dx, dy, jxx, jxy, jyy
 
 
-@nb.njit(cache=True, nogil=True, inline="always")
+@nb.njit(cache=True, nogil=True)
 def displacement(comp, pulse, x, y, t, out):
     """Horizontal displacement of the surface particles labelled (x[i], y[i]); fills out (Np, 2).
 
@@ -256,7 +256,7 @@ def displacement(comp, pulse, x, y, t, out):
         out[i, 1] = d[1]
 
 
-@nb.njit(cache=True, nogil=True, inline="always")
+@nb.njit(cache=True, nogil=True)  # not inline="always": numba's IR inlining of it was wrong
 def labels(comp, pulse, x, y, t, out, warm):
     """Labels (mean positions) of the surface particles now at (x[i], y[i]); fills out (Np, 2).
 
@@ -275,8 +275,7 @@ def labels(comp, pulse, x, y, t, out, warm):
         ax = out[i, 0] if warm else px
         ay = out[i, 1] if warm else py
         tol = 1e-13 * (1.0 + abs(px) + abs(py))
-        converged = False
-        for _ in range(12):
+        for _it in range(12):
             dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
             rx = ax + dx - px
             ry = ay + dy - py
@@ -289,9 +288,11 @@ def labels(comp, pulse, x, y, t, out, warm):
             ax -= sx
             ay -= sy
             if abs(sx) + abs(sy) < tol:
-                converged = True
                 break
-        if not converged:  # orbits that cross (a breaking sea): no label; the model stops
+        # the steps stall at the rounding of the phase (which grows with t); a residual
+        # far above it means orbits that cross (a breaking sea): no label, the model stops
+        d = _displacement_at(comp, pulse, ax, ay, t)
+        if abs(ax + d[0] - px) + abs(ay + d[1] - py) > 1e-7 * (1.0 + abs(px) + abs(py)):
             ax = math.nan
             ay = math.nan
         out[i, 0] = ax
