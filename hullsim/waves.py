@@ -106,7 +106,7 @@ def coth_kd(k: float, depth: float | None) -> float:
 
 
 @nb.njit(cache=True, nogil=True)
-def _envelope(n: float, ncyc: float, ramp: float):
+def pulse_envelope(n: float, ncyc: float, ramp: float):
     """Taper E(n) and its first four derivatives in the cycle count n (a 5-tuple)."""
     if n <= 0.0 or n >= ncyc:
         return 0.0, 0.0, 0.0, 0.0, 0.0
@@ -177,7 +177,9 @@ def kinematics(comp, pulse, x, y, t, out):
             d4 = cc
             if ncyc > 0.0:
                 # E depends on the cycle count n = -(chi - eps) / 2 pi
-                en0, en1, en2, en3, en4 = _envelope(-(chi - epsj) / (2.0 * math.pi), ncyc, ramp)
+                en0, en1, en2, en3, en4 = pulse_envelope(
+                    -(chi - epsj) / (2.0 * math.pi), ncyc, ramp
+                )
                 f = -1.0 / (2.0 * math.pi)  # dn/dchi
                 e0 = en0
                 e1 = en1 * f
@@ -228,7 +230,7 @@ def _displacement_at(comp, pulse, ax, ay, t):
         chi = kx * ax + ky * ay - comp[j, 1] * t + comp[j, 5]
         e = 1.0
         if ncyc > 0.0:
-            e = _envelope(-(chi - comp[j, 5]) / (2.0 * math.pi), ncyc, ramp)[0]
+            e = pulse_envelope(-(chi - comp[j, 5]) / (2.0 * math.pi), ncyc, ramp)[0]
         f = -a * comp[j, 4] * e / k
         sn = f * math.sin(chi)
         cs = f * math.cos(chi)

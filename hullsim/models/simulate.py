@@ -25,6 +25,7 @@ import numba as nb
 import numpy as np
 
 from hullsim.errors import HullsimError
+from hullsim.waves import pulse_envelope
 
 MODELS = ("coupled", "reduced", "canonical")
 
@@ -63,13 +64,7 @@ def canonical_general_rk4(
                 tt, xx, vv = t + 0.5 * dt, x + 0.5 * dt * kx[j - 1], v + 0.5 * dt * kv[j - 1]
             e = 1.0
             if ncyc > 0.0:
-                cyc = omega * tt / (2.0 * math.pi) + cyc0
-                if cyc <= 0.0 or cyc >= ncyc:
-                    e = 0.0
-                elif cyc < ramp:
-                    e = 0.5 * (1.0 - math.cos(math.pi * cyc / ramp))
-                elif cyc > ncyc - ramp:
-                    e = 0.5 * (1.0 - math.cos(math.pi * (ncyc - cyc) / ramp))
+                e = pulse_envelope(omega * tt / (2.0 * math.pi) + cyc0, ncyc, ramp)[0]
             r = xx * (1.0 - xx * xx) if symmetric else xx * (1.0 - xx)
             ph = omega * tt - chi0
             kx[j] = vv
@@ -282,11 +277,7 @@ def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelR
     env = np.ones_like(t)
     if ncyc > 0:
         cyc = c.omega * wn * t / (2 * math.pi) + cyc0
-        env = np.where((cyc <= 0) | (cyc >= ncyc), 0.0, 1.0)
-        up = (cyc > 0) & (cyc < w.ramp_cycles)
-        dn = (cyc > ncyc - w.ramp_cycles) & (cyc < ncyc)
-        env[up] = 0.5 * (1 - np.cos(math.pi * cyc[up] / w.ramp_cycles))
-        env[dn] = 0.5 * (1 - np.cos(math.pi * (ncyc - cyc[dn]) / w.ramp_cycles))
+        env = np.array([pulse_envelope(n, ncyc, w.ramp_cycles)[0] for n in cyc])
     ge = h.g * (1 + env * c.G * np.cos(c.omega * wn * t - chi0 + c.psi))
     cols = {
         "t_s": t,
