@@ -276,7 +276,10 @@ def labels(comp, pulse, x, y, t, out, warm):
         py = y[i]
         ax = out[i, 0] if warm else px
         ay = out[i, 1] if warm else py
-        tol = 1e-13 * (1.0 + abs(px) + abs(py))
+        # Newton's method converges quadratically (the error after a step of size s is
+        # about k s^2): a step below 1e-7 m leaves an error near 1e-15 m
+        scale = 1.0 + abs(px) + abs(py)
+        ok = False
         for _it in range(12):
             dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
             rx = ax + dx - px
@@ -289,12 +292,12 @@ def labels(comp, pulse, x, y, t, out, warm):
             sy = (a11 * ry - jxy * rx) / det
             ax -= sx
             ay -= sy
-            if abs(sx) + abs(sy) < tol:
+            if abs(sx) + abs(sy) < 1e-7 * scale:
+                ok = True
                 break
-        # the steps stall at the rounding of the phase (which grows with t); a residual
-        # far above it means orbits that cross (a breaking sea): no label, the model stops
-        d = _displacement_at(comp, pulse, ax, ay, t)
-        if abs(ax + d[0] - px) + abs(ay + d[1] - py) > 1e-7 * (1.0 + abs(px) + abs(py)):
+        # no small step in 12 (or a non-finite one): orbits that cross, a breaking sea;
+        # no label, and the model stops on the NaN
+        if not ok:
             ax = math.nan
             ay = math.nan
         out[i, 0] = ax
