@@ -195,19 +195,13 @@ def _progress(total: int, enabled: bool):
     )
 
 
-def run(args: argparse.Namespace) -> int:
-    """Execute ``hullsim simulate``."""
-    from hullsim.io import dumps, write_text
-    from hullsim.models.simulate import MODELS, simulate
-
+def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None]:
+    """Check the run and heading options; return (initial roll, capsize angle) in rad."""
     for name, val in (("--duration", args.duration), ("--dt", args.dt)):
         if not (math.isfinite(val) and val > 0):
             raise HullsimError(f"{name} must be a positive number of seconds, got {val!r}")
     if not math.isfinite(args.heading):
         raise HullsimError(f"--heading must be finite, got {args.heading!r}")
-    hull = load_hull_from_args(args)
-    wave = make_wave(args, hull.g)
-    models = list(MODELS) if args.model == "all" else [args.model]
     for name, val in (
         ("--initial-roll", args.initial_roll),
         ("--capsize-angle", args.capsize_angle),
@@ -216,6 +210,18 @@ def run(args: argparse.Namespace) -> int:
             raise HullsimError(f"{name} must be finite")
     theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
     cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
+    return theta0, cap
+
+
+def run(args: argparse.Namespace) -> int:
+    """Execute ``hullsim simulate``."""
+    from hullsim.io import dumps, write_text
+    from hullsim.models.simulate import MODELS, simulate
+
+    theta0, cap = check_run_args(args)
+    hull = load_hull_from_args(args)
+    wave = make_wave(args, hull.g)
+    models = list(MODELS) if args.model == "all" else [args.model]
     # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s
     steps = int(round(args.duration / args.dt))
     work = steps * (hull.sections.n_stations if "coupled" in models else 1)

@@ -8,7 +8,7 @@ import math
 import sys
 
 from hullsim.errors import HullsimError
-from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args
+from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args, check_run_args
 from hullsim.ui.common import add_hull_args, load_hull_from_args, parse_range, provenance
 
 
@@ -61,26 +61,9 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def _check(args: argparse.Namespace) -> tuple[float | None, float | None]:
-    for name, val in (("--duration", args.duration), ("--dt", args.dt)):
-        if not (math.isfinite(val) and val > 0):
-            raise HullsimError(f"{name} must be a positive number of seconds, got {val!r}")
-    if not math.isfinite(args.heading):
-        raise HullsimError(f"--heading must be finite, got {args.heading!r}")
-    for name, val in (
-        ("--initial-roll", args.initial_roll),
-        ("--capsize-angle", args.capsize_angle),
-    ):
-        if val is not None and not math.isfinite(val):
-            raise HullsimError(f"{name} must be finite")
-    theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
-    cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
-    return theta0, cap
-
-
 def run(args: argparse.Namespace) -> int:
     """Execute ``hullsim validate``."""
-    theta0, cap = _check(args)
+    theta0, cap = check_run_args(args)
     sweeping = args.sweep_period is not None or args.sweep_height is not None
     if sweeping:
         if args.rrd or args.spawn:
