@@ -12,15 +12,13 @@ import math
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
     add_hull_args,
-    add_output_args,
-    add_study_recording,
+    add_study_outputs,
     emit,
     finite_float,
     hull_overrides,
     load_hull_from_args,
     parse_range,
     provenance,
-    study_command,
 )
 
 
@@ -125,9 +123,7 @@ def register(sub) -> None:
         "model (25-28) on a small grid",
     )
     _add_basin_args(p)
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_basin))
+    add_study_outputs(p, cmd_basin)
 
     p = sub.add_parser(
         "integrity",
@@ -151,9 +147,7 @@ def register(sub) -> None:
         action="store_true",
         help="skip the attractor search (no LIM, no steady-state escape)",
     )
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_integrity))
+    add_study_outputs(p, cmd_integrity)
 
     p = sub.add_parser(
         "capsize-diagram",
@@ -199,9 +193,7 @@ def register(sub) -> None:
     _add_wave_args(p, single=False)
     _add_sweep_args(p)
     p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_capsize_diagram))
+    add_study_outputs(p, cmd_capsize_diagram)
 
 
 def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:

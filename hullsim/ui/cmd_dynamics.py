@@ -14,12 +14,10 @@ import sys
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
     add_hull_args,
-    add_output_args,
-    add_study_recording,
+    add_study_outputs,
     emit,
     parse_range,
     provenance,
-    study_command,
 )
 
 
@@ -120,9 +118,7 @@ def register(sub) -> None:
         default=1e-5,
         help="increase of F per period in the quasi-static sweeps (default 1e-5)",
     )
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_bifurcation))
+    add_study_outputs(p, cmd_bifurcation)
 
     p = sub.add_parser(
         "bifurcation-diagram",
@@ -152,9 +148,7 @@ def register(sub) -> None:
         default=500,
         help="periods an attractor must survive at each F (default 500)",
     )
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_bifurcation_diagram))
+    add_study_outputs(p, cmd_bifurcation_diagram)
 
     p = sub.add_parser(
         "melnikov",
@@ -171,9 +165,7 @@ def register(sub) -> None:
         help="control ray G = ALPHA F (default 0: direct forcing only)",
     )
     _add_equation_args(p)
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_melnikov))
+    add_study_outputs(p, cmd_melnikov)
 
     p = sub.add_parser(
         "mathieu",
@@ -200,9 +192,7 @@ def register(sub) -> None:
         metavar="START:STOP:STEP",
         help="parametric magnitudes of the chart (default 0:2.5:0.01)",
     )
-    add_output_args(p)
-    add_study_recording(p)
-    p.set_defaults(func=study_command(cmd_mathieu))
+    add_study_outputs(p, cmd_mathieu)
 
 
 # --------------------------------------------------------------------------------------

@@ -165,13 +165,17 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
         sys.stdout.write(text.rstrip("\n") + "\n")
 
 
-def add_study_recording(p: argparse.ArgumentParser) -> None:
-    """``--rrd FILE``: log a study's figure (and its arrays) into a rerun recording."""
+def add_study_outputs(p: argparse.ArgumentParser, func) -> None:
+    """A study command's outputs and function: ``--json``, ``--png FILE`` and ``--rrd FILE``
+    (its figure, and a basin's array, logged into a rerun recording), with ``func`` run
+    through :func:`study_command`."""
+    add_output_args(p)
     p.add_argument(
         "--rrd",
         metavar="FILE",
         help="also log the figure (and a basin's array) into a rerun recording",
     )
+    p.set_defaults(func=study_command(func))
 
 
 def study_command(func):
