@@ -125,6 +125,14 @@ def defined() -> list[Count | Range]:
 
 # ------------------------------------------------------------------ hull files and meshes
 
+#: Stations along the length (hull files, ``--stations``, meshes).
+STATIONS = Count(
+    "stations",
+    5000,
+    "each station is clipped four times per time step; 160 stations already reach 0.04 % of "
+    "GZmax on DTMB 5415",
+)
+
 # ------------------------------------------------------------------ mesh files
 
 # ------------------------------------------------------------------ command line and studies
