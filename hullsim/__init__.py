@@ -31,6 +31,58 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+import os as _os  # noqa: E402
+
+
+def _numba_cache_dir() -> str | None:
+    """A writable per-user directory for numba's cache, outside the installed package.
+
+    numba's default cache sits in ``__pycache__`` beside the compiled module, that is
+    inside site-packages for an installed copy: pip does not remove those files on
+    uninstall, and the leftover folder then shadows a later ``pip install -e .`` as a
+    namespace package.  The user cache directory (platformdirs: ``~/.cache/hullsim/numba``
+    on Linux) is used, or one under the temporary directory where that cannot be
+    written (a read-only home).  A ``NUMBA_CACHE_DIR`` the user set is kept.
+
+    Returns
+    -------
+    str or None
+        The directory chosen, or None where the user's own setting is kept.
+    """
+    if _os.environ.get("NUMBA_CACHE_DIR"):
+        return None
+    import tempfile
+
+    import platformdirs
+
+    uid = getattr(_os, "getuid", lambda: "user")()
+    for base in (
+        _os.path.join(platformdirs.user_cache_dir("hullsim"), "numba"),
+        _os.path.join(tempfile.gettempdir(), f"hullsim-numba-{uid}"),
+    ):
+        try:
+            _os.makedirs(base, exist_ok=True)
+            tempfile.TemporaryFile(dir=base).close()  # numba's own writability test
+        except OSError:
+            continue
+        return base
+    return None
+
+
+def _configure_numba_cache() -> None:
+    """Point numba's cache at :func:`_numba_cache_dir` before any kernel is compiled."""
+    path = _numba_cache_dir()
+    if path is None:
+        return
+    _os.environ["NUMBA_CACHE_DIR"] = path
+    import sys
+
+    if "numba" in sys.modules:  # imported before hullsim: its config was read already
+        sys.modules["numba"].config.CACHE_DIR = path
+
+
+_configure_numba_cache()
+
 from hullsim.errors import HullsimError  # noqa: E402
 
 __all__ = [

@@ -1,10 +1,14 @@
-"""The wheel carries hulls/ and viz/; README's commands and .ci/run agree."""
+"""The wheel carries hulls/ and viz/; README's commands work in a fresh venv; .ci/run agrees."""
 
 from __future__ import annotations
 
+import os
 import re
+import shutil
+import site
 import subprocess
 import sys
+import sysconfig
 import venv
 from pathlib import Path
 
@@ -26,6 +30,14 @@ def test_readme_starts_with_the_two_commands():
     ci = (REPO / ".ci" / "run").read_text()
     test_cmd = tests.split("&&")[-1].strip()
     assert test_cmd in ci.splitlines(), (test_cmd, ci)
+    # ... inside a virtual environment of its own, made before anything is installed
+    lines = ci.splitlines()
+    made = next(i for i, ln in enumerate(lines) if "python -m venv" in ln)
+    activated = next(
+        i for i, ln in enumerate(lines) if ln.startswith("source ") and "activate" in ln
+    )
+    installed = next(i for i, ln in enumerate(lines) if "pip install" in ln and "-e" in ln)
+    assert made < activated < installed
 
 
 @pytest.mark.slow
@@ -40,9 +52,12 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     )
     wheel = next(dist.glob("hullsim-*.whl"))
     env_dir = tmp_path / "venv"
-    # the dependencies come from this interpreter's site-packages; hullsim from the wheel
-    venv.create(env_dir, system_site_packages=True, with_pip=True)
+    # the dependencies come from the site-packages of the environment running the tests
+    # (system_site_packages=True would see the *base* interpreter's instead); hullsim from
+    # the wheel
+    venv.create(env_dir, with_pip=True)
     py = env_dir / "bin" / "python"
+    _see_packages_of_this_environment(py)
     subprocess.run(
         [str(py), "-m", "pip", "install", "-q", "--no-deps", str(wheel)],
         check=True,
@@ -91,3 +106,133 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     )
     assert gz.returncode == 0, gz.stderr
     assert (empty / "wigley.png").stat().st_size > 1000
+
+
+def _site_packages(py: Path) -> Path:
+    out = subprocess.run(
+        [str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return Path(out.stdout.strip())
+
+
+def _see_packages_of_this_environment(py: Path) -> None:
+    """Make the venv of ``py`` see this environment's packages, after its own.
+
+    A ``.pth`` line adds the directory to ``sys.path`` without running the ``.pth`` files
+    inside it, so this environment's editable install of hullsim stays out of sight.
+    """
+    ours = [sysconfig.get_paths()["purelib"], *site.getsitepackages()]
+    lines = sorted({str(Path(p).resolve()) for p in ours if Path(p).is_dir()})
+    (_site_packages(py) / "_test_environment.pth").write_text("\n".join(lines) + "\n")
+
+
+def _fresh_clone(dest: Path) -> Path:
+    """The checkout's tracked and untracked-but-not-ignored files, as a clone would hold."""
+    listed = subprocess.run(
+        ["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+        cwd=REPO,
+        capture_output=True,
+        check=True,
+    ).stdout.split(b"\0")
+    for rel in filter(None, listed):
+        src = REPO / os.fsdecode(rel)
+        if src.is_file():
+            (dest / os.fsdecode(rel)).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / os.fsdecode(rel))
+    return dest
+
+
+@pytest.mark.slow
+def test_readme_commands_in_a_fresh_venv(tmp_path):
+    """README's two commands, in order, in a fresh venv, as a new user runs them.
+
+    The venv is made from the interpreter running the tests and installs from the
+    package registry.  The first command runs literally; the second installs literally
+    and runs its pytest on the tests that once broke after the first command (the
+    entry point by ``python -m hullsim``), not the whole suite again.  Then
+    ``hullsim hulls`` and ``python -m hullsim --help`` from an empty directory, and no
+    numba cache file inside the installed package (the cause of the shadowing).
+    """
+    install, tests = _readme_commands()
+    clone = _fresh_clone(tmp_path / "clone")
+    env_dir = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(env_dir)], check=True, timeout=300)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
+    env |= {
+        "VIRTUAL_ENV": str(env_dir),
+        "PATH": f"{env_dir / 'bin'}{os.pathsep}{env['PATH']}",
+        "MPLBACKEND": "Agg",
+    }
+
+    def sh(cmd: str, cwd: Path, timeout: int = 900) -> subprocess.CompletedProcess:
+        proc = subprocess.run(
+            ["bash", "-c", cmd], cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout
+        )
+        assert proc.returncode == 0, (cmd, proc.stdout[-3000:], proc.stderr[-3000:])
+        return proc
+
+    first = sh(install, clone)
+    assert "roll" in first.stdout  # the simulation printed its summary
+    installed = _site_packages(env_dir / "bin" / "python") / "hullsim"
+    assert installed.is_dir()
+    left = [p for p in installed.rglob("*") if p.suffix in (".nbi", ".nbc")]
+    assert not left, left  # numba's cache is not inside the installed package
+
+    test_install, test_run = (part.strip() for part in tests.split("&&"))
+    sh(test_install, clone)
+    selection = (
+        "tests/test_packaging.py::test_readme_starts_with_the_two_commands "
+        "tests/test_recording.py::test_killed_run_leaves_no_rrd "
+        "tests/test_cli_errors.py::test_exit_status_from_the_real_command"
+    )
+    ran = sh(f"{test_run} -p no:cacheprovider {selection}", clone)
+    assert "passed" in ran.stdout and "failed" not in ran.stdout, ran.stdout[-2000:]
+
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    hulls = sh("hullsim hulls", empty)
+    for name in ("box-2to1", "trawler", "wigley", "catamaran"):
+        assert name in hulls.stdout
+    helped = sh("python -m hullsim --help", empty)
+    assert "simulate" in helped.stdout
+    where = sh("python -c 'import hullsim; print(hullsim.__file__)'", empty)
+    assert where.stdout.strip() == str(clone / "hullsim" / "__init__.py")  # the editable one
+
+
+def test_numba_cache_is_outside_the_package(tmp_path):
+    """numba's cache goes to the user cache directory, or the temporary one where that is
+    read-only, never beside the compiled modules (site-packages for an installed copy)."""
+    blocker = tmp_path / "not-a-directory"
+    blocker.write_text("x")
+    code = (
+        "import hullsim, numba; from pathlib import Path; import hullsim.clip\n"
+        "h = hullsim.load_hull('box-2to1'); print(numba.config.CACHE_DIR)"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    for cache_home, expect in ((tmp_path / "cache", tmp_path / "cache"), (blocker, None)):
+        out = subprocess.run(
+            [sys.executable, "-c", code],
+            env=env | {"XDG_CACHE_HOME": str(cache_home)},
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert out.returncode == 0, out.stderr
+        used = Path(out.stdout.strip().splitlines()[-1])
+        assert REPO not in used.parents and Path(sys.prefix) not in used.parents
+        if expect is not None:
+            assert used == expect / "hullsim" / "numba"
+            assert list(used.rglob("*.nbi"))  # the kernels compiled on load were cached there
+        else:  # the user cache cannot be made: the temporary directory
+            assert used.name.startswith("hullsim-numba-")
+    own = subprocess.run(
+        [sys.executable, "-c", code],
+        env=env | {"NUMBA_CACHE_DIR": str(tmp_path / "mine")},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert own.stdout.strip().splitlines()[-1] == str(tmp_path / "mine")  # the user's own kept
