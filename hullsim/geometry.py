@@ -19,6 +19,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.polygon import orient
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 
@@ -37,6 +38,10 @@ class Sections:
     verts, ring_ptr, ring_station
         The flat rings of :mod:`hullsim.clip` (exteriors counter-clockwise, holes
         clockwise).
+    reference_volume
+        The exact enclosed volume of the geometry the stations sample, m^3, where its
+        source gives one (a prism, the Wigley formula, a closed mesh); None for an
+        offsets table, whose hull is only known at its stations.
     """
 
     x: np.ndarray
@@ -45,6 +50,7 @@ class Sections:
     verts: np.ndarray = field(repr=False)
     ring_ptr: np.ndarray = field(repr=False)
     ring_station: np.ndarray = field(repr=False)
+    reference_volume: float | None = None
 
     @property
     def n_stations(self) -> int:
@@ -66,9 +72,56 @@ class Sections:
         """Enclosed volume of the whole hull, m^3 (sum of weight x area)."""
         return float(sum(w * p.area for w, p in zip(self.weight, self.polygons)))
 
+    def volume_error(self, areas: np.ndarray | None = None) -> float:
+        """Estimated relative error of the volume from sampling the hull at the stations.
+
+        With a :attr:`reference_volume` it is ``|total_volume / reference_volume - 1|``,
+        the whole hull's (for stations that scale alike along the length, as Wigley's do,
+        the midpoint rule's relative error is the same for any part of the sections).
+        Without one the stations are an offsets table integrated by the trapezoidal rule,
+        and the estimate is Richardson's: the rule being second order, the integral
+        ``V2`` of ``areas`` on every other station (and the last) differs from the full
+        one ``V`` by about three times the full one's error, so that the volume is about
+        ``V* = V + (V - V2) / 3`` (exact for areas quadratic in x on evenly spaced
+        stations) and the error ``|V - V*| / V*``.
+
+        Parameters
+        ----------
+        areas
+            (Ns,) per-station areas to integrate along the length, m^2 (for instance the
+            submerged areas at a draught); default the sections' whole areas.  Used
+            only without a reference volume.
+
+        Returns
+        -------
+        float
+            The estimated relative error; 0 where it cannot be estimated (fewer than
+            three stations, or nothing to integrate).
+        """
+        if self.reference_volume is not None:
+            return abs(self.total_volume() / self.reference_volume - 1.0)
+        n = self.n_stations
+        a = np.array([p.area for p in self.polygons]) if areas is None else np.asarray(areas)
+        fine = float(np.dot(self.weight, a))
+        if n < 3 or not fine > 0.0:
+            return 0.0
+        keep = np.arange(0, n, 2)
+        if keep[-1] != n - 1:
+            keep = np.append(keep, n - 1)
+        xc, ac = self.x[keep], a[keep]
+        coarse = float(np.sum(0.5 * (ac[1:] + ac[:-1]) * np.diff(xc)))
+        extrapolated = fine + (fine - coarse) / 3.0
+        if not extrapolated > 0.0:
+            return 0.0
+        return abs(fine - extrapolated) / extrapolated
+
 
 def build_sections(
-    x: Sequence[float], weight: Sequence[float], polygons: Sequence, where: str
+    x: Sequence[float],
+    weight: Sequence[float],
+    polygons: Sequence,
+    where: str,
+    reference_volume: float | None = None,
 ) -> Sections:
     """Validate station polygons and flatten them into kernel arrays.
 
@@ -80,12 +133,25 @@ def build_sections(
         One shapely Polygon or MultiPolygon per station.
     where
         Name of the source (file), for error messages.
+    reference_volume
+        The exact volume of the geometry sampled, if known (see :class:`Sections`).
 
     Raises
     ------
     HullsimError
-        On a self-intersecting, empty or non-finite section.
+        On a self-intersecting, empty or non-finite section, on more points than
+        :data:`hullsim.limits.POLYGON_POINTS` in a station or
+        :data:`hullsim.limits.SECTION_VERTICES` in all (checked before the arrays are
+        built), and on coordinates or overall dimensions outside
+        :data:`hullsim.limits.COORDINATE` and :data:`hullsim.limits.DIMENSION`.
     """
+    counts = shapely.get_num_coordinates(np.asarray(polygons, dtype=object))
+    if len(counts):
+        s = int(np.argmax(counts))
+        limits.POLYGON_POINTS.check(
+            int(counts[s]), f"number of points in station {s} (x = {x[s]:.3f} m)", where
+        )
+        limits.SECTION_VERTICES.check(int(counts.sum()), where=where)
     verts: list[np.ndarray] = []
     ptr = [0]
     station: list[int] = []
@@ -101,14 +167,37 @@ def build_sections(
                 verts.append(c)
                 ptr.append(ptr[-1] + len(c))
                 station.append(s)
-    return Sections(
+    sections = Sections(
         x=np.asarray(x, dtype=float),
         weight=np.asarray(weight, dtype=float),
         polygons=polys,
         verts=np.ascontiguousarray(np.concatenate(verts)),
         ring_ptr=np.asarray(ptr, dtype=np.int64),
         ring_station=np.asarray(station, dtype=np.int64),
+        reference_volume=reference_volume,
     )
+    _check_extent(sections, where)
+    return sections
+
+
+def _check_extent(sections: Sections, where: str) -> None:
+    """Coordinates within :data:`limits.COORDINATE`, dimensions within :data:`limits.DIMENSION`."""
+    big = np.abs(sections.verts).max(axis=1)
+    i = int(np.argmax(big))
+    if big[i] > limits.COORDINATE.high:
+        s = int(sections.ring_station[np.searchsorted(sections.ring_ptr, i, side="right") - 1])
+        raise HullsimError(
+            f"station {s} has a point {sections.verts[i].tolist()} outside "
+            f"{limits.COORDINATE.describe()} ({limits.COORDINATE.why})",
+            where,
+        )
+    ymin, zmin, ymax, zmax = sections.bounds
+    for what, size in (
+        ("length", float(sections.weight.sum())),
+        ("beam", ymax - ymin),
+        ("height", zmax - zmin),
+    ):
+        limits.DIMENSION.check(size, f"the sections' overall {what}", where)
 
 
 def check_polygon(poly, where: str, what: str) -> None:
@@ -168,7 +257,9 @@ def prismatic(polygons: list[Polygon], length: float, n_stations: int, where: st
         check_polygon(poly, where, "section")
     dx = length / n_stations
     x = -0.5 * length + dx * (np.arange(n_stations) + 0.5)
-    return build_sections(x, np.full(n_stations, dx), [poly] * n_stations, where)
+    return build_sections(
+        x, np.full(n_stations, dx), [poly] * n_stations, where, reference_volume=poly.area * length
+    )
 
 
 def offsets(xs: Sequence[float], polygons: list, where: str) -> Sections:
@@ -212,11 +303,16 @@ def wigley(
     where: str,
     n_vertical: int = 24,
 ) -> Sections:
-    """The Wigley hull, midpoint stations along ``length`` (centred on x = 0)."""
+    """The Wigley hull, midpoint stations along ``length`` (centred on x = 0).
+
+    Its exact volume, ``B (2L/3) (2T/3 + D - T)`` (the section's area is
+    ``B (1 - xi^2)(2T/3 + D - T)``), is the reference of :meth:`Sections.volume_error`.
+    """
     dx = length / n_stations
     x = -0.5 * length + dx * (np.arange(n_stations) + 0.5)
     polys = [wigley_polygon(2.0 * xi / length, beam, draught, depth, n_vertical) for xi in x]
-    return build_sections(x, np.full(n_stations, dx), polys, where)
+    exact = beam * (2.0 * length / 3.0) * (2.0 * draught / 3.0 + depth - draught)
+    return build_sections(x, np.full(n_stations, dx), polys, where, reference_volume=exact)
 
 
 _AXIS = {"x": 0, "y": 1, "z": 2}
@@ -299,7 +395,9 @@ def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
         keep_p.append(MultiPolygon(parts) if len(parts) > 1 else parts[0])
     if not keep_p:
         raise HullsimError("slicing the mesh gave no closed sections", where)
-    return build_sections(keep_x, np.full(len(keep_x), dx), keep_p, where)
+    return build_sections(
+        keep_x, np.full(len(keep_x), dx), keep_p, where, reference_volume=float(mesh.volume)
+    )
 
 
 def _to_yz(poly: Polygon, to_3d: np.ndarray) -> Polygon:
