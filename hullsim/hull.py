@@ -41,6 +41,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
+import stat
 import tomllib
 import warnings
 from dataclasses import dataclass, field
@@ -51,7 +53,7 @@ from typing import Any
 
 import numpy as np
 
-from hullsim import geometry
+from hullsim import geometry, limits
 from hullsim.errors import HullsimError
 
 #: Standard gravity, m/s^2.
@@ -115,6 +117,8 @@ class WindLever:
 
     def derivative(self, theta):
         """d l_w / d theta (radians)."""
+        if self.exponent == 0.0:  # a constant lever (its sign flip at 90° aside)
+            return np.zeros_like(np.asarray(theta, dtype=float))
         c = np.cos(theta)
         return -self.lever * self.exponent * np.abs(c) ** (self.exponent - 1) * np.sin(theta)
 
@@ -252,7 +256,19 @@ def load_hull(
     Raises
     ------
     HullsimError
-        For every problem with the file or the loading, naming the file.
+        For every problem with the file or the loading, naming the file and the field
+        or option: counts and numbers outside the limits and ranges of
+        :mod:`hullsim.limits` (checked before anything is allocated), fields of the
+        wrong type, unreadable files, and impossible loadings (a draught or a mass
+        that leaves the deck awash, G outside the hull's breadth...).
+
+    Warns
+    -----
+    UserWarning
+        On a suspect but possible loading (G above the deck or below the keel, a large
+        TCG, an unusual gyradius, a freeboard under 1 % of the hull's height) and on
+        too few stations for the hull (:meth:`hullsim.geometry.Sections.volume_error`
+        above :data:`hullsim.limits.STATION_VOLUME_ERROR`).
     """
     overrides = {
         k: v
@@ -262,7 +278,7 @@ def load_hull(
         if v is not None
     }
     text_spec = str(spec)
-    path = Path(text_spec)
+    path = _check_spec(text_spec)
     if path.suffix.lower() in MESH_SUFFIXES:
         data = {
             "name": path.stem,
@@ -272,9 +288,7 @@ def load_hull(
         }
         where, base = str(path), path.parent
     elif path.suffix.lower() == ".toml" or path.exists():
-        if not path.is_file():
-            raise HullsimError("hull file not found", text_spec)
-        data = _read_toml(path.read_bytes(), text_spec)
+        data = _read_toml(_read_hull_file(path, text_spec), text_spec)
         where, base = text_spec, path.parent
     else:
         known = list_hulls()
@@ -289,18 +303,151 @@ def load_hull(
     return _build(data, where, base, overrides, stations, axes)
 
 
-def _read_toml(raw: bytes, where: str) -> dict:
+def _check_spec(text: str) -> Path:
+    """The path of a HULL argument, refusing one that names nothing or cannot be a path."""
+    if not text.strip():
+        raise HullsimError(
+            f"HULL is empty ({text!r}): give a bundled hull name (see `hullsim hulls`), "
+            "a hull .toml file or a mesh file"
+        )
+    if "\0" in text:
+        raise HullsimError("HULL contains a NUL character", repr(text))
+    path = Path(text)
     try:
-        return tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise HullsimError("not a text TOML file (unreadable binary)", where) from None
+        path.exists()
+    except OSError as exc:  # a name too long, a directory that cannot be searched...
+        raise HullsimError(f"cannot use this path: {exc.strerror or exc}", text) from None
+    return path
+
+
+def _read_hull_file(path: Path, where: str) -> bytes:
+    """The bytes of a hull file, at most :data:`hullsim.limits.HULL_FILE_BYTES` of them."""
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise HullsimError("hull file not found", where) from None
+    except NotADirectoryError:
+        raise HullsimError(
+            "hull file not found (a part of its path is a file, not a directory)", where
+        ) from None
+    except OSError as exc:
+        raise HullsimError(f"cannot read the hull file: {exc.strerror or exc}", where) from None
+    if stat.S_ISDIR(st.st_mode):
+        raise HullsimError("is a directory, not a hull file", where)
+    if not stat.S_ISREG(st.st_mode):
+        raise HullsimError("is not a regular file (a hull file is a TOML text file)", where)
+    size = limits.HULL_FILE_BYTES
+    size.check(st.st_size, where=where)
+    try:
+        with path.open("rb") as f:
+            raw = f.read(size.maximum + 1)
+    except OSError as exc:
+        raise HullsimError(f"cannot read the hull file: {exc.strerror or exc}", where) from None
+    size.check(len(raw), where=where)  # it grew after the stat
+    if not raw.strip():
+        raise HullsimError("the hull file is empty (it needs [geometry] and [loading])", where)
+    return raw
+
+
+def _read_toml(raw: bytes, where: str) -> dict:
+    if b"\0" in raw:
+        raise HullsimError("not a text TOML file (unreadable binary)", where)
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise HullsimError(
+            f"not UTF-8 text: byte 0x{raw[exc.start]:02x} on line {line} is not UTF-8 "
+            "(TOML files are UTF-8: save it as UTF-8)",
+            where,
+        ) from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise HullsimError(f"malformed TOML: {exc}", where) from None
+        raise HullsimError(f"malformed TOML: {str(exc).splitlines()[0]}", where) from None
+    except ValueError:  # Python's limit on the digits of an integer
+        raise HullsimError("malformed TOML: an integer of over 4300 digits", where) from None
+    except RecursionError:
+        raise HullsimError("malformed TOML: arrays or tables nested too deeply", where) from None
+    except MemoryError:
+        raise HullsimError("the hull file is too large to parse in memory", where) from None
+    _check_integers(data, where)
+    return data
+
+
+def _check_integers(data: dict, where: str) -> None:
+    """Refuse an integer outside TOML's 64-bit range (tomllib reads any size, which no
+    float conversion downstream would survive)."""
+    stack: list[tuple[str, object]] = [("", data)]
+    while stack:
+        label, val = stack.pop()
+        if isinstance(val, dict):
+            stack.extend((f"{label}.{k}" if label else k, v) for k, v in val.items())
+        elif isinstance(val, list):
+            stack.extend((f"{label}[{i}]", v) for i, v in enumerate(val))
+        elif isinstance(val, int) and not -(2**63) <= val < 2**63:
+            raise HullsimError(
+                f"{label} is an integer beyond TOML's 64-bit range (-2^63 to 2^63 - 1)", where
+            )
+
+
+def _describe(val: object) -> str:
+    """A short description of a TOML value for a message (never its whole text)."""
+    if isinstance(val, bool):
+        return f"the boolean {str(val).lower()}"
+    if isinstance(val, int):
+        return f"the integer {val}"
+    if isinstance(val, float):
+        return f"the number {val:g}"
+    if isinstance(val, str):
+        return f"the string {val if len(val) <= 40 else val[:37] + '...'!r}"
+    if isinstance(val, list):
+        return f"an array of {len(val)} item{'' if len(val) == 1 else 's'}"
+    if isinstance(val, dict):
+        return "a table"
+    return f"a {type(val).__name__}"  # TOML dates and times
+
+
+def _is_number(val: object) -> bool:
+    return isinstance(val, numbers.Real) and not isinstance(val, bool)
+
+
+#: Hull-file fields that must be strings, arrays or tables (numbers go through _number,
+#: station counts through _int): field -> (kind, what it holds).
+_TOP_FIELDS = {
+    "name": ("string", "the hull's name"),
+    "description": ("string", "one sentence on the hull"),
+    "geometry": ("table", "[geometry]"),
+    "loading": ("table", "[loading]"),
+    "hydrodynamics": ("table", "[hydrodynamics]"),
+    "wind": ("table", "[wind]"),
+}
+_GEOMETRY_FIELDS = {
+    "type": ("string", "section, offsets, mesh or wigley"),
+    "file": ("string", "the mesh file's path"),
+    "axes": ("string", "such as 'x,y,z'"),
+    "polygon": ("array", "of [y, z] points"),
+    "polygons": ("array", "of polygons, each an array of [y, z] points"),
+    "station": ("array", "of tables, [[geometry.station]]"),
+}
+_KINDS = {"string": str, "array": list, "table": dict}
+
+
+def _check_types(table: dict, fields: dict, where: str, name: str) -> None:
+    """Refuse a field of ``fields`` present in ``table`` with a value of the wrong kind."""
+    for key, (kind, hint) in fields.items():
+        if key in table and not isinstance(table[key], _KINDS[kind]):
+            label = f"{name}.{key}" if name else key
+            raise HullsimError(
+                f"{label} must be a{'n' if kind[0] == 'a' else ''} {kind} ({hint}), "
+                f"got {_describe(table[key])}",
+                where,
+            )
 
 
 def _check_keys(table: dict, allowed: set[str], where: str, name: str) -> None:
     if not isinstance(table, dict):
-        raise HullsimError(f"[{name}] must be a table", where)
+        raise HullsimError(f"[{name}] must be a table, got {_describe(table)}", where)
     unknown = sorted(set(table) - allowed)
     if unknown:
         raise HullsimError(
@@ -321,14 +468,16 @@ def _number(
     default: float | None = None,
     positive: bool = False,
     nonneg: bool = False,
+    rng: limits.Range | None = None,
 ) -> float | None:
+    """A number field of ``table`` (``name.key`` in messages), finite, optionally in ``rng``."""
     if key not in table:
         if required:
             raise HullsimError(f"missing field {key} in [{name}]", where)
         return default
     val = table[key]
-    if isinstance(val, bool) or not isinstance(val, (int, float)):
-        raise HullsimError(f"{name}.{key} must be a number, got {val!r}", where)
+    if not _is_number(val):
+        raise HullsimError(f"{name}.{key} must be a number, got {_describe(val)}", where)
     val = float(val)
     if not math.isfinite(val):
         raise HullsimError(f"{name}.{key} must be finite, got {val}", where)
@@ -336,14 +485,67 @@ def _number(
         raise HullsimError(f"{name}.{key} must be positive, got {val:g}", where)
     if nonneg and val < 0:
         raise HullsimError(f"{name}.{key} must not be negative, got {val:g}", where)
+    if rng is not None:
+        rng.check(val, f"{name}.{key}", where)
     return val
 
 
 def _int(table: dict, key: str, where: str, name: str, default: int) -> int:
+    """A station count of ``table`` (default ``default``), within :data:`limits.STATIONS`."""
     val = table.get(key, default)
-    if isinstance(val, bool) or not isinstance(val, int) or val < 1:
-        raise HullsimError(f"{name}.{key} must be a positive integer, got {val!r}", where)
-    return val
+    if not _is_number(val):
+        raise HullsimError(f"{name}.{key} must be an integer, got {_describe(val)}", where)
+    return limits.STATIONS.check(val, f"{name}.{key}", where)
+
+
+def _points(val: object, where: str, what: str, pair: str = "[y, z]") -> np.ndarray:
+    """An (n, 2) array from a hull file's array of number pairs, every point checked.
+
+    The count is checked against :data:`limits.POLYGON_POINTS` before anything is
+    converted, and every coordinate against :data:`limits.COORDINATE`.
+    """
+    if not isinstance(val, list):
+        raise HullsimError(
+            f"{what} must be an array of {pair} number pairs, got {_describe(val)}", where
+        )
+    limits.POLYGON_POINTS.check(len(val), f"number of points in {what}", where)
+    for i, p in enumerate(val):
+        if not (isinstance(p, list) and len(p) == 2):
+            raise HullsimError(
+                f"{what}: point {i} must be a pair of numbers {pair}, got {_describe(p)}", where
+            )
+        for j, c in enumerate(p):
+            if not _is_number(c):
+                raise HullsimError(
+                    f"{what}: point {i} must be a pair of numbers {pair}; its "
+                    f"{('first', 'second')[j]} is {_describe(c)}",
+                    where,
+                )
+    arr = np.array(val, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise HullsimError(f"{what} has non-finite coordinates", where)
+    big = np.abs(arr).max(axis=1)
+    i = int(np.argmax(big))
+    if big[i] > limits.COORDINATE.high:
+        raise HullsimError(
+            f"{what}: point {i} {arr[i].tolist()} has a coordinate outside "
+            f"{limits.COORDINATE.describe()} ({limits.COORDINATE.why})",
+            where,
+        )
+    return arr
+
+
+#: Ranges of the [hydrodynamics] and [wind] fields (the wind lever's is the hull's beam's).
+_TABLE_RANGES = {
+    "added_mass_sway": limits.ADDED_MASS,
+    "added_mass_heave": limits.ADDED_MASS,
+    "added_inertia_roll": limits.ADDED_MASS,
+    "roll_damping_ratio": limits.DAMPING_RATIO,
+    "roll_damping_quadratic": limits.ROLL_DAMPING_QUADRATIC,
+    "heave_damping_ratio": limits.DAMPING_RATIO,
+    "sway_damping_ratio": limits.DAMPING_RATIO,
+    "exponent": limits.WIND_EXPONENT,
+}
 
 
 def _build(
@@ -354,140 +556,289 @@ def _build(
     stations: int | None,
     axes: str | None,
 ) -> Hull:
-    _check_keys(
-        data,
-        {"name", "description", "geometry", "loading", "hydrodynamics", "wind"},
-        where,
-        "top level",
-    )
+    _check_keys(data, set(_TOP_FIELDS), where, "top level")
+    _check_types(data, _TOP_FIELDS, where, "")
     for req in ("geometry", "loading"):
         if req not in data:
             raise HullsimError(f"missing table [{req}]", where)
-    geo = dict(data["geometry"]) if isinstance(data["geometry"], dict) else data["geometry"]
+    geo = dict(data["geometry"])
     if stations is not None:
-        if stations < 1:
-            raise HullsimError(f"--stations must be a positive integer, got {stations}")
-        if isinstance(geo, dict) and geo.get("type") == "offsets":
+        stations = limits.STATIONS.check(stations, "--stations", where)
+        if geo.get("type") == "offsets":
             raise HullsimError(
                 "--stations does not apply to an offsets table (its stations are the table's)",
                 where,
             )
         geo["stations"] = stations
     if axes is not None:
+        if geo.get("type") != "mesh":
+            raise HullsimError("--axes applies to a mesh only", where)
         geo["axes"] = axes
-    sections = _geometry(geo, where, base)
-
-    loading = data["loading"]
-    _check_keys(loading, set(_LOADING_KEYS), where, "loading")
-    loading = {k: _number(loading, k, where, "loading") for k in loading}
-    if ("mass" in overrides) and ("draught" in overrides):
-        raise HullsimError("give --mass or --draught, not both")
-    if "mass" in overrides or "draught" in overrides:
-        loading.pop("mass", None)
-        loading.pop("draught", None)
-    for k, v in overrides.items():
-        if not math.isfinite(v):
-            raise HullsimError(f"--{k} must be finite, got {v}")
-        loading[k] = v
-    src = "the loading condition" if base is not None or where in list_hulls() else "options"
-    if "mass" in loading and "draught" in loading:
-        raise HullsimError("[loading] gives both mass and draught; give one", where)
-    if "mass" not in loading and "draught" not in loading:
-        raise HullsimError(f"{src} needs a draught or a mass (--draught or --mass)", where)
-    if "kg" not in loading:
-        raise HullsimError(f"{src} needs KG (--kg)", where)
-    rho = loading.get("rho", 1025.0)
-    if not rho > 0:
-        raise HullsimError(f"water density must be positive, got {rho:g}", where)
-    kg = loading["kg"]
-    tcg = loading.get("tcg", 0.0)
-    ymin, zmin, ymax, zmax = sections.bounds
-    full = sections.total_volume()
-    if "draught" in loading:
-        draught = loading["draught"]
-        if not zmin < draught <= zmax:
-            raise HullsimError(
-                f"draught {draught:g} m is outside the hull's height "
-                f"({zmin:g} to {zmax:g} m above the baseline)",
-                where,
-            )
-        mass = rho * _volume_below(sections, draught)
-    else:
-        mass = loading["mass"]
-        if not mass > 0:
-            raise HullsimError(f"mass must be positive, got {mass:g} kg", where)
-        if mass >= rho * full:
-            raise HullsimError(
-                f"mass {mass:g} kg cannot float: the whole hull displaces only {rho * full:g} kg",
-                where,
-            )
-        draught = _draught_for(sections, mass / rho)
-    gyradius = loading.get("gyradius", 0.4 * (ymax - ymin))
-    if not gyradius > 0:
-        raise HullsimError(f"gyradius must be positive, got {gyradius:g} m", where)
-    if kg > zmax:
-        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=2)
-
+    # the cheap tables first: a typing error there is found before a mesh is sliced
     hydro = _table(data.get("hydrodynamics", {}), HydroCoefficients, where, "hydrodynamics")
     wind = _table(data.get("wind", {}), WindLever, where, "wind")
+    _check_keys(data["loading"], set(_LOADING_KEYS), where, "loading")
+    sections = _geometry(geo, where, base)
+    load = _loading(data["loading"], overrides, sections, where, base)
+    beam = load["beam"]
+    lever = limits.WIND_LEVER_BEAMS
+    if not lever.low * beam <= wind.lever <= lever.high * beam:
+        raise HullsimError(
+            f"wind.lever = {wind.lever:g} m is beyond the hull's beam ({beam:g} m): {lever.why}",
+            where,
+        )
+    err = sections.volume_error(load["areas"])
+    if err > limits.STATION_VOLUME_ERROR.high:
+        table = geo.get("type") == "offsets"
+        warnings.warn(
+            f"{where}: {sections.n_stations} station{'' if sections.n_stations == 1 else 's'} "
+            "cannot represent the hull: its volume is "
+            f"about {100 * err:.3g} % off (estimated "
+            + (
+                "from every other station); the table needs more stations"
+                if table
+                else "against the exact volume of its geometry); use more (--stations or "
+                "geometry.stations)"
+            ),
+            stacklevel=3,
+        )
     name = data.get("name", Path(where).stem)
     return Hull(
         name=str(name),
         source=where,
         description=str(data.get("description", "")),
         sections=sections,
+        mass=load["mass"],
+        draught=load["draught"],
+        kg=load["kg"],
+        tcg=load["tcg"],
+        gyradius=load["gyradius"],
+        rho=load["rho"],
+        hydro=hydro,
+        wind=wind,
+    )
+
+
+def _loading(
+    table: dict, overrides: dict, sections: geometry.Sections, where: str, base: Path | None
+) -> dict:
+    """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
+
+    Returns mass, draught, kg, tcg, gyradius and rho, with the hull's beam and the
+    stations' submerged areas at the draught (for the stations' volume error).
+    Impossible values are refused, naming ``loading.<key>`` or ``--<key>``; suspect ones
+    are warned of (see the ranges of :mod:`hullsim.limits`).
+    """
+    values = {k: _number(table, k, where, "loading") for k in table}
+    labels = {k: f"loading.{k}" for k in values}
+    if ("mass" in overrides) and ("draught" in overrides):
+        raise HullsimError("give --mass or --draught, not both")
+    if "mass" in overrides or "draught" in overrides:
+        values.pop("mass", None)
+        values.pop("draught", None)
+    for k, v in overrides.items():
+        if not _is_number(v):
+            raise HullsimError(f"--{k} must be a number, got {v!r}", where)
+        if not math.isfinite(v):
+            raise HullsimError(f"--{k} must be finite, got {v}")
+        values[k] = float(v)
+        labels[k] = f"--{k}"
+    src = "the loading condition" if base is not None or where in list_hulls() else "options"
+    if "mass" in values and "draught" in values:
+        raise HullsimError("[loading] gives both mass and draught; give one", where)
+    if "mass" not in values and "draught" not in values:
+        raise HullsimError(f"{src} needs a draught or a mass (--draught or --mass)", where)
+    if "kg" not in values:
+        raise HullsimError(f"{src} needs KG (--kg)", where)
+    rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
+    ymin, zmin, ymax, zmax = sections.bounds
+    beam, height = ymax - ymin, zmax - zmin
+    full = sections.total_volume()
+    least = limits.DISPLACEMENT_FRACTION.low
+    if "draught" in values:
+        draught, label = values["draught"], labels["draught"]
+        if not zmin < draught <= zmax:
+            raise HullsimError(
+                f"{label} = {draught:g} m is outside the hull's height "
+                f"({zmin:g} to {zmax:g} m above the baseline)",
+                where,
+            )
+        if zmax - draught <= 1e-9 * height:
+            raise HullsimError(
+                f"{label} = {draught:g} m is at the deck ({zmax:g} m above the baseline): the "
+                "hull would be awash, with no freeboard and no waterplane of its own",
+                where,
+            )
+        volume, areas = _clip_upright(sections, draught)
+        if volume < least * full:
+            raise HullsimError(
+                f"{label} = {draught:g} m displaces only {volume / full:.2g} of the whole hull's "
+                f"volume, below {least:g} ({limits.DISPLACEMENT_FRACTION.why})",
+                where,
+            )
+        mass = rho * volume
+    else:
+        mass, label = values["mass"], labels["mass"]
+        if not mass > 0:
+            raise HullsimError(f"{label} must be positive, got {mass:g} kg", where)
+        if mass >= rho * full:
+            raise HullsimError(
+                f"{label} = {mass:g} kg cannot float: the whole hull displaces only "
+                f"{rho * full:g} kg",
+                where,
+            )
+        if mass < least * rho * full:
+            raise HullsimError(
+                f"{label} = {mass:g} kg is below {least:g} of the whole hull's displacement "
+                f"({rho * full:g} kg): {limits.DISPLACEMENT_FRACTION.why}",
+                where,
+            )
+        draught = _draught_for(sections, mass / rho)
+        if zmax - draught <= 1e-9 * height:
+            raise HullsimError(
+                f"{label} = {mass:g} kg would float with the deck awash (draught {draught:g} m, "
+                f"the deck at {zmax:g} m): no freeboard and no waterplane of its own",
+                where,
+            )
+        areas = _clip_upright(sections, draught)[1]
+    freeboard = zmax - draught
+    if freeboard < limits.FREEBOARD_FRACTION.low * height:
+        warnings.warn(
+            f"{where}: the freeboard is only {freeboard:.3g} m, under "
+            f"{100 * limits.FREEBOARD_FRACTION.low:g} % of the hull's height: the deck edge "
+            "immerses at the slightest heel",
+            stacklevel=4,
+        )
+
+    kg, label = values["kg"], labels["kg"]
+    size = max(float(sections.weight.sum()), beam, height)
+    reach = limits.KG_REACH.high * size
+    if not zmin - reach <= kg <= zmax + reach:
+        side, edge = ("deck", zmax) if kg > zmax else ("keel", zmin)
+        raise HullsimError(
+            f"{label} = {kg:g} m puts G {abs(kg - edge):.3g} m beyond the {side} ({edge:g} m), "
+            f"more than the hull's largest dimension ({size:g} m): {limits.KG_REACH.why}",
+            where,
+        )
+    if kg > zmax:
+        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=4)
+    elif kg < zmin:
+        warnings.warn(f"{where}: KG {kg:g} m is below the keel ({zmin:g} m)", stacklevel=4)
+
+    tcg = values.get("tcg", 0.0)
+    label = labels.get("tcg", "TCG (by default 0: give --tcg)")
+    side, edge = ("port", ymax) if tcg > 0 else ("starboard", ymin)
+    if not abs(tcg) < limits.TCG_HALF_BEAM.high * (edge if tcg > 0 else -edge):
+        raise HullsimError(
+            f"{label} = {tcg:g} m puts G at or beyond the hull's {side} side "
+            f"(y = {edge:g} m): {limits.TCG_HALF_BEAM.why}",
+            where,
+        )
+    if abs(tcg) > limits.TCG_USUAL.high * beam:
+        warnings.warn(
+            f"{where}: TCG {tcg:g} m is more than {100 * limits.TCG_USUAL.high:g} % of the beam "
+            f"({limits.TCG_USUAL.high * beam:g} m): {limits.TCG_USUAL.why}",
+            stacklevel=4,
+        )
+
+    gyradius = values.get("gyradius", 0.4 * beam)
+    label = labels.get("gyradius", "loading.gyradius")
+    lowest = limits.GYRADIUS_MIN.low * beam
+    if not gyradius >= lowest:
+        raise HullsimError(
+            f"{label} = {gyradius:g} m is below {limits.GYRADIUS_MIN.low:g} of the beam "
+            f"({lowest:g} m): {limits.GYRADIUS_MIN.why}",
+            where,
+        )
+    reach = float(np.sqrt(((sections.verts - [tcg, kg]) ** 2).sum(axis=1)).max())
+    if gyradius > reach:
+        raise HullsimError(
+            f"{label} = {gyradius:g} m is above the largest distance from G to the hull "
+            f"({reach:.3g} m): the mass is inside the hull",
+            where,
+        )
+    usual = limits.GYRADIUS_USUAL
+    if not usual.low * beam <= gyradius <= usual.high * beam:
+        warnings.warn(
+            f"{where}: gyradius {gyradius:g} m is {gyradius / beam:.2g} of the beam, outside "
+            f"the usual {usual.low:g} to {usual.high:g} of it: {usual.why}",
+            stacklevel=4,
+        )
+    return dict(
         mass=float(mass),
         draught=float(draught),
         kg=float(kg),
         tcg=float(tcg),
         gyradius=float(gyradius),
         rho=float(rho),
-        hydro=hydro,
-        wind=wind,
+        beam=beam,
+        areas=areas,
     )
 
 
 def _table(table: dict, cls, where: str, name: str):
     fields = {f.name for f in dataclasses.fields(cls)}
     _check_keys(table, fields, where, name)
-    vals = {k: _number(table, k, where, name, nonneg=(k != "lever")) for k in table}
+    vals = {k: _number(table, k, where, name, rng=_TABLE_RANGES.get(k)) for k in table}
     return cls(**vals)
 
 
 def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
     if not isinstance(geo, dict):
-        raise HullsimError("[geometry] must be a table", where)
+        raise HullsimError(f"[geometry] must be a table, got {_describe(geo)}", where)
+    _check_types(geo, _GEOMETRY_FIELDS, where, "geometry")
     kind = geo.get("type")
+    if kind is None:
+        raise HullsimError(
+            "missing field type in [geometry] (section, offsets, mesh or wigley)", where
+        )
     if kind == "section":
         _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
-        length = _number(geo, "length", where, "geometry", required=True, positive=True)
+        length = _number(geo, "length", where, "geometry", required=True, rng=limits.DIMENSION)
         n = _int(geo, "stations", where, "geometry", 20)
         if ("polygon" in geo) == ("polygons" in geo):
             raise HullsimError("[geometry] needs one of polygon or polygons", where)
-        parts = [geo["polygon"]] if "polygon" in geo else geo["polygons"]
-        if not isinstance(parts, list) or not parts:
-            raise HullsimError("geometry.polygons must be a list of polygons", where)
+        if "polygon" in geo:
+            parts, names = [geo["polygon"]], ["section part 0 (geometry.polygon)"]
+        else:
+            parts = geo["polygons"]
+            if not parts:
+                raise HullsimError("geometry.polygons is empty: it needs a polygon", where)
+            limits.POLYGON_PARTS.check(len(parts), "number of parts in geometry.polygons", where)
+            names = [f"section part {i} (geometry.polygons[{i}])" for i in range(len(parts))]
         polys = [
-            geometry.polygon_from_points(p, where, f"section part {i}") for i, p in enumerate(parts)
+            geometry.polygon_from_points(_points(p, where, what), where, what)
+            for p, what in zip(parts, names)
         ]
-        for i, p in enumerate(polys):
-            geometry.check_polygon(p, where, f"section part {i}")
+        for p, what in zip(polys, names):
+            geometry.check_polygon(p, where, what)
         return geometry.prismatic(polys, length, n, where)
     if kind == "offsets":
         _check_keys(geo, {"type", "station"}, where, "geometry")
         rows = geo.get("station")
-        if not isinstance(rows, list) or not rows:
+        if not rows:
             raise HullsimError("an offsets geometry needs [[geometry.station]] entries", where)
+        limits.STATIONS.check(len(rows), "number of [[geometry.station]] entries", where)
         xs, polys = [], []
         for i, row in enumerate(rows):
-            _check_keys(row, {"x", "polygon", "half_breadths"}, where, f"geometry.station {i}")
-            xs.append(_number(row, "x", where, f"geometry.station {i}", required=True))
+            name = f"geometry.station[{i}]"
+            _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
+            xs.append(_number(row, "x", where, name, required=True, rng=limits.COORDINATE))
             if ("polygon" in row) == ("half_breadths" in row):
-                raise HullsimError(f"station {i} needs one of polygon or half_breadths", where)
+                raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
             if "polygon" in row:
-                pts = row["polygon"]
+                pts = _points(row["polygon"], where, f"{name}.polygon")
             else:
-                hb = np.asarray(_pairs(row["half_breadths"], where, f"station {i} half_breadths"))
+                what = f"{name}.half_breadths"
+                hb = _points(row["half_breadths"], where, what, "[z, y]")
+                if len(hb) < 2:
+                    raise HullsimError(f"{what} needs at least 2 [z, y] pairs", where)
+                if np.any(hb[:, 1] < 0):
+                    raise HullsimError(
+                        f"{what} has a negative half-breadth (y is measured from the "
+                        "centreline, port side)",
+                        where,
+                    )
                 z, y = hb[:, 0], hb[:, 1]
                 pts = np.vstack([np.column_stack([-y, z]), np.column_stack([y, z])[::-1]])
                 # drop duplicate points on the centreline (keel or deck at y = 0)
@@ -495,7 +846,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
                 keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
                 pts = pts[keep]
                 pts = np.vstack([pts, pts[:1]])
-            polys.append(geometry.polygon_from_points(pts, where, f"station {i} (x = {xs[-1]:g})"))
+            polys.append(geometry.polygon_from_points(pts, where, f"{name} (x = {xs[-1]:g})"))
         return geometry.offsets(xs, polys, where)
     if kind == "mesh":
         _check_keys(geo, {"type", "file", "axes", "scale", "stations"}, where, "geometry")
@@ -513,7 +864,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
             geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"
         )
         vals = {
-            k: _number(geo, k, where, "geometry", required=True, positive=True)
+            k: _number(geo, k, where, "geometry", required=True, rng=limits.DIMENSION)
             for k in ("length", "beam", "draught", "depth")
         }
         if vals["depth"] < vals["draught"]:
@@ -527,24 +878,13 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
     )
 
 
-def _pairs(val, where: str, what: str) -> list:
-    try:
-        arr = np.asarray(val, dtype=float)
-    except (TypeError, ValueError):
-        raise HullsimError(f"{what} must be a list of number pairs", where) from None
-    if arr.ndim != 2 or arr.shape[1] != 2 or len(arr) < 2:
-        raise HullsimError(f"{what} must be a list of at least 2 number pairs", where)
-    if not np.all(np.isfinite(arr)):
-        raise HullsimError(f"{what} has non-finite numbers", where)
-    return arr.tolist()
-
-
-def _volume_below(sections: geometry.Sections, z: float) -> float:
-    """Volume of the hull below the flat plane at height z (upright)."""
+def _clip_upright(sections: geometry.Sections, z: float) -> tuple[float, np.ndarray]:
+    """Volume of the hull below the flat plane at height z (upright), and each station's
+    submerged area."""
     from hullsim import clip
 
     out = np.empty((sections.n_stations, clip.NOUT))
-    return clip.uniform_clip(
+    volume = clip.uniform_clip(
         sections.verts,
         sections.ring_ptr,
         sections.ring_station,
@@ -555,6 +895,12 @@ def _volume_below(sections: geometry.Sections, z: float) -> float:
         0.0,
         out,
     )[0]
+    return volume, out[:, clip.A].copy()
+
+
+def _volume_below(sections: geometry.Sections, z: float) -> float:
+    """Volume of the hull below the flat plane at height z (upright)."""
+    return _clip_upright(sections, z)[0]
 
 
 def _draught_for(sections: geometry.Sections, volume: float) -> float:
