@@ -35,6 +35,11 @@ A hull file is TOML (SI units) with three required tables and two optional ones:
 
 Hull coordinates: x forward, y to port, z up from the baseline (z = 0 at the keel
 or the mesh's own origin); the waterline of draught T is the plane z = T.
+
+Every count and number of a hull file, and every override of :func:`load_hull`, is
+checked at input against :mod:`hullsim.limits` (counts before anything is allocated):
+a bad one is a :class:`HullsimError` naming the file and the field (``loading.kg``) or
+the option (``--kg``); a suspect loading, or too few stations for the hull, a warning.
 """
 
 from __future__ import annotations
@@ -350,6 +355,8 @@ def _read_hull_file(path: Path, where: str) -> bytes:
 
 
 def _read_toml(raw: bytes, where: str) -> dict:
+    if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):
+        raise HullsimError("UTF-16 text: TOML files are UTF-8 (save it as UTF-8)", where)
     if b"\0" in raw:
         raise HullsimError("not a text TOML file (unreadable binary)", where)
     try:

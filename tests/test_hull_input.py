@@ -428,6 +428,7 @@ def test_unreadable_hull_files_name_the_file_and_the_problem(tmp_path, capsys):
     (tmp_path / "a-dir.toml").mkdir()
     (tmp_path / "plain.toml").write_text(text)
     (tmp_path / "latin1.toml").write_bytes(text.replace('"b"', '"Møre"').encode("latin-1"))
+    (tmp_path / "utf16.toml").write_text(text, encoding="utf-16")
     (tmp_path / "empty.toml").write_bytes(b"")
     (tmp_path / "blank.toml").write_text("\n  \n")
     (tmp_path / "deep.toml").write_text("x = " + "[" * 3000 + "]" * 3000 + "\n")
@@ -437,6 +438,7 @@ def test_unreadable_hull_files_name_the_file_and_the_problem(tmp_path, capsys):
         (str(tmp_path), [str(tmp_path), "is a directory"]),
         (str(tmp_path / "plain.toml" / "x.toml"), ["x.toml", "not found", "not a directory"]),
         (str(tmp_path / "latin1.toml"), ["latin1.toml", "not UTF-8", "line 1"]),
+        (str(tmp_path / "utf16.toml"), ["utf16.toml", "UTF-16", "UTF-8"]),
         (str(tmp_path / "empty.toml"), ["empty.toml", "empty"]),
         (str(tmp_path / "blank.toml"), ["blank.toml", "empty"]),
         (str(tmp_path / "deep.toml"), ["deep.toml", "nested too deeply"]),
