@@ -135,6 +135,77 @@ STATIONS = Count(
 
 # ------------------------------------------------------------------ mesh files
 
+#: Size of a mesh file, and of what a compressed one decompresses to.
+MESH_BYTES = Count(
+    "mesh file size (bytes)",
+    256 * 2**20,
+    "a mesh is read whole into memory: 256 MiB is a binary STL of 5 million triangles or "
+    "an ASCII STL of about a million",
+    minimum=0,
+)
+
+#: Triangles of a mesh (after its polygons are split into triangles).
+MESH_TRIANGLES = Count(
+    "mesh triangles",
+    2_000_000,
+    "trimesh joins and slices a mesh at about 1 kB a triangle; 10^5 triangles already "
+    "describe a hull far more finely than any station spacing",
+    minimum=0,
+)
+
+#: Vertices a mesh file may announce (a PLY or OFF header).
+MESH_VERTICES = Count(
+    "mesh vertices",
+    6_000_000,
+    "three for each of the most triangles a mesh may have",
+    minimum=0,
+)
+
+#: The largest extent of a mesh's bounding box, in metres after --scale.
+MESH_SIZE = Range(
+    "mesh size (largest extent after --scale)",
+    0.01,
+    1e5,
+    "m",
+    "trimesh merges vertices closer than 1e-8 m (trimesh.tol.merge, an absolute "
+    "tolerance) when it joins the triangles and slices the hull: a hull of at least "
+    "10^6 times that keeps its triangles' edges far above it; above 100 km no floating "
+    "hull exists (a mesh in millimetres needs --scale 0.001)",
+)
+
+#: Above this size (m) a mesh is larger than any ship: a warning suggests millimetres.
+MESH_SIZE_SUSPECT = 2000.0
+
+#: How far from the hull's origin a mesh's vertices may lie, in metres after --scale.
+MESH_COORDINATE = Range(
+    "mesh coordinate (after --scale and the baseline)",
+    -1e6,
+    1e6,
+    "m",
+    "at 10^6 m a double's resolution is 1e-10 m, still 100 times finer than trimesh's "
+    "1e-8 m merge tolerance; a mesh far from its origin loses its small triangles",
+)
+
+#: The factor a mesh's coordinates are multiplied by (``--scale``, ``geometry.scale``).
+MESH_SCALE = Range(
+    "mesh scale",
+    1e-6,
+    1e6,
+    "",
+    "a units factor (0.001 for a mesh in millimetres) or a model scale (24.824 for a "
+    "1:24.824 model); the scaled hull must also lie within the mesh size range",
+)
+
+#: A height in a mesh's own coordinates (``--baseline-z``, ``--waterline-z``).
+MESH_LEVEL = Range(
+    "mesh height",
+    None,
+    None,
+    "mesh units",
+    "any finite height along the hull's up axis; a waterline must also lie within the "
+    "mesh's own height",
+)
+
 # ------------------------------------------------------------------ command line and studies
 
 # ------------------------------------------------------------------ hydrostatics
