@@ -10,6 +10,7 @@ vertex arrays the compiled kernel :mod:`hullsim.clip` works on.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -37,6 +38,9 @@ class Sections:
     verts, ring_ptr, ring_station
         The flat rings of :mod:`hullsim.clip` (exteriors counter-clockwise, holes
         clockwise).
+    mesh
+        How the mesh file was placed in hull axes (:class:`MeshPlacement`), for a
+        hull sliced from a mesh; else None.
     """
 
     x: np.ndarray
@@ -45,6 +49,7 @@ class Sections:
     verts: np.ndarray = field(repr=False)
     ring_ptr: np.ndarray = field(repr=False)
     ring_station: np.ndarray = field(repr=False)
+    mesh: MeshPlacement | None = field(default=None, repr=False)
 
     @property
     def n_stations(self) -> int:
@@ -246,59 +251,194 @@ def axes_matrix(axes: str, where: str) -> np.ndarray:
     return m
 
 
-def load_mesh(path: Path, axes: str, scale: float, where: str):
-    """Load a closed triangle mesh with trimesh, in hull axes, with clear errors."""
+@dataclass(frozen=True)
+class MeshPlacement:
+    """How a mesh file was placed in hull axes (recorded in the output's provenance).
+
+    A mesh point p (mesh units) goes to hull coordinates ``scale * (A p - (0, 0,
+    baseline_z))``, A the rotation of :func:`axes_matrix`.
+
+    Attributes
+    ----------
+    file
+        The mesh file.
+    axes
+        The mesh's names of (forward, port, up), e.g. ``"x,y,z"``.
+    scale
+        Factor from mesh units to metres.
+    baseline_z
+        The mesh's z (after ``axes``, mesh units) of the hull's baseline z = 0.
+    waterline_z
+        The mesh's z of the upright waterline when it gave the draught, else None.
+    """
+
+    file: str
+    axes: str
+    scale: float
+    baseline_z: float
+    waterline_z: float | None = None
+
+
+def mesh_vertices(path: Path, axes: str, where: str) -> tuple[np.ndarray, np.ndarray]:
+    """A mesh file's vertices in hull axes (mesh units) and its triangles, checked.
+
+    See :func:`hullsim.meshio.read_mesh` for what is refused.
+    """
+    from hullsim import meshio
+
+    vertices, faces = meshio.read_mesh(path, where)
+    m = axes_matrix(axes, where)
+    return vertices @ m.T, faces
+
+
+def load_mesh(path: Path, axes: str, scale: float, where: str, baseline_z: float = 0.0):
+    """Load a closed triangle mesh in hull axes and metres, refusing what cannot be a hull.
+
+    Parameters
+    ----------
+    path
+        The mesh file (:mod:`hullsim.meshio` lists the formats).
+    axes
+        The mesh's names of (forward, port, up) (:func:`axes_matrix`).
+    scale
+        Mesh units to metres (already checked against ``limits.MESH_SCALE``).
+    where
+        How to name the file in messages.
+    baseline_z
+        The mesh's z (after ``axes``, in mesh units) of the baseline: hull
+        ``z = scale * (mesh z - baseline_z)``.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Vertices merged (trimesh's ``tol.merge``), every edge shared by two triangles.
+
+    Raises
+    ------
+    HullsimError
+        For a file that cannot be read or lies (see :func:`hullsim.meshio.read_mesh`),
+        a mesh outside ``limits.MESH_SIZE`` or ``limits.MESH_COORDINATE``, one whose
+        triangles all have zero area, one that is flat or encloses no volume, and one
+        that is not closed.
+    """
     import trimesh
 
-    if not path.is_file():
-        raise HullsimError(f"mesh file not found: {path}", where)
-    try:
-        mesh = trimesh.load(str(path), force="mesh", process=True)
-    except Exception as exc:  # trimesh raises many kinds on unreadable files
-        raise HullsimError(f"cannot read mesh {path.name}: {exc}".splitlines()[0], where) from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise HullsimError(f"mesh {path.name} is empty (no triangles)", where)
-    if not np.all(np.isfinite(mesh.vertices)):
-        raise HullsimError(f"mesh {path.name} has non-finite vertices", where)
-    if not mesh.is_watertight:
+    from hullsim import limits
+
+    v, faces = mesh_vertices(path, axes, where)
+    with np.errstate(all="ignore"):
+        v = (v - np.array([0.0, 0.0, baseline_z])) * scale
+    if not np.isfinite(v).all():
+        raise HullsimError(f"the mesh's coordinates overflow when scaled by {scale:g}", where)
+    used = v[np.unique(faces)]
+    extent = used.max(axis=0) - used.min(axis=0)
+    size = float(extent.max())
+    tri = v[faces]
+    area2 = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    if not (area2 > (1e-9 * size) ** 2).any():
         raise HullsimError(
-            f"mesh {path.name} is not watertight (it must be a closed surface)", where
+            f"all {len(faces):,} triangles of the mesh have zero area (a degenerate mesh)", where
         )
-    m = axes_matrix(axes, where)
-    if scale != 1.0 or not np.array_equal(m, np.eye(3)):
-        t = np.eye(4)
-        t[:3, :3] = scale * m
-        mesh = mesh.copy()
-        mesh.apply_transform(t)
+    thin = int(np.argmin(extent))
+    if extent[thin] <= 1e-9 * size:
+        raise HullsimError(
+            f"the mesh is flat: it has no thickness along hull {'xyz'[thin]} "
+            "(a surface, not a closed hull)",
+            where,
+        )
+    limits.MESH_SIZE.check(size, "mesh size (largest extent after --scale)", where)
+    far = float(used.flat[np.abs(used).argmax()])
+    limits.MESH_COORDINATE.check(far, "mesh coordinate (after --scale and the baseline)", where)
+    mesh = trimesh.Trimesh(v, faces, process=True)
+    # triangles that merging left with a repeated vertex are edges, not surface
+    f = mesh.faces
+    mesh.update_faces((f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2]))
+    if not mesh.is_watertight:
+        raise HullsimError(_not_closed(mesh, size), where)
+    with np.errstate(all="ignore"):  # trimesh divides by the volume for its centre
+        volume = abs(float(mesh.volume))
+    if not volume > 1e-9 * float(np.prod(extent)):
+        raise HullsimError(
+            "the mesh encloses no volume (a double-sided surface, not a solid hull)", where
+        )
+    if size > limits.MESH_SIZE_SUSPECT:
+        warnings.warn(
+            f"{where}: the mesh is {size:g} m across, larger than any ship: if it is in "
+            "millimetres, give --scale 0.001",
+            stacklevel=2,
+        )
     return mesh
+
+
+def _not_closed(mesh, size: float) -> str:
+    """Why a mesh is not watertight, in words (open and over-shared edges)."""
+    edges, shared = np.unique(mesh.edges_sorted, axis=0, return_counts=True)
+    open_edges = edges[shared == 1]
+    parts = []
+    if len(open_edges):
+        n = len(open_edges)
+        parts.append(f"{n:,} edge{'s border' if n > 1 else ' borders'} only one triangle (a hole)")
+    if (shared > 2).any():
+        n = int((shared > 2).sum())
+        parts.append(f"{n:,} edge{'s are' if n > 1 else ' is'} shared by more than two triangles")
+    if not parts:
+        parts.append("its triangles do not join edge to edge")
+    msg = "the mesh is not watertight (it must be a closed surface): " + "; ".join(parts)
+    z = mesh.vertices[open_edges.ravel(), 2]
+    if len(z) and np.ptp(z) <= 1e-9 * size:
+        msg += (
+            f"; they all lie at hull z = {z[0]:.6g} m, as in a mesh of the wetted surface "
+            "alone (capytaine, WAMIT, Nemoh): close it with the hull above the waterline"
+        )
+    return msg
 
 
 def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
     """Slice a closed mesh into ``n_stations`` midpoint stations along x (trimesh).
 
     Each station's section is integrated over its own cell of width dx (the
-    midpoint rule along the length; the clip of each section is exact).
+    midpoint rule along the length; the clip of each section is exact).  A station
+    that the mesh's surface crosses but that gives no closed section (a surface
+    that intersects itself, or internal faces) is an error, not a station silently
+    left out; a station in a gap between separate bodies along x is left out.
     """
     x0, x1 = float(mesh.bounds[0, 0]), float(mesh.bounds[1, 0])
     dx = (x1 - x0) / n_stations
     xs = x0 + dx * (np.arange(n_stations) + 0.5)
-    paths = mesh.section_multiplane(
-        plane_origin=[0.0, 0.0, 0.0], plane_normal=[1.0, 0.0, 0.0], heights=list(xs)
-    )
+    try:
+        paths = mesh.section_multiplane(
+            plane_origin=[0.0, 0.0, 0.0], plane_normal=[1.0, 0.0, 0.0], heights=list(xs)
+        )
+        polygons = [[] if p is None else list(p.polygons_full) for p in paths]
+    except Exception as exc:  # trimesh's slicing fails in many ways on a bad surface
+        raise HullsimError(
+            f"slicing the mesh into {n_stations} stations failed ({type(exc).__name__}): "
+            "its surface probably intersects itself",
+            where,
+        ) from None
+    # stations that some triangle spans (the surface crosses them)
+    tx = mesh.triangles[:, :, 0]
+    order = np.argsort(tx.min(axis=1))
+    lo, reach = tx.min(axis=1)[order], np.maximum.accumulate(tx.max(axis=1)[order])
+    k = np.searchsorted(lo, xs)
+    crossed = (k > 0) & (reach[np.maximum(k - 1, 0)] > xs)
     keep_x, keep_p = [], []
-    for xi, path in zip(xs, paths):
-        if path is None:
-            continue
-        t = np.asarray(path.metadata["to_3D"])
-        parts = []
-        for poly in path.polygons_full:
-            parts.append(_to_yz(poly, t))
+    for xi, path, polys, cut in zip(xs, paths, polygons, crossed):
+        parts = [_to_yz(poly, np.asarray(path.metadata["to_3D"])) for poly in polys]
         if not parts:
+            if cut:
+                raise HullsimError(
+                    f"the mesh's section at x = {xi:.6g} m is not a closed curve: its "
+                    "surface intersects itself or has faces inside it",
+                    where,
+                )
             continue
         keep_x.append(xi)
         keep_p.append(MultiPolygon(parts) if len(parts) > 1 else parts[0])
     if not keep_p:
-        raise HullsimError("slicing the mesh gave no closed sections", where)
+        raise HullsimError(
+            f"slicing the mesh into {n_stations} stations gave no closed sections", where
+        )
     return build_sections(keep_x, np.full(len(keep_x), dx), keep_p, where)
 
 
