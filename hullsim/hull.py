@@ -19,8 +19,11 @@ A hull file is TOML (SI units) with three required tables and two optional ones:
     #   [[geometry.station]]
     #   x = 0.0
     #   half_breadths = [[0.0, 0.0], [1.0, 3.0], [4.0, 3.2]]
-    # type = "mesh": file = "ship.stl" (relative to the hull file), axes = "x,y,z",
-    #   scale = 1.0, stations = 100
+    # type = "mesh": file = "ship.stl" (relative to the hull file; .stl/.obj/.ply/.off,
+    #   optionally .gz/.bz2/.xz), axes = "x,y,z", scale = 1.0, stations = 100,
+    #   baseline_z = 0.0 (the mesh's z of the baseline: hull z = scale (z - baseline_z)),
+    #   waterline_z (the mesh's z of the upright waterline: gives the draught, and then
+    #   [loading] has no draught or mass; the baseline defaults to the lowest point)
     # type = "wigley": length, beam, draught, depth, stations
 
     [loading]
@@ -51,13 +54,14 @@ from typing import Any
 
 import numpy as np
 
-from hullsim import geometry
+from hullsim import geometry, limits, meshio
 from hullsim.errors import HullsimError
 
 #: Standard gravity, m/s^2.
 G_STANDARD = 9.80665
 
-MESH_SUFFIXES = (".stl", ".obj", ".ply")
+#: Mesh file suffixes (each optionally compressed: see :mod:`hullsim.meshio`).
+MESH_SUFFIXES = tuple(meshio.FORMATS)
 
 
 @dataclass(frozen=True)
@@ -226,6 +230,9 @@ def load_hull(
     rho: float | None = None,
     stations: int | None = None,
     axes: str | None = None,
+    scale: float | None = None,
+    baseline_z: float | None = None,
+    waterline_z: float | None = None,
 ) -> Hull:
     """Load a hull by bundled name, hull-file path or mesh path, with overrides.
 
@@ -233,17 +240,31 @@ def load_hull(
     ----------
     spec
         A bundled name (``hullsim hulls``), a ``.toml`` hull file, or a mesh
-        (``.stl``, ``.obj``, ``.ply``; then ``draught`` or ``mass`` and ``kg`` are
-        needed).
+        (``.stl``, ``.obj``, ``.ply``, ``.off``, each optionally ``.gz``, ``.bz2`` or
+        ``.xz`` compressed; then ``draught``, ``mass`` or ``waterline_z``, and ``kg``
+        are needed).  Any other suffix is refused as an unsupported format.
     mass, draught
         Displacement (kg) or upright draught (m above the baseline); one of them.
         The mass of a given draught is rho times the volume below z = T.
     kg, tcg, gyradius, rho
-        Loading overrides (m, m, m, kg/m^3).
+        Loading overrides (m, m, m, kg/m^3); KG is measured from the baseline.
     stations
         Number of stations for prismatic, Wigley and mesh geometry.
     axes
         Mesh axes (see :func:`hullsim.geometry.axes_matrix`).
+    scale
+        Mesh only: multiply the mesh's coordinates by ``scale`` (a model at scale
+        1:S read at full scale, or 0.001 for a mesh in millimetres); replaces the
+        hull file's ``geometry.scale``.  Refused for other geometry.
+    baseline_z
+        Mesh only: the mesh's z (after ``axes``, in mesh units) of the baseline, so
+        that hull ``z = scale * (mesh z - baseline_z)`` (default 0; with
+        ``waterline_z`` alone, the mesh's lowest point).
+    waterline_z
+        Mesh only: the mesh's z (after ``axes``, in mesh units) of the upright
+        waterline (0 for a capytaine, WAMIT or Nemoh mesh): it gives the draught
+        ``scale * (waterline_z - baseline_z)``, so ``draught`` and ``mass`` must not be
+        given.
 
     Returns
     -------
@@ -262,31 +283,157 @@ def load_hull(
         if v is not None
     }
     text_spec = str(spec)
+    if not text_spec.strip():
+        raise HullsimError(
+            "HULL is empty: give a bundled hull name (hullsim hulls), a .toml hull file or a mesh"
+        )
     path = Path(text_spec)
-    if path.suffix.lower() in MESH_SUFFIXES:
+    if meshio.mesh_suffix(path) is not None:
         data = {
-            "name": path.stem,
+            "name": meshio.mesh_stem(path),
             "description": f"mesh {path.name}",
             "geometry": {"type": "mesh", "file": str(path.resolve())},
             "loading": {},
         }
-        where, base = str(path), path.parent
-    elif path.suffix.lower() == ".toml" or path.exists():
-        if not path.is_file():
-            raise HullsimError("hull file not found", text_spec)
-        data = _read_toml(path.read_bytes(), text_spec)
         where, base = text_spec, path.parent
-    else:
-        known = list_hulls()
-        if text_spec not in known:
+    elif path.suffix.lower() == ".toml":
+        if not path.exists():
+            raise HullsimError("hull file not found", text_spec)
+        if not path.is_file():
+            raise HullsimError("not a hull file: it is a directory", text_spec)
+        try:
+            raw = path.read_bytes()
+        except OSError as exc:
             raise HullsimError(
-                f"unknown hull {text_spec!r}; known hulls: {', '.join(known)} "
-                "(or give a .toml or mesh path)"
-            )
+                f"cannot read the hull file: {exc.strerror or exc}", text_spec
+            ) from None
+        data = _read_toml(raw, text_spec)
+        where, base = text_spec, path.parent
+    elif text_spec in (known := list_hulls()):
         entry = bundled_dir() / f"{text_spec}.toml"
         data = _read_toml(entry.read_bytes(), f"{text_spec}.toml")
         where, base = text_spec, None
+    elif path.suffix or path.exists():
+        raise HullsimError(
+            f"unsupported file format {_format_of(path)}: hull files are .toml, {meshio.ACCEPTED}",
+            text_spec,
+        )
+    else:
+        raise HullsimError(
+            f"unknown hull {text_spec!r}; known hulls: {', '.join(known)} "
+            "(or give a .toml or mesh path)"
+        )
+    _mesh_placement(
+        data, where, base, overrides, axes, scale=scale, baseline_z=baseline_z,
+        waterline_z=waterline_z,
+    )  # fmt: skip
     return _build(data, where, base, overrides, stations, axes)
+
+
+#: The fields of a mesh geometry, besides its type.
+_MESH_KEYS = ("file", "axes", "scale", "stations", "baseline_z", "waterline_z")
+
+_MESH_OPTIONS = {"scale": "--scale", "baseline_z": "--baseline-z", "waterline_z": "--waterline-z"}
+
+
+def _mesh_placement(
+    data: dict, where: str, base: Path | None, overrides: dict, axes: str | None, **options
+) -> None:
+    """Put ``--scale``, ``--baseline-z`` and ``--waterline-z`` into the mesh geometry.
+
+    A waterline gives the draught (an override): ``scale * (waterline - baseline)``,
+    the baseline defaulting to the mesh's lowest point.
+    """
+    given = {k: v for k, v in options.items() if v is not None}
+    geo = data.get("geometry")
+    is_mesh = isinstance(geo, dict) and geo.get("type") == "mesh"
+    if given and not is_mesh:
+        kind = geo.get("type") if isinstance(geo, dict) else None
+        raise HullsimError(
+            f"{_MESH_OPTIONS[next(iter(given))]} applies to a mesh only, and this hull's "
+            f"geometry is {kind!r} (change its size or baseline in its hull file)",
+            where,
+        )
+    if not is_mesh:
+        return
+    geo = data["geometry"] = dict(geo)
+    labels = {k: f"geometry.{k}" for k in _MESH_OPTIONS}
+    for k, v in given.items():
+        check = limits.MESH_SCALE if k == "scale" else limits.MESH_LEVEL
+        geo[k] = check.check(v, _MESH_OPTIONS[k])
+        labels[k] = _MESH_OPTIONS[k]
+    if "waterline_z" not in geo:
+        return
+    w = limits.MESH_LEVEL.check(geo["waterline_z"], labels["waterline_z"], where)
+    loading = data.get("loading")
+    for key in ("draught", "mass"):
+        if key in overrides:
+            raise HullsimError(
+                f"{labels['waterline_z']} gives the draught: do not give --{key} as well", where
+            )
+        if isinstance(loading, dict) and key in loading:
+            raise HullsimError(
+                f"{labels['waterline_z']} gives the draught: [loading] must not give {key} as well",
+                where,
+            )
+    path, mesh_axes, mesh_where = _mesh_file(geo, where, base, axes)
+    z = geometry.mesh_vertices(path, mesh_axes, mesh_where)[0][:, 2]
+    if not z.min() < w <= z.max():
+        raise HullsimError(
+            f"{labels['waterline_z']} = {w:g} is outside the mesh's height ({z.min():g} to "
+            f"{z.max():g} in mesh units, along hull z after the axes)",
+            where,
+        )
+    if "baseline_z" not in geo:
+        geo["baseline_z"] = float(z.min())
+    b = limits.MESH_LEVEL.check(geo["baseline_z"], labels["baseline_z"], where)
+    if not b < w:
+        raise HullsimError(
+            f"the waterline ({labels['waterline_z']} = {w:g}) must lie above the baseline "
+            f"({labels['baseline_z']} = {b:g})",
+            where,
+        )
+    scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), labels["scale"], where)
+    overrides["draught"] = scale * (w - b)
+
+
+def _mesh_file(
+    geo: dict, where: str, base: Path | None, axes: str | None = None
+) -> tuple[Path, str, str]:
+    """A mesh geometry's file path, axes, and how to name the file in messages."""
+    if "file" not in geo:
+        raise HullsimError("missing field file in [geometry]", where)
+    file = geo["file"]
+    if not isinstance(file, str):
+        raise HullsimError(
+            f"geometry.file must be a string (the mesh's path), got {type(file).__name__} {file!r}",
+            where,
+        )
+    if not file.strip():
+        raise HullsimError("geometry.file is empty: give the mesh's path", where)
+    axes = geo.get("axes", "x,y,z") if axes is None else axes
+    if not isinstance(axes, str):
+        raise HullsimError(
+            f"geometry.axes must be a string such as 'x,y,z', got {type(axes).__name__} {axes!r}",
+            where,
+        )
+    path = Path(file)
+    if not path.is_absolute() and base is not None:
+        path = base / path
+    direct = Path(where).resolve() == path.resolve()
+    mesh_where = where if direct else f"{where}: mesh {file}"
+    if meshio.mesh_suffix(path) is None:
+        raise HullsimError(
+            f"geometry.file {file!r} is not a mesh: unsupported format {_format_of(path)} "
+            f"({meshio.ACCEPTED})",
+            where,
+        )
+    return path, axes, mesh_where
+
+
+def _format_of(path: Path) -> str:
+    """A file's format as its suffixes say, for a message: ``'.xyz'`` or ``(no suffix)``."""
+    return repr("".join(path.suffixes)) if path.suffix else "(no suffix)"
 
 
 def _read_toml(raw: bytes, where: str) -> dict:
@@ -498,16 +645,15 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
             polys.append(geometry.polygon_from_points(pts, where, f"station {i} (x = {xs[-1]:g})"))
         return geometry.offsets(xs, polys, where)
     if kind == "mesh":
-        _check_keys(geo, {"type", "file", "axes", "scale", "stations"}, where, "geometry")
-        if "file" not in geo:
-            raise HullsimError("missing field file in [geometry]", where)
-        path = Path(geo["file"])
-        if not path.is_absolute() and base is not None:
-            path = base / path
-        scale = _number(geo, "scale", where, "geometry", default=1.0, positive=True)
-        n = _int(geo, "stations", where, "geometry", 100)
-        mesh = geometry.load_mesh(path, str(geo.get("axes", "x,y,z")), scale, where)
-        return geometry.mesh_sections(mesh, n, where)
+        _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
+        path, axes, mesh_where = _mesh_file(geo, where, base)
+        scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
+        baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
+        n = limits.STATIONS.check(geo.get("stations", 100), "geometry.stations", where)
+        mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
+        sections = geometry.mesh_sections(mesh, n, mesh_where)
+        placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
+        return dataclasses.replace(sections, mesh=placement)
     if kind == "wigley":
         _check_keys(
             geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"

@@ -81,7 +81,7 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
         metavar="HULL",
         nargs="?" if optional else None,
         help="a bundled hull name (see `hullsim hulls`), a hull .toml file, or a mesh "
-        "(.stl/.obj/.ply)",
+        "(.stl/.obj/.ply/.off, optionally .gz/.bz2/.xz)",
     )
     g = p.add_argument_group("loading condition overrides (SI units)")
     g.add_argument("--mass", type=float, help="displacement mass, kg (instead of --draught)")
@@ -96,11 +96,34 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
         help="mesh axes as the mesh's names of (forward, port, up), "
         "e.g. 'x,y,z' (default) or '-y,x,z'",
     )
+    g.add_argument(
+        "--scale",
+        type=float,
+        metavar="S",
+        help="mesh only: multiply its coordinates by S (a 1:S model read at full scale, "
+        "0.001 for millimetres); replaces a hull file's geometry.scale",
+    )
+    g.add_argument(
+        "--baseline-z",
+        type=float,
+        metavar="Z",
+        help="mesh only: the mesh's z of the baseline (after --axes, in mesh units): "
+        "hull z = S (mesh z - Z); default 0, or the mesh's lowest point with --waterline-z",
+    )
+    g.add_argument(
+        "--waterline-z",
+        type=float,
+        metavar="Z",
+        help="mesh only: the mesh's z of the upright waterline (after --axes, in mesh "
+        "units; 0 for capytaine, WAMIT and Nemoh meshes): the draught is S (Z - baseline), "
+        "so no --draught or --mass; --kg stays above the baseline",
+    )
 
 
 def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """The loading overrides given on the command line."""
     keys = ("mass", "draught", "kg", "tcg", "gyradius", "rho", "stations", "axes")
+    keys += ("scale", "baseline_z", "waterline_z")
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 
@@ -145,6 +168,15 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
             "rho_kg_m3": hull.rho,
             "stations": hull.sections.n_stations,
         }
+        mesh = getattr(hull.sections, "mesh", None)
+        if mesh is not None:  # how the mesh was placed: hull = scale (mesh - baseline)
+            inputs["loading"]["mesh"] = {
+                "file": mesh.file,
+                "axes": mesh.axes,
+                "scale": mesh.scale,
+                "baseline_z": mesh.baseline_z,
+                "waterline_z": mesh.waterline_z,
+            }
     inputs.update(extra)
     return {"hullsim_version": __version__, "inputs": inputs}
 
