@@ -292,15 +292,12 @@ def load_hull(
         data = {
             "name": meshio.mesh_stem(path),
             "description": f"mesh {path.name}",
-            "geometry": {"type": "mesh", "file": str(path.resolve())},
+            "geometry": {"type": "mesh", "file": str(path.absolute())},
             "loading": {},
         }
         where, base = text_spec, path.parent
     elif path.suffix.lower() == ".toml":
-        if not path.exists():
-            raise HullsimError("hull file not found", text_spec)
-        if not path.is_file():
-            raise HullsimError("not a hull file: it is a directory", text_spec)
+        meshio.check_file(path, "hull file", text_spec)
         try:
             raw = path.read_bytes()
         except OSError as exc:
@@ -420,7 +417,7 @@ def _mesh_file(
     path = Path(file)
     if not path.is_absolute() and base is not None:
         path = base / path
-    direct = Path(where).resolve() == path.resolve()
+    direct = Path(where).absolute() == path.absolute()
     mesh_where = where if direct else f"{where}: mesh {file}"
     if meshio.mesh_suffix(path) is None:
         raise HullsimError(

@@ -20,6 +20,7 @@ import gzip
 import io
 import lzma
 import re
+import stat
 import zlib
 from pathlib import Path
 
@@ -94,11 +95,8 @@ def read_mesh(path: Path, where: str) -> tuple[np.ndarray, np.ndarray]:
     if kind is None:
         raise HullsimError(f"unsupported mesh format {''.join(path.suffixes)!r}: {ACCEPTED}", where)
     fmt, comp = kind
-    if not path.exists():
-        raise HullsimError(f"mesh file not found: {path}", where)
-    if not path.is_file():
-        raise HullsimError(f"not a mesh file: {path} is a directory", where)
-    limits.MESH_BYTES.check(path.stat().st_size, "mesh file size (bytes)", where)
+    size = check_file(path, "mesh file", where)
+    limits.MESH_BYTES.check(size, "mesh file size (bytes)", where)
     try:
         data = path.read_bytes()
     except OSError as exc:
@@ -111,6 +109,31 @@ def read_mesh(path: Path, where: str) -> tuple[np.ndarray, np.ndarray]:
         data = data[len(_BOM) :]
     vertices, faces = _READERS[fmt](data, where)
     return _checked(vertices, faces, FORMATS[fmt], where)
+
+
+def check_file(path: Path, what: str, where: str) -> int:
+    """The size of a regular file that can be opened, or a :class:`HullsimError` naming why not.
+
+    Parameters
+    ----------
+    path
+        The file.
+    what
+        What it should be ("mesh file", "hull file"), for the message.
+    where
+        How to name it in the message.
+    """
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise HullsimError(f"{what} not found: {path}", where) from None
+    except OSError as exc:
+        raise HullsimError(f"cannot read the {what}: {exc.strerror or exc}", where) from None
+    if stat.S_ISDIR(st.st_mode):
+        raise HullsimError(f"not a {what}: {path} is a directory", where)
+    if not stat.S_ISREG(st.st_mode):
+        raise HullsimError(f"not a {what}: {path} is not a regular file", where)
+    return st.st_size
 
 
 def _decompress(data: bytes, comp: str, where: str) -> bytes:

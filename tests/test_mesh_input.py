@@ -21,7 +21,8 @@ import trimesh
 from test_cli_errors import assert_one_line
 
 import hullsim
-from hullsim import meshio
+from hullsim import geometry, meshio
+from hullsim.errors import HullsimError
 from hullsim.ui.cli import main
 
 LOAD = ["--draught", "1", "--kg", "1"]
@@ -303,6 +304,41 @@ def test_unreadable_files_are_named(tmp_path, capsys, monkeypatch):
     d.mkdir()
     code, err = _run(capsys, ["hydrostatics", str(d), *LOAD])
     assert_one_line(code, err, "dir.stl", "directory")
+    (tmp_path / "a.stl").symlink_to(tmp_path / "b.stl")
+    (tmp_path / "b.stl").symlink_to(tmp_path / "a.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "a.stl"), *LOAD])
+    assert_one_line(code, err, "a.stl", "cannot read", "symbolic links")
+
+
+def test_random_damage_is_refused_or_read_never_a_crash(tmp_path):
+    """Cut, overwritten, inserted and deleted bytes in every format: a HullsimError of one
+    line, or (where the damage leaves a valid closed mesh) a hull; never another error."""
+    rng = np.random.default_rng(10)
+    sources = {n: FORMATS[n] for n in ("binary.stl", "ascii.stl", "box.obj", "box.ply")}
+    sources |= {n: FORMATS[n] for n in ("ascii.ply", "box.off", "quads.ply")}
+    refused = 0
+    for k in range(280):
+        name = list(sources)[k % len(sources)]
+        d = bytearray(sources[name])
+        i = int(rng.integers(len(d)))
+        match k // len(sources) % 4:
+            case 0:
+                d = d[:i]
+            case 1:
+                for j in rng.integers(len(d), size=3):
+                    d[j] = int(rng.integers(256))
+            case 2:
+                d[i:i] = rng.integers(0, 256, 8, dtype=np.uint8).tobytes()
+            case 3:
+                del d[i : i + 20]
+        p = tmp_path / name
+        p.write_bytes(bytes(d))
+        try:
+            geometry.mesh_sections(geometry.load_mesh(p, "x,y,z", 1.0, name), 8, name)
+        except HullsimError as exc:
+            assert "\n" not in str(exc) and str(exc).startswith(name)
+            refused += 1
+    assert refused > 200
 
 
 def test_a_mesh_in_millimetres_is_warned_about(tmp_path, capsys):
