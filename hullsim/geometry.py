@@ -66,6 +66,20 @@ class Sections:
         """Enclosed volume of the whole hull, m^3 (sum of weight x area)."""
         return float(sum(w * p.area for w, p in zip(self.weight, self.polygons)))
 
+    @property
+    def x_extent(self) -> tuple[float, float]:
+        """(aft, fore) ends of the stations' integration cells along x, m.
+
+        The cells tile the length, meeting halfway between stations; the outer cells
+        reach ``weight`` beyond those midpoints.  That is ``x -/+ dx/2`` for midpoint
+        stations (prismatic, Wigley, mesh: the hull's own ends) and the end stations
+        themselves for an offsets table (trapezoidal weights).
+        """
+        x, w = self.x, self.weight
+        if len(x) == 1:
+            return float(x[0] - 0.5 * w[0]), float(x[0] + 0.5 * w[0])
+        return float(0.5 * (x[0] + x[1]) - w[0]), float(0.5 * (x[-2] + x[-1]) + w[-1])
+
 
 def build_sections(
     x: Sequence[float], weight: Sequence[float], polygons: Sequence, where: str
