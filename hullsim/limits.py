@@ -138,3 +138,12 @@ STATIONS = Count(
 # ------------------------------------------------------------------ command line and studies
 
 # ------------------------------------------------------------------ hydrostatics
+
+#: A heel angle (``hydrostatics --heel``, ``gz --angles``).
+HEEL = Range(
+    "heel angle",
+    -360.0,
+    360.0,
+    "deg",
+    "a heel repeats every full turn; give the equivalent angle within one",
+)

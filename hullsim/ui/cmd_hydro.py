@@ -56,22 +56,52 @@ def cmd_hulls(args: argparse.Namespace) -> int:
     return 0
 
 
+def _opt(value: float | None, fmt: str, unit: str = "") -> str:
+    """A number for the text output, or "n/a" where it is undefined."""
+    return "n/a" if value is None else f"{value:{fmt}}{unit}"
+
+
+def form_lines(res: dict) -> list[str]:
+    """Text lines of the form particulars of :func:`hullsim.hydrostatics.particulars`."""
+    ends = res["waterline_ends_x_m"]
+    aft, fore = res["hull_x_extent_m"]
+    return [
+        f"  waterline   Lwl {res['lwl_m']:.3f} m   Bwl {res['bwl_m']:.3f} m   "
+        + ("no waterline" if ends is None else f"ends x = {ends[0]:.3f} to {ends[1]:.3f} m")
+        + f"   (hull x = {aft:.3f} to {fore:.3f} m)",
+        f"  coefficients  CB {_opt(res['cb'], '.4f')}   Cwp {_opt(res['cwp'], '.4f')}   "
+        f"CM {_opt(res['cm'], '.4f')}   CP {_opt(res['cp'], '.4f')}",
+        f"  LCB {res['lcb_from_aft_m']:.3f} m from aft, {res['lcb_from_midship_m']:+.3f} m "
+        f"from midship   LCF {_opt(res['lcf_from_aft_m'], '.3f', ' m')} from aft, "
+        f"{_opt(res['lcf_from_midship_m'], '+.3f', ' m')} from midship (+ forward)",
+        f"  wetted surface {res['wetted_surface_m2']:.6g} m^2   "
+        f"TPC {res['tpc_t_per_cm']:.4g} t/cm   "
+        f"MCT 1 cm {_opt(res['mct_1cm_t_m_per_cm'], '.4g', ' t m/cm')}",
+        f"  BM_L {_opt(res['bml_m'], '.4f', ' m')}   GM_L {_opt(res['gml_m'], '.4f', ' m')}",
+    ]
+
+
 def cmd_hydrostatics(args: argparse.Namespace) -> int:
     from hullsim.hydrostatics import particulars
+    from hullsim.limits import HEEL
 
+    heel = HEEL.check(args.heel, "--heel")
     hull = load_hull_from_args(args)
-    res = particulars(hull, heel_deg=args.heel)
+    res = particulars(hull, heel_deg=heel)
     res.update(provenance(args, hull))
     a = res["at_heel"]
-    text = (
-        f"{hull.name}: {hull.description}\n"
-        f"  mass        {res['mass_kg']:.6g} kg   volume {res['volume_m3']:.6g} m^3\n"
-        f"  draught     {res['draught_m']:.4f} m   KG {res['kg_m']:.4f} m   "
-        f"TCG {res['tcg_m']:.4f} m\n"
-        f"  KB {res['kb_m']:.4f} m   BM {res['bm_m']:.4f} m   KM {res['km_m']:.4f} m   "
-        f"GM {res['gm_m']:.4f} m\n"
-        f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}\n"
-        f"  at {args.heel:g} deg: v_s {a['v_s_m']:.4f} m   GZ {a['gz_m']:.4f} m"
+    text = "\n".join(
+        [
+            f"{hull.name}: {hull.description}",
+            f"  mass        {res['mass_kg']:.6g} kg   volume {res['volume_m3']:.6g} m^3",
+            f"  draught     {res['draught_m']:.4f} m   KG {res['kg_m']:.4f} m   "
+            f"TCG {res['tcg_m']:.4f} m",
+            f"  KB {res['kb_m']:.4f} m   BM {res['bm_m']:.4f} m   KM {res['km_m']:.4f} m   "
+            f"GM {res['gm_m']:.4f} m",
+            f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}",
+            *form_lines(res),
+            f"  at {heel:g} deg: v_s {a['v_s_m']:.4f} m   GZ {a['gz_m']:.4f} m",
+        ]
     )
     emit(res, args, text)
     return 0
@@ -81,8 +111,9 @@ def cmd_gz(args: argparse.Namespace) -> int:
     import numpy as np
 
     from hullsim.hydrostatics import gz_curve, particulars
+    from hullsim.limits import HEEL
 
-    angles = parse_range(args.angles, "--angles")
+    angles = [HEEL.check(a, "--angles") for a in parse_range(args.angles, "--angles")]
     hull = load_hull_from_args(args)
     curve = gz_curve(hull, np.radians(angles))
     s = curve.summary
