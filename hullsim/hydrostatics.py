@@ -659,11 +659,10 @@ def _peak(x: np.ndarray, b: np.ndarray) -> float:
     k = int(np.argmax(b))
     best = float(b[k])
     if 0 < k < len(b) - 1:
-        a2, a1, a0 = np.polyfit(x[k - 1 : k + 2] - x[k], b[k - 1 : k + 2], 2)
-        if a2 < 0:
-            xv = -a1 / (2.0 * a2)
-            if x[k - 1] - x[k] <= xv <= x[k + 1] - x[k]:
-                best = max(best, float(a0 - a1 * a1 / (4.0 * a2)))
+        u = (x[k - 1 : k + 2] - x[k]) / (x[k + 1] - x[k - 1])  # centred and scaled
+        a2, a1, a0 = np.polyfit(u, b[k - 1 : k + 2], 2)
+        if a2 < 0 and u[0] <= -a1 / (2.0 * a2) <= u[2]:
+            best = max(best, float(a0 - a1 * a1 / (4.0 * a2)))
     return best
 
 
