@@ -37,12 +37,14 @@ manner of :mod:`hullsim.clip`; :class:`Wave` wraps it.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
 import numba as nb
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 G_STANDARD = 9.80665
@@ -548,10 +550,35 @@ def _check_steepness(height: float, k: float, depth: float, what: str = "wave") 
 
 
 def _check_hT(height: float, period: float) -> None:
-    if not (math.isfinite(height) and height >= 0):
-        raise HullsimError(f"--wave-height must be a finite number >= 0, got {height!r}")
-    if not (math.isfinite(period) and period > 0):
-        raise HullsimError(f"--wave-period must be positive, got {period!r}")
+    """Height and period within :data:`hullsim.limits.WAVE_HEIGHT` and ``WAVE_PERIOD``."""
+    limits.WAVE_HEIGHT.check(height, "--wave-height")
+    limits.WAVE_PERIOD.check(period, "--wave-period")
+
+
+def _check_depth(depth: float | None) -> float:
+    """The depth as a float (``inf`` for deep water, ``None``), within ``WATER_DEPTH``."""
+    if depth is None:
+        return math.inf
+    return limits.WATER_DEPTH.check(depth, "--depth")
+
+
+def _warn_shallow(height: float, k: float, depth: float) -> None:
+    """Warn when the Ursell number H lambda^2 / d^3 says linear theory is doubtful.
+
+    Above :data:`hullsim.limits.URSELL_LINEAR` (26) a finite-depth wave is a
+    shallow-water (cnoidal) wave, which the linear (Airy) theory of eqs (14)-(20)
+    describes poorly: crests sharper and higher, troughs flatter.
+    """
+    if not math.isfinite(depth):
+        return
+    ursell = height * (2.0 * math.pi / k) ** 2 / depth**3
+    if ursell > limits.URSELL_LINEAR:
+        warnings.warn(
+            f"--depth {depth:g} m is shallow for this wave: the Ursell number H lambda^2/d^3 "
+            f"= {ursell:.3g} is above {limits.URSELL_LINEAR:g}, where linear (Airy) wave "
+            "theory describes the wave poorly (a cnoidal, shallow-water wave)",
+            stacklevel=3,
+        )
 
 
 def calm(g: float = G_STANDARD) -> Wave:
@@ -593,15 +620,18 @@ def regular(
     Wave
     """
     _check_hT(height, period)
+    limits.WAVE_HEADING.check(heading_deg, "--heading")
+    limits.WAVE_PHASE.check(phase, "--phase")
+    d = _check_depth(depth)
     if height == 0:
         return calm(g)
     w = 2.0 * math.pi / period
     k = wavenumber(w, depth, g)
-    d = math.inf if depth is None else float(depth)
     mu = math.radians(heading_deg)
     if depth is not None and height / 2.0 >= d:
         raise HullsimError(f"wave amplitude {height / 2:g} m is not below the depth {d:g} m")
     _check_steepness(height, k, d)
+    _warn_shallow(height, k, d)
     return Wave(
         "regular",
         np.array([height / 2.0]),
@@ -640,8 +670,7 @@ def pulse(
     first cycle (half the pulse if cycles < 2), holds, and falls over the last cycle.
     The taper is an approximation (a modulated linear wave, moving at the phase speed).
     """
-    if not (math.isfinite(cycles) and cycles > 0):
-        raise HullsimError(f"--pulse-cycles must be positive, got {cycles!r}")
+    limits.PULSE_CYCLES.check(cycles, "--pulse-cycles")
     w = regular(height, period, heading_deg, depth, 0.0, g, linear)
     if w.kind == "calm":
         return w
@@ -675,6 +704,14 @@ def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
     )
 
 
+def _spectrum_kind(kind: object) -> str:
+    """``"jonswap"`` or ``"pm"`` (any case), or a :class:`HullsimError` naming --spectrum."""
+    name = kind.lower() if isinstance(kind, str) else None
+    if name not in ("jonswap", "pm"):
+        raise HullsimError(f"--spectrum {kind!r} is not a spectrum: choose jonswap or pm")
+    return name
+
+
 def spectrum(
     omega: np.ndarray, hs: float, tp: float, kind: str = "jonswap", gamma: float = 3.3
 ) -> np.ndarray:
@@ -684,10 +721,9 @@ def spectrum(
     omega_p)^2 / (2 sigma^2 omega_p^2)), sigma = 0.07 below omega_p and 0.09 above;
     Pierson-Moskowitz is gamma = 1.  alpha is set so that the integral is (Hs/4)^2.
     """
-    kind = kind.lower()
-    if kind not in ("jonswap", "pm"):
-        raise HullsimError(f"unknown spectrum {kind!r}: choose jonswap or pm")
-    g_ = 1.0 if kind == "pm" else gamma
+    kind = _spectrum_kind(kind)
+    _check_hT(hs, tp)
+    g_ = 1.0 if kind == "pm" else limits.JONSWAP_GAMMA.check(gamma, "gamma")
     wp = 2 * math.pi / tp
 
     def shape(w):
@@ -722,11 +758,19 @@ def irregular(
     (Hs/4)^2 exactly.
     """
     _check_hT(hs, tp)
+    kind = _spectrum_kind(kind)
+    limits.WAVE_HEADING.check(heading_deg, "--heading")
+    d = _check_depth(depth)
+    n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
     if hs == 0:
         return calm(g)
     if seed is None:
         raise HullsimError("an irregular sea needs --seed N")
-    rng = np.random.default_rng(int(seed))
+    seed = limits.SEED.check(seed, "--seed")
+    kp = wavenumber(2 * math.pi / tp, depth, g)
+    _check_steepness(hs, kp, d, "sea (Hs over the peak wavelength)")
+    _warn_shallow(hs, kp, d)
+    rng = np.random.default_rng(seed)
     wp = 2 * math.pi / tp
     edges = np.linspace(0.5 * wp, 3.5 * wp, n_components + 1)
     dw = np.diff(edges)
@@ -737,8 +781,6 @@ def irregular(
     a *= (hs / 4.0) / math.sqrt(0.5 * np.sum(a**2))
     k = np.array([wavenumber(wi, depth, g) for wi in w])
     mu = np.full(n_components, math.radians(heading_deg))
-    d = math.inf if depth is None else float(depth)
-    _check_steepness(hs, wavenumber(wp, depth, g), d, "sea (Hs over the peak wavelength)")
     return Wave(
         "irregular",
         a,
