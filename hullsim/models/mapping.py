@@ -246,10 +246,42 @@ class Linear:
         return 2 * math.pi / self.omega_heave
 
 
+def check_hydro(hull) -> None:
+    """Refuse hydrodynamic coefficients the models cannot use (``[hydrodynamics]``).
+
+    Every coefficient finite, every added mass fraction above -1 (mass plus added mass
+    positive) and every damping non-negative (negative damping feeds energy in).
+    """
+    hy = asdict(hull.hydro)
+    for name, v in hy.items():
+        if not math.isfinite(v):
+            raise HullsimError(f"[hydrodynamics] {name} = {v!r} is not finite", hull.source)
+    for name in ("added_mass_sway", "added_mass_heave", "added_inertia_roll"):
+        if hy[name] <= -1.0:
+            raise HullsimError(
+                f"[hydrodynamics] {name} = {hy[name]:g} makes the mass (inertia) plus added "
+                "mass non-positive: it must be above -1",
+                hull.source,
+            )
+    for name in (
+        "roll_damping_ratio",
+        "roll_damping_quadratic",
+        "heave_damping_ratio",
+        "sway_damping_ratio",
+    ):
+        if hy[name] < 0:
+            raise HullsimError(
+                f"[hydrodynamics] {name} = {hy[name]:g} is negative: damping would feed "
+                "energy into the motion",
+                hull.source,
+            )
+
+
 def linear_coefficients(hull, restoring: Restoring | None = None, gz_table=None) -> Linear:
     """Natural frequencies and b22, b33, b44 from the hull's fractions of critical damping."""
     from hullsim.hydrostatics import pose, static_balance
 
+    check_hydro(hull)
     if restoring is None:
         restoring = restoring_fit(hull, gz_table)
     hy = hull.hydro

@@ -18,19 +18,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
 import numba as nb
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.waves import pulse_envelope
 
 MODELS = ("coupled", "reduced", "canonical")
-
-#: Most steps one run keeps (16 columns of float64: 256 MB for the coupled model).
-MAX_STEPS = 2_000_000
 
 
 @nb.njit(cache=True)
@@ -95,6 +94,7 @@ class Setup:
     theta_lo: float
     theta_hi: float
     capsize_rule: str
+    fastest: tuple[float, str] | None = None
 
 
 def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
@@ -119,8 +119,7 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     except HullsimError as exc:
         can, note = None, str(exc)
     if capsize_angle is not None:
-        if not (0 < capsize_angle <= math.pi):
-            raise HullsimError("--capsize-angle must be in (0, 180] degrees")
+        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), "--capsize-angle")
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
     else:
@@ -133,6 +132,173 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
             f"{math.degrees(lo):.2f}° / {math.degrees(hi):.2f}°"
         )
     return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule)
+
+
+def run_steps(duration: float, dt: float) -> int:
+    """The number of RK4 steps round(duration / dt) of a run, checked before anything is kept.
+
+    Raises
+    ------
+    HullsimError
+        A duration or step outside :data:`hullsim.limits.DURATION` / ``TIME_STEP``, a
+        step longer than the run, or more steps than :data:`hullsim.limits.STEPS`.
+    """
+    limits.DURATION.check(duration, "--duration")
+    limits.TIME_STEP.check(dt, "--dt")
+    if dt > duration:
+        raise HullsimError(f"--dt {dt:g} s is longer than --duration {duration:g} s")
+    ratio = duration / dt
+    if not ratio <= limits.STEPS.maximum:  # also a ratio that overflowed to inf
+        raise HullsimError(
+            f"--duration/--dt: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time steps, "
+            f"above the limit of {limits.STEPS.maximum:,} ({limits.STEPS.why}): increase --dt "
+            "or shorten --duration"
+        )
+    return limits.STEPS.check(int(round(ratio)), "--duration/--dt")
+
+
+def check_work(stations: int, nsteps: int, models) -> None:
+    """Refuse a coupled run above :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    if "coupled" in models:
+        limits.COUPLED_WORK.check(
+            nsteps * stations,
+            f"--duration/--dt ({nsteps:,} steps) times --stations ({stations:,})",
+        )
+
+
+def keel_draught(hull) -> float:
+    """Depth of the hull's lowest point below the still water, upright, m."""
+    return hull.draught - hull.sections.bounds[1]
+
+
+def check_depth(hull, wave) -> None:
+    """Refuse a seabed at or above the keel, warn on shallow water.
+
+    The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
+    not): the water depth must exceed the keel's draught
+    (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`), and below
+    :data:`hullsim.limits.SHALLOW_DEPTH_RATIO` times it, or with an under-keel clearance
+    under the wave height, the deep-water added mass and damping and the missing
+    grounding make the result doubtful (a warning).
+    """
+    depth = float(wave.depth)
+    if not math.isfinite(depth):
+        return
+    keel = keel_draught(hull)
+    if not keel > 0:
+        return
+    limits.DEPTH_OVER_DRAUGHT.check(
+        depth / keel, f"--depth {depth:g} m over the keel's draught {keel:.4g} m"
+    )
+    height = wave.params.get("wave_height_m", wave.params.get("hs_m", 0.0))
+    clearance = depth - keel
+    if depth < limits.SHALLOW_DEPTH_RATIO * keel or clearance < height:
+        warnings.warn(
+            f"--depth {depth:g} m leaves {clearance:.3g} m under the keel (draught "
+            f"{keel:.3g} m, wave height {height:g} m): the model has no seabed, so "
+            "shallow-water added mass and damping, and grounding, are missing",
+            stacklevel=3,
+        )
+
+
+def fastest_motion(hull, lin, wave, models=MODELS) -> tuple[float, str]:
+    """The period (s) of the fastest motion a run's time step must resolve, and its name.
+
+    The shortest of: the shortest wave component's period; the roll natural period
+    2 pi / omega_roll (with added inertia), or for an overdamped roll (zeta > 1) the
+    decay time 2 pi / (omega (zeta + sqrt(zeta^2 - 1))) of its fast root; the quadratic
+    roll damping's 2 pi / (2 q omega_roll) (its rate 2 q |theta'| at 1 rad of roll);
+    and with the coupled model the heave natural period (overdamped likewise) and the
+    sway damping's 2 pi / (2 zeta22 omega_heave).  RK4 needs at least
+    :data:`hullsim.limits.STEPS_PER_PERIOD` steps in it.  A time scale set by a damping
+    coefficient is named after the hull file's field.
+    """
+    hy = hull.hydro
+    two_pi = 2.0 * math.pi
+
+    def field(name: str, value: float) -> str:
+        return f"[hydrodynamics] {name} = {value:g} ({hull.source})"
+
+    def oscillator(omega: float, zeta: float, what: str, name: str) -> tuple[float, str]:
+        if zeta <= 1.0:
+            return two_pi / omega, f"{what} natural period"
+        fast = omega * zeta * (1.0 + math.sqrt(1.0 - 1.0 / (zeta * zeta)))  # no overflow
+        return two_pi / fast, f"{what} decay time (overdamped by {field(name, zeta)})"
+
+    cands = []
+    live = np.asarray(wave.amp) != 0
+    if np.any(live):
+        wmax = float(np.max(np.asarray(wave.omega)[live]))
+        label = "wave period" if np.count_nonzero(live) == 1 else "shortest wave component"
+        cands.append((two_pi / wmax, label))
+    cands.append(oscillator(lin.omega_roll, hy.roll_damping_ratio, "roll", "roll_damping_ratio"))
+    q = hy.roll_damping_quadratic
+    if q > 0:
+        cands.append(
+            (
+                two_pi / (2.0 * q * lin.omega_roll),
+                f"roll decay time at 1 rad of roll (set by {field('roll_damping_quadratic', q)})",
+            )
+        )
+    if "coupled" in models:
+        cands.append(
+            oscillator(lin.omega_heave, hy.heave_damping_ratio, "heave", "heave_damping_ratio")
+        )
+        zs = hy.sway_damping_ratio
+        if zs > 0:
+            cands.append(
+                (
+                    two_pi / (2.0 * zs * lin.omega_heave),
+                    f"sway decay time (set by {field('sway_damping_ratio', zs)})",
+                )
+            )
+    return min(cands)
+
+
+def check_dt(dt: float, period: float, motion: str, duration: float | None = None) -> None:
+    """Refuse a step with fewer than :data:`hullsim.limits.STEPS_PER_PERIOD` steps in the
+    fastest motion's period, warn below ``STEPS_PER_PERIOD_WARN``.
+
+    Where no step within :data:`hullsim.limits.STEPS` over ``duration`` could resolve
+    the motion, the message says that the input setting it is the cause.
+    """
+    steps = period / dt
+    low, warn = limits.STEPS_PER_PERIOD.low, limits.STEPS_PER_PERIOD_WARN
+    if steps < low:
+        need = period / low
+        msg = (
+            f"--dt {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
+            f"{period:.4g} s, and RK4 needs at least {low:g} (unstable beyond 2.8 rad a step)"
+        )
+        if duration is not None and duration / need > limits.STEPS.maximum:
+            raise HullsimError(
+                msg + f"; a step of {need:.3g} s would take more than the "
+                f"{limits.STEPS.maximum:,} steps allowed over --duration {duration:g} s: "
+                "the input that sets this time scale is the cause, not the step"
+            )
+        raise HullsimError(msg + f": use --dt {need:.3g} or less")
+    if steps < warn:
+        warnings.warn(
+            f"--dt {dt:g} s gives only {steps:.3g} steps in the {motion} of {period:.4g} s: "
+            f"RK4 error may show; --dt {period / warn:.3g} or less is safer",
+            stacklevel=3,
+        )
+
+
+def check_run(hull, wave, lin, duration: float, dt: float, models=MODELS) -> tuple[int, tuple]:
+    """Every check of a run that needs no integration: steps, work, depth and step size.
+
+    Returns
+    -------
+    (int, (float, str))
+        The step count and :func:`fastest_motion`.
+    """
+    nsteps = run_steps(duration, dt)
+    check_work(hull.sections.n_stations, nsteps, models)
+    check_depth(hull, wave)
+    fastest = fastest_motion(hull, lin, wave, models)
+    check_dt(dt, *fastest, duration)
+    return nsteps, fastest
 
 
 @dataclass
@@ -160,12 +326,73 @@ class ModelRun:
     notes: list[str] = field(default_factory=list)
 
 
-def _status(name: str, status: int, t_end: float) -> tuple[bool, float | None]:
+def _status(
+    name: str, status: int, t_end: float, s: Setup, dt: float, last: dict[str, float] | None = None
+) -> tuple[bool, float | None]:
+    """(capsized, capsize time) of a finished run; a divergence raises :func:`divergence`."""
     if status == 2:
-        raise HullsimError(
-            f"the {name} model diverged (non-finite state) at t = {t_end:.4g} s; try a smaller --dt"
-        )
+        raise divergence(name, t_end, s, dt, last or {})
     return (status == 1), (t_end if status == 1 else None)
+
+
+def _orbits_cross(s: Setup, y: float, t0: float, t1: float) -> bool:
+    """Whether the wave's particle labels at the hull (stations and midship, sway y) are
+    undefined somewhere in [t0, t1]: crossing orbits, a crest too steep for linear theory."""
+    w = s.wave
+    if w.is_calm or not w.horizontal:
+        return False
+    from hullsim.models.mapping import wave_point
+
+    xs = np.append(np.asarray(s.hull.sections.x, float), wave_point(s.hull)[0])
+    for t in (t0, 0.5 * (t0 + t1), t1):
+        if not np.all(np.isfinite(w.labels(xs, np.full_like(xs, y), t))):
+            return True
+    return False
+
+
+def divergence(name: str, t_end: float, s: Setup, dt: float, last: dict[str, float]):
+    """The :class:`HullsimError` of a run whose state became non-finite.
+
+    It says which of the state's variables diverged and when, and why: crossing wave
+    orbits at the hull (a sea too steep for the linear wave, coupled model), a step that
+    is coarse for the run's fastest motion (:func:`fastest_motion`; then try a smaller
+    --dt), or else an input, since the step resolves every time scale of the run.
+
+    Parameters
+    ----------
+    name
+        The model.
+    t_end
+        Time of the first non-finite row, s.
+    s, dt
+        The run's setup and step.
+    last
+        The state's variables (name -> value) at the first non-finite row; the previous
+        row's sway is passed as ``"_sway_before"`` for the wave check.
+    """
+    bad = [k for k, v in last.items() if not k.startswith("_") and not math.isfinite(v)]
+    head = f"the {name} model diverged at t = {t_end:.4g} s"
+    if bad:
+        head += f" ({', '.join(bad)} became non-finite)"
+    y = last.get("_sway_before")
+    if y is not None and math.isfinite(y) and _orbits_cross(s, y, t_end - dt, t_end):
+        return HullsimError(
+            head + ": the wave's particle orbits cross at the hull (a crest steeper than "
+            "linear wave theory allows), so the wave there is undefined; lower --wave-height"
+        )
+    period, motion = s.fastest or (math.inf, "fastest motion")
+    steps = period / dt
+    if steps < limits.STEPS_PER_PERIOD_WARN:
+        return HullsimError(
+            head + f": --dt {dt:g} s is only {steps:.3g} steps in the {motion} of "
+            f"{period:.4g} s; try a smaller --dt"
+        )
+    return HullsimError(
+        head + f", although --dt {dt:g} s resolves its fastest motion ({motion}, "
+        f"{period:.4g} s) by {steps:.3g} steps: an input is the cause, not the step; check the "
+        "hull's [hydrodynamics] coefficients, its loading and the sea",
+        s.hull.source,
+    )
 
 
 def run_coupled(
@@ -196,7 +423,16 @@ def run_coupled(
         "eta_m": out[:, C.C_ETA],
         "v_m": out[:, C.C_V],
     }
-    cap, tc = _status("coupled", status, float(out[-1, 0]))
+    last = {
+        "roll": out[-1, C.C_TH],
+        "heave": out[-1, C.C_Z],
+        "sway": out[-1, C.C_Y],
+        "roll rate": out[-1, C.C_OM],
+        "heave rate": out[-1, C.C_VZ],
+        "sway rate": out[-1, C.C_VY],
+        "_sway_before": out[-2, C.C_Y] if len(out) > 1 else out[-1, C.C_Y],
+    }
+    cap, tc = _status("coupled", status, float(out[-1, 0]), s, dt, last)
     return ModelRun("coupled", cols, cap, tc)
 
 
@@ -221,7 +457,8 @@ def run_reduced(s: Setup, theta0: float, duration: float, dt: float, progress=No
         "phi_deg": np.degrees(out[:, R.R_PHI]),
         "eta_m": out[:, R.R_ETA],
     }
-    cap, tc = _status("reduced", status, float(out[-1, 0]))
+    last = {"roll": out[-1, R.R_TH], "roll rate": out[-1, R.R_OM]}
+    cap, tc = _status("reduced", status, float(out[-1, 0]), s, dt, last)
     return ModelRun("reduced", cols, cap, tc)
 
 
@@ -289,7 +526,8 @@ def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelR
         "gz_m": gz,
         "ge_m_s2": ge,
     }
-    cap, tc = _status("canonical", status, float(t[-1]))
+    last = {"roll": out[-1, 0], "roll rate": out[-1, 1]}
+    cap, tc = _status("canonical", status, float(t[-1]), s, dt, last)
     return ModelRun(
         "canonical", cols, cap, tc, notes=["heave and sway are not modelled (static balance)"]
     )
@@ -319,6 +557,11 @@ def summarize(run: ModelRun, s: Setup, window: float) -> dict[str, Any]:
         "duration_s": float(t[-1]),
         "notes": run.notes,
     }
+
+
+def _deg_or_none(rad: float) -> float | None:
+    """An angle in degrees, or None where it does not exist (NaN)."""
+    return math.degrees(rad) if math.isfinite(rad) else None
 
 
 @dataclass
@@ -356,9 +599,10 @@ class Simulation:
                 "rho_kg_m3": s.hull.rho,
                 "stations": s.hull.sections.n_stations,
                 "equilibrium_deg": math.degrees(rest.theta_e),
+                # None on a side where the hull is stable to 180° (no vanishing angle)
                 "vanishing_stability_deg": [
-                    math.degrees(rest.theta_vanish_other),
-                    math.degrees(rest.theta_vanish),
+                    _deg_or_none(rest.theta_vanish_other),
+                    _deg_or_none(rest.theta_vanish),
                 ],
                 "hydro": dataclasses.asdict(s.hull.hydro),
                 "wind_lever_m": s.hull.wind.lever,
@@ -438,25 +682,26 @@ def simulate(
     -------
     Simulation
     """
-    for name, val in (("--duration", duration), ("--dt", dt)):
-        if not (math.isfinite(val) and val > 0):
-            raise HullsimError(f"{name} must be positive, got {val!r}")
-    if dt > duration:
-        raise HullsimError("--dt is longer than --duration")
-    if int(round(duration / dt)) > MAX_STEPS:
-        raise HullsimError(
-            f"more than {MAX_STEPS:.0e} steps (every step is kept in memory): "
-            f"increase --dt or shorten --duration"
-        )
+    nsteps = run_steps(duration, dt)
     if initial_heave is None:
         initial_heave = 0.0
-    if not math.isfinite(initial_heave) or abs(initial_heave) >= hull.vmax:
-        raise HullsimError(f"--initial-heave {initial_heave!r} m is outside the hull")
+    limits.INITIAL_HEAVE.check(initial_heave, "--initial-heave")
+    if abs(initial_heave) >= hull.vmax:
+        raise HullsimError(
+            f"--initial-heave {initial_heave:g} m is outside the hull: beyond {hull.vmax:.4g} m "
+            "from static balance it starts wholly dry or wholly submerged"
+        )
+    if initial_roll is not None:
+        limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
     models = list(dict.fromkeys(models))
     for m in models:
         if m not in MODELS:
             raise HullsimError(f"unknown model {m!r}: choose coupled, reduced, canonical or all")
+    check_work(hull.sections.n_stations, nsteps, models)
+    check_depth(hull, wave)
     s = prepare(hull, wave, capsize_angle)
+    s.fastest = fastest_motion(hull, s.lin, wave, models)
+    check_dt(dt, *s.fastest, duration)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
     if not (s.theta_lo < theta0 < s.theta_hi):
         raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
@@ -466,7 +711,6 @@ def simulate(
             raise HullsimError(f"canonical model: {s.canonical_note}")
         skipped["canonical"] = s.canonical_note or "not available"
         models.remove("canonical")
-    nsteps = int(round(duration / dt))
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
     import contextlib
