@@ -80,6 +80,16 @@ class Track:
     extra: dict = field(default_factory=dict)
 
 
+def frame_step(dt: float, fps: float) -> int:
+    """Samples between frames, k = ceil(1 / (fps dt)) (at least 1), for a step dt."""
+    return max(1, math.ceil(1.0 / (fps * dt) - 1e-9))
+
+
+def frame_count(n_samples: int, dt: float, fps: float) -> int:
+    """Frames :func:`frame_indices` draws from ``n_samples`` samples a step dt apart."""
+    return n_samples if n_samples < 2 else -(-n_samples // frame_step(dt, fps))
+
+
 def frame_indices(t: np.ndarray, fps: float) -> np.ndarray:
     """Indices of the samples drawn as frames: at most ``fps`` per simulated second.
 
@@ -90,9 +100,7 @@ def frame_indices(t: np.ndarray, fps: float) -> np.ndarray:
         raise ValueError("fps must be positive")
     if len(t) < 2:
         return np.arange(len(t))
-    dt = float(t[1] - t[0])
-    k = max(1, math.ceil(1.0 / (fps * dt) - 1e-9))
-    return np.arange(0, len(t), k)
+    return np.arange(0, len(t), frame_step(float(t[1] - t[0]), fps))
 
 
 def _outline_stations(hull) -> list[int]:

@@ -136,8 +136,6 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from hullsim.validate import table_values
-
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), dpi=110, sharex=True)
     for name, r in sim.runs.items():
         a1.plot(r.columns["t_s"], r.columns["roll_deg"], lw=1, label=name)
@@ -157,7 +155,7 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     a1.legend(fontsize=8)
     a1.grid(alpha=0.3)
     c = sim.runs["coupled"].columns
-    vs = table_values(sim.setup.vs_table, np.radians(c["roll_deg"]))
+    vs = sim.setup.vs_table(np.radians(c["roll_deg"]))
     a2.plot(c["t_s"], c["v_m"], "k-", lw=1, label="coupled v (G above the surface)")
     a2.plot(c["t_s"], vs, "r--", lw=1, label="slave v_s(θ) (eq. 29)")
     a2.set_ylabel("m")
