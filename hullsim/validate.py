@@ -70,6 +70,13 @@ SWEEP_COLUMNS = (
 )
 
 
+#: Roll amplitudes (deg) below this are taken as no roll: the models' rounding and table
+#: noise leave ~1e-12° in a head sea, where the roll is zero; a relative difference, a
+#: phase or a ratio to such an amplitude is not defined (None, with the reason in
+#: ``not_defined``), not a division by ~0.
+ROLL_RESOLUTION_DEG = 1e-6
+
+
 def encounter_frequency(wave) -> float | None:
     """Encounter frequency omega_e of a sea, rad/s (the hull has no forward speed).
 
@@ -147,6 +154,9 @@ def compare(sim) -> dict[str, Any]:
         ``capsize``
             Per model ``{"capsized", "capsize_time_s"}``; and, with the canonical run,
             ``canonical_roll_amplitude_rel_diff`` and ``capsize_disagreement_canonical``.
+        ``not_defined``
+            For each of the above that is ``None``, why: a capsize, or a coupled roll
+            below :data:`ROLL_RESOLUTION_DEG` (no roll to take a ratio to).
     """
     runs = sim.runs
     for name in ("coupled", "reduced"):
@@ -159,16 +169,41 @@ def compare(sim) -> dict[str, Any]:
     wf = we if we is not None else lin.omega_roll
     a_c = c.summary.get("roll_amplitude_deg")
     a_r = r.summary.get("roll_amplitude_deg")
-    rel = None if (a_c is None or a_r is None or a_c == 0) else (a_c - a_r) / a_c
+    undefined: dict[str, str] = {}
+    no_roll = f"coupled roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no roll to compare"
+    capsized = "a model capsized, no steady amplitude"
+
+    def rel_to_coupled(key: str, a_other) -> float | None:
+        if a_c is None or a_other is None:
+            undefined[key] = capsized
+            return None
+        if not abs(a_c) >= ROLL_RESOLUTION_DEG:
+            undefined[key] = no_roll
+            return None
+        return (a_c - a_other) / a_c
+
+    rel = rel_to_coupled("roll_amplitude_rel_diff", a_r)
     # the whole common history
     th_c = c.columns["roll_deg"]
     th_r = r.columns["roll_deg"]
     n = min(len(th_c), len(th_r))
     peak = float(np.abs(th_c[:n]).max())
-    max_rel = float(np.abs(th_c[:n] - th_r[:n]).max() / peak) if peak > 0 else 0.0
+    max_rel = None
+    if peak >= ROLL_RESOLUTION_DEG:
+        max_rel = float(np.abs(th_c[:n] - th_r[:n]).max() / peak)
+    else:
+        undefined["max_roll_diff_rel"] = (
+            f"coupled roll below {ROLL_RESOLUTION_DEG:g}° throughout, no roll to compare"
+        )
     # phase of the fundamental over the steady window (whole periods at the end)
     phase = raw = None
-    if not (c.capsized or r.capsized):
+    if c.capsized or r.capsized:
+        undefined["phase_diff_deg"] = capsized
+    elif not (a_c >= ROLL_RESOLUTION_DEG and a_r >= ROLL_RESOLUTION_DEG):
+        undefined["phase_diff_deg"] = (
+            f"a roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no phase to measure"
+        )
+    else:
         t = c.columns["t_s"]
         per = 2 * math.pi / wf
         win = min(3 * per, float(t[-1]))
@@ -227,11 +262,15 @@ def compare(sim) -> dict[str, Any]:
     }
     if "canonical" in runs:
         k = runs["canonical"]
-        a_k = k.summary.get("roll_amplitude_deg")
-        out["canonical_roll_amplitude_rel_diff"] = (
-            None if (a_c is None or a_k is None or a_c == 0) else (a_c - a_k) / a_c
+        out["canonical_roll_amplitude_rel_diff"] = rel_to_coupled(
+            "canonical_roll_amplitude_rel_diff", k.summary.get("roll_amplitude_deg")
         )
         out["capsize_disagreement_canonical"] = bool(c.capsized != k.capsized)
+    if phase is None and "phase_diff_deg" not in undefined:
+        undefined["phase_diff_deg"] = "no roll at the encounter frequency"
+    if e2 is None:
+        undefined["heave_error_2w_m"] = undefined["slave_heave_2w_m"] = capsized
+    out["not_defined"] = undefined
     return out
 
 
@@ -306,6 +345,9 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
         row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
     row["capsize_disagreement"] = metrics["capsize_disagreement"]
+    row["not_defined"] = {
+        k: v for k, v in metrics.get("not_defined", {}).items() if k in SWEEP_COLUMNS
+    }
     return row
 
 

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import sys
+import warnings
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.ui.common import add_hull_args, load_hull_from_args, provenance
 
@@ -123,8 +126,7 @@ def add_recording_args(p: argparse.ArgumentParser) -> None:
 
 def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = None) -> dict:
     """Write the recording asked for by ``--rrd`` (viz is imported here only)."""
-    if not (math.isfinite(args.fps) and args.fps > 0):
-        raise HullsimError(f"--fps must be positive, got {args.fps!r}")
+    limits.RECORDING_FPS.check(args.fps, "--fps")
     from hullsim.io import dumps
     from viz.recording import record_simulation
 
@@ -139,17 +141,20 @@ def make_wave(args: argparse.Namespace, g: float):
     """The :class:`hullsim.waves.Wave` the options describe."""
     from hullsim import waves
 
-    H = args.wave_height
-    if H is None or not math.isfinite(H) or H < 0:
-        raise HullsimError(f"--wave-height must be >= 0, got {H!r}")
+    H = limits.WAVE_HEIGHT.check(args.wave_height, "--wave-height")
+    if args.wave_period is not None:
+        limits.WAVE_PERIOD.check(args.wave_period, "--wave-period")
+    limits.WAVE_HEADING.check(args.heading, "--heading")
+    if args.depth is not None:
+        limits.WATER_DEPTH.check(args.depth, "--depth")
     if H == 0:
-        if args.spectrum or args.pulse_cycles:
-            raise HullsimError("--wave-height 0 is calm water: no --spectrum or --pulse-cycles")
+        if args.spectrum or args.pulse_cycles is not None or args.seed is not None:
+            raise HullsimError(
+                "--wave-height 0 is calm water: no --spectrum, --seed or --pulse-cycles"
+            )
         return waves.calm(g)
     if args.wave_period is None:
         raise HullsimError("--wave-period is required for a sea")
-    if args.depth is not None and not (math.isfinite(args.depth) and args.depth > 0):
-        raise HullsimError(f"--depth must be positive, got {args.depth!r}")
     if args.spectrum:
         if args.pulse_cycles:
             raise HullsimError("--pulse-cycles and --spectrum cannot be combined")
@@ -180,7 +185,34 @@ def make_wave(args: argparse.Namespace, g: float):
     return waves.regular(H, args.wave_period, args.heading, args.depth, g=g, linear=args.linear_ge)
 
 
-def _progress(total: int, enabled: bool):
+@contextlib.contextmanager
+def warnings_after_checks():
+    """Hold the warnings given while a command checks its inputs; yield ``release``.
+
+    ``release()`` gives the warnings held so far, each text once (call it when the
+    checks are done and the work starts); the rest are given when the block ends.  If
+    the block raises (a refused input), the held warnings are dropped, so that the
+    refusal is the one line on stderr.
+    """
+    show = warnings.showwarning
+    seen: set[str] = set()
+    with warnings.catch_warnings(record=True) as held:
+
+        def release() -> None:
+            for w in held:
+                text = str(w.message)
+                if text not in seen:
+                    seen.add(text)
+                    show(w.message, w.category, w.filename, w.lineno)
+            held.clear()
+
+        yield release
+        release()
+
+
+def _progress(total: int, enabled: bool, release=None):
+    if release is not None:  # the checks are done: the run starts
+        release()
     from tqdm import tqdm
 
     return tqdm(
@@ -196,25 +228,49 @@ def _progress(total: int, enabled: bool):
 
 
 def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None]:
-    """Check the run and heading options; return (initial roll, capsize angle) in rad."""
-    for name, val in (("--duration", args.duration), ("--dt", args.dt)):
-        if not (math.isfinite(val) and val > 0):
-            raise HullsimError(f"{name} must be a positive number of seconds, got {val!r}")
-    if not math.isfinite(args.heading):
-        raise HullsimError(f"--heading must be finite, got {args.heading!r}")
-    for name, val in (
-        ("--initial-roll", args.initial_roll),
-        ("--capsize-angle", args.capsize_angle),
-    ):
-        if val is not None and not math.isfinite(val):
-            raise HullsimError(f"{name} must be finite")
+    """Check the run, heading and recording options before anything is loaded or kept.
+
+    The step count (:func:`hullsim.models.simulate.run_steps`), the ranges of
+    :mod:`hullsim.limits` and, with ``--rrd``, the frame rate and the number of frames
+    (:data:`hullsim.limits.RECORDING_FRAMES`).  Returns (initial roll, capsize angle) in
+    rad.
+    """
+    from hullsim.models.simulate import check_work, run_steps
+
+    steps = run_steps(args.duration, args.dt)
+    stations = getattr(args, "stations", None)
+    if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
+        # the work of a coupled run, before the hull is sliced (again after, for its own)
+        models = ["coupled"] if getattr(args, "model", "all") in ("all", "coupled") else []
+        check_work(stations, steps, models)
+    limits.WAVE_HEADING.check(args.heading, "--heading")
+    if args.initial_roll is not None:
+        limits.INITIAL_ROLL.check(args.initial_roll, "--initial-roll")
+    if args.capsize_angle is not None:
+        limits.CAPSIZE_ANGLE.check(args.capsize_angle, "--capsize-angle")
+    limits.INITIAL_HEAVE.check(args.initial_heave, "--initial-heave")
+    if args.spawn and not args.rrd:
+        raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
+    if args.rrd:
+        from viz.recording import frame_count
+
+        fps = limits.RECORDING_FPS.check(args.fps, "--fps")
+        limits.RECORDING_FRAMES.check(
+            frame_count(steps + 1, args.dt, fps),
+            f"--rrd frames ({args.duration:g} s at --fps {fps:g}, at most one a step)",
+        )
     theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
     cap = None if args.capsize_angle is None else math.radians(args.capsize_angle)
     return theta0, cap
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``hullsim simulate``."""
+    """Execute ``hullsim simulate`` (warnings given once the inputs passed every check)."""
+    with warnings_after_checks() as release:
+        return _run(args, release)
+
+
+def _run(args: argparse.Namespace, release) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.models.simulate import MODELS, simulate
 
@@ -235,7 +291,7 @@ def run(args: argparse.Namespace) -> int:
         theta0,
         args.initial_heave,
         cap,
-        progress_factory=lambda n: _progress(n, enabled),
+        progress_factory=lambda n: _progress(n, enabled, release),
     )
     result = sim.to_json()
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
@@ -246,8 +302,6 @@ def run(args: argparse.Namespace) -> int:
         write_text(args.csv, sim.csv_text(comment))
     if args.rrd:
         result["recording"] = write_rrd(args, sim, prov)
-    elif args.spawn:
-        raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
     if args.json:
         sys.stdout.write(dumps(result) + "\n")
         return 0

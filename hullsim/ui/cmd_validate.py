@@ -6,7 +6,9 @@ import argparse
 import copy
 import math
 import sys
+import warnings
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args, check_run_args
 from hullsim.ui.common import add_hull_args, load_hull_from_args, parse_range, provenance
@@ -62,19 +64,22 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``hullsim validate``."""
-    theta0, cap = check_run_args(args)
+    """Execute ``hullsim validate`` (warnings given once the inputs passed every check)."""
+    from hullsim.ui.cmd_motion import warnings_after_checks
+
     sweeping = args.sweep_period is not None or args.sweep_height is not None
-    if sweeping:
-        if args.rrd or args.spawn:
-            raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
-        return _run_sweep(args, theta0, cap)
-    if args.out or args.scheduler:
+    if sweeping and (args.rrd or args.spawn):
+        raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
+    if not sweeping and (args.out or args.scheduler):
         raise HullsimError("--out and --scheduler apply to a sweep (--sweep-period/--sweep-height)")
-    return _run_one(args, theta0, cap)
+    with warnings_after_checks() as release:
+        theta0, cap = check_run_args(args)
+        if sweeping:
+            return _run_sweep(args, theta0, cap, release)
+        return _run_one(args, theta0, cap, release)
 
 
-def _run_one(args: argparse.Namespace, theta0, cap) -> int:
+def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.ui.cmd_motion import _progress, make_wave, write_rrd
     from hullsim.validate import validate
@@ -91,7 +96,7 @@ def _run_one(args: argparse.Namespace, theta0, cap) -> int:
         theta0,
         args.initial_heave,
         cap,
-        progress_factory=lambda n: _progress(n, enabled),
+        progress_factory=lambda n: _progress(n, enabled, release),
     )
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = {"models": {k: r.summary for k, r in sim.runs.items()}}
@@ -109,8 +114,6 @@ def _run_one(args: argparse.Namespace, theta0, cap) -> int:
         plot_histories(sim, metrics, args.png, title=f"{hull.name}: coupled vs reduced")
     if args.rrd:
         result["recording"] = write_rrd(args, sim, prov, {"validate": _scalars(metrics)})
-    elif args.spawn:
-        raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
     if args.json:
         sys.stdout.write(dumps(result) + "\n")
         return 0
@@ -123,8 +126,17 @@ def _scalars(metrics: dict) -> dict:
     return {k: v for k, v in metrics.items() if isinstance(v, (int, float, bool)) and v is not None}
 
 
-def _pct(v) -> str:
-    return "-" if v is None else f"{100 * v:+.2f} %"
+def _pct(v, sign: bool = True) -> str:
+    return "-" if v is None else (f"{100 * v:+.2f} %" if sign else f"{100 * v:.2f} %")
+
+
+def _metric(m: dict, key: str, fmt) -> str:
+    """A metric as text: ``fmt(value)``, or ``not defined (reason)`` where it is None."""
+    v = m.get(key)
+    if v is not None:
+        return fmt(v)
+    why = m.get("not_defined", {}).get(key)
+    return f"not defined ({why})" if why else "-"
 
 
 def _text_one(hull, wave, sim, m: dict, args) -> str:
@@ -141,10 +153,13 @@ def _text_one(hull, wave, sim, m: dict, args) -> str:
         amp = "-" if s["roll_amplitude_deg"] is None else f"{s['roll_amplitude_deg']:.3f}°"
         ha = "-" if s["heave_amplitude_m"] is None else f"{s['heave_amplitude_m']:.3g} m"
         lines.append(f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° {amp:>9s} {ha:>10s}")
-    ph = "-" if m["phase_diff_deg"] is None else f"{m['phase_diff_deg']:+.2f}°"
     lines += [
-        f"roll amplitude (coupled - reduced)/coupled: {_pct(m['roll_amplitude_rel_diff'])}"
-        f"   max|diff|/max|coupled|: {100 * m['max_roll_diff_rel']:.2f} %   phase: {ph}",
+        "roll amplitude (coupled - reduced)/coupled: "
+        + _metric(m, "roll_amplitude_rel_diff", _pct)
+        + "   max|diff|/max|coupled|: "
+        + _metric(m, "max_roll_diff_rel", lambda v: _pct(v, False))
+        + "   phase: "
+        + _metric(m, "phase_diff_deg", lambda v: f"{v:+.2f}°"),
         f"heave slave error max|v - v_s(theta)|: {m['heave_slave_error_m']:.4g} m "
         f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
     ]
@@ -218,44 +233,91 @@ def sweep_point(
 
     args = argparse.Namespace(**options)
     args.wave_height, args.wave_period = height, period
-    hull = load_hull_from_args(args)
-    sim, m = validate(
-        hull,
-        make_wave(args, hull.g),
-        args.duration,
-        args.dt,
-        initial_roll,
-        args.initial_heave,
-        capsize_angle,
-    )
+    with warnings.catch_warnings():
+        # every point was checked, and warned about, before the sweep was submitted
+        warnings.simplefilter("ignore")
+        hull = load_hull_from_args(args)
+        sim, m = validate(
+            hull,
+            make_wave(args, hull.g),
+            args.duration,
+            args.dt,
+            initial_roll,
+            args.initial_heave,
+            capsize_angle,
+        )
     return sweep_row(sim, m, height, period)
 
 
-def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
+def _sweep_values(text: str | None, single: float | None, option: str, single_option: str):
+    """The swept values of one axis: ``--sweep-*`` parsed, or the one ``--wave-*`` value."""
+    values = parse_range(text, option) if text is not None else [single]
+    if values == [None]:
+        raise HullsimError(f"a sweep needs {single_option} or {option}")
+    return values
+
+
+def check_sweep(args: argparse.Namespace, hull, heights, periods, lin) -> None:
+    """Check every point of a validate sweep before the first task is submitted.
+
+    Each height and period within :data:`hullsim.limits.WAVE_HEIGHT` (and positive: no
+    calm water) and :data:`hullsim.limits.WAVE_PERIOD`, each point's sea as
+    :func:`hullsim.ui.cmd_motion.make_wave` builds it (breaking, depth, spectrum), and
+    the run against the shortest wave among them
+    (:func:`hullsim.models.simulate.check_run`: steps, work, depth, time step).  The
+    warnings of the points are given once, with the number of points they concern.
+    """
+    from hullsim.models.simulate import check_run
+    from hullsim.ui.cmd_motion import make_wave
+
+    for H in heights:
+        limits.WAVE_HEIGHT.check(H, "--sweep-height" if args.sweep_height else "--wave-height")
+        if H == 0:
+            raise HullsimError("a sweep needs positive wave heights (no calm water)")
+    for T in periods:
+        limits.WAVE_PERIOD.check(T, "--sweep-period" if args.sweep_period else "--wave-period")
+    point = copy.copy(args)
+    shortest = None
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for H in heights:
+            for T in periods:
+                point.wave_height, point.wave_period = H, T
+                try:
+                    wave = make_wave(point, hull.g)
+                except HullsimError as exc:
+                    raise HullsimError(f"sweep point H {H:g} m, T {T:g} s: {exc}") from None
+                top = float(max(wave.omega))
+                if shortest is None or top > shortest[0]:
+                    shortest = (top, wave)
+    _warn_once([str(w.message) for w in caught], "sweep points")
+    check_run(hull, shortest[1], lin, args.duration, args.dt, ("coupled", "reduced", "canonical"))
+
+
+def _warn_once(messages: list[str], what: str) -> None:
+    """Warn with the first of ``messages``, saying how many more there were."""
+    if messages:
+        more = len(messages) - 1
+        warnings.warn(messages[0] + (f" (and {more} more {what})" if more else ""), stacklevel=3)
+
+
+def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.models import mapping
     from hullsim.sweep import Point, run_sweep
-    from hullsim.ui.cmd_motion import make_wave
     from hullsim.validate import SWEEP_COLUMNS
 
-    periods = (
-        parse_range(args.sweep_period, "--sweep-period")
-        if args.sweep_period is not None
-        else [args.wave_period]
+    periods = _sweep_values(args.sweep_period, args.wave_period, "--sweep-period", "--wave-period")
+    heights = _sweep_values(args.sweep_height, args.wave_height, "--sweep-height", "--wave-height")
+    limits.SWEEP_POINTS.check(
+        len(heights) * len(periods),
+        f"--sweep-height x --sweep-period ({len(heights):,} x {len(periods):,} points)",
     )
-    heights = (
-        parse_range(args.sweep_height, "--sweep-height")
-        if args.sweep_height is not None
-        else [args.wave_height]
-    )
-    if any(h is None or not h > 0 for h in heights):
-        raise HullsimError("a sweep needs positive wave heights (no calm water)")
-    if any(t is None or not t > 0 for t in periods):
-        raise HullsimError("a sweep needs positive wave periods (--wave-period or --sweep-period)")
     hull = load_hull_from_args(args)
-    first = copy.copy(args)
-    first.wave_height, first.wave_period = heights[0], periods[0]
-    make_wave(first, hull.g)  # option errors before any work
+    rest = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, rest)
+    check_sweep(args, hull, heights, periods, lin)  # every point, before any task
+    release()
     options = {k: getattr(args, k) for k in _POINT_OPTIONS}
     # heights outer, periods inner (the table's order)
     points = [
@@ -277,8 +339,6 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
         points, args.out, {"kind": "validate"}, scheduler=args.scheduler, label="validate sweep"
     )
     rows = [res[p.key] for p in points]
-    rest = mapping.restoring_fit(hull)
-    lin = mapping.linear_coefficients(hull, rest)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = {
         "sweep": rows,
@@ -327,7 +387,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
             f"{r['encounter_roll_frequency_ratio']:6.3f} "
             f"{r['encounter_heave_frequency_ratio']:6.3f} "
             f"{'-' if ca is None else f'{ca:.2f}°':>8s} {'-' if ra is None else f'{ra:.2f}°':>8s} "
-            f"{_pct(r['roll_amplitude_rel_diff']):>9s} {100 * r['max_roll_diff_rel']:8.2f}% "
+            f"{_pct(r['roll_amplitude_rel_diff']):>9s} {_pct(r['max_roll_diff_rel'], False):>9s} "
             f"{'-' if ph is None else f'{ph:+.1f}°':>7s} {r['heave_slave_error_m']:8.4f}  {capt}"
         )
     if args.csv:
