@@ -292,8 +292,9 @@ STEPS_PER_PERIOD = Range(
     10.0,
     None,
     "",
-    "the fastest of the wave components, the roll and heave natural periods (with added "
-    "mass) and the decay times of the damping: RK4 is unstable beyond 2.8 rad a step and "
+    "the fastest of the wave components, a pulse's ramps, the roll and heave natural "
+    "periods (with added mass) and the decay times of the damping: RK4 is unstable beyond "
+    "2.8 rad a step and "
     "loses 0.4 % of amplitude a period at 10 steps; fewer than 20 steps give a warning",
 )
 

@@ -171,25 +171,35 @@ def keel_draught(hull) -> float:
     return hull.draught - hull.sections.bounds[1]
 
 
-def check_depth(hull, wave) -> None:
-    """Refuse a seabed at or above the keel, warn on shallow water.
+def check_keel(hull, depth: float | None) -> None:
+    """Refuse a seabed at or above the keel (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`).
 
     The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
-    not): the water depth must exceed the keel's draught
-    (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`), and below
-    :data:`hullsim.limits.SHALLOW_DEPTH_RATIO` times it, or with an under-keel clearance
-    under the wave height, the deep-water added mass and damping and the missing
-    grounding make the result doubtful (a warning).
+    not): the water depth must exceed the keel's draught.  ``None`` or ``inf`` is deep
+    water.
+    """
+    if depth is None or depth == math.inf:
+        return
+    limits.WATER_DEPTH.check(depth, "--depth")
+    keel = keel_draught(hull)
+    if keel > 0:
+        limits.DEPTH_OVER_DRAUGHT.check(
+            depth / keel, f"--depth {depth:g} m over the keel's draught {keel:.4g} m"
+        )
+
+
+def check_depth(hull, wave) -> None:
+    """:func:`check_keel`, and a warning on shallow water.
+
+    Below :data:`hullsim.limits.SHALLOW_DEPTH_RATIO` times the keel's draught, or with an
+    under-keel clearance under the wave height, the deep-water added mass and damping
+    and the missing grounding make the result doubtful.
     """
     depth = float(wave.depth)
-    if not math.isfinite(depth):
-        return
+    check_keel(hull, depth)
     keel = keel_draught(hull)
-    if not keel > 0:
+    if not (math.isfinite(depth) and keel > 0):
         return
-    limits.DEPTH_OVER_DRAUGHT.check(
-        depth / keel, f"--depth {depth:g} m over the keel's draught {keel:.4g} m"
-    )
     height = wave.params.get("wave_height_m", wave.params.get("hs_m", 0.0))
     clearance = depth - keel
     if depth < limits.SHALLOW_DEPTH_RATIO * keel or clearance < height:
@@ -209,9 +219,10 @@ def fastest_motion(hull, lin, wave, models=MODELS) -> tuple[float, str]:
     decay time 2 pi / (omega (zeta + sqrt(zeta^2 - 1))) of its fast root; the quadratic
     roll damping's 2 pi / (2 q omega_roll) (its rate 2 q |theta'| at 1 rad of roll);
     and with the coupled model the heave natural period (overdamped likewise) and the
-    sway damping's 2 pi / (2 zeta22 omega_heave).  RK4 needs at least
-    :data:`hullsim.limits.STEPS_PER_PERIOD` steps in it.  A time scale set by a damping
-    coefficient is named after the hull file's field.
+    sway damping's 2 pi / (2 zeta22 omega_heave); for a pulse, twice its ramp (a ramp is
+    half a period of sin^2), which is shorter than the wave period below one cycle.  RK4
+    needs at least :data:`hullsim.limits.STEPS_PER_PERIOD` steps in it.  A time scale set
+    by a damping coefficient is named after the hull file's field.
     """
     hy = hull.hydro
     two_pi = 2.0 * math.pi
@@ -231,6 +242,9 @@ def fastest_motion(hull, lin, wave, models=MODELS) -> tuple[float, str]:
         wmax = float(np.max(np.asarray(wave.omega)[live]))
         label = "wave period" if np.count_nonzero(live) == 1 else "shortest wave component"
         cands.append((two_pi / wmax, label))
+        if wave.kind == "pulse":  # each sin^2 ramp is half a period of its own
+            ramp = 2.0 * wave.ramp_cycles * two_pi / wmax
+            cands.append((ramp, f"ramp of the pulse (--pulse-cycles {wave.pulse_cycles:g})"))
     cands.append(oscillator(lin.omega_roll, hy.roll_damping_ratio, "roll", "roll_damping_ratio"))
     q = hy.roll_damping_quadratic
     if q > 0:
@@ -327,7 +341,12 @@ class ModelRun:
 
 
 def _status(
-    name: str, status: int, t_end: float, s: Setup, dt: float, last: dict[str, float] | None = None
+    name: str,
+    status: int,
+    t_end: float,
+    s: Setup | None = None,
+    dt: float | None = None,
+    last: dict[str, float] | None = None,
 ) -> tuple[bool, float | None]:
     """(capsized, capsize time) of a finished run; a divergence raises :func:`divergence`."""
     if status == 2:
@@ -350,7 +369,9 @@ def _orbits_cross(s: Setup, y: float, t0: float, t1: float) -> bool:
     return False
 
 
-def divergence(name: str, t_end: float, s: Setup, dt: float, last: dict[str, float]):
+def divergence(
+    name: str, t_end: float, s: Setup | None, dt: float | None, last: dict[str, float]
+) -> HullsimError:
     """The :class:`HullsimError` of a run whose state became non-finite.
 
     It says which of the state's variables diverged and when, and why: crossing wave
@@ -371,9 +392,12 @@ def divergence(name: str, t_end: float, s: Setup, dt: float, last: dict[str, flo
         row's sway is passed as ``"_sway_before"`` for the wave check.
     """
     bad = [k for k, v in last.items() if not k.startswith("_") and not math.isfinite(v)]
-    head = f"the {name} model diverged at t = {t_end:.4g} s"
-    if bad:
-        head += f" ({', '.join(bad)} became non-finite)"
+    head = (
+        f"the {name} model diverged at t = {t_end:.4g} s ({', '.join(bad) or 'its state'} "
+        "became non-finite)"
+    )
+    if s is None or dt is None:  # nothing known to diagnose it with
+        return HullsimError(head)
     y = last.get("_sway_before")
     if y is not None and math.isfinite(y) and _orbits_cross(s, y, t_end - dt, t_end):
         return HullsimError(

@@ -272,10 +272,11 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace, release) -> int:
     from hullsim.io import dumps, write_text
-    from hullsim.models.simulate import MODELS, simulate
+    from hullsim.models.simulate import MODELS, check_keel, simulate
 
     theta0, cap = check_run_args(args)
     hull = load_hull_from_args(args)
+    check_keel(hull, args.depth)
     wave = make_wave(args, hull.g)
     models = list(MODELS) if args.model == "all" else [args.model]
     # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s

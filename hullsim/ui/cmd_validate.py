@@ -81,10 +81,12 @@ def run(args: argparse.Namespace) -> int:
 
 def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
     from hullsim.io import dumps, write_text
+    from hullsim.models.simulate import check_keel
     from hullsim.ui.cmd_motion import _progress, make_wave, write_rrd
     from hullsim.validate import validate
 
     hull = load_hull_from_args(args)
+    check_keel(hull, args.depth)
     wave = make_wave(args, hull.g)
     steps = int(round(args.duration / args.dt))
     enabled = steps * hull.sections.n_stations > 5_000_000 and sys.stderr.isatty()
@@ -267,9 +269,10 @@ def check_sweep(args: argparse.Namespace, hull, heights, periods, lin) -> None:
     (:func:`hullsim.models.simulate.check_run`: steps, work, depth, time step).  The
     warnings of the points are given once, with the number of points they concern.
     """
-    from hullsim.models.simulate import check_run
+    from hullsim.models.simulate import check_keel, check_run
     from hullsim.ui.cmd_motion import make_wave
 
+    check_keel(hull, args.depth)
     for H in heights:
         limits.WAVE_HEIGHT.check(H, "--sweep-height" if args.sweep_height else "--wave-height")
         if H == 0:
