@@ -192,6 +192,7 @@ RANGES = {
     "seed negative": (["--spectrum", "pm", "--seed=-1"], ("--seed", "at least 0")),
     "fps negative": (["--rrd", "x.rrd", "--fps=-1"], ("--fps", "outside")),
     "fps nan": (["--rrd", "x.rrd", "--fps", "nan"], ("--fps", "finite")),
+    "fps zero without a recording": (["--fps", "0"], ("--fps", "outside")),
     "calm with a pulse": (["--wave-height", "0", "--pulse-cycles", "3"], ("--pulse-cycles",)),
     "breaking": (["--wave-height", "10", "--wave-period", "5"], ("steeper than breaking",)),
 }
@@ -381,6 +382,14 @@ SWEEP_BAD = {
     "seabed above the keel": (["--sweep-period", "8:12:2", "--depth", "3"], ("--depth", "keel")),
     "seed without spectrum": (["--sweep-period", "8:12:2", "--seed", "3"], ("--seed",)),
     "recording of a sweep": (["--sweep-period", "8:12:2", "--rrd", "x.rrd"], ("--rrd",)),
+    "start past the capsize angle": (
+        ["--sweep-period", "8:12:2", "--initial-roll", "89"],
+        ("--initial-roll", "past the capsize angle"),
+    ),
+    "start outside the hull": (
+        ["--sweep-period", "8:12:2", "--initial-heave", "50"],
+        ("--initial-heave", "outside the hull"),
+    ),
 }
 
 

@@ -299,22 +299,6 @@ def check_dt(dt: float, period: float, motion: str, duration: float | None = Non
         )
 
 
-def check_run(hull, wave, lin, duration: float, dt: float, models=MODELS) -> tuple[int, tuple]:
-    """Every check of a run that needs no integration: steps, work, depth and step size.
-
-    Returns
-    -------
-    (int, (float, str))
-        The step count and :func:`fastest_motion`.
-    """
-    nsteps = run_steps(duration, dt)
-    check_work(hull.sections.n_stations, nsteps, models)
-    check_depth(hull, wave)
-    fastest = fastest_motion(hull, lin, wave, models)
-    check_dt(dt, *fastest, duration)
-    return nsteps, fastest
-
-
 @dataclass
 class ModelRun:
     """The time series and summary of one model.
@@ -670,6 +654,61 @@ class Simulation:
         return buf.getvalue()
 
 
+def prepare_run(
+    hull,
+    wave,
+    models=MODELS,
+    duration: float = 300.0,
+    dt: float = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float | None = 0.0,
+    capsize_angle: float | None = None,
+) -> tuple[Setup, int, float, float, list[str], dict[str, str]]:
+    """Check every input of a run and prepare it, allocating nothing per step.
+
+    The steps (:func:`run_steps`), the start, the models, the work
+    (:func:`check_work`), the depth (:func:`check_depth`), the setup (:func:`prepare`)
+    and the time step against the fastest motion (:func:`check_dt`).  Arguments as for
+    :func:`simulate`.
+
+    Returns
+    -------
+    (Setup, int, float, float, list of str, dict)
+        The setup (with its ``fastest`` motion), the step count, the initial relative
+        roll (rad) and heave (m), the models to run and the models skipped (name -> why).
+    """
+    nsteps = run_steps(duration, dt)
+    if initial_heave is None:
+        initial_heave = 0.0
+    limits.INITIAL_HEAVE.check(initial_heave, "--initial-heave")
+    if abs(initial_heave) >= hull.vmax:
+        raise HullsimError(
+            f"--initial-heave {initial_heave:g} m is outside the hull: beyond {hull.vmax:.4g} m "
+            "from static balance it starts wholly dry or wholly submerged"
+        )
+    if initial_roll is not None:
+        limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
+    models = list(dict.fromkeys(models))
+    for m in models:
+        if m not in MODELS:
+            raise HullsimError(f"unknown model {m!r}: choose coupled, reduced, canonical or all")
+    check_work(hull.sections.n_stations, nsteps, models)
+    check_depth(hull, wave)
+    s = prepare(hull, wave, capsize_angle)
+    s.fastest = fastest_motion(hull, s.lin, wave, models)
+    check_dt(dt, *s.fastest, duration)
+    theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
+    if not (s.theta_lo < theta0 < s.theta_hi):
+        raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
+    skipped: dict[str, str] = {}
+    if "canonical" in models and s.canonical is None:
+        if len(models) == 1:
+            raise HullsimError(f"canonical model: {s.canonical_note}")
+        skipped["canonical"] = s.canonical_note or "not available"
+        models.remove("canonical")
+    return s, nsteps, theta0, initial_heave, models, skipped
+
+
 def simulate(
     hull,
     wave,
@@ -706,35 +745,9 @@ def simulate(
     -------
     Simulation
     """
-    nsteps = run_steps(duration, dt)
-    if initial_heave is None:
-        initial_heave = 0.0
-    limits.INITIAL_HEAVE.check(initial_heave, "--initial-heave")
-    if abs(initial_heave) >= hull.vmax:
-        raise HullsimError(
-            f"--initial-heave {initial_heave:g} m is outside the hull: beyond {hull.vmax:.4g} m "
-            "from static balance it starts wholly dry or wholly submerged"
-        )
-    if initial_roll is not None:
-        limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
-    models = list(dict.fromkeys(models))
-    for m in models:
-        if m not in MODELS:
-            raise HullsimError(f"unknown model {m!r}: choose coupled, reduced, canonical or all")
-    check_work(hull.sections.n_stations, nsteps, models)
-    check_depth(hull, wave)
-    s = prepare(hull, wave, capsize_angle)
-    s.fastest = fastest_motion(hull, s.lin, wave, models)
-    check_dt(dt, *s.fastest, duration)
-    theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
-    if not (s.theta_lo < theta0 < s.theta_hi):
-        raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
-    skipped: dict[str, str] = {}
-    if "canonical" in models and s.canonical is None:
-        if len(models) == 1:
-            raise HullsimError(f"canonical model: {s.canonical_note}")
-        skipped["canonical"] = s.canonical_note or "not available"
-        models.remove("canonical")
+    s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
+        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle
+    )
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
     import contextlib

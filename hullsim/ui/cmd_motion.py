@@ -251,10 +251,10 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     limits.INITIAL_HEAVE.check(args.initial_heave, "--initial-heave")
     if args.spawn and not args.rrd:
         raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
+    fps = limits.RECORDING_FPS.check(args.fps, "--fps")
     if args.rrd:
         from viz.recording import frame_count
 
-        fps = limits.RECORDING_FPS.check(args.fps, "--fps")
         limits.RECORDING_FRAMES.check(
             frame_count(steps + 1, args.dt, fps),
             f"--rrd frames ({args.duration:g} s at --fps {fps:g}, at most one a step)",

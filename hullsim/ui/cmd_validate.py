@@ -259,17 +259,20 @@ def _sweep_values(text: str | None, single: float | None, option: str, single_op
     return values
 
 
-def check_sweep(args: argparse.Namespace, hull, heights, periods, lin) -> None:
+def check_sweep(
+    args: argparse.Namespace, hull, heights, periods, theta0: float | None, cap: float | None
+) -> None:
     """Check every point of a validate sweep before the first task is submitted.
 
     Each height and period within :data:`hullsim.limits.WAVE_HEIGHT` (and positive: no
     calm water) and :data:`hullsim.limits.WAVE_PERIOD`, each point's sea as
     :func:`hullsim.ui.cmd_motion.make_wave` builds it (breaking, depth, spectrum), and
-    the run against the shortest wave among them
-    (:func:`hullsim.models.simulate.check_run`: steps, work, depth, time step).  The
-    warnings of the points are given once, with the number of points they concern.
+    the run in the shortest wave among them
+    (:func:`hullsim.models.simulate.prepare_run`: steps, start, work, depth, time step),
+    which is what varies from point to point.  The warnings of the points are given
+    once, with the number of points they concern.
     """
-    from hullsim.models.simulate import check_keel, check_run
+    from hullsim.models.simulate import check_keel, prepare_run
     from hullsim.ui.cmd_motion import make_wave
 
     check_keel(hull, args.depth)
@@ -294,7 +297,8 @@ def check_sweep(args: argparse.Namespace, hull, heights, periods, lin) -> None:
                 if shortest is None or top > shortest[0]:
                     shortest = (top, wave)
     _warn_once([str(w.message) for w in caught], "sweep points")
-    check_run(hull, shortest[1], lin, args.duration, args.dt, ("coupled", "reduced", "canonical"))
+    models = ["coupled", "reduced", "canonical"]
+    prepare_run(hull, shortest[1], models, args.duration, args.dt, theta0, args.initial_heave, cap)
 
 
 def _warn_once(messages: list[str], what: str) -> None:
@@ -317,9 +321,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         f"--sweep-height x --sweep-period ({len(heights):,} x {len(periods):,} points)",
     )
     hull = load_hull_from_args(args)
-    rest = mapping.restoring_fit(hull)
-    lin = mapping.linear_coefficients(hull, rest)
-    check_sweep(args, hull, heights, periods, lin)  # every point, before any task
+    check_sweep(args, hull, heights, periods, theta0, cap)  # every point, before any task
     release()
     options = {k: getattr(args, k) for k in _POINT_OPTIONS}
     # heights outer, periods inner (the table's order)
@@ -342,6 +344,8 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         points, args.out, {"kind": "validate"}, scheduler=args.scheduler, label="validate sweep"
     )
     rows = [res[p.key] for p in points]
+    rest = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, rest)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = {
         "sweep": rows,
