@@ -123,6 +123,27 @@ def defined() -> list[Count | Range]:
     return [v for v in globals().values() if isinstance(v, (Count, Range))]
 
 
+def markdown_table() -> str:
+    """README's table of every limit and range: ``python -m hullsim.limits`` prints it.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per :class:`Count` or :class:`Range` in definition
+        order: the name in this module, what it limits, the valid values and why.
+    """
+    names = {id(v): k for k, v in globals().items() if isinstance(v, (Count, Range))}
+    rows = ["| limit | what | valid | why |", "|---|---|---|---|"]
+    for lim in defined():
+        if isinstance(lim, Count):
+            valid = f"{lim.minimum:,} to {lim.maximum:,}"
+        else:
+            valid = lim.describe()
+        why = lim.why.replace("|", "\\|")
+        rows.append(f"| `{names[id(lim)]}` | {lim.name} | {valid} | {why} |")
+    return "\n".join(rows) + "\n"
+
+
 # ------------------------------------------------------------------ hull files and meshes
 
 #: Stations along the length (hull files, ``--stations``, meshes).
@@ -614,3 +635,7 @@ RECORDING_FPS = Range(
     "at most one frame a step is drawn; the frame limit bounds the total",
     open_low=True,
 )
+
+
+if __name__ == "__main__":
+    print(markdown_table(), end="")
