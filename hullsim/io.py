@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import tempfile
 import threading
@@ -89,8 +90,9 @@ def write_text(path: str | os.PathLike[str], text: str) -> None:
 
 
 def write_json(path: str | os.PathLike[str], obj: Any) -> None:
-    """Write ``obj`` as indented JSON to ``path`` atomically."""
-    write_text(path, json.dumps(obj, indent=2, default=_jsonable) + "\n")
+    """Write ``obj`` as indented JSON to ``path`` atomically (see :func:`dumps`)."""
+    text = dumps(obj)  # before the file is opened: a refused value leaves no file
+    write_text(path, text + "\n")
 
 
 def _jsonable(obj: Any) -> Any:
@@ -107,5 +109,47 @@ def _jsonable(obj: Any) -> Any:
 
 
 def dumps(obj: Any) -> str:
-    """JSON text of ``obj`` with numpy values converted."""
-    return json.dumps(obj, indent=2, default=_jsonable)
+    """JSON text of ``obj`` with numpy values converted; strict JSON only.
+
+    A NaN or an infinity is not JSON (``json`` would write ``NaN``, ``Infinity``, which
+    strict readers refuse), and in hullsim's results it is never a legitimate value:
+    where a quantity can be missing (no threshold, no attractor) the result holds
+    ``None`` (null) explicitly.
+
+    Raises
+    ------
+    ValueError
+        If ``obj`` holds a non-finite number, naming where (``$.integrals.damping``).
+        This is a bug in the caller, not a user error.
+    """
+    try:
+        return json.dumps(obj, indent=2, default=_jsonable, allow_nan=False)
+    except ValueError as exc:
+        if "Out of range float" not in str(exc):  # another ValueError: a circular reference
+            raise
+        where = _nonfinite_path(obj, "$") or ("an unknown place", math.nan)
+        raise ValueError(
+            f"refusing to write a non-finite number to JSON at {where[0]} ({where[1]!r}): "
+            "a result must hold None where a value is missing"
+        ) from exc
+
+
+def _nonfinite_path(obj: Any, path: str) -> tuple[str, float] | None:
+    """Path and value of the first non-finite number in ``obj``, or None."""
+    import numpy as np
+
+    if isinstance(obj, (np.ndarray, np.generic)):
+        obj = obj.tolist()
+    if isinstance(obj, float):
+        return None if math.isfinite(obj) else (path, obj)
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            found = _nonfinite_path(v, f"{path}.{k}")
+            if found:
+                return found
+    elif isinstance(obj, (list, tuple)):
+        for i, v in enumerate(obj):
+            found = _nonfinite_path(v, f"{path}[{i}]")
+            if found:
+                return found
+    return None

@@ -11,6 +11,13 @@ the missing points.  The results handed back are always read back from the point
 files, so an interrupted-and-resumed sweep returns exactly what an uninterrupted
 one does.
 
+A point that fails with a :class:`~hullsim.errors.HullsimError` (a user error found
+only inside the task) does not fail as a Dask task: the task hands the error back
+as its result (so that neither the worker nor the scheduler logs a "Compute Failed"
+traceback), the rest of the sweep is cancelled and the error is raised again in the
+caller, one line for the command line.  Any other exception is a bug and keeps
+Dask's report.
+
 ``out_dir/sweep.json`` records what the sweep is (its description, the points'
 functions and parameters, and the hullsim version); a directory holding a
 different sweep is refused rather than mixed.
@@ -29,6 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.io import dumps, write_json
 
@@ -50,6 +58,22 @@ class SweepStats:
 
     computed: list[str] = field(default_factory=list)
     reused: list[str] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class _TaskError:
+    """A :class:`HullsimError` raised inside a task, handed back as the task's result."""
+
+    message: str
+    source: str | None
+
+
+def _call(fn: Callable[..., dict[str, Any]], /, **params: Any) -> dict[str, Any] | _TaskError:
+    """Run one point; a user error comes back as a :class:`_TaskError`, not as a failure."""
+    try:
+        return fn(**params)
+    except HullsimError as exc:
+        return _TaskError(exc.message, exc.source)
 
 
 def _fingerprint(description: dict[str, Any], points: list[Point]) -> str:
@@ -94,8 +118,6 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
             silence_logs=logging.ERROR,
         )
     else:
-        if workers < 1:
-            raise HullsimError(f"--workers must be positive, got {workers}")
         cluster = LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
@@ -149,6 +171,18 @@ def run_sweep(
         Which points were computed now and which were reused.
     """
     description = description or {}
+    limits.SWEEP_POINTS.check(len(points), "sweep points")
+    if workers is not None:
+        limits.WORKERS.check(workers, "workers")
+        cpus = os.cpu_count() or 1
+        if scheduler is None and workers > cpus:
+            import warnings
+
+            warnings.warn(
+                f"--workers {workers} is more worker processes than this machine's {cpus} "
+                "CPUs: they will share them",
+                stacklevel=2,
+            )
     keys = [p.key for p in points]
     if len(set(keys)) != len(keys):
         raise HullsimError("sweep points must have distinct keys")
@@ -208,7 +242,9 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
             from distributed import as_completed
 
             futures = {
-                client.submit(p.fn, pure=False, key=f"{label}-{p.key}-{fp[:12]}", **p.params): p
+                client.submit(
+                    _call, p.fn, pure=False, key=f"{label}-{p.key}-{fp[:12]}", **p.params
+                ): p
                 for p in todo
             }
             bar = tqdm(
@@ -222,6 +258,9 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
                 for fut in as_completed(futures):
                     p = futures[fut]
                     result = fut.result()
+                    if isinstance(result, _TaskError):
+                        client.cancel(list(futures))
+                        raise HullsimError(result.message, result.source)
                     write_json(
                         out / f"{p.key}.json",
                         {"sweep": fp, "key": p.key, "params": p.params, "result": result},

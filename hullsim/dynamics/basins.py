@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 #: Default window of starts, as in Fig. 5: -0.8 < x(0) < 1.2, -1 < x'(0) < 1.
@@ -389,27 +390,139 @@ def _basin_kernel(
 # --------------------------------------------------------------------------- wrappers
 
 
-def _check_run(cycles: int, steps_per_cycle: int) -> None:
-    if int(cycles) != cycles or cycles < 1:
-        raise HullsimError(f"cycles must be a positive integer, got {cycles}")
-    if int(steps_per_cycle) != steps_per_cycle or steps_per_cycle < 4:
-        raise HullsimError(f"steps per cycle must be an integer >= 4, got {steps_per_cycle}")
+#: How the inputs are named in the errors of the checks below (a command passes its
+#: options instead, through ``names``).
+NAMES = {
+    "F": "F",
+    "G": "G",
+    "beta": "beta",
+    "omega": "omega",
+    "psi": "psi",
+    "escape": "escape threshold",
+    "grid": "grid",
+    "cycles": "cycles",
+    "steps": "steps per cycle",
+    "phase": "phase",
+    "window": "window",
+}
 
 
-def _check_model(model: RollModel) -> None:
-    for name in ("F", "G", "beta", "beta2", "omega", "psi"):
-        if not math.isfinite(getattr(model, name)):
-            raise HullsimError(f"{name} must be finite, got {getattr(model, name)}")
-    if model.omega <= 0:
-        raise HullsimError(f"omega must be positive, got {model.omega}")
-    if model.beta < 0 or model.beta2 < 0:
-        raise HullsimError("damping must not be negative")
-    if not model.x_escape > model.x_escape_lo:
-        raise HullsimError("escape threshold must lie above the lower escape threshold")
-    if model.restoring is None and not model.x_escape > 1.0:
-        raise HullsimError(
-            f"escape threshold must lie beyond the hilltop x = 1, got {model.x_escape}"
-        )
+def _names(names: dict[str, str] | None) -> dict[str, str]:
+    return {**NAMES, **(names or {})}
+
+
+def _check_run(cycles: int, steps_per_cycle: int, names: dict[str, str] | None = None) -> None:
+    n = _names(names)
+    limits.CYCLES.check(cycles, n["cycles"])
+    limits.STEPS.check(steps_per_cycle, n["steps"])
+
+
+def _check_model(model: RollModel, names: dict[str, str] | None = None) -> None:
+    """Refuse a model outside the valid ranges of :mod:`hullsim.limits` (F, G, beta,
+    omega, psi, escape thresholds)."""
+    n = _names(names)
+    limits.FORCING_F.check(model.F, n["F"])
+    limits.FORCING_G.check(model.G, n["G"])
+    limits.BETA.check(model.beta, n["beta"])
+    limits.OMEGA.check(model.omega, n["omega"])
+    limits.ANGLE.check(math.degrees(model.psi), f"{n['psi']} (deg)")
+    if not (math.isfinite(model.beta2) and model.beta2 >= 0):
+        raise HullsimError(f"quadratic damping beta2 must be finite and >= 0, got {model.beta2}")
+    if model.restoring is None:
+        limits.ESCAPE.check(model.x_escape, n["escape"])
+    elif not math.isfinite(model.x_escape):
+        raise HullsimError(f"{n['escape']} must be finite, got {model.x_escape}")
+    if math.isnan(model.x_escape_lo) or not model.x_escape > model.x_escape_lo:
+        raise HullsimError(f"{n['escape']} must lie above the lower escape threshold")
+
+
+def check_resolution(steps: int, omega: float, G: float = 0.0, what: str = "steps") -> None:
+    """Refuse an RK4 step too long for the equation's natural period.
+
+    The natural period of eq. (45) is 2 pi in its time (1 / sqrt(1 + |G|) of that at
+    the stiffest point of the parametric cycle), a forcing cycle 2 pi / omega: a cycle
+    of ``steps`` RK4 steps gives ``steps omega / sqrt(1 + |G|)`` steps a natural period,
+    which :data:`hullsim.limits.STEPS_PER_NATURAL_PERIOD` bounds below.
+
+    Parameters
+    ----------
+    steps
+        RK4 steps per forcing cycle.
+    omega
+        Frequency ratio.
+    G
+        The largest |G| integrated.
+    what
+        How to name ``steps`` in the error (``--steps``).
+    """
+    limits.STEPS_PER_NATURAL_PERIOD.check(
+        steps * omega / math.sqrt(1.0 + abs(G)),
+        f"{what} {steps} at omega {omega:g}, |G| {abs(G):g}: RK4 steps per natural period "
+        "(steps x omega / sqrt(1 + |G|))",
+    )
+
+
+def check_window(
+    window: tuple[float, float, float, float], what: str = "window"
+) -> tuple[float, float, float, float]:
+    """A window of starts ``(xmin, xmax, vmin, vmax)``, checked: four finite numbers
+    within :data:`hullsim.limits.WINDOW`, each side at least
+    :data:`hullsim.limits.WINDOW_WIDTH` wide."""
+    try:
+        w = tuple(float(v) for v in window)
+    except (TypeError, ValueError):
+        raise HullsimError(f"{what} must be four numbers xmin, xmax, vmin, vmax") from None
+    if len(w) != 4:
+        raise HullsimError(f"{what} must be four numbers xmin, xmax, vmin, vmax, got {len(w)}")
+    for v in w:
+        limits.WINDOW.check(v, what)
+    if not (w[1] > w[0] and w[3] > w[2]):
+        raise HullsimError(f"empty {what} {window}")
+    limits.WINDOW_WIDTH.check(min(w[1] - w[0], w[3] - w[2]), f"{what}: its narrower side")
+    return w  # type: ignore[return-value]
+
+
+def check_basin_args(
+    model: RollModel,
+    grid: int | tuple[int, int],
+    cycles: int,
+    steps_per_cycle: int,
+    phase_deg: float,
+    window: tuple[float, float, float, float],
+    names: dict[str, str] | None = None,
+    escape: str = "escape threshold",
+) -> None:
+    """Every check of a basin's inputs, before anything is allocated or integrated.
+
+    The model's ranges, the counts (:data:`hullsim.limits.GRID`, ``CYCLES``,
+    ``STEPS`` and their product ``BASIN_WORK``), the step against the natural period,
+    the start phase and the window (inside the escape thresholds).
+
+    Parameters
+    ----------
+    model, grid, cycles, steps_per_cycle, phase_deg, window
+        As for :func:`safe_basin`.
+    names
+        How to name the inputs in the errors (keys of :data:`NAMES`); the command line
+        passes its options.
+    escape
+        What the escape thresholds are called (``"capsize angles"`` for a hull).
+    """
+    n = _names(names)
+    _check_model(model, names)
+    nx, nv = (grid, grid) if np.isscalar(grid) else grid
+    limits.GRID.check(nx, n["grid"])
+    limits.GRID.check(nv, n["grid"])
+    _check_run(cycles, steps_per_cycle, names)
+    limits.ANGLE.check(phase_deg, n["phase"])
+    xmin, xmax, _, _ = check_window(window, n["window"])
+    dx = (xmax - xmin) / nx
+    if xmin + dx * (nx - 0.5) >= model.x_escape or xmin + 0.5 * dx <= model.x_escape_lo:
+        raise HullsimError(f"the {n['window']} of starts reaches past the {escape}")
+    check_resolution(steps_per_cycle, model.omega, model.G, n["steps"])
+    limits.BASIN_WORK.check(
+        nx * nv * cycles * steps_per_cycle, f"{n['grid']}^2 x {n['cycles']} x {n['steps']}"
+    )
 
 
 def forcing_tables(
@@ -475,6 +588,8 @@ def integrate_starts(
     """
     _check_model(model)
     _check_run(cycles, steps_per_cycle)
+    limits.ANGLE.check(phase_deg, "phase")
+    check_resolution(steps_per_cycle, model.omega, model.G, "steps per cycle")
     if not 0 <= record <= cycles:
         raise HullsimError(f"record must be between 0 and cycles, got {record}")
     x0 = np.ascontiguousarray(x0, dtype=float)
@@ -484,6 +599,7 @@ def integrate_starts(
     shape = x0.shape
     xf, vf = x0.ravel(), v0.ravel()
     n = xf.size
+    limits.BASIN_WORK.check(n * cycles * steps_per_cycle, "starts x cycles x steps per cycle")
     sin_tab, cos_tab, dt = forcing_tables(model, steps_per_cycle, phase_deg)
     if model.restoring is None:
         coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
@@ -544,11 +660,9 @@ def grid_axes(
     xs, vs : ndarray
     """
     nx, nv = (grid, grid) if np.isscalar(grid) else grid
-    if int(nx) != nx or int(nv) != nv or nx < 2 or nv < 2:
-        raise HullsimError(f"grid must be at least 2 cells per side, got {grid}")
-    xmin, xmax, vmin, vmax = window
-    if not (xmax > xmin and vmax > vmin):
-        raise HullsimError(f"empty window {window}")
+    limits.GRID.check(nx, "grid")
+    limits.GRID.check(nv, "grid")
+    xmin, xmax, vmin, vmax = check_window(window)
     dx = (xmax - xmin) / nx
     dv = (vmax - vmin) / nv
     return xmin + dx * (np.arange(nx) + 0.5), vmin + dv * (np.arange(nv) + 0.5)
@@ -583,10 +697,8 @@ def safe_basin(
     -------
     Basin
     """
-    _check_model(model)
+    check_basin_args(model, grid, cycles, steps_per_cycle, phase_deg, window)
     xs, vs = grid_axes(grid, window)
-    if xs[-1] >= model.x_escape or xs[0] <= model.x_escape_lo:
-        raise HullsimError("the window of starts reaches past the escape threshold")
     return basin_on_axes(model, xs, vs, cycles, steps_per_cycle, phase_deg, window)
 
 

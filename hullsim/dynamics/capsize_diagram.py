@@ -41,12 +41,14 @@ from typing import Any
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
     RollModel,
     TabulatedRestoring,
+    check_basin_args,
 )
 from hullsim.errors import HullsimError
 
@@ -161,7 +163,11 @@ def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
 
 
 def hull_model(
-    roll: HullRoll, height: float, period: float, heading_deg: float = 90.0
+    roll: HullRoll,
+    height: float,
+    period: float,
+    heading_deg: float = 90.0,
+    names: dict[str, str] | None = None,
 ) -> tuple[RollModel, Any]:
     """The reduced roll model of a hull in a regular wave, in canonical variables.
 
@@ -173,6 +179,8 @@ def hull_model(
         Wave height H (m) and period T (s) of a deep-water regular wave.
     heading_deg
         Direction of travel (90: beam sea towards port).
+    names
+        How to name ``heading`` in the errors (the command line passes ``--heading``).
 
     Returns
     -------
@@ -180,18 +188,28 @@ def hull_model(
         eq. (45) with psi = 0, the tabulated restoring and quadratic damping.
     canonical : hullsim.models.mapping.Canonical
         beta, omega, F, G, theta_v of the mapping (eqs 33-35).
+
+    Raises
+    ------
+    HullsimError
+        For a wave outside the valid ranges, or one that maps the hull outside those
+        of the canonical equation (:func:`hullsim.dynamics.basins.check_basin_args`).
     """
+    from hullsim.dynamics.basins import _check_model
     from hullsim.models.mapping import canonical_parameters
     from hullsim.waves import regular
 
+    limits.ANGLE.check(heading_deg, (names or {}).get("heading", "heading"))
     if not (math.isfinite(height) and height >= 0):
         raise HullsimError(f"wave height must be a non-negative number, got {height}")
     if not (math.isfinite(period) and period > 0):
         raise HullsimError(f"wave period must be positive, got {period}")
-    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
-    can = canonical_parameters(roll.hull, wave, roll.restoring, roll.linear)
     # in calm water the mapping has no wave frequency; keep the wave's, for the duration
     omega = (2 * math.pi / period) / roll.omega_n
+    wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
+    limits.OMEGA.check(omega, f"frequency ratio omega (wave / natural roll frequency) {wave_of}")
+    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
+    can = canonical_parameters(roll.hull, wave, roll.restoring, roll.linear)
     q = roll.hull.hydro.roll_damping_quadratic
     model = RollModel(
         F=can.F,
@@ -203,6 +221,11 @@ def hull_model(
         restoring=roll.table,
         x_escape=roll.x_escape,
         x_escape_lo=roll.x_escape_lo,
+    )
+    _check_model(
+        model,
+        {k: f"canonical {k} {wave_of}" for k in ("F", "G", "beta", "omega", "psi")}
+        | {"escape": f"capsize angle {wave_of}"},
     )
     return model, can
 
@@ -280,15 +303,22 @@ def hull_basin(
     -------
     HullBasin
     """
-    from hullsim.dynamics.basins import _check_model, basin_on_axes, grid_axes
+    from hullsim.dynamics.basins import basin_on_axes, grid_axes
 
     model, can = hull_model(roll, height, period, heading_deg)
     if unforced:
         model = model.unforced()
-    _check_model(model)
+    check_basin_args(
+        model,
+        grid,
+        pulse_cycles,
+        steps_per_cycle,
+        phase_deg,
+        window,
+        {"cycles": "pulse cycles"},
+        escape="capsize angles",
+    )
     xs, vs = grid_axes(grid, window)
-    if xs[-1] >= model.x_escape or xs[0] <= model.x_escape_lo:
-        raise HullsimError("the window of starts reaches past the capsize angles")
     s = roll.restoring.side
     if s < 0:  # physical axes increasing: flip the canonical ones
         xs, vs = xs[::-1].copy(), vs[::-1].copy()
@@ -336,6 +366,7 @@ def coupled_basin(
     from hullsim.models import coupled as C
     from hullsim.waves import regular
 
+    limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
         roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
     )
@@ -478,6 +509,7 @@ def capsize_diagram(
     scheduler: str | None = None,
     workers: int | None = None,
     progress: bool = True,
+    names: dict[str, str] | None = None,
 ) -> tuple[dict, Any]:
     """Transient capsize diagram and index of capsizability of a hull.
 
@@ -500,6 +532,11 @@ def capsize_diagram(
         ``"GIM"`` (safe area) or ``"IF"`` (integrity factor) for the critical level.
     out_dir, scheduler, workers, progress
         Sweep options.
+    names
+        How to name the inputs in the errors (``periods``, ``heights``, ``grid``,
+        ``cycles``, ``steps``, ``phase``, ``heading``, ``window``); the command line
+        passes its options.  Every input is checked here, before the first point of
+        the sweep is submitted.
 
     Returns
     -------
@@ -510,23 +547,53 @@ def capsize_diagram(
         steepness and its period) and ``canonical`` scales.
     stats : hullsim.sweep.SweepStats
     """
-    from hullsim.dynamics.basins import _check_run
     from hullsim.sweep import Point, run_sweep
     from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
+    n = {
+        "periods": "periods",
+        "heights": "heights",
+        "cycles": "pulse cycles",
+        "heading": "heading",
+        **(names or {}),
+    }
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
     ov = sorted((overrides or {}).items())
     roll = _roll_for(hull_spec, tuple(ov))
     periods = default_periods(roll) if periods is None else [float(p) for p in periods]
     heights = default_heights(roll) if heights is None else [float(h) for h in heights]
-    if not periods or any(p <= 0 for p in periods):
-        raise HullsimError("wave periods must be positive")
-    if not heights or heights[0] <= 0 or any(b <= a for a, b in zip(heights, heights[1:])):
-        raise HullsimError("wave heights must be positive and increasing")
-    _check_run(pulse_cycles, steps_per_cycle)
-    # fail here, not in a worker, on a bad window or grid
-    hull_basin(roll, 0.0, periods[0], 2, 1, steps_per_cycle, phase_deg, heading_deg, window)
+    limits.SWEEP_POINTS.check(
+        len(periods) * (len(heights) + 1), f"{n['periods']} x ({n['heights']} + 1) sweep points"
+    )
+    if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
+        raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
+    if (
+        not heights
+        or not all(math.isfinite(h) for h in heights)
+        or heights[0] <= 0
+        or any(b <= a for a, b in zip(heights, heights[1:]))
+    ):
+        raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
+    # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
+    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g) for T in periods]
+    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
+    # every input checked here, not in a worker: the basin at each period's highest wave
+    # below breaking (the largest |G|) and in calm water
+    for T, hb in zip(periods, h_break):
+        top = max([h for h in heights if h <= hb], default=0.0)
+        for H in {0.0, top}:
+            model, _ = hull_model(roll, H, T, heading_deg, n)
+            check_basin_args(
+                model,
+                grid,
+                pulse_cycles,
+                steps_per_cycle,
+                phase_deg,
+                window,
+                n,
+                escape="capsize angles",
+            )
     common = {
         "hull": hull_spec,
         "overrides": [list(o) for o in ov],
@@ -537,9 +604,6 @@ def capsize_diagram(
         "heading_deg": float(heading_deg),
         "window": [float(w) for w in window],
     }
-    # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
-    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g) for T in periods]
-    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
     pts = []
     for i, T in enumerate(periods):
         pts.append(Point(f"T{i:03d}_calm", capsize_point, {"height": 0.0, "period": T, **common}))

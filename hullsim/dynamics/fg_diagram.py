@@ -23,7 +23,17 @@ from collections.abc import Callable
 
 import numpy as np
 
-from hullsim.dynamics.orbits import Line, System, analyse_ray, jump_outcome, main_sequence
+from hullsim import limits
+from hullsim.dynamics.basins import check_resolution
+from hullsim.dynamics.orbits import (
+    Line,
+    System,
+    analyse_ray,
+    check_system,
+    jump_outcome,
+    main_sequence,
+)
+from hullsim.errors import HullsimError
 
 
 def ray_summary(
@@ -104,6 +114,36 @@ def _mirror(sys: System, p: dict) -> dict:
     return out
 
 
+def check_fg_args(
+    sys: System,
+    n_rays: int = 48,
+    r_max: float = 0.4,
+    scale: float = 8.0,
+    crisis_cycles: int = 500,
+    names: dict[str, str] | None = None,
+) -> None:
+    """Every check of :func:`fg_diagram`'s inputs, before the first ray is analysed.
+
+    Parameters
+    ----------
+    sys, n_rays, r_max, scale, crisis_cycles
+        As for :func:`fg_diagram`.
+    names
+        How to name the inputs in the errors (``rays``, ``r_max``, ``crisis``, ``steps``
+        and those of :data:`hullsim.dynamics.orbits.NAMES`); the command line passes
+        its options.
+    """
+    n = check_system(sys, {"rays": "n_rays", "r_max": "r_max", **(names or {})})
+    limits.RAYS.check(n_rays, n["rays"])
+    limits.F_MAX.check(r_max, n["r_max"])
+    if not (math.isfinite(scale) and scale > 0):
+        raise HullsimError(f"the G scale of the rays must be finite and positive, got {scale}")
+    limits.FORCING_G.check(scale * r_max, f"the largest |G| followed ({n['r_max']} x {scale:g})")
+    limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
+    limits.CRISIS_WORK.check(crisis_cycles * sys.nsteps, f"{n['crisis']} x {n['steps']}")
+    check_resolution(sys.nsteps, sys.omega, scale * r_max, n["steps"])
+
+
 def fg_diagram(
     sys: System,
     *,
@@ -142,6 +182,7 @@ def fg_diagram(
     from hullsim.dynamics.mathieu import critical_G
     from hullsim.dynamics.melnikov import melnikov_curve
 
+    check_fg_args(sys, n_rays, r_max, scale, crisis_cycles)
     phis = -0.5 * math.pi + (np.arange(n_rays) + 0.5) * math.pi / n_rays
     rays = []
     for phi in phis:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.dynamics.basins import (
     DEFAULT_CYCLES,
     DEFAULT_STEPS,
@@ -225,7 +226,8 @@ class Integrity:
     Attributes
     ----------
     gim, lim, if_
-        Normalised GIM (safe area), per-attractor LIM (largest basin first) and IF.
+        Normalised GIM (safe area), per-attractor LIM (largest basin first; None where
+        the unforced basin has no attractor) and IF.
     gim_raw, lim_raw, if_raw
         The same unnormalised (safe fraction of the window; phase-plane distances).
     attractors
@@ -233,7 +235,7 @@ class Integrity:
     """
 
     gim: float
-    lim: list[float]
+    lim: list[float | None]
     if_: float
     gim_raw: float
     lim_raw: list[float]
@@ -266,7 +268,7 @@ class Reference:
     """The unforced (F = G = 0) values that normalise the integrity measures."""
 
     gim: float
-    lim: float
+    lim: float | None
     if_: float
 
 
@@ -290,7 +292,7 @@ def reference(
     Returns
     -------
     Reference
-        LIM is that of the attractor with the largest basin.
+        LIM is that of the attractor with the largest basin (None if none is found).
     """
     b = safe_basin(model.unforced(), grid, cycles, steps_per_cycle, phase_deg, window)
     if not b.safe.any():
@@ -299,9 +301,7 @@ def reference(
             "nothing to normalise the integrity by"
         )
     att = find_attractors(b)
-    return Reference(
-        gim=b.safe_fraction, lim=att[0].lim if att else float("nan"), if_=integrity_factor(b)
-    )
+    return Reference(gim=b.safe_fraction, lim=att[0].lim if att else None, if_=integrity_factor(b))
 
 
 def measure(basin: Basin, ref: Reference, attractors: bool = True) -> Integrity:
@@ -319,13 +319,14 @@ def measure(basin: Basin, ref: Reference, attractors: bool = True) -> Integrity:
     Returns
     -------
     Integrity
+        LIM is None for each attractor when the unforced basin had none to normalise by.
     """
     att = find_attractors(basin) if attractors else []
     if_raw = integrity_factor(basin)
     lim_raw = [a.lim for a in att]
     return Integrity(
         gim=basin.safe_fraction / ref.gim,
-        lim=[v / ref.lim for v in lim_raw],
+        lim=[None if ref.lim is None else v / ref.lim for v in lim_raw],
         if_=if_raw / ref.if_,
         gim_raw=basin.safe_fraction,
         lim_raw=lim_raw,
@@ -465,6 +466,7 @@ def integrity_diagram(
     workers: int | None = None,
     progress: bool = True,
     attractors: bool = True,
+    names: dict[str, str] | None = None,
 ) -> tuple[dict, SweepStats]:
     """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
 
@@ -485,6 +487,10 @@ def integrity_diagram(
         Sweep options (:func:`hullsim.sweep.run_sweep`).
     attractors
         Find attractors (LIM and the steady-state escape); costs extra integration.
+    names
+        How to name the inputs in the errors (``F``, ``alpha``, ``G`` and the keys of
+        :data:`hullsim.dynamics.basins.NAMES`); the command line passes its options.
+        Every input is checked here, before the first point of the sweep is submitted.
 
     Returns
     -------
@@ -496,13 +502,19 @@ def integrity_diagram(
     stats : SweepStats
         Which points were computed by this call and which were reused from ``out_dir``.
     """
+    from hullsim.dynamics.basins import canonical_model, check_basin_args
     from hullsim.sweep import Point, run_sweep
 
-    Fs = [float(f) for f in Fs]
+    n = {"F": "F", "alpha": "alpha", "G": "G = alpha F", "escape": "x_escape", **(names or {})}
+    limits.SWEEP_POINTS.check(len(Fs) + 1, f"{n['F']} values + 1 sweep points")
+    Fs = [limits.FORCING_F.check(f, n["F"]) for f in Fs]
     if not Fs or any(b <= a for a, b in zip(Fs, Fs[1:])):
-        raise HullsimError("the F values of an integrity diagram must be increasing")
-    if not math.isfinite(alpha):
-        raise HullsimError(f"the ray slope must be finite, got {alpha}")
+        raise HullsimError(f"the {n['F']} values of an integrity diagram must be increasing")
+    limits.RAY_SLOPE.check(alpha, n["alpha"])
+    # every input checked here, not in a worker: the basins at both ends of the ray
+    for F in {Fs[0], Fs[-1]}:
+        model = canonical_model(F, alpha * F, beta, omega, psi, x_escape)
+        check_basin_args(model, grid, cycles, steps_per_cycle, phase_deg, window, n)
     common = {
         "beta": float(beta),
         "omega": float(omega),
@@ -515,12 +527,6 @@ def integrity_diagram(
         "window": [float(w) for w in window],
         "attractors": bool(attractors),
     }
-    # validate options here, in the caller, rather than in a worker
-    from hullsim.dynamics.basins import _check_model, _check_run, canonical_model, grid_axes
-
-    _check_model(canonical_model(Fs[-1], alpha * Fs[-1], beta, omega, psi, x_escape))
-    _check_run(cycles, steps_per_cycle)
-    grid_axes(grid, window)
     pts = [Point("ref", canonical_point, {"F": 0.0, "G": 0.0, **common})]
     pts += [
         Point(f"F{i:04d}", canonical_point, {"F": F, "G": alpha * F, **common})
@@ -554,7 +560,7 @@ def integrity_diagram(
         "n_attractors": natt,
         "attractors": [r["attractors"] for r in rows],
         "reference": ref,
-        "F_M": melnikov_F(beta, omega, alpha, psi),
+        "F_M": f_m if math.isfinite(f_m := melnikov_F(beta, omega, alpha, psi)) else None,
         "F_escape": steady_escape_F(Fs, natt) if attractors else None,
         "cliff": {
             "F_above_0.85": None if math.isnan(f_hi) else f_hi,

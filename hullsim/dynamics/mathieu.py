@@ -25,7 +25,10 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+from hullsim import limits
+from hullsim.dynamics.basins import check_resolution
 from hullsim.dynamics.orbits import _flow_var
+from hullsim.errors import HullsimError
 
 
 def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.ndarray:
@@ -97,11 +100,25 @@ def critical_G(
     -------
     MathieuCritical or None
         ``None`` if x = 0 stays stable up to ``G_max``.
+
+    Raises
+    ------
+    HullsimError
+        For inputs outside :mod:`hullsim.limits` (beta, omega, ``G_max``, the RK4
+        steps, also against the natural period stiffened by ``G_max``), or a scan of
+        more than :data:`hullsim.limits.RANGE_VALUES` steps ``dG``.
     """
     from scipy.optimize import brentq
 
+    limits.BETA.check(beta, "beta")
+    limits.OMEGA.check(omega, "omega")
+    limits.G_MAX.check(G_max, "G_max")
+    limits.ORBIT_STEPS.check(nsteps, "nsteps")
+    check_resolution(nsteps, omega, G_max, "nsteps")
+    if not (math.isfinite(dG) and dG > 0):
+        raise HullsimError(f"the scan step dG must be finite and positive, got {dG}")
+    n = limits.RANGE_VALUES.check(int(math.ceil(G_max / dG)), "scan steps G_max / dG")
     g0, f0 = 0.0, _margin(0.0, beta, omega, nsteps)
-    n = int(math.ceil(G_max / dG))
     for i in range(1, n + 1):
         g1 = i * dG
         f1 = _margin(g1, beta, omega, nsteps)
@@ -175,7 +192,26 @@ def ince_strutt_chart(
     -------
     ndarray (len(Gs), len(omegas))
         ``max |mu|``; x = 0 is unstable where it exceeds 1.
+
+    Raises
+    ------
+    HullsimError
+        For more cells than :data:`hullsim.limits.CHART_CELLS`, or values outside
+        :mod:`hullsim.limits` (each omega, each G, beta, the RK4 steps also against
+        the natural period at the largest |G| and the smallest omega).
     """
+    omegas = np.asarray(omegas, float)
+    Gs = np.asarray(Gs, float)
+    limits.CHART_CELLS.check(omegas.size * Gs.size, "chart cells (omegas x Gs)")
+    if omegas.ndim != 1 or Gs.ndim != 1 or not omegas.size or not Gs.size:
+        raise HullsimError("the chart needs one-dimensional, non-empty omegas and Gs")
+    for w in (omegas.min(), omegas.max()):
+        limits.OMEGA.check(float(w), "chart omega")
+    for g in (Gs.min(), Gs.max()):
+        limits.FORCING_G.check(float(g), "chart G")
+    limits.BETA.check(beta, "beta")
+    limits.ORBIT_STEPS.check(nsteps, "nsteps")
+    check_resolution(nsteps, float(omegas.min()), float(np.abs(Gs).max()), "nsteps")
     return _chart_kernel(np.asarray(omegas, float), np.asarray(Gs, float), float(beta), int(nsteps))
 
 

@@ -38,8 +38,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hullsim import limits
+from hullsim.errors import HullsimError
+
 #: Half-length of the quadrature interval; sech^2(L/2) ~ 4e-35.
 _HALF_SPAN = 80.0
+#: Absolute tolerance of the quadratures.
+_EPSABS = 1e-14
 
 
 def homoclinic_orbit(t: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
@@ -106,8 +111,16 @@ def melnikov_integrals(omega: float) -> MelnikovIntegrals:
     Returns
     -------
     MelnikovIntegrals
+
+    Raises
+    ------
+    HullsimError
+        If ``omega`` is outside :data:`hullsim.limits.OMEGA` (past it the integrals,
+        ~omega^2 exp(-pi omega), fall below the quadrature's tolerance).
     """
     from scipy.integrate import quad
+
+    limits.OMEGA.check(omega, "omega")
 
     def v0(t: float) -> float:
         s2 = 1.0 / math.cosh(0.5 * t) ** 2
@@ -119,7 +132,7 @@ def melnikov_integrals(omega: float) -> MelnikovIntegrals:
         return v0(t) * x * (1.0 - x)
 
     L = _HALF_SPAN
-    opts = dict(limit=400, epsabs=1e-14, epsrel=1e-12)
+    opts = dict(limit=400, epsabs=_EPSABS, epsrel=1e-12)
 
     def osc(f, kind: str) -> float:
         return quad(f, -L, L, weight=kind, wvar=omega, **opts)[0]
@@ -142,6 +155,7 @@ def closed_form_integrals(omega: float) -> MelnikovIntegrals:
     ``int v0 x0(1-x0) sin wt = (3/5) pi w^2 (1 - w^4) / sinh(pi w)`` (from
     ``v0 x0(1-x0) = dV/dt`` and ``V - 1/6 = -v0^2/2`` along the orbit).
     """
+    limits.OMEGA.check(omega, "omega")  # sinh(pi omega) overflows past omega ~ 226
     sh = math.sinh(math.pi * omega)
     return MelnikovIntegrals(
         omega=omega,
@@ -184,6 +198,18 @@ def melnikov_function(
     return -beta * I.damping + a * np.cos(wt) + b * np.sin(wt)
 
 
+def _amplitude(a: float, b: float, size: float) -> float:
+    """``|(a, b)|``, or 0 where it is within the quadrature's error of 0.
+
+    Each integral is known to :data:`_EPSABS`, so ``(a, b)`` of forcing ``(F, G)`` to
+    ~``_EPSABS (|F| + |G|)``: an amplitude below 100 times that (the forcing terms
+    cancel, e.g. the parametric one at omega = 1 on the G axis, where the closed form
+    is exactly 0) is no amplitude, rather than a threshold of 1e15 made of rounding.
+    """
+    amp = math.hypot(a, b)
+    return 0.0 if amp <= 100.0 * _EPSABS * size else amp
+
+
 def melnikov_threshold(
     beta: float,
     omega: float,
@@ -211,14 +237,17 @@ def melnikov_threshold(
     -------
     float
         ``|F|`` (``|G|`` for the G axis) at homoclinic tangency; the same on both halves
-        of the ray.
+        of the ray; ``inf`` where the forcing terms cancel in ``M`` (no tangency).
     """
+    limits.BETA.check(beta, "beta")
+    if math.isnan(alpha):
+        raise HullsimError("the ray slope alpha must not be nan")
     I = integrals if integrals is not None else melnikov_integrals(omega)
     if math.isinf(alpha):
         a, b = I.coefficients(0.0, 1.0, psi)
     else:
         a, b = I.coefficients(1.0, alpha, psi)
-    amp = math.hypot(a, b)
+    amp = _amplitude(a, b, 1.0 if math.isinf(alpha) else 1.0 + abs(alpha))
     if amp == 0.0:
         return math.inf
     return beta * I.damping / amp
@@ -242,7 +271,7 @@ def melnikov_curve(
     out = np.full((n, 2), np.nan)
     for i, t in enumerate(th):
         a, b = I.coefficients(math.cos(t), math.sin(t), psi)
-        amp = math.hypot(a, b)
+        amp = _amplitude(a, b, abs(math.cos(t)) + abs(math.sin(t)))
         if amp > 0:
             r = beta * I.damping / amp
             out[i] = r * math.cos(t), r * math.sin(t)

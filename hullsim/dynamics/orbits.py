@@ -34,7 +34,9 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from hullsim.dynamics.basins import RollModel, TabulatedRestoring
+from hullsim import limits
+from hullsim.dynamics.basins import RollModel, TabulatedRestoring, check_resolution
+from hullsim.errors import HullsimError
 
 #: |x| beyond which a trajectory counts as escaped (capsized); far past the hilltop x = 1.
 XESC = 20.0
@@ -1234,6 +1236,71 @@ def _first_jump(lam: np.ndarray, samples: np.ndarray, threshold: float) -> float
     return float(lam[bad[0]]) if bad.size else None
 
 
+#: How the inputs of the orbit analyses are named in their errors (a command passes its
+#: options instead, through ``names``).
+NAMES = {
+    "beta": "beta",
+    "omega": "omega",
+    "psi": "psi",
+    "steps": "RK4 steps per period",
+    "alpha": "alpha",
+    "lam_max": "lam_max",
+    "cascade": "cascade_levels",
+    "crisis": "crisis_cycles",
+    "ramp": "ramp_rate",
+}
+
+
+def check_system(sys: System, names: dict[str, str] | None = None) -> dict[str, str]:
+    """Refuse a system outside the valid ranges of :mod:`hullsim.limits` (beta, omega,
+    psi, RK4 steps per period); returns the names used, for further checks."""
+    n = {**NAMES, **(names or {})}
+    limits.BETA.check(sys.beta, n["beta"])
+    limits.OMEGA.check(sys.omega, n["omega"])
+    limits.ANGLE.check(math.degrees(sys.psi), f"{n['psi']} (deg)")
+    limits.ORBIT_STEPS.check(sys.nsteps, n["steps"])
+    if not (math.isfinite(sys.beta2) and sys.beta2 >= 0):
+        raise HullsimError(f"quadratic damping beta2 must be finite and >= 0, got {sys.beta2}")
+    return n
+
+
+def check_ray_args(
+    sys: System,
+    alpha: float,
+    lam_max: float = 0.5,
+    cascade_levels: int = 4,
+    crisis_cycles: int = 1000,
+    ramp_rate: float | None = 1e-5,
+    names: dict[str, str] | None = None,
+) -> None:
+    """Every check of :func:`analyse_ray`'s inputs, before anything is integrated.
+
+    The system's ranges, the ray's slope and length, the counts (cascade flips, crisis
+    periods and their RK4 steps, the periods of the quasi-static sweep) and the RK4
+    step against the natural period at the far end of the ray.
+
+    Parameters
+    ----------
+    sys, alpha, lam_max, cascade_levels, crisis_cycles, ramp_rate
+        As for :func:`analyse_ray`.
+    names
+        How to name the inputs in the errors (keys of :data:`NAMES`); the command line
+        passes its options.
+    """
+    n = check_system(sys, names)
+    limits.RAY_SLOPE.check(alpha, n["alpha"])
+    limits.F_MAX.check(lam_max, n["lam_max"])
+    limits.CASCADE.check(cascade_levels, n["cascade"])
+    limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
+    limits.CRISIS_WORK.check(crisis_cycles * sys.nsteps, f"{n['crisis']} x {n['steps']}")
+    if ramp_rate:
+        limits.RAMP_RATE.check(ramp_rate, n["ramp"])
+        limits.RAMP_PERIODS.check(
+            max(1, math.ceil(lam_max / ramp_rate)), f"{n['lam_max']} / {n['ramp']}"
+        )
+    check_resolution(sys.nsteps, sys.omega, abs(alpha) * lam_max, n["steps"])
+
+
 def analyse_ray(
     sys: System,
     alpha: float,
@@ -1279,6 +1346,7 @@ def analyse_ray(
         ``period_doubling`` (flip F values and Feigenbaum ratios), ``crisis_F``,
         ``crisis_G``, ``ramp`` and the ``branch`` arrays.
     """
+    check_ray_args(sys, alpha, lam_max, cascade_levels, crisis_cycles, ramp_rate)
     say = progress or (lambda s: None)
     line = Line.ray(alpha)
     say("continuation")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import signal
 import sys
 import warnings
@@ -24,8 +25,45 @@ COMMAND_MODULES = [
 ]
 
 
+class _OptionError(HullsimError):
+    """An option's value outside its limits, found while parsing (``prog`` is the
+    command's name for the message)."""
+
+    def __init__(self, prog: str, message: str) -> None:
+        super().__init__(message)
+        self.prog = prog
+
+
+#: A token that is a number, not an option: ``-30:30:10``, ``-0.8,1.2,-1,1``, ``-.5``,
+#: ``-1e-3``, ``-inf``, ``-nan``.  argparse's own pattern takes only ``-5`` and ``-0.5``,
+#: so that ``--angles -30:30:10`` was "expected one argument" (argparse 3.14 widens its
+#: own the same way).
+_NUMBER_LIKE = re.compile(r"^-(\.?\d|inf$|infinity$|nan$)", re.IGNORECASE)
+
+
 class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line and exit status 2."""
+    """An ArgumentParser whose errors are one line and exit status 2, and which reads a
+    value that starts with a minus sign and a digit (or ``.``) as a value, not an option.
+
+    argparse (3.8 to 3.13) decides in ``_parse_optional`` whether a token that starts
+    with ``-`` is an option by its ``_negative_number_matcher``; no option of hullsim
+    looks like a negative number, so widening it is safe.
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NUMBER_LIKE
+
+    def _get_value(self, action: argparse.Action, arg_string: str):
+        # a type of hullsim.ui.common (range_arg, count_arg) raises HullsimError for a
+        # number outside its limits; argparse lets it through, and it is named here
+        try:
+            return super()._get_value(action, arg_string)
+        except _OptionError:
+            raise
+        except HullsimError as exc:
+            name = "/".join(action.option_strings) or action.metavar or action.dest
+            raise _OptionError(self.prog, f"argument {name}: {exc}") from None
 
     def error(self, message: str) -> None:  # type: ignore[override]
         sys.stderr.write(f"{self.prog}: error: {message}\n")
@@ -67,7 +105,11 @@ def _terminate(signum, frame) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except _OptionError as exc:  # a value outside its limits: a user error like the others
+        sys.stderr.write(f"{exc.prog}: error: {exc}\n")
+        return 2
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

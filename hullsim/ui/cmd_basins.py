@@ -9,17 +9,46 @@ from __future__ import annotations
 import argparse
 import math
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
+    add_equation_args,
     add_hull_args,
     add_study_outputs,
+    count_arg,
     emit,
     finite_float,
     hull_overrides,
     load_hull_from_args,
     parse_range,
     provenance,
+    range_arg,
 )
+
+#: The options of the canonical basin, as the library's checks name their inputs
+#: (:data:`hullsim.dynamics.basins.NAMES`).
+BASIN_OPTIONS = {
+    "F": "--F",
+    "G": "--G",
+    "beta": "--beta",
+    "omega": "--omega",
+    "psi": "--psi",
+    "escape": "--escape",
+    "grid": "--grid",
+    "cycles": "--cycles",
+    "steps": "--steps",
+    "phase": "--phase",
+    "window": "--window",
+}
+#: The options of a hull's basin (its F, G, beta, omega come from the mapping).
+HULL_OPTIONS = {
+    "grid": "--grid",
+    "cycles": "--cycles",
+    "steps": "--steps",
+    "phase": "--phase",
+    "heading": "--heading",
+    "window": "--window (mapped to the canonical x, x')",
+}
 
 
 def _window(text: str) -> tuple[float, float, float, float]:
@@ -37,36 +66,33 @@ def _window(text: str) -> tuple[float, float, float, float]:
     return w  # type: ignore[return-value]
 
 
-def _add_equation_args(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("canonical equation (36)/(46)/(45)")
-    g.add_argument(
-        "--eq",
-        choices=["36", "46", "45"],
-        default="36",
-        help="36: cos/sin (psi 0), 46: sin/sin (psi 270), 45: general phase --psi",
-    )
-    g.add_argument("--psi", type=float, metavar="DEG", help="parametric phase for --eq 45, deg")
-    g.add_argument("--beta", type=float, default=0.1, help="damping coefficient (default 0.1)")
-    g.add_argument("--omega", type=float, default=0.85, help="frequency ratio (default 0.85)")
-
-
 def _add_basin_args(p: argparse.ArgumentParser) -> None:
     # defaults are None and resolved from hullsim.dynamics.basins inside the commands, so
     # that registering the commands does not import numba
     g = p.add_argument_group("basin")
     g.add_argument(
-        "--grid", type=int, help="starts per side (default 201; 21 with --model coupled)"
+        "--grid",
+        type=count_arg(limits.GRID),
+        help="starts per side (default 201; 21 with --model coupled)",
     )
-    g.add_argument("--cycles", type=int, help="forcing cycles a safe start survives (default 16)")
-    g.add_argument("--steps", type=int, help="RK4 steps per forcing cycle (default 100)")
+    g.add_argument(
+        "--cycles",
+        type=count_arg(limits.CYCLES),
+        help="forcing cycles a safe start survives (default 16)",
+    )
+    g.add_argument(
+        "--steps", type=count_arg(limits.STEPS), help="RK4 steps per forcing cycle (default 100)"
+    )
     g.add_argument(
         "--phase",
-        type=finite_float,
+        type=range_arg(limits.ANGLE),
         default=0.0,
         metavar="DEG",
         help="start phase omega t0, degrees (default 0)",
     )
-    g.add_argument("--escape", type=float, help="escape threshold on x (default 1.5)")
+    g.add_argument(
+        "--escape", type=range_arg(limits.ESCAPE), help="escape threshold on x (default 1.5)"
+    )
     g.add_argument(
         "--window",
         type=_window_arg,
@@ -111,9 +137,13 @@ def register(sub) -> None:
         "capsize within N cycles.",
     )
     add_hull_args(p, optional=True)  # without HULL: the canonical equation
-    p.add_argument("--F", type=float, help="direct forcing F (eq. 34), default 0")
-    p.add_argument("--G", type=float, help="parametric forcing G (eq. 35), default 0")
-    _add_equation_args(p)
+    p.add_argument(
+        "--F", type=range_arg(limits.FORCING_F), help="direct forcing F (eq. 34), default 0"
+    )
+    p.add_argument(
+        "--G", type=range_arg(limits.FORCING_G), help="parametric forcing G (eq. 35), default 0"
+    )
+    add_equation_args(p)
     _add_wave_args(p)
     p.add_argument(
         "--model",
@@ -133,13 +163,13 @@ def register(sub) -> None:
     )
     p.add_argument(
         "--ray",
-        type=float,
+        type=range_arg(limits.RAY_SLOPE),
         required=True,
         metavar="ALPHA",
         help="slope of the control ray G = ALPHA F",
     )
     p.add_argument("--F", required=True, metavar="START:STOP:STEP", help="F values")
-    _add_equation_args(p)
+    add_equation_args(p)
     _add_basin_args(p)
     _add_sweep_args(p)
     p.add_argument(
@@ -168,7 +198,7 @@ def register(sub) -> None:
     )
     p.add_argument(
         "--pulse-cycles",
-        type=int,
+        type=count_arg(limits.CYCLES),
         default=8,
         metavar="N",
         help="the pulse: N whole cycles (an integer) of the regular wave at full amplitude "
@@ -181,11 +211,15 @@ def register(sub) -> None:
         default="GIM",
         help="integrity measure for the critical level (default GIM)",
     )
-    p.add_argument("--grid", type=int, default=101, help="starts per side (default 101)")
-    p.add_argument("--steps", type=int, help="RK4 steps per wave period (default 100)")
+    p.add_argument(
+        "--grid", type=count_arg(limits.GRID), default=101, help="starts per side (default 101)"
+    )
+    p.add_argument(
+        "--steps", type=count_arg(limits.STEPS), help="RK4 steps per wave period (default 100)"
+    )
     p.add_argument(
         "--phase",
-        type=finite_float,
+        type=range_arg(limits.ANGLE),
         default=0.0,
         metavar="DEG",
         help="wave phase at the start, deg (default 0: crest at the hull)",
@@ -199,11 +233,11 @@ def register(sub) -> None:
 def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
     g = p.add_argument_group("wave (with HULL)")
     if single:
-        g.add_argument("--wave-height", type=float, metavar="H", help="wave height H, m")
-        g.add_argument("--wave-period", type=float, metavar="T", help="wave period T, s")
+        g.add_argument("--wave-height", type=finite_float, metavar="H", help="wave height H, m")
+        g.add_argument("--wave-period", type=finite_float, metavar="T", help="wave period T, s")
     g.add_argument(
         "--heading",
-        type=float,
+        type=range_arg(limits.ANGLE),
         default=90.0,
         metavar="DEG",
         help="wave direction of travel, deg (default 90: beam sea towards port)",
@@ -219,7 +253,7 @@ def _add_sweep_args(p: argparse.ArgumentParser) -> None:
     )
     g.add_argument(
         "--workers",
-        type=int,
+        type=count_arg(limits.WORKERS),
         help="local cluster worker processes (default: one in-process worker)",
     )
     g.add_argument(
@@ -268,7 +302,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
         raise HullsimError("--model applies to a HULL")
     if args.heading != 90.0 or hull_overrides(args):
         raise HullsimError("--heading and the loading overrides apply to a HULL")
-    from hullsim.dynamics.basins import canonical_model, safe_basin
+    from hullsim.dynamics.basins import canonical_model, check_basin_args, safe_basin
     from hullsim.dynamics.integrity import find_attractors, integrity_factor, reference
 
     _resolve(args)
@@ -283,6 +317,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
         "phase_deg": args.phase,
         "window": window,
     }
+    check_basin_args(model, **kw, names=BASIN_OPTIONS)
     b = safe_basin(model, **kw)
     ref = reference(model, **kw)
     att = find_attractors(b)
@@ -291,7 +326,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
         "safe_fraction": b.safe_fraction,
         "integrity": b.safe_fraction / ref.gim,
         "IF": if_raw / ref.if_,
-        "LIM": [a.lim / ref.lim for a in att],
+        "LIM": [None if ref.lim is None else a.lim / ref.lim for a in att],
         "attractors": _attractors_json(att),
         "reference": {"safe_fraction": ref.gim, "IF": ref.if_, "LIM": ref.lim},
         "window": list(window),
@@ -344,7 +379,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
     import numpy as np
 
     from hullsim.dynamics import basins as B
-    from hullsim.dynamics.capsize_diagram import hull_basin, hull_roll
+    from hullsim.dynamics.capsize_diagram import hull_basin, hull_model, hull_roll
     from hullsim.dynamics.integrity import find_attractors, integrity_factor
 
     for opt in ("F", "G", "psi", "escape"):
@@ -361,10 +396,17 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
     window = _hull_window(roll, args.window)
     cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
     steps = B.DEFAULT_STEPS if args.steps is None else args.steps
+    if args.grid is None:
+        args.grid = 21 if args.model == "coupled" else 201
+    if args.model == "coupled":
+        limits.COUPLED_GRID.check(args.grid, "--grid")
+    # every option checked before the first start is integrated
+    model, _ = hull_model(roll, args.wave_height, args.wave_period, args.heading, HULL_OPTIONS)
+    B.check_basin_args(
+        model, args.grid, cycles, steps, args.phase, window, HULL_OPTIONS, "capsize angles"
+    )
     if args.model == "coupled":
         return _cmd_coupled_basin(args, roll, window, cycles, steps)
-    if args.grid is None:
-        args.grid = 201
     kw = dict(
         grid=args.grid,
         pulse_cycles=cycles,
@@ -457,6 +499,7 @@ def cmd_integrity(args: argparse.Namespace) -> int:
         scheduler=args.scheduler,
         workers=args.workers,
         attractors=not args.no_attractors,
+        names={**BASIN_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
     )
     if args.npz:
         from hullsim.io import atomic_path
@@ -526,6 +569,13 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
         out_dir=args.out,
         scheduler=args.scheduler,
         workers=args.workers,
+        names={
+            **HULL_OPTIONS,
+            "window": "window",
+            "cycles": "--pulse-cycles",
+            "periods": "--periods",
+            "heights": "--heights",
+        },
     )
     if args.npz:
         crit = [np.nan if h is None else h for h in res["critical_height_m"]]
@@ -576,7 +626,7 @@ def _cmd_coupled_basin(args, roll, window, cycles: int, steps: int) -> int:
 
     from hullsim.dynamics.capsize_diagram import coupled_basin
 
-    grid = 21 if args.grid is None else args.grid
+    grid = args.grid
     kw = dict(
         grid=grid,
         cycles=cycles,

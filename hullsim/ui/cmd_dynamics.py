@@ -11,46 +11,44 @@ import argparse
 import math
 import sys
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
+    add_equation_args,
     add_hull_args,
     add_study_outputs,
+    count_arg,
     emit,
+    finite_float,
+    json_number,
+    json_rows,
     parse_range,
     provenance,
+    range_arg,
 )
 
-
-def _add_equation_args(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("canonical equation (36)/(46)/(45)")
-    g.add_argument(
-        "--eq",
-        choices=["36", "46", "45"],
-        default="36",
-        help="36: cos/sin (psi 0), 46: sin/sin (psi 270), 45: general phase --psi",
-    )
-    g.add_argument("--psi", type=float, metavar="DEG", help="parametric phase for --eq 45, deg")
-    g.add_argument("--beta", type=float, default=0.1, help="damping coefficient (default 0.1)")
-    g.add_argument("--omega", type=float, default=0.85, help="frequency ratio (default 0.85)")
+#: The options of the orbit analyses, as the library's checks name their inputs
+#: (:data:`hullsim.dynamics.orbits.NAMES`).
+RAY_OPTIONS = {
+    "beta": "--beta",
+    "omega": "--omega",
+    "psi": "--psi",
+    "steps": "--steps",
+    "alpha": "--ray",
+    "lam_max": "--F-max",
+    "cascade": "--cascade",
+    "crisis": "--crisis-cycles",
+    "ramp": "--ramp-rate",
+    "rays": "--rays",
+    "r_max": "--F-max",
+}
 
 
 def _equation(args: argparse.Namespace) -> tuple[float, float, float]:
-    """(beta, omega, psi) from the options, validated."""
+    """(beta, omega, psi) from the options (each checked against its range as parsed)."""
     from hullsim.models.canonical import psi_for
 
-    if not (math.isfinite(args.beta) and args.beta >= 0):
-        raise HullsimError(f"--beta must be a finite number >= 0, got {args.beta}")
-    if not (math.isfinite(args.omega) and args.omega > 0):
-        raise HullsimError(f"--omega must be a finite number > 0, got {args.omega}")
-    if args.psi is not None and not math.isfinite(args.psi):
-        raise HullsimError(f"--psi must be finite, got {args.psi}")
     return args.beta, args.omega, psi_for(args.eq, args.psi)
-
-
-def _steps(n: int) -> int:
-    if n < 20:
-        raise HullsimError(f"--steps must be at least 20 RK4 steps a period, got {n}")
-    return n
 
 
 def _positive(name: str, value: float) -> float:
@@ -60,13 +58,15 @@ def _positive(name: str, value: float) -> float:
 
 
 def _ray(text: str) -> float:
+    """ALPHA of a control ray: within :data:`hullsim.limits.RAY_SLOPE`, or +-inf (the G
+    axis)."""
     try:
         a = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"ALPHA must be a number (or inf), got {text!r}") from None
     if math.isnan(a):
         raise argparse.ArgumentTypeError("ALPHA must not be nan")
-    return a
+    return a if math.isinf(a) else limits.RAY_SLOPE.check(a)
 
 
 def register(sub) -> None:
@@ -79,7 +79,9 @@ def register(sub) -> None:
         "period-doubling cascade), the boundary crisis E, and where each jump ends.",
     )
     add_hull_args(p, optional=True)
-    p.add_argument("--wave-period", type=float, metavar="T", help="wave period for a HULL, s")
+    p.add_argument(
+        "--wave-period", type=finite_float, metavar="T", help="wave period for a HULL, s"
+    )
     p.add_argument(
         "--restoring",
         choices=list(HULL_MODELS),
@@ -88,33 +90,43 @@ def register(sub) -> None:
     )
     p.add_argument(
         "--heading",
-        type=float,
+        type=range_arg(limits.ANGLE),
         default=90.0,
         metavar="DEG",
         help="wave direction for a HULL: 90 beam sea towards port (default 90)",
     )
-    p.add_argument("--depth", type=float, metavar="D", help="water depth for a HULL, m")
+    p.add_argument("--depth", type=finite_float, metavar="D", help="water depth for a HULL, m")
     p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
-    _add_equation_args(p)
+    add_equation_args(p)
     g = p.add_argument_group("numerics")
-    g.add_argument("--F-max", type=float, default=0.5, help="largest F followed (default 0.5)")
-    g.add_argument("--steps", type=int, default=200, help="RK4 steps per period (default 200)")
+    g.add_argument(
+        "--F-max",
+        type=range_arg(limits.F_MAX),
+        default=0.5,
+        help="largest F followed (default 0.5)",
+    )
+    g.add_argument(
+        "--steps",
+        type=count_arg(limits.ORBIT_STEPS),
+        default=200,
+        help="RK4 steps per period (default 200)",
+    )
     g.add_argument(
         "--cascade",
-        type=int,
+        type=count_arg(limits.CASCADE),
         default=6,
         help="period-doubling flips to locate, C included (default 6; the Feigenbaum "
         f"ratios count as converged from {FEIGENBAUM_MIN_LEVELS} flips on)",
     )
     g.add_argument(
         "--crisis-cycles",
-        type=int,
+        type=count_arg(limits.CRISIS_CYCLES),
         default=1000,
         help="periods an attractor must survive at each F (default 1000; 0: skip E)",
     )
     g.add_argument(
         "--ramp-rate",
-        type=float,
+        type=range_arg(limits.RAMP_RATE),
         default=1e-5,
         help="increase of F per period in the quasi-static sweeps (default 1e-5)",
     )
@@ -127,24 +139,29 @@ def register(sub) -> None:
         "from the analysis of a fan of rays, with the Mathieu (transcritical) "
         "points on the G axis and the Melnikov threshold.",
     )
-    _add_equation_args(p)
+    add_equation_args(p)
     g = p.add_argument_group("numerics")
     g.add_argument(
         "--rays",
-        type=int,
+        type=count_arg(limits.RAYS),
         default=48,
         help="rays over half a turn (the other half by (F,G)->(-F,-G); default 48)",
     )
     g.add_argument(
         "--F-max",
-        type=float,
+        type=range_arg(limits.F_MAX),
         default=0.4,
         help="largest |F| (and |G|/|alpha|) followed on a ray (default 0.4)",
     )
-    g.add_argument("--steps", type=int, default=200, help="RK4 steps per period (default 200)")
+    g.add_argument(
+        "--steps",
+        type=count_arg(limits.ORBIT_STEPS),
+        default=200,
+        help="RK4 steps per period (default 200)",
+    )
     g.add_argument(
         "--crisis-cycles",
-        type=int,
+        type=count_arg(limits.CRISIS_CYCLES),
         default=500,
         help="periods an attractor must survive at each F (default 500)",
     )
@@ -164,7 +181,7 @@ def register(sub) -> None:
         metavar="ALPHA",
         help="control ray G = ALPHA F (default 0: direct forcing only)",
     )
-    _add_equation_args(p)
+    add_equation_args(p)
     add_study_outputs(p, cmd_melnikov)
 
     p = sub.add_parser(
@@ -175,11 +192,19 @@ def register(sub) -> None:
         "with --png, the Ince-Strutt chart.  Independent of psi and of the sign "
         "of G.",
     )
-    _add_equation_args(p)
+    add_equation_args(p)
     p.add_argument(
-        "--G-max", type=float, default=5.0, help="largest |G| searched for G_critical (default 5)"
+        "--G-max",
+        type=range_arg(limits.G_MAX),
+        default=5.0,
+        help="largest |G| searched for G_critical (default 5)",
     )
-    p.add_argument("--steps", type=int, default=400, help="RK4 steps per period (default 400)")
+    p.add_argument(
+        "--steps",
+        type=count_arg(limits.ORBIT_STEPS),
+        default=400,
+        help="RK4 steps per period (default 400)",
+    )
     p.add_argument(
         "--chart-omega",
         default="0.2:2.6:0.01",
@@ -234,14 +259,21 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
     alpha = args.ray
     thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
     on_g_axis = math.isinf(alpha)
+    # an infinite threshold: the forcing terms cancel in M on this ray (no tangency)
+    tangency = math.isfinite(thr)
+    if not tangency and args.png:
+        raise HullsimError(
+            "the ray has no homoclinic tangency (its forcing terms cancel in the Melnikov "
+            "function): no threshold to plot; leave out --png"
+        )
     F_M = 0.0 if on_g_axis else thr
     G_M = thr if on_g_axis else alpha * thr
     cf = closed_form_integrals(omega)
     result = {
         **_eq_block(args, beta, omega, psi),
         "ray_alpha": None if on_g_axis else alpha,
-        "F_M": F_M,
-        "G_M": G_M,
+        "F_M": F_M if tangency else None,
+        "G_M": G_M if tangency else None,
         "F_M_direct_only_closed_form": beta * math.sinh(math.pi * omega) / (5 * math.pi * omega**2),
         "integrals": {
             "damping": I.damping,
@@ -266,10 +298,11 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
             title=f"Melnikov threshold, eq. ({args.eq}), beta={beta:g}, omega={omega:g}",
         )
     where = "G_M" if on_g_axis else "F_M"
+    value = f"{thr:.8g}" if tangency else "none (the forcing terms cancel on this ray)"
     emit(
         result,
         args,
-        f"{where} = {thr:.8g}  (eq. {args.eq}, psi = {math.degrees(psi):g} deg, "
+        f"{where} = {value}  (eq. {args.eq}, psi = {math.degrees(psi):g} deg, "
         f"ray alpha = {alpha:g}, beta = {beta:g}, omega = {omega:g})",
     )
     return 0
@@ -277,11 +310,14 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
 
 def cmd_mathieu(args: argparse.Namespace) -> int:
     """``hullsim mathieu``: critical |G| of x = 0 and the Ince-Strutt chart."""
+    from hullsim.dynamics.basins import check_resolution
     from hullsim.dynamics.mathieu import critical_G, ince_strutt_chart
 
     beta, omega, psi = _equation(args)
-    _positive("--G-max", args.G_max)
-    nsteps = _steps(args.steps)
+    nsteps = args.steps
+    check_resolution(nsteps, omega, args.G_max, "--steps")
+    if args.png:  # the chart's options are checked before anything is computed
+        omegas, Gs, chart_steps = _chart_args(args)
     crit = critical_G(beta, omega, G_max=args.G_max, nsteps=nsteps)
     result = {
         **_eq_block(args, beta, omega, psi),
@@ -297,17 +333,9 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
         "provenance": provenance(args),
     }
     if args.png:
-        import numpy as np
-
         from viz.dynamics_plots import plot_ince_strutt
 
-        omegas = np.array(parse_range(args.chart_omega, "--chart-omega"))
-        Gs = np.array(parse_range(args.chart_G, "--chart-G"))
-        if len(omegas) < 2 or len(Gs) < 2 or omegas[0] <= 0:
-            raise HullsimError(
-                "--chart-omega and --chart-G need ranges START:STOP:STEP with omega > 0"
-            )
-        chart = ince_strutt_chart(omegas, Gs, beta, nsteps=min(nsteps, 200))
+        chart = ince_strutt_chart(omegas, Gs, beta, nsteps=chart_steps)
         plot_ince_strutt(
             args.png,
             omegas,
@@ -325,6 +353,33 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
         )
     emit(result, args, text)
     return 0
+
+
+def _chart_args(args: argparse.Namespace):
+    """The Ince-Strutt chart's frequencies, magnitudes and RK4 steps, checked.
+
+    The chart takes ``min(--steps, 200)`` steps a period, or ``--steps`` where 200 do
+    not resolve the natural period at its lowest omega and largest |G|.
+    """
+    import numpy as np
+
+    from hullsim.dynamics.basins import check_resolution
+
+    omegas = parse_range(args.chart_omega, "--chart-omega")
+    Gs = parse_range(args.chart_G, "--chart-G")
+    if len(omegas) < 2 or len(Gs) < 2:
+        raise HullsimError("--chart-omega and --chart-G need ranges START:STOP:STEP")
+    limits.CHART_CELLS.check(len(omegas) * len(Gs), "--chart-omega x --chart-G cells")
+    for w in (omegas[0], omegas[-1]):
+        limits.OMEGA.check(w, "--chart-omega")
+    for g in (Gs[0], Gs[-1]):
+        limits.FORCING_G.check(g, "--chart-G")
+    g_top = max(abs(Gs[0]), abs(Gs[-1]))
+    steps = min(args.steps, 200)
+    if steps * omegas[0] / math.sqrt(1.0 + g_top) < limits.STEPS_PER_NATURAL_PERIOD.low:
+        steps = args.steps
+    check_resolution(steps, omegas[0], g_top, "--steps (for the chart)")
+    return np.array(omegas), np.array(Gs), steps
 
 
 def _progress(desc: str):
@@ -347,15 +402,20 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
     if math.isinf(args.ray):
         raise HullsimError("--ray must be finite for bifurcation (the G axis is `hullsim mathieu`)")
     beta, omega, psi = _equation(args)
-    nsteps = _steps(args.steps)
-    _positive("--F-max", args.F_max)
-    _positive("--ramp-rate", args.ramp_rate)
-    if args.cascade < 0 or args.crisis_cycles < 0:
-        raise HullsimError("--cascade and --crisis-cycles must be >= 0")
+    nsteps = args.steps
     from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.dynamics.orbits import System, analyse_ray
+    from hullsim.dynamics.orbits import System, analyse_ray, check_ray_args
 
     system = System(beta, omega, psi, nsteps)
+    check_ray_args(
+        system,
+        args.ray,
+        args.F_max,
+        args.cascade,
+        args.crisis_cycles,
+        args.ramp_rate,
+        RAY_OPTIONS,
+    )
     bar = _progress("bifurcation")
 
     def say(stage: str) -> None:
@@ -378,7 +438,7 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
     branch = res.pop("branch")
     _label_feigenbaum(res)
     res["branch_stop_reason"] = branch["stop_reason"]
-    res["melnikov_F"] = melnikov_threshold(beta, omega, psi, args.ray)
+    res["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, args.ray))
     result = {
         **_eq_block(args, beta, omega, psi),
         "ray_alpha": args.ray,
@@ -434,7 +494,7 @@ def _bifurcation_text(r: dict, head: str | None = None, melnikov: str = "Melniko
         )
         lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]) + tag)
     lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
-    lines.append(f"  {melnikov} = {r['melnikov_F']:.6f}")
+    lines.append(f"  {melnikov} = {f(r['melnikov_F'])}")
     if "ramp" in r:
         rp = r["ramp"]
         lines.append(
@@ -474,22 +534,25 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
             "HULL takes its own from the mapping (33)-(35)"
         )
     _positive("--wave-period", args.wave_period)
-    nsteps = _steps(args.steps)
-    _positive("--F-max", args.F_max)
-    _positive("--ramp-rate", args.ramp_rate)
-    if args.cascade < 0 or args.crisis_cycles < 0:
-        raise HullsimError("--cascade and --crisis-cycles must be >= 0")
+    if args.depth is not None:
+        _positive("--depth", args.depth)
+    nsteps = args.steps
     from hullsim import waves
     from hullsim.dynamics.basins import RollModel
     from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.dynamics.orbits import System, analyse_ray
+    from hullsim.dynamics.orbits import System, analyse_ray, check_ray_args
     from hullsim.models.mapping import canonical_parameters
     from hullsim.ui.common import load_hull_from_args
 
     hull = load_hull_from_args(args)
-    wave = waves.regular(1.0, args.wave_period, args.heading, args.depth, g=hull.g)
     roll = hull_roll(hull)
+    in_wave = f"of {getattr(hull, 'name', args.hull)} in a {args.wave_period:g} s wave"
+    limits.OMEGA.check(
+        (2 * math.pi / args.wave_period) / roll.omega_n,
+        f"--wave-period: the frequency ratio omega (wave / natural roll frequency) {in_wave}",
+    )
+    wave = waves.regular(1.0, args.wave_period, args.heading, args.depth, g=hull.g)
     can = canonical_parameters(hull, wave, roll.restoring, roll.linear)
     if can.form != "biased":
         raise HullsimError(
@@ -521,6 +584,21 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
     else:
         beta2 = 0.0
         system = System(can.beta, can.omega, can.psi, nsteps)
+    check_ray_args(
+        system,
+        alpha,
+        args.F_max,
+        args.cascade,
+        args.crisis_cycles,
+        args.ramp_rate,
+        {
+            **RAY_OPTIONS,
+            "alpha": f"the ray slope G/F {in_wave}",
+            "beta": f"the canonical beta {in_wave}",
+            "omega": f"the frequency ratio omega {in_wave}",
+            "psi": f"the canonical psi {in_wave}",
+        },
+    )
     bar = _progress("bifurcation")
 
     def say(stage: str) -> None:
@@ -550,7 +628,7 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
         d["wave_height_m"] = height(d["F"])
     res["crisis_wave_height_m"] = height(res["crisis_F"])
     res["period_doubling"]["wave_height_m"] = [height(F) for F in res["period_doubling"]["F"]]
-    res["melnikov_F"] = melnikov_threshold(can.beta, can.omega, can.psi, alpha)
+    res["melnikov_F"] = json_number(melnikov_threshold(can.beta, can.omega, can.psi, alpha))
     res["melnikov_wave_height_m"] = height(res["melnikov_F"])
     res["melnikov_model"] = HULL_MODELS["quadratic"]
     res["branch_stop_reason"] = branch["stop_reason"]
@@ -640,18 +718,15 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
 def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
     """``hullsim bifurcation-diagram``: the (F, G) diagram of Fig. 3 / Fig. 7."""
     beta, omega, psi = _equation(args)
-    nsteps = _steps(args.steps)
-    _positive("--F-max", args.F_max)
-    if args.rays < 2:
-        raise HullsimError(f"--rays must be at least 2, got {args.rays}")
-    if args.crisis_cycles < 0:
-        raise HullsimError("--crisis-cycles must be >= 0")
     from tqdm import tqdm
 
-    from hullsim.dynamics.fg_diagram import fg_diagram
+    from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
     from hullsim.dynamics.orbits import System
 
-    system = System(beta, omega, psi, nsteps)
+    system = System(beta, omega, psi, args.steps)
+    check_fg_args(
+        system, args.rays, args.F_max, crisis_cycles=args.crisis_cycles, names=RAY_OPTIONS
+    )
     bar = tqdm(total=args.rays, desc="rays", file=sys.stderr, disable=not sys.stderr.isatty())
     try:
         diag = fg_diagram(
@@ -663,7 +738,13 @@ def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
         )
     finally:
         bar.close()
-    result = {**_eq_block(args, beta, omega, psi), **diag, "provenance": provenance(args)}
+    result = {
+        **_eq_block(args, beta, omega, psi),
+        **diag,
+        # the curve's rows where the tangency runs to infinity (eq. 46) are null
+        "melnikov_curve": json_rows(diag["melnikov_curve"]),
+        "provenance": provenance(args),
+    }
     if args.png:
         from viz.dynamics_plots import plot_fg_diagram
 

@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
 from typing import Any
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 
@@ -21,8 +23,46 @@ def finite_float(text: str) -> float:
     return val
 
 
+def range_arg(limit: limits.Range) -> Callable[[str], float]:
+    """An argparse type: a number within ``limit`` (finite, :meth:`limits.Range.check`).
+
+    A value that is not a number is argparse's error; one outside the range is a
+    :class:`HullsimError`, which the command line's parser names with the option
+    (``argument --beta: ...``): one line that says which option, what is wrong and the
+    valid range with its reason, exit status 2.
+    """
+
+    def parse(text: str) -> float:
+        try:
+            val = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+        return limit.check(val)
+
+    parse.__name__ = limit.name
+    return parse
+
+
+def count_arg(limit: limits.Count) -> Callable[[str], int]:
+    """An argparse type: a whole number within ``limit`` (:meth:`limits.Count.check`).
+
+    Checked as the command line is parsed, so that nothing is allocated for a count
+    above its limit; errors as for :func:`range_arg`.
+    """
+
+    def parse(text: str) -> int:
+        try:
+            val = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+        return limit.check(val)
+
+    parse.__name__ = limit.name
+    return parse
+
+
 #: The most values a START:STOP:STEP range may hold.
-MAX_RANGE = 100_000
+MAX_RANGE = limits.RANGE_VALUES.maximum
 
 
 def parse_range(text: str, option: str = "range") -> list[float]:
@@ -42,7 +82,9 @@ def parse_range(text: str, option: str = "range") -> list[float]:
     Raises
     ------
     HullsimError
-        If the text is not numbers, the step is not positive, or STOP < START.
+        If the text is not numbers, the step is not positive, STOP < START, or the
+        range holds more than :data:`hullsim.limits.RANGE_VALUES` values (checked
+        before any is made).
     """
     parts = text.split(":")
     try:
@@ -60,10 +102,37 @@ def parse_range(text: str, option: str = "range") -> list[float]:
         raise HullsimError(f"{option}: STEP must be positive, got {text!r}")
     if stop < start:
         raise HullsimError(f"{option}: STOP is below START in {text!r}")
-    n = int(math.floor((stop - start) / step + 1e-9))
-    if n + 1 > MAX_RANGE:
-        raise HullsimError(f"{option}: {text!r} is {n + 1:.3g} values, more than {MAX_RANGE:,}")
-    return [start + i * step for i in range(n + 1)]
+    q = (stop - start) / step  # may overflow to inf (1e308 wide, or a step of 1e-300)
+    if not q + 1 <= limits.RANGE_VALUES.maximum:
+        raise HullsimError(
+            f"{option}: {text!r} is {q + 1:.3g} values, more than the limit of "
+            f"{limits.RANGE_VALUES.maximum:,} ({limits.RANGE_VALUES.why})"
+        )
+    n = int(math.floor(q + 1e-9))
+    values = [start + i * step for i in range(n + 1)]
+    if len(values) > 1 and values[1] == values[0]:
+        raise HullsimError(f"{option}: STEP {step:g} is below the resolution of START {start:g}")
+    return values
+
+
+def json_number(value: float | None) -> float | None:
+    """``value`` as a JSON number, or ``None`` (JSON null) where it is not finite.
+
+    For results where a non-finite value has a meaning (no threshold on this ray, no
+    attractor to normalise by); the JSON writer refuses non-finite numbers anywhere else.
+    """
+    if value is None:
+        return None
+    v = float(value)
+    return v if math.isfinite(v) else None
+
+
+def json_rows(rows) -> list:
+    """Rows of a 2-d array as lists, a row holding a non-finite value as ``None``."""
+    import numpy as np
+
+    a = np.asarray(rows, dtype=float)
+    return [r.tolist() if np.all(np.isfinite(r)) else None for r in a]
 
 
 def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
@@ -111,6 +180,36 @@ def load_hull_from_args(args: argparse.Namespace):
     return load_hull(args.hull, **hull_overrides(args))
 
 
+def add_equation_args(p: argparse.ArgumentParser) -> None:
+    """Add the canonical equation's options ``--eq``, ``--psi``, ``--beta``, ``--omega``
+    (each within its range of :mod:`hullsim.limits`)."""
+    g = p.add_argument_group("canonical equation (36)/(46)/(45)")
+    g.add_argument(
+        "--eq",
+        choices=["36", "46", "45"],
+        default="36",
+        help="36: cos/sin (psi 0), 46: sin/sin (psi 270), 45: general phase --psi",
+    )
+    g.add_argument(
+        "--psi",
+        type=range_arg(limits.ANGLE),
+        metavar="DEG",
+        help="parametric phase for --eq 45, deg",
+    )
+    g.add_argument(
+        "--beta",
+        type=range_arg(limits.BETA),
+        default=0.1,
+        help="damping coefficient (default 0.1)",
+    )
+    g.add_argument(
+        "--omega",
+        type=range_arg(limits.OMEGA),
+        default=0.85,
+        help="frequency ratio (default 0.85)",
+    )
+
+
 def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
     """Add ``--json`` (and ``--png FILE``)."""
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
@@ -124,7 +223,8 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
     Parameters
     ----------
     args
-        The parsed command line (options left at None are omitted).
+        The parsed command line (options left at None are omitted; an infinite value,
+        such as ``--ray inf``, is recorded as the string ``"inf"``).
     hull
         The hull the command ran on: its resolved loading condition is added
         (so that defaults and values derived from a draught are recorded too).
@@ -133,7 +233,12 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
     """
     from hullsim import __version__
 
-    inputs = {k: v for k, v in vars(args).items() if k not in ("func", "json") and v is not None}
+    inputs = {
+        # an infinite option (melnikov --ray inf, the G axis) is recorded as written
+        k: str(v) if isinstance(v, float) and not math.isfinite(v) else v
+        for k, v in vars(args).items()
+        if k not in ("func", "json") and v is not None
+    }
     if hull is not None:
         inputs["loading"] = {
             "source": hull.source,
