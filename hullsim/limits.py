@@ -302,12 +302,11 @@ F_MAX = Range(
 #: Increase of F per period of the quasi-static sweeps (``bifurcation --ramp-rate``).
 RAMP_RATE = Range(
     "ramp rate (increase of F per period)",
-    0.0,
+    1e-9,
     1.0,
     "",
     "a sweep is quasi-static only while F changes little in a period (the default is "
-    "1e-5); past 1 it is a jump",
-    open_low=True,
+    "1e-5); past 1 it is a jump, below 1e-9 even F-max 0.01 takes ten million periods",
 )
 #: Parametric forcing G of the canonical equation (eq. 35).
 FORCING_G = Range(

@@ -559,13 +559,20 @@ def capsize_diagram(
     }
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
+
+    def check_points() -> None:
+        limits.SWEEP_POINTS.check(
+            len(periods) * (len(heights) + 1),
+            f"{n['periods']} x ({n['heights']} + 1) sweep points",
+        )
+
+    if periods is not None and heights is not None:
+        check_points()  # before the hull is tabulated
     ov = sorted((overrides or {}).items())
     roll = _roll_for(hull_spec, tuple(ov))
     periods = default_periods(roll) if periods is None else [float(p) for p in periods]
     heights = default_heights(roll) if heights is None else [float(h) for h in heights]
-    limits.SWEEP_POINTS.check(
-        len(periods) * (len(heights) + 1), f"{n['periods']} x ({n['heights']} + 1) sweep points"
-    )
+    check_points()
     if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
         raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
     if (

@@ -1290,6 +1290,9 @@ def check_ray_args(
     n = check_system(sys, names)
     limits.RAY_SLOPE.check(alpha, n["alpha"])
     limits.F_MAX.check(lam_max, n["lam_max"])
+    limits.FORCING_G.check(
+        abs(alpha) * lam_max, f"the largest |G| on the ray (|{n['alpha']}| x {n['lam_max']})"
+    )
     limits.CASCADE.check(cascade_levels, n["cascade"])
     limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
     limits.CRISIS_WORK.check(crisis_cycles * sys.nsteps, f"{n['crisis']} x {n['steps']}")

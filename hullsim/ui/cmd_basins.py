@@ -392,14 +392,14 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         )
     if args.wave_height is None or args.wave_period is None:
         raise HullsimError("a HULL basin needs --wave-height H and --wave-period T")
-    roll = hull_roll(load_hull_from_args(args))
-    window = _hull_window(roll, args.window)
-    cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
-    steps = B.DEFAULT_STEPS if args.steps is None else args.steps
     if args.grid is None:
         args.grid = 21 if args.model == "coupled" else 201
     if args.model == "coupled":
         limits.COUPLED_GRID.check(args.grid, "--grid")
+    roll = hull_roll(load_hull_from_args(args))
+    window = _hull_window(roll, args.window)
+    cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
+    steps = B.DEFAULT_STEPS if args.steps is None else args.steps
     # every option checked before the first start is integrated
     model, _ = hull_model(roll, args.wave_height, args.wave_period, args.heading, HULL_OPTIONS)
     B.check_basin_args(
@@ -554,12 +554,14 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     from hullsim.dynamics import basins as B
     from hullsim.dynamics.capsize_diagram import capsize_diagram
 
+    periods = None if args.periods is None else parse_range(args.periods, "--periods")
+    heights = None if args.heights is None else parse_range(args.heights, "--heights")
     load_hull_from_args(args)  # a bad hull or loading fails here, in one line
     res, stats = capsize_diagram(
         args.hull,
         hull_overrides(args),
-        periods=None if args.periods is None else parse_range(args.periods, "--periods"),
-        heights=None if args.heights is None else parse_range(args.heights, "--heights"),
+        periods=periods,
+        heights=heights,
         pulse_cycles=args.pulse_cycles,
         grid=args.grid,
         steps_per_cycle=B.DEFAULT_STEPS if args.steps is None else args.steps,

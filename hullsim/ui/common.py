@@ -104,8 +104,9 @@ def parse_range(text: str, option: str = "range") -> list[float]:
         raise HullsimError(f"{option}: STOP is below START in {text!r}")
     q = (stop - start) / step  # may overflow to inf (1e308 wide, or a step of 1e-300)
     if not q + 1 <= limits.RANGE_VALUES.maximum:
+        count = f"{math.floor(q + 1e-9) + 1:,}" if q < 1e15 else f"{q + 1:.3g}"
         raise HullsimError(
-            f"{option}: {text!r} is {q + 1:.3g} values, more than the limit of "
+            f"{option}: {text!r} is {count} values, more than the limit of "
             f"{limits.RANGE_VALUES.maximum:,} ({limits.RANGE_VALUES.why})"
         )
     n = int(math.floor(q + 1e-9))

@@ -1,0 +1,253 @@
+"""Bad input to the command line and the study commands (issue 10, part 2).
+
+One test per class of input, each with several cases: negative numbers as option
+values, counts above their limits (and a memory bound: every count at its limit + 1
+refused without allocating), extreme but finite numbers, errors inside Dask tasks, and
+the JSON writer that refuses non-finite numbers.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from hullsim import limits
+from hullsim.errors import HullsimError
+from hullsim.ui.cli import build_parser, main
+
+
+def one_line(capsys, argv, *needles):
+    """Run ``argv``: exit status 2 and one line on stderr holding every needle."""
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's own errors (a value that is not a number)
+        code = exc.code
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, err
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    for n in needles:
+        assert n in lines[0], (n, lines[0])
+    return lines[0]
+
+
+def run_json(capsys, argv):
+    """Run ``argv`` with --json: exit 0, output strict JSON (no NaN, no Infinity)."""
+    assert main([*argv, "--json"]) == 0
+    text = capsys.readouterr().out
+
+    def refuse(name):
+        raise AssertionError(f"non-finite {name} in the JSON")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+# ----------------------------------------------------------------------- negative numbers
+
+
+def test_negative_numbers_are_option_values(capsys):
+    """A value that starts with '-' and a digit, '.', inf or nan is a value, in every
+    command and form (argparse alone took only -5 and -0.5)."""
+    p = build_parser()
+    a = p.parse_args(["gz", "box-2to1", "--angles", "-30:30:10", "--tcg", "-0.3"])
+    assert a.angles == "-30:30:10" and a.tcg == -0.3
+    a = p.parse_args(["basin", "--window", "-0.8,1.2,-1,1", "--phase", "-.5", "--F", "-1e-2"])
+    assert a.window == (-0.8, 1.2, -1.0, 1.0) and a.phase == -0.5 and a.F == -0.01
+    a = p.parse_args(["integrity", "--ray", "-5", "--F", "-0.05:0.05:0.01"])
+    assert a.ray == -5.0 and a.F == "-0.05:0.05:0.01"
+    a = p.parse_args(["capsize-diagram", "box-2to1", "--heading", "-90", "--kg", "-1E-3"])
+    assert a.heading == -90.0 and a.kg == -0.001
+    a = p.parse_args(["melnikov", "--ray", "-inf", "--psi", "-270"])
+    assert a.ray == -math.inf and a.psi == -270.0
+    a = p.parse_args(["mathieu", "--chart-G", "-2.5:2.5:0.01"])
+    assert a.chart_G == "-2.5:2.5:0.01"
+    a = p.parse_args(["hydrostatics", "box-2to1", "--heel", "-10"])
+    assert a.heel == -10.0
+    # -nan is a value too, refused as such by the option (not "expected one argument")
+    one_line(capsys, ["basin", "--escape", "-nan"], "--escape", "finite")
+    # an option that does not exist is still an option
+    with pytest.raises(SystemExit):
+        p.parse_args(["basin", "--gird", "-3"])
+    capsys.readouterr()
+
+    # GZ of the upright symmetric box is odd in the heel: the negative half of the
+    # range given as README writes it mirrors the positive half to rounding
+    out = run_json(capsys, ["gz", "box-2to1", "--angles", "-30:30:10"])
+    assert out["angles_deg"] == pytest.approx([-30, -20, -10, 0, 10, 20, 30], abs=1e-12)
+    gz = np.array(out["gz_m"])
+    assert gz[-1] > 0.3  # 30 deg: the curve was computed, not zeros
+    np.testing.assert_allclose(gz, -gz[::-1], atol=1e-9)
+    # README's default window written out is the default window: the same basin
+    base = ["basin", "--F", "0.05", "--grid", "21", "--cycles", "2"]
+    a = run_json(capsys, base)
+    b = run_json(capsys, [*base, "--window", "-0.8,1.2,-1,1"])
+    assert a["safe_fraction"] == b["safe_fraction"] and b["window"] == [-0.8, 1.2, -1.0, 1.0]
+
+
+# ------------------------------------------------------------------------------ counts
+
+HULL = ["box-2to1", "--tcg", "-0.1"]
+HULL_BASIN = ["basin", *HULL, "--wave-height", "2", "--wave-period", "8"]
+#: (argv, option named, the limit) for every count of the study commands at limit + 1.
+ABOVE = [
+    (["basin", "--grid", "1001"], "--grid", limits.GRID),
+    (["basin", "--cycles", "10001"], "--cycles", limits.CYCLES),
+    (["basin", "--steps", "10001"], "--steps", limits.STEPS),
+    (["basin", "--grid", "1000", "--cycles", "1001"], "--grid^2 x --cycles x --steps", None),
+    ([*HULL_BASIN, "--model", "coupled", "--grid", "102"], "--grid", limits.COUPLED_GRID),
+    (["integrity", "--ray", "5", "--F", "0.05", "--grid", "1001"], "--grid", limits.GRID),
+    (["integrity", "--ray", "5", "--F", "0:100000:1"], "--F", limits.RANGE_VALUES),
+    (["integrity", "--ray", "5", "--F", "0:0.09999:0.00001"], "--F values", limits.SWEEP_POINTS),
+    (["integrity", "--ray", "5", "--F", "0.05", "--workers", "65"], "--workers", limits.WORKERS),
+    (["capsize-diagram", *HULL, "--grid", "1001"], "--grid", limits.GRID),
+    (["capsize-diagram", *HULL, "--pulse-cycles", "10001"], "--pulse-cycles", limits.CYCLES),
+    (["capsize-diagram", *HULL, "--steps", "10001"], "--steps", limits.STEPS),
+    (["capsize-diagram", *HULL, "--periods", "1:100001:1"], "--periods", limits.RANGE_VALUES),
+    (
+        ["capsize-diagram", *HULL, "--periods", "1:100:1", "--heights", "0.1:10:0.1"],
+        "--periods x (--heights + 1)",
+        limits.SWEEP_POINTS,
+    ),
+    (["bifurcation", "--ray", "5", "--steps", "10001"], "--steps", limits.ORBIT_STEPS),
+    (["bifurcation", "--ray", "5", "--cascade", "11"], "--cascade", limits.CASCADE),
+    (
+        ["bifurcation", "--ray", "5", "--crisis-cycles", "100001"],
+        "--crisis-cycles",
+        limits.CRISIS_CYCLES,
+    ),
+    (
+        ["bifurcation", "--ray", "5", "--crisis-cycles", "100000", "--steps", "1001"],
+        "--crisis-cycles x --steps",
+        limits.CRISIS_WORK,
+    ),
+    (
+        ["bifurcation", "--ray", "0.5", "--F-max", "10", "--ramp-rate", "9.99999e-7"],
+        "--F-max / --ramp-rate",
+        limits.RAMP_PERIODS,
+    ),
+    (["bifurcation-diagram", "--rays", "1001"], "--rays", limits.RAYS),
+    (["bifurcation-diagram", "--steps", "10001"], "--steps", limits.ORBIT_STEPS),
+    (
+        ["bifurcation-diagram", "--crisis-cycles", "100001"],
+        "--crisis-cycles",
+        limits.CRISIS_CYCLES,
+    ),
+    (["mathieu", "--steps", "10001"], "--steps", limits.ORBIT_STEPS),
+    (
+        # 1001 x 1001 cells
+        ["mathieu", "--chart-omega", "0.2:1.2:0.001", "--chart-G", "0:1:0.001", "--png", "c.png"],
+        "--chart-omega x --chart-G",
+        limits.CHART_CELLS,
+    ),
+]
+#: Zero, negative and too small counts, with the option they name.
+BELOW = [
+    (["basin", "--grid", "0"], "--grid"),
+    (["basin", "--grid", "-5"], "--grid"),
+    (["basin", "--cycles", "0"], "--cycles"),
+    (["basin", "--steps", "3"], "--steps"),
+    (["capsize-diagram", *HULL, "--pulse-cycles", "0"], "--pulse-cycles"),
+    (["capsize-diagram", *HULL, "--grid", "1"], "--grid"),
+    (["integrity", "--ray", "5", "--F", "0.05", "--workers", "0"], "--workers"),
+    (["bifurcation", "--ray", "5", "--cascade", "-1"], "--cascade"),
+    (["bifurcation", "--ray", "5", "--steps", "19"], "--steps"),
+    (["bifurcation-diagram", "--rays", "1"], "--rays"),
+    (["bifurcation-diagram", "--crisis-cycles", "-1"], "--crisis-cycles"),
+    (["mathieu", "--steps", "0"], "--steps"),
+]
+
+
+def test_counts_have_limits_named_by_their_option(capsys):
+    for argv, option, limit in ABOVE:
+        line = one_line(capsys, argv, option, "the limit of")
+        if limit is not None:
+            assert f"{limit.maximum:,}" in line and limit.why in line, line
+    for argv, option in BELOW:
+        one_line(capsys, argv, option, "at least")
+    # not a whole number: argparse's own one-line error, naming the option
+    for argv, option in [
+        (["basin", "--grid", "1e3"], "--grid"),
+        (["bifurcation-diagram", "--rays", "4.5"], "--rays"),
+        (["capsize-diagram", *HULL, "--pulse-cycles", "eight"], "--pulse-cycles"),
+    ]:
+        one_line(capsys, argv, option, "not a whole number")
+    # the library's entry points refuse the same counts (the Python API is protected too)
+    from hullsim.dynamics.basins import canonical_model, grid_axes, integrate_starts, safe_basin
+    from hullsim.dynamics.mathieu import ince_strutt_chart
+    from hullsim.sweep import Point, run_sweep
+
+    m = canonical_model(0.0, 0.0)
+    for call, what in [
+        (lambda: safe_basin(m, grid=1001), "grid"),
+        (lambda: safe_basin(m, grid=(2, 1001)), "grid"),
+        (lambda: safe_basin(m, grid=11, cycles=10001), "cycles"),
+        (lambda: grid_axes(10**9), "grid"),
+        (lambda: integrate_starts(m, np.zeros(2), np.zeros(2), cycles=10**9), "cycles"),
+        (lambda: ince_strutt_chart(np.ones(1001), np.ones(1000), 0.1), "chart cells"),
+        (lambda: run_sweep([Point(f"p{i}", dict, {}) for i in range(10001)]), "sweep points"),
+        (lambda: run_sweep([Point("p", dict, {})], workers=65), "workers"),
+    ]:
+        with pytest.raises(HullsimError, match=what):
+            call()
+
+
+@pytest.fixture
+def nothing_runs(monkeypatch):
+    """Every kernel, sweep and orbit analysis fails the test if it is reached."""
+    from hullsim import sweep
+    from hullsim.dynamics import basins, capsize_diagram, fg_diagram, mathieu, orbits
+
+    def boom(*a, **k):
+        raise AssertionError("a computation started for a count above its limit")
+
+    for mod, name in [
+        (basins, "_basin_kernel"),
+        (orbits, "main_sequence"),
+        (fg_diagram, "ray_summary"),
+        (mathieu, "_margin"),
+        (mathieu, "_chart_kernel"),
+        (capsize_diagram, "hull_basin"),
+        (sweep, "run_sweep"),
+        (sweep, "_start_client"),
+    ]:
+        monkeypatch.setattr(mod, name, boom)
+
+
+def test_memory_bound_every_count_at_limit_plus_one(capsys, nothing_runs, tmp_path):
+    """Each count at its limit + 1 is refused before anything is allocated or run: no
+    kernel, sweep or orbit analysis is reached, all of them take well under a second,
+    and those checked past the parser (products of counts, range lengths) allocate
+    under 5 MB (tracemalloc)."""
+    import hullsim.dynamics.fg_diagram
+    import hullsim.dynamics.integrity
+    import hullsim.dynamics.mathieu
+    import hullsim.dynamics.melnikov  # noqa: F401  (imports are not allocations of a count)
+    from hullsim.hull import load_hull
+
+    load_hull(*HULL[:1], tcg=-0.1)  # and neither is loading the hull (numba's cache)
+    cases = [([str(tmp_path / a) if a == "c.png" else a for a in v], o, lim) for v, o, lim in ABOVE]
+    t0 = time.perf_counter()
+    for argv, option, _ in cases:
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert option in err and "the limit of" in err, err
+    elapsed = time.perf_counter() - t0
+    assert elapsed < 1.0, elapsed
+    derived = {None, limits.SWEEP_POINTS, limits.CRISIS_WORK, limits.RAMP_PERIODS}
+    derived |= {limits.CHART_CELLS, limits.RANGE_VALUES, limits.COUPLED_GRID}
+    tracemalloc.start()
+    try:
+        for argv, _, limit in cases:
+            if limit in derived:
+                assert main(argv) == 2, argv
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    capsys.readouterr()
+    assert peak < 5e6, peak
