@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import time
 import tracemalloc
 
@@ -251,3 +252,149 @@ def test_memory_bound_every_count_at_limit_plus_one(capsys, nothing_runs, tmp_pa
         tracemalloc.stop()
     capsys.readouterr()
     assert peak < 5e6, peak
+
+
+# --------------------------------------------------------------- extreme but finite numbers
+
+#: (argv, option named, the problem named) for study options outside their ranges.
+EXTREME = [
+    (["melnikov", "--omega", "1e6"], "--omega", "outside [0.05, 10]"),
+    (["melnikov", "--ray", "1e300"], "--ray", "outside"),
+    (["melnikov", "--beta", "-0.1"], "--beta", "outside"),
+    (["basin", "--escape", "nan"], "--escape", "finite"),
+    (["basin", "--escape", "1e300"], "--escape", "outside"),
+    (["basin", "--beta", "1e300"], "--beta", "outside"),
+    (["basin", "--F", "1e300"], "--F", "outside"),
+    (["basin", "--G", "-1e300"], "--G", "outside"),
+    (["basin", "--phase", "1e308"], "--phase", "outside"),
+    (["basin", "--eq", "45", "--psi", "inf"], "--psi", "finite"),
+    (["basin", "--window", "0,1e-9,0,1"], "--window", "narrower side"),
+    (["basin", "--window=-1e300,1,-1,1"], "--window", "outside"),
+    (["basin", "--steps", "5"], "--steps", "natural period"),
+    (["basin", "--omega", "0.05"], "--steps", "natural period"),
+    ([*HULL_BASIN[:-1], "1e6"], "--wave-period", "frequency ratio omega"),
+    ([*HULL_BASIN, "--heading", "1e300"], "--heading", "outside"),
+    (["capsize-diagram", *HULL, "--heading", "nan"], "--heading", "finite"),
+    (["capsize-diagram", *HULL, "--phase", "-1e300"], "--phase", "outside"),
+    (["capsize-diagram", *HULL, "--periods", "1e6"], "--periods", "frequency ratio omega"),
+    (["integrity", "--ray", "1e300", "--F", "0.05"], "--ray", "outside"),
+    (["integrity", "--ray", "5", "--F", "0:1e300:1e299"], "--F", "outside"),
+    (["integrity", "--ray", "50", "--F", "0:3:1"], "G = --ray x --F", "outside"),
+    (["bifurcation", "--ray", "5", "--F-max", "1e300"], "--F-max", "outside"),
+    (["bifurcation", "--ray", "5", "--ramp-rate", "1e-300"], "--ramp-rate", "outside"),
+    (["bifurcation", "--ray", "1000", "--F-max", "10"], "--ray", "largest |G|"),
+    (["bifurcation-diagram", "--F-max", "10", "--steps", "20"], "--steps", "natural period"),
+    (["mathieu", "--G-max", "1e6"], "--G-max", "outside"),
+    (["mathieu", "--G-max", "100", "--steps", "20"], "--steps", "natural period"),
+    (["mathieu", "--chart-omega", "0:2:0.1", "--png", "c.png"], "--chart-omega", "outside"),
+]
+
+
+def test_extreme_numbers_are_refused_with_their_range_and_outputs_stay_finite(capsys, tmp_path):
+    for argv, option, problem in EXTREME:
+        argv = [str(tmp_path / a) if a == "c.png" else a for a in argv]
+        one_line(capsys, argv, option, problem)
+    assert not any(tmp_path.iterdir())  # nothing written for a refused command
+
+    # the ends of the ranges give finite numbers, and the right ones
+    for beta, omega in [(4.0, 10.0), (1e-300, 0.05), (4.0, 0.05)]:
+        out = run_json(capsys, ["melnikov", "--beta", str(beta), "--omega", str(omega)])
+        exact = beta * math.sinh(math.pi * omega) / (5 * math.pi * omega**2)  # G = 0
+        # the quadrature's 1e-14 absolute tolerance on integrals of ~1e-10 at omega = 10
+        assert out["F_M"] == pytest.approx(exact, rel=1e-5)
+        assert out["F_M_direct_only_closed_form"] == pytest.approx(exact, rel=1e-15)
+    # no tangency where the forcing terms cancel exactly in M: null, not 1e15 or inf.
+    # On the G axis at omega = 1 the parametric integral (3/5) pi w^2 (1 - w^4) / sinh
+    # vanishes; on eq. (46) the direct and parametric terms are in phase and cancel on
+    # the ray G = 10 F / (1 - w^4) (the ratio of the closed forms).
+    out = run_json(capsys, ["melnikov", "--ray", "inf", "--omega", "1"])
+    assert out["G_M"] is None and out["F_M"] is None and out["inputs"]["ray"] == "inf"
+    alpha = 10 / (1 - 0.85**4)
+    out = run_json(capsys, ["melnikov", "--eq", "46", "--ray", repr(alpha)])
+    assert out["F_M"] is None
+    # a ray near it has a (large, finite) threshold
+    out = run_json(capsys, ["melnikov", "--eq", "46", "--ray", repr(alpha * 1.01)])
+    assert 1.0 < out["F_M"] < 1e3
+    # forcing at the ends of its range: every start escapes in the first cycle
+    out = run_json(capsys, ["basin", "--F", "9.9", "--G", "99", "--grid", "11", "--cycles", "1"])
+    assert out["safe_fraction"] == 0.0 and out["IF"] == 0.0 and out["attractors"] == []
+
+
+# ------------------------------------------------------------------ errors inside Dask
+
+
+def test_dask_sweeps_check_before_submitting_and_a_failing_task_is_one_line(
+    capfd, monkeypatch, tmp_path
+):
+    from hullsim import sweep
+    from hullsim.dynamics import integrity
+
+    def no_cluster(*a, **k):
+        raise AssertionError("a Dask cluster was started for a sweep with a bad option")
+
+    monkeypatch.setattr(sweep, "_start_client", no_cluster)
+    bad = [
+        (["integrity", "--ray", "5", "--F", "0.05", "--window=-3,3,-1,1"], "--window", "escape"),
+        (["integrity", "--ray", "5", "--F", "0.05", "--escape", "1.1"], "--window", "escape"),
+        (["integrity", "--ray", "5", "--F", "0.05:0.1:0.01", "--steps", "5"], "--steps", "natural"),
+        (["integrity", "--ray", "5", "--F", "0.05", "--omega", "0.06"], "--steps", "natural"),
+        (["capsize-diagram", *HULL, "--periods", "1e6"], "--periods", "omega"),
+        (["capsize-diagram", *HULL, "--heights", "0:1:0.5"], "--heights", "positive"),
+        (["capsize-diagram", *HULL, "--steps", "4"], "--steps", "natural period"),
+    ]
+    for argv, option, problem in bad:
+        one_line(capfd, argv, option, problem)
+    monkeypatch.undo()
+
+    # a task that fails anyway with a user error: one line, no "Compute Failed" report
+    def failing_point(**params):
+        raise HullsimError("forced failure of a point", "point.toml")
+
+    monkeypatch.setattr(integrity, "canonical_point", failing_point)
+    out = tmp_path / "sweep"
+    argv = ["integrity", "--ray", "5", "--F", "0.05:0.06:0.01", "--grid", "11"]
+    line = one_line(capfd, [*argv, "--out", str(out)], "point.toml: forced failure of a point")
+    assert "Compute Failed" not in line
+    assert sorted(p.name for p in out.iterdir()) == ["sweep.json"]  # no point file
+    # a bug in a task is not a user error: it keeps its own exception
+    monkeypatch.undo()
+
+    def buggy(x: float) -> dict:
+        raise ZeroDivisionError("a bug")
+
+    with pytest.raises(ZeroDivisionError):
+        sweep.run_sweep([sweep.Point("p0", buggy, {"x": 1.0})], None, progress=False)
+    capfd.readouterr()
+
+
+# ------------------------------------------------------------------------- JSON writer
+
+
+def test_json_writer_refuses_non_finite_numbers_naming_where(tmp_path):
+    from hullsim.io import dumps, write_json
+    from hullsim.ui.common import json_number, json_rows
+
+    for obj, where in [
+        ({"a": [1.0, {"b": math.inf}]}, "$.a[1].b"),
+        (np.array([1.0, np.nan]), "$[1]"),
+        ({"x": np.float64("-inf")}, "$.x"),
+        ({"rows": [(0.0, 1.0), (2.0, np.float32("nan"))]}, "$.rows[1][1]"),
+    ]:
+        with pytest.raises(ValueError, match=re.escape(where)) as exc:
+            dumps(obj)
+        assert not isinstance(exc.value, HullsimError)  # a bug, not a user error
+    target = tmp_path / "out.json"
+    with pytest.raises(ValueError, match=r"\$\.v"):
+        write_json(target, {"v": math.nan})
+    assert list(tmp_path.iterdir()) == []  # neither the file nor a temporary one
+    # finite numpy values and None are written as JSON numbers and null
+    write_json(target, {"a": np.arange(3.0), "b": np.int64(2), "c": None})
+    assert json.loads(target.read_text()) == {"a": [0.0, 1.0, 2.0], "b": 2, "c": None}
+    # where a missing value is legitimate the result holds None explicitly
+    assert json_number(math.inf) is None and json_number(None) is None
+    assert json_number(np.float64(2.5)) == 2.5
+    assert json_rows(np.array([[1.0, 2.0], [np.nan, 1.0], [3.0, np.inf]])) == [
+        [1.0, 2.0],
+        None,
+        None,
+    ]

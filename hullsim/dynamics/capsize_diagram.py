@@ -180,7 +180,8 @@ def hull_model(
     heading_deg
         Direction of travel (90: beam sea towards port).
     names
-        How to name ``heading`` in the errors (the command line passes ``--heading``).
+        How to name ``heading`` and ``period`` in the errors (the command line passes
+        its options).
 
     Returns
     -------
@@ -199,7 +200,8 @@ def hull_model(
     from hullsim.models.mapping import canonical_parameters
     from hullsim.waves import regular
 
-    limits.ANGLE.check(heading_deg, (names or {}).get("heading", "heading"))
+    n = {"heading": "heading", "period": "period", **(names or {})}
+    limits.ANGLE.check(heading_deg, n["heading"])
     if not (math.isfinite(height) and height >= 0):
         raise HullsimError(f"wave height must be a non-negative number, got {height}")
     if not (math.isfinite(period) and period > 0):
@@ -207,7 +209,9 @@ def hull_model(
     # in calm water the mapping has no wave frequency; keep the wave's, for the duration
     omega = (2 * math.pi / period) / roll.omega_n
     wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
-    limits.OMEGA.check(omega, f"frequency ratio omega (wave / natural roll frequency) {wave_of}")
+    limits.OMEGA.check(
+        omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
+    )
     wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
     can = canonical_parameters(roll.hull, wave, roll.restoring, roll.linear)
     q = roll.hull.hydro.roll_damping_quadratic
@@ -557,6 +561,7 @@ def capsize_diagram(
         "heading": "heading",
         **(names or {}),
     }
+    n["period"] = n["periods"]
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
 

@@ -47,6 +47,7 @@ HULL_OPTIONS = {
     "steps": "--steps",
     "phase": "--phase",
     "heading": "--heading",
+    "period": "--wave-period",
     "window": "--window (mapped to the canonical x, x')",
 }
 
