@@ -105,7 +105,7 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
     if scheduler:
         try:
             return Client(scheduler, timeout=f"{connect_timeout}s"), None
-        except (OSError, TimeoutError, ValueError) as exc:
+        except Exception as exc:  # any failure to connect to the address given is the user's
             raise HullsimError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
     if workers is None:
         # one in-process worker running one point at a time: each point is itself
@@ -172,12 +172,19 @@ def run_sweep(
     """
     description = description or {}
     limits.SWEEP_POINTS.check(len(points), "sweep points")
+    if out_dir is not None and not str(out_dir).strip():
+        raise HullsimError("--out is empty: give the directory to keep the points in")
     if workers is not None:
+        import warnings
+
         limits.WORKERS.check(workers, "workers")
         cpus = os.cpu_count() or 1
-        if scheduler is None and workers > cpus:
-            import warnings
-
+        if scheduler:
+            warnings.warn(
+                "--workers applies to a local cluster, not to the workers of --scheduler: ignored",
+                stacklevel=2,
+            )
+        elif workers > cpus:
             warnings.warn(
                 f"--workers {workers} is more worker processes than this machine's {cpus} "
                 "CPUs: they will share them",

@@ -180,8 +180,8 @@ def hull_model(
     heading_deg
         Direction of travel (90: beam sea towards port).
     names
-        How to name ``heading`` and ``period`` in the errors (the command line passes
-        its options).
+        How to name ``heading``, ``period`` and ``height`` in the errors (the command
+        line passes its options).
 
     Returns
     -------
@@ -200,12 +200,12 @@ def hull_model(
     from hullsim.models.mapping import canonical_parameters
     from hullsim.waves import regular
 
-    n = {"heading": "heading", "period": "period", **(names or {})}
+    n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
     limits.ANGLE.check(heading_deg, n["heading"])
     if not (math.isfinite(height) and height >= 0):
-        raise HullsimError(f"wave height must be a non-negative number, got {height}")
+        raise HullsimError(f"{n['height']} must be a non-negative number, got {height}")
     if not (math.isfinite(period) and period > 0):
-        raise HullsimError(f"wave period must be positive, got {period}")
+        raise HullsimError(f"{n['period']} must be positive, got {period}")
     # in calm water the mapping has no wave frequency; keep the wave's, for the duration
     omega = (2 * math.pi / period) / roll.omega_n
     wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
@@ -561,7 +561,7 @@ def capsize_diagram(
         "heading": "heading",
         **(names or {}),
     }
-    n["period"] = n["periods"]
+    n["period"], n["height"] = n["periods"], n["heights"]
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
 

@@ -48,6 +48,7 @@ HULL_OPTIONS = {
     "phase": "--phase",
     "heading": "--heading",
     "period": "--wave-period",
+    "height": "--wave-height",
     "window": "--window (mapped to the canonical x, x')",
 }
 

@@ -238,7 +238,7 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
         # an infinite option (melnikov --ray inf, the G axis) is recorded as written
         k: str(v) if isinstance(v, float) and not math.isfinite(v) else v
         for k, v in vars(args).items()
-        if k not in ("func", "json") and v is not None
+        if k not in ("func", "json", "rrd_images") and v is not None
     }
     if hull is not None:
         inputs["loading"] = {
