@@ -172,8 +172,8 @@ STEPS = Count(
 ORBIT_STEPS = Count(
     "RK4 steps per period",
     10_000,
-    "below 20 the shooting's Newton iteration does not converge to its 1e-12 tolerance; "
-    "past 10,000 the RK4 error is below rounding and only the time grows",
+    "20 is the fewest the orbit analyses are run at (their tests use 100 to 400); past "
+    "10,000 the RK4 error of a step is below rounding and only the time grows",
     minimum=20,
 )
 #: The least RK4 steps per natural period of the (stiffened) equation: ``steps omega /
@@ -198,8 +198,9 @@ BASIN_WORK = Count(
 CASCADE = Count(
     "period-doubling flips",
     10,
-    "the flips close up by the Feigenbaum ratio 4.67 each: past 10 their spacing is below "
-    "the continuation's resolution, and each one doubles the period integrated",
+    "each flip doubles the period integrated (the 10th is of period 512) and they close "
+    "up by the Feigenbaum ratio 4.67 each, the 10th within 1e-6 of the first interval "
+    "from the 9th",
     minimum=0,
 )
 #: Periods an attractor must survive in the crisis search (``--crisis-cycles``).
@@ -368,8 +369,9 @@ WINDOW_WIDTH = Range(
     1e-6,
     None,
     "",
-    "the distances that the integrity measures (IF, LIM) are made of lose their digits "
-    "to rounding in cells narrower than ~1e-9",
+    "a narrower window has cells of ~1e-9 (grid 1000), where the distances that the "
+    "integrity measures (IF, LIM) are made of lose their digits to rounding against "
+    "coordinates of order 1",
 )
 
 
