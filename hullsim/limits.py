@@ -447,7 +447,7 @@ CYCLES = Count(
     "settled long before 10,000 cycles",
 )
 #: RK4 steps per forcing cycle of the basin kernel (``--steps`` of the basin commands).
-STEPS = Count(
+BASIN_STEPS = Count(
     "RK4 steps per forcing cycle",
     10_000,
     "time: the default 100 steps a cycle already resolve the roll (85 steps a natural "
@@ -538,7 +538,8 @@ RANGE_VALUES = Count(
 SWEEP_POINTS = Count(
     "points of a sweep",
     10_000,
-    "each point is a basin (seconds to minutes), a Dask task and a file in --out",
+    "each point is a basin or a whole coupled and reduced run (seconds to minutes), a Dask "
+    "task and a file in --out",
 )
 #: Local Dask worker processes (``--workers``).
 WORKERS = Count(
@@ -676,7 +677,7 @@ HEEL = Range(
 # ------------------------------------------------------------------ motion and waves
 
 #: Time steps of one run of simulate or validate (duration / dt).
-STEPS = Count(
+RUN_STEPS = Count(
     "time steps",
     1_000_000,
     "every step of every model is kept in memory, about 0.4 kB a step for the three models "
@@ -699,13 +700,6 @@ RECORDING_FRAMES = Count(
     "~0.2 ms a frame and model: some 0.2 GB and 40 s per model at this limit",
 )
 
-#: Points of a validate sweep (--sweep-height values times --sweep-period values).
-SWEEP_POINTS = Count(
-    "sweep points",
-    10_000,
-    "each point is a whole coupled and reduced run (seconds to minutes), kept as a Dask "
-    "task, a table row and a point file",
-)
 
 #: Components of an irregular sea (hullsim.waves.irregular; the command line uses 120).
 SPECTRUM_COMPONENTS = Count(

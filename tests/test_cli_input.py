@@ -99,7 +99,7 @@ HULL_BASIN = ["basin", *HULL, "--wave-height", "2", "--wave-period", "8"]
 ABOVE = [
     (["basin", "--grid", "1001"], "--grid", limits.GRID),
     (["basin", "--cycles", "10001"], "--cycles", limits.CYCLES),
-    (["basin", "--steps", "10001"], "--steps", limits.STEPS),
+    (["basin", "--steps", "10001"], "--steps", limits.BASIN_STEPS),
     (["basin", "--grid", "1000", "--cycles", "1001"], "--grid^2 x --cycles x --steps", None),
     ([*HULL_BASIN, "--model", "coupled", "--grid", "102"], "--grid", limits.COUPLED_GRID),
     (["integrity", "--ray", "5", "--F", "0.05", "--grid", "1001"], "--grid", limits.GRID),
@@ -108,7 +108,7 @@ ABOVE = [
     (["integrity", "--ray", "5", "--F", "0.05", "--workers", "65"], "--workers", limits.WORKERS),
     (["capsize-diagram", *HULL, "--grid", "1001"], "--grid", limits.GRID),
     (["capsize-diagram", *HULL, "--pulse-cycles", "10001"], "--pulse-cycles", limits.CYCLES),
-    (["capsize-diagram", *HULL, "--steps", "10001"], "--steps", limits.STEPS),
+    (["capsize-diagram", *HULL, "--steps", "10001"], "--steps", limits.BASIN_STEPS),
     (["capsize-diagram", *HULL, "--periods", "1:100001:1"], "--periods", limits.RANGE_VALUES),
     (
         ["capsize-diagram", *HULL, "--periods", "1:100:1", "--heights", "0.1:10:0.1"],

@@ -135,7 +135,7 @@ def test_counts_at_the_limit_pass_their_checks():
     from hullsim.models.simulate import check_work, run_steps
     from viz.recording import frame_count
 
-    assert run_steps(20000.0, 0.02) == limits.STEPS.maximum
+    assert run_steps(20000.0, 0.02) == limits.RUN_STEPS.maximum
     check_work(1000, 1_000_000, ["coupled"])  # exactly the limit
     check_work(5000, 1_000_000, ["reduced"])  # no stations clipped: no work limit
     assert frame_count(limits.RECORDING_FRAMES.maximum, 0.02, 1000.0) == 200_000

@@ -17,3 +17,12 @@ def test_readme_lists_every_limit_as_defined():
     assert block.group(1) == limits.markdown_table(), "regenerate: python -m hullsim.limits"
     for lim in limits.defined():  # each limit once, with its values
         assert block.group(1).count(f"| {lim.name} |") == 1, lim.name
+
+
+def test_no_limit_is_defined_twice():
+    """A second definition of a name would silently replace the first limit."""
+    import ast
+
+    tree = ast.parse(Path(limits.__file__).read_text())
+    names = [t.id for node in tree.body if isinstance(node, ast.Assign) for t in node.targets]
+    assert sorted({n for n in names if names.count(n) > 1}) == []

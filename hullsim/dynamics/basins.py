@@ -414,7 +414,7 @@ def _names(names: dict[str, str] | None) -> dict[str, str]:
 def _check_run(cycles: int, steps_per_cycle: int, names: dict[str, str] | None = None) -> None:
     n = _names(names)
     limits.CYCLES.check(cycles, n["cycles"])
-    limits.STEPS.check(steps_per_cycle, n["steps"])
+    limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
 
 
 def _check_model(model: RollModel, names: dict[str, str] | None = None) -> None:

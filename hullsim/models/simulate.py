@@ -141,20 +141,20 @@ def run_steps(duration: float, dt: float) -> int:
     ------
     HullsimError
         A duration or step outside :data:`hullsim.limits.DURATION` / ``TIME_STEP``, a
-        step longer than the run, or more steps than :data:`hullsim.limits.STEPS`.
+        step longer than the run, or more steps than :data:`hullsim.limits.RUN_STEPS`.
     """
     limits.DURATION.check(duration, "--duration")
     limits.TIME_STEP.check(dt, "--dt")
     if dt > duration:
         raise HullsimError(f"--dt {dt:g} s is longer than --duration {duration:g} s")
     ratio = duration / dt
-    if not ratio <= limits.STEPS.maximum:  # also a ratio that overflowed to inf
+    if not ratio <= limits.RUN_STEPS.maximum:  # also a ratio that overflowed to inf
         raise HullsimError(
             f"--duration/--dt: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time steps, "
-            f"above the limit of {limits.STEPS.maximum:,} ({limits.STEPS.why}): increase --dt "
-            "or shorten --duration"
+            f"above the limit of {limits.RUN_STEPS.maximum:,} ({limits.RUN_STEPS.why}): "
+            "increase --dt or shorten --duration"
         )
-    return limits.STEPS.check(int(round(ratio)), "--duration/--dt")
+    return limits.RUN_STEPS.check(int(round(ratio)), "--duration/--dt")
 
 
 def check_work(stations: int, nsteps: int, models) -> None:
@@ -273,7 +273,7 @@ def check_dt(dt: float, period: float, motion: str, duration: float | None = Non
     """Refuse a step with fewer than :data:`hullsim.limits.STEPS_PER_PERIOD` steps in the
     fastest motion's period, warn below ``STEPS_PER_PERIOD_WARN``.
 
-    Where no step within :data:`hullsim.limits.STEPS` over ``duration`` could resolve
+    Where no step within :data:`hullsim.limits.RUN_STEPS` over ``duration`` could resolve
     the motion, the message says that the input setting it is the cause.
     """
     steps = period / dt
@@ -284,10 +284,10 @@ def check_dt(dt: float, period: float, motion: str, duration: float | None = Non
             f"--dt {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
             f"{period:.4g} s, and RK4 needs at least {low:g} (unstable beyond 2.8 rad a step)"
         )
-        if duration is not None and duration / need > limits.STEPS.maximum:
+        if duration is not None and duration / need > limits.RUN_STEPS.maximum:
             raise HullsimError(
                 msg + f"; a step of {need:.3g} s would take more than the "
-                f"{limits.STEPS.maximum:,} steps allowed over --duration {duration:g} s: "
+                f"{limits.RUN_STEPS.maximum:,} steps allowed over --duration {duration:g} s: "
                 "the input that sets this time scale is the cause, not the step"
             )
         raise HullsimError(msg + f": use --dt {need:.3g} or less")

@@ -83,7 +83,9 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
         help="forcing cycles a safe start survives (default 16)",
     )
     g.add_argument(
-        "--steps", type=count_arg(limits.STEPS), help="RK4 steps per forcing cycle (default 100)"
+        "--steps",
+        type=count_arg(limits.BASIN_STEPS),
+        help="RK4 steps per forcing cycle (default 100)",
     )
     g.add_argument(
         "--phase",
@@ -217,7 +219,9 @@ def register(sub) -> None:
         "--grid", type=count_arg(limits.GRID), default=101, help="starts per side (default 101)"
     )
     p.add_argument(
-        "--steps", type=count_arg(limits.STEPS), help="RK4 steps per wave period (default 100)"
+        "--steps",
+        type=count_arg(limits.BASIN_STEPS),
+        help="RK4 steps per wave period (default 100)",
     )
     p.add_argument(
         "--phase",
