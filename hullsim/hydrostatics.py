@@ -565,10 +565,17 @@ def _wetted_contour(poly, z: float) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(mids), np.concatenate(lens)
 
 
-def _signed_distance(poly, pts: np.ndarray) -> np.ndarray:
-    """Signed distance from points to a section's boundary (negative inside), m."""
+def _signed_distance(poly, pts: np.ndarray, own=None) -> np.ndarray:
+    """Signed distance from points to a section's boundary (negative inside), m.
+
+    ``own`` is the section the points lie on: where ``poly`` is the very same shape (a
+    prismatic run of stations) the distance is zero without a search, which costs
+    O(points x vertices) and dominated a detailed prismatic section's particulars.
+    """
     import shapely
 
+    if own is not None and (poly is own or shapely.equals_exact(poly, own, tolerance=0.0)):
+        return np.zeros(len(pts))
     d = shapely.distance(poly.boundary, shapely.points(pts))
     return np.where(shapely.contains_xy(poly, pts[:, 0], pts[:, 1]), -d, d)
 
@@ -637,11 +644,10 @@ def wetted_surface(
             vn = np.zeros_like(lens)
         elif k == i or k == j:
             kn = k + 1 if k == i else k - 1
-            vn = _signed_distance(polys[kn], mids) / (x[kn] - x[k])
+            vn = _signed_distance(polys[kn], mids, polys[k]) / (x[kn] - x[k])
         else:
-            vn = (_signed_distance(polys[k + 1], mids) - _signed_distance(polys[k - 1], mids)) / (
-                x[k + 1] - x[k - 1]
-            )
+            ahead = _signed_distance(polys[k + 1], mids, polys[k])
+            vn = (ahead - _signed_distance(polys[k - 1], mids, polys[k])) / (x[k + 1] - x[k - 1])
         lo = e_aft if k == i else 0.5 * (x[k - 1] + x[k])
         hi = e_fore if k == j else 0.5 * (x[k] + x[k + 1])
         total += (hi - lo) * float(np.sum(lens * np.sqrt(1.0 + vn * vn)))

@@ -151,8 +151,9 @@ def test_readme_commands_in_a_fresh_venv(tmp_path):
 
     The venv is made from the interpreter running the tests and installs from the
     package registry.  The first command runs literally; the second installs literally
-    and runs its pytest on the tests that once broke after the first command (the
-    entry point by ``python -m hullsim``), not the whole suite again.  Then
+    and runs its pytest on a test of the entry point by ``python -m hullsim`` (which
+    failed to import after the first command when numba's cache, left in
+    site-packages, shadowed the editable install), not the whole suite again.  Then
     ``hullsim hulls`` and ``python -m hullsim --help`` from an empty directory, and no
     numba cache file inside the installed package (the cause of the shadowing).
     """
@@ -185,7 +186,6 @@ def test_readme_commands_in_a_fresh_venv(tmp_path):
     sh(test_install, clone)
     selection = (
         "tests/test_packaging.py::test_readme_starts_with_the_two_commands "
-        "tests/test_recording.py::test_killed_run_leaves_no_rrd "
         "tests/test_cli_errors.py::test_exit_status_from_the_real_command"
     )
     ran = sh(f"{test_run} -p no:cacheprovider {selection}", clone)
