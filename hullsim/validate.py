@@ -42,17 +42,15 @@ from typing import Any
 import numpy as np
 
 from hullsim.errors import HullsimError
+from hullsim.models import MODELS
 
-#: Columns of a sweep table, in order.
-SWEEP_COLUMNS = (
-    "wave_height_m",
-    "wave_period_s",
-    "encounter_frequency_rad_s",
-    "encounter_roll_frequency_ratio",
-    "encounter_heave_frequency_ratio",
-    "coupled_roll_amplitude_deg",
-    "reduced_roll_amplitude_deg",
-    "canonical_roll_amplitude_deg",
+#: The comparison validate makes: the static-balance reduction (13)/(30a) against the
+#: coupled model (25)-(28) it reduces.  Every other model of a run is compared with the
+#: reference too (its steady roll amplitude and capsize).
+REFERENCE, REDUCTION = "coupled", "reduced"
+
+#: The metrics of :func:`compare` that a sweep row keeps, in order.
+_ROW_METRICS = (
     "roll_amplitude_rel_diff",
     "max_roll_diff_rel",
     "phase_diff_deg",
@@ -60,12 +58,19 @@ SWEEP_COLUMNS = (
     "slave_heave_amplitude_m",
     "heave_error_2w_m",
     "slave_heave_2w_m",
-    "coupled_capsized",
-    "coupled_capsize_time_s",
-    "reduced_capsized",
-    "reduced_capsize_time_s",
-    "canonical_capsized",
-    "canonical_capsize_time_s",
+)
+
+#: Columns of a sweep table, in order: each model of :data:`hullsim.models.MODELS` has
+#: its roll amplitude and its capsize.
+SWEEP_COLUMNS = (
+    "wave_height_m",
+    "wave_period_s",
+    "encounter_frequency_rad_s",
+    "encounter_roll_frequency_ratio",
+    "encounter_heave_frequency_ratio",
+    *(f"{name}_roll_amplitude_deg" for name in MODELS),
+    *_ROW_METRICS,
+    *(f"{name}_{key}" for name in MODELS for key in ("capsized", "capsize_time_s")),
     "capsize_disagreement",
 )
 
@@ -109,8 +114,9 @@ def compare(sim) -> dict[str, Any]:
     Parameters
     ----------
     sim
-        A :class:`hullsim.models.simulate.Simulation` with at least the ``coupled`` and
-        ``reduced`` runs (the ``canonical`` one is compared too when present).
+        A :class:`hullsim.models.simulate.Simulation` with at least the runs of
+        :data:`REFERENCE` (coupled) and :data:`REDUCTION` (reduced); every other run
+        (canonical) is compared with the reference too.
 
     Returns
     -------
@@ -152,18 +158,19 @@ def compare(sim) -> dict[str, Any]:
             relative roll inertia the slave heave's kinetic energy adds, which (13)
             drops even with infinitely stiff heave.
         ``capsize``
-            Per model ``{"capsized", "capsize_time_s"}``; and, with the canonical run,
-            ``canonical_roll_amplitude_rel_diff`` and ``capsize_disagreement_canonical``.
+            Per model ``{"capsized", "capsize_time_s"}``; and for each other model NAME
+            (canonical), ``NAME_roll_amplitude_rel_diff`` (against the coupled amplitude)
+            and ``capsize_disagreement_NAME`` (with the coupled model).
         ``not_defined``
             For each of the above that is ``None``, why: a capsize, or a coupled roll
             below :data:`ROLL_RESOLUTION_DEG` (no roll to take a ratio to).
     """
     runs = sim.runs
-    for name in ("coupled", "reduced"):
+    for name in (REFERENCE, REDUCTION):
         if name not in runs:
             raise HullsimError(f"validate needs the {name} model run")
     s = sim.setup
-    c, r = runs["coupled"], runs["reduced"]
+    c, r = runs[REFERENCE], runs[REDUCTION]
     lin = s.lin
     we = encounter_frequency(s.wave)
     wf = we if we is not None else lin.omega_roll
@@ -260,12 +267,12 @@ def compare(sim) -> dict[str, Any]:
             for k, v in runs.items()
         },
     }
-    if "canonical" in runs:
-        k = runs["canonical"]
-        out["canonical_roll_amplitude_rel_diff"] = rel_to_coupled(
-            "canonical_roll_amplitude_rel_diff", k.summary.get("roll_amplitude_deg")
-        )
-        out["capsize_disagreement_canonical"] = bool(c.capsized != k.capsized)
+    for name, k in runs.items():
+        if name in (REFERENCE, REDUCTION):
+            continue
+        key = f"{name}_roll_amplitude_rel_diff"
+        out[key] = rel_to_coupled(key, k.summary.get("roll_amplitude_deg"))
+        out[f"capsize_disagreement_{name}"] = bool(c.capsized != k.capsized)
     if phase is None and "phase_diff_deg" not in undefined:
         undefined["phase_diff_deg"] = "no roll at the encounter frequency"
     if e2 is None:
@@ -282,10 +289,10 @@ def validate(
     initial_roll: float | None = None,
     initial_heave: float = 0.0,
     capsize_angle: float | None = None,
-    canonical: bool = True,
+    models: Sequence[str] | None = None,
     progress_factory=None,
 ):
-    """Run the coupled, reduced (and canonical) models from the same state and compare.
+    """Run the models from the same state and compare them (:func:`compare`).
 
     Parameters
     ----------
@@ -293,8 +300,11 @@ def validate(
         The hull and a :class:`hullsim.waves.Wave`.
     duration, dt, initial_roll, initial_heave, capsize_angle, progress_factory
         As for :func:`hullsim.models.simulate.simulate` (angles in rad).
-    canonical
-        Also run the canonical equation (36) (skipped where it does not apply).
+    models
+        The models to run (names of :data:`hullsim.models.MODELS`), default all of
+        them; :data:`REFERENCE` and :data:`REDUCTION` are always run.  A model that
+        does not apply to the hull (the canonical one of a hull with no canonical
+        form) is skipped.
 
     Returns
     -------
@@ -303,11 +313,11 @@ def validate(
     """
     from hullsim.models.simulate import simulate
 
-    models = ["coupled", "reduced"] + (["canonical"] if canonical else [])
+    names = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
     sim = simulate(
         hull,
         wave,
-        models,
+        list(dict.fromkeys(names)),
         duration,
         dt,
         initial_roll,
@@ -327,20 +337,12 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         "encounter_roll_frequency_ratio": metrics["encounter_roll_frequency_ratio"],
         "encounter_heave_frequency_ratio": metrics["encounter_heave_frequency_ratio"],
     }
-    for name in ("coupled", "reduced", "canonical"):
+    for name in MODELS:
         r = sim.runs.get(name)
         row[f"{name}_roll_amplitude_deg"] = None if r is None else r.summary["roll_amplitude_deg"]
-    for key in (
-        "roll_amplitude_rel_diff",
-        "max_roll_diff_rel",
-        "phase_diff_deg",
-        "heave_slave_error_m",
-        "slave_heave_amplitude_m",
-        "heave_error_2w_m",
-        "slave_heave_2w_m",
-    ):
+    for key in _ROW_METRICS:
         row[key] = metrics[key]
-    for name in ("coupled", "reduced", "canonical"):
+    for name in MODELS:
         r = sim.runs.get(name)
         row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
         row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
@@ -361,7 +363,7 @@ def sweep(
     initial_roll: float | None = None,
     initial_heave: float = 0.0,
     capsize_angle: float | None = None,
-    canonical: bool = True,
+    models: Sequence[str] | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Validate a family of seas: every wave height with every wave period.
@@ -377,7 +379,7 @@ def sweep(
         The family (m, s); the table runs heights outer, periods inner.
     duration, dt
         Seconds, or ``T -> seconds`` (e.g. a number of wave periods).
-    initial_roll, initial_heave, capsize_angle, canonical
+    initial_roll, initial_heave, capsize_angle, models
         As for :func:`validate`.
     progress
         Called with 1 after each point (a progress bar's ``update``).
@@ -400,7 +402,7 @@ def sweep(
                 initial_roll,
                 initial_heave,
                 capsize_angle,
-                canonical,
+                models,
             )
             rows.append(sweep_row(sim, m, H, T))
             if progress is not None:

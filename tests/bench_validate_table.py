@@ -37,7 +37,9 @@ def test_print_the_table():
         lin = mapping.linear_coefficients(h, mapping.restoring_fit(h))
         H = 2 * math.radians(1.5) * h.g / lin.omega_roll**2
         for sea, T in (("roll res.", lin.roll_period), ("ω_h/2", 2 * lin.heave_period)):
-            sim, m = validate(h, waves.regular(H, T, 90.0), 40 * T, T / 200, canonical=False)
+            sim, m = validate(
+                h, waves.regular(H, T, 90.0), 40 * T, T / 200, models=("coupled", "reduced")
+            )
             c, r = sim.runs["coupled"].summary, sim.runs["reduced"].summary
             ph = (
                 "–"

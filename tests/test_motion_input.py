@@ -348,17 +348,18 @@ def test_divergence_from_undefined_wave_labels_names_the_wave(monkeypatch):
     no label: orbits that cross), the message blames the sea, not the step."""
     from hullsim.hull import load_hull
     from hullsim.models import simulate as S
+    from hullsim.models.base import divergence
 
     hull = load_hull("box-2to1", stations=4)
     s = S.prepare(hull, waves.regular(1.0, 12.0))
     s.fastest = (ROLL_PERIOD, "roll natural period")
     last = {"roll": math.nan, "heave": 1.0, "_sway_before": 0.0}
-    err = str(S.divergence("coupled", 5.0, s, 0.05, last))
+    err = str(divergence("coupled", 5.0, s, 0.05, last))
     assert "an input is the cause" in err and "orbits" not in err  # labels exist here
     monkeypatch.setattr(
         waves.Wave, "labels", lambda self, x, y, t: np.full((np.size(x), 2), np.nan)
     )
-    err = str(S.divergence("coupled", 5.0, s, 0.05, last))
+    err = str(divergence("coupled", 5.0, s, 0.05, last))
     assert err.startswith("the coupled model diverged at t = 5 s (roll became non-finite)")
     assert "orbits cross" in err and "--wave-height" in err and "smaller --dt" not in err
 

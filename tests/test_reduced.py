@@ -11,7 +11,8 @@ import pytest
 import hullsim.hydrostatics as hs
 from hullsim import waves
 from hullsim.hull import load_hull
-from hullsim.models import canonical, mapping, reduced, simulate
+from hullsim.models import MODELS, canonical, mapping, reduced, simulate
+from hullsim.models.base import Start
 
 
 @pytest.fixture(scope="module")
@@ -156,7 +157,7 @@ def test_identity_with_eq36_oblique_off_centre_hull(offbox, heading, tcg):
     out, st = reduced.integrate(p, wave, th0, dur, dt)
     assert st == reduced.OK
     x_red = r.side * (out[:, reduced.R_TH] - r.theta_e) / r.theta_v
-    run = simulate.run_canonical(_canonical_setup(h, wave, r, lin, cp), th0, dur, dt)
+    run = MODELS["canonical"].run(_canonical_setup(h, wave, r, lin, cp), Start(th0), dur, dt)
     assert not run.capsized
     x_run = run.columns["x"]
     gap = np.abs(x_red - x_run).max()
@@ -234,7 +235,7 @@ def test_reduced_calm_period_and_damping(box):
             / (box.mass * box.g * hs.upright(box).gm)
         )
     )
-    run = simulate.run_reduced(setup, math.radians(0.5), 10 * t_roll, t_roll / 400)
+    run = MODELS["reduced"].run(setup, Start(math.radians(0.5)), 10 * t_roll, t_roll / 400)
     t, x = run.columns["t_s"], run.columns["roll_deg"]
     i = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
     tc = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])

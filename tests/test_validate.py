@@ -91,7 +91,7 @@ def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):
         k = (2 * math.pi / T) ** 2 / h.g
         H = 2 * math.radians(1.3) / k  # the same wave slope kA = 1.3° for every loading
         sim, m = validate(
-            h, waves.regular(H, T, 90.0), 60 * T, T / 200, canonical=False
+            h, waves.regular(H, T, 90.0), 60 * T, T / 200, models=("coupled", "reduced")
         )  # 60 periods: transients e^-(2 pi 0.02 60) = 5e-4 of the start
         assert not m["capsize_disagreement"]
         assert not sim.runs["coupled"].capsized and not sim.runs["reduced"].capsized
@@ -149,7 +149,7 @@ def test_gap_peaks_at_half_the_heave_natural_frequency(tmp_path):
         periods,
         duration=lambda T: 60 * T,
         dt=lambda T: T / 200,
-        canonical=False,
+        models=("coupled", "reduced"),
     )
     x = [r["encounter_heave_frequency_ratio"] for r in rows]
     gap = [abs(r["roll_amplitude_rel_diff"]) for r in rows]
@@ -200,7 +200,12 @@ def test_calm_water_roll_induced_heave_resonance(tmp_path):
         lin = _freqs(h)
         Tr = lin.roll_period
         sim, m = validate(
-            h, waves.calm(h.g), 8 * Tr, Tr / 400, initial_roll=math.radians(10), canonical=False
+            h,
+            waves.calm(h.g),
+            8 * Tr,
+            Tr / 400,
+            initial_roll=math.radians(10),
+            models=("coupled", "reduced"),
         )
         pc = period(sim.runs["coupled"].columns["t_s"], sim.runs["coupled"].columns["roll_deg"])
         pr = period(sim.runs["reduced"].columns["t_s"], sim.runs["reduced"].columns["roll_deg"])
@@ -224,13 +229,17 @@ def test_capsize_disagreement_is_flagged():
     h = load_hull("trawler")
     lin = _freqs(h)
     T = 0.9 * lin.roll_period
-    sim, m = validate(h, waves.regular(3.6, T, 90.0), 30 * T, T / 200, canonical=False)
+    sim, m = validate(
+        h, waves.regular(3.6, T, 90.0), 30 * T, T / 200, models=("coupled", "reduced")
+    )
     print(m["capsize"], sim.runs["coupled"].summary["max_roll_deg"])
     assert sim.runs["reduced"].capsized and not sim.runs["coupled"].capsized
     assert m["capsize_disagreement"] is True
     assert m["roll_amplitude_rel_diff"] is None and m["phase_diff_deg"] is None
     assert m["capsize"]["reduced"]["capsize_time_s"] < 3 * T
-    sim2, m2 = validate(h, waves.regular(2.0, T, 90.0), 30 * T, T / 200, canonical=False)
+    sim2, m2 = validate(
+        h, waves.regular(2.0, T, 90.0), 30 * T, T / 200, models=("coupled", "reduced")
+    )
     assert not sim2.runs["reduced"].capsized and not sim2.runs["coupled"].capsized
     assert m2["capsize_disagreement"] is False
 

@@ -38,7 +38,7 @@ import numpy as np
 
 from hullsim.io import atomic_path
 
-#: Colours of the models (RGB).
+#: Colours of the models of :data:`hullsim.models.MODELS` (RGB); another model is grey.
 COLOURS = {
     "coupled": (230, 120, 20),
     "reduced": (40, 120, 230),
@@ -382,11 +382,16 @@ def read_series(path: str | os.PathLike[str], entity: str) -> tuple[np.ndarray, 
 def tracks_from_simulation(sim) -> dict[str, Track]:
     """Build one :class:`Track` per model of a :class:`hullsim.models.simulate.Simulation`.
 
-    The earth-fixed height of G is its heave plus the calm-water equilibrium height
-    v_s(theta_e); the canonical model (no heave or sway) is drawn in static balance on
-    the water particle at the hull's mean position, like the reduced model.
+    Each model is drawn from its registry entry (:data:`hullsim.models.MODELS`): the
+    earth-fixed height of G is its ``heave_m`` plus the calm-water equilibrium height
+    v_s(theta_e); a model without ``heave_m`` and ``sway_m`` columns (canonical) is drawn
+    in static balance on the water particle at the hull's mean position, like the
+    reduced model, and one without ``phi_deg`` takes the wave normal there.  The
+    buoyancy R is the clipped hull's at the height ``v_m`` for a model of heave and sway
+    (:attr:`hullsim.models.base.Model.heave_sway`), m g_e in static balance.
     """
     from hullsim.hydrostatics import pose, static_balance
+    from hullsim.models import MODELS
     from hullsim.waves import PHI
 
     s = sim.setup
@@ -396,17 +401,18 @@ def tracks_from_simulation(sim) -> dict[str, Track]:
     xm = 0.5 * (float(hull.sections.x.min()) + float(hull.sections.x.max()))
     out: dict[str, Track] = {}
     for name, run in sim.runs.items():
+        model = MODELS[name]
         c = run.columns
         t = np.asarray(c["t_s"], float)
         rel = np.radians(c["roll_deg"])
-        if "phi_deg" in c:
+        if "phi_deg" in model.columns:
             phi = np.radians(c["phi_deg"])
             eta = np.asarray(c["eta_m"], float)
         else:
             rf = np.array([wave.roll_field(np.array([xm]), np.zeros(1), ti)[0] for ti in t])
             phi = rf[:, PHI]
             eta = np.array([wave.elevation(np.array([xm]), np.zeros(1), ti)[0] for ti in t])
-        if "heave_m" in c:
+        if "heave_m" in model.columns:
             heave = np.asarray(c["heave_m"], float) + z_eq
             sway = np.asarray(c["sway_m"], float)
         else:  # static balance on the surface at the hull's mean position
@@ -414,7 +420,7 @@ def tracks_from_simulation(sim) -> dict[str, Track]:
             heave = eta + vs / np.cos(phi)
             sway = np.zeros_like(t)
         ge = np.asarray(c["ge_m_s2"], float)
-        if name == "coupled":
+        if model.heave_sway:
             v = np.asarray(c["v_m"], float)
             r_over_mg = np.array([pose(hull, a, b, g).buoyancy / mg for a, b, g in zip(rel, v, ge)])
         else:  # static balance: R = m g_e

@@ -38,6 +38,7 @@ import numba as nb
 import numpy as np
 
 from hullsim.clip import NOUT, clip_sections
+from hullsim.models.base import Model, ModelRun, Start, described, outcome
 from hullsim.waves import (
     AY,
     AZ,
@@ -520,3 +521,77 @@ class Coupled:
             )
             e[i] = ke + p.mass * p.g * z - p.rho * p.g * zint
         return e
+
+
+# ----------------------------------------------------------------- registry entry
+
+
+class CoupledModel(Model):
+    """The coupled heave-sway-roll model as an entry of :data:`hullsim.models.MODELS`."""
+
+    name = "coupled"
+    description = "coupled heave-sway-roll, Froude-Krylov on the clipped stations (eqs 25-28)"
+    columns = described(
+        "t_s",
+        "roll_deg",
+        "abs_roll_deg",
+        "heave_m",
+        "sway_m",
+        "roll_rate_deg_s",
+        "abs_roll_rate_deg_s",
+        "heave_rate_m_s",
+        "sway_rate_m_s",
+        "gz_m",
+        "ge_m_s2",
+        "phi_deg",
+        "eta_m",
+        "v_m",
+    )
+    heave_sway = True
+    per_station = True
+    basin = True
+    notes: tuple[str, ...] = ()
+
+    def run(self, setup, start: Start, duration: float, dt: float, progress=None) -> ModelRun:
+        """Integrate eqs (25)-(28) from relative roll ``start.roll`` and G ``start.heave``
+        above its static balance, with the water particle's velocity (:meth:`Coupled.
+        initial_state`); heave is reported from the calm-water equilibrium height."""
+        from hullsim.hydrostatics import static_balance
+
+        s = setup
+        p = params_for(s.hull, s.lin, s.theta_lo, s.theta_hi)
+        model = Coupled(p, s.wave)
+        st0 = model.initial_state(start.roll, static_balance(s.hull, start.roll) + start.heave)
+        out, status = model.integrate(st0, duration, dt, chunk=2000, progress=progress)
+        z_eq = static_balance(s.hull, s.restoring.theta_e)
+        cols = {
+            "t_s": out[:, C_T],
+            "roll_deg": np.degrees(out[:, C_REL]),
+            "abs_roll_deg": np.degrees(out[:, C_TH]),
+            "heave_m": out[:, C_Z] - z_eq,
+            "sway_m": out[:, C_Y],
+            "roll_rate_deg_s": np.degrees(out[:, C_OM] - out[:, C_PHI1]),
+            "abs_roll_rate_deg_s": np.degrees(out[:, C_OM]),
+            "heave_rate_m_s": out[:, C_VZ],
+            "sway_rate_m_s": out[:, C_VY],
+            "gz_m": out[:, C_GZ],
+            "ge_m_s2": out[:, C_GE],
+            "phi_deg": np.degrees(out[:, C_PHI]),
+            "eta_m": out[:, C_ETA],
+            "v_m": out[:, C_V],
+        }
+        last = {
+            "roll": out[-1, C_TH],
+            "heave": out[-1, C_Z],
+            "sway": out[-1, C_Y],
+            "roll rate": out[-1, C_OM],
+            "heave rate": out[-1, C_VZ],
+            "sway rate": out[-1, C_VY],
+            "_sway_before": out[-2, C_Y] if len(out) > 1 else out[-1, C_Y],
+        }
+        cap, tc = outcome(self.name, status, float(out[-1, C_T]), s, dt, last)
+        return ModelRun(self.name, cols, cap, tc, notes=list(self.notes))
+
+
+#: The registry's ``coupled`` model.
+MODEL = CoupledModel()

@@ -24,7 +24,7 @@ middle of the stations' range (:func:`wave_point`): there the wave's phase is
 chi(tau) = chi0 - omega_f tau, chi0 = k cos(mu) x0 + eps (:attr:`Canonical.wave_phase`),
 so the canonical time origin of the forcing is t0 = chi0 / omega (the crest at midship
 at t = t0) and (36) reads x'' + beta x' + x(1 - x)[1 + G cos(omega (t - t0) + psi)] =
-F sin(omega (t - t0)) (:func:`hullsim.models.simulate.run_canonical`); a pulse's taper
+F sin(omega (t - t0)) (:meth:`hullsim.models.canonical.CanonicalModel.run`); a pulse's taper
 starts at midship at tau = k cos(mu) x0 / omega_f.  In a beam sea, or a wave of phase 0
 with the origin at midship, t0 = 0.
 

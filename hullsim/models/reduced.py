@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+from hullsim.models.base import Model, ModelRun, Start, described, outcome
 from hullsim.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
 
 #: Columns of the reduced model's output.
@@ -380,3 +381,60 @@ def integrate(
         if progress is not None:
             progress(k)
     return out[: done + 1], status
+
+
+# ----------------------------------------------------------------- registry entry
+
+
+class ReducedModel(Model):
+    """The reduced roll equation as an entry of :data:`hullsim.models.MODELS`."""
+
+    name = "reduced"
+    description = "reduced static-balance roll, the hull's G_z curve scaled by g_e (eqs 30a/31a)"
+    columns = described(
+        "t_s",
+        "roll_deg",
+        "abs_roll_deg",
+        "heave_m",
+        "sway_m",
+        "roll_rate_deg_s",
+        "gz_m",
+        "ge_m_s2",
+        "phi_deg",
+        "eta_m",
+    )
+    heave_sway = False
+    per_station = False
+    basin = True
+    notes: tuple[str, ...] = ()
+
+    def run(self, setup, start: Start, duration: float, dt: float, progress=None) -> ModelRun:
+        """Integrate eq. (30a) from relative roll ``start.roll`` at rest relative to the
+        water; heave and sway are those of static balance on the particle it rides (the
+        slave heave v_s(theta) of eq. 29), from the calm-water equilibrium height."""
+        from hullsim.hydrostatics import static_balance
+
+        s = setup
+        h = s.hull
+        p = ReducedParams.for_hull(h, s.lin, s.gz_table, s.vs_table, s.theta_lo, s.theta_hi)
+        out, status = integrate(p, s.wave, start.roll, duration, dt, chunk=20000, progress=progress)
+        z_eq = static_balance(h, s.restoring.theta_e)
+        cols = {
+            "t_s": out[:, R_T],
+            "roll_deg": np.degrees(out[:, R_TH]),
+            "abs_roll_deg": np.degrees(out[:, R_TH] + out[:, R_PHI]),
+            "heave_m": out[:, R_HEAVE] - z_eq,
+            "sway_m": out[:, R_SWAY],
+            "roll_rate_deg_s": np.degrees(out[:, R_OM]),
+            "gz_m": out[:, R_GZ],
+            "ge_m_s2": out[:, R_GE],
+            "phi_deg": np.degrees(out[:, R_PHI]),
+            "eta_m": out[:, R_ETA],
+        }
+        last = {"roll": out[-1, R_TH], "roll rate": out[-1, R_OM]}
+        cap, tc = outcome(self.name, status, float(out[-1, R_T]), s, dt, last)
+        return ModelRun(self.name, cols, cap, tc, notes=list(self.notes))
+
+
+#: The registry's ``reduced`` model.
+MODEL = ReducedModel()

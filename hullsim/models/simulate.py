@@ -1,13 +1,16 @@
-"""One hull, one sea, three fidelity levels: the common runner of the coupled, reduced and
-canonical models, with capsize detection and JSON/CSV-ready summaries.
+"""One hull, one sea, the models of :data:`hullsim.models.MODELS`: the common runner, with
+the checks of a run, capsize detection and JSON/CSV-ready summaries.
+
+:func:`prepare` builds what the models share (:class:`Setup`); :func:`simulate` runs each
+model of the registry (:class:`hullsim.models.base.Model`), today
 
 - coupled: eqs (25)-(28), :mod:`hullsim.models.coupled`;
 - reduced: eqs (30a)/(31a), :mod:`hullsim.models.reduced`;
 - canonical: eq. (36) (biased hull) or its symmetric form (unbiased hull), with the
-  parameters of :func:`hullsim.models.mapping.canonical_parameters`, integrated in the
-  scaled time t = omega_n tau and mapped back to degrees and seconds.
+  parameters of :func:`hullsim.models.mapping.canonical_parameters`,
+  :mod:`hullsim.models.canonical`.
 
-All three start from the same state (design notes: relative roll theta0 at static
+All start from the same state (design notes: relative roll theta0 at static
 balance, with the water particle's velocity) and report the same quantities: relative
 roll from upright (eq. 28) with the absolute roll beside it, heave of G from its
 calm-water equilibrium height, sway.  A run stops at capsize: relative roll past the
@@ -27,9 +30,9 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.models import MODELS
+from hullsim.models.base import QUANTITIES, ModelRun, Start
 from hullsim.waves import pulse_envelope
-
-MODELS = ("coupled", "reduced", "canonical")
 
 
 @nb.njit(cache=True)
@@ -158,8 +161,10 @@ def run_steps(duration: float, dt: float) -> int:
 
 
 def check_work(stations: int, nsteps: int, models) -> None:
-    """Refuse a coupled run above :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
-    if "coupled" in models:
+    """Refuse a run of a model whose cost grows with the stations
+    (:attr:`hullsim.models.base.Model.per_station`: the coupled model) above
+    :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    if any(MODELS[m].per_station for m in models):
         limits.COUPLED_WORK.check(
             nsteps * stations,
             f"--duration/--dt ({nsteps:,} steps) times --stations ({stations:,})",
@@ -211,14 +216,15 @@ def check_depth(hull, wave) -> None:
         )
 
 
-def fastest_motion(hull, lin, wave, models=MODELS) -> tuple[float, str]:
+def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
     The shortest of: the shortest wave component's period; the roll natural period
     2 pi / omega_roll (with added inertia), or for an overdamped roll (zeta > 1) the
     decay time 2 pi / (omega (zeta + sqrt(zeta^2 - 1))) of its fast root; the quadratic
     roll damping's 2 pi / (2 q omega_roll) (its rate 2 q |theta'| at 1 rad of roll);
-    and with the coupled model the heave natural period (overdamped likewise) and the
+    and with a model of heave and sway (:attr:`hullsim.models.base.Model.heave_sway`: the
+    coupled model) the heave natural period (overdamped likewise) and the
     sway damping's 2 pi / (2 zeta22 omega_heave); for a pulse, twice its ramp (a ramp is
     half a period of sin^2), which is shorter than the wave period below one cycle.  RK4
     needs at least :data:`hullsim.limits.STEPS_PER_PERIOD` steps in it.  A time scale set
@@ -254,7 +260,7 @@ def fastest_motion(hull, lin, wave, models=MODELS) -> tuple[float, str]:
                 f"roll decay time at 1 rad of roll (set by {field('roll_damping_quadratic', q)})",
             )
         )
-    if "coupled" in models:
+    if any(MODELS[m].heave_sway for m in models):
         cands.append(
             oscillator(lin.omega_heave, hy.heave_damping_ratio, "heave", "heave_damping_ratio")
         )
@@ -297,248 +303,6 @@ def check_dt(dt: float, period: float, motion: str, duration: float | None = Non
             f"RK4 error may show; --dt {period / warn:.3g} or less is safer",
             stacklevel=3,
         )
-
-
-@dataclass
-class ModelRun:
-    """The time series and summary of one model.
-
-    Attributes
-    ----------
-    name
-        ``"coupled"``, ``"reduced"`` or ``"canonical"``.
-    columns
-        Name -> array; ``t_s``, ``roll_deg`` (relative), ``abs_roll_deg``, ``heave_m``,
-        ``sway_m`` and the model's own state variables, G_z and g_e.
-    capsized, capsize_time_s
-        Whether and when the relative roll left the safe range.
-    summary
-        The JSON summary (see :func:`summarize`).
-    """
-
-    name: str
-    columns: dict[str, np.ndarray]
-    capsized: bool
-    capsize_time_s: float | None
-    summary: dict[str, Any] = field(default_factory=dict)
-    notes: list[str] = field(default_factory=list)
-
-
-def _status(
-    name: str,
-    status: int,
-    t_end: float,
-    s: Setup | None = None,
-    dt: float | None = None,
-    last: dict[str, float] | None = None,
-) -> tuple[bool, float | None]:
-    """(capsized, capsize time) of a finished run; a divergence raises :func:`divergence`."""
-    if status == 2:
-        raise divergence(name, t_end, s, dt, last or {})
-    return (status == 1), (t_end if status == 1 else None)
-
-
-def _orbits_cross(s: Setup, y: float, t0: float, t1: float) -> bool:
-    """Whether the wave's particle labels at the hull (stations and midship, sway y) are
-    undefined somewhere in [t0, t1]: crossing orbits, a crest too steep for linear theory."""
-    w = s.wave
-    if w.is_calm or not w.horizontal:
-        return False
-    from hullsim.models.mapping import wave_point
-
-    xs = np.append(np.asarray(s.hull.sections.x, float), wave_point(s.hull)[0])
-    for t in (t0, 0.5 * (t0 + t1), t1):
-        if not np.all(np.isfinite(w.labels(xs, np.full_like(xs, y), t))):
-            return True
-    return False
-
-
-def divergence(
-    name: str, t_end: float, s: Setup | None, dt: float | None, last: dict[str, float]
-) -> HullsimError:
-    """The :class:`HullsimError` of a run whose state became non-finite.
-
-    It says which of the state's variables diverged and when, and why: crossing wave
-    orbits at the hull (a sea too steep for the linear wave, coupled model), a step that
-    is coarse for the run's fastest motion (:func:`fastest_motion`; then try a smaller
-    --dt), or else an input, since the step resolves every time scale of the run.
-
-    Parameters
-    ----------
-    name
-        The model.
-    t_end
-        Time of the first non-finite row, s.
-    s, dt
-        The run's setup and step.
-    last
-        The state's variables (name -> value) at the first non-finite row; the previous
-        row's sway is passed as ``"_sway_before"`` for the wave check.
-    """
-    bad = [k for k, v in last.items() if not k.startswith("_") and not math.isfinite(v)]
-    head = (
-        f"the {name} model diverged at t = {t_end:.4g} s ({', '.join(bad) or 'its state'} "
-        "became non-finite)"
-    )
-    if s is None or dt is None:  # nothing known to diagnose it with
-        return HullsimError(head)
-    y = last.get("_sway_before")
-    if y is not None and math.isfinite(y) and _orbits_cross(s, y, t_end - dt, t_end):
-        return HullsimError(
-            head + ": the wave's particle orbits cross at the hull (a crest steeper than "
-            "linear wave theory allows), so the wave there is undefined; lower --wave-height"
-        )
-    period, motion = s.fastest or (math.inf, "fastest motion")
-    steps = period / dt
-    if steps < limits.STEPS_PER_PERIOD_WARN:
-        return HullsimError(
-            head + f": --dt {dt:g} s is only {steps:.3g} steps in the {motion} of "
-            f"{period:.4g} s; try a smaller --dt"
-        )
-    return HullsimError(
-        head + f", although --dt {dt:g} s resolves its fastest motion ({motion}, "
-        f"{period:.4g} s) by {steps:.3g} steps: an input is the cause, not the step; check the "
-        "hull's [hydrodynamics] coefficients, its loading and the sea",
-        s.hull.source,
-    )
-
-
-def run_coupled(
-    s: Setup, theta0: float, heave0: float, duration: float, dt: float, progress=None
-) -> ModelRun:
-    """Run the coupled model (eqs 25-28) from relative roll theta0 and heave offset heave0."""
-    from hullsim.hydrostatics import static_balance
-    from hullsim.models import coupled as C
-
-    p = C.params_for(s.hull, s.lin, s.theta_lo, s.theta_hi)
-    model = C.Coupled(p, s.wave)
-    st0 = model.initial_state(theta0, static_balance(s.hull, theta0) + heave0)
-    out, status = model.integrate(st0, duration, dt, chunk=2000, progress=progress)
-    z_eq = static_balance(s.hull, s.restoring.theta_e)
-    cols = {
-        "t_s": out[:, C.C_T],
-        "roll_deg": np.degrees(out[:, C.C_REL]),
-        "abs_roll_deg": np.degrees(out[:, C.C_TH]),
-        "heave_m": out[:, C.C_Z] - z_eq,
-        "sway_m": out[:, C.C_Y],
-        "roll_rate_deg_s": np.degrees(out[:, C.C_OM] - out[:, C.C_PHI1]),
-        "abs_roll_rate_deg_s": np.degrees(out[:, C.C_OM]),
-        "heave_rate_m_s": out[:, C.C_VZ],
-        "sway_rate_m_s": out[:, C.C_VY],
-        "gz_m": out[:, C.C_GZ],
-        "ge_m_s2": out[:, C.C_GE],
-        "phi_deg": np.degrees(out[:, C.C_PHI]),
-        "eta_m": out[:, C.C_ETA],
-        "v_m": out[:, C.C_V],
-    }
-    last = {
-        "roll": out[-1, C.C_TH],
-        "heave": out[-1, C.C_Z],
-        "sway": out[-1, C.C_Y],
-        "roll rate": out[-1, C.C_OM],
-        "heave rate": out[-1, C.C_VZ],
-        "sway rate": out[-1, C.C_VY],
-        "_sway_before": out[-2, C.C_Y] if len(out) > 1 else out[-1, C.C_Y],
-    }
-    cap, tc = _status("coupled", status, float(out[-1, 0]), s, dt, last)
-    return ModelRun("coupled", cols, cap, tc)
-
-
-def run_reduced(s: Setup, theta0: float, duration: float, dt: float, progress=None) -> ModelRun:
-    """Run the reduced model (eq. 30a) from relative roll theta0 at rest relative to the water."""
-    from hullsim.hydrostatics import static_balance
-    from hullsim.models import reduced as R
-
-    h = s.hull
-    p = R.ReducedParams.for_hull(h, s.lin, s.gz_table, s.vs_table, s.theta_lo, s.theta_hi)
-    out, status = R.integrate(p, s.wave, theta0, duration, dt, chunk=20000, progress=progress)
-    z_eq = static_balance(h, s.restoring.theta_e)
-    cols = {
-        "t_s": out[:, R.R_T],
-        "roll_deg": np.degrees(out[:, R.R_TH]),
-        "abs_roll_deg": np.degrees(out[:, R.R_TH] + out[:, R.R_PHI]),
-        "heave_m": out[:, R.R_HEAVE] - z_eq,
-        "sway_m": out[:, R.R_SWAY],
-        "roll_rate_deg_s": np.degrees(out[:, R.R_OM]),
-        "gz_m": out[:, R.R_GZ],
-        "ge_m_s2": out[:, R.R_GE],
-        "phi_deg": np.degrees(out[:, R.R_PHI]),
-        "eta_m": out[:, R.R_ETA],
-    }
-    last = {"roll": out[-1, R.R_TH], "roll rate": out[-1, R.R_OM]}
-    cap, tc = _status("reduced", status, float(out[-1, 0]), s, dt, last)
-    return ModelRun("reduced", cols, cap, tc)
-
-
-def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelRun:
-    """Integrate eq. (36) (or the symmetric form) and map x back to the relative roll.
-
-    The forcing is the wave's at the point where the reduced and coupled models take
-    it, midship (``wave_x``, 0): its time origin is t0 = wave_phase / omega (the crest
-    at midship), the pulse's taper is the one midship sees (it starts there at
-    tau = k cos(mu) wave_x / omega_f), and phi is taken there too.
-    """
-    c = s.canonical
-    if c is None:
-        raise HullsimError(f"canonical model: {s.canonical_note}")
-    wn = c.omega_n
-    x0 = float(c.x_of_theta(theta0))
-    nsteps = int(round(duration / dt))
-    sym = c.form == "symmetric"
-    # capsize limits on the relative roll, in x
-    xa = float(c.x_of_theta(s.theta_hi))
-    xb = float(c.x_of_theta(s.theta_lo))
-    x_lo, x_hi = min(xa, xb), max(xa, xb)
-    w = s.wave
-    ncyc = w.pulse_cycles if w.kind == "pulse" else 0.0
-    chi0 = c.wave_phase
-    # the taper's cycle count at midship, (omega_f tau - (chi0 - eps)) / 2 pi, at tau = 0
-    eps = float(w.eps[0]) if len(w.eps) else 0.0
-    cyc0 = -(chi0 - eps) / (2 * math.pi)
-    out, status = canonical_general_rk4(
-        x0,
-        0.0,
-        dt * wn,
-        nsteps,
-        c.beta,
-        c.omega,
-        c.F,
-        c.G,
-        c.psi,
-        sym,
-        ncyc,
-        w.ramp_cycles,
-        x_lo,
-        x_hi,
-        chi0,
-        cyc0,
-    )
-    t = np.arange(len(out)) * dt
-    th = c.theta_of_x(out[:, 0])
-    phi = np.array([w.roll_field(c.wave_x, 0.0, ti)[0, 0] for ti in t]) if not w.is_calm else 0 * t
-    r = out[:, 0] * (1 - out[:, 0] ** 2) if sym else out[:, 0] * (1 - out[:, 0])
-    h = s.hull
-    gz = c.side * s.restoring.c * c.theta_v * r / (h.mass * h.g)
-    env = np.ones_like(t)
-    if ncyc > 0:
-        cyc = c.omega * wn * t / (2 * math.pi) + cyc0
-        env = np.array([pulse_envelope(n, ncyc, w.ramp_cycles)[0] for n in cyc])
-    ge = h.g * (1 + env * c.G * np.cos(c.omega * wn * t - chi0 + c.psi))
-    cols = {
-        "t_s": t,
-        "roll_deg": np.degrees(th),
-        "abs_roll_deg": np.degrees(th + phi),
-        "x": out[:, 0],
-        "x_dot": out[:, 1],
-        "roll_rate_deg_s": np.degrees(c.side * c.theta_v * wn * out[:, 1]),
-        "gz_m": gz,
-        "ge_m_s2": ge,
-    }
-    last = {"roll": out[-1, 0], "roll rate": out[-1, 1]}
-    cap, tc = _status("canonical", status, float(t[-1]), s, dt, last)
-    return ModelRun(
-        "canonical", cols, cap, tc, notes=["heave and sway are not modelled (static balance)"]
-    )
 
 
 def summarize(run: ModelRun, s: Setup, window: float) -> dict[str, Any]:
@@ -622,32 +386,43 @@ class Simulation:
             "initial_heave_m": self.heave0,
         }
 
+    def _series(self) -> list[tuple[str, str, np.ndarray]]:
+        """(CSV column, its description, values) of each model's columns but ``t_s``."""
+        several = len(self.runs) > 1
+        return [
+            (f"{name}_{col}" if several else col, MODELS[name].columns.get(col, ""), v)
+            for name, r in self.runs.items()
+            for col, v in r.columns.items()
+            if col != "t_s"
+        ]
+
     def table(self) -> tuple[list[str], np.ndarray]:
         """Columns and rows of the CSV: ``t_s`` then each model's columns (prefixed if several)."""
-        names = list(self.runs)
         n = max(len(r.columns["t_s"]) for r in self.runs.values())
-        t = np.arange(n) * self.dt
-        header = ["t_s"]
-        data = [t]
-        for name in names:
-            r = self.runs[name]
-            for col, v in r.columns.items():
-                if col == "t_s":
-                    continue
-                header.append(f"{name}_{col}" if len(names) > 1 else col)
-                full = np.full(n, np.nan)
-                full[: len(v)] = v
-                data.append(full)
+        header, data = ["t_s"], [np.arange(n) * self.dt]
+        for col, _, v in self._series():
+            header.append(col)
+            full = np.full(n, np.nan)
+            full[: len(v)] = v
+            data.append(full)
         return header, np.column_stack(data)
 
+    def columns(self) -> dict[str, str]:
+        """The CSV's columns, name -> ``"unit: meaning"`` (from each model's
+        :attr:`hullsim.models.base.Model.columns`)."""
+        return {"t_s": QUANTITIES["t_s"]} | {col: what for col, what, _ in self._series()}
+
     def csv_text(self, comment: str) -> str:
-        """CSV with a provenance comment block; empty cells after a model stopped."""
+        """CSV with a provenance comment block and one comment line per column (its unit
+        and meaning, :meth:`columns`); empty cells after a model stopped."""
         import io
 
         header, rows = self.table()
         buf = io.StringIO()
         for line in comment.splitlines():
             buf.write(f"# {line}\n")
+        for col, what in self.columns().items():
+            buf.write(f"# column {col}: {what}\n")
         buf.write(",".join(header) + "\n")
         for row in rows:
             buf.write(",".join("" if not math.isfinite(v) else f"{v:.10g}" for v in row) + "\n")
@@ -657,7 +432,7 @@ class Simulation:
 def prepare_run(
     hull,
     wave,
-    models=MODELS,
+    models=tuple(MODELS),
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -691,7 +466,7 @@ def prepare_run(
     models = list(dict.fromkeys(models))
     for m in models:
         if m not in MODELS:
-            raise HullsimError(f"unknown model {m!r}: choose coupled, reduced, canonical or all")
+            raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
     check_work(hull.sections.n_stations, nsteps, models)
     check_depth(hull, wave)
     s = prepare(hull, wave, capsize_angle)
@@ -701,18 +476,20 @@ def prepare_run(
     if not (s.theta_lo < theta0 < s.theta_hi):
         raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
     skipped: dict[str, str] = {}
-    if "canonical" in models and s.canonical is None:
-        if len(models) == 1:
-            raise HullsimError(f"canonical model: {s.canonical_note}")
-        skipped["canonical"] = s.canonical_note or "not available"
-        models.remove("canonical")
+    for m in list(models):
+        why = MODELS[m].unavailable(s)
+        if why is not None:
+            if len(models) == 1:
+                raise HullsimError(f"{m} model: {why}")
+            skipped[m] = why
+            models.remove(m)
     return s, nsteps, theta0, initial_heave, models, skipped
 
 
 def simulate(
     hull,
     wave,
-    models=MODELS,
+    models=tuple(MODELS),
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -727,15 +504,16 @@ def simulate(
     hull, wave
         The hull and a :class:`hullsim.waves.Wave`.
     models
-        Any of ``"coupled"``, ``"reduced"``, ``"canonical"``.
+        Names of :data:`hullsim.models.MODELS` (default all of them), run in this order.
     duration, dt
         Simulated time and RK4 step, s.
     initial_roll
         Starting relative roll, rad (default the calm-water equilibrium, tilted for a
         biased hull).
     initial_heave
-        Starting height of G above its static balance, m (coupled model only; the
-        reduced and canonical models are in static balance by construction).
+        Starting height of G above its static balance, m (the models with
+        :attr:`hullsim.models.base.Model.heave_sway`, the coupled one; the others are in
+        static balance by construction and note that they ignore it).
     capsize_angle
         User capsize angle on the relative roll, rad.
     progress_factory
@@ -755,19 +533,12 @@ def simulate(
     ctx = progress_factory(total) if progress_factory else contextlib.nullcontext(None)
     with ctx as bar:
         upd = bar.update if bar is not None else None
+        start = Start(theta0, initial_heave)
         for name in models:
-            if name == "coupled":
-                r = run_coupled(s, theta0, initial_heave, duration, dt, upd)
-            elif name == "reduced":
-                r = run_reduced(s, theta0, duration, dt, upd)
-                if initial_heave:
-                    r.notes.append("--initial-heave ignored: static balance in heave")
-            else:
-                r = run_canonical(s, theta0, duration, dt)
-                if upd:
-                    upd(nsteps)
-                if initial_heave:
-                    r.notes.append("--initial-heave ignored: static balance in heave")
+            model = MODELS[name]
+            r = model.run(s, start, duration, dt, upd)
+            if initial_heave and not model.heave_sway:
+                r.notes.append("--initial-heave ignored: static balance in heave")
             runs[name] = r
     # steady amplitude over the last three wave periods (or roll periods in calm water)
     if wave.is_calm or wave.kind == "container":

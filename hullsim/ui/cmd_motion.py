@@ -10,6 +10,7 @@ import warnings
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.models import MODELS
 from hullsim.ui.common import add_hull_args, load_hull_from_args, provenance
 
 
@@ -25,7 +26,12 @@ def register(sub) -> None:
     add_hull_args(p)
     add_sea_args(p)
     r = p.add_argument_group("run")
-    r.add_argument("--model", choices=["coupled", "reduced", "canonical", "all"], default="all")
+    r.add_argument(
+        "--model",
+        choices=[*MODELS, "all"],
+        default="all",
+        help="the model to run (default all, in this order)",
+    )
     add_run_args(r)
     p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
@@ -240,9 +246,8 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     steps = run_steps(args.duration, args.dt)
     stations = getattr(args, "stations", None)
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
-        # the work of a coupled run, before the hull is sliced (again after, for its own)
-        models = ["coupled"] if getattr(args, "model", "all") in ("all", "coupled") else []
-        check_work(stations, steps, models)
+        # the work of a run, before the hull is sliced (again after, for its own)
+        check_work(stations, steps, _models(args))
     limits.WAVE_HEADING.check(args.heading, "--heading")
     if args.initial_roll is not None:
         limits.INITIAL_ROLL.check(args.initial_roll, "--initial-roll")
@@ -264,6 +269,12 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     return theta0, cap
 
 
+def _models(args: argparse.Namespace) -> list[str]:
+    """The models ``--model`` names (all of :data:`hullsim.models.MODELS` for ``all``)."""
+    name = getattr(args, "model", "all")  # validate runs them all
+    return list(MODELS) if name == "all" else [name]
+
+
 def run(args: argparse.Namespace) -> int:
     """Execute ``hullsim simulate`` (warnings given once the inputs passed every check)."""
     with warnings_after_checks() as release:
@@ -272,16 +283,17 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace, release) -> int:
     from hullsim.io import dumps, write_text
-    from hullsim.models.simulate import MODELS, check_keel, simulate
+    from hullsim.models.simulate import check_keel, simulate
 
     theta0, cap = check_run_args(args)
     hull = load_hull_from_args(args)
     check_keel(hull, args.depth)
     wave = make_wave(args, hull.g)
-    models = list(MODELS) if args.model == "all" else [args.model]
+    models = _models(args)
     # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s
     steps = int(round(args.duration / args.dt))
-    work = steps * (hull.sections.n_stations if "coupled" in models else 1)
+    per_station = any(MODELS[m].per_station for m in models)
+    work = steps * (hull.sections.n_stations if per_station else 1)
     enabled = work > 5_000_000 and sys.stderr.isatty()
     sim = simulate(
         hull,

@@ -143,6 +143,7 @@ def _metric(m: dict, key: str, fmt) -> str:
 
 def _text_one(hull, wave, sim, m: dict, args) -> str:
     from hullsim.ui.cmd_motion import _wave_text
+    from hullsim.validate import REDUCTION, REFERENCE
 
     lines = [
         f"{hull.name} in {wave.kind} sea ({_wave_text(wave)}), dt {args.dt:g} s, "
@@ -181,10 +182,11 @@ def _text_one(hull, wave, sim, m: dict, args) -> str:
         ),
     ]
     if m["capsize_disagreement"]:
-        which = "coupled" if sim.runs["coupled"].capsized else "reduced"
+        which = REFERENCE if sim.runs[REFERENCE].capsized else REDUCTION
         lines.append(f"CAPSIZE DISAGREEMENT: only the {which} model capsized")
-    if m.get("capsize_disagreement_canonical"):
-        lines.append("capsize: the canonical model disagrees with the coupled one")
+    for name in sim.runs:
+        if m.get(f"capsize_disagreement_{name}"):
+            lines.append(f"capsize: the {name} model disagrees with the {REFERENCE} one")
     for k, why in sim.skipped.items():
         lines.append(f"{k}: not run ({why})")
     if args.csv:
@@ -272,6 +274,7 @@ def check_sweep(
     which is what varies from point to point.  The warnings of the points are given
     once, with the number of points they concern.
     """
+    from hullsim.models import MODELS
     from hullsim.models.simulate import check_keel, prepare_run
     from hullsim.ui.cmd_motion import make_wave
 
@@ -297,8 +300,9 @@ def check_sweep(
                 if shortest is None or top > shortest[0]:
                     shortest = (top, wave)
     _warn_once([str(w.message) for w in caught], "sweep points")
-    models = ["coupled", "reduced", "canonical"]
-    prepare_run(hull, shortest[1], models, args.duration, args.dt, theta0, args.initial_heave, cap)
+    prepare_run(
+        hull, shortest[1], list(MODELS), args.duration, args.dt, theta0, args.initial_heave, cap
+    )
 
 
 def _warn_once(messages: list[str], what: str) -> None:
