@@ -12,7 +12,7 @@ import hullsim.hydrostatics as hs
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import MODELS, canonical, mapping, reduced, simulate
-from hullsim.models.base import Start
+from hullsim.models.base import Start, outcome
 
 
 @pytest.fixture(scope="module")
@@ -259,7 +259,7 @@ def test_capsize_detected_and_reported(box):
     last = sim.runs["reduced"].columns["roll_deg"][-1]
     assert last > math.degrees(rest.theta_vanish)
     with pytest.raises(simulate.HullsimError, match="non-finite"):
-        simulate._status("coupled", 2, 1.0)
+        outcome("coupled", 2, 1.0)
     with pytest.raises(simulate.HullsimError, match="capsizes the hull in calm water"):
         simulate.prepare(box.with_loading(tcg=-0.6), waves.calm())
 

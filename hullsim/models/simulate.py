@@ -413,16 +413,14 @@ class Simulation:
         return {"t_s": QUANTITIES["t_s"]} | {col: what for col, what, _ in self._series()}
 
     def csv_text(self, comment: str) -> str:
-        """CSV with a provenance comment block and one comment line per column (its unit
-        and meaning, :meth:`columns`); empty cells after a model stopped."""
+        """CSV with a provenance comment block; empty cells after a model stopped (the
+        columns' units and meanings: :meth:`columns`)."""
         import io
 
         header, rows = self.table()
         buf = io.StringIO()
         for line in comment.splitlines():
             buf.write(f"# {line}\n")
-        for col, what in self.columns().items():
-            buf.write(f"# column {col}: {what}\n")
         buf.write(",".join(header) + "\n")
         for row in rows:
             buf.write(",".join("" if not math.isfinite(v) else f"{v:.10g}" for v in row) + "\n")
