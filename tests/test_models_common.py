@@ -263,3 +263,13 @@ def test_csv_columns_described_by_their_models(biased):
     assert header == expected
     assert described["canonical_x"] == MODELS["canonical"].columns["x"]
     assert described["coupled_heave_m"].startswith("m: ")
+
+
+def test_models_named_from_the_registry(biased):
+    """``models`` takes names of the registry (one, several or ``"all"``); another name
+    is refused with the registry's names."""
+    calm = waves.calm(biased.g)
+    assert list(simulate(biased, calm, "reduced", 1.0, 0.05).runs) == ["reduced"]
+    assert list(simulate(biased, calm, "all", 1.0, 0.05).runs) == NAMES
+    with pytest.raises(hullsim.HullsimError, match="unknown model 'exact': choose coupled, "):
+        simulate(biased, calm, ["reduced", "exact"], 1.0, 0.05)

@@ -561,7 +561,8 @@ class CoupledModel(Model):
         s = setup
         p = params_for(s.hull, s.lin, s.theta_lo, s.theta_hi)
         model = Coupled(p, s.wave)
-        st0 = model.initial_state(start.roll, static_balance(s.hull, start.roll) + start.heave)
+        z0 = float(static_balance(s.hull, start.roll)) + start.heave
+        st0 = model.initial_state(start.roll, z0)
         out, status = model.integrate(st0, duration, dt, chunk=2000, progress=progress)
         z_eq = static_balance(s.hull, s.restoring.theta_e)
         cols = {

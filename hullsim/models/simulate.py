@@ -461,6 +461,8 @@ def prepare_run(
         )
     if initial_roll is not None:
         limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
+    if isinstance(models, str):  # one name, or "all"
+        models = list(MODELS) if models == "all" else [models]
     models = list(dict.fromkeys(models))
     for m in models:
         if m not in MODELS:
@@ -502,7 +504,8 @@ def simulate(
     hull, wave
         The hull and a :class:`hullsim.waves.Wave`.
     models
-        Names of :data:`hullsim.models.MODELS` (default all of them), run in this order.
+        Names of :data:`hullsim.models.MODELS` (default all of them), run in this order;
+        or one name, or ``"all"``.
     duration, dt
         Simulated time and RK4 step, s.
     initial_roll
