@@ -41,8 +41,9 @@ def test_readme_starts_with_the_two_commands():
 
 
 @pytest.mark.slow
-def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
+def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path, monkeypatch):
     """Build the wheel, install it in a fresh venv, run `hullsim hulls` elsewhere."""
+    monkeypatch.delenv("PYTHONPATH", raising=False)  # the venv's own hullsim, not a checkout
     dist = tmp_path / "dist"
     subprocess.run(
         [sys.executable, "-m", "build", "--wheel", "--outdir", str(dist), str(REPO)],
