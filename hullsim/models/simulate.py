@@ -11,9 +11,9 @@ model of the registry (:class:`hullsim.models.base.Model`), today
   :mod:`hullsim.models.canonical`.
 
 All start from the same state (README, "Comparing the models fairly": relative roll
-theta0 at static balance, with the water particle's velocity) and report the same quantities: relative
-roll from upright (eq. 28) with the absolute roll beside it, heave of G from its
-calm-water equilibrium height, sway.  A run stops at capsize: relative roll past the
+theta0 at static balance, with the water particle's velocity) and report the same
+quantities: relative roll from upright (eq. 28) with the absolute roll beside it, heave
+of G from its calm-water equilibrium height, sway.  A run stops at capsize: relative roll past the
 angle of vanishing stability on either side (or a user-set angle).
 """
 
