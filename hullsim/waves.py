@@ -802,3 +802,93 @@ def irregular(
             "depth_m": depth,
         },
     )
+
+
+#: How :func:`sea` names its inputs in its errors (the command line passes its options).
+SEA_NAMES = {
+    "height": "wave height",
+    "period": "wave period",
+    "heading": "heading",
+    "depth": "depth",
+    "spectrum": "spectrum",
+    "seed": "seed",
+    "pulse_cycles": "pulse cycles",
+}
+
+
+def sea(
+    height: float,
+    period: float | None = None,
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    *,
+    spectrum: str | None = None,
+    seed: int | None = None,
+    pulse_cycles: float | None = None,
+    linear: bool = False,
+    g: float = G_STANDARD,
+    names: dict[str, str] | None = None,
+) -> Wave:
+    """The sea of one description: calm, regular, a pulse, or an irregular spectrum.
+
+    A height of 0 is calm water; otherwise a regular wave (eqs 14-20, finite depth of
+    §2.7, any heading), a pulse of ``pulse_cycles`` waves (:func:`pulse`) or, with
+    ``spectrum``, an irregular sea of that spectrum drawn from ``seed`` (:func:`irregular`).
+
+    Parameters
+    ----------
+    height
+        Wave height H, m (the significant height Hs of a spectrum; 0: calm water).
+    period
+        Wave period T, s (the peak period Tp of a spectrum); required unless calm.
+    heading_deg
+        Direction of travel, deg: 90 beam sea towards port (+y), 270 towards starboard.
+    depth
+        Water depth, m (None: deep water).
+    spectrum
+        ``"jonswap"`` or ``"pm"`` (Pierson-Moskowitz) for an irregular sea.
+    seed
+        The irregular sea's random seed (required with ``spectrum``, refused without).
+    pulse_cycles
+        A pulse of this many regular waves (not with ``spectrum``).
+    linear
+        The paper's linearised g_e (eqs 22-24).
+    g
+        Gravity, m/s^2.
+    names
+        How to name the inputs in the errors (keys of :data:`SEA_NAMES`); the command
+        line passes its options.
+
+    Returns
+    -------
+    Wave
+    """
+    n = {**SEA_NAMES, **(names or {})}
+    H = limits.WAVE_HEIGHT.check(height, n["height"])
+    if period is not None:
+        limits.WAVE_PERIOD.check(period, n["period"])
+    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    if depth is not None:
+        limits.WATER_DEPTH.check(depth, n["depth"])
+    if H == 0:
+        if spectrum or pulse_cycles is not None or seed is not None:
+            raise HullsimError(
+                f"{n['height']} 0 is calm water: no {n['spectrum']}, {n['seed']} or "
+                f"{n['pulse_cycles']}"
+            )
+        return calm(g)
+    if period is None:
+        raise HullsimError(f"{n['period']} is required for a sea")
+    if spectrum:
+        if pulse_cycles:
+            raise HullsimError(f"{n['pulse_cycles']} and {n['spectrum']} cannot be combined")
+        if seed is None:
+            raise HullsimError(
+                f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
+            )
+        return irregular(H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear)
+    if seed is not None:
+        raise HullsimError(f"{n['seed']} applies to a {n['spectrum']} only")
+    if pulse_cycles is not None:
+        return pulse(H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear)
+    return regular(H, period, heading_deg, depth, g=g, linear=linear)

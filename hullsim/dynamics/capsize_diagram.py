@@ -51,6 +51,7 @@ from hullsim.dynamics.basins import (
     check_basin_args,
 )
 from hullsim.errors import HullsimError
+from hullsim.results import SweepResult
 
 #: Default pulse length, regular waves.
 DEFAULT_PULSE = 8
@@ -113,6 +114,17 @@ class HullRoll:
         """Canonical x' of a roll rate (rad/s)."""
         r = self.restoring
         return r.side * np.asarray(rate) / (r.theta_v * self.omega_n)
+
+    def canonical(self, wave: Any) -> Any:
+        """The canonical parameters of the hull in ``wave`` (eqs 32-35, 34a, 35a).
+
+        :func:`hullsim.models.mapping.canonical_parameters` with this restoring fit and
+        these linear coefficients: the one path from a hull to the canonical equation
+        (GZ table -> restoring fit (32) -> linear coefficients -> beta, omega, F, G).
+        """
+        from hullsim.models.mapping import canonical_parameters
+
+        return canonical_parameters(self.hull, wave, self.restoring, self.linear)
 
 
 def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
@@ -197,7 +209,6 @@ def hull_model(
         of the canonical equation (:func:`hullsim.dynamics.basins.check_basin_args`).
     """
     from hullsim.dynamics.basins import _check_model
-    from hullsim.models.mapping import canonical_parameters
     from hullsim.waves import regular
 
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
@@ -213,7 +224,7 @@ def hull_model(
         omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
     )
     wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
-    can = canonical_parameters(roll.hull, wave, roll.restoring, roll.linear)
+    can = roll.canonical(wave)
     q = roll.hull.hydro.roll_damping_quadratic
     model = RollModel(
         F=can.F,
@@ -514,9 +525,12 @@ def capsize_diagram(
     workers: int | None = None,
     progress: bool = True,
     names: dict[str, str] | None = None,
-) -> tuple[dict, Any]:
-    """Transient capsize diagram and index of capsizability of a hull.
+) -> SweepResult:
+    """Transient capsize diagram and index of capsizability of a hull (§1, §3.2).
 
+    At each period, the integrity (GIM or IF, normalised by calm water) of the hull's
+    reduced roll model (30a) in canonical variables (32)-(35) under a pulse of regular
+    waves, against the wave height; the critical height is where it falls through 0.5.
     Each (period, height) is one point of a resumable Dask sweep
     (:func:`hullsim.sweep.run_sweep`), and so is each period's calm-water basin.
 
@@ -544,12 +558,13 @@ def capsize_diagram(
 
     Returns
     -------
-    result : dict
-        ``periods_s``, ``heights_m``, ``integrity`` (per period, per height),
-        ``critical_height_m`` and ``critical_steepness`` per period (``None`` where
-        the integrity stays above 0.5), ``wavelength_m``, ``index`` (lowest critical
-        steepness and its period) and ``canonical`` scales.
-    stats : hullsim.sweep.SweepStats
+    SweepResult
+        ``(values, stats, out_dir)``: ``values`` holds ``periods_s``, ``heights_m``,
+        ``integrity`` (per period, per height), ``critical_height_m`` and
+        ``critical_steepness`` per period (``None`` where the integrity stays above 0.5),
+        ``wavelength_m``, ``breaking_height_m``, ``index`` (lowest critical steepness and
+        its period) and the canonical scales; ``stats`` the points computed and reused.
+        ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
     from hullsim.sweep import Point, run_sweep
     from hullsim.waves import BREAKING_STEEPNESS, wavenumber
@@ -653,7 +668,7 @@ def capsize_diagram(
         s_min, t_min = min(found)
         index = {"steepness": s_min, "period_s": t_min}
     r = roll.restoring
-    return {
+    values = {
         "measure": measure,
         "level": CRITICAL_LEVEL,
         "pulse_cycles": int(pulse_cycles),
@@ -669,4 +684,5 @@ def capsize_diagram(
         "theta_e_deg": math.degrees(r.theta_e),
         "theta_v_deg": math.degrees(r.theta_v),
         "beta": float(roll.linear.b44 / ((roll.hull.inertia + roll.linear.a44) * roll.omega_n)),
-    }, stats
+    }
+    return SweepResult(values, stats, out_dir)

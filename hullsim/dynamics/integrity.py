@@ -42,7 +42,7 @@ from hullsim.dynamics.basins import (
     safe_basin,
 )
 from hullsim.errors import HullsimError
-from hullsim.sweep import SweepStats
+from hullsim.results import SweepResult
 
 #: Cycles an attractor candidate is run on (after the basin's own cycles) to settle.
 SETTLE_CYCLES = 120
@@ -74,6 +74,15 @@ class Attractor:
     period: int
     basin_fraction: float = 0.0
     lim: float = 0.0
+
+    def to_json(self) -> dict:
+        """Plain JSON: ``points`` (lists of [x, x']), ``period``, ``basin_fraction``, ``lim``."""
+        return {
+            "points": self.points.tolist(),
+            "period": self.period,
+            "basin_fraction": self.basin_fraction,
+            "lim": self.lim,
+        }
 
 
 def _padded_cells(basin: Basin, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -251,15 +260,7 @@ class Integrity:
             "GIM_raw": self.gim_raw,
             "LIM_raw": self.lim_raw,
             "IF_raw": self.if_raw,
-            "attractors": [
-                {
-                    "points": a.points.tolist(),
-                    "period": a.period,
-                    "basin_fraction": a.basin_fraction,
-                    "lim": a.lim,
-                }
-                for a in self.attractors
-            ],
+            "attractors": [a.to_json() for a in self.attractors],
         }
 
 
@@ -437,15 +438,7 @@ def canonical_point(
     return {
         "safe_fraction": b.safe_fraction,
         "IF": integrity_factor(b),
-        "attractors": [
-            {
-                "points": a.points.tolist(),
-                "period": a.period,
-                "basin_fraction": a.basin_fraction,
-                "lim": a.lim,
-            }
-            for a in att
-        ],
+        "attractors": [a.to_json() for a in att],
     }
 
 
@@ -467,7 +460,7 @@ def integrity_diagram(
     progress: bool = True,
     attractors: bool = True,
     names: dict[str, str] | None = None,
-) -> tuple[dict, SweepStats]:
+) -> SweepResult:
     """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
 
     Each F is one point of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`),
@@ -494,13 +487,13 @@ def integrity_diagram(
 
     Returns
     -------
-    result : dict
-        ``F``, ``G``, ``integrity`` (normalised GIM), ``IF``, ``LIM`` (per F, a list
-        per attractor), ``safe_fraction``, ``n_attractors``, ``F_M`` (Melnikov, or
-        ``None``), ``F_escape`` (steady-state escape, or ``None``), ``cliff``
-        (the F bracket where GIM falls from above 0.85 to below 0.15).
-    stats : SweepStats
-        Which points were computed by this call and which were reused from ``out_dir``.
+    SweepResult
+        ``(values, stats, out_dir)``: ``values`` holds ``F``, ``G``, ``integrity``
+        (normalised GIM), ``IF``, ``LIM`` (per F, a list per attractor),
+        ``safe_fraction``, ``n_attractors``, ``F_M`` (Melnikov, or ``None``), ``F_escape``
+        (steady-state escape, or ``None``), ``cliff`` (the F bracket where GIM falls from
+        above 0.85 to below 0.15); ``stats`` which points were computed by this call and
+        which were reused from ``out_dir``.  ``to_json()`` is ``hullsim integrity --json``.
     """
     from hullsim.dynamics.basins import canonical_model, check_basin_args
     from hullsim.sweep import Point, run_sweep
@@ -549,7 +542,7 @@ def integrity_diagram(
     gim = [r["safe_fraction"] / ref["safe_fraction"] for r in rows]
     natt = [len(r["attractors"]) for r in rows]
     f_hi, f_lo = cliff(np.array(Fs), np.array(gim))
-    return {
+    values = {
         "alpha": float(alpha),
         "F": Fs,
         "G": [alpha * F for F in Fs],
@@ -566,4 +559,5 @@ def integrity_diagram(
             "F_above_0.85": None if math.isnan(f_hi) else f_hi,
             "F_below_0.15": None if math.isnan(f_lo) else f_lo,
         },
-    }, stats
+    }
+    return SweepResult(values, stats, out_dir)

@@ -94,7 +94,21 @@ def critical_G(
     """Critical parametric excitation ``G_critical`` of x = 0 at given beta and omega.
 
     Scans ``G`` upward in steps ``dG`` for the first sign change of
-    ``|tr Phi| - (1 + det Phi)`` and refines it by Brent's method.
+    ``|tr Phi| - (1 + det Phi)`` (the monodromy matrix of the damped Mathieu equation,
+    the linearisation of eq. (45) at x = 0 with F = 0) and refines it by Brent's method.
+
+    Parameters
+    ----------
+    beta, omega
+        Damping and frequency ratio of eq. (45).
+    G_max
+        Largest |G| searched.
+    dG
+        Step of the scan.
+    nsteps
+        RK4 steps per forcing period of the monodromy matrix.
+    tol
+        Brent's tolerance on G.
 
     Returns
     -------
@@ -256,3 +270,144 @@ def transcritical_branch(
         if np.linalg.norm(dz) < 1e-12:
             return z[:2], float(z[2])
     raise ConvergenceError("transcritical branch: Newton did not converge")
+
+
+#: RK4 steps per period of the Ince-Strutt chart, where they resolve the natural period.
+CHART_STEPS = 200
+
+
+def chart_steps(
+    steps: int, omegas: np.ndarray, Gs: np.ndarray, names: dict[str, str] | None = None
+) -> int:
+    """The RK4 steps per period of an Ince-Strutt chart over ``omegas`` x ``Gs``, checked.
+
+    ``min(steps, CHART_STEPS)``, or ``steps`` where :data:`CHART_STEPS` do not resolve the
+    natural period at the lowest omega and the largest |G|; the cells, the ranges and the
+    step are checked first (:mod:`hullsim.limits`).
+
+    Parameters
+    ----------
+    steps
+        RK4 steps per period of the critical-G search.
+    omegas, Gs
+        The chart's frequencies and parametric magnitudes, increasing, two or more each.
+    names
+        How to name ``chart_omega``, ``chart_G`` and ``steps`` in the errors.
+    """
+    n = {"chart_omega": "chart omegas", "chart_G": "chart Gs", "steps": "steps", **(names or {})}
+    if len(omegas) < 2 or len(Gs) < 2:
+        raise HullsimError(f"{n['chart_omega']} and {n['chart_G']} need two values or more each")
+    limits.CHART_CELLS.check(len(omegas) * len(Gs), f"{n['chart_omega']} x {n['chart_G']} cells")
+    for w in (omegas[0], omegas[-1]):
+        limits.OMEGA.check(w, n["chart_omega"])
+    for g in (Gs[0], Gs[-1]):
+        limits.FORCING_G.check(g, n["chart_G"])
+    g_top = max(abs(Gs[0]), abs(Gs[-1]))
+    out = min(steps, CHART_STEPS)
+    if out * omegas[0] / math.sqrt(1.0 + g_top) < limits.STEPS_PER_NATURAL_PERIOD.low:
+        out = steps
+    check_resolution(out, omegas[0], g_top, f"{n['steps']} (for the chart)")
+    return out
+
+
+@dataclass(frozen=True)
+class MathieuResult:
+    """The parametric stability of x = 0 at one (beta, omega), and its Ince-Strutt chart.
+
+    Attributes
+    ----------
+    beta, omega, psi
+        The equation (psi does not change the result; it names the equation).
+    G_max
+        The largest |G| searched.
+    critical
+        :func:`critical_G` (None: x = 0 stays stable up to ``G_max``).
+    chart_omegas, chart_Gs, chart
+        The chart's axes and its largest multiplier modulus (None without a chart).
+    equation
+        ``"36"``, ``"46"`` or ``"45"``.
+    """
+
+    beta: float
+    omega: float
+    psi: float
+    G_max: float
+    critical: MathieuCritical | None
+    chart_omegas: np.ndarray | None = None
+    chart_Gs: np.ndarray | None = None
+    chart: np.ndarray | None = None
+    equation: str | None = None
+
+    @property
+    def mode(self) -> str | None:
+        """The mode that loses stability first: harmonic (transcritical) or subharmonic."""
+        if self.critical is None:
+            return None
+        if self.critical.multiplier > 0:
+            return "harmonic (transcritical)"
+        return "subharmonic (period 2T)"
+
+    def to_json(self) -> dict:
+        """The equation, ``G_critical``, the multiplier crossing the unit circle, the mode
+        and both multipliers (as [re, im]); all None if x = 0 stays stable."""
+        from hullsim.results import equation_json
+
+        c = self.critical
+        return {
+            **equation_json(self.beta, self.omega, self.psi, self.equation),
+            "G_critical": None if c is None else c.G_critical,
+            "multiplier_crossing": None if c is None else c.multiplier,
+            "mode": self.mode,
+            "multipliers": None
+            if c is None
+            else [[float(m.real), float(m.imag)] for m in c.multipliers],
+            "note": "independent of psi and of the sign of G",
+        }
+
+
+def mathieu(
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    *,
+    G_max: float = 5.0,
+    steps: int = 400,
+    chart_omegas: list[float] | np.ndarray | None = None,
+    chart_Gs: list[float] | np.ndarray | None = None,
+    equation: str | None = None,
+    names: dict[str, str] | None = None,
+) -> MathieuResult:
+    """Critical |G| of the tilted equilibrium x = 0 (F = 0), and the Ince-Strutt chart.
+
+    Parameters
+    ----------
+    beta, omega, psi
+        Damping, frequency ratio and phase (radians; it does not change the result).
+    G_max
+        Largest |G| searched.
+    steps
+        RK4 steps per forcing period.
+    chart_omegas, chart_Gs
+        The chart's axes (both or neither); its steps are :func:`chart_steps`.
+    equation
+        The equation's name for the JSON (default from ``psi``).
+    names
+        How to name ``steps``, ``chart_omega`` and ``chart_G`` in the errors.
+
+    Returns
+    -------
+    MathieuResult
+    """
+    n = {"steps": "steps", **(names or {})}
+    check_resolution(steps, omega, G_max, n["steps"])
+    chart = chart_omegas is not None or chart_Gs is not None
+    if chart:  # checked before anything is computed
+        if chart_omegas is None or chart_Gs is None:
+            raise HullsimError("an Ince-Strutt chart needs both its omegas and its Gs")
+        omegas, Gs = np.asarray(chart_omegas, float), np.asarray(chart_Gs, float)
+        nsteps = chart_steps(steps, omegas, Gs, names)
+    crit = critical_G(beta, omega, G_max=G_max, nsteps=steps)
+    if not chart:
+        return MathieuResult(beta, omega, psi, G_max, crit, equation=equation)
+    table = ince_strutt_chart(omegas, Gs, beta, nsteps=nsteps)
+    return MathieuResult(beta, omega, psi, G_max, crit, omegas, Gs, table, equation)

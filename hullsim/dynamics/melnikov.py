@@ -276,3 +276,108 @@ def melnikov_curve(
             r = beta * I.damping / amp
             out[i] = r * math.cos(t), r * math.sin(t)
     return out
+
+
+@dataclass(frozen=True)
+class MelnikovResult:
+    """The Melnikov threshold of eq. (45) along a ray, with its integrals (§3.1).
+
+    Attributes
+    ----------
+    beta, omega, psi
+        The equation (psi in radians).
+    alpha
+        Slope of the ray ``G = alpha F`` (``inf``: the G axis).
+    threshold
+        :func:`melnikov_threshold`: ``|F|`` (``|G|`` on the G axis) at tangency; ``inf``
+        where the forcing terms cancel (no tangency).
+    integrals
+        The quadratures along the homoclinic orbit.
+    equation
+        ``"36"``, ``"46"`` or ``"45"``.
+    """
+
+    beta: float
+    omega: float
+    psi: float
+    alpha: float
+    threshold: float
+    integrals: MelnikovIntegrals
+    equation: str | None = None
+
+    @property
+    def on_g_axis(self) -> bool:
+        """The ray is the G axis (``alpha`` infinite)."""
+        return math.isinf(self.alpha)
+
+    @property
+    def tangency(self) -> bool:
+        """The ray has a homoclinic tangency (a finite threshold)."""
+        return math.isfinite(self.threshold)
+
+    @property
+    def point(self) -> tuple[float, float]:
+        """``(F_M, G_M)``, the threshold as a point of the (F, G) plane."""
+        if self.on_g_axis:
+            return 0.0, self.threshold
+        return self.threshold, self.alpha * self.threshold
+
+    def curve(self, n: int = 361) -> np.ndarray:
+        """The tangency boundary in the (F, G) plane (:func:`melnikov_curve`)."""
+        return melnikov_curve(self.beta, self.omega, self.psi, n, integrals=self.integrals)
+
+    def to_json(self) -> dict:
+        """The equation, ``ray_alpha`` (None on the G axis), ``F_M`` and ``G_M`` (None with
+        no tangency), the closed form of direct forcing alone, and the integrals beside
+        their closed forms."""
+        from hullsim.results import equation_json
+
+        I, w = self.integrals, self.omega
+        cf = closed_form_integrals(w)
+        F_M, G_M = self.point
+        return {
+            **equation_json(self.beta, w, self.psi, self.equation),
+            "ray_alpha": None if self.on_g_axis else self.alpha,
+            "F_M": F_M if self.tangency else None,
+            "G_M": G_M if self.tangency else None,
+            "F_M_direct_only_closed_form": self.beta
+            * math.sinh(math.pi * w)
+            / (5 * math.pi * w**2),
+            "integrals": {
+                "damping": I.damping,
+                "direct_sin": I.direct_sin,
+                "param_sin": I.param_sin,
+                "closed_form": {
+                    "damping": cf.damping,
+                    "direct_sin": cf.direct_sin,
+                    "param_sin": cf.param_sin,
+                },
+            },
+        }
+
+
+def melnikov(
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    alpha: float = 0.0,
+    equation: str | None = None,
+) -> MelnikovResult:
+    """The Melnikov threshold of the hilltop homoclinic tangency along ``G = alpha F``.
+
+    Parameters
+    ----------
+    beta, omega, psi
+        Damping, frequency ratio and parametric phase (radians) of eq. (45).
+    alpha
+        Slope of the ray; ``math.inf`` for the G axis.
+    equation
+        The equation's name for the JSON (default from ``psi``).
+
+    Returns
+    -------
+    MelnikovResult
+    """
+    I = melnikov_integrals(omega)
+    thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
+    return MelnikovResult(beta, omega, psi, alpha, thr, I, equation)

@@ -1,0 +1,333 @@
+"""Safe-basin studies: a basin with its integrity measures in one call (``hullsim basin``).
+
+:func:`safe_basin` is the basin of the canonical equation (45) (Fig. 5) with GIM, LIM and IF
+normalised by the unforced basin (§3.2, :func:`hullsim.dynamics.integrity.measure`);
+:func:`hull_basin` is that of a hull's reduced roll model (30a) in a regular wave, mapped
+to canonical units by (32)-(35) (:mod:`hullsim.dynamics.capsize_diagram`), or, with
+``model="coupled"``, of the coupled heave-sway-roll model (25)-(28) on a small grid beside
+the reduced one.  Each returns a result with ``to_json()`` (what ``hullsim basin --json``
+prints) and ``arrays()`` (what ``--npz`` writes).
+
+These are the studies; :func:`hullsim.dynamics.basins.safe_basin` (a
+:class:`~hullsim.dynamics.basins.RollModel` on a grid) and
+:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a
+:class:`~hullsim.dynamics.capsize_diagram.HullRoll` under a pulse) compute the basins.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from hullsim import limits
+from hullsim.dynamics import basins
+from hullsim.dynamics import capsize_diagram as cd
+from hullsim.dynamics.basins import DEFAULT_CYCLES, DEFAULT_ESCAPE, DEFAULT_STEPS, DEFAULT_WINDOW
+from hullsim.dynamics.integrity import Integrity, Reference, integrity_factor, measure, reference
+from hullsim.errors import HullsimError
+
+
+@dataclass
+class BasinStudy:
+    """The safe basin of eq. (45) with its integrity measures (§3.2, Figs 5, 6).
+
+    Attributes
+    ----------
+    basin
+        The basin (:class:`hullsim.dynamics.basins.Basin`; its ``model`` is the equation).
+    integrity
+        GIM, LIM, IF normalised by ``reference``, with the attractors found.
+    reference
+        The unforced basin's GIM, LIM and IF.
+    """
+
+    basin: basins.Basin
+    integrity: Integrity
+    reference: Reference
+
+    def to_json(self) -> dict:
+        """``safe_fraction``, normalised ``integrity`` (GIM), ``IF``, ``LIM`` per attractor,
+        the ``attractors``, the unforced ``reference`` and the ``window`` (x, x')."""
+        ref = self.reference
+        return {
+            "safe_fraction": self.basin.safe_fraction,
+            "integrity": self.integrity.gim,
+            "IF": self.integrity.if_,
+            "LIM": self.integrity.lim,
+            "attractors": [a.to_json() for a in self.integrity.attractors],
+            "reference": {"safe_fraction": ref.gim, "IF": ref.if_, "LIM": ref.lim},
+            "window": list(self.basin.window),
+        }
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The basin's arrays: ``safe``, starts ``x0``, ``v0``, ``escape_cycle``, end states."""
+        b = self.basin
+        return {
+            "safe": b.safe,
+            "x0": b.xs,
+            "v0": b.vs,
+            "escape_cycle": b.escape_cycle,
+            "x_end": b.x_end,
+            "v_end": b.v_end,
+        }
+
+
+def safe_basin(
+    F: float = 0.0,
+    G: float = 0.0,
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    *,
+    x_escape: float = DEFAULT_ESCAPE,
+    grid: int = 201,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    window: tuple[float, float, float, float] = DEFAULT_WINDOW,
+    names: dict[str, str] | None = None,
+) -> BasinStudy:
+    """Safe basin of the canonical equation (45) and its integrity (§3.2, Fig. 5).
+
+    ``x'' + beta x' + x(1 - x)[1 + G cos(omega t + psi)] = F sin(omega t)``; a start is
+    safe when ``x`` stays below ``x_escape`` for ``cycles`` forcing cycles.
+
+    Parameters
+    ----------
+    F, G
+        Direct and parametric forcing, eqs (34), (35).
+    beta, omega
+        Damping and frequency ratio (eq. 33; the paper's 0.1 and 0.85).
+    psi
+        Parametric phase, radians (0: eq. 36; 3 pi / 2: eq. 46).
+    x_escape
+        Escape threshold on x (the hilltop is x = 1).
+    grid, cycles, steps_per_cycle, phase_deg, window
+        Starts per side, cycles survived, RK4 steps per cycle, start phase omega t0 (deg)
+        and the window (xmin, xmax, vmin, vmax) of starts (default that of Fig. 5).
+    names
+        How to name the inputs in the errors (keys of
+        :data:`hullsim.dynamics.basins.NAMES`); the command line passes its options.
+
+    Returns
+    -------
+    BasinStudy
+    """
+    model = basins.canonical_model(F, G, beta, omega, psi, x_escape)
+    kw = {"grid": grid, "cycles": cycles, "steps_per_cycle": steps_per_cycle}
+    kw |= {"phase_deg": phase_deg, "window": window}
+    basins.check_basin_args(model, **kw, names=names)
+    b = basins.safe_basin(model, **kw)
+    ref = reference(model, **kw)
+    return BasinStudy(b, measure(b, ref), ref)
+
+
+# ------------------------------------------------------------------------------ a hull
+
+
+def canonical_window(
+    roll: cd.HullRoll, window_deg: tuple[float, float, float, float] | None
+) -> tuple[float, float, float, float]:
+    """A window of starts in roll angle and rate (deg, deg/s) as the canonical (x, x').
+
+    ``None`` gives :data:`hullsim.dynamics.basins.DEFAULT_WINDOW` (in canonical units).
+    """
+    if window_deg is None:
+        return DEFAULT_WINDOW
+    t0, t1, r0, r1 = window_deg
+    xa = sorted(float(v) for v in roll.x_of_theta([math.radians(t0), math.radians(t1)]))
+    va = sorted(float(v) for v in roll.v_of_rate([math.radians(r0), math.radians(r1)]))
+    return (xa[0], xa[1], va[0], va[1])
+
+
+@dataclass
+class HullBasinStudy:
+    """The safe basin of a hull's reduced roll model in a regular wave, with its integrity.
+
+    Attributes
+    ----------
+    roll
+        The hull's restoring and canonical scales
+        (:func:`~hullsim.dynamics.capsize_diagram.hull_roll`).
+    forced, calm
+        The basins in the wave and in calm water (same period, pulse and window).
+    integrity
+        GIM and IF normalised by the calm basin (no LIM: ``lim`` is None).
+    reference
+        The calm basin's safe fraction and IF.
+    """
+
+    roll: cd.HullRoll
+    forced: cd.HullBasin
+    calm: cd.HullBasin
+    integrity: Integrity
+    reference: Reference
+
+    @property
+    def attractors_deg(self) -> list[np.ndarray]:
+        """Each attractor's Poincaré points as (roll angle, roll rate), deg and deg/s."""
+        r = self.roll
+        return [
+            np.degrees(np.column_stack([r.theta_of_x(a.points[:, 0]), r.rate_of_v(a.points[:, 1])]))
+            for a in self.integrity.attractors
+        ]
+
+    def to_json(self) -> dict:
+        """Safe fraction, normalised GIM and IF, attractors and window in degrees, the
+        canonical parameters, the capsize angles and the calm-water reference."""
+        r, b = self.roll, self.forced.basin
+        return {
+            "safe_fraction": b.safe_fraction,
+            "integrity": self.integrity.gim,
+            "IF": self.integrity.if_,
+            "attractors_deg": [a.tolist() for a in self.attractors_deg],
+            "window_deg": list(self.forced.window_deg),
+            "canonical_parameters": self.forced.canonical.to_json(),
+            "escape_roll_deg": sorted(
+                float(np.degrees(r.theta_of_x(x))) for x in (r.x_escape, r.x_escape_lo)
+            ),
+            "reference": {"safe_fraction": self.reference.gim, "IF": self.reference.if_},
+        }
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``, canonical starts
+        ``x0``, ``v0`` and ``escape_cycle``."""
+        hb = self.forced
+        return {
+            "safe": hb.basin.safe,
+            "theta0_deg": hb.theta_deg,
+            "rate0_deg_s": hb.rate_deg_s,
+            "x0": hb.basin.xs,
+            "v0": hb.basin.vs,
+            "escape_cycle": hb.basin.escape_cycle,
+        }
+
+
+@dataclass
+class CoupledBasinStudy:
+    """The safe basin of the coupled model (25)-(28) beside that of the reduced model.
+
+    Attributes
+    ----------
+    roll
+        The hull's restoring and canonical scales.
+    safe, calm_safe
+        (nv, nx) bool: the coupled model's safe starts in the wave and in calm water.
+    reduced
+        The reduced model's basin on the same starts (and its axes).
+    """
+
+    roll: cd.HullRoll
+    safe: np.ndarray
+    calm_safe: np.ndarray
+    reduced: cd.HullBasin
+
+    def to_json(self) -> dict:
+        """Safe fraction and GIM of the coupled model, the reduced model's safe fraction and
+        the share of starts on which both agree, the window and canonical parameters."""
+        return {
+            "model": "coupled",
+            "safe_fraction": float(self.safe.mean()),
+            "integrity": float(self.safe.mean() / self.calm_safe.mean()),
+            "reduced_safe_fraction": self.reduced.basin.safe_fraction,
+            "agreement_with_reduced": float(np.mean(self.safe == self.reduced.basin.safe)),
+            "window_deg": list(self.reduced.window_deg),
+            "canonical_parameters": self.reduced.canonical.to_json(),
+            "reference": {"safe_fraction": float(self.calm_safe.mean())},
+        }
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``safe``, ``reduced_safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``."""
+        return {
+            "safe": self.safe,
+            "reduced_safe": self.reduced.basin.safe,
+            "theta0_deg": self.reduced.theta_deg,
+            "rate0_deg_s": self.reduced.rate_deg_s,
+        }
+
+
+def hull_basin(
+    hull: Any,
+    wave_height: float,
+    wave_period: float,
+    *,
+    model: str = "reduced",
+    heading_deg: float = 90.0,
+    grid: int | None = None,
+    cycles: int = DEFAULT_CYCLES,
+    steps_per_cycle: int = DEFAULT_STEPS,
+    phase_deg: float = 0.0,
+    window_deg: tuple[float, float, float, float] | None = None,
+    names: dict[str, str] | None = None,
+) -> HullBasinStudy | CoupledBasinStudy:
+    """Safe basin of a hull in a regular wave and its integrity (§3.2 for a hull).
+
+    The reduced roll model (30a) in the canonical variables of (32)-(35) with its
+    tabulated biased righting moment and quadratic damping
+    (:func:`hullsim.dynamics.capsize_diagram.hull_model`), normalised by the same model in
+    calm water; or the coupled model (25)-(28), one integration per start, beside it.
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    wave_height, wave_period
+        The regular wave, m and s.
+    model
+        ``"reduced"`` or ``"coupled"``.
+    heading_deg
+        Wave direction of travel, deg (90: beam sea towards port).
+    grid
+        Starts per side (default 201; 21 for the coupled model, within
+        :data:`hullsim.limits.COUPLED_GRID`).
+    cycles, steps_per_cycle, phase_deg
+        Waves a safe start survives, RK4 steps per wave, wave phase at the start (deg).
+    window_deg
+        Window of starts (roll min, max in deg, rate min, max in deg/s); default the window
+        of Fig. 5 in canonical units, mapped.
+    names
+        How to name the inputs in the errors (``grid``, ``cycles``, ``steps``, ``phase``,
+        ``heading``, ``period``, ``height``, ``window``); the command line passes its options.
+
+    Returns
+    -------
+    HullBasinStudy or CoupledBasinStudy
+    """
+    if model not in ("reduced", "coupled"):
+        raise HullsimError(f"model must be reduced or coupled, got {model!r}")
+    if grid is None:
+        grid = 21 if model == "coupled" else 201
+    n = {"grid": "grid", **(names or {})}
+    if model == "coupled":  # before the hull is tabulated
+        limits.COUPLED_GRID.check(grid, n["grid"])
+    roll = cd.hull_roll(hull)
+    window = canonical_window(roll, window_deg)
+    # every input checked before the first start is integrated
+    rm, _ = cd.hull_model(roll, wave_height, wave_period, heading_deg, names)
+    basins.check_basin_args(
+        rm, grid, cycles, steps_per_cycle, phase_deg, window, names, "capsize angles"
+    )
+    kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
+    kw |= {"heading_deg": heading_deg, "window": window}
+    if model == "coupled":
+        return _coupled(roll, wave_height, wave_period, cycles, kw)
+    hb = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, **kw)
+    calm = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
+    if not calm.basin.safe.any():
+        raise HullsimError("no safe starts in calm water in this window")
+    ref = Reference(gim=calm.basin.safe_fraction, lim=None, if_=integrity_factor(calm.basin))
+    return HullBasinStudy(roll, hb, calm, measure(hb.basin, ref), ref)
+
+
+def _coupled(
+    roll: cd.HullRoll, height: float, period: float, cycles: int, kw: dict
+) -> CoupledBasinStudy:
+    """The coupled model's basin in the wave and in calm water, beside the reduced one."""
+    safe, red = cd.coupled_basin(roll, height, period, cycles=cycles, **kw)
+    calm, _ = cd.coupled_basin(roll, 0.0, period, cycles=cycles, **kw)
+    if not calm.any():
+        raise HullsimError("no safe starts of the coupled model in calm water in this window")
+    return CoupledBasinStudy(roll, safe, calm, red)

@@ -1,0 +1,530 @@
+"""Bifurcation studies along a control ray and over the (F, G) plane (paper §3.1, §3.3, Figs 3, 7).
+
+:func:`analyse_ray` follows the periodic orbits of the canonical equation (45) along the
+ray ``G = alpha F`` (:func:`hullsim.dynamics.orbits.analyse_ray`: folds A, B, flips C with
+the period-doubling cascade, the crisis E and where each jump ends), labels the cascade's
+Feigenbaum ratios as converged or not (:data:`FEIGENBAUM_MIN_LEVELS`) and adds the
+Melnikov threshold on the ray.  :func:`hull_bifurcation` does the same for a hull at a
+fixed wave period, where the ray is the wave height: by default for the hull's reduced
+roll model in canonical units (the tabulated biased righting moment and the quadratic
+damping, the equation ``basin HULL`` integrates), or for eq. (36) with the quadratic fit
+(32).  :func:`bifurcation_diagram` is the (F, G) diagram of a fan of rays
+(:func:`hullsim.dynamics.fg_diagram.fg_diagram`).
+
+Each returns a result with ``to_json()``, what ``hullsim bifurcation --json`` and
+``hullsim bifurcation-diagram --json`` print.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from hullsim import limits
+from hullsim.errors import HullsimError
+from hullsim.results import equation_json, json_number, json_rows
+
+if TYPE_CHECKING:
+    from hullsim.dynamics.orbits import System
+
+# numba-compiled modules (orbits, basins) are imported inside the functions, so that the
+# command line can read FEIGENBAUM_MIN_LEVELS and HULL_RESTORINGS for its help without them
+
+#: Fewest period-doubling flips (C included) from which the Feigenbaum ratios are
+#: reported as converged: along G = 5 F of eq. (36) the ratios of 6 flips are 6.48, 5.06,
+#: 4.674, 4.666, so the third (from 5 flips) is the first within 0.2 % of 4.6692.
+FEIGENBAUM_MIN_LEVELS = 5
+
+#: The restorings of :func:`hull_bifurcation`: what its JSON ``model`` says.
+HULL_RESTORINGS = {
+    "tabulated": "reduced roll model: tabulated biased G_z, quadratic damping (as basin HULL)",
+    "quadratic": "quadratic fit (32): eq. (36), linear damping",
+}
+
+#: Newton tolerance of the shooting (:func:`hullsim.dynamics.orbits.shoot`), reported.
+NEWTON_TOL = 1e-12
+
+
+def label_feigenbaum(period_doubling: dict) -> None:
+    """Say in a ``period_doubling`` block whether its ratios come from enough flips.
+
+    Adds ``feigenbaum_converged`` (at least :data:`FEIGENBAUM_MIN_LEVELS` flips) and a
+    ``feigenbaum_note`` where there are ratios.
+    """
+    pd = period_doubling
+    if pd["ratios"]:
+        pd["feigenbaum_converged"] = len(pd["F"]) >= FEIGENBAUM_MIN_LEVELS
+        pd["feigenbaum_note"] = (
+            f"ratios from {len(pd['F'])} flips; the early ratios of a cascade are far "
+            f"from 4.6692 and only those from {FEIGENBAUM_MIN_LEVELS} or more flips on "
+            "approach it (the last is the estimate)"
+        )
+
+
+@dataclass
+class RayRun:
+    """The analysis of one ray: the JSON-ready ``values``, the branch and the ramp arrays.
+
+    Attributes
+    ----------
+    values
+        :func:`hullsim.dynamics.orbits.analyse_ray`'s results without the arrays, the
+        Feigenbaum ratios labelled, ``branch_stop_reason`` added.
+    branch
+        The continued branch (``F``, ``G``, ``x``, ``xdot``, ``stable``, ``stop_reason``).
+    ramp_arrays
+        ``(lam_up, s_up, lam_dn, s_dn)`` of the quasi-static sweeps, or None.
+    steps, crisis_cycles
+        RK4 steps per period and the periods of the crisis search.
+    """
+
+    values: dict
+    branch: dict
+    ramp_arrays: tuple | None
+    steps: int
+    crisis_cycles: int
+
+    def numerics(self) -> dict:
+        """The ``numerics`` block of the JSON."""
+        return {
+            "rk4_steps_per_period": self.steps,
+            "newton_tol": NEWTON_TOL,
+            "crisis_cycles": self.crisis_cycles,
+        }
+
+
+def _run_ray(
+    system: System,
+    alpha: float,
+    F_max: float,
+    cascade: int,
+    crisis_cycles: int,
+    ramp_rate: float | None,
+    progress: Callable[[str], None] | None,
+    names: dict[str, str] | None,
+) -> RayRun:
+    """Check the inputs, analyse the ray, label the cascade."""
+    from hullsim.dynamics import orbits
+
+    orbits.check_ray_args(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, names)
+    res = orbits.analyse_ray(
+        system,
+        alpha,
+        lam_max=F_max,
+        cascade_levels=cascade,
+        crisis_cycles=crisis_cycles,
+        ramp_rate=ramp_rate,
+        progress=progress,
+    )
+    arrays = res.pop("_ramp_arrays", None)
+    branch = res.pop("branch")
+    label_feigenbaum(res["period_doubling"])
+    return RayRun(res, branch, arrays, system.nsteps, crisis_cycles)
+
+
+@dataclass
+class RayBifurcation:
+    """Folds, flips, cascade, crisis and jumps of eq. (45) along ``G = alpha F``.
+
+    Attributes
+    ----------
+    beta, omega, psi
+        The equation (psi in radians).
+    alpha
+        The ray's slope.
+    run
+        The analysis (:class:`RayRun`); ``run.values`` holds ``folds``, ``flips``, ``A``,
+        ``B``, ``C``, ``E``, ``period_doubling``, ``crisis_F``, ``ramp``, ``melnikov_F``.
+    equation
+        ``"36"``, ``"46"`` or ``"45"``.
+    """
+
+    beta: float
+    omega: float
+    psi: float
+    alpha: float
+    run: RayRun
+    equation: str | None = None
+
+    @property
+    def values(self) -> dict:
+        """The results of the ray (``run.values``)."""
+        return self.run.values
+
+    def to_json(self) -> dict:
+        """The equation, ``ray_alpha``, the results of the ray and the ``numerics``."""
+        return {
+            **equation_json(self.beta, self.omega, self.psi, self.equation),
+            "ray_alpha": self.alpha,
+            **self.run.values,
+            "numerics": self.run.numerics(),
+        }
+
+
+def analyse_ray(
+    alpha: float,
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    *,
+    F_max: float = 0.5,
+    steps: int = 200,
+    cascade: int = 6,
+    crisis_cycles: int = 1000,
+    ramp_rate: float | None = 1e-5,
+    equation: str | None = None,
+    progress: Callable[[str], None] | None = None,
+    names: dict[str, str] | None = None,
+) -> RayBifurcation:
+    """Bifurcations of the canonical equation (45) along the control ray ``G = alpha F``.
+
+    Periodic orbits by shooting, continued in F (Fig. 3 inset): the saddle-node folds A,
+    B, the flip C and ``cascade`` period-doubling flips with their Feigenbaum ratios, the
+    boundary crisis E, where each jump ends, quasi-static sweeps at ``ramp_rate``, and the
+    Melnikov threshold of the homoclinic tangency on the ray (§3.1).
+
+    Parameters
+    ----------
+    alpha
+        Slope of the ray (finite; the G axis is :func:`hullsim.dynamics.mathieu.critical_G`).
+    beta, omega, psi
+        Damping, frequency ratio and parametric phase (radians) of eq. (45).
+    F_max
+        Largest F followed.
+    steps
+        RK4 steps per forcing period.
+    cascade
+        Period-doubling flips to locate, C included.
+    crisis_cycles
+        Periods an attractor must survive at each F (0: no crisis search).
+    ramp_rate
+        Increase of F per period of the quasi-static sweeps (None: none).
+    equation
+        The equation's name for the JSON (default from ``psi``).
+    progress
+        Called with the name of each stage.
+    names
+        How to name the inputs in the errors (keys of
+        :data:`hullsim.dynamics.orbits.NAMES`); the command line passes its options.
+
+    Returns
+    -------
+    RayBifurcation
+    """
+    from hullsim.dynamics.melnikov import melnikov_threshold
+    from hullsim.dynamics.orbits import System
+
+    system = System(beta, omega, psi, steps)
+    run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
+    run.values["branch_stop_reason"] = run.branch["stop_reason"]
+    run.values["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, alpha))
+    return RayBifurcation(beta, omega, psi, alpha, run, equation)
+
+
+# ------------------------------------------------------------------------------ a hull
+
+
+@dataclass
+class HullBifurcation:
+    """Bifurcations of a hull's roll at a fixed wave period, the wave height the ray.
+
+    Attributes
+    ----------
+    hull_name, wave_period, heading_deg
+        The hull and the wave (s, deg).
+    restoring
+        ``"tabulated"`` or ``"quadratic"`` (:data:`HULL_RESTORINGS`).
+    canonical
+        The mapping's parameters (:class:`hullsim.models.mapping.Canonical`) per metre of
+        wave height.
+    beta2
+        Quadratic damping in canonical units (0 for the quadratic model).
+    x_escape
+        ``[lower, upper]`` escape thresholds on x (lower None for the quadratic model).
+    run
+        The analysis of the ray (:class:`RayRun`), wave heights added.
+    """
+
+    hull_name: str
+    wave_period: float
+    heading_deg: float
+    restoring: str
+    canonical: Any
+    beta2: float
+    x_escape: list
+    run: RayRun
+
+    @property
+    def alpha(self) -> float:
+        """The ray's slope G/F of the wave."""
+        return self.canonical.G / self.canonical.F
+
+    @property
+    def values(self) -> dict:
+        """The results of the ray (``run.values``)."""
+        return self.run.values
+
+    @property
+    def tabulated(self) -> bool:
+        """The reduced model's tabulated restoring (not the quadratic fit)."""
+        return self.restoring == "tabulated"
+
+    @property
+    def mapped(self) -> dict:
+        """The canonical beta, beta2, omega and psi the hull maps to."""
+        c = self.canonical
+        return {"beta": c.beta, "beta2": self.beta2, "omega": c.omega, "psi": c.psi}
+
+    def height(self, F: float | None) -> float | None:
+        """The wave height (m) of a canonical F on the ray (linear waves)."""
+        return None if F is None else abs(F) / abs(self.canonical.F)
+
+    def to_json(self) -> dict:
+        """The hull, wave and model, the mapping, the results of the ray with wave heights,
+        and the ``numerics``."""
+        can = self.canonical
+        cp = can.to_json()
+        if self.tabulated:  # the quadratic damping is in this model, not dropped
+            cp["not_represented"] = [
+                n for n in cp["not_represented"] if not n.startswith("quadratic roll damping")
+            ]
+        used = "not used: the restoring is the tabulated moment"
+        return {
+            "hull": self.hull_name,
+            "wave_period_s": self.wave_period,
+            "heading_deg": self.heading_deg,
+            "model": HULL_RESTORINGS[self.restoring],
+            "restoring": self.restoring,
+            "fit_error": can.fit_error,
+            "fit_error_note": "max |moment - quadratic fit (32)| / max |moment| over "
+            "[0, theta_v]; " + (used if self.tabulated else "the restoring analysed is this fit"),
+            "equation": "reduced" if self.tabulated else "36",
+            "beta": can.beta,
+            "beta2": self.beta2,
+            "omega": can.omega,
+            "x_escape": self.x_escape,
+            "ray_alpha": self.alpha,
+            "F_per_m": can.F,
+            "G_per_m": can.G,
+            "canonical_parameters": cp,
+            "note": "F and G are per the canonical equation; H = |F| / |F_per_m| is the wave "
+            "height (linear waves)"
+            + ("" if self.tabulated else " of the quadratic model (32)")
+            + "; on F < 0 the results are those of F > 0 by (F, G) -> (-F, -G)",
+            **self.run.values,
+            "numerics": self.run.numerics(),
+        }
+
+
+def _hull_system(roll: Any, can: Any, restoring: str, steps: int) -> tuple[System, float]:
+    """The system analysed for a hull, and its quadratic damping beta2."""
+    from hullsim.dynamics.basins import RollModel
+    from hullsim.dynamics.orbits import System
+
+    if restoring == "quadratic":
+        return System(can.beta, can.omega, can.psi, steps), 0.0
+    beta2 = roll.hull.hydro.roll_damping_quadratic * roll.theta_v
+    model = RollModel(
+        0.0,
+        0.0,
+        can.beta,
+        can.omega,
+        can.psi,
+        beta2,
+        roll.table,
+        roll.x_escape,
+        roll.x_escape_lo,
+    )
+    return System.from_model(model, steps), beta2
+
+
+def _hull_canonical(roll: Any, period: float, heading_deg: float, depth: float | None, n: dict):
+    """The canonical parameters of the hull per metre of a regular wave, checked."""
+    from hullsim import waves
+
+    in_wave = f"of {roll.hull.name} in a {period:g} s wave"
+    limits.OMEGA.check(
+        (2 * math.pi / period) / roll.omega_n,
+        f"{n['period']}: the frequency ratio omega (wave / natural roll frequency) {in_wave}",
+    )
+    can = roll.canonical(waves.regular(1.0, period, heading_deg, depth, g=roll.hull.g))
+    if can.form != "biased":
+        raise HullsimError(
+            "the hull is unbiased (symmetric restoring x(1 - x^2)): the bifurcation analysis "
+            f"is for the biased form (36); give it a bias ({n['tcg']} or a wind lever)"
+        )
+    if can.F == 0.0:
+        raise HullsimError(
+            "this wave gives no direct forcing (F = 0): see the Mathieu analysis "
+            "(`hullsim mathieu`)"
+        )
+    return can, in_wave
+
+
+def hull_bifurcation(
+    hull: Any,
+    wave_period: float,
+    *,
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    restoring: str = "tabulated",
+    F_max: float = 0.5,
+    steps: int = 200,
+    cascade: int = 6,
+    crisis_cycles: int = 1000,
+    ramp_rate: float | None = 1e-5,
+    progress: Callable[[str], None] | None = None,
+    names: dict[str, str] | None = None,
+) -> HullBifurcation:
+    """Bifurcations of a hull's roll in regular waves of one period, along the wave height.
+
+    The hull maps to the canonical equation by (32)-(35) (per metre of wave height: F and G
+    grow linearly with H, so the wave heights of one period form the ray G = alpha F).
+    With ``restoring="tabulated"`` the orbits are those of the reduced roll model in
+    canonical units (the hull's tabulated biased righting moment, quadratic damping and
+    capsize angles: :func:`hullsim.dynamics.capsize_diagram.hull_model`); with
+    ``"quadratic"`` those of eq. (36) with the fit (32).  The Melnikov threshold is that of
+    the quadratic model.
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`), biased (a TCG or a wind lever).
+    wave_period
+        Wave period, s.
+    heading_deg, depth
+        Wave direction (90: beam sea towards port) and water depth (None: deep), m.
+    restoring
+        ``"tabulated"`` or ``"quadratic"``.
+    F_max, steps, cascade, crisis_cycles, ramp_rate, progress
+        As for :func:`analyse_ray`.
+    names
+        How to name the inputs in the errors (``period``, ``depth``, ``tcg`` and the keys of
+        :data:`hullsim.dynamics.orbits.NAMES`); the command line passes its options.
+
+    Returns
+    -------
+    HullBifurcation
+    """
+    from hullsim.dynamics.capsize_diagram import hull_roll
+    from hullsim.dynamics.melnikov import melnikov_threshold
+
+    if restoring not in HULL_RESTORINGS:
+        raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
+    n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
+    for key, value in (("period", wave_period), ("depth", depth)):
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
+    roll = hull_roll(hull)
+    can, in_wave = _hull_canonical(roll, wave_period, heading_deg, depth, n)
+    system, beta2 = _hull_system(roll, can, restoring, steps)
+    alpha = can.G / can.F
+    ray_names = {
+        **n,
+        "alpha": f"the ray slope G/F {in_wave}",
+        "beta": f"the canonical beta {in_wave}",
+        "omega": f"the frequency ratio omega {in_wave}",
+        "psi": f"the canonical psi {in_wave}",
+    }
+    run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, ray_names)
+    tabulated = restoring == "tabulated"
+    x_escape = [roll.x_escape_lo, roll.x_escape] if tabulated else [None, system.x_escape]
+    res = HullBifurcation(hull.name, wave_period, heading_deg, restoring, can, beta2, x_escape, run)
+    v = run.values
+    for d in v["folds"] + v["flips"]:
+        d["wave_height_m"] = res.height(d["F"])
+    v["crisis_wave_height_m"] = res.height(v["crisis_F"])
+    v["period_doubling"]["wave_height_m"] = [res.height(F) for F in v["period_doubling"]["F"]]
+    v["melnikov_F"] = json_number(melnikov_threshold(can.beta, can.omega, can.psi, alpha))
+    v["melnikov_wave_height_m"] = res.height(v["melnikov_F"])
+    v["melnikov_model"] = HULL_RESTORINGS["quadratic"]
+    v["branch_stop_reason"] = run.branch["stop_reason"]
+    return res
+
+
+# --------------------------------------------------------------------- the (F, G) plane
+
+
+@dataclass
+class BifurcationDiagram:
+    """The (F, G) bifurcation diagram of eq. (45) from a fan of rays (Figs 3, 7).
+
+    Attributes
+    ----------
+    beta, omega, psi
+        The equation.
+    diagram
+        :func:`hullsim.dynamics.fg_diagram.fg_diagram`'s results (``rays``, ``loci``,
+        ``curves``, ``mathieu_G``, ``melnikov_curve`` as an array, ...).
+    equation
+        ``"36"``, ``"46"`` or ``"45"``.
+    """
+
+    beta: float
+    omega: float
+    psi: float
+    diagram: dict = field(repr=False)
+    equation: str | None = None
+
+    def located(self) -> dict[str, int]:
+        """On how many rays each of A, B, C and E was located."""
+        return {k: sum(1 for r in self.diagram["rays"] if r.get(k) is not None) for k in "ABCE"}
+
+    def to_json(self) -> dict:
+        """The equation and the diagram; the Melnikov curve's rows where the tangency runs
+        to infinity (eq. 46) are null."""
+        return {
+            **equation_json(self.beta, self.omega, self.psi, self.equation),
+            **self.diagram,
+            "melnikov_curve": json_rows(self.diagram["melnikov_curve"]),
+        }
+
+
+def bifurcation_diagram(
+    beta: float = 0.1,
+    omega: float = 0.85,
+    psi: float = 0.0,
+    *,
+    rays: int = 48,
+    F_max: float = 0.4,
+    steps: int = 200,
+    crisis_cycles: int = 500,
+    equation: str | None = None,
+    progress: Callable[[], None] | None = None,
+    names: dict[str, str] | None = None,
+) -> BifurcationDiagram:
+    """The (F, G) diagram of eq. (45): loci of A, B, C, E, the Mathieu points, Melnikov.
+
+    Parameters
+    ----------
+    beta, omega, psi
+        Damping, frequency ratio and parametric phase (radians) of eq. (45).
+    rays
+        Rays over half a turn (the other half by (F, G) -> (-F, -G)).
+    F_max
+        Largest |F| (and |G| / 8) followed on a ray.
+    steps, crisis_cycles
+        RK4 steps per period and periods of the crisis search.
+    equation
+        The equation's name for the JSON (default from ``psi``).
+    progress
+        Called once per ray.
+    names
+        How to name the inputs in the errors (``rays``, ``r_max``, ``crisis``, ``steps``
+        and those of :data:`hullsim.dynamics.orbits.NAMES`).
+
+    Returns
+    -------
+    BifurcationDiagram
+    """
+    from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
+    from hullsim.dynamics.orbits import System
+
+    system = System(beta, omega, psi, steps)
+    check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)
+    diag = fg_diagram(
+        system, n_rays=rays, r_max=F_max, crisis_cycles=crisis_cycles, progress=progress
+    )
+    return BifurcationDiagram(beta, omega, psi, diag, equation)
