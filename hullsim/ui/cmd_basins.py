@@ -1,4 +1,5 @@
-"""Commands ``basin``, ``integrity`` and ``capsize-diagram`` (paper §3.2, Figs 5, 6).
+"""Commands ``basin``, ``integrity`` and ``capsize-diagram`` (paper §3.2, Figs 5, 6): each
+parses, calls one study of :mod:`hullsim.dynamics` and prints or writes it.
 
 numba, dask and matplotlib are imported inside the command functions only, so
 ``hullsim --help`` stays fast.
@@ -17,12 +18,14 @@ from hullsim.ui.common import (
     add_study_outputs,
     count_arg,
     emit,
+    equation_args,
     finite_float,
     hull_overrides,
     load_hull_from_args,
     parse_range,
     provenance,
     range_arg,
+    write_npz,
 )
 
 #: The options of the canonical basin, as the library's checks name their inputs
@@ -53,18 +56,20 @@ HULL_OPTIONS = {
 }
 
 
-def _window(text: str) -> tuple[float, float, float, float]:
-    parts = text.split(",")
+def _window_arg(text: str) -> tuple[float, float, float, float]:
+    """An argparse type: ``XMIN,XMAX,VMIN,VMAX``, four finite numbers, not empty."""
     try:
-        w = tuple(float(p) for p in parts)
+        w = tuple(float(p) for p in text.split(","))
     except ValueError:
-        raise HullsimError(f"--window must be XMIN,XMAX,VMIN,VMAX, got {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"--window must be XMIN,XMAX,VMIN,VMAX, got {text!r}"
+        ) from None
     if len(w) != 4 or not all(math.isfinite(v) for v in w):
-        raise HullsimError(
+        raise argparse.ArgumentTypeError(
             f"--window must be four finite numbers XMIN,XMAX,VMIN,VMAX, got {text!r}"
         )
     if not (w[1] > w[0] and w[3] > w[2]):
-        raise HullsimError(f"--window is empty: {text!r}")
+        raise argparse.ArgumentTypeError(f"--window is empty: {text!r}")
     return w  # type: ignore[return-value]
 
 
@@ -109,7 +114,8 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
 
 
 def _resolve(args: argparse.Namespace) -> None:
-    """Fill the basin options left at None with the library's defaults."""
+    """Fill the canonical basin's options left at None with the library's defaults (so
+    that the provenance records them)."""
     from hullsim.dynamics import basins as b
 
     if args.cycles is None:
@@ -124,15 +130,14 @@ def _resolve(args: argparse.Namespace) -> None:
         args.grid = 201
 
 
-def _window_arg(text: str):
-    try:
-        return _window(text)
-    except HullsimError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-
-
 def register(sub) -> None:
     """Add the ``basin``, ``integrity`` and ``capsize-diagram`` commands."""
+    _register_basin(sub)
+    _register_integrity(sub)
+    _register_capsize_diagram(sub)
+
+
+def _register_basin(sub) -> None:
     p = sub.add_parser(
         "basin",
         help="safe basin of non-capsizing starts (Fig. 5)",
@@ -159,6 +164,8 @@ def register(sub) -> None:
     _add_basin_args(p)
     add_study_outputs(p, cmd_basin)
 
+
+def _register_integrity(sub) -> None:
     p = sub.add_parser(
         "integrity",
         help="integrity diagram along a ray G = alpha F (Fig. 6)",
@@ -183,6 +190,8 @@ def register(sub) -> None:
     )
     add_study_outputs(p, cmd_integrity)
 
+
+def _register_capsize_diagram(sub) -> None:
     p = sub.add_parser(
         "capsize-diagram",
         help="transient capsize diagram and index of capsizability of a hull",
@@ -269,32 +278,12 @@ def _add_sweep_args(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _psi(args) -> float:
-    from hullsim.models.canonical import psi_for
-
-    return psi_for(args.eq, args.psi)
-
-
-def _attractors_json(att) -> list[dict]:
-    return [
-        {
-            "points": a.points.tolist(),
-            "period": a.period,
-            "basin_fraction": a.basin_fraction,
-            "lim": a.lim,
-        }
-        for a in att
-    ]
+def _sweep_options(args: argparse.Namespace) -> dict:
+    """The sweep options as keywords of the studies."""
+    return {"out_dir": args.out, "scheduler": args.scheduler, "workers": args.workers}
 
 
-def _save_npz(path: str, **arrays) -> None:
-    import numpy as np
-
-    from hullsim.io import atomic_path
-
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez_compressed(fh, **arrays)
+# --------------------------------------------------------------------------------------
 
 
 def cmd_basin(args: argparse.Namespace) -> int:
@@ -308,86 +297,51 @@ def cmd_basin(args: argparse.Namespace) -> int:
         raise HullsimError("--model applies to a HULL")
     if args.heading != 90.0 or hull_overrides(args):
         raise HullsimError("--heading and the loading overrides apply to a HULL")
-    from hullsim.dynamics.basins import canonical_model, check_basin_args, safe_basin
-    from hullsim.dynamics.integrity import find_attractors, integrity_factor, reference
+    from hullsim.dynamics.basin_study import safe_basin
 
+    beta, omega, psi = equation_args(args)
     _resolve(args)
     F = 0.0 if args.F is None else args.F
     G = 0.0 if args.G is None else args.G
-    window = args.window
-    model = canonical_model(F, G, args.beta, args.omega, _psi(args), args.escape)
-    kw = {
-        "grid": args.grid,
-        "cycles": args.cycles,
-        "steps_per_cycle": args.steps,
-        "phase_deg": args.phase,
-        "window": window,
-    }
-    check_basin_args(model, **kw, names=BASIN_OPTIONS)
-    b = safe_basin(model, **kw)
-    ref = reference(model, **kw)
-    att = find_attractors(b)
-    if_raw = integrity_factor(b)
-    result = {
-        "safe_fraction": b.safe_fraction,
-        "integrity": b.safe_fraction / ref.gim,
-        "IF": if_raw / ref.if_,
-        "LIM": [None if ref.lim is None else a.lim / ref.lim for a in att],
-        "attractors": _attractors_json(att),
-        "reference": {"safe_fraction": ref.gim, "IF": ref.if_, "LIM": ref.lim},
-        "window": list(window),
-        "provenance": provenance(args, psi_rad=model.psi),
-    }
-    if args.npz:
-        _save_npz(
-            args.npz,
-            safe=b.safe,
-            x0=b.xs,
-            v0=b.vs,
-            escape_cycle=b.escape_cycle,
-            x_end=b.x_end,
-            v_end=b.v_end,
-        )
-    args.rrd_images = {"safe_basin": b.safe}
+    res = safe_basin(
+        F,
+        G,
+        beta,
+        omega,
+        psi,
+        x_escape=args.escape,
+        grid=args.grid,
+        cycles=args.cycles,
+        steps_per_cycle=args.steps,
+        phase_deg=args.phase,
+        window=args.window,
+        names=BASIN_OPTIONS,
+    )
+    _write_basin(args, res.arrays(), res.basin.safe)
     if args.png:
         from viz.basin_plots import basin_portrait
 
-        basin_portrait(
-            b.safe,
-            window,
-            args.png,
-            title=f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg",
-            attractors=[a.points for a in att],
-        )
+        title = f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg"
+        points = [a.points for a in res.integrity.attractors]
+        basin_portrait(res.basin.safe, args.window, args.png, title=title, attractors=points)
+    i = res.integrity
     text = (
-        f"safe fraction {b.safe_fraction:.4f} of the window, integrity (GIM) "
-        f"{result['integrity']:.4f}, IF {result['IF']:.4f}, {len(att)} attractor(s)"
+        f"safe fraction {res.basin.safe_fraction:.4f} of the window, integrity (GIM) "
+        f"{i.gim:.4f}, IF {i.if_:.4f}, {len(i.attractors)} attractor(s)"
     )
-    emit(result, args, text)
+    emit(res.to_json() | provenance(args, psi_rad=psi), args, text)
     return 0
 
 
-def _hull_window(roll, text_window) -> tuple[float, float, float, float]:
-    """A --window in deg and deg/s as the canonical window (x, x') of the kernel."""
-    import math
-
-    from hullsim.dynamics.basins import DEFAULT_WINDOW
-
-    if text_window is None:
-        return DEFAULT_WINDOW
-    t0, t1, r0, r1 = text_window
-    xa = sorted(float(v) for v in roll.x_of_theta([math.radians(t0), math.radians(t1)]))
-    va = sorted(float(v) for v in roll.v_of_rate([math.radians(r0), math.radians(r1)]))
-    return (xa[0], xa[1], va[0], va[1])
+def _write_basin(args: argparse.Namespace, arrays: dict, safe) -> None:
+    """``--npz`` the basin's arrays; the safe set for ``--rrd``."""
+    if args.npz:
+        write_npz(args.npz, arrays)
+    args.rrd_images = {"safe_basin": safe}
 
 
 def _cmd_hull_basin(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from hullsim.dynamics import basins as B
-    from hullsim.dynamics.capsize_diagram import hull_basin, hull_model, hull_roll
-    from hullsim.dynamics.integrity import find_attractors, integrity_factor
-
+    """``hullsim basin HULL``: the hull's reduced (or coupled) model in a regular wave."""
     for opt in ("F", "G", "psi", "escape"):
         if getattr(args, opt) is not None:
             raise HullsimError(f"--{opt} applies to the canonical equation, not to a HULL")
@@ -398,83 +352,79 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         )
     if args.wave_height is None or args.wave_period is None:
         raise HullsimError("a HULL basin needs --wave-height H and --wave-period T")
+    from hullsim.dynamics.basin_study import hull_basin
+
     if args.grid is None:
         args.grid = 21 if args.model == "coupled" else 201
-    if args.model == "coupled":
-        limits.COUPLED_GRID.check(args.grid, "--grid")
-    roll = hull_roll(load_hull_from_args(args))
-    window = _hull_window(roll, args.window)
-    cycles = B.DEFAULT_CYCLES if args.cycles is None else args.cycles
-    steps = B.DEFAULT_STEPS if args.steps is None else args.steps
-    # every option checked before the first start is integrated
-    model, _ = hull_model(roll, args.wave_height, args.wave_period, args.heading, HULL_OPTIONS)
-    B.check_basin_args(
-        model, args.grid, cycles, steps, args.phase, window, HULL_OPTIONS, "capsize angles"
-    )
-    if args.model == "coupled":
-        return _cmd_coupled_basin(args, roll, window, cycles, steps)
-    kw = dict(
-        grid=args.grid,
-        pulse_cycles=cycles,
-        steps_per_cycle=steps,
-        phase_deg=args.phase,
+    given = {"cycles": args.cycles, "steps_per_cycle": args.steps}
+    res = hull_basin(
+        load_hull_from_args(args),
+        args.wave_height,
+        args.wave_period,
+        model=args.model,
         heading_deg=args.heading,
-        window=window,
+        grid=args.grid,
+        phase_deg=args.phase,
+        window_deg=args.window,
+        names=HULL_OPTIONS,
+        **{k: v for k, v in given.items() if v is not None},
     )
-    hb = hull_basin(roll, args.wave_height, args.wave_period, **kw)
-    calm = hull_basin(roll, args.wave_height, args.wave_period, unforced=True, **kw)
-    if not calm.basin.safe.any():
-        raise HullsimError("no safe starts in calm water in this window")
-    att = find_attractors(hb.basin)
-    if_raw, if_ref = integrity_factor(hb.basin), integrity_factor(calm.basin)
-    result = {
-        "safe_fraction": hb.basin.safe_fraction,
-        "integrity": hb.basin.safe_fraction / calm.basin.safe_fraction,
-        "IF": if_raw / if_ref,
-        "attractors_deg": [
-            np.degrees(
-                np.column_stack([roll.theta_of_x(a.points[:, 0]), roll.rate_of_v(a.points[:, 1])])
-            ).tolist()
-            for a in att
-        ],
-        "window_deg": list(hb.window_deg),
-        "canonical_parameters": hb.canonical.to_json(),
-        "escape_roll_deg": sorted(
-            float(np.degrees(roll.theta_of_x(x))) for x in (roll.x_escape, roll.x_escape_lo)
-        ),
-        "reference": {"safe_fraction": calm.basin.safe_fraction, "IF": if_ref},
-        "provenance": provenance(args),
-    }
-    if args.npz:
-        _save_npz(
-            args.npz,
-            safe=hb.basin.safe,
-            theta0_deg=hb.theta_deg,
-            rate0_deg_s=hb.rate_deg_s,
-            x0=hb.basin.xs,
-            v0=hb.basin.vs,
-            escape_cycle=hb.basin.escape_cycle,
-        )
-    args.rrd_images = {"safe_basin": hb.basin.safe}
+    result = res.to_json() | provenance(args)
+    if args.model == "coupled":
+        return _coupled_basin_outputs(args, res, result)
+    _write_basin(args, res.arrays(), res.forced.basin.safe)
+    hb, name = res.forced, res.roll.hull.name
     if args.png:
         from viz.basin_plots import basin_portrait
 
-        pts = [np.array(p) for p in result["attractors_deg"]]
+        title = (
+            f"{name}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
+            f"{hb.basin.cycles} waves"
+        )
         basin_portrait(
             hb.basin.safe,
             hb.window_deg,
             args.png,
-            title=f"{roll.hull.name}: H = {args.wave_height:g} m, "
-            f"T = {args.wave_period:g} s, {cycles} waves",
-            attractors=pts,
+            title=title,
+            attractors=res.attractors_deg,
+            xlabel="roll angle at start, deg",
+            vlabel="roll rate at start, deg/s",
+        )
+    c = hb.canonical
+    text = (
+        f"{name}: safe fraction {hb.basin.safe_fraction:.4f} of the window, "
+        f"integrity (GIM) {result['integrity']:.4f}, IF {result['IF']:.4f} "
+        f"(canonical F = {c.F:.4g}, G = {c.G:.4g}, omega = {c.omega:.4g}, beta = {c.beta:.4g})"
+    )
+    emit(result, args, text)
+    return 0
+
+
+def _coupled_basin_outputs(args: argparse.Namespace, res, result: dict) -> int:
+    """The outputs of ``basin HULL --model coupled``."""
+    red, name = res.reduced, res.roll.hull.name
+    if args.npz:
+        write_npz(args.npz, res.arrays())
+    if args.png:
+        from viz.basin_plots import basin_portrait
+
+        title = (
+            f"{name} (coupled): H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
+            f"{red.basin.cycles} waves"
+        )
+        basin_portrait(
+            res.safe,
+            red.window_deg,
+            args.png,
+            title=title,
             xlabel="roll angle at start, deg",
             vlabel="roll rate at start, deg/s",
         )
     text = (
-        f"{roll.hull.name}: safe fraction {hb.basin.safe_fraction:.4f} of the window, "
-        f"integrity (GIM) {result['integrity']:.4f}, IF {result['IF']:.4f} "
-        f"(canonical F = {hb.canonical.F:.4g}, G = {hb.canonical.G:.4g}, "
-        f"omega = {hb.canonical.omega:.4g}, beta = {hb.canonical.beta:.4g})"
+        f"{name} (coupled model, {args.grid}x{args.grid}): safe fraction "
+        f"{result['safe_fraction']:.4f}, integrity (GIM) {result['integrity']:.4f}; "
+        f"reduced model {red.basin.safe_fraction:.4f}, same verdict on "
+        f"{result['agreement_with_reduced'] * 100:.1f} % of the starts"
     )
     emit(result, args, text)
     return 0
@@ -487,136 +437,124 @@ def cmd_integrity(args: argparse.Namespace) -> int:
     from hullsim.dynamics.integrity import integrity_diagram
 
     Fs = parse_range(args.F, "--F")
+    beta, omega, psi = equation_args(args)
     _resolve(args)
-    window = args.window
-    res, stats = integrity_diagram(
+    res = integrity_diagram(
         args.ray,
         Fs,
-        beta=args.beta,
-        omega=args.omega,
-        psi=_psi(args),
+        beta=beta,
+        omega=omega,
+        psi=psi,
         grid=args.grid,
         cycles=args.cycles,
         steps_per_cycle=args.steps,
         phase_deg=args.phase,
         x_escape=args.escape,
-        window=window,
-        out_dir=args.out,
-        scheduler=args.scheduler,
-        workers=args.workers,
+        window=args.window,
         attractors=not args.no_attractors,
         names={**BASIN_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
+        **_sweep_options(args),
     )
+    v = res.values
     if args.npz:
-        from hullsim.io import atomic_path
-
-        with atomic_path(args.npz) as tmp:
-            with open(tmp, "wb") as fh:
-                np.savez_compressed(
-                    fh,
-                    F=np.array(res["F"]),
-                    G=np.array(res["G"]),
-                    GIM=np.array(res["integrity"]),
-                    IF=np.array(res["IF"]),
-                    safe_fraction=np.array(res["safe_fraction"]),
-                )
+        keys = {"F": "F", "G": "G", "GIM": "integrity", "IF": "IF"}
+        keys["safe_fraction"] = "safe_fraction"
+        write_npz(args.npz, {k: np.array(v[key]) for k, key in keys.items()})
     if args.png:
-        from viz.basin_plots import integrity_diagram as plot
-
-        lim = [row[0] if row and row[0] is not None else 0.0 for row in res["LIM"]]
-        plot(
-            [
-                {
-                    "label": f"G = {args.ray:g}F",
-                    "F": res["F"],
-                    "GIM": res["integrity"],
-                    "IF": res["IF"],
-                    "LIM": None if args.no_attractors else lim,
-                    "F_M": res["F_M"],
-                    "F_escape": res["F_escape"],
-                }
-            ],
-            args.png,
-            title=f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}",
-        )
-    out = dict(res)
-    out["sweep"] = {"computed": len(stats.computed), "reused": len(stats.reused), "out": args.out}
-    out["provenance"] = provenance(args)
+        _plot_integrity(args, v)
     lines = [f"{'F':>10} {'G':>10} {'GIM':>8} {'IF':>8}  attractors"]
-    for F, G, g, i, n in zip(res["F"], res["G"], res["integrity"], res["IF"], res["n_attractors"]):
+    for F, G, g, i, n in zip(v["F"], v["G"], v["integrity"], v["IF"], v["n_attractors"]):
         lines.append(f"{F:10.5f} {G:10.5f} {g:8.4f} {i:8.4f}  {n}")
     lines.append(
-        f"Melnikov F_M: {res['F_M']}, steady-state escape F: {res['F_escape']}, "
-        f"cliff: {res['cliff']}"
+        f"Melnikov F_M: {v['F_M']}, steady-state escape F: {v['F_escape']}, cliff: {v['cliff']}"
     )
-    emit(out, args, "\n".join(lines))
+    emit(res.to_json() | provenance(args), args, "\n".join(lines))
     return 0
+
+
+def _plot_integrity(args: argparse.Namespace, v: dict) -> None:
+    from viz.basin_plots import integrity_diagram as plot
+
+    lim = [row[0] if row and row[0] is not None else 0.0 for row in v["LIM"]]
+    curve = {
+        "label": f"G = {args.ray:g}F",
+        "F": v["F"],
+        "GIM": v["integrity"],
+        "IF": v["IF"],
+        "LIM": None if args.no_attractors else lim,
+        "F_M": v["F_M"],
+        "F_escape": v["F_escape"],
+    }
+    title = f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}"
+    plot([curve], args.png, title=title)
 
 
 def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     """``hullsim capsize-diagram``: transient capsize diagram and index of capsizability."""
-    import numpy as np
-
-    from hullsim.dynamics import basins as B
     from hullsim.dynamics.capsize_diagram import capsize_diagram
 
     periods = None if args.periods is None else parse_range(args.periods, "--periods")
     heights = None if args.heights is None else parse_range(args.heights, "--heights")
     load_hull_from_args(args)  # a bad hull or loading fails here, in one line
-    res, stats = capsize_diagram(
+    names = {**HULL_OPTIONS, "window": "window", "cycles": "--pulse-cycles"}
+    names |= {"periods": "--periods", "heights": "--heights"}
+    res = capsize_diagram(
         args.hull,
         hull_overrides(args),
         periods=periods,
         heights=heights,
         pulse_cycles=args.pulse_cycles,
         grid=args.grid,
-        steps_per_cycle=B.DEFAULT_STEPS if args.steps is None else args.steps,
         phase_deg=args.phase,
         heading_deg=args.heading,
         measure=args.measure,
-        out_dir=args.out,
-        scheduler=args.scheduler,
-        workers=args.workers,
-        names={
-            **HULL_OPTIONS,
-            "window": "window",
-            "cycles": "--pulse-cycles",
-            "periods": "--periods",
-            "heights": "--heights",
-        },
+        names=names,
+        **({} if args.steps is None else {"steps_per_cycle": args.steps}),
+        **_sweep_options(args),
     )
+    v = res.values
     if args.npz:
-        crit = [np.nan if h is None else h for h in res["critical_height_m"]]
-        _save_npz(
-            args.npz,
-            periods_s=np.array(res["periods_s"]),
-            heights_m=np.array(res["heights_m"]),
-            integrity=np.array(res["integrity"], dtype=float),  # NaN above breaking
-            critical_height_m=np.array(crit),
-            breaking_height_m=np.array(res["breaking_height_m"]),
-        )
+        _capsize_npz(args.npz, v)
     if args.png:
         from viz.basin_plots import capsize_diagram as plot
 
-        idx = res["index"]
+        idx = v["index"]
         plot(
-            res["periods_s"],
-            res["critical_height_m"],
+            v["periods_s"],
+            v["critical_height_m"],
             args.png,
             title=f"{args.hull}: transient capsize diagram, {args.pulse_cycles} waves",
             index=None if idx is None else (idx["period_s"], idx["steepness"]),
-            breaking=res["breaking_height_m"],
+            breaking=v["breaking_height_m"],
         )
-    out = dict(res)
-    out["sweep"] = {"computed": len(stats.computed), "reused": len(stats.reused), "out": args.out}
-    out["provenance"] = provenance(args)
+    emit(res.to_json() | provenance(args), args, _capsize_text(v))
+    return 0
+
+
+def _capsize_npz(path: str, v: dict) -> None:
+    import numpy as np
+
+    crit = v["critical_height_m"]
+    write_npz(
+        path,
+        {
+            "periods_s": np.array(v["periods_s"]),
+            "heights_m": np.array(v["heights_m"]),
+            "integrity": np.array(v["integrity"], dtype=float),  # NaN above breaking
+            "critical_height_m": np.array([np.nan if h is None else h for h in crit]),
+            "breaking_height_m": np.array(v["breaking_height_m"]),
+        },
+    )
+
+
+def _capsize_text(v: dict) -> str:
     lines = [f"{'T, s':>8} {'H_crit, m':>10} {'H/lambda':>9}"]
-    for T, h, st in zip(res["periods_s"], res["critical_height_m"], res["critical_steepness"]):
+    for T, h, st in zip(v["periods_s"], v["critical_height_m"], v["critical_steepness"]):
         lines.append(
             f"{T:8.3f} {'-' if h is None else f'{h:.3f}':>10} "
             f"{'-' if st is None else f'{st:.4f}':>9}"
         )
-    idx = res["index"]
+    idx = v["index"]
     lines.append(
         "index of capsizability: "
         + (
@@ -625,64 +563,4 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
             else f"H/lambda = {idx['steepness']:.4f} at T = {idx['period_s']:.3f} s"
         )
     )
-    emit(out, args, "\n".join(lines))
-    return 0
-
-
-def _cmd_coupled_basin(args, roll, window, cycles: int, steps: int) -> int:
-    import numpy as np
-
-    from hullsim.dynamics.capsize_diagram import coupled_basin
-
-    grid = args.grid
-    kw = dict(
-        grid=grid,
-        cycles=cycles,
-        steps_per_cycle=steps,
-        phase_deg=args.phase,
-        heading_deg=args.heading,
-        window=window,
-    )
-    safe, red = coupled_basin(roll, args.wave_height, args.wave_period, **kw)
-    calm, _ = coupled_basin(roll, 0.0, args.wave_period, **kw)
-    if not calm.any():
-        raise HullsimError("no safe starts of the coupled model in calm water in this window")
-    result = {
-        "model": "coupled",
-        "safe_fraction": float(safe.mean()),
-        "integrity": float(safe.mean() / calm.mean()),
-        "reduced_safe_fraction": red.basin.safe_fraction,
-        "agreement_with_reduced": float(np.mean(safe == red.basin.safe)),
-        "window_deg": list(red.window_deg),
-        "canonical_parameters": red.canonical.to_json(),
-        "reference": {"safe_fraction": float(calm.mean())},
-        "provenance": provenance(args),
-    }
-    if args.npz:
-        _save_npz(
-            args.npz,
-            safe=safe,
-            reduced_safe=red.basin.safe,
-            theta0_deg=red.theta_deg,
-            rate0_deg_s=red.rate_deg_s,
-        )
-    if args.png:
-        from viz.basin_plots import basin_portrait
-
-        basin_portrait(
-            safe,
-            red.window_deg,
-            args.png,
-            title=f"{roll.hull.name} (coupled): H = {args.wave_height:g} m, "
-            f"T = {args.wave_period:g} s, {cycles} waves",
-            xlabel="roll angle at start, deg",
-            vlabel="roll rate at start, deg/s",
-        )
-    text = (
-        f"{roll.hull.name} (coupled model, {grid}x{grid}): safe fraction "
-        f"{result['safe_fraction']:.4f}, integrity (GIM) {result['integrity']:.4f}; "
-        f"reduced model {red.basin.safe_fraction:.4f}, same verdict on "
-        f"{result['agreement_with_reduced'] * 100:.1f} % of the starts"
-    )
-    emit(result, args, text)
-    return 0
+    return "\n".join(lines)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 
 from hullsim.ui.common import (
     add_hull_args,
@@ -108,48 +107,27 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
 
 
 def cmd_gz(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from hullsim.hydrostatics import gz_curve, particulars
     from hullsim.limits import HEEL
+    from hullsim.results import gz_report
 
     angles = [HEEL.check(a, "--angles") for a in parse_range(args.angles, "--angles")]
     hull = load_hull_from_args(args)
-    curve = gz_curve(hull, np.radians(angles))
-    s = curve.summary
-    deg = math.degrees
-    upright = particulars(hull)
-    res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
-    res.update(
-        {
-            "angles_deg": angles,
-            "gz_m": curve.gz.tolist(),
-            "heave_m": curve.heave.tolist(),
-            "max_gz_m": s.max_gz,
-            "angle_of_max_gz_deg": deg(s.angle_of_max_gz),
-            "equilibrium_angle_deg": deg(s.equilibrium_angle),
-            "angle_of_vanishing_stability_deg": (
-                None
-                if math.isnan(s.angle_of_vanishing_stability)
-                else deg(s.angle_of_vanishing_stability)
-            ),
-            "area_0_30_mrad": s.area_0_30,
-            "area_0_40_mrad": s.area_0_40,
-        }
-    )
-    res.update(provenance(args, hull))
+    rep = gz_report(hull, angles)
+    res = rep.to_json() | provenance(args, hull)
     if args.png:
         from viz.gz_plot import plot_gz
 
-        plot_gz(curve, res["gm_m"], args.png)
+        plot_gz(rep.curve, rep.gm_m, args.png)
+    s = rep.curve.summary
     avs = res["angle_of_vanishing_stability_deg"]
     lines = [
-        f"{hull.name}: GM {res['gm_m']:.4f} m, max GZ {s.max_gz:.4f} m at "
-        f"{deg(s.angle_of_max_gz):.2f} deg, vanishing stability at "
+        f"{hull.name}: GM {rep.gm_m:.4f} m, max GZ {s.max_gz:.4f} m at "
+        f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at "
         + ("none below 180 deg" if avs is None else f"{avs:.2f} deg"),
         f"areas: 0-30 deg {s.area_0_30:.4f} m rad, 0-40 deg {s.area_0_40:.4f} m rad",
         f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9}",
     ]
+    curve = rep.curve
     lines += [f"{a:9.2f} {g:9.4f} {h:9.4f}" for a, g, h in zip(angles, curve.gz, curve.heave)]
     emit(res, args, "\n".join(lines))
     return 0

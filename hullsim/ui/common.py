@@ -10,6 +10,18 @@ from typing import Any
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.results import json_number, json_rows  # noqa: F401  (for the commands)
+
+#: How :func:`hullsim.waves.sea` names its inputs on the command line.
+WAVE_OPTIONS = {
+    "height": "--wave-height",
+    "period": "--wave-period",
+    "heading": "--heading",
+    "depth": "--depth",
+    "spectrum": "--spectrum",
+    "seed": "--seed",
+    "pulse_cycles": "--pulse-cycles",
+}
 
 
 def finite_float(text: str) -> float:
@@ -116,26 +128,6 @@ def parse_range(text: str, option: str = "range") -> list[float]:
     return values
 
 
-def json_number(value: float | None) -> float | None:
-    """``value`` as a JSON number, or ``None`` (JSON null) where it is not finite.
-
-    For results where a non-finite value has a meaning (no threshold on this ray, no
-    attractor to normalise by); the JSON writer refuses non-finite numbers anywhere else.
-    """
-    if value is None:
-        return None
-    v = float(value)
-    return v if math.isfinite(v) else None
-
-
-def json_rows(rows) -> list:
-    """Rows of a 2-d array as lists, a row holding a non-finite value as ``None``."""
-    import numpy as np
-
-    a = np.asarray(rows, dtype=float)
-    return [r.tolist() if np.all(np.isfinite(r)) else None for r in a]
-
-
 def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     """Add the HULL argument and the loading-condition overrides.
 
@@ -232,6 +224,24 @@ def add_equation_args(p: argparse.ArgumentParser) -> None:
         default=0.85,
         help="frequency ratio (default 0.85)",
     )
+
+
+def equation_args(args: argparse.Namespace) -> tuple[float, float, float]:
+    """(beta, omega, psi) of the canonical equation's options (psi in radians)."""
+    from hullsim.models.canonical import psi_for
+
+    return args.beta, args.omega, psi_for(args.eq, args.psi)
+
+
+def write_npz(path: str, arrays: dict) -> None:
+    """Write ``arrays`` (name -> array) to ``path`` as a compressed .npz, atomically."""
+    import numpy as np
+
+    from hullsim.io import atomic_path
+
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
 
 
 def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
