@@ -4,10 +4,10 @@ The physics is Thompson, Rainey & Soliman, *Mechanics of ship capsize under dire
 and parametric wave excitation* (Phil. Trans. R. Soc. A, 1992); equation numbers
 in the docstrings are that paper's.
 
-Conventions (stated once, tested in ``tests/test_conventions.py``)
--------------------------------------------------------------------
+Conventions
+-----------
 - SI units and radians inside; degrees only at the command line and in files for
-  people.
+  people (and in the ``_deg`` arguments and keys).
 - Axes: x forward, y to port, z up.  The transverse plane is (y, z): sway along y,
   heave along z.  Hull coordinates have z = 0 at the baseline; the draught T is the
   height of the upright waterline above it, KG the height of G.
@@ -18,13 +18,19 @@ Conventions (stated once, tested in ``tests/test_conventions.py``)
 - GZ is the righting lever about the actual G (TCG included): positive GZ at
   positive heel rights the ship.
 
-The public API::
+The public API mirrors the command line, one function per command (README's "Python
+API" section has a runnable example of each)::
 
     import hullsim
-    hull = hullsim.load_hull("box-2to1", kg=1.2)
-    p = hullsim.pose(hull, theta, v, ge)           # forces at a pose
-    d = hullsim.particulars(hull, heel_deg=10.0)   # the dict of `hullsim hydrostatics`
-    curve = hullsim.gz_curve(hull, np.radians(np.arange(0, 91, 5)))
+    hull = hullsim.load_hull("box-2to1", kg=1.2)    # `hullsim hydrostatics`, `gz`
+    d = hullsim.particulars(hull, heel_deg=10.0)     # the dict of `hullsim hydrostatics`
+    rep = hullsim.gz_report(hull, [0, 10, 20, 30])   # `hullsim gz`
+    sea = hullsim.sea(2.0, 8.0, heading_deg=240)     # the sea of `hullsim simulate`
+    b = hullsim.safe_basin(F=0.06, G=0.3, grid=41)   # `hullsim basin`
+    r = hullsim.analyse_ray(5.0, cascade=2)          # `hullsim bifurcation --ray 5`
+
+Each study returns a result with ``to_json()``: what the command prints with ``--json``
+(without the provenance block of the command line).
 """
 
 from __future__ import annotations
@@ -85,18 +91,8 @@ _configure_numba_cache()
 
 from hullsim.errors import HullsimError  # noqa: E402
 
-__all__ = [
-    "HullsimError",
-    "__version__",
-    "gz_curve",
-    "list_hulls",
-    "load_hull",
-    "particulars",
-    "pose",
-    "static_balance",
-    "upright",
-]
-
+#: The public API: name -> the module that defines it (imported on first use, so that
+#: ``import hullsim`` and ``hullsim --help`` do not import numba).
 _API = {
     "load_hull": "hullsim.hull",
     "list_hulls": "hullsim.hull",
@@ -105,7 +101,21 @@ _API = {
     "static_balance": "hullsim.hydrostatics",
     "upright": "hullsim.hydrostatics",
     "gz_curve": "hullsim.hydrostatics",
+    "gz_report": "hullsim.results",
+    "sea": "hullsim.waves",
+    "safe_basin": "hullsim.dynamics.basin_study",
+    "hull_basin": "hullsim.dynamics.basin_study",
+    "analyse_ray": "hullsim.dynamics.bifurcation",
+    "hull_bifurcation": "hullsim.dynamics.bifurcation",
+    "bifurcation_diagram": "hullsim.dynamics.bifurcation",
+    "melnikov": "hullsim.dynamics.melnikov",
+    "mathieu": "hullsim.dynamics.mathieu",
+    "critical_G": "hullsim.dynamics.mathieu",
+    "integrity_diagram": "hullsim.dynamics.integrity",
+    "capsize_diagram": "hullsim.dynamics.capsize_diagram",
 }
+
+__all__ = ["HullsimError", "__version__", *sorted(_API)]
 
 
 def __getattr__(name: str):  # lazy, so that `hullsim --help` does not import numba
@@ -114,3 +124,7 @@ def __getattr__(name: str):  # lazy, so that `hullsim --help` does not import nu
 
         return getattr(importlib.import_module(_API[name]), name)
     raise AttributeError(f"module 'hullsim' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_API))
