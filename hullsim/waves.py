@@ -888,7 +888,7 @@ def sea(
             )
         return irregular(H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear)
     if seed is not None:
-        raise HullsimError(f"{n['seed']} applies to a {n['spectrum']} only")
+        raise HullsimError(f"{n['seed']} applies to {n['spectrum']} only")
     if pulse_cycles is not None:
         return pulse(H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear)
     return regular(H, period, heading_deg, depth, g=g, linear=linear)

@@ -10,11 +10,15 @@ from __future__ import annotations
 
 import ast
 import inspect
+import json
+import math
+import re
 from pathlib import Path
 
 import pytest
 
 import hullsim
+from hullsim.errors import HullsimError
 
 UI = Path(__file__).resolve().parents[1] / "hullsim" / "ui"
 MAX_LINES = 60
@@ -85,3 +89,154 @@ def test_the_command_line_stays_light():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+# ----------------------------------------------- the command prints what the library returns
+
+
+def _load(name: str, **kw):
+    return hullsim.load_hull(name, **kw)
+
+
+#: command line -> the same study from Python.
+SAME = {
+    "gz": (
+        ["gz", "box-2to1", "--angles", "0:40:10"],
+        lambda: hullsim.gz_report(_load("box-2to1"), [0.0, 10.0, 20.0, 30.0, 40.0]),
+    ),
+    "basin": (
+        ["basin", "--F", "0.06", "--G", "0.3", "--grid", "21", "--cycles", "4"],
+        lambda: hullsim.safe_basin(0.06, 0.3, grid=21, cycles=4),
+    ),
+    "basin HULL": (
+        ["basin", "box-2to1", "--tcg=-0.1", "--stations", "4", "--wave-height", "2"]
+        + ["--wave-period", "8", "--grid", "11", "--cycles", "4"],
+        lambda: hullsim.hull_basin(
+            _load("box-2to1", tcg=-0.1, stations=4), 2.0, 8.0, grid=11, cycles=4
+        ),
+    ),
+    "melnikov": (
+        ["melnikov", "--eq", "46", "--ray", "5"],
+        lambda: hullsim.melnikov(psi=1.5 * math.pi, alpha=5.0),
+    ),
+    "mathieu": (["mathieu", "--steps", "200"], lambda: hullsim.mathieu(steps=200)),
+    "bifurcation": (
+        ["bifurcation", "--ray", "5", "--cascade", "1", "--crisis-cycles", "0"]
+        + ["--ramp-rate", "1e-3"],
+        lambda: hullsim.analyse_ray(5.0, cascade=1, crisis_cycles=0, ramp_rate=1e-3),
+    ),
+    "integrity": (
+        ["integrity", "--ray", "5", "--F", "0.05", "--grid", "11", "--cycles", "4"],
+        lambda: hullsim.integrity_diagram(5.0, [0.05], grid=11, cycles=4, progress=False),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(SAME))
+def test_the_command_prints_the_study_of_the_python_api(case, capsys):
+    """``hullsim CMD --json`` is the study's ``to_json()`` plus the provenance block, number
+    for number (the same arithmetic: equal, not close)."""
+    from hullsim.io import dumps
+    from hullsim.ui.cli import main
+
+    argv, study = SAME[case]
+    assert main([*argv, "--json"]) == 0
+    cli = json.loads(capsys.readouterr().out)
+    assert {"hullsim_version", "inputs"} <= set(cli)
+    cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
+    assert cli == json.loads(dumps(study().to_json()))
+
+
+def test_library_errors_name_inputs_not_options():
+    """A study's error says what is wrong in its own terms (no command-line flag); the
+    command line's ``names`` put its flags in the same messages."""
+    from hullsim.ui.common import WAVE_OPTIONS
+
+    box = _load("box-2to1", stations=4)
+    cases = [
+        (lambda: hullsim.safe_basin(grid=100_000), "grid"),
+        (lambda: hullsim.safe_basin(F=0.1, window=(0, 2, -1, 1)), "window of starts reaches"),
+        (lambda: hullsim.sea(2.0), "wave period is required"),
+        (lambda: hullsim.sea(2.0, 8.0, spectrum="pm"), "spectrum needs a seed"),
+        (lambda: hullsim.sea(2.0, 8.0, seed=3), "seed applies to spectrum only"),
+        (lambda: hullsim.analyse_ray(5.0, cascade=99), "cascade_levels"),
+        (lambda: hullsim.mathieu(chart_omegas=[0.5], chart_Gs=[0.0, 1.0]), "chart omegas"),
+        (lambda: hullsim.hull_bifurcation(box, 8.0), "give it a bias (a TCG"),
+        (lambda: hullsim.hull_bifurcation(box, -8.0), "wave period must be"),
+        (lambda: hullsim.hull_basin(box, 2.0, 8.0, model="coupled", grid=500), "grid"),
+    ]
+    for call, text in cases:
+        with pytest.raises(HullsimError) as err:
+            call()
+        msg = str(err.value)
+        assert text in msg, msg
+        assert not re.search(r"(^|\s)--[a-z]", msg), f"a flag in a library error: {msg}"
+    with pytest.raises(HullsimError, match="^--wave-period is required for a sea$"):
+        hullsim.sea(2.0, names=WAVE_OPTIONS)
+
+
+SEAS = [
+    ["--wave-height", "2", "--wave-period", "8"],
+    ["--wave-height", "2", "--wave-period", "8", "--heading", "240", "--depth", "30"],
+    ["--wave-height", "2", "--wave-period", "9", "--pulse-cycles", "3", "--linear-ge"],
+    ["--wave-height", "3", "--wave-period", "10", "--spectrum", "pm", "--seed", "5"],
+    ["--wave-height", "0"],
+]
+BAD_SEAS = [
+    (["--wave-height", "2"], "--wave-period"),
+    (["--wave-height", "2", "--wave-period", "8", "--spectrum", "pm"], "--seed"),
+    (["--wave-height", "2", "--wave-period", "8", "--seed", "1"], "--seed"),
+    (["--wave-height", "0", "--pulse-cycles", "2"], "--pulse-cycles"),
+    (["--wave-height", "2", "--wave-period", "8", "--depth", "-1"], "--depth"),
+]
+
+
+def _sea_of(argv: list[str]):
+    """(args, make_wave's sea or error, hullsim.sea's sea or error) for simulate's options."""
+    from hullsim.ui.cli import build_parser
+    from hullsim.ui.cmd_motion import make_wave
+    from hullsim.ui.common import WAVE_OPTIONS
+
+    args = build_parser().parse_args(["simulate", "box-2to1", *argv])
+    out = []
+    for build in (
+        lambda: make_wave(args, 9.80665),
+        lambda: hullsim.sea(
+            args.wave_height,
+            args.wave_period,
+            args.heading,
+            args.depth,
+            spectrum=args.spectrum,
+            seed=args.seed,
+            pulse_cycles=args.pulse_cycles,
+            linear=args.linear_ge,
+            g=9.80665,
+            names=WAVE_OPTIONS,
+        ),
+    ):
+        try:
+            out.append(build())
+        except HullsimError as exc:
+            out.append(exc)
+    return out
+
+
+@pytest.mark.parametrize("argv", SEAS, ids=lambda a: " ".join(a))
+def test_sea_is_make_wave(argv):
+    """``hullsim.sea`` takes ``make_wave``'s inputs and gives the same sea, so that
+    ``simulate`` and ``validate`` can call it instead (see README's Python API)."""
+    import numpy as np
+
+    a, b = _sea_of(argv)
+    assert a.kind == b.kind and a.params == b.params
+    for f in ("amp", "omega", "k", "heading", "eps"):
+        assert np.array_equal(getattr(a, f), getattr(b, f)), f
+    for f in ("depth", "g", "pulse_cycles", "ramp_cycles", "linear", "horizontal"):
+        assert getattr(a, f) == getattr(b, f), f
+
+
+@pytest.mark.parametrize(("argv", "flag"), BAD_SEAS, ids=lambda a: str(a))
+def test_sea_refuses_what_make_wave_refuses(argv, flag):
+    a, b = _sea_of(argv)
+    assert isinstance(a, HullsimError) and isinstance(b, HullsimError)
+    assert flag in str(a) and flag in str(b), (str(a), str(b))
