@@ -175,13 +175,6 @@ def test_library_errors_name_inputs_not_options():
         hullsim.sea(2.0, names=WAVE_OPTIONS)
 
 
-SEAS = [
-    ["--wave-height", "2", "--wave-period", "8"],
-    ["--wave-height", "2", "--wave-period", "8", "--heading", "240", "--depth", "30"],
-    ["--wave-height", "2", "--wave-period", "9", "--pulse-cycles", "3", "--linear-ge"],
-    ["--wave-height", "3", "--wave-period", "10", "--spectrum", "pm", "--seed", "5"],
-    ["--wave-height", "0"],
-]
 BAD_SEAS = [
     (["--wave-height", "2"], "--wave-period"),
     (["--wave-height", "2", "--wave-period", "8", "--spectrum", "pm"], "--seed"),
@@ -191,52 +184,13 @@ BAD_SEAS = [
 ]
 
 
-def _sea_of(argv: list[str]):
-    """(args, make_wave's sea or error, hullsim.sea's sea or error) for simulate's options."""
+@pytest.mark.parametrize(("argv", "flag"), BAD_SEAS, ids=lambda a: str(a))
+def test_the_command_line_sea_names_its_flags(argv, flag):
+    """simulate's and validate's sea is :func:`hullsim.sea` with the flags' names."""
     from hullsim.ui.cli import build_parser
     from hullsim.ui.cmd_motion import make_wave
-    from hullsim.ui.common import WAVE_OPTIONS
 
     args = build_parser().parse_args(["simulate", "box-2to1", *argv])
-    out = []
-    for build in (
-        lambda: make_wave(args, 9.80665),
-        lambda: hullsim.sea(
-            args.wave_height,
-            args.wave_period,
-            args.heading,
-            args.depth,
-            spectrum=args.spectrum,
-            seed=args.seed,
-            pulse_cycles=args.pulse_cycles,
-            linear=args.linear_ge,
-            g=9.80665,
-            names=WAVE_OPTIONS,
-        ),
-    ):
-        try:
-            out.append(build())
-        except HullsimError as exc:
-            out.append(exc)
-    return out
-
-
-@pytest.mark.parametrize("argv", SEAS, ids=lambda a: " ".join(a))
-def test_sea_is_make_wave(argv):
-    """``hullsim.sea`` takes ``make_wave``'s inputs and gives the same sea, so that
-    ``simulate`` and ``validate`` can call it instead (see README's Python API)."""
-    import numpy as np
-
-    a, b = _sea_of(argv)
-    assert a.kind == b.kind and a.params == b.params
-    for f in ("amp", "omega", "k", "heading", "eps"):
-        assert np.array_equal(getattr(a, f), getattr(b, f)), f
-    for f in ("depth", "g", "pulse_cycles", "ramp_cycles", "linear", "horizontal"):
-        assert getattr(a, f) == getattr(b, f), f
-
-
-@pytest.mark.parametrize(("argv", "flag"), BAD_SEAS, ids=lambda a: str(a))
-def test_sea_refuses_what_make_wave_refuses(argv, flag):
-    a, b = _sea_of(argv)
-    assert isinstance(a, HullsimError) and isinstance(b, HullsimError)
-    assert flag in str(a) and flag in str(b), (str(a), str(b))
+    with pytest.raises(HullsimError) as err:
+        make_wave(args, 9.80665)
+    assert flag in str(err.value), str(err.value)

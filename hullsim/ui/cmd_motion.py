@@ -144,51 +144,22 @@ def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = No
 
 
 def make_wave(args: argparse.Namespace, g: float):
-    """The :class:`hullsim.waves.Wave` the options describe."""
-    from hullsim import waves
+    """The :class:`hullsim.waves.Wave` the options describe (:func:`hullsim.waves.sea`)."""
+    from hullsim.ui.common import WAVE_OPTIONS
+    from hullsim.waves import sea
 
-    H = limits.WAVE_HEIGHT.check(args.wave_height, "--wave-height")
-    if args.wave_period is not None:
-        limits.WAVE_PERIOD.check(args.wave_period, "--wave-period")
-    limits.WAVE_HEADING.check(args.heading, "--heading")
-    if args.depth is not None:
-        limits.WATER_DEPTH.check(args.depth, "--depth")
-    if H == 0:
-        if args.spectrum or args.pulse_cycles is not None or args.seed is not None:
-            raise HullsimError(
-                "--wave-height 0 is calm water: no --spectrum, --seed or --pulse-cycles"
-            )
-        return waves.calm(g)
-    if args.wave_period is None:
-        raise HullsimError("--wave-period is required for a sea")
-    if args.spectrum:
-        if args.pulse_cycles:
-            raise HullsimError("--pulse-cycles and --spectrum cannot be combined")
-        if args.seed is None:
-            raise HullsimError("--spectrum needs --seed N (the sea is reproducible from it)")
-        return waves.irregular(
-            H,
-            args.wave_period,
-            args.seed,
-            args.spectrum,
-            args.heading,
-            args.depth,
-            g=g,
-            linear=args.linear_ge,
-        )
-    if args.seed is not None:
-        raise HullsimError("--seed applies to --spectrum only")
-    if args.pulse_cycles is not None:
-        return waves.pulse(
-            H,
-            args.wave_period,
-            args.pulse_cycles,
-            args.heading,
-            args.depth,
-            g=g,
-            linear=args.linear_ge,
-        )
-    return waves.regular(H, args.wave_period, args.heading, args.depth, g=g, linear=args.linear_ge)
+    return sea(
+        args.wave_height,
+        args.wave_period,
+        args.heading,
+        args.depth,
+        spectrum=args.spectrum,
+        seed=args.seed,
+        pulse_cycles=args.pulse_cycles,
+        linear=args.linear_ge,
+        g=g,
+        names=WAVE_OPTIONS,
+    )
 
 
 @contextlib.contextmanager
