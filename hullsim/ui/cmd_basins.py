@@ -12,6 +12,7 @@ import math
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.models import MODELS
 from hullsim.ui.common import (
     add_equation_args,
     add_hull_args,
@@ -156,10 +157,11 @@ def _register_basin(sub) -> None:
     _add_wave_args(p)
     p.add_argument(
         "--model",
-        choices=["reduced", "coupled"],
-        default="reduced",
-        help="with HULL: the reduced roll model (30a), or the coupled heave-sway-roll "
-        "model (25-28) on a small grid",
+        choices=list(MODELS),
+        default=None,
+        help="with HULL: the reduced roll model (30a, default), or the coupled "
+        "heave-sway-roll model (25-28) on a small grid; a model without a HULL basin "
+        "(canonical: `basin` without HULL is its basin) is refused",
     )
     _add_basin_args(p)
     add_study_outputs(p, cmd_basin)
@@ -293,7 +295,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
     for opt in ("wave_height", "wave_period"):
         if getattr(args, opt) is not None:
             raise HullsimError(f"--{opt.replace('_', '-')} needs a HULL")
-    if args.model != "reduced":
+    if args.model is not None:
         raise HullsimError("--model applies to a HULL")
     if args.heading != 90.0 or hull_overrides(args):
         raise HullsimError("--heading and the loading overrides apply to a HULL")
@@ -340,8 +342,8 @@ def _write_basin(args: argparse.Namespace, arrays: dict, safe) -> None:
     args.rrd_images = {"safe_basin": safe}
 
 
-def _cmd_hull_basin(args: argparse.Namespace) -> int:
-    """``hullsim basin HULL``: the hull's reduced (or coupled) model in a regular wave."""
+def _check_hull_basin_args(args: argparse.Namespace) -> None:
+    """Refuse the canonical equation's options and a model without a HULL basin."""
     for opt in ("F", "G", "psi", "escape"):
         if getattr(args, opt) is not None:
             raise HullsimError(f"--{opt} applies to the canonical equation, not to a HULL")
@@ -352,6 +354,17 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         )
     if args.wave_height is None or args.wave_period is None:
         raise HullsimError("a HULL basin needs --wave-height H and --wave-period T")
+    args.model = args.model or "reduced"
+    if not MODELS[args.model].basin:
+        raise HullsimError(
+            f"--model {args.model} has no HULL basin (the canonical equation's basin is "
+            "`hullsim basin` without HULL)"
+        )
+
+
+def _cmd_hull_basin(args: argparse.Namespace) -> int:
+    """``hullsim basin HULL``: the hull's reduced (or coupled) model in a regular wave."""
+    _check_hull_basin_args(args)
     from hullsim.dynamics.basin_study import hull_basin
 
     if args.grid is None:
