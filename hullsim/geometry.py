@@ -134,6 +134,21 @@ class Sections:
             return float(x[0] - 0.5 * w[0]), float(x[0] + 0.5 * w[0])
         return float(0.5 * (x[0] + x[1]) - w[0]), float(0.5 * (x[-2] + x[-1]) + w[-1])
 
+    @property
+    def cell_centres(self) -> np.ndarray:
+        """(Ns,) x of the centre of each station's integration cell, m.
+
+        Each station's section is held over its cell (the cells of :attr:`x_extent`, of
+        width ``weight``): moments along x are those of the cells, so that a box is exact
+        for either station rule.  Midpoint cells are centred on their stations; the outer
+        cells of an offsets table (trapezoidal weights) are not.
+        """
+        aft, fore = self.x_extent
+        xc = np.array(self.x, dtype=float)
+        xc[0] = aft + 0.5 * self.weight[0]
+        xc[-1] = fore - 0.5 * self.weight[-1]
+        return xc
+
 
 def build_sections(
     x: Sequence[float],

@@ -30,6 +30,7 @@ A hull file is TOML (SI units) with three required tables and two optional ones:
     draught = 5.0         # upright draught above the baseline z = 0, m (or mass = kg)
     kg = 3.5              # height of G above the baseline, m
     tcg = 0.0             # transverse position of G, m, positive to port (cargo bias)
+    # lcg = 70.0          # x of G, m (hull x, forward; free-trim curves); default the upright LCB
     gyradius = 4.0        # roll radius of gyration about G, m (default 0.4 x beam)
     rho = 1025.0          # water density, kg/m^3 (default 1025)
 
@@ -154,6 +155,12 @@ class Hull:
         Water density, kg/m^3.
     hydro, wind
         :class:`HydroCoefficients` and :class:`WindLever`.
+    g
+        Gravity, m/s^2.
+    lcg
+        x of G in hull coordinates (forward), m, or None for the upright LCB (the level
+        loading).  Only the free-trim static curves use it (:mod:`hullsim.stability`); the
+        dynamic models and the fixed-trim curves have no pitch.
     """
 
     name: str
@@ -169,6 +176,7 @@ class Hull:
     hydro: HydroCoefficients = field(default_factory=HydroCoefficients)
     wind: WindLever = field(default_factory=WindLever)
     g: float = G_STANDARD
+    lcg: float | None = None
 
     @property
     def inertia(self) -> float:
@@ -225,7 +233,7 @@ def list_hulls() -> dict[str, str]:
     return out
 
 
-_LOADING_KEYS = ("mass", "draught", "kg", "tcg", "gyradius", "rho")
+_LOADING_KEYS = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho")
 
 
 def load_hull(
@@ -238,6 +246,7 @@ def load_hull(
     gyradius: float | None = None,
     rho: float | None = None,
     stations: int | None = None,
+    lcg: float | None = None,
     axes: str | None = None,
     scale: float | None = None,
     baseline_z: float | None = None,
@@ -257,7 +266,9 @@ def load_hull(
         The mass of a given draught is rho times the volume below z = T.
     kg, tcg, gyradius, rho
         Loading overrides (m, m, m, kg/m^3); KG is measured from the baseline.
-    stations
+    lcg
+        x of G in hull coordinates, m (default the hull file's ``loading.lcg``, else the
+        upright LCB); within the hull's length (:data:`hullsim.limits.LCG_LENGTH`).    stations
         Number of stations for prismatic, Wigley and mesh geometry.
     axes
         Mesh axes (see :func:`hullsim.geometry.axes_matrix`).
@@ -299,7 +310,7 @@ def load_hull(
     overrides = {
         k: v
         for k, v in dict(
-            mass=mass, draught=draught, kg=kg, tcg=tcg, gyradius=gyradius, rho=rho
+            mass=mass, draught=draught, kg=kg, tcg=tcg, lcg=lcg, gyradius=gyradius, rho=rho
         ).items()
         if v is not None
     }
@@ -760,6 +771,7 @@ def _build(
         rho=load["rho"],
         hydro=hydro,
         wind=wind,
+        lcg=load["lcg"],
     )
 
 
@@ -768,7 +780,8 @@ def _loading(
 ) -> dict:
     """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
 
-    Returns mass, draught, kg, tcg, gyradius and rho, with the hull's beam and the
+    Returns mass, draught, kg, tcg, lcg (None: the upright LCB), gyradius and rho, with
+    the hull's beam and the
     stations' submerged areas at the draught (for the stations' volume error).
     Impossible values are refused, naming ``loading.<key>`` or ``--<key>``; suspect ones
     are warned of (see the ranges of :mod:`hullsim.limits`).
@@ -885,6 +898,8 @@ def _loading(
             stacklevel=4,
         )
 
+    lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
+
     gyradius = values.get("gyradius", 0.4 * beam)
     label = labels.get("gyradius", "loading.gyradius")
     lowest = limits.GYRADIUS_MIN.low * beam
@@ -913,11 +928,43 @@ def _loading(
         draught=float(draught),
         kg=float(kg),
         tcg=float(tcg),
+        lcg=lcg,
         gyradius=float(gyradius),
         rho=float(rho),
         beam=beam,
         areas=areas,
     )
+
+
+def _check_lcg(
+    lcg: float | None, label: str | None, sections: geometry.Sections, areas, where: str
+) -> float | None:
+    """LCG within the hull's length (:data:`hullsim.limits.LCG_LENGTH`), warned of beyond
+    :data:`hullsim.limits.LCG_USUAL` of the length from the upright LCB; None stays None
+    (the upright LCB)."""
+    if lcg is None:
+        return None
+    aft, fore = sections.x_extent
+    length = fore - aft
+    frac = (lcg - aft) / length
+    rng = limits.LCG_LENGTH
+    if not rng.low < frac < rng.high:
+        raise HullsimError(
+            f"{label} = {lcg:g} m puts G at or beyond the hull's {'fore' if frac > 0.5 else 'aft'} "
+            f"end (hull x = {aft:g} to {fore:g} m): {rng.why}",
+            where,
+        )
+    vol = float(np.dot(sections.weight, areas))
+    if vol > 0:
+        lcb = float(np.dot(sections.weight, areas * sections.cell_centres)) / vol
+        usual = limits.LCG_USUAL
+        if abs(lcg - lcb) > usual.high * length:
+            warnings.warn(
+                f"{where}: LCG {lcg:g} m is {abs(lcg - lcb):.3g} m from the upright LCB "
+                f"({lcb:.4g} m), more than {100 * usual.high:g} % of the length: {usual.why}",
+                stacklevel=5,
+            )
+    return float(lcg)
 
 
 def _table(table: dict, cls, where: str, name: str):

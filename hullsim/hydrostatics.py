@@ -337,19 +337,36 @@ class GZSummary:
     area_0_40: float
 
 
-def gz_summary(hull: Hull, step_deg: float = 0.25) -> GZSummary:
-    """Maximum GZ, vanishing angle and areas, refined to 1e-9 rad by root finding."""
+def gz_summary(hull: Hull, step_deg: float = 0.25, curve=None) -> GZSummary:
+    """Maximum GZ, vanishing angle and areas, refined to 1e-9 rad by root finding.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    step_deg
+        Step of the grid the curve is first sampled on, degrees (0 to 180).
+    curve
+        ``curve(thetas) -> G_z`` at an array of heel angles (rad); default the
+        fixed-trim curve of :func:`gz_curve` (:func:`hullsim.stability.static_gz` gives
+        the free-trim one).
+    """
     from scipy.integrate import simpson
     from scipy.optimize import brentq, minimize_scalar
+
+    if curve is None:
+
+        def curve(th: np.ndarray) -> np.ndarray:
+            return _curve(hull, th)[0]
 
     # the side the hull heels to: a G to port (tcg > 0) heels it to negative roll,
     # and the curve is then read on that side, mirrored (G_z -> -G_z(-theta))
     side = -1.0 if hull.tcg > 0 else 1.0
     grid = np.radians(np.arange(0.0, 180.0 + 1e-9, step_deg))
-    gz = side * _curve(hull, side * grid)[0]
+    gz = side * curve(side * grid)
 
     def f(t: float) -> float:
-        return side * float(_curve(hull, np.array([side * t]))[0][0])
+        return side * float(curve(np.array([side * t]))[0])
 
     # equilibrium: first upward zero crossing (0 where G_z starts non-negative)
     i_eq, theta_eq = 0, 0.0
@@ -660,16 +677,25 @@ def wetted_surface(
     return float(total)
 
 
-def _peak(x: np.ndarray, b: np.ndarray) -> float:
-    """Greatest value of b(x), refined by the parabola through the largest and its neighbours."""
+def peak_at(x: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+    """(x, b) at the greatest value of b(x), refined by the parabola through the largest
+    sample and its neighbours (the sample itself where the parabola does not peak between
+    them)."""
     k = int(np.argmax(b))
-    best = float(b[k])
+    best, where = float(b[k]), float(x[k])
     if 0 < k < len(b) - 1:
         u = (x[k - 1 : k + 2] - x[k]) / (x[k + 1] - x[k - 1])  # centred and scaled
         a2, a1, a0 = np.polyfit(u, b[k - 1 : k + 2], 2)
         if a2 < 0 and u[0] <= -a1 / (2.0 * a2) <= u[2]:
-            best = max(best, float(a0 - a1 * a1 / (4.0 * a2)))
-    return best
+            top = float(a0 - a1 * a1 / (4.0 * a2))
+            if top > best:
+                best, where = top, float(x[k] + (-a1 / (2.0 * a2)) * (x[k + 1] - x[k - 1]))
+    return where, best
+
+
+def _peak(x: np.ndarray, b: np.ndarray) -> float:
+    """Greatest value of b(x), refined by the parabola through the largest and its neighbours."""
+    return peak_at(x, b)[1]
 
 
 def hull_form(hull: Hull, up: Upright | None = None) -> HullForm:
@@ -699,14 +725,8 @@ def hull_form(hull: Hull, up: Upright | None = None) -> HullForm:
     lwl = 0.0 if ends is None else ends[1] - ends[0]
     bwl = _peak(x, breadth)
     lcf = bml = gml = mct = None
-    # each station's section held over its cell (the cells of Sections.x_extent, of
-    # width w): the moments are those of the cells, so that a box is exact for either
-    # station rule (midpoint cells are centred on their stations, the outer cells of
-    # an offsets table are not)
+    xc = sec.cell_centres
     x_aft, x_fore = sec.x_extent
-    xc = x.copy()
-    xc[0] = x_aft + 0.5 * w[0]
-    xc[-1] = x_fore - 0.5 * w[-1]
     if awp > 0:
         lcf = float(w @ (breadth * xc)) / awp
         i_l = float(w @ (breadth * ((xc - lcf) ** 2 + w * w / 12.0)))

@@ -673,6 +673,95 @@ HEEL = Range(
     "a heel repeats every full turn; give the equivalent angle within one",
 )
 
+#: LCG (``loading.lcg``, ``--lcg``) as a fraction of the hull's length from its aft end (the
+#: x extent of its stations' cells); the ends themselves are refused.
+LCG_LENGTH = Range(
+    "LCG as a fraction of the hull's length from its aft end",
+    0.0,
+    1.0,
+    "",
+    "G, the centre of the ship's mass, lies within the hull's length",
+    open_low=True,
+)
+
+#: |LCG - upright LCB| as a fraction of the hull's length beyond which it is warned of.
+LCG_USUAL = Range(
+    "|LCG - upright LCB| as a fraction of the hull's length, not warned of",
+    0.0,
+    0.05,
+    "",
+    "a loaded ship's G is within a few per cent of its length of the LCB; beyond, it trims "
+    "by degrees and an end may leave or take the water",
+)
+
+#: Trim of a free-trim balance (``gz``/``hydrostatics --trim free``), either way.
+FREE_TRIM = Range(
+    "trim of a free-trim balance",
+    -45.0,
+    45.0,
+    "deg",
+    "a hull trimmed past 45 degrees stands on an end: no stability curve of a ship (use "
+    "--trim fixed, or an LCG nearer the LCB)",
+)
+
+#: Wave phases (crest positions) of a GZ family in waves (``gz --wave-phases``).
+GZ_WAVE_PHASES = Count(
+    "wave phases of a GZ family",
+    360,
+    "each phase is a GZ curve of its own; 360 puts a crest at every degree of phase, "
+    "far finer than GZ varies",
+)
+
+#: Heel angles times wave phases of a GZ family in waves.
+GZ_WAVE_WORK = Count(
+    "heel angles x wave phases of a GZ family",
+    100_000,
+    "one static balance (a few clips of the hull) each, about 0.1 ms on DTMB 5415 at 100 "
+    "stations: seconds at this limit",
+)
+
+#: Length of a regular wave (``gz --wave-length``).
+WAVE_LENGTH = Range(
+    "wave length",
+    0.02,
+    1.5e6,
+    "m",
+    "the deep-water lengths of the wave periods hullsim takes (0.1 to 1000 s): surface "
+    "tension below, tides above",
+)
+
+#: Relative difference between ``--wave-length`` and the length that the dispersion
+#: relation gives for ``--wave-period`` (both given).
+DISPERSION_AGREEMENT = Range(
+    "relative difference of --wave-length from the dispersion relation's length for --wave-period",
+    0.0,
+    0.01,
+    "",
+    "both given, they describe one wave: 1 % allows a period rounded to three digits; a "
+    "larger gap is two different waves (give one of them)",
+)
+
+#: Crest position (``gz --crest-at``) as a fraction of the half-length from midship.
+CREST_AT = Range(
+    "crest position as a fraction of the hull's half-length from midship",
+    -1.0,
+    1.0,
+    "",
+    "the crest is placed on the hull, from the aft end (-1) to the fore end (1); "
+    "--wave-phases covers every position of a longer wave",
+)
+
+#: Stations per wave length along the hull (lambda / |cos heading| over the station
+#: spacing) below which a GZ in waves is warned of.
+WAVE_STATIONS = Range(
+    "stations per wave length along the hull, not warned of",
+    6.0,
+    None,
+    "",
+    "the wave's profile is sampled at the stations: with fewer than 6 a wave length, "
+    "crest and trough fall between them and the result depends on where",
+)
+
 
 # ------------------------------------------------------------------ motion and waves
 

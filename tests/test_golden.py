@@ -35,11 +35,15 @@ CSV_STRIDE = 25
 
 #: case name -> command line (without --json, which is added).
 CASES: dict[str, list[str]] = {
-    "hydrostatics-trawler-heel20": ["hydrostatics", "trawler", "--heel", "20"],
-    "hydrostatics-box-tcg": ["hydrostatics", "box-2to1", "--tcg", "0.3", "--heel", "10"],
-    "gz-wigley": ["gz", "wigley", "--angles", "0:90:5"],
-    "gz-box-biased": ["gz", "box-2to1", "--tcg=-0.3", "--angles", "0:60:10"],
-    "gz-trawler": ["gz", "trawler", "--angles", "0:80:10"],
+    # gz and hydrostatics are at free trim by default since issue 13; the recordings are
+    # of the fixed-trim (level) balance, which --trim fixed keeps bit for bit
+    "hydrostatics-trawler-heel20": ["hydrostatics", "trawler", "--heel", "20", "--trim", "fixed"],
+    "hydrostatics-box-tcg": [
+        "hydrostatics", "box-2to1", "--tcg", "0.3", "--heel", "10", "--trim", "fixed",
+    ],
+    "gz-wigley": ["gz", "wigley", "--angles", "0:90:5", "--trim", "fixed"],
+    "gz-box-biased": ["gz", "box-2to1", "--tcg=-0.3", "--angles", "0:60:10", "--trim", "fixed"],
+    "gz-trawler": ["gz", "trawler", "--angles", "0:80:10", "--trim", "fixed"],
     "simulate-box-beam": [
         "simulate", "box-2to1", "--stations", "4", "--wave-height", "1.5",
         "--wave-period", "10", "--duration", "60", "--dt", "0.05",

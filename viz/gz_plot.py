@@ -1,4 +1,4 @@
-"""The GZ curve figure of ``hullsim gz --png``."""
+"""The GZ curve figure of ``hullsim gz --png``: still water, and the curves in a wave."""
 
 from __future__ import annotations
 
@@ -9,15 +9,17 @@ import numpy as np
 from hullsim.io import atomic_path
 
 
-def plot_gz(curve, gm: float, path: str) -> None:
-    """Plot G_z(theta) with the GM slope, the maximum and the vanishing angle marked.
+def plot_gz(res: dict, path: str) -> None:
+    """Plot the GZ curve of :func:`hullsim.stability.gz_report` with GM, max and vanishing.
+
+    In still water: G_z(theta) with the GM slope, the maximum and the vanishing angle
+    marked.  In a wave: the wave's curve (or the family over the wave phases, thin, with
+    its envelope shaded) beside the still-water curve.
 
     Parameters
     ----------
-    curve
-        A :class:`hullsim.hydrostatics.GZCurve`.
-    gm
-        Upright metacentric height, m (the initial slope of G_z per radian).
+    res
+        The result dict of :func:`hullsim.stability.gz_report`.
     path
         PNG file to write (atomically).
     """
@@ -26,26 +28,49 @@ def plot_gz(curve, gm: float, path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    s = curve.summary
-    deg = np.degrees(curve.thetas)
+    deg = np.asarray(res["angles_deg"], dtype=float)
+    wave = res.get("wave")
+    still = np.asarray(res["still_water_gz_m"] if wave else res["gz_m"], dtype=float)
+    gm = res.get("gm_still_water_m", res["gm_m"])
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=120)
-    ax.plot(deg, curve.gz, "k-", lw=1.8, label="$G_z(\\theta)$, static balance (eq. 12)")
+    ax.plot(deg, still, "k-", lw=1.8, label=f"still water, {res['trim']} trim")
     ax.axhline(0.0, color="0.6", lw=0.8)
-    t = np.radians(np.linspace(0, min(deg.max(), 57.3), 2)) if deg.max() > 0 else np.zeros(2)
-    ax.plot(np.degrees(t), curve.gz[0] + gm * t, "b--", lw=1, label=f"GM slope, GM = {gm:.3f} m")
+    if len(deg):
+        t = np.radians(np.linspace(0, min(deg.max(), 57.3), 2)) if deg.max() > 0 else np.zeros(2)
+        ax.plot(np.degrees(t), still[0] + gm * t, "b--", lw=1, label=f"GM slope, GM = {gm:.3f} m")
     ax.axvline(math.degrees(1.0), color="b", lw=0.5, ls=":")
-    ax.plot(
-        math.degrees(s.angle_of_max_gz),
-        s.max_gz,
-        "ro",
-        label=f"max GZ {s.max_gz:.3f} m at {math.degrees(s.angle_of_max_gz):.1f}°",
-    )
-    if not math.isnan(s.angle_of_vanishing_stability):
-        av = math.degrees(s.angle_of_vanishing_stability)
-        ax.plot(av, 0.0, "gs", label=f"vanishing stability {av:.1f}°")
+    if wave:
+        gz = np.asarray(res["gz_m"], dtype=float)
+        lab = (
+            f"H {wave['height_m']:g} m, λ {wave['length_m']:.4g} m, "
+            f"heading {wave['heading_deg']:g}°"
+        )
+        if gz.ndim == 2:
+            for row in gz:
+                ax.plot(deg, row, color="tab:red", lw=0.5, alpha=0.5)
+            ax.fill_between(
+                deg,
+                res["envelope_min_gz_m"],
+                res["envelope_max_gz_m"],
+                color="tab:red",
+                alpha=0.15,
+                label=f"{len(gz)} wave phases: {lab}",
+            )
+        else:
+            ax.plot(deg, gz, "r-", lw=1.6, label=f"crest at {res['crest_at_m']:+.3g} m: {lab}")
+    else:
+        ax.plot(
+            res["angle_of_max_gz_deg"],
+            res["max_gz_m"],
+            "ro",
+            label=f"max GZ {res['max_gz_m']:.3f} m at {res['angle_of_max_gz_deg']:.1f}°",
+        )
+        av = res["angle_of_vanishing_stability_deg"]
+        if av is not None:
+            ax.plot(av, 0.0, "gs", label=f"vanishing stability {av:.1f}°")
     ax.set_xlabel("heel θ, degrees (positive starboard-down)")
     ax.set_ylabel("GZ, m")
-    ax.set_title(f"{curve.hull.name}: KG {curve.hull.kg:.3f} m, mass {curve.hull.mass:.4g} kg")
+    ax.set_title(f"{res['hull']}: KG {res['kg_m']:.3f} m, mass {res['mass_kg']:.4g} kg")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()

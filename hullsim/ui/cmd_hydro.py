@@ -3,17 +3,28 @@
 from __future__ import annotations
 
 import argparse
-import math
 
+from hullsim import limits
 from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
+    count_arg,
     emit,
     finite_float,
     load_hull_from_args,
     parse_range,
     provenance,
 )
+
+
+def _add_trim_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--trim",
+        choices=["free", "fixed"],
+        default="free",
+        help="free: balanced in trim about the LCG (--lcg), the naval-architecture "
+        "convention (default); fixed: level, as the dynamic models",
+    )
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -31,6 +42,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="DEG",
         help="heel angle for the balance, degrees (default 0)",
     )
+    _add_trim_arg(p)
     add_output_args(p, png=False)
     p.set_defaults(func=cmd_hydrostatics)
 
@@ -41,6 +53,44 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="0:90:5",
         metavar="START:STOP:STEP",
         help="heel angles, degrees (default 0:90:5; STOP included)",
+    )
+    _add_trim_arg(p)
+    w = p.add_argument_group("GZ in a regular wave (static balance on the wave's profile)")
+    w.add_argument("--wave-height", type=finite_float, metavar="H", help="wave height H, m")
+    w.add_argument("--wave-length", type=finite_float, metavar="L", help="wave length, m")
+    w.add_argument(
+        "--wave-period",
+        type=finite_float,
+        metavar="T",
+        help="wave period, s (instead of --wave-length; both: they must agree)",
+    )
+    w.add_argument(
+        "--heading",
+        type=finite_float,
+        default=180.0,
+        metavar="DEG",
+        help="direction of travel: 180 head seas (default), 0 following, 90/270 beam",
+    )
+    w.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
+    at = w.add_mutually_exclusive_group()
+    at.add_argument(
+        "--crest-at",
+        type=finite_float,
+        metavar="X",
+        help="a crest X m forward of midship, on the hull (default 0: crest amidships)",
+    )
+    at.add_argument(
+        "--wave-phases",
+        type=count_arg(limits.GZ_WAVE_PHASES),
+        metavar="N",
+        help="the family over N wave phases (j = 0 crest amidships, N/2 trough) and its envelope",
+    )
+    w.add_argument(
+        "--wave-pressure",
+        choices=["hydrostatic", "smith", "ge"],
+        default="hydrostatic",
+        help="hydrostatic with g below the profile (default, the naval-architecture "
+        "convention); smith: the Smith effect; ge: the dynamic models' per-station g_e",
     )
     add_output_args(p)
     p.set_defaults(func=cmd_gz)
@@ -82,12 +132,12 @@ def form_lines(res: dict) -> list[str]:
 
 
 def cmd_hydrostatics(args: argparse.Namespace) -> int:
-    from hullsim.hydrostatics import particulars
     from hullsim.limits import HEEL
+    from hullsim.stability import particulars
 
     heel = HEEL.check(args.heel, "--heel")
     hull = load_hull_from_args(args)
-    res = particulars(hull, heel_deg=heel)
+    res = particulars(hull, heel_deg=heel, trim=args.trim)
     res.update(provenance(args, hull))
     a = res["at_heel"]
     text = "\n".join(
@@ -100,7 +150,8 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
             f"GM {res['gm_m']:.4f} m",
             f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}",
             *form_lines(res),
-            f"  at {heel:g} deg: v_s {a['v_s_m']:.4f} m   GZ {a['gz_m']:.4f} m",
+            f"  at {heel:g} deg ({args.trim} trim): v_s {a['v_s_m']:.4f} m   "
+            f"GZ {a['gz_m']:.4f} m   trim {a['trim_deg']:+.4f} deg (+ bow down)",
         ]
     )
     emit(res, args, text)
@@ -108,48 +159,77 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
 
 
 def cmd_gz(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from hullsim.hydrostatics import gz_curve, particulars
     from hullsim.limits import HEEL
+    from hullsim.stability import gz_report
 
     angles = [HEEL.check(a, "--angles") for a in parse_range(args.angles, "--angles")]
     hull = load_hull_from_args(args)
-    curve = gz_curve(hull, np.radians(angles))
-    s = curve.summary
-    deg = math.degrees
-    upright = particulars(hull)
-    res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
-    res.update(
-        {
-            "angles_deg": angles,
-            "gz_m": curve.gz.tolist(),
-            "heave_m": curve.heave.tolist(),
-            "max_gz_m": s.max_gz,
-            "angle_of_max_gz_deg": deg(s.angle_of_max_gz),
-            "equilibrium_angle_deg": deg(s.equilibrium_angle),
-            "angle_of_vanishing_stability_deg": (
-                None
-                if math.isnan(s.angle_of_vanishing_stability)
-                else deg(s.angle_of_vanishing_stability)
-            ),
-            "area_0_30_mrad": s.area_0_30,
-            "area_0_40_mrad": s.area_0_40,
-        }
+    res = gz_report(
+        hull,
+        angles,
+        trim=args.trim,
+        wave_height=args.wave_height,
+        wave_length=args.wave_length,
+        wave_period=args.wave_period,
+        heading_deg=args.heading,
+        depth=args.depth,
+        crest_at=args.crest_at,
+        phases=args.wave_phases,
+        pressure=args.wave_pressure,
     )
     res.update(provenance(args, hull))
     if args.png:
         from viz.gz_plot import plot_gz
 
-        plot_gz(curve, res["gm_m"], args.png)
+        plot_gz(res, args.png)
+    emit(res, args, "\n".join(gz_lines(res)))
+    return 0
+
+
+def gz_lines(res: dict) -> list[str]:
+    """Text lines of :func:`hullsim.stability.gz_report`."""
     avs = res["angle_of_vanishing_stability_deg"]
     lines = [
-        f"{hull.name}: GM {res['gm_m']:.4f} m, max GZ {s.max_gz:.4f} m at "
-        f"{deg(s.angle_of_max_gz):.2f} deg, vanishing stability at "
-        + ("none below 180 deg" if avs is None else f"{avs:.2f} deg"),
-        f"areas: 0-30 deg {s.area_0_30:.4f} m rad, 0-40 deg {s.area_0_40:.4f} m rad",
-        f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9}",
+        f"{res['hull']}: GM {res['gm_m']:.4f} m, max GZ {res['max_gz_m']:.4f} m at "
+        f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at "
+        + ("none below 180 deg" if avs is None else f"{avs:.2f} deg")
+        + f" (still water, {res['trim']} trim, LCG {res['lcg_m']:.4f} m)",
+        f"areas: 0-30 deg {res['area_0_30_mrad']:.4f} m rad, "
+        f"0-40 deg {res['area_0_40_mrad']:.4f} m rad",
     ]
-    lines += [f"{a:9.2f} {g:9.4f} {h:9.4f}" for a, g, h in zip(angles, curve.gz, curve.heave)]
-    emit(res, args, "\n".join(lines))
-    return 0
+    wave = res.get("wave")
+    if not wave:
+        lines.append(f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}")
+        rows = zip(res["angles_deg"], res["gz_m"], res["heave_m"], res["trim_deg"])
+        lines += [f"{a:9.2f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, g, h, t in rows]
+        return lines
+    lines.append(
+        f"wave: H {wave['height_m']:g} m, length {wave['length_m']:.4g} m, period "
+        f"{wave['period_s']:.4g} s, heading {wave['heading_deg']:g} deg; pressure "
+        f"{res['pressure']}; GM still water {res['gm_still_water_m']:.4f} m"
+    )
+    if isinstance(res["wave_gm_m"], list):
+        for ph, x, gm, mx in zip(
+            res["phase_deg"], res["crest_at_m"], res["wave_gm_m"], res["wave_max_gz_m"]
+        ):
+            at = "" if x is None else f", crest at {x:+.3f} m"
+            lines.append(f"  phase {ph:6.1f} deg{at}: GM {gm:.4f} m, max GZ {mx:.4f} m")
+        lines.append(f"{'heel deg':>9} {'still GZ m':>10} {'min GZ m':>9} {'max GZ m':>9}")
+        rows = zip(
+            res["angles_deg"],
+            res["still_water_gz_m"],
+            res["envelope_min_gz_m"],
+            res["envelope_max_gz_m"],
+        )
+        lines += [f"{a:9.2f} {s:10.4f} {lo:9.4f} {hi:9.4f}" for a, s, lo, hi in rows]
+        return lines
+    lines.append(
+        f"  crest at {res['crest_at_m']:+.3f} m: GM {res['wave_gm_m']:.4f} m, max GZ "
+        f"{res['wave_max_gz_m']:.4f} m at {res['wave_angle_of_max_gz_deg']:.2f} deg"
+    )
+    lines.append(f"{'heel deg':>9} {'still GZ m':>10} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}")
+    rows = zip(
+        res["angles_deg"], res["still_water_gz_m"], res["gz_m"], res["heave_m"], res["trim_deg"]
+    )
+    lines += [f"{a:9.2f} {s:10.4f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, s, g, h, t in rows]
+    return lines

@@ -158,6 +158,11 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     g.add_argument("--draught", type=float, help="upright draught T, m above the baseline z = 0")
     g.add_argument("--kg", type=float, help="height of G above the baseline, m")
     g.add_argument("--tcg", type=float, help="transverse position of G, m, positive to port")
+    g.add_argument(
+        "--lcg",
+        type=float,
+        help="x of G, m (hull x, forward; free-trim static curves; default the upright LCB)",
+    )
     g.add_argument("--gyradius", type=float, help="roll radius of gyration about G, m")
     g.add_argument("--rho", type=float, help="water density, kg/m^3")
     g.add_argument("--stations", type=int, help="number of stations a mesh is sliced into")
@@ -192,7 +197,7 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
 
 def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """The loading overrides given on the command line."""
-    keys = ("mass", "draught", "kg", "tcg", "gyradius", "rho", "stations", "axes")
+    keys = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations", "axes")
     keys += ("scale", "baseline_z", "waterline_z")
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
@@ -270,6 +275,7 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
             "draught_m": hull.draught,
             "kg_m": hull.kg,
             "tcg_m": hull.tcg,
+            "lcg_m": hull.lcg,
             "gyradius_m": hull.gyradius,
             "rho_kg_m3": hull.rho,
             "stations": hull.sections.n_stations,

@@ -1,0 +1,1083 @@
+"""Static stability as naval architecture states it: free trim, and GZ in waves.
+
+The GZ curve of :mod:`hullsim.hydrostatics` (eqs 10-12) is at fixed trim: the hull heels
+about x and heaves until it displaces its mass, its keel staying level.  Stability
+booklets, GHS, NavalToolbox's default and IMO's second-generation criteria (MSC.1/Circ.1627:
+"balanced in sinkage and trim") give it at *free trim*, and in waves whose profile varies
+along the hull (a crest amidships, a trough amidships).  This module adds both, on the
+same stations and the same compiled clip (:func:`hullsim.clip.clip_sections`).
+
+Attitude and the water at each station
+--------------------------------------
+Hull axes x forward, y to port, z up; G at (LCG, TCG, KG).  The hull is heeled by theta
+about its own x axis (positive starboard-down) and then trimmed by tau about the earth's
+transverse axis (positive bow down, by the head), with G at height z_G above the still
+water.  The earth's vertical is then, in hull axes,
+``N = (-sin tau, cos tau sin theta, cos tau cos theta)``: theta is the heel of the
+waterline in the transverse sections, the convention of NavalToolbox.
+
+Each station s (a transverse cut of the hull at x_s, held over its integration cell
+centred at ``xc_s``, :attr:`hullsim.geometry.Sections.cell_centres`) sees its own straight
+local surface: the line, in the earth's vertical plane through the station, at elevation
+eta_s above the still water with out-of-water normal at angle phi_s from the vertical
+(roll sense).  In the section's own plane that is the water half-plane
+``n_s . (p - G) < h_s`` of the kernel, with (xi_s = xc_s - LCG)::
+
+    m_s = (cos phi_s cos tau sin theta - sin phi_s cos theta,
+           cos phi_s cos tau cos theta + sin phi_s sin theta),    n_s = m_s / |m_s|
+    h_s = cos phi_s (eta_s - z_G + xi_s sin tau) / |m_s|
+
+so a trimmed still waterline is the line at height ``z_0 + xi tan(tau)`` in the heeled
+section: every station gets its own offset.  (The wave is evaluated at the station's x
+along the hull; the foreshortening cos tau of a trimmed hull's stations, and the slope of
+the wave along x across one tilted section, are left out: second order in tau and k A.)
+
+Pressure
+--------
+In each station the pressure is uniform-gradient below the local surface (the
+straight-surface assumption of the paper's §2.4), of gradient rho g_s along the normal,
+so the station's force is ``rho g_s w_s A_s`` along that normal through the section's
+centre of area (exact for a uniform field; summed over the stations, eq. 1 per station).
+Three choices of (eta, phi, g_s), stated in the JSON (``pressure``):
+
+``hydrostatic`` (default, the naval-architecture convention)
+    p = rho g (eta_s + sigma_s y - z): hydrostatic pressure with g below the wave
+    profile, eta_s and the transverse slope sigma_s = d eta / dy (oblique seas; 0 in head
+    and following seas) at the station, phi_s = atan(sigma_s), g_s = g / cos(phi_s); the
+    vertical force of each station is then rho g w_s A_s.
+``smith``
+    The Smith effect: the same surface, with the vertical pressure gradient of linear
+    wave theory below it reduced by the orbital acceleration,
+    ``rho (g + kappa_s a_z,s)``, a_z,s the vertical particle acceleration at the surface
+    (-omega^2 eta_s for a regular wave) and ``kappa_s = sinh(k (d - D_s)) / sinh(k d)``
+    (``exp(-k D_s)`` on deep water) its decay to the depth D_s of the station's upright
+    still-water centre of area: p = rho (g + kappa_s a_z,s)(eta_s + sigma_s y - z).  Under a
+    crest (a_z < 0) the gradient is smaller, under a trough larger.
+``ge``
+    The per-station effective gravity of the dynamic models (§2.3, §2.7; the coupled
+    model's clip): the surface normal along the in-plane g_e,s = a_p + g e_z at the
+    station's surface point, phi_s = atan2(-g_e,y, g_e,z), g_s = |g_e,s|.  The hull, which
+    cannot follow every station's particle, is balanced in the frame that accelerates with
+    their mean (weighted by the stations' lengths): its vertical force is m (g + mean a_z)
+    and the lever is the moment over m |mean g_e| (in a wave uniform along the hull that
+    is the paper's static balance, eq. 10, and G_z about the relative roll, eq. 12).
+
+Balance
+-------
+At each heel the hull heaves (fixed trim), or heaves and trims (free trim), until
+
+    sum_s rho g_s w_s A_s cos(phi_s) = m g_w        (vertical force, eq. 10 generalised)
+    M . e_y = 0                                     (no trimming moment about G; free trim)
+
+with M the moment about G of the stations' forces; for a hydrostatic field the second is
+"B on the vertical through G" along the hull.  The heave is a safeguarded Newton solve with
+dF/dz_G from the waterline chords (a bisection bracket, as :func:`hullsim.clip.solve_heave`);
+the trim is a safeguarded Newton solve on the trimming moment with the heave slaved to it
+(its derivative from the chords' moments, the Jacobian of the two equations reduced to
+one), bracketed once the moment changes sign, started at each heel from the previous
+heel's trim (the fixed-trim solution at the first).  The righting lever is then
+
+    GZ = -(M . e_x) / (m g_lever)                   (the transverse lever, eq. 12)
+
+positive where it rights a positive heel, with g_lever = g (hydrostatic, smith) or the mean
+|g_e| (ge).  In still water at fixed trim this is the curve of :mod:`hullsim.hydrostatics`
+(used as it is there, so that its numbers stay bit for bit).
+
+The dynamic models (coupled, reduced, canonical) have no pitch: they keep the trim fixed and
+their reduction (30a) uses the fixed-trim curve.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numba as nb
+import numpy as np
+
+from hullsim import clip, limits
+from hullsim.errors import HullsimError
+from hullsim.hull import Hull
+
+#: The trim conditions of the static curves.
+TRIM_MODES = ("free", "fixed")
+
+#: The pressure models of GZ in waves, with what each is (the JSON's ``pressure_model``).
+PRESSURES = {
+    "hydrostatic": "hydrostatic pressure rho g (eta + sigma y - z) below each station's "
+    "straight local surface (the wave's elevation eta and transverse slope sigma at the "
+    "station): the naval-architecture convention, no Smith effect",
+    "smith": "the Smith effect: the same surfaces, the vertical pressure gradient below "
+    "them rho (g + kappa a_z), a_z the vertical orbital acceleration at the surface and "
+    "kappa its linear-theory decay to the depth of the station's upright centre of area",
+    "ge": "the dynamic models' per-station effective gravity: each station's surface normal "
+    "to its g_e = a_p + g e_z, pressure gradient rho |g_e|, the hull balanced in the frame "
+    "of the stations' mean particle acceleration",
+}
+
+#: What the JSON says of the dynamic models' trim.
+DYNAMIC_MODELS_TRIM = (
+    "fixed: the coupled, reduced and canonical models have no pitch; they keep the trim "
+    "fixed and the reduction (30a) uses the fixed-trim GZ curve"
+)
+
+#: Half-width of the central difference that gives GM from a curve, rad: small, since
+#: at a knuckle on the waterline (Wigley's polygonal sections have one at z = T) the
+#: curve has a |theta| theta term and the difference an error O(GM_STEP) (3e-8 m there);
+#: the lever itself is exact to about 1e-15 m.
+GM_STEP = 1e-6
+
+# entries of the kernel's result vector
+R_F1, R_F2, R_ROLL, R_F1Z, R_F1T, R_F2Z, R_F2T, R_VOL, R_AWP, R_SX, R_SY, R_SZ = range(12)
+NRES = 12
+
+# outcome codes of the balance
+OK, NO_HEAVE, NO_TRIM, SINKS = 0, 1, 2, 3
+
+
+# ----------------------------------------------------------------------------- kernels
+
+
+@nb.njit(cache=True, nogil=True)
+def _evaluate(
+    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, zg, eta, cphi, sphi, gs,
+    ny, nz, hh, out, res,
+):  # fmt: skip
+    """Clip every station at the attitude (theta, tau) and height z_G; fill ``res`` (NRES).
+
+    res: vertical force F1 = sum g_s w A cos(phi) (per rho), trimming moment F2 = M . e_y,
+    rolling moment M . e_x (per rho), their derivatives dF1/dz_G, dF1/dtau, dF2/dz_G,
+    dF2/dtau (through the stations' offsets and the force directions; the rotation of a
+    station's waterline with tau in oblique seas, second order, is left out), the volume,
+    the sum of the chords w L0 and the first moments of the volume about G in hull axes.
+    """
+    st = math.sin(tau)
+    ct = math.cos(tau)
+    ns = weight.shape[0]
+    for s in range(ns):
+        my = cphi[s] * ct * sth - sphi[s] * cth
+        mz = cphi[s] * ct * cth + sphi[s] * sth
+        mm = math.sqrt(my * my + mz * mz)
+        ny[s] = my / mm
+        nz[s] = mz / mm
+        hh[s] = cphi[s] * (eta[s] - zg + st * xi[s]) / mm
+    clip.clip_sections(verts, ring_ptr, ring_station, gy, gzc, ny, nz, hh, out)
+    for j in range(NRES):
+        res[j] = 0.0
+    for s in range(ns):
+        a_s = out[s, 0]
+        l0 = out[s, 3]
+        if a_s == 0.0 and l0 == 0.0:
+            continue
+        w = weight[s]
+        c = gs[s] * w
+        cp = cphi[s]
+        sp = sphi[s]
+        vy = cp * ct * sth - sp * cth  # the force's direction in hull axes (a unit vector)
+        vz = cp * ct * cth + sp * sth
+        vx = -cp * st
+        mm = math.sqrt(vy * vy + vz * vz)
+        nys = ny[s]
+        nzs = nz[s]
+        h = hh[s]
+        x = xi[s]
+        sy = out[s, 1]
+        sz = out[s, 2]
+        l1 = out[s, 4]
+        sx = x * a_s
+        hz = -cp / mm  # dh/dz_G and dh/dtau
+        ht = cp * ct * x / mm + h * cp * cp * ct * st / (mm * mm)
+        dsy = h * nys * l0 + nzs * l1  # d/dh of the section's first moments
+        dsz = h * nzs * l0 - nys * l1
+        dsx = x * l0
+        res[R_F1] += c * cp * a_s
+        res[R_F1Z] += c * cp * l0 * hz
+        res[R_F1T] += c * cp * l0 * ht
+        # trimming moment about G, M . e_y with e_y = (0, cos theta, -sin theta)
+        pa = sz * cth + sy * sth
+        pb = vz * cth + vy * sth
+        res[R_F2] += c * (vx * pa - sx * pb)
+        dpa = dsz * cth + dsy * sth
+        dh_term = vx * dpa - dsx * pb
+        res[R_F2Z] += c * dh_term * hz
+        dvx = -cp * ct
+        dpb = -cp * st  # d(vz cos theta + vy sin theta)/dtau
+        res[R_F2T] += c * (dh_term * ht + dvx * pa - sx * dpb)
+        # rolling moment about G, M . e_x with e_x = (cos tau, sin tau sin theta, sin tau cos theta)
+        mx = sy * vz - sz * vy
+        myy = sz * vx - sx * vz
+        mzz = sx * vy - sy * vx
+        res[R_ROLL] += c * (mx * ct + (myy * sth + mzz * cth) * st)
+        res[R_VOL] += w * a_s
+        res[R_AWP] += w * l0
+        res[R_SX] += w * sx
+        res[R_SY] += w * sy
+        res[R_SZ] += w * sz
+
+
+@nb.njit(cache=True, nogil=True)
+def _heave(
+    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z0, zlo, zhi, target,
+    eta, cphi, sphi, gs, ny, nz, hh, out, res,
+):  # fmt: skip
+    """Height z_G at which the vertical force is ``target`` (safeguarded Newton, bisection
+    in [zlo, zhi]); ``res`` is left at the returned height.  Returns (z_G, converged)."""
+    lo = zlo
+    hi = zhi
+    z = min(max(z0, lo), hi)
+    tol = 1e-13 * (hi - lo)
+    for _ in range(200):
+        _evaluate(
+            verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, eta, cphi,
+            sphi, gs, ny, nz, hh, out, res,
+        )  # fmt: skip
+        f = res[R_F1] - target
+        if abs(f) <= 1e-14 * target:
+            return z, True
+        if f > 0.0:  # too deep: G must rise
+            lo = z
+        else:
+            hi = z
+        d = res[R_F1Z]
+        zn = z - f / d if d < 0.0 else 0.5 * (lo + hi)
+        if not (lo < zn < hi):
+            zn = 0.5 * (lo + hi)
+        if abs(zn - z) < tol or hi - lo < tol:
+            _evaluate(
+                verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, zn, eta,
+                cphi, sphi, gs, ny, nz, hh, out, res,
+            )  # fmt: skip
+            return zn, True
+        z = zn
+    return z, False
+
+
+@nb.njit(cache=True, nogil=True)
+def _balance(
+    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, free, z0, t0, zlo, zhi,
+    target, tmax, tol2, eta, cphi, sphi, gs, ny, nz, hh, out, res,
+):  # fmt: skip
+    """Static balance at one heel: heave (and trim if ``free``).  Returns (z_G, tau, code)."""
+    tau = t0
+    z, ok = _heave(
+        verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z0, zlo, zhi,
+        target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
+    )  # fmt: skip
+    if not ok:
+        return z, tau, NO_HEAVE
+    if not free:
+        return z, tau, OK
+    have_neg = False
+    have_pos = False
+    t_neg = 0.0
+    t_pos = 0.0
+    for _ in range(100):
+        f = res[R_F2]
+        if abs(f) <= tol2:
+            return z, tau, OK
+        if f < 0.0:
+            have_neg = True
+            t_neg = tau
+        else:
+            have_pos = True
+            t_pos = tau
+        d = res[R_F2T]
+        if res[R_F1Z] != 0.0:  # the heave slaved to the trim: dz_G/dtau = -F1t / F1z
+            d -= res[R_F2Z] * res[R_F1T] / res[R_F1Z]
+        tn = tau - f / d if d != 0.0 else math.nan
+        if have_neg and have_pos:
+            a = min(t_neg, t_pos)
+            b = max(t_neg, t_pos)
+            if b - a <= 1e-15:
+                return z, tau, OK
+            if not (a < tn < b):
+                tn = 0.5 * (a + b)
+        else:
+            if not math.isfinite(tn):
+                return z, tau, NO_TRIM
+            tn = tau + min(max(tn - tau, -0.1), 0.1)  # at most 0.1 rad a step
+            if tn > tmax or tn < -tmax:
+                if abs(tau) >= tmax:
+                    return z, tau, NO_TRIM
+                tn = tmax if tn > 0.0 else -tmax
+        if abs(tn - tau) <= 1e-15:
+            tau = tn
+            z, ok = _heave(
+                verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, zlo, zhi,
+                target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
+            )  # fmt: skip
+            return z, tau, OK if ok else NO_HEAVE
+        tau = tn
+        z, ok = _heave(
+            verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, zlo, zhi,
+            target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
+        )  # fmt: skip
+        if not ok:
+            return z, tau, NO_HEAVE
+    return z, tau, NO_TRIM
+
+
+@nb.njit(cache=True, nogil=True)
+def balance_family(
+    verts, ring_ptr, ring_station, weight, xi, gy, gzc, thetas, eta, cphi, sphi, gs, target,
+    free, z0, zlo, zhi, tmax, tol2, zg, tau, results, code,
+):  # fmt: skip
+    """Static balance of every heel in every water (wave phase); the hot loop of this module.
+
+    Parameters
+    ----------
+    verts, ring_ptr, ring_station, weight
+        The sections (:mod:`hullsim.clip`).
+    xi
+        (Ns,) x of each station's cell centre from G, m.
+    gy, gzc
+        TCG and KG, m.
+    thetas
+        (Na,) heels, rad, in the order of continuation (from upright outwards).
+    eta, cphi, sphi, gs
+        (Np, Ns) per water p and station: surface elevation, cos and sin of its normal's
+        angle, pressure gradient per rho along the normal.
+    target
+        (Np,) m g_w / rho: the vertical force the hull's weight asks for.
+    free
+        Free trim (else fixed, level).
+    z0, zlo, zhi
+        (Np,) start and bracket of z_G.
+    tmax, tol2
+        Largest |trim|, rad, and the tolerance on the trimming moment.
+    zg, tau, results, code
+        Outputs (Np, Na), (Np, Na), (Np, Na, NRES), (Np, Na): z_G, trim, the kernel's
+        result vector at the balance, and the outcome (OK, NO_HEAVE, NO_TRIM, SINKS).
+    """
+    npw = eta.shape[0]
+    na = thetas.shape[0]
+    ns = weight.shape[0]
+    ny = np.empty(ns)
+    nz = np.empty(ns)
+    hh = np.empty(ns)
+    out = np.empty((ns, clip.NOUT))
+    res = np.empty(NRES)
+    for p in range(npw):
+        # with the whole hull under water, can the water bear the weight at all?
+        _evaluate(
+            verts, ring_ptr, ring_station, weight, xi, gy, gzc, 0.0, 1.0, 0.0, zlo[p], eta[p],
+            cphi[p], sphi[p], gs[p], ny, nz, hh, out, res,
+        )  # fmt: skip
+        if not res[R_F1] > target[p]:
+            for i in range(na):
+                code[p, i] = SINKS
+            continue
+        z = z0[p]
+        t = 0.0
+        for i in range(na):
+            th = thetas[i]
+            z, t, c = _balance(
+                verts, ring_ptr, ring_station, weight, xi, gy, gzc, math.sin(th), math.cos(th),
+                free, z, t, zlo[p], zhi[p], target[p], tmax, tol2, eta[p], cphi[p], sphi[p],
+                gs[p], ny, nz, hh, out, res,
+            )  # fmt: skip
+            zg[p, i] = z
+            tau[p, i] = t
+            for j in range(NRES):
+                results[p, i, j] = res[j]
+            code[p, i] = c
+            if c != OK:
+                for q in range(i + 1, na):
+                    code[p, q] = c
+                break
+
+
+# ----------------------------------------------------------------------------- the water
+
+
+@dataclass(frozen=True)
+class Water:
+    """The water every station sees, for one or several waters (wave phases, rows).
+
+    Attributes
+    ----------
+    eta
+        (Np, Ns) elevation of each station's local surface above the still water, m.
+    phi
+        (Np, Ns) angle of its out-of-water normal from the vertical, roll sense, rad.
+    gradient
+        (Np, Ns) pressure gradient per rho along that normal, g_s, m/s^2.
+    vertical_g
+        (Np,) g_w: the hull's vertical force is balanced against m g_w.
+    lever_g
+        (Np,) the field that makes the moment a lever: GZ = moment / (m lever_g).
+    """
+
+    eta: np.ndarray
+    phi: np.ndarray
+    gradient: np.ndarray
+    vertical_g: np.ndarray
+    lever_g: np.ndarray
+
+
+def still_water(hull: Hull) -> Water:
+    """Calm water: every station under the plane z = 0, gradient g."""
+    ns = hull.sections.n_stations
+    z = np.zeros((1, ns))
+    return Water(z, z.copy(), np.full((1, ns), hull.g), np.array([hull.g]), np.array([hull.g]))
+
+
+def midship(hull: Hull) -> float:
+    """x of midship, the middle of the hull's x extent, m (as ``hydrostatics`` reports)."""
+    aft, fore = hull.sections.x_extent
+    return 0.5 * (aft + fore)
+
+
+def _centre_depths(hull: Hull) -> np.ndarray:
+    """Depth below the still water of each station's upright centre of area, m (0 if dry)."""
+    from hullsim.hydrostatics import _stations_at
+
+    out = _stations_at(hull, hull.draught)
+    a = out[:, clip.A]
+    zc = np.divide(out[:, clip.SZ], a, out=np.full_like(a, hull.draught), where=a > 0)
+    return np.maximum(hull.draught - zc, 0.0)
+
+
+def wave_water(hull: Hull, wave, phases: np.ndarray, pressure: str = "hydrostatic") -> Water:
+    """The water of a regular wave at each phase, station by station.
+
+    Parameters
+    ----------
+    hull
+        The hull (its stations along x; midship at x = 0 of the wave).
+    wave
+        A regular :class:`hullsim.waves.Wave` (or calm water).
+    phases
+        (Np,) phases psi, rad: the wave along the hull is
+        ``eta = A cos(k (x - x_mid) cos mu + psi)`` (crest amidships at psi = 0; a crest at
+        X forward of midship for ``psi = -k X cos mu``).
+    pressure
+        ``"hydrostatic"``, ``"smith"`` or ``"ge"`` (see the module docstring).
+
+    Returns
+    -------
+    Water
+    """
+    from hullsim import waves
+
+    if pressure not in PRESSURES:
+        raise HullsimError(f"pressure must be one of {', '.join(PRESSURES)}, got {pressure!r}")
+    sec = hull.sections
+    phases = np.atleast_1d(np.asarray(phases, dtype=float))
+    npw, ns = len(phases), sec.n_stations
+    g = wave.g
+    if wave.is_calm:
+        zero = np.zeros((npw, ns))
+        grad = np.full((npw, ns), g)
+        return Water(zero, zero.copy(), grad, np.full(npw, g), np.full(npw, g))
+    if len(wave.amp) != 1:
+        raise HullsimError("GZ in waves needs a regular wave")
+    x = sec.cell_centres - midship(hull)
+    omega, k = float(wave.omega[0]), float(wave.k[0])
+    eta = np.empty((npw, ns))
+    phi = np.empty((npw, ns))
+    grad = np.empty((npw, ns))
+    vert = np.full(npw, g)
+    lever = np.full(npw, g)
+    if pressure == "smith":
+        depth = _centre_depths(hull)
+        d = wave.depth
+        if math.isfinite(d) and k * d < 20.0:
+            kappa = np.sinh(k * (d - depth)) / math.sinh(k * d)
+        else:
+            kappa = np.exp(-k * depth)
+    w = sec.weight / sec.weight.sum()
+    for j, psi in enumerate(phases):
+        t = -psi / omega  # chi = k x cos mu - omega t = k x cos mu + psi
+        kin = wave.kinematics(x, 0.0, t)
+        eta[j] = kin[:, waves.ETA]
+        if pressure == "ge":
+            rf = wave.roll_field(x, 0.0, t)
+            phi[j] = rf[:, waves.PHI]
+            grad[j] = rf[:, waves.GE]
+            gey, gez = float(w @ rf[:, waves.GEY]), float(w @ rf[:, waves.GEZ])
+            vert[j] = gez
+            lever[j] = math.hypot(gey, gez)
+        else:
+            phi[j] = np.arctan(kin[:, waves.SLOPE_Y])
+            gv = g + kappa * kin[:, waves.AZ] if pressure == "smith" else np.full(ns, g)
+            grad[j] = gv / np.cos(phi[j])
+    return Water(eta, phi, grad, vert, lever)
+
+
+# ----------------------------------------------------------------------------- balance
+
+
+@dataclass(frozen=True)
+class StaticCurves:
+    """Static-balance curves of one hull in one or several waters.
+
+    Attributes
+    ----------
+    thetas
+        (Na,) heels, rad.
+    trim_mode
+        ``"free"`` or ``"fixed"``.
+    gz
+        (Np, Na) righting lever about G, m (positive rights a positive heel).
+    zg
+        (Np, Na) height of G above the still water, m.
+    heave
+        (Np, Na) rise of G above its still-water upright height (the slave heave), m.
+    trim
+        (Np, Na) trim, rad, positive bow down (0 at fixed trim).
+    volume
+        (Np, Na) displaced volume below the local surfaces, m^3.
+    centre_of_buoyancy
+        (Np, Na, 3) B in hull coordinates (x, y, z), m.
+    waterplane_area
+        (Np, Na) area of the waterplane (the stations' chords over cos tau), m^2.
+    lcg
+        The LCG used (hull x), m.
+    """
+
+    thetas: np.ndarray
+    trim_mode: str
+    gz: np.ndarray
+    zg: np.ndarray
+    heave: np.ndarray
+    trim: np.ndarray
+    volume: np.ndarray
+    centre_of_buoyancy: np.ndarray
+    waterplane_area: np.ndarray
+    lcg: float
+
+
+def lcg_of(hull: Hull) -> float:
+    """The hull's LCG (hull x, m): ``hull.lcg``, or by default the upright LCB.
+
+    The upright LCB is the centre of the stations' cells' volumes at the level draught,
+    as :func:`hullsim.hydrostatics.hull_form` gives it, so that at the default LCG the
+    upright free-trim balance is the level one (trim 0 to rounding).
+    """
+    if hull.lcg is not None:
+        return float(hull.lcg)
+    from hullsim.hydrostatics import _stations_at
+
+    a = _stations_at(hull, hull.draught)[:, clip.A]
+    w = hull.sections.weight
+    return float(w @ (a * hull.sections.cell_centres)) / float(w @ a)
+
+
+def check_trim(trim: str, what: str = "--trim") -> str:
+    """``trim`` if it is ``"free"`` or ``"fixed"``, else a :class:`HullsimError`."""
+    if trim not in TRIM_MODES:
+        raise HullsimError(f"{what} must be free or fixed, got {trim!r}")
+    return trim
+
+
+def balance(hull: Hull, thetas, water: Water | None = None, trim: str = "free") -> StaticCurves:
+    """Static balance at every heel in every water: heave, trim and the GZ lever.
+
+    Parameters
+    ----------
+    hull
+        The hull (its LCG from :func:`lcg_of`).
+    thetas
+        Heel angles, rad (any order; solved from upright outwards, each from the last).
+    water
+        The water at each station (default :func:`still_water`).
+    trim
+        ``"free"`` (balanced in trim, the naval-architecture convention) or ``"fixed"``
+        (level, as the dynamic models).
+
+    Returns
+    -------
+    StaticCurves
+
+    Raises
+    ------
+    HullsimError
+        Where no balance exists (the water cannot bear the hull, a trim past
+        :data:`hullsim.limits.FREE_TRIM`) or the solve fails.
+    """
+    check_trim(trim)
+    th = np.atleast_1d(np.asarray(thetas, dtype=float))
+    if th.ndim != 1 or not np.all(np.isfinite(th)):
+        raise HullsimError("heel angles must be a 1-D list of finite numbers")
+    water = still_water(hull) if water is None else water
+    sec = hull.sections
+    lcg = lcg_of(hull)
+    xi = np.ascontiguousarray(sec.cell_centres - lcg)
+    npw, na = water.eta.shape[0], len(th)
+    order = np.argsort(np.abs(th), kind="stable")
+    reach = float(np.abs(xi).max())
+    tmax = math.radians(limits.FREE_TRIM.high)
+    span = 2.0 * hull.vmax + math.sin(tmax) * reach
+    z_up = hull.kg - hull.draught
+    zlo = water.eta.min(axis=1) - span
+    zhi = water.eta.max(axis=1) + span
+    z0 = z_up + water.eta.mean(axis=1)
+    target = hull.mass * water.vertical_g / hull.rho
+    tol2 = 1e-12 * float(target.max()) * max(hull.vmax, reach)
+    zg = np.zeros((npw, na))
+    tau = np.zeros((npw, na))
+    results = np.zeros((npw, na, NRES))
+    code = np.zeros((npw, na), dtype=np.int64)
+    balance_family(
+        sec.verts, sec.ring_ptr, sec.ring_station, sec.weight, xi, hull.tcg, hull.kg,
+        np.ascontiguousarray(th[order]), np.ascontiguousarray(water.eta),
+        np.ascontiguousarray(np.cos(water.phi)), np.ascontiguousarray(np.sin(water.phi)),
+        np.ascontiguousarray(water.gradient), target, trim == "free", z0, zlo, zhi, tmax, tol2,
+        zg, tau, results, code,
+    )  # fmt: skip
+    bad = np.argwhere(code != OK)
+    if len(bad):
+        p, i = bad[0]
+        heel = math.degrees(th[order][i])
+        why = {
+            NO_HEAVE: "the heave balance did not converge",
+            NO_TRIM: f"no trim within {limits.FREE_TRIM.describe()} balances the trimming "
+            f"moment ({limits.FREE_TRIM.why})",
+            SINKS: "the water cannot bear the hull: wholly submerged it displaces less than its "
+            "weight in this wave",
+        }[int(code[p, i])]
+        where = f" (wave phase {p})" if npw > 1 else ""
+        raise HullsimError(f"static balance at {heel:.4g} deg heel{where}: {why}", hull.source)
+    inv = np.empty_like(order)
+    inv[order] = np.arange(na)
+    zg, tau, results = zg[:, inv], tau[:, inv], results[:, inv]
+    gz = -results[..., R_ROLL] / (hull.mass * water.lever_g / hull.rho)[:, None]
+    vol = results[..., R_VOL]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        b = np.stack(
+            [
+                lcg + results[..., R_SX] / vol,
+                hull.tcg + results[..., R_SY] / vol,
+                hull.kg + results[..., R_SZ] / vol,
+            ],
+            axis=-1,
+        )
+    return StaticCurves(
+        thetas=th,
+        trim_mode=trim,
+        gz=gz,
+        zg=zg,
+        heave=zg - z_up_balance(hull),
+        trim=tau,
+        volume=vol,
+        centre_of_buoyancy=b,
+        waterplane_area=results[..., R_AWP] / np.cos(tau),
+        lcg=lcg,
+    )
+
+
+def z_up_balance(hull: Hull) -> float:
+    """Height of G above the still water, upright and level: v_s(0) of eq. (11), m."""
+    from hullsim.hydrostatics import static_balance
+
+    return float(static_balance(hull, 0.0))
+
+
+def static_gz(hull: Hull, thetas, trim: str = "free") -> np.ndarray:
+    """Still-water GZ at the heels ``thetas`` (rad), at free or fixed trim, m.
+
+    Fixed trim is :func:`hullsim.hydrostatics.gz_curve` itself (eq. 12).
+    """
+    check_trim(trim)
+    th = np.atleast_1d(np.asarray(thetas, dtype=float))
+    if trim == "fixed":
+        from hullsim.hydrostatics import gz_curve
+
+        return gz_curve(hull, th).gz
+    return balance(hull, th, trim="free").gz[0]
+
+
+def gm_of(curves: StaticCurves) -> np.ndarray:
+    """GM of each water from a curve solved at +-:data:`GM_STEP` (central difference), m.
+
+    ``curves`` must hold the heels GM_STEP and -GM_STEP (as :func:`curves_with_gm` adds).
+    """
+    th = curves.thetas
+    i = int(np.flatnonzero(th == GM_STEP)[0])
+    j = int(np.flatnonzero(th == -GM_STEP)[0])
+    return (curves.gz[:, i] - curves.gz[:, j]) / (2.0 * GM_STEP)
+
+
+def curves_with_gm(
+    hull: Hull, thetas, water: Water | None = None, trim: str = "free"
+) -> tuple[StaticCurves, np.ndarray]:
+    """:func:`balance` at ``thetas`` and GM (the initial slope, :func:`gm_of`) of each water.
+
+    Returns the curves at ``thetas`` only, and GM (Np,).
+    """
+    th = np.atleast_1d(np.asarray(thetas, dtype=float))
+    full = balance(hull, np.concatenate([[GM_STEP, -GM_STEP], th]), water, trim)
+    gm = gm_of(full)
+    keep = slice(2, None)
+    c = StaticCurves(
+        thetas=th,
+        trim_mode=full.trim_mode,
+        gz=full.gz[:, keep],
+        zg=full.zg[:, keep],
+        heave=full.heave[:, keep],
+        trim=full.trim[:, keep],
+        volume=full.volume[:, keep],
+        centre_of_buoyancy=full.centre_of_buoyancy[:, keep],
+        waterplane_area=full.waterplane_area[:, keep],
+        lcg=full.lcg,
+    )
+    return c, gm
+
+
+# ----------------------------------------------------------------------------- the wave
+
+
+def regular_wave(
+    hull: Hull,
+    height: float,
+    length: float | None = None,
+    period: float | None = None,
+    heading_deg: float = 180.0,
+    depth: float | None = None,
+):
+    """The regular wave of GZ in waves, from its length or its period (or both, agreeing).
+
+    Parameters
+    ----------
+    hull
+        The hull (its keel against the depth, its stations against the wave length).
+    height
+        Crest-to-trough height H, m (0: calm water).
+    length, period
+        Wave length lambda (m) or period T (s); both given, they must agree with the
+        dispersion relation omega^2 = g k tanh(k d) (eq. 20) to
+        :data:`hullsim.limits.DISPERSION_AGREEMENT`.
+    heading_deg
+        Direction of travel, deg: 180 head seas (towards -x), 0 following, 90/270 beam.
+    depth
+        Water depth, m (None: deep water).
+
+    Returns
+    -------
+    hullsim.waves.Wave
+    """
+    from hullsim import waves
+    from hullsim.models.simulate import check_keel
+
+    g = hull.g
+    limits.WAVE_HEIGHT.check(height, "--wave-height")
+    limits.WAVE_HEADING.check(heading_deg, "--heading")
+    if depth is not None:
+        limits.WATER_DEPTH.check(depth, "--depth")
+    if length is None and period is None:
+        raise HullsimError("a wave needs --wave-length L or --wave-period T")
+    if length is not None:
+        limits.WAVE_LENGTH.check(length, "--wave-length")
+        k = 2.0 * math.pi / length
+        kd = k * depth if depth is not None else math.inf
+        omega = math.sqrt(g * k * (math.tanh(kd) if math.isfinite(kd) else 1.0))
+        from_length = 2.0 * math.pi / omega
+        if period is not None:
+            limits.WAVE_PERIOD.check(period, "--wave-period")
+            lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
+            gap = abs(length - lam) / lam
+            if gap > limits.DISPERSION_AGREEMENT.high:
+                raise HullsimError(
+                    f"--wave-length {length:g} m and --wave-period {period:g} s disagree: the "
+                    f"dispersion relation gives {lam:.6g} m for {period:g} s "
+                    f"({'deep water' if depth is None else f'depth {depth:g} m'}), "
+                    f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high:g} "
+                    "% (give one of them)"
+                )
+        period = from_length
+        limits.WAVE_PERIOD.check(period, "the period of --wave-length")
+    check_keel(hull, depth)
+    return waves.regular(height, period, heading_deg, depth, g=g)
+
+
+def apparent_length(wave) -> float:
+    """Length of the wave along the hull, lambda / |cos mu|, m (inf in beam seas)."""
+    c = abs(math.cos(float(wave.heading[0])))
+    lam = 2.0 * math.pi / float(wave.k[0])
+    return lam / c if c > 1e-12 else math.inf
+
+
+def crest_phase(hull: Hull, wave, crest_at: float) -> float:
+    """The phase psi that puts a crest at ``crest_at`` m forward of midship (on the hull).
+
+    Raises
+    ------
+    HullsimError
+        A crest off the hull (:data:`hullsim.limits.CREST_AT`), or in beam seas, where the
+        crests run along the hull and a position along it means nothing.
+    """
+    aft, fore = hull.sections.x_extent
+    half = 0.5 * (fore - aft)
+    rng = limits.CREST_AT
+    if not (isinstance(crest_at, (int, float)) and math.isfinite(crest_at)):
+        raise HullsimError(f"--crest-at must be a finite number, got {crest_at!r}")
+    if not rng.low <= crest_at / half <= rng.high:
+        raise HullsimError(
+            f"--crest-at {crest_at:g} m is off the hull: it runs from {-half:g} to {half:g} m "
+            f"about midship (x = {aft + half:g} m): {rng.why}"
+        )
+    if wave.is_calm:
+        return 0.0
+    c = math.cos(float(wave.heading[0]))
+    if abs(c) <= 1e-12:
+        raise HullsimError(
+            "--crest-at has no meaning in beam seas (heading 90 or 270: the crests run along "
+            "the hull); use --wave-phases N"
+        )
+    return -float(wave.k[0]) * crest_at * c
+
+
+def crest_positions(wave, phases: np.ndarray) -> list[float | None]:
+    """The crest nearest midship for each phase, m forward of it (None in beam seas)."""
+    lam = apparent_length(wave) if not wave.is_calm else math.inf
+    if not math.isfinite(lam):
+        return [None] * len(phases)
+    c = math.cos(float(wave.heading[0]))
+    x = -np.asarray(phases) / (float(wave.k[0]) * c)
+    return [float(v) for v in (x + 0.5 * lam) % lam - 0.5 * lam]
+
+
+def _check_sampling(hull: Hull, wave) -> None:
+    """Warn where the stations sample the wave along the hull too coarsely."""
+    if wave.is_calm:
+        return
+    lam = apparent_length(wave)
+    n = hull.sections.n_stations
+    spacing = (hull.sections.x_extent[1] - hull.sections.x_extent[0]) / max(n, 1)
+    per = lam / spacing
+    if per < limits.WAVE_STATIONS.low:
+        warnings.warn(
+            f"the wave along the hull ({lam:.4g} m) spans only {per:.3g} station spacings "
+            f"({spacing:.3g} m): {limits.WAVE_STATIONS.why}; use more stations",
+            stacklevel=3,
+        )
+
+
+# ----------------------------------------------------------------------------- reports
+
+
+def _summary_dict(summary) -> dict:
+    deg = math.degrees
+    avs = summary.angle_of_vanishing_stability
+    return {
+        "max_gz_m": summary.max_gz,
+        "angle_of_max_gz_deg": deg(summary.angle_of_max_gz),
+        "equilibrium_angle_deg": deg(summary.equilibrium_angle),
+        "angle_of_vanishing_stability_deg": None if math.isnan(avs) else deg(avs),
+        "area_0_30_mrad": summary.area_0_30,
+        "area_0_40_mrad": summary.area_0_40,
+    }
+
+
+def still_water_curve(hull: Hull, angles_deg, trim: str = "free") -> dict:
+    """The still-water GZ curve at free or fixed trim with its figures, JSON-ready.
+
+    Fixed trim is :func:`hullsim.hydrostatics.gz_curve` and its summary, unchanged.
+
+    Returns
+    -------
+    dict
+        ``gz_m``, ``heave_m``, ``trim_deg`` at ``angles_deg`` and the summary keys of
+        :func:`hullsim.hydrostatics.gz_summary` (max GZ, its angle, the vanishing angle,
+        areas), on the curve of the trim asked for.
+    """
+    from hullsim.hydrostatics import gz_curve, gz_summary
+
+    check_trim(trim)
+    th = np.radians(np.asarray(angles_deg, dtype=float))
+    if trim == "fixed":
+        c = gz_curve(hull, th)
+        gz, heave, tr = c.gz, c.heave, np.zeros_like(th)
+        summary = c.summary
+    else:
+        c = balance(hull, th, trim="free")
+        gz, heave, tr = c.gz[0], c.heave[0], c.trim[0]
+        summary = gz_summary(hull, curve=lambda t: static_gz(hull, t, "free"))
+    return {
+        "gz_m": gz.tolist(),
+        "heave_m": heave.tolist(),
+        "trim_deg": np.degrees(tr).tolist(),
+        **_summary_dict(summary),
+    }
+
+
+def gz_report(
+    hull: Hull,
+    angles_deg,
+    trim: str = "free",
+    wave_height: float | None = None,
+    wave_length: float | None = None,
+    wave_period: float | None = None,
+    heading_deg: float = 180.0,
+    depth: float | None = None,
+    crest_at: float | None = None,
+    phases: int | None = None,
+    pressure: str = "hydrostatic",
+) -> dict:
+    """Everything ``hullsim gz`` reports: the still-water curve, and the curve in a wave.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    angles_deg
+        Heel angles, degrees.
+    trim
+        ``"free"`` (default, the naval-architecture convention) or ``"fixed"``.
+    wave_height, wave_length, wave_period, heading_deg, depth
+        A regular wave (:func:`regular_wave`); no height: still water only.
+    crest_at
+        A crest this far forward of midship, m (on the hull; default 0, crest amidships).
+    phases
+        Instead of one crest position, the family over ``phases`` phases
+        psi_j = 2 pi j / N (j = 0: crest amidships; N/2: trough amidships), with its
+        envelope (:data:`hullsim.limits.GZ_WAVE_PHASES`).
+    pressure
+        The pressure model in the wave (:data:`PRESSURES`).
+
+    Returns
+    -------
+    dict
+        JSON-ready: the upright particulars (:func:`hullsim.hydrostatics.particulars`),
+        ``trim``, ``lcg_m``, ``dynamic_models``, the still-water ``gz_m``, ``heave_m``,
+        ``trim_deg`` and figures (max GZ, vanishing angle, areas); with a wave, ``gz_m``,
+        ``heave_m``, ``trim_deg`` are the wave's curve (one list, or one per phase), beside
+        ``still_water_gz_m`` (and heave, trim), with ``wave``, ``pressure``,
+        ``pressure_model``, ``phase_deg``, ``crest_at_m``, ``wave_gm_m``,
+        ``wave_max_gz_m``, ``wave_angle_of_max_gz_deg``, ``gm_still_water_m`` (the same
+        central difference in still water) and, for a family, ``envelope_min_gz_m`` and
+        ``envelope_max_gz_m``.  The summary keys (``max_gz_m``...) stay those of the
+        still-water curve.
+    """
+    from hullsim.hydrostatics import particulars, peak_at
+
+    check_trim(trim)
+    angles = [limits.HEEL.check(a, "--angles") for a in angles_deg]
+    wave_args = (wave_length, wave_period, crest_at, phases)
+    if wave_height is None:
+        if any(v is not None for v in wave_args) or pressure != "hydrostatic":
+            raise HullsimError(
+                "--wave-length, --wave-period, --crest-at, --wave-phases and --wave-pressure "
+                "describe a wave: give --wave-height H with them"
+            )
+    if crest_at is not None and phases is not None:
+        raise HullsimError("give --crest-at X or --wave-phases N, not both")
+    if phases is not None:
+        phases = limits.GZ_WAVE_PHASES.check(phases, "--wave-phases")
+        limits.GZ_WAVE_WORK.check(phases * len(angles), "--wave-phases x --angles")
+    if pressure not in PRESSURES:
+        raise HullsimError(f"--wave-pressure must be one of {', '.join(PRESSURES)}")
+    wave = None
+    if wave_height is not None:
+        wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth)
+        psi = (
+            2.0 * np.pi * np.arange(phases) / phases
+            if phases is not None
+            else np.array([crest_phase(hull, wave, 0.0 if crest_at is None else crest_at)])
+        )
+        _check_sampling(hull, wave)
+
+    upright = particulars(hull)
+    res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
+    res["angles_deg"] = angles
+    res["trim"] = trim
+    res["lcg_m"] = lcg_of(hull)
+    res["lcg_from_midship_m"] = res["lcg_m"] - midship(hull)
+    res["dynamic_models"] = DYNAMIC_MODELS_TRIM
+    still = still_water_curve(hull, angles, trim)
+    res.update(still)
+    if wave is None:
+        return res
+
+    th = np.radians(angles)
+    sw, sw_gm = curves_with_gm(hull, th, still_water(hull), trim)
+    if trim == "fixed":  # the still-water curve as hydrostatics gives it, bit for bit
+        sw_gz = np.asarray(still["gz_m"])
+    else:
+        sw_gz = sw.gz[0]
+    water = wave_water(hull, wave, psi, pressure)
+    wc, gm = curves_with_gm(hull, th, water, trim)
+    peaks = [peak_at(th, g) if len(th) else (math.nan, math.nan) for g in wc.gz]
+    family = phases is not None
+
+    def one(a):
+        return a.tolist() if family else a[0].tolist()
+
+    p = wave.params
+    res.update(
+        {
+            "wave": {
+                "height_m": wave_height,
+                "length_m": None if wave.is_calm else 2.0 * math.pi / float(wave.k[0]),
+                "period_s": p.get("wave_period_s"),
+                "heading_deg": heading_deg,
+                "depth_m": depth,
+                "steepness_H_over_lambda": (
+                    0.0 if wave.is_calm else wave_height * float(wave.k[0]) / (2.0 * math.pi)
+                ),
+                "length_along_hull_m": None if wave.is_calm else _finite(apparent_length(wave)),
+            },
+            "pressure": pressure,
+            "pressure_model": PRESSURES[pressure],
+            "phase_deg": one(np.degrees(psi)),
+            "crest_at_m": (
+                crest_positions(wave, psi)
+                if family
+                else (0.0 if crest_at is None else float(crest_at))
+            ),
+            "gz_m": one(wc.gz),
+            "heave_m": one(wc.heave),
+            "trim_deg": one(np.degrees(wc.trim)),
+            "wave_gm_m": one(gm),
+            "wave_max_gz_m": one(np.array([q[1] for q in peaks])),
+            "wave_angle_of_max_gz_deg": one(np.degrees([q[0] for q in peaks])),
+            "still_water_gz_m": sw_gz.tolist(),
+            "still_water_heave_m": still["heave_m"],
+            "still_water_trim_deg": still["trim_deg"],
+            "gm_still_water_m": float(sw_gm[0]),
+        }
+    )
+    if family:
+        res["envelope_min_gz_m"] = wc.gz.min(axis=0).tolist()
+        res["envelope_max_gz_m"] = wc.gz.max(axis=0).tolist()
+    return res
+
+
+def _finite(v: float) -> float | None:
+    return v if math.isfinite(v) else None
+
+
+def particulars(hull: Hull, heel_deg: float = 0.0, trim: str = "free") -> dict:
+    """``hullsim hydrostatics``: :func:`hullsim.hydrostatics.particulars` at free or fixed trim.
+
+    The upright particulars are those of the level loading; at free trim the balance at
+    the heel (``at_heel``) is the free-trim one, with its trim (positive bow down) and the
+    x of B, and ``trim``, ``lcg_m`` are added.
+    """
+    from hullsim.hydrostatics import particulars as level
+
+    check_trim(trim)
+    res = level(hull, heel_deg=heel_deg)
+    res["trim"] = trim
+    res["lcg_m"] = lcg_of(hull)
+    res["lcg_from_midship_m"] = res["lcg_m"] - midship(hull)
+    res["dynamic_models"] = DYNAMIC_MODELS_TRIM
+    if trim == "fixed":
+        res["at_heel"]["trim_deg"] = 0.0
+        return res
+    c = balance(hull, [0.0, math.radians(res["heel_deg"])], trim="free")
+    gz = float(c.gz[0, 1])
+    b = c.centre_of_buoyancy[0, 1]
+    res["at_heel"] = {
+        "v_s_m": float(c.zg[0, 1]),
+        "gz_m": gz,
+        "trim_deg": math.degrees(float(c.trim[0, 1])),
+        "moment_N_m": hull.mass * res["ge_m_s2"] * gz,
+        "buoyancy_N": hull.rho * res["ge_m_s2"] * float(c.volume[0, 1]),
+        "centre_of_buoyancy_m": [float(b[1]), float(b[2])],
+        "lcb_m": float(b[0]),
+        "waterplane_area_m2": float(c.waterplane_area[0, 1]),
+    }
+    return res
