@@ -46,13 +46,17 @@ Three choices of (eta, phi, g_s), stated in the JSON (``pressure``):
     and following seas) at the station, phi_s = atan(sigma_s), g_s = g / cos(phi_s); the
     vertical force of each station is then rho g w_s A_s.
 ``smith``
-    The Smith effect: the same surface, with the vertical pressure gradient of linear
-    wave theory below it reduced by the orbital acceleration,
-    ``rho (g + kappa_s a_z,s)``, a_z,s the vertical particle acceleration at the surface
-    (-omega^2 eta_s for a regular wave) and ``kappa_s = sinh(k (d - D_s)) / sinh(k d)``
-    (``exp(-k D_s)`` on deep water) its decay to the depth D_s of the station's upright
-    still-water centre of area: p = rho (g + kappa_s a_z,s)(eta_s + sigma_s y - z).  Under a
-    crest (a_z < 0) the gradient is smaller, under a trough larger.
+    The Smith effect: the same surfaces, the vertical pressure gradient below them reduced
+    by the orbital acceleration of linear wave theory,
+    ``p = rho (g + kappa_s a_z,s)(eta_s + sigma_s y - z)``: a_z,s the vertical particle
+    acceleration at the station's surface (``-omega^2 eta_s``) and
+    ``kappa_s = sinh(k (d - D_s)) / sinh(k d)`` (``exp(-k D_s)`` on deep water) its decay
+    to the depth D_s of the station's upright still-water centre of area (-dp/dz of linear
+    theory there is rho (g + kappa_s a_z,s)).  Under a crest (a_z < 0) the gradient is
+    smaller, under a trough larger; to first order in k D the station's vertical force is
+    that of the Froude-Krylov pressure, whose wave part decays as exp(k z).  The surface is
+    the wave's own, so that the wetted sections are those of ``hydrostatic``: the Smith
+    correction of the profile itself (an effective wave exp(-k D) as high) is not made.
 ``ge``
     The per-station effective gravity of the dynamic models (§2.3, §2.7; the coupled
     model's clip): the surface normal along the in-plane g_e,s = a_p + g e_z at the
@@ -98,7 +102,7 @@ import numpy as np
 
 from hullsim import clip, limits
 from hullsim.errors import HullsimError
-from hullsim.hull import Hull
+from hullsim.hull import G_STANDARD, Hull
 
 #: The trim conditions of the static curves.
 TRIM_MODES = ("free", "fixed")
@@ -108,9 +112,9 @@ PRESSURES = {
     "hydrostatic": "hydrostatic pressure rho g (eta + sigma y - z) below each station's "
     "straight local surface (the wave's elevation eta and transverse slope sigma at the "
     "station): the naval-architecture convention, no Smith effect",
-    "smith": "the Smith effect: the same surfaces, the vertical pressure gradient below "
-    "them rho (g + kappa a_z), a_z the vertical orbital acceleration at the surface and "
-    "kappa its linear-theory decay to the depth of the station's upright centre of area",
+    "smith": "the Smith effect: the same surfaces, the vertical pressure gradient below them "
+    "rho (g + kappa a_z), a_z the vertical orbital acceleration at the surface and kappa its "
+    "linear-theory decay to the depth of the station's upright centre of area",
     "ge": "the dynamic models' per-station effective gravity: each station's surface normal "
     "to its g_e = a_p + g e_z, pressure gradient rho |g_e|, the hull balanced in the frame "
     "of the stations' mean particle acceleration",
@@ -481,6 +485,8 @@ def wave_water(hull: Hull, wave, phases: np.ndarray, pressure: str = "hydrostati
     vert = np.full(npw, g)
     lever = np.full(npw, g)
     if pressure == "smith":
+        # the vertical orbital acceleration decays as sinh k(z + d) / sinh kd (exp(k z) on
+        # deep water): its factor at each station's upright centre of area, z = -D
         depth = _centre_depths(hull)
         d = wave.depth
         if math.isfinite(d) and k * d < 20.0:
@@ -501,6 +507,8 @@ def wave_water(hull: Hull, wave, phases: np.ndarray, pressure: str = "hydrostati
             lever[j] = math.hypot(gey, gez)
         else:
             phi[j] = np.arctan(kin[:, waves.SLOPE_Y])
+            # the vertical gradient: g, or with the Smith effect g + kappa a_z (> 0: a_z is
+            # at most k A g < 0.45 g below breaking)
             gv = g + kappa * kin[:, waves.AZ] if pressure == "smith" else np.full(ns, g)
             grad[j] = gv / np.cos(phi[j])
     return Water(eta, phi, grad, vert, lever)
@@ -729,6 +737,41 @@ def curves_with_gm(
 # ----------------------------------------------------------------------------- the wave
 
 
+def wave_length_period(
+    length: float | None, period: float | None, depth: float | None = None, g: float = G_STANDARD
+) -> tuple[float, float]:
+    """(lambda, T) of a regular wave given by its length, its period, or both (agreeing).
+
+    The dispersion relation omega^2 = g k tanh(k d) (eq. 20, deep water omega^2 = g k) gives
+    the other; both given, they must agree to :data:`hullsim.limits.DISPERSION_AGREEMENT`.
+    """
+    from hullsim import waves
+
+    if length is None and period is None:
+        raise HullsimError("a wave needs --wave-length L or --wave-period T")
+    if period is not None:
+        limits.WAVE_PERIOD.check(period, "--wave-period")
+        lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
+    if length is None:
+        return lam, float(period)
+    limits.WAVE_LENGTH.check(length, "--wave-length")
+    if period is not None:
+        gap = abs(length - lam) / lam
+        if gap > limits.DISPERSION_AGREEMENT.high:
+            raise HullsimError(
+                f"--wave-length {length:g} m and --wave-period {period:g} s disagree: the "
+                f"dispersion relation gives {lam:.6g} m for {period:g} s "
+                f"({'deep water' if depth is None else f'depth {depth:g} m'}), "
+                f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high:g} % "
+                "(give one of them)"
+            )
+    k = 2.0 * math.pi / length
+    th = 1.0 if depth is None or k * depth > 20.0 else math.tanh(k * depth)
+    from_length = 2.0 * math.pi / math.sqrt(g * k * th)
+    limits.WAVE_PERIOD.check(from_length, "the period of --wave-length")
+    return float(length), from_length
+
+
 def regular_wave(
     hull: Hull,
     height: float,
@@ -742,13 +785,11 @@ def regular_wave(
     Parameters
     ----------
     hull
-        The hull (its keel against the depth, its stations against the wave length).
+        The hull (its keel against the depth).
     height
         Crest-to-trough height H, m (0: calm water).
     length, period
-        Wave length lambda (m) or period T (s); both given, they must agree with the
-        dispersion relation omega^2 = g k tanh(k d) (eq. 20) to
-        :data:`hullsim.limits.DISPERSION_AGREEMENT`.
+        Wave length lambda (m) or period T (s) (:func:`wave_length_period`).
     heading_deg
         Direction of travel, deg: 180 head seas (towards -x), 0 following, 90/270 beam.
     depth
@@ -757,39 +798,22 @@ def regular_wave(
     Returns
     -------
     hullsim.waves.Wave
+        Its ``params`` hold the length and period even for calm water (H = 0).
     """
+    import dataclasses
+
     from hullsim import waves
     from hullsim.models.simulate import check_keel
 
-    g = hull.g
     limits.WAVE_HEIGHT.check(height, "--wave-height")
     limits.WAVE_HEADING.check(heading_deg, "--heading")
     if depth is not None:
         limits.WATER_DEPTH.check(depth, "--depth")
-    if length is None and period is None:
-        raise HullsimError("a wave needs --wave-length L or --wave-period T")
-    if length is not None:
-        limits.WAVE_LENGTH.check(length, "--wave-length")
-        k = 2.0 * math.pi / length
-        kd = k * depth if depth is not None else math.inf
-        omega = math.sqrt(g * k * (math.tanh(kd) if math.isfinite(kd) else 1.0))
-        from_length = 2.0 * math.pi / omega
-        if period is not None:
-            limits.WAVE_PERIOD.check(period, "--wave-period")
-            lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
-            gap = abs(length - lam) / lam
-            if gap > limits.DISPERSION_AGREEMENT.high:
-                raise HullsimError(
-                    f"--wave-length {length:g} m and --wave-period {period:g} s disagree: the "
-                    f"dispersion relation gives {lam:.6g} m for {period:g} s "
-                    f"({'deep water' if depth is None else f'depth {depth:g} m'}), "
-                    f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high:g} "
-                    "% (give one of them)"
-                )
-        period = from_length
-        limits.WAVE_PERIOD.check(period, "the period of --wave-length")
+    lam, per = wave_length_period(length, period, depth, hull.g)
     check_keel(hull, depth)
-    return waves.regular(height, period, heading_deg, depth, g=g)
+    wave = waves.regular(height, per, heading_deg, depth, g=hull.g)
+    params = {**wave.params, "wave_period_s": per, "wavelength_m": lam}
+    return dataclasses.replace(wave, params=params)
 
 
 def apparent_length(wave) -> float:
@@ -945,11 +969,12 @@ def gz_report(
         ``trim_deg`` and figures (max GZ, vanishing angle, areas); with a wave, ``gz_m``,
         ``heave_m``, ``trim_deg`` are the wave's curve (one list, or one per phase), beside
         ``still_water_gz_m`` (and heave, trim), with ``wave``, ``pressure``,
-        ``pressure_model``, ``phase_deg``, ``crest_at_m``, ``wave_gm_m``,
-        ``wave_max_gz_m``, ``wave_angle_of_max_gz_deg``, ``gm_still_water_m`` (the same
-        central difference in still water) and, for a family, ``envelope_min_gz_m`` and
-        ``envelope_max_gz_m``.  The summary keys (``max_gz_m``...) stay those of the
-        still-water curve.
+        ``pressure_model``, ``phase_deg``, ``crest_at_m``, ``wave_gm_m`` (the initial
+        slope, :func:`gm_of`), ``wave_max_gz_m`` and ``wave_angle_of_max_gz_deg`` (over the
+        angles asked for, refined by the parabola through the largest and its
+        neighbours), ``gm_still_water_m`` (the same central difference in still water)
+        and, for a family, ``envelope_min_gz_m`` and ``envelope_max_gz_m``.  The summary
+        keys (``max_gz_m``...) stay those of the still-water curve.
     """
     from hullsim.hydrostatics import particulars, peak_at
 
@@ -1010,7 +1035,7 @@ def gz_report(
         {
             "wave": {
                 "height_m": wave_height,
-                "length_m": None if wave.is_calm else 2.0 * math.pi / float(wave.k[0]),
+                "length_m": p["wavelength_m"],
                 "period_s": p.get("wave_period_s"),
                 "heading_deg": heading_deg,
                 "depth_m": depth,

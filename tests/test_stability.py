@@ -215,16 +215,18 @@ def test_smith_and_ge_reduce_the_gradient_under_the_crest(wigley):
     hyd = st.wave_water(wigley, wave, [0.0], "hydrostatic")
     for p in ("smith", "ge"):
         w = st.wave_water(wigley, wave, [0.0], p)
-        crest = w.eta[0] > 0
+        crest = hyd.eta[0] > 0
         assert np.all(w.gradient[0][crest] < hyd.gradient[0][crest])
         assert np.all(w.gradient[0][~crest] > hyd.gradient[0][~crest])
     smith = st.wave_water(wigley, wave, [0.0], "smith")
     ge = st.wave_water(wigley, wave, [0.0], "ge")
-    # the Smith gradient is g_e's vertical one decayed to the stations' centres of area
+    # deep water: the Smith gradient is g_e's (g + a_z at the surface, head seas) decayed as
+    # exp(k z) to the stations' centres of area; its surfaces are the wave's own
     k, depth = 2 * math.pi / lam, st._centre_depths(wigley)
     np.testing.assert_allclose(
         smith.gradient[0] - wigley.g, (ge.gradient[0] - wigley.g) * np.exp(-k * depth), atol=1e-12
     )
+    np.testing.assert_array_equal(smith.eta, hyd.eta)
 
 
 # ----------------------------------------------------------------------------- DTMB 5415
