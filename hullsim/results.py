@@ -97,46 +97,29 @@ class SweepResult:
 
 @dataclass(frozen=True)
 class GZReport:
-    """The static-balance GZ curve of a hull with its upright particulars (``hullsim gz``).
+    """What ``hullsim gz`` reports (:func:`hullsim.stability.gz_report`), as a result.
 
     Attributes
     ----------
-    angles_deg
-        Heel angles, deg.
-    curve
-        :class:`hullsim.hydrostatics.GZCurve` at those angles (eqs 10-12, heave of eq. 29).
-    upright
-        :func:`hullsim.hydrostatics.particulars` upright, without its heel block.
+    data
+        The JSON-ready report: the upright particulars, the still-water GZ curve (eqs
+        10-12, heave of eq. 29) at free or fixed trim with its figures, and with a wave
+        the curve (or family and envelope) in that wave.
     """
 
-    angles_deg: list[float]
-    curve: Any
-    upright: dict
+    data: dict
 
     @property
     def gm_m(self) -> float:
         """Upright metacentric height GM, m."""
-        return self.upright["gm_m"]
+        return self.data["gm_m"]
 
     def to_json(self) -> dict:
-        """The particulars, the curve (``gz_m``, ``heave_m``) and its summary in degrees."""
-        s = self.curve.summary
-        avs = s.angle_of_vanishing_stability
-        return {
-            **self.upright,
-            "angles_deg": self.angles_deg,
-            "gz_m": self.curve.gz.tolist(),
-            "heave_m": self.curve.heave.tolist(),
-            "max_gz_m": s.max_gz,
-            "angle_of_max_gz_deg": math.degrees(s.angle_of_max_gz),
-            "equilibrium_angle_deg": math.degrees(s.equilibrium_angle),
-            "angle_of_vanishing_stability_deg": None if math.isnan(avs) else math.degrees(avs),
-            "area_0_30_mrad": s.area_0_30,
-            "area_0_40_mrad": s.area_0_40,
-        }
+        """The report, as ``hullsim gz --json`` prints it without its provenance."""
+        return dict(self.data)
 
 
-def gz_report(hull: Any, angles_deg: list[float]) -> GZReport:
+def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     """The GZ curve of ``hull`` at ``angles_deg`` with its particulars (eqs 10-12, 29).
 
     Parameters
@@ -145,17 +128,16 @@ def gz_report(hull: Any, angles_deg: list[float]) -> GZReport:
         The hull (:func:`hullsim.load_hull`).
     angles_deg
         Heel angles, degrees (any range, past the vanishing angle and beyond 90°).
+    **options
+        ``trim`` (``"free"``, the default, or ``"fixed"``) and a wave
+        (``wave_height``, ``wave_length`` or ``wave_period``, ``heading_deg``,
+        ``depth``, ``crest_at`` or ``phases``, ``pressure``): see
+        :func:`hullsim.stability.gz_report`.
 
     Returns
     -------
     GZReport
     """
-    import numpy as np
+    from hullsim.stability import gz_report as report
 
-    from hullsim.hydrostatics import gz_curve, particulars
-
-    curve = gz_curve(hull, np.radians(angles_deg))
-    upright = {
-        k: v for k, v in particulars(hull).items() if k not in ("heel_deg", "ge_m_s2", "at_heel")
-    }
-    return GZReport(list(angles_deg), curve, upright)
+    return GZReport(report(hull, angles_deg, **options))
