@@ -4,7 +4,7 @@ Every hull becomes a set of stations along x, each a shapely (multi)polygon in t
 (y, z) plane of hull coordinates (y to port, z up from the baseline), with an
 integration weight along the length.  :class:`Sections` holds them both as
 shapely objects (for validation, pictures and reference checks) and as the flat
-vertex arrays the compiled kernel :mod:`hullsim.clip` works on.
+vertex arrays the compiled kernel :mod:`hullsim.core.clip` works on.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ class Sections:
     polygons
         Ns shapely Polygon or MultiPolygon, (y, z) in m.
     verts, ring_ptr, ring_station
-        The flat rings of :mod:`hullsim.clip` (exteriors counter-clockwise, holes
+        The flat rings of :mod:`hullsim.core.clip` (exteriors counter-clockwise, holes
         clockwise).
     """
 

@@ -541,7 +541,7 @@ def _pairs(val, where: str, what: str) -> list:
 
 def _volume_below(sections: geometry.Sections, z: float) -> float:
     """Volume of the hull below the flat plane at height z (upright)."""
-    from hullsim import clip
+    from hullsim.core import clip
 
     out = np.empty((sections.n_stations, clip.NOUT))
     return clip.uniform_clip(
@@ -559,7 +559,7 @@ def _volume_below(sections: geometry.Sections, z: float) -> float:
 
 def _draught_for(sections: geometry.Sections, volume: float) -> float:
     """Upright draught at which the hull displaces ``volume`` (bisection on z)."""
-    from hullsim import clip
+    from hullsim.core import clip
 
     _, zmin, _, zmax = sections.bounds
     out = np.empty((sections.n_stations, clip.NOUT))

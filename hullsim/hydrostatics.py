@@ -3,7 +3,7 @@
 Paper §2.1-2.2 and §2.4-2.5.  At a pose (v, theta) - v the height of G above the
 water surface along its normal, theta the roll relative to that normal - every
 station is clipped against the water half-plane (the compiled kernel of
-:mod:`hullsim.clip`), giving the displaced volume W(v, theta), the buoyancy
+:mod:`hullsim.core.clip`), giving the displaced volume W(v, theta), the buoyancy
 R = rho g_e W (eq. 1 with g -> g_e), the centre of buoyancy B and the moment
 about G, M g_e = R GZ (eq. 2).
 
@@ -20,7 +20,7 @@ from functools import cached_property
 
 import numpy as np
 
-from hullsim import clip
+from hullsim.core import clip
 from hullsim.errors import HullsimError
 from hullsim.hull import G_STANDARD, Hull
 

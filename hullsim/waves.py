@@ -31,7 +31,7 @@ The linearised forms are the paper's (22)-(24); on deep water in a beam sea
 travelling towards +y, phi = (A_h/g) sin(omega t) at y = 0.
 
 The hot evaluation is a plain numba function on arrays, :func:`kinematics`, in the
-manner of :mod:`hullsim.clip`; :class:`Wave` wraps it.
+manner of :mod:`hullsim.core.clip`; :class:`Wave` wraps it.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ import shapely
 from shapely.geometry import Polygon
 
 import hullsim
-from hullsim import clip
+from hullsim.core import clip
 from hullsim.hydrostatics import gz_curve
 
 pytestmark = pytest.mark.benchmark

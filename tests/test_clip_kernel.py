@@ -10,7 +10,8 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, MultiPolygon, Polygon
 
-from hullsim import clip, geometry
+from hullsim import geometry
+from hullsim.core import clip
 
 
 def _star_polygon(radii, angles, cy=0.0, cz=0.0) -> Polygon:

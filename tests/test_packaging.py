@@ -208,7 +208,7 @@ def test_numba_cache_is_outside_the_package(tmp_path):
     blocker = tmp_path / "not-a-directory"
     blocker.write_text("x")
     code = (
-        "import hullsim, numba; from pathlib import Path; import hullsim.clip\n"
+        "import hullsim, numba; from pathlib import Path; import hullsim.core.clip\n"
         "h = hullsim.load_hull('box-2to1'); print(numba.config.CACHE_DIR)"
     )
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}

@@ -26,7 +26,7 @@ are those of the surface particle that is at the hull now, at its Lagrangian lab
 particle (at a fixed label), as in the reduced model, which rides one particle: the
 change of label as the hull sways relative to the water is left out of phi'.
 
-Classical RK4 in a compiled loop (numba); the clip is :func:`hullsim.clip.clip_sections`.
+Classical RK4 in a compiled loop (numba); the clip is :func:`hullsim.core.clip.clip_sections`.
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from hullsim.clip import NOUT, clip_sections
+from hullsim.core.clip import NOUT, clip_sections
 from hullsim.waves import (
     AY,
     AZ,
@@ -502,7 +502,7 @@ class Coupled:
         U = rho g W S with S the depth of B: U = -rho g integral(z dV) over the
         displaced water (surface at z = 0).
         """
-        from hullsim.clip import uniform_clip
+        from hullsim.core.clip import uniform_clip
 
         p = self.p
         e = np.empty(len(out))

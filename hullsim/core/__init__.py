@@ -1,0 +1,14 @@
+"""The compiled kernels of hullsim: plain numba functions on floats and arrays.
+
+No objects and no units, in the manner of poliastro's ``core``: the classes and
+functions above (:mod:`hullsim.hydrostatics`, :mod:`hullsim.waves`,
+:mod:`hullsim.models`, :mod:`hullsim.dynamics`) check the inputs, build the arrays
+and call these.  Each equation is written once, here.  Nothing in ``core`` imports
+anything of hullsim outside ``core`` (not even :mod:`hullsim.errors`): a kernel that
+can fail returns a status code, and the layer above raises.
+
+Modules
+-------
+clip
+    The half-plane clip of hull sections, static balance and the GZ curve.
+"""
