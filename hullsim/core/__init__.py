@@ -11,4 +11,7 @@ Modules
 -------
 clip
     The half-plane clip of hull sections, static balance and the GZ curve.
+waves
+    Surface-wave kinematics, particle displacement and labels, the pulse taper, and
+    the angle phi and magnitude of the effective gravity g_e.
 """

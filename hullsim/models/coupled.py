@@ -38,7 +38,7 @@ import numba as nb
 import numpy as np
 
 from hullsim.core.clip import NOUT, clip_sections
-from hullsim.waves import (
+from hullsim.core.waves import (
     AY,
     AZ,
     ETA,

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from hullsim.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
+from hullsim.core.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
 
 #: Columns of the reduced model's output.
 R_T, R_TH, R_OM, R_PHI, R_GE, R_GZ, R_ETA, R_SWAY, R_HEAVE = range(9)

@@ -24,8 +24,8 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+from hullsim.core.waves import pulse_envelope
 from hullsim.errors import HullsimError
-from hullsim.waves import pulse_envelope
 
 MODELS = ("coupled", "reduced", "canonical")
 

@@ -1,0 +1,266 @@
+"""Compiled surface-wave kinematics: the hot evaluations behind :class:`hullsim.waves.Wave`.
+
+Plain numba functions on arrays, in the manner of :mod:`hullsim.core.clip`; the
+equations and conventions (phase chi, heading, the effective gravity g_e and the
+angle phi of the local surface normal, paper §2.3, §2.7) are those of
+:mod:`hullsim.waves`, which builds the component array ``comp`` and the taper
+``pulse`` (:attr:`hullsim.waves.Wave.arrays`) and calls these.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+
+#: Columns of :func:`kinematics`' output.
+ETA, SLOPE_Y, UY, UZ, AY, AZ, AY1, AZ1, AY2, AZ2 = range(10)
+NKIN = 10
+
+#: Columns of :func:`roll_field`' output.
+PHI, PHI1, PHI2, GE, GEY, GEZ = range(6)
+
+
+@nb.njit(cache=True, nogil=True)
+def pulse_envelope(n: float, ncyc: float, ramp: float):
+    """Taper E(n) and its first four derivatives in the cycle count n (a 5-tuple)."""
+    if n <= 0.0 or n >= ncyc:
+        return 0.0, 0.0, 0.0, 0.0, 0.0
+    if n >= ramp and n <= ncyc - ramp:
+        return 1.0, 0.0, 0.0, 0.0, 0.0
+    # E = sin^2(pi u / 2) = (1 - cos(pi u)) / 2, u = n / ramp (rising) or (ncyc - n) / ramp
+    if n < ramp:
+        u = n / ramp
+        sgn = 1.0
+    else:
+        u = (ncyc - n) / ramp
+        sgn = -1.0
+    w = math.pi / ramp
+    c = math.cos(math.pi * u)
+    s = math.sin(math.pi * u)
+    return (
+        0.5 * (1.0 - c),
+        sgn * 0.5 * w * s,
+        0.5 * w * w * c,
+        -sgn * 0.5 * w**3 * s,
+        -0.5 * w**4 * c,
+    )
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def kinematics(comp, pulse, x, y, t, out):
+    """Surface kinematics at points (x[i], y[i]) and time t; fills out (Np, NKIN).
+
+    Parameters
+    ----------
+    comp
+        (Nc, 7) per component: elevation amplitude a, frequency, wavenumber components
+        (k cos mu, k sin mu), coth(k d), phase, and the factor of the horizontal
+        motion (sin mu coth(k d) normally, 0 for the container oscillation).  One
+        array rather than seven keeps the call cheap in compiled loops.
+    pulse
+        (ncycles, ramp_cycles); ncycles <= 0 for no taper.
+    x, y
+        Point coordinates, m (earth frame).
+    t
+        Time, s.
+    out
+        Columns eta, slope_y, u_y, u_z, a_y, a_z, a_y', a_z', a_y'', a_z'' (time
+        derivatives at a fixed point).
+    """
+    npt = x.shape[0]
+    nc = comp.shape[0]
+    ncyc = pulse[0]
+    ramp = pulse[1]
+    for i in range(npt):
+        for c in range(NKIN):
+            out[i, c] = 0.0
+        for j in range(nc):
+            a = comp[j, 0]
+            if a == 0.0:
+                continue
+            w = comp[j, 1]
+            kyj = comp[j, 3]
+            epsj = comp[j, 5]
+            chi = comp[j, 2] * x[i] + kyj * y[i] - w * t + epsj
+            cc = math.cos(chi)
+            ss = math.sin(chi)
+            # derivatives of P(chi) = E(chi) cos(chi) wrt chi, orders 0..4
+            d0 = cc
+            d1 = -ss
+            d2 = -cc
+            d3 = ss
+            d4 = cc
+            if ncyc > 0.0:
+                # E depends on the cycle count n = -(chi - eps) / 2 pi
+                en0, en1, en2, en3, en4 = pulse_envelope(
+                    -(chi - epsj) / (2.0 * math.pi), ncyc, ramp
+                )
+                f = -1.0 / (2.0 * math.pi)  # dn/dchi
+                e0 = en0
+                e1 = en1 * f
+                e2 = en2 * f * f
+                e3 = en3 * f**3
+                e4 = en4 * f**4
+                d0 = e0 * cc
+                d1 = e1 * cc - e0 * ss
+                d2 = e2 * cc - 2.0 * e1 * ss - e0 * cc
+                d3 = e3 * cc - 3.0 * e2 * ss - 3.0 * e1 * cc + e0 * ss
+                d4 = e4 * cc - 4.0 * e3 * ss - 6.0 * e2 * cc + 4.0 * e1 * ss + e0 * cc
+            hf = comp[j, 6]
+            w2 = w * w
+            out[i, ETA] += a * d0
+            out[i, SLOPE_Y] += a * kyj * d1
+            # vertical: time derivatives of eta (d/dt = -omega d/dchi)
+            out[i, UZ] += -a * w * d1
+            out[i, AZ] += a * w2 * d2
+            out[i, AZ1] += -a * w2 * w * d3
+            out[i, AZ2] += a * w2 * w2 * d4
+            # horizontal (y component): u_y = omega hfac eta_j
+            out[i, UY] += a * w * hf * d0
+            out[i, AY] += -a * w2 * hf * d1
+            out[i, AY1] += a * w2 * w * hf * d2
+            out[i, AY2] += -a * w2 * w2 * hf * d3
+
+
+@nb.njit(cache=True, nogil=True)
+def _displacement_at(comp, pulse, ax, ay, t):
+    """Displacement (xi_x, xi_y) of the particle labelled (ax, ay) and its Jacobian
+    d xi / d a, as (xi_x, xi_y, d_xx, d_xy, d_yy) (the Jacobian is symmetric)."""
+    ncyc = pulse[0]
+    ramp = pulse[1]
+    dx = 0.0
+    dy = 0.0
+    jxx = 0.0
+    jxy = 0.0
+    jyy = 0.0
+    for j in range(comp.shape[0]):
+        a = comp[j, 0]
+        if a == 0.0 or comp[j, 6] == 0.0:
+            continue
+        kx = comp[j, 2]
+        ky = comp[j, 3]
+        k = math.sqrt(kx * kx + ky * ky)
+        if k == 0.0:
+            continue
+        chi = kx * ax + ky * ay - comp[j, 1] * t + comp[j, 5]
+        e = 1.0
+        if ncyc > 0.0:
+            e = pulse_envelope(-(chi - comp[j, 5]) / (2.0 * math.pi), ncyc, ramp)[0]
+        f = -a * comp[j, 4] * e / k
+        sn = f * math.sin(chi)
+        cs = f * math.cos(chi)
+        dx += sn * kx
+        dy += sn * ky
+        jxx += cs * kx * kx
+        jxy += cs * kx * ky
+        jyy += cs * ky * ky
+    return dx, dy, jxx, jxy, jyy
+
+
+@nb.njit(cache=True, nogil=True)
+def displacement(comp, pulse, x, y, t, out):
+    """Horizontal displacement of the surface particles labelled (x[i], y[i]); fills out (Np, 2).
+
+    Linear theory: a particle of mean position (label) a moves on its orbit
+    a + xi(a, t), xi = -a_j coth(k d) (k / |k|) sin(chi) summed over the components, the
+    time integral of the horizontal particle velocity of :func:`kinematics` (tapered
+    by the pulse envelope, whose slow variation is neglected).  Components without
+    horizontal motion (the container oscillation) add nothing.
+    """
+    for i in range(x.shape[0]):
+        d = _displacement_at(comp, pulse, x[i], y[i], t)
+        out[i, 0] = d[0]
+        out[i, 1] = d[1]
+
+
+@nb.njit(cache=True, nogil=True)  # not inline="always": numba's IR inlining of it was wrong
+def labels(comp, pulse, x, y, t, out, warm):
+    """Labels (mean positions) of the surface particles now at (x[i], y[i]); fills out (Np, 2).
+
+    Solves a + xi(a, t) = p by Newton's method to rounding (the map is invertible for
+    k A coth(k d) < 1, below breaking).  The wave quantities of the particle that is at
+    p now are those of :func:`kinematics` at its label: its height is then the surface
+    height at p, consistent with its orbit, with no O(k A^2) offset between the two
+    (which would drive a spurious heave at twice the wave frequency and a drift).
+    Where Newton's method does not converge (crossing orbits) the label is NaN.
+    With ``warm`` the iteration starts from the labels already in ``out`` (those of a
+    nearby time, in a time-stepping loop), else from p.
+    """
+    for i in range(x.shape[0]):
+        px = x[i]
+        py = y[i]
+        ax = out[i, 0] if warm else px
+        ay = out[i, 1] if warm else py
+        # Newton's method converges quadratically (the error after a step of size s is
+        # about k s^2): a step below 1e-7 m leaves an error near 1e-15 m
+        scale = 1.0 + abs(px) + abs(py)
+        ok = False
+        for _it in range(12):
+            dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
+            rx = ax + dx - px
+            ry = ay + dy - py
+            # Newton step with J = I + d xi / d a (2 x 2, symmetric)
+            a11 = 1.0 + jxx
+            a22 = 1.0 + jyy
+            det = a11 * a22 - jxy * jxy
+            sx = (a22 * rx - jxy * ry) / det
+            sy = (a11 * ry - jxy * rx) / det
+            ax -= sx
+            ay -= sy
+            if abs(sx) + abs(sy) < 1e-7 * scale:
+                ok = True
+                break
+        # no small step in 12 (or a non-finite one): orbits that cross, a breaking sea;
+        # no label, and the model stops on the NaN
+        if not ok:
+            ax = math.nan
+            ay = math.nan
+        out[i, 0] = ax
+        out[i, 1] = ay
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def roll_field(kin, g, linear, out):
+    """Surface-normal angle phi, its time derivatives and g_e from kinematics rows.
+
+    Parameters
+    ----------
+    kin
+        (Np, NKIN) output of :func:`kinematics`.
+    g
+        Gravity, m/s^2.
+    linear
+        False: exact g_e = a_p + g e_z, phi = atan2(-g_e,y, g_e,z) (§2.7).
+        True: the paper's linearisation phi = -a_y/g, |g_e| = g + a_z (eqs 22-24).
+    out
+        (Np, 6): phi, phi', phi'', |g_e|, g_e,y, g_e,z (the in-plane vector).
+    """
+    for i in range(kin.shape[0]):
+        ay = kin[i, AY]
+        az = kin[i, AZ]
+        if linear:
+            out[i, PHI] = -ay / g
+            out[i, PHI1] = -kin[i, AY1] / g
+            out[i, PHI2] = -kin[i, AY2] / g
+            ge = g + az
+            out[i, GE] = ge
+            out[i, GEY] = -ge * math.sin(out[i, PHI])
+            out[i, GEZ] = ge * math.cos(out[i, PHI])
+        else:
+            p = -ay
+            q = g + az
+            p1 = -kin[i, AY1]
+            q1 = kin[i, AZ1]
+            p2 = -kin[i, AY2]
+            q2 = kin[i, AZ2]
+            r2 = p * p + q * q
+            num = q * p1 - p * q1
+            out[i, PHI] = math.atan2(p, q)
+            out[i, PHI1] = num / r2
+            out[i, PHI2] = ((q * p2 - p * q2) * r2 - num * (2.0 * p * p1 + 2.0 * q * q1)) / (
+                r2 * r2
+            )
+            out[i, GE] = math.sqrt(r2)
+            out[i, GEY] = ay
+            out[i, GEZ] = q
