@@ -58,17 +58,23 @@ def _freqs(h):
 
 
 def test_table_values_match_the_spline():
-    """The vectorised Table evaluation equals the compiled table_eval/table_deriv."""
-    from hullsim.models.reduced import gz_tables, table_deriv, table_eval
+    """The Table (hullsim.core.table) is scipy's not-a-knot spline of the samples, end
+    cubics extended past the ends, for values and slopes, vectorised and scalar."""
+    from scipy.interpolate import CubicSpline
+
+    from hullsim.core.table import table_eval
+    from hullsim.models.reduced import gz_tables
 
     h = load_hull("box-2to1", stations=4)
     _, vs = gz_tables(h)
-    th = np.radians(np.linspace(-190, 190, 57))  # past the ends: clamped the same way
-    ref = [table_eval(vs.coef, vs.theta0, vs.h, t) for t in th]
-    np.testing.assert_allclose(vs(th), ref, rtol=0, atol=1e-14)
-    dref = [table_deriv(vs.coef, vs.theta0, vs.h, t) for t in th]
-    np.testing.assert_allclose(vs.derivative(th), dref, rtol=0, atol=1e-13)
-    assert vs(0.3) == table_eval(vs.coef, vs.theta0, vs.h, 0.3)
+    knots = vs.theta0 + vs.h * np.arange(len(vs.coef) + 1)
+    ref = CubicSpline(knots, vs(knots), bc_type="not-a-knot")
+    th = np.radians(np.linspace(-190, 190, 57))  # past the ends: the end cubics extend
+    scale = np.abs(ref(th)).max()
+    np.testing.assert_allclose(vs(th), ref(th), rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(vs.derivative(th), ref(th, 1), rtol=0, atol=1e-11 * scale)
+    assert vs(0.3) == table_eval(vs.coef, vs.theta0, vs.h, 1.0 / vs.h, 0.3)
+    assert vs(th).shape == th.shape and isinstance(vs(0.3), float)
 
 
 def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):

@@ -14,4 +14,7 @@ clip
 waves
     Surface-wave kinematics, particle displacement and labels, the pulse taper, and
     the angle phi and magnitude of the effective gravity g_e.
+table
+    A function tabulated as a piecewise cubic on a uniform grid (G_z, v_s, the
+    restoring R(x)): one coefficient layout, one evaluation and its slope.
 """

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from hullsim.core.table import evaluate, table_eval
 from hullsim.errors import HullsimError
 
 #: Default window of starts, as in Fig. 5: -0.8 < x(0) < 1.2, -1 < x'(0) < 1.
@@ -50,14 +51,15 @@ LANES = 16
 class TabulatedRestoring:
     """A restoring curve ``R(x)`` as a piecewise cubic on a uniform grid.
 
-    ``R(x) = ((c0 d + c1) d + c2) d + c3`` with ``d = x - x_j`` on interval ``j``
+    ``R(x) = c0 + c1 d + c2 d^2 + c3 d^3`` with ``d = x - x_j`` on interval ``j``
     of width ``h`` starting at ``x_j = x0 + j h``; beyond the table the end cubics
-    are extended.  Build one with :meth:`from_samples`.
+    are extended (the table of :mod:`hullsim.core.table`).  Build one with
+    :meth:`from_samples`.
 
     Attributes
     ----------
     coef
-        (4, m) polynomial coefficients, highest power first (scipy's layout).
+        (m, 4) polynomial coefficients of each interval, lowest power first.
     x0, h
         Left end and width of the uniform intervals.
     """
@@ -91,16 +93,11 @@ class TabulatedRestoring:
         if np.any(dx <= 0) or not np.allclose(dx, dx[0], rtol=1e-9, atol=0.0):
             raise HullsimError("a restoring table needs uniformly spaced increasing x")
         cs = CubicSpline(x, r, bc_type="not-a-knot")
-        return cls(coef=np.ascontiguousarray(cs.c), x0=float(x[0]), h=float(dx[0]))
+        return cls(coef=np.ascontiguousarray(cs.c[::-1].T), x0=float(x[0]), h=float(dx[0]))
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
-        """Evaluate ``R`` at ``x`` (numpy, for checks and plots)."""
-        x = np.asarray(x, dtype=float)
-        m = self.coef.shape[1]
-        j = np.clip(np.floor((x - self.x0) / self.h).astype(int), 0, m - 1)
-        d = x - (self.x0 + j * self.h)
-        c = self.coef
-        return ((c[0, j] * d + c[1, j]) * d + c[2, j]) * d + c[3, j]
+        """Evaluate ``R`` at ``x`` (vectorised, :func:`hullsim.core.table.table_eval`)."""
+        return evaluate(self.coef, self.x0, self.h, x)
 
 
 @dataclass(frozen=True)
@@ -237,22 +234,10 @@ class Basin:
 
 @nb.njit(cache=True, inline="always")
 def _restoring(x, coef, cx0, ch, cih):
-    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table.
-
-    ``coef`` is (m, 4), row j the cubic of interval j (lowest power first), ``ch``
-    the interval width and ``cih`` its reciprocal.
-    """
-    m = coef.shape[0]
-    if m == 0:
+    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table."""
+    if coef.shape[0] == 0:
         return x * (1.0 - x)
-    s = (x - cx0) * cih
-    if s < 0.0:
-        s = 0.0
-    j = int(s)
-    if j > m - 1:
-        j = m - 1
-    d = (s - j) * ch
-    return coef[j, 0] + d * (coef[j, 1] + d * (coef[j, 2] + d * coef[j, 3]))
+    return table_eval(coef, cx0, ch, cih, x)
 
 
 @nb.njit(cache=True, inline="always")
@@ -489,8 +474,7 @@ def integrate_starts(
         coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
     else:
         r = model.restoring
-        # the kernel's layout: (m, 4), lowest power first; reciprocal width
-        coef, cx0, ch = np.ascontiguousarray(r.coef[::-1].T), r.x0, r.h
+        coef, cx0, ch = r.coef, r.x0, r.h
     esc = np.empty(n, dtype=np.int64)
     xe = np.empty(n)
     ve = np.empty(n)

@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from hullsim.core.table import table_deriv, table_eval
 from hullsim.dynamics.basins import RollModel, TabulatedRestoring
 
 #: |x| beyond which a trajectory counts as escaped (capsized); far past the hilltop x = 1.
@@ -54,25 +55,11 @@ def _rest(x, coef, cx0, ch, cih):
     """Restoring ``R(x)`` and its slope ``R'(x)``.
 
     ``x(1 - x)`` of eq. (32) when ``coef`` is empty, else the piecewise cubic of a
-    :class:`~hullsim.dynamics.basins.TabulatedRestoring` in the kernel layout of
-    :func:`hullsim.dynamics.basins.integrate_starts` (``(m, 4)``, lowest power first,
-    interval width ``ch``, reciprocal ``cih``); beyond the table the end cubics extend.
+    :class:`~hullsim.dynamics.basins.TabulatedRestoring` (:mod:`hullsim.core.table`).
     """
-    m = coef.shape[0]
-    if m == 0:
+    if coef.shape[0] == 0:
         return x * (1.0 - x), 1.0 - 2.0 * x
-    s = (x - cx0) * cih
-    j = 0
-    if s > 0.0:
-        j = int(s)
-        if j > m - 1:
-            j = m - 1
-    d = x - (cx0 + j * ch)
-    c0 = coef[j, 0]
-    c1 = coef[j, 1]
-    c2 = coef[j, 2]
-    c3 = coef[j, 3]
-    return c0 + d * (c1 + d * (c2 + d * c3)), c1 + d * (2.0 * c2 + 3.0 * d * c3)
+    return table_eval(coef, cx0, ch, cih, x), table_deriv(coef, cx0, ch, cih, x)
 
 
 @nb.njit(cache=True)
@@ -300,12 +287,12 @@ class System:
     @functools.cached_property
     def kernel_args(self) -> tuple:
         """``(beta2, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for the
-        kernels (the table in the layout of :func:`hullsim.dynamics.basins.integrate_starts`)."""
+        kernels (the table in the layout of :mod:`hullsim.core.table`)."""
         if self.restoring is None:
             coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
         else:
             r = self.restoring
-            coef, cx0, ch = np.ascontiguousarray(r.coef[::-1].T), float(r.x0), float(r.h)
+            coef, cx0, ch = r.coef, float(r.x0), float(r.h)
         return (
             float(self.beta2),
             coef,

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+from hullsim.core.table import evaluate, table_eval
 from hullsim.core.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
 
 #: Columns of the reduced model's output.
@@ -42,7 +43,7 @@ class Table:
     """A function tabulated on a uniform grid with cubic-spline coefficients.
 
     ``coef[i]`` holds the polynomial in ``u = theta - (theta0 + i h)`` on cell i:
-    ``c0 + c1 u + c2 u^2 + c3 u^3``.
+    ``c0 + c1 u + c2 u^2 + c3 u^3`` (the layout of :mod:`hullsim.core.table`).
     """
 
     theta0: float
@@ -62,49 +63,13 @@ class Table:
         coef = np.ascontiguousarray(cs.c[::-1].T)  # (n-1, 4): c0..c3
         return cls(float(th[0]), h, coef)
 
-    def _cells(self, theta):
-        th = np.asarray(theta, float)
-        i = np.clip(np.floor((th - self.theta0) / self.h).astype(int), 0, len(self.coef) - 1)
-        return th - (self.theta0 + i * self.h), self.coef[i]
-
     def __call__(self, theta):
-        """Evaluate at angle(s), vectorised (as :func:`table_eval`, clamped to the range)."""
-        u, c = self._cells(theta)
-        out = c[..., 0] + u * (c[..., 1] + u * (c[..., 2] + u * c[..., 3]))
-        return out if np.ndim(theta) else float(out)
+        """Evaluate at angle(s), vectorised (:func:`hullsim.core.table.table_eval`)."""
+        return evaluate(self.coef, self.theta0, self.h, theta)
 
     def derivative(self, theta):
-        """First derivative at angle(s), vectorised (as :func:`table_deriv`)."""
-        u, c = self._cells(theta)
-        out = c[..., 1] + u * (2.0 * c[..., 2] + 3.0 * u * c[..., 3])
-        return out if np.ndim(theta) else float(out)
-
-
-@nb.njit(cache=True, nogil=True, inline="always")
-def table_eval(coef, theta0, h, theta):
-    """Evaluate a :class:`Table` at theta (clamped to its range)."""
-    n = coef.shape[0]
-    s = (theta - theta0) / h
-    i = int(math.floor(s))
-    if i < 0:
-        i = 0
-    elif i >= n:
-        i = n - 1
-    u = theta - (theta0 + i * h)
-    return coef[i, 0] + u * (coef[i, 1] + u * (coef[i, 2] + u * coef[i, 3]))
-
-
-@nb.njit(cache=True, nogil=True)
-def table_deriv(coef, theta0, h, theta):
-    """Derivative of a :class:`Table` at theta."""
-    n = coef.shape[0]
-    i = int(math.floor((theta - theta0) / h))
-    if i < 0:
-        i = 0
-    elif i >= n:
-        i = n - 1
-    u = theta - (theta0 + i * h)
-    return coef[i, 1] + u * (2.0 * coef[i, 2] + 3.0 * u * coef[i, 3])
+        """First derivative at angle(s), vectorised (:func:`hullsim.core.table.table_deriv`)."""
+        return evaluate(self.coef, self.theta0, self.h, theta, deriv=True)
 
 
 def gz_tables(hull, step_deg: float = 0.25) -> tuple[Table, Table]:
@@ -188,18 +153,18 @@ def _reduced_acc(t, th, om, coef, gzt, wave, buf):
     """Roll acceleration of eq. (30a) and (phi, |g_e|, G_z) at time t, state (th, om).
 
     ``coef`` = (m, I, I + a44, b44, q, wind lever, wind exponent, g), ``gzt`` the G_z
-    table (coefficients, theta0, step), ``wave`` = (components, pulse, linear), ``buf``
+    table (coefficients, theta0, step, 1 / step), ``wave`` = (components, pulse, linear), ``buf``
     the scratch (px, py, kin, rf) with the wave's point in px, py.
     """
     m, I, Ia, b44, quad, lw, nw, g = coef
-    gzc, gz0, gzh = gzt
+    gzc, gz0, gzh, gzi = gzt
     wv, pulse, lin = wave
     px, py, kin, rf = buf
     kinematics(wv, pulse, px, py, t, kin)
     roll_field(kin, g, lin, rf)
     phi = rf[0, PHI]
     ge = rf[0, GE]
-    gzv = table_eval(gzc, gz0, gzh, th)
+    gzv = table_eval(gzc, gz0, gzh, gzi, th)
     mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - I * rf[0, PHI2]  # I phi'' (30a)
     if lw != 0.0:
         c = math.cos(th + phi)  # the lever of hullsim.hull.WindLever, any exponent
@@ -247,7 +212,8 @@ def reduced_rk4(
     kin = np.empty((1, NKIN))
     rf = np.empty((1, 6))
     coef = (m, I, Ia, b44, quad, lw, nw, g)
-    gzt = (gzc, gz0, gzh)
+    gzt = (gzc, gz0, gzh, 1.0 / gzh)
+    vsi = 1.0 / vsh
     wave = (wv, pulse, lin)
     buf = (px, py, kin, rf)
     th = state[0]
@@ -290,7 +256,7 @@ def reduced_rk4(
         out[r, R_GZ] = gzv
         out[r, R_ETA] = kin[0, 0]
         out[r, R_SWAY] = sw
-        out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, th) / math.cos(phi)
+        out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
         state[0] = th
         state[1] = om
         state[2] = sw
