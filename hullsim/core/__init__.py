@@ -17,4 +17,8 @@ waves
 table
     A function tabulated as a piecewise cubic on a uniform grid (G_z, v_s, the
     restoring R(x)): one coefficient layout, one evaluation and its slope.
+canonical
+    The roll equation (45): its one right-hand side with the restoring and damping
+    variants, the pulse-tapered forcing, the variational form, the RK4 steps and the
+    trajectory loop.
 """

@@ -19,7 +19,7 @@ import numba as nb
 import numpy as np
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def table_cell(coef, x0, h, ih, x):
     """Interval ``j`` of ``x`` and the offset ``d = x - (x0 + j h)`` in it, as ``(j, d)``.
 
@@ -28,15 +28,15 @@ def table_cell(coef, x0, h, ih, x):
     """
     m = coef.shape[0]
     s = (x - x0) * ih
-    j = 0
-    if s >= m - 1:  # compared as floats: no integer conversion of a huge or infinite s
-        j = m - 1
-    elif s > 0.0:
-        j = int(s)
+    if not s > 0.0:  # left of the table, or NaN
+        s = 0.0
+    if s > m - 1.0:  # right of it, or infinite: no integer conversion out of range
+        s = m - 1.0
+    j = int(s)
     return j, x - (x0 + j * h)
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def table_eval(coef, x0, h, ih, x):
     """The tabulated function at ``x``."""
     j, d = table_cell(coef, x0, h, ih, x)

@@ -10,19 +10,22 @@ equation (46) (``cos(wt + 3pi/2) = sin wt``); any other ``psi`` is (45) with
 and ``x = theta/theta_v`` is measured from the tilted equilibrium, positive
 towards the heeled side; escape over the hilltop (``x > 1``) is capsize.
 
-The right-hand side is a plain numba function on floats (as poliastro's core):
-the studies in :mod:`hullsim.dynamics` call it from their own compiled loops.
+The right-hand side, its variational form and the RK4 step are plain numba functions
+on floats in :mod:`hullsim.core.canonical`; :func:`rhs` and :func:`rk4` call them.
 """
 
 from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
+
+from hullsim.core.canonical import QUADRATIC, accel, forcing, restoring, trajectory
 
 #: Phase psi of the parametric term for each named equation.
 EQ_PSI: dict[str, float] = {"36": 0.0, "46": 1.5 * math.pi}
+
+_NO_TABLE = np.zeros((0, 4))
 
 
 def psi_for(eq: str, psi_deg: float | None = None) -> float:
@@ -54,32 +57,17 @@ def psi_for(eq: str, psi_deg: float | None = None) -> float:
     return EQ_PSI[eq]
 
 
-@nb.njit(cache=True, fastmath=False)
-def accel(
-    x: float, v: float, t: float, beta: float, omega: float, F: float, G: float, psi: float
-) -> float:
-    """Acceleration x'' of eq. (45) at state (x, v = x') and scaled time t."""
-    return (
-        F * math.sin(omega * t) - beta * v - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi))
-    )
-
-
 def rhs(
     t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float, psi: float
 ) -> np.ndarray:
     """First-order form of eq. (45) for :func:`scipy.integrate.solve_ivp`."""
     x, v = y
+    fs, gc = forcing(float(t), omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
     return np.array(
-        [
-            v,
-            F * math.sin(omega * t)
-            - beta * v
-            - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi)),
-        ]
+        [v, accel(v, restoring(x, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0), fs, gc, beta, 0.0)]
     )
 
 
-@nb.njit(cache=True)
 def rk4(
     x0: float,
     v0: float,
@@ -92,23 +80,16 @@ def rk4(
     G: float,
     psi: float,
 ) -> np.ndarray:
-    """Classical RK4 trajectory of eq. (45); returns an (nsteps + 1, 2) array of (x, x')."""
-    out = np.empty((nsteps + 1, 2))
-    x, v, t = x0, v0, t0
-    out[0, 0], out[0, 1] = x, v
-    for i in range(nsteps):
-        k1x, k1v = v, accel(x, v, t, beta, omega, F, G, psi)
-        k2x, k2v = (
-            v + 0.5 * dt * k1v,
-            accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt, beta, omega, F, G, psi),
-        )
-        k3x, k3v = (
-            v + 0.5 * dt * k2v,
-            accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt, beta, omega, F, G, psi),
-        )
-        k4x, k4v = v + dt * k3v, accel(x + dt * k3x, v + dt * k3v, t + dt, beta, omega, F, G, psi)
-        x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-        t += dt
-        out[i + 1, 0], out[i + 1, 1] = x, v
+    """Classical RK4 trajectory of eq. (45); returns an (nsteps + 1, 2) array of (x, x').
+
+    Steps at ``t0 + n dt`` (:func:`hullsim.core.canonical.trajectory`); rows after a
+    non-finite state are NaN.
+    """
+    out, _ = trajectory(
+        float(x0), float(v0), float(t0), float(dt), int(nsteps), float(omega), float(psi), 0.0,
+        float(F), float(G), float(beta), 0.0, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0,
+        0.0, 0.0, 0.0, -math.inf, math.inf,
+    )  # fmt: skip
+    if len(out) < nsteps + 1:
+        out = np.vstack([out, np.full((nsteps + 1 - len(out), 2), np.nan)])
     return out

@@ -21,9 +21,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-import numba as nb
 import numpy as np
 
+from hullsim.core import canonical as K
 from hullsim.core.waves import pulse_envelope
 from hullsim.errors import HullsimError
 
@@ -31,53 +31,6 @@ MODELS = ("coupled", "reduced", "canonical")
 
 #: Most steps one run keeps (16 columns of float64: 256 MB for the coupled model).
 MAX_STEPS = 2_000_000
-
-
-@nb.njit(cache=True)
-def canonical_general_rk4(
-    x0, v0, dt, nsteps, beta, omega, F, G, psi, symmetric, ncyc, ramp, x_lo, x_hi, chi0, cyc0
-):
-    """RK4 of x'' + beta x' + r(x)[1 + E G cos(omega t - chi0 + psi)] = E F sin(omega t - chi0).
-
-    r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric); chi0 the wave's phase where
-    the hull takes it (:attr:`hullsim.models.mapping.Canonical.wave_phase`: the forcing's
-    time origin is t0 = chi0 / omega); E(t) the pulse taper of :func:`hullsim.waves.pulse`
-    at the cycle count omega t / 2 pi + cyc0 (1 when ncyc <= 0).  Stops when x leaves
-    (x_lo, x_hi).  Returns (out (n, 2), status) with status 0 ok, 1 escaped (capsize),
-    2 non-finite.
-    """
-    out = np.empty((nsteps + 1, 2))
-    out[0, 0] = x0
-    out[0, 1] = v0
-    x = x0
-    v = v0
-    for n in range(nsteps):
-        t = n * dt
-        kx = np.empty(4)
-        kv = np.empty(4)
-        for j in range(4):
-            if j == 0:
-                tt, xx, vv = t, x, v
-            elif j == 3:
-                tt, xx, vv = t + dt, x + dt * kx[2], v + dt * kv[2]
-            else:
-                tt, xx, vv = t + 0.5 * dt, x + 0.5 * dt * kx[j - 1], v + 0.5 * dt * kv[j - 1]
-            e = 1.0
-            if ncyc > 0.0:
-                e = pulse_envelope(omega * tt / (2.0 * math.pi) + cyc0, ncyc, ramp)[0]
-            r = xx * (1.0 - xx * xx) if symmetric else xx * (1.0 - xx)
-            ph = omega * tt - chi0
-            kx[j] = vv
-            kv[j] = e * F * math.sin(ph) - beta * vv - r * (1.0 + e * G * math.cos(ph + psi))
-        x = x + dt / 6.0 * (kx[0] + 2.0 * kx[1] + 2.0 * kx[2] + kx[3])
-        v = v + dt / 6.0 * (kv[0] + 2.0 * kv[1] + 2.0 * kv[2] + kv[3])
-        out[n + 1, 0] = x
-        out[n + 1, 1] = v
-        if not (math.isfinite(x) and math.isfinite(v)):
-            return out[: n + 2], 2
-        if x > x_hi or x < x_lo:
-            return out[: n + 2], 1
-    return out, 0
 
 
 @dataclass
@@ -250,28 +203,19 @@ def run_canonical(s: Setup, theta0: float, duration: float, dt: float) -> ModelR
     # the taper's cycle count at midship, (omega_f tau - (chi0 - eps)) / 2 pi, at tau = 0
     eps = float(w.eps[0]) if len(w.eps) else 0.0
     cyc0 = -(chi0 - eps) / (2 * math.pi)
-    out, status = canonical_general_rk4(
-        x0,
-        0.0,
-        dt * wn,
-        nsteps,
-        c.beta,
-        c.omega,
-        c.F,
-        c.G,
-        c.psi,
-        sym,
-        ncyc,
-        w.ramp_cycles,
-        x_lo,
-        x_hi,
-        chi0,
-        cyc0,
-    )
+    # x'' + beta x' + r(x)[1 + E G cos(omega t - chi0 + psi)] = E F sin(omega t - chi0),
+    # r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric), E the pulse taper at midship
+    kind = K.SYMMETRIC if sym else K.QUADRATIC
+    none = np.zeros((0, 4))
+    out, status = K.trajectory(
+        x0, 0.0, 0.0, dt * wn, nsteps, c.omega, c.psi, chi0, c.F, c.G, c.beta, 0.0,
+        kind, none, 0.0, 1.0, 1.0, ncyc, w.ramp_cycles, cyc0, x_lo, x_hi,
+    )  # fmt: skip
     t = np.arange(len(out)) * dt
     th = c.theta_of_x(out[:, 0])
     phi = np.array([w.roll_field(c.wave_x, 0.0, ti)[0, 0] for ti in t]) if not w.is_calm else 0 * t
-    r = out[:, 0] * (1 - out[:, 0] ** 2) if sym else out[:, 0] * (1 - out[:, 0])
+    r = np.empty(len(out))
+    K.restoring_values(np.ascontiguousarray(out[:, 0]), kind, none, 0.0, 1.0, 1.0, r)
     h = s.hull
     gz = c.side * s.restoring.c * c.theta_v * r / (h.mass * h.g)
     env = np.ones_like(t)
