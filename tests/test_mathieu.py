@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.mathieu import (
     critical_G,
     hill_determinant,
@@ -17,7 +18,7 @@ from hullsim.dynamics.mathieu import (
     multipliers_x0,
     transcritical_branch,
 )
-from hullsim.dynamics.orbits import Line, System, _flow_var, continue_branch
+from hullsim.dynamics.orbits import Line, System, continue_branch
 from hullsim.ui.cli import main
 
 BETA, OMEGA = 0.1, 0.85
@@ -74,7 +75,7 @@ def test_independent_of_psi_and_sign_of_G(crit):
     ref = np.sort_complex(multipliers_x0(g, BETA, OMEGA))
     for psi in (0.0, 1.0, 1.5 * math.pi):
         for sg in (1, -1):
-            r = _flow_var(0.0, 0.0, 1, 400, BETA, OMEGA, 0.0, sg * g, psi, 0.0, 0.0)
+            r = flow_var_canonical(0.0, 0.0, 1, 400, BETA, OMEGA, 0.0, sg * g, psi, 0.0, 0.0)
             mu = np.sort_complex(np.linalg.eigvals(r[2:6].reshape(2, 2)))
             assert np.allclose(mu, ref, atol=1e-9)
 

@@ -21,4 +21,9 @@ canonical
     The roll equation (45): its one right-hand side with the restoring and damping
     variants, the pulse-tapered forcing, the variational form, the RK4 steps and the
     trajectory loop.
+orbits
+    The loops of the periodic-orbit studies: the period map with its monodromy matrix
+    and sensitivity, one forcing period, stroboscopic sweeps and clouds of starts.
+mathieu
+    The Ince-Strutt chart of the tilted equilibrium.
 """

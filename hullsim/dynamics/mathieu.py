@@ -22,10 +22,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba as nb
 import numpy as np
 
-from hullsim.dynamics.orbits import _flow_var
+from hullsim.core.mathieu import multiplier_chart
+from hullsim.core.orbits import flow_var_canonical
 
 
 def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.ndarray:
@@ -44,7 +44,9 @@ def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.n
     -------
     ndarray (2, 2)
     """
-    r = _flow_var(0.0, 0.0, 1, int(nsteps), float(beta), float(omega), 0.0, float(G), 0.0, 0.0, 0.0)
+    r = flow_var_canonical(
+        0.0, 0.0, 1, int(nsteps), float(beta), float(omega), 0.0, float(G), 0.0, 0.0, 0.0
+    )
     return r[2:6].reshape(2, 2).copy()
 
 
@@ -137,23 +139,6 @@ def hill_determinant(
     return float(np.real(np.linalg.det(A)))
 
 
-@nb.njit(cache=True)
-def _chart_kernel(omegas, Gs, beta, nsteps):
-    out = np.empty((Gs.shape[0], omegas.shape[0]))
-    for j in range(omegas.shape[0]):
-        for i in range(Gs.shape[0]):
-            r = _flow_var(0.0, 0.0, 1, nsteps, beta, omegas[j], 0.0, Gs[i], 0.0, 0.0, 0.0)
-            tr = r[2] + r[5]
-            det = r[2] * r[5] - r[3] * r[4]
-            disc = tr * tr - 4.0 * det
-            if disc >= 0.0:
-                s = math.sqrt(disc)
-                out[i, j] = max(abs(0.5 * (tr + s)), abs(0.5 * (tr - s)))
-            else:
-                out[i, j] = math.sqrt(abs(det))
-    return out
-
-
 def ince_strutt_chart(
     omegas: np.ndarray,
     Gs: np.ndarray,
@@ -176,7 +161,9 @@ def ince_strutt_chart(
     ndarray (len(Gs), len(omegas))
         ``max |mu|``; x = 0 is unstable where it exceeds 1.
     """
-    return _chart_kernel(np.asarray(omegas, float), np.asarray(Gs, float), float(beta), int(nsteps))
+    return multiplier_chart(
+        np.asarray(omegas, float), np.asarray(Gs, float), float(beta), int(nsteps)
+    )
 
 
 def transcritical_branch(

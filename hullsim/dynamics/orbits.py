@@ -12,7 +12,7 @@ Everything here is for the general-phase canonical equation (45),
 * :func:`period_map` integrates the state together with its variational equations
   (monodromy matrix ``dP/dy``, whose eigenvalues are the Floquet multipliers) and the
   sensitivity to the continuation parameter, by classical RK4 with ``nsteps`` steps a
-  forcing period, in a numba kernel.
+  forcing period, in a numba kernel (:mod:`hullsim.core.orbits`).
 * :func:`shoot` finds a period-``m`` orbit ``P^m(y) = y`` by Newton's method.
 * :func:`continue_branch` follows a branch of period-``m`` orbits along a line in the
   ``(F, G)`` plane (a ray ``G = alpha F``) by pseudo-arclength continuation, and
@@ -31,216 +31,15 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-import numba as nb
 import numpy as np
 
-from hullsim.core.table import table_deriv, table_eval
+from hullsim.core.canonical import QUADRATIC, TABLE
+from hullsim.core.orbits import XESC, cloud, flow_var, strobe_ramp
 from hullsim.dynamics.basins import RollModel, TabulatedRestoring
-
-#: |x| beyond which a trajectory counts as escaped (capsized); far past the hilltop x = 1.
-XESC = 20.0
 
 
 class ConvergenceError(RuntimeError):
     """Newton's method or the continuation failed to converge."""
-
-
-# --------------------------------------------------------------------------------------
-# numba kernels
-# --------------------------------------------------------------------------------------
-
-
-@nb.njit(cache=True, inline="always")
-def _rest(x, coef, cx0, ch, cih):
-    """Restoring ``R(x)`` and its slope ``R'(x)``.
-
-    ``x(1 - x)`` of eq. (32) when ``coef`` is empty, else the piecewise cubic of a
-    :class:`~hullsim.dynamics.basins.TabulatedRestoring` (:mod:`hullsim.core.table`).
-    """
-    if coef.shape[0] == 0:
-        return x * (1.0 - x), 1.0 - 2.0 * x
-    return table_eval(coef, cx0, ch, cih, x), table_deriv(coef, cx0, ch, cih, x)
-
-
-@nb.njit(cache=True)
-def _var_rhs(t, y, out, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih):
-    """Eq. (45) with its variational equations and parameter sensitivity (8 states).
-
-    With a restoring table and quadratic damping ``beta2 x'|x'|`` this is the reduced
-    roll model of a hull (:mod:`hullsim.dynamics.capsize_diagram`).
-    """
-    x = y[0]
-    v = y[1]
-    sw = math.sin(omega * t)
-    cw = math.cos(omega * t + psi)
-    k = 1.0 + G * cw
-    r, dr = _rest(x, coef, cx0, ch, cih)
-    out[0] = v
-    out[1] = F * sw - beta * v - beta2 * v * abs(v) - r * k
-    j21 = -dr * k
-    j22 = -beta - 2.0 * beta2 * abs(v)
-    out[2] = y[4]
-    out[3] = y[5]
-    out[4] = j21 * y[2] + j22 * y[4]
-    out[5] = j21 * y[3] + j22 * y[5]
-    out[6] = y[7]
-    if coef.shape[0] == 0:  # eq. (32), in the operation order of the quadratic kernel
-        out[7] = j21 * y[6] + j22 * y[7] + dF * sw - dG * x * (1.0 - x) * cw
-    else:
-        out[7] = j21 * y[6] + j22 * y[7] + dF * sw - dG * r * cw
-
-
-@nb.njit(cache=True)
-def _flow_var_t(
-    x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih, xhi, xlo
-):
-    """Integrate state + monodromy + sensitivity over ``nper`` forcing periods from t = 0.
-
-    Returns ``[x, v, P11, P12, P21, P22, s1, s2]``; NaN everywhere on escape (``x``
-    leaves ``(xlo, xhi)``).
-    """
-    y = np.zeros(8)
-    y[0] = x0
-    y[1] = v0
-    y[2] = 1.0
-    y[5] = 1.0
-    k1 = np.empty(8)
-    k2 = np.empty(8)
-    k3 = np.empty(8)
-    k4 = np.empty(8)
-    tmp = np.empty(8)
-    T = 2.0 * math.pi / omega
-    dt = T / nsteps
-    for _p in range(nper):
-        for i in range(nsteps):
-            t = i * dt
-            _var_rhs(t, y, k1, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih)
-            for j in range(8):
-                tmp[j] = y[j] + 0.5 * dt * k1[j]
-            _var_rhs(
-                t + 0.5 * dt, tmp, k2, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih
-            )
-            for j in range(8):
-                tmp[j] = y[j] + 0.5 * dt * k2[j]
-            _var_rhs(
-                t + 0.5 * dt, tmp, k3, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih
-            )
-            for j in range(8):
-                tmp[j] = y[j] + dt * k3[j]
-            _var_rhs(t + dt, tmp, k4, beta, omega, F, G, psi, dF, dG, beta2, coef, cx0, ch, cih)
-            for j in range(8):
-                y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-            if not (xlo < y[0] < xhi):
-                y[:] = np.nan
-                return y
-    return y
-
-
-@nb.njit(cache=True)
-def _flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
-    """:func:`_flow_var_t` for the canonical eq. (45): ``x(1 - x)``, linear damping."""
-    return _flow_var_t(
-        x0,
-        v0,
-        nper,
-        nsteps,
-        beta,
-        omega,
-        F,
-        G,
-        psi,
-        dF,
-        dG,
-        0.0,
-        np.zeros((0, 4)),
-        0.0,
-        1.0,
-        1.0,
-        XESC,
-        -XESC,
-    )
-
-
-@nb.njit(cache=True, inline="always")
-def _acc(x, v, t, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih):
-    r, _ = _rest(x, coef, cx0, ch, cih)
-    return (
-        F * math.sin(omega * t)
-        - beta * v
-        - beta2 * v * abs(v)
-        - r * (1.0 + G * math.cos(omega * t + psi))
-    )
-
-
-@nb.njit(cache=True)
-def _cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo):
-    """One forcing period of the model from t = 0 by RK4 (state only)."""
-    T = 2.0 * math.pi / omega
-    dt = T / nsteps
-    for i in range(nsteps):
-        t = i * dt
-        th = t + 0.5 * dt
-        k1x = v
-        k1v = _acc(x, v, t, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
-        k2x = v + 0.5 * dt * k1v
-        k2v = _acc(x + 0.5 * dt * k1x, k2x, th, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
-        k3x = v + 0.5 * dt * k2v
-        k3v = _acc(x + 0.5 * dt * k2x, k3x, th, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
-        k4x = v + dt * k3v
-        k4v = _acc(x + dt * k3x, k4x, t + dt, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih)
-        x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-        if not (xlo < x < xhi):
-            return np.nan, np.nan
-    return x, v
-
-
-@nb.njit(cache=True)
-def _strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi, beta2, coef, cx0, ch, cih, xhi, xlo):
-    """Stroboscopic samples under per-cycle forcing ``Fs[k], Gs[k]``; stops at escape.
-
-    Returns ``(samples (n + 1, 2), k_escape)`` with ``k_escape = -1`` if none; samples
-    after an escape are NaN.
-    """
-    n = Fs.shape[0]
-    out = np.full((n + 1, 2), np.nan)
-    out[0, 0] = x0
-    out[0, 1] = v0
-    x, v = x0, v0
-    for k in range(n):
-        x, v = _cycle(
-            x, v, nsteps, beta, omega, Fs[k], Gs[k], psi, beta2, coef, cx0, ch, cih, xhi, xlo
-        )
-        if x != x:
-            return out, k
-        out[k + 1, 0] = x
-        out[k + 1, 1] = v
-    return out, -1
-
-
-@nb.njit(cache=True)
-def _cloud(
-    xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo
-):
-    """Integrate many starts for ``ncycles``; keep the last ``nkeep`` stroboscopic points.
-
-    Returns ``(tail (npts, nkeep, 2), escaped (npts,) bool)``.
-    """
-    npts = xs.shape[0]
-    tail = np.full((npts, nkeep, 2), np.nan)
-    esc = np.zeros(npts, dtype=np.bool_)
-    for i in range(npts):
-        x, v = xs[i], vs[i]
-        for k in range(ncycles):
-            x, v = _cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, coef, cx0, ch, cih, xhi, xlo)
-            if x != x:
-                esc[i] = True
-                break
-            j = k - (ncycles - nkeep)
-            if j >= 0:
-                tail[i, j, 0] = x
-                tail[i, j, 1] = v
-    return tail, esc
 
 
 # --------------------------------------------------------------------------------------
@@ -286,15 +85,16 @@ class System:
 
     @functools.cached_property
     def kernel_args(self) -> tuple:
-        """``(beta2, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for the
-        kernels (the table in the layout of :mod:`hullsim.core.table`)."""
+        """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for
+        the kernels of :mod:`hullsim.core.orbits` (the table of :mod:`hullsim.core.table`)."""
         if self.restoring is None:
-            coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
+            kind, coef, cx0, ch = QUADRATIC, np.zeros((0, 4)), 0.0, 1.0
         else:
             r = self.restoring
-            coef, cx0, ch = r.coef, float(r.x0), float(r.h)
+            kind, coef, cx0, ch = TABLE, r.coef, float(r.x0), float(r.h)
         return (
             float(self.beta2),
+            kind,
             coef,
             cx0,
             ch,
@@ -365,7 +165,7 @@ def period_map(
     Pp : ndarray (2,)
         ``dP^m/dlam`` along ``(dF, dG)``.
     """
-    r = _flow_var_t(
+    r = flow_var(
         float(y[0]),
         float(y[1]),
         int(m),
@@ -966,7 +766,7 @@ def ramp(
     F = line.F0 + lam * line.dF
     G = line.G0 + lam * line.dG
     y = np.zeros(2) if y0 is None else np.asarray(y0, float)
-    samples, kesc = _strobe_ramp(
+    samples, kesc = strobe_ramp(
         float(y[0]),
         float(y[1]),
         F,
@@ -982,7 +782,7 @@ def ramp(
 
 def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.ndarray:
     """Stroboscopic points over ``n`` periods at fixed forcing (NaN after escape)."""
-    s, _ = _strobe_ramp(
+    s, _ = strobe_ramp(
         float(y[0]),
         float(y[1]),
         np.full(n, float(F)),
@@ -1063,7 +863,7 @@ def jump_outcome(
     th = 2 * np.pi * rng.random(n_starts - 1)
     xs = np.concatenate([[fold.x], fold.x + r * np.cos(th)])
     vs = np.concatenate([[fold.xdot], fold.xdot + r * np.sin(th)])
-    tail, esc = _cloud(
+    tail, esc = cloud(
         xs,
         vs,
         int(ncycles),
