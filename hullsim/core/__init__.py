@@ -26,4 +26,6 @@ orbits
     and sensitivity, one forcing period, stroboscopic sweeps and clouds of starts.
 mathieu
     The Ince-Strutt chart of the tilted equilibrium.
+basins
+    The safe-basin kernel: many starts of eq. (45) at once, threaded and vectorised.
 """

@@ -15,13 +15,9 @@ with the quadratic restoring ``R(x) = x(1 - x)`` of eq. (32) (``psi = 0``: eq. 3
 (:class:`TabulatedRestoring`), which is how the reduced roll model of a hull plugs
 in: its GZ curve, scaled, is ``R``.
 
-The kernel :func:`_basin_kernel` is one compiled loop over all starts, threaded
-(``prange``) across the cores.  The forcing ``sin(omega t)`` and ``cos(omega t +
-psi)`` at the RK4 stage times are evaluated once per (half) step, for all starts
-together, in two periodic tables of ``2 n`` entries (the forcing repeats every
-cycle of ``n`` steps).  Each thread runs :data:`LANES` starts side by side, one
-vectorised classical RK4 step for all of them at a time, and a start leaves its
-lane, for the next, as soon as it escapes.
+The kernel, :func:`hullsim.core.basins.basin_kernel`, is one compiled loop over all
+starts, threaded across the cores, with the forcing at the RK4 stage times tabulated
+once per cycle (:func:`forcing_tables`) and 16 starts stepped side by side.
 """
 
 from __future__ import annotations
@@ -29,10 +25,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numba as nb
 import numpy as np
 
-from hullsim.core.table import evaluate, table_eval
+from hullsim.core.basins import basin_kernel
+from hullsim.core.canonical import QUADRATIC, TABLE
+from hullsim.core.table import evaluate
 from hullsim.errors import HullsimError
 
 #: Default window of starts, as in Fig. 5: -0.8 < x(0) < 1.2, -1 < x'(0) < 1.
@@ -43,8 +40,6 @@ DEFAULT_ESCAPE = 1.5
 DEFAULT_STEPS = 100
 #: Default number of forcing cycles.
 DEFAULT_CYCLES = 16
-#: Starts a kernel thread integrates side by side (one vectorised RK4 step for all).
-LANES = 16
 
 
 @dataclass(frozen=True)
@@ -229,148 +224,6 @@ class Basin:
         return float((self.xs[1] - self.xs[0]) * (self.vs[1] - self.vs[0]))
 
 
-# --------------------------------------------------------------------------- kernel
-
-
-@nb.njit(cache=True, inline="always")
-def _restoring(x, coef, cx0, ch, cih):
-    """R(x): eq. (32)'s x(1 - x) when the table is empty, else the cubic table."""
-    if coef.shape[0] == 0:
-        return x * (1.0 - x)
-    return table_eval(coef, cx0, ch, cih, x)
-
-
-@nb.njit(cache=True, inline="always")
-def _acc(x, v, s, c, F, G, beta, beta2, coef, cx0, ch, cih):
-    """x'' of the model with the forcing values s = sin(wt), c = cos(wt + psi) given."""
-    return F * s - beta * v - beta2 * v * abs(v) - _restoring(x, coef, cx0, ch, cih) * (1.0 + G * c)
-
-
-@nb.njit(cache=True, parallel=True)
-def _basin_kernel(
-    x0s,
-    v0s,
-    sin_tab,
-    cos_tab,
-    nper,
-    ncycles,
-    dt,
-    F,
-    G,
-    beta,
-    beta2,
-    coef,
-    cx0,
-    ch,
-    cih,
-    x_hi,
-    x_lo,
-    nrec,
-    rec,
-    esc,
-    x_end,
-    v_end,
-):
-    """RK4 of every start over ``ncycles`` cycles of ``nper`` steps, early exit on escape.
-
-    ``sin_tab[k]``, ``cos_tab[k]`` (k < 2 nper) are the forcing at ``t0 + k dt / 2``;
-    they repeat every cycle.  Fills ``esc[i]`` (escape step, or -1 if safe), the end
-    state and, if ``nrec > 0``, ``rec[i, r]`` the Poincaré points (x, v) after each of
-    the last ``nrec`` cycles.
-
-    Each of (up to) 64 chunks, spread over the threads, takes the starts ``b, b +
-    nchunk, ...`` (so that every thread gets starts from the whole window and they
-    finish together) and runs them :data:`LANES` at a time: one RK4 step of all lanes
-    is a loop without branches (the compiler vectorises it), then a lane whose start
-    escaped or finished takes the next start of the chunk.  Each lane does exactly the
-    arithmetic of a one-start RK4 loop, so the results do not depend on the lanes.
-    """
-    n = x0s.shape[0]
-    nchunk = 64 if n >= 64 * LANES else max(1, n // LANES)
-    nsteps = nper * ncycles
-    first_rec = ncycles - nrec
-    h = 0.5 * dt
-    d6 = dt / 6.0
-    for b in nb.prange(nchunk):
-        x = np.zeros(LANES)
-        v = np.zeros(LANES)
-        idx = np.full(LANES, -1, dtype=np.int64)
-        stp = np.zeros(LANES, dtype=np.int64)
-        kk = np.zeros(LANES, dtype=np.int64)
-        q = b * 1 + 0  # the next start of this chunk (a copy: numba forbids writing b)
-        nact = 0
-        for lane in range(LANES):
-            if q < n:
-                idx[lane] = q
-                x[lane] = x0s[q]
-                v[lane] = v0s[q]
-                q += nchunk
-                nact += 1
-        while nact > 0:
-            for lane in range(LANES):  # one RK4 step of every lane
-                k = kk[lane]
-                kn = k + 1
-                if kn == nper:
-                    kn = 0
-                s0 = sin_tab[2 * k]
-                c0 = cos_tab[2 * k]
-                s1 = sin_tab[2 * k + 1]
-                c1 = cos_tab[2 * k + 1]
-                s2 = sin_tab[2 * kn]
-                c2 = cos_tab[2 * kn]
-                xl = x[lane]
-                vl = v[lane]
-                a1 = _acc(xl, vl, s0, c0, F, G, beta, beta2, coef, cx0, ch, cih)
-                xa = xl + h * vl
-                va = vl + h * a1
-                a2 = _acc(xa, va, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
-                xb = xl + h * va
-                vb = vl + h * a2
-                a3 = _acc(xb, vb, s1, c1, F, G, beta, beta2, coef, cx0, ch, cih)
-                xc = xl + dt * vb
-                vc = vl + dt * a3
-                a4 = _acc(xc, vc, s2, c2, F, G, beta, beta2, coef, cx0, ch, cih)
-                x[lane] = xl + d6 * (vl + 2.0 * va + 2.0 * vb + vc)
-                v[lane] = vl + d6 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
-                kk[lane] = kn
-                stp[lane] += 1
-            for lane in range(LANES):  # escapes, records, finished starts, refills
-                i = idx[lane]
-                if i < 0:
-                    x[lane] = 0.0
-                    v[lane] = 0.0
-                    continue
-                xl = x[lane]
-                st = stp[lane]
-                if not (xl < x_hi and xl > x_lo):  # escaped (also catches nan)
-                    esc[i] = st
-                    x_end[i] = np.nan
-                    v_end[i] = np.nan
-                else:
-                    if nrec > 0 and kk[lane] == 0:
-                        cyc = st // nper - 1
-                        if cyc >= first_rec:
-                            rec[i, cyc - first_rec, 0] = xl
-                            rec[i, cyc - first_rec, 1] = v[lane]
-                    if st < nsteps:
-                        continue
-                    esc[i] = -1
-                    x_end[i] = xl
-                    v_end[i] = v[lane]
-                if q < n:
-                    idx[lane] = q
-                    x[lane] = x0s[q]
-                    v[lane] = v0s[q]
-                    q += nchunk
-                else:
-                    idx[lane] = -1
-                    x[lane] = 0.0
-                    v[lane] = 0.0
-                    nact -= 1
-                stp[lane] = 0
-                kk[lane] = 0
-
-
 # --------------------------------------------------------------------------- wrappers
 
 
@@ -471,15 +324,15 @@ def integrate_starts(
     n = xf.size
     sin_tab, cos_tab, dt = forcing_tables(model, steps_per_cycle, phase_deg)
     if model.restoring is None:
-        coef, cx0, ch = np.zeros((0, 4)), 0.0, 1.0
+        kind, coef, cx0, ch = QUADRATIC, np.zeros((0, 4)), 0.0, 1.0
     else:
         r = model.restoring
-        coef, cx0, ch = r.coef, r.x0, r.h
+        kind, coef, cx0, ch = TABLE, r.coef, r.x0, r.h
     esc = np.empty(n, dtype=np.int64)
     xe = np.empty(n)
     ve = np.empty(n)
     rec = np.full((n if record else 0, max(record, 1), 2), np.nan)
-    _basin_kernel(
+    basin_kernel(
         xf,
         vf,
         sin_tab,
@@ -491,6 +344,7 @@ def integrate_starts(
         model.G,
         model.beta,
         model.beta2,
+        kind,
         coef,
         cx0,
         ch,
