@@ -28,4 +28,9 @@ mathieu
     The Ince-Strutt chart of the tilted equilibrium.
 basins
     The safe-basin kernel: many starts of eq. (45) at once, threaded and vectorised.
+reduced
+    The reduced roll model, eq. (30a): its right-hand side and RK4 loop.
+coupled
+    The coupled heave-sway-roll model, eqs (25)-(28): its right-hand side (the clip
+    of every station against its own surface) and RK4 loop.
 """

@@ -1,0 +1,142 @@
+"""Compiled reduced roll model, eq. (30a)/(31a): its right-hand side and RK4 loop.
+
+The equation, its terms and the tables are described in :mod:`hullsim.models.reduced`,
+which builds the arguments (:class:`~hullsim.models.reduced.ReducedParams`) and calls
+:func:`reduced_rk4`.  The wave is :mod:`hullsim.core.waves`' at the hull's mean
+position, the G_z and v_s tables those of :mod:`hullsim.core.table`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from hullsim.core.table import table_eval
+from hullsim.core.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
+
+#: Columns of the reduced model's output.
+R_T, R_TH, R_OM, R_PHI, R_GE, R_GZ, R_ETA, R_SWAY, R_HEAVE = range(9)
+R_NCOL = 9
+
+OK, CAPSIZED, NONFINITE = 0, 1, 2
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _reduced_acc(t, th, om, coef, gzt, wave, buf):
+    """Roll acceleration of eq. (30a) and (phi, |g_e|, G_z) at time t, state (th, om).
+
+    ``coef`` = (m, I, I + a44, b44, q, wind lever, wind exponent, g), ``gzt`` the G_z
+    table (coefficients, theta0, step, 1 / step), ``wave`` = (components, pulse, linear), ``buf``
+    the scratch (px, py, kin, rf) with the wave's point in px, py.
+    """
+    m, I, Ia, b44, quad, lw, nw, g = coef
+    gzc, gz0, gzh, gzi = gzt
+    wv, pulse, lin = wave
+    px, py, kin, rf = buf
+    kinematics(wv, pulse, px, py, t, kin)
+    roll_field(kin, g, lin, rf)
+    phi = rf[0, PHI]
+    ge = rf[0, GE]
+    gzv = table_eval(gzc, gz0, gzh, gzi, th)
+    mom = -b44 * om - quad * Ia * abs(om) * om - m * ge * gzv - I * rf[0, PHI2]  # I phi'' (30a)
+    if lw != 0.0:
+        c = math.cos(th + phi)  # the lever of hullsim.hull.WindLever, any exponent
+        mom += m * g * lw * math.copysign(abs(c) ** nw, c)
+    return mom / Ia, phi, ge, gzv
+
+
+@nb.njit(cache=True, nogil=True)
+def reduced_rk4(
+    state,
+    t0,
+    dt,
+    nsteps,
+    out,
+    i0,
+    m,
+    I,
+    Ia,
+    b44,
+    quad,
+    lw,
+    nw,
+    g,
+    x0,
+    y0,
+    gzc,
+    gz0,
+    gzh,
+    vsc,
+    vs0,
+    vsh,
+    wv,
+    pulse,
+    lin,
+    th_lo,
+    th_hi,
+):
+    """Integrate eq. (30a) with classical RK4; writes rows i0+1 .. into ``out``.
+
+    ``state`` = [theta, theta', sway_particle] is updated in place.  Returns
+    (steps done, status) with status OK, CAPSIZED or NONFINITE.
+    """
+    px = np.array([x0])
+    py = np.array([y0])
+    kin = np.empty((1, NKIN))
+    rf = np.empty((1, 6))
+    coef = (m, I, Ia, b44, quad, lw, nw, g)
+    gzt = (gzc, gz0, gzh, 1.0 / gzh)
+    vsi = 1.0 / vsh
+    wave = (wv, pulse, lin)
+    buf = (px, py, kin, rf)
+    th = state[0]
+    om = state[1]
+    sw = state[2]
+    t = t0
+    a1, _, _, _ = _reduced_acc(t, th, om, coef, gzt, wave, buf)
+    u1 = kin[0, UY]
+    for n in range(nsteps):
+        # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
+        kth = om
+        kom = a1
+        sth = kth
+        som = kom
+        su = u1
+        for j in range(1, 4):
+            c = 0.5 if j < 3 else 1.0
+            thj = th + c * dt * kth
+            omj = om + c * dt * kom
+            aj, _, _, _ = _reduced_acc(t + c * dt, thj, omj, coef, gzt, wave, buf)
+            kth = omj
+            kom = aj
+            w = 2.0 if j < 3 else 1.0
+            sth += w * kth
+            som += w * kom
+            if j != 2:  # the particle's sway by Simpson's rule: u(t), u(t + dt/2), u(t + dt)
+                su += (4.0 if j == 1 else 1.0) * kin[0, UY]
+        th = th + dt / 6.0 * sth
+        om = om + dt / 6.0 * som
+        sw = sw + dt / 6.0 * su
+        t = t0 + (n + 1) * dt
+        a1, phi, ge, gzv = _reduced_acc(t, th, om, coef, gzt, wave, buf)
+        u1 = kin[0, UY]
+        r = i0 + n + 1
+        out[r, R_T] = t
+        out[r, R_TH] = th
+        out[r, R_OM] = om
+        out[r, R_PHI] = phi
+        out[r, R_GE] = ge
+        out[r, R_GZ] = gzv
+        out[r, R_ETA] = kin[0, 0]
+        out[r, R_SWAY] = sw
+        out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
+        state[0] = th
+        state[1] = om
+        state[2] = sw
+        if not (math.isfinite(th) and math.isfinite(om)):
+            return n + 1, NONFINITE
+        if th > th_hi or th < th_lo:
+            return n + 1, CAPSIZED
+    return nsteps, OK
