@@ -145,29 +145,23 @@ def variational(y, s, c, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, out):
 
 @nb.njit(cache=True, nogil=True, inline="always")
 def rk4_step_variational(
-    y, t, dt, omega, psi, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k1, k2, k3, k4, tmp
+    y, t, dt, omega, psi, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k, tmp
 ):
     """One classical RK4 step of :func:`variational` from time t; updates ``y`` in place.
 
-    ``k1`` ... ``k4`` and ``tmp`` are scratch arrays of 8.  The state ``(x, v)`` takes
-    exactly the arithmetic of :func:`rk4_step`.
+    ``k`` (4, 8) and ``tmp`` (8) are scratch.  The state ``(x, v)`` takes exactly the
+    arithmetic of :func:`rk4_step`.  The four stages are one loop (one copy of the
+    inlined right-hand side, for the compile time).
     """
     n = y.shape[0]
-    s0, c0 = forcing(t, omega, psi, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0)
-    s1, c1 = forcing(t + 0.5 * dt, omega, psi, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0)
-    s2, c2 = forcing(t + dt, omega, psi, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0)
-    variational(y, s0, c0, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k1)
+    for st in range(4):
+        c = 0.0 if st == 0 else (0.5 if st < 3 else 1.0)
+        s, co = forcing(t + c * dt, omega, psi, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+        for j in range(n):
+            tmp[j] = y[j] + c * dt * k[st - 1, j] if st > 0 else y[j]
+        variational(tmp, s, co, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k[st])
     for j in range(n):
-        tmp[j] = y[j] + 0.5 * dt * k1[j]
-    variational(tmp, s1, c1, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k2)
-    for j in range(n):
-        tmp[j] = y[j] + 0.5 * dt * k2[j]
-    variational(tmp, s1, c1, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k3)
-    for j in range(n):
-        tmp[j] = y[j] + dt * k3[j]
-    variational(tmp, s2, c2, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k4)
-    for j in range(n):
-        y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        y[j] += dt / 6.0 * (k[0, j] + 2.0 * k[1, j] + 2.0 * k[2, j] + k[3, j])
 
 
 @nb.njit(cache=True, nogil=True)

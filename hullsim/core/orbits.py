@@ -33,10 +33,7 @@ def flow_var(
     y[1] = v0
     y[2] = 1.0
     y[5] = 1.0
-    k1 = np.empty(8)
-    k2 = np.empty(8)
-    k3 = np.empty(8)
-    k4 = np.empty(8)
+    k = np.empty((4, 8))
     tmp = np.empty(8)
     T = 2.0 * math.pi / omega
     dt = T / nsteps
@@ -44,7 +41,7 @@ def flow_var(
         for i in range(nsteps):
             rk4_step_variational(
                 y, i * dt, dt, omega, psi, F, G, dF, dG, beta, beta2, kind, coef, cx0, ch, cih,
-                k1, k2, k3, k4, tmp,
+                k, tmp,
             )  # fmt: skip
             if not (xlo < y[0] < xhi):
                 y[:] = np.nan
