@@ -75,6 +75,11 @@ def test_table_values_match_the_spline():
     np.testing.assert_allclose(vs.derivative(th), ref(th, 1), rtol=0, atol=1e-11 * scale)
     assert vs(0.3) == table_eval(vs.coef, vs.theta0, vs.h, 1.0 / vs.h, 0.3)
     assert vs(th).shape == th.shape and isinstance(vs(0.3), float)
+    m = len(vs.coef)  # far outside: the end cubics extended
+    ends = [np.polyval(vs.coef[0][::-1], -1e3 - vs.theta0)]
+    ends.append(np.polyval(vs.coef[-1][::-1], 1e3 - (vs.theta0 + (m - 1) * vs.h)))
+    np.testing.assert_allclose(vs(np.array([-1e3, 1e3])), ends, rtol=1e-12)
+    assert np.isnan(vs(np.nan)) and np.isnan(vs.derivative(np.nan))
 
 
 def test_kg_family_gap_falls_as_heave_roll_frequency_ratio_grows(tmp_path):

@@ -47,6 +47,8 @@ OK, ESCAPED, NONFINITE = 0, 1, 2
 @nb.njit(cache=True, nogil=True, inline="always")
 def restoring(x, kind, coef, x0, h, ih):
     """The restoring r(x) of the given kind (see the module docstring)."""
+    # the quadratic case first: tested first, the table stops the basin kernel's lane
+    # loop from vectorising for the polynomials (measured 2.7 times slower)
     if kind == QUADRATIC:
         return x * (1.0 - x)
     if kind == SYMMETRIC:

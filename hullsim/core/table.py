@@ -27,12 +27,9 @@ def table_cell(coef, x0, h, ih, x):
     NaN ``x`` gives ``j = 0`` and a NaN ``d``.
     """
     m = coef.shape[0]
-    s = (x - x0) * ih
-    if not s > 0.0:  # left of the table, or NaN
-        s = 0.0
-    if s > m - 1.0:  # right of it, or infinite: no integer conversion out of range
-        s = m - 1.0
-    j = int(s)
+    # clamped as a float, so that no integer conversion is out of range: max(0.0, nan)
+    # is 0.0 (Python's rule, the first argument unless the second is larger)
+    j = int(min(max(0.0, (x - x0) * ih), m - 1.0))
     return j, x - (x0 + j * h)
 
 

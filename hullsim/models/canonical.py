@@ -61,11 +61,10 @@ def rhs(
     t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float, psi: float
 ) -> np.ndarray:
     """First-order form of eq. (45) for :func:`scipy.integrate.solve_ivp`."""
-    x, v = y
-    fs, gc = forcing(float(t), omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
-    return np.array(
-        [v, accel(v, restoring(x, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0), fs, gc, beta, 0.0)]
-    )
+    x, v = float(y[0]), float(y[1])
+    fs, gc = forcing(float(t), float(omega), float(psi), 0.0, float(F), float(G), 0.0, 0.0, 0.0)
+    r = restoring(x, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0)
+    return np.array([v, accel(v, r, fs, gc, float(beta), 0.0)])
 
 
 def rk4(
