@@ -1071,7 +1071,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
 def _clip_upright(sections: geometry.Sections, z: float) -> tuple[float, np.ndarray]:
     """Volume of the hull below the flat plane at height z (upright), and each station's
     submerged area."""
-    from hullsim import clip
+    from hullsim.core import clip
 
     out = np.empty((sections.n_stations, clip.NOUT))
     volume = clip.uniform_clip(
@@ -1095,7 +1095,7 @@ def _volume_below(sections: geometry.Sections, z: float) -> float:
 
 def _draught_for(sections: geometry.Sections, volume: float) -> float:
     """Upright draught at which the hull displaces ``volume`` (bisection on z)."""
-    from hullsim import clip
+    from hullsim.core import clip
 
     _, zmin, _, zmax = sections.bounds
     out = np.empty((sections.n_stations, clip.NOUT))

@@ -10,21 +10,23 @@ equation (46) (``cos(wt + 3pi/2) = sin wt``); any other ``psi`` is (45) with
 and ``x = theta/theta_v`` is measured from the tilted equilibrium, positive
 towards the heeled side; escape over the hilltop (``x > 1``) is capsize.
 
-The right-hand side is a plain numba function on floats (as poliastro's core):
-the studies in :mod:`hullsim.dynamics` call it from their own compiled loops.
+The right-hand side, its variational form and the RK4 step are plain numba functions
+on floats in :mod:`hullsim.core.canonical`; :func:`rhs` and :func:`rk4` call them.
 """
 
 from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
+from hullsim.core.canonical import QUADRATIC, accel, forcing, restoring, trajectory
 from hullsim.models.base import Model, ModelRun, Start, described, outcome
 
 #: Phase psi of the parametric term for each named equation.
 EQ_PSI: dict[str, float] = {"36": 0.0, "46": 1.5 * math.pi}
+
+_NO_TABLE = np.zeros((0, 4))
 
 
 def psi_for(eq: str, psi_deg: float | None = None) -> float:
@@ -56,32 +58,16 @@ def psi_for(eq: str, psi_deg: float | None = None) -> float:
     return EQ_PSI[eq]
 
 
-@nb.njit(cache=True, fastmath=False)
-def accel(
-    x: float, v: float, t: float, beta: float, omega: float, F: float, G: float, psi: float
-) -> float:
-    """Acceleration x'' of eq. (45) at state (x, v = x') and scaled time t."""
-    return (
-        F * math.sin(omega * t) - beta * v - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi))
-    )
-
-
 def rhs(
     t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float, psi: float
 ) -> np.ndarray:
     """First-order form of eq. (45) for :func:`scipy.integrate.solve_ivp`."""
-    x, v = y
-    return np.array(
-        [
-            v,
-            F * math.sin(omega * t)
-            - beta * v
-            - x * (1.0 - x) * (1.0 + G * math.cos(omega * t + psi)),
-        ]
-    )
+    x, v = float(y[0]), float(y[1])
+    fs, gc = forcing(float(t), float(omega), float(psi), 0.0, float(F), float(G), 0.0, 0.0, 0.0)
+    r = restoring(x, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0)
+    return np.array([v, accel(v, r, fs, gc, float(beta), 0.0)])
 
 
-@nb.njit(cache=True)
 def rk4(
     x0: float,
     v0: float,
@@ -94,25 +80,18 @@ def rk4(
     G: float,
     psi: float,
 ) -> np.ndarray:
-    """Classical RK4 trajectory of eq. (45); returns an (nsteps + 1, 2) array of (x, x')."""
-    out = np.empty((nsteps + 1, 2))
-    x, v, t = x0, v0, t0
-    out[0, 0], out[0, 1] = x, v
-    for i in range(nsteps):
-        k1x, k1v = v, accel(x, v, t, beta, omega, F, G, psi)
-        k2x, k2v = (
-            v + 0.5 * dt * k1v,
-            accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, t + 0.5 * dt, beta, omega, F, G, psi),
-        )
-        k3x, k3v = (
-            v + 0.5 * dt * k2v,
-            accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, t + 0.5 * dt, beta, omega, F, G, psi),
-        )
-        k4x, k4v = v + dt * k3v, accel(x + dt * k3x, v + dt * k3v, t + dt, beta, omega, F, G, psi)
-        x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-        t += dt
-        out[i + 1, 0], out[i + 1, 1] = x, v
+    """Classical RK4 trajectory of eq. (45); returns an (nsteps + 1, 2) array of (x, x').
+
+    Steps at ``t0 + n dt`` (:func:`hullsim.core.canonical.trajectory`); rows after a
+    non-finite state are NaN.
+    """
+    out, _ = trajectory(
+        float(x0), float(v0), float(t0), float(dt), int(nsteps), float(omega), float(psi), 0.0,
+        float(F), float(G), float(beta), 0.0, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0,
+        0.0, 0.0, 0.0, -math.inf, math.inf,
+    )  # fmt: skip
+    if len(out) < nsteps + 1:
+        out = np.vstack([out, np.full((nsteps + 1 - len(out), 2), np.nan)])
     return out
 
 
@@ -156,9 +135,9 @@ class CanonicalModel(Model):
         at midship), the pulse's taper is the one midship sees (it starts there at
         tau = k cos(mu) wave_x / omega_f), and phi is taken there too.
         """
+        from hullsim.core import canonical as K
+        from hullsim.core.waves import pulse_envelope
         from hullsim.errors import HullsimError
-        from hullsim.models.simulate import canonical_general_rk4
-        from hullsim.waves import pulse_envelope
 
         s = setup
         c = s.canonical
@@ -178,24 +157,14 @@ class CanonicalModel(Model):
         # the taper's cycle count at midship, (omega_f tau - (chi0 - eps)) / 2 pi, at tau = 0
         eps = float(w.eps[0]) if len(w.eps) else 0.0
         cyc0 = -(chi0 - eps) / (2 * math.pi)
-        out, status = canonical_general_rk4(
-            x0,
-            0.0,
-            dt * wn,
-            nsteps,
-            c.beta,
-            c.omega,
-            c.F,
-            c.G,
-            c.psi,
-            sym,
-            ncyc,
-            w.ramp_cycles,
-            x_lo,
-            x_hi,
-            chi0,
-            cyc0,
-        )
+        # x'' + beta x' + r(x)[1 + E G cos(omega t - chi0 + psi)] = E F sin(omega t - chi0),
+        # r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric), E the pulse taper at midship
+        kind = K.SYMMETRIC if sym else K.QUADRATIC
+        none = np.zeros((0, 4))
+        out, status = K.trajectory(
+            x0, 0.0, 0.0, dt * wn, nsteps, c.omega, c.psi, chi0, c.F, c.G, c.beta, 0.0,
+            kind, none, 0.0, 1.0, 1.0, ncyc, w.ramp_cycles, cyc0, x_lo, x_hi,
+        )  # fmt: skip
         if progress is not None:
             progress(len(out) - 1)
         t = np.arange(len(out)) * dt
@@ -205,7 +174,8 @@ class CanonicalModel(Model):
             if not w.is_calm
             else 0 * t
         )
-        r = out[:, 0] * (1 - out[:, 0] ** 2) if sym else out[:, 0] * (1 - out[:, 0])
+        r = np.empty(len(out))
+        K.restoring_values(np.ascontiguousarray(out[:, 0]), kind, none, 0.0, 1.0, 1.0, r)
         h = s.hull
         gz = c.side * s.restoring.c * c.theta_v * r / (h.mass * h.g)
         env = np.ones_like(t)
