@@ -775,7 +775,7 @@ def _build(
     )
 
 
-def _loading(
+def _loading(  # noqa: C901, PLR0915 (to be split)
     table: dict, overrides: dict, sections: geometry.Sections, where: str, base: Path | None
 ) -> dict:
     """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
@@ -974,7 +974,7 @@ def _table(table: dict, cls, where: str, name: str):
     return cls(**vals)
 
 
-def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:
+def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  # noqa: C901, PLR0915 (to be split)
     if not isinstance(geo, dict):
         raise HullsimError(f"[geometry] must be a table, got {_describe(geo)}", where)
     _check_types(geo, _GEOMETRY_FIELDS, where, "geometry")

@@ -556,7 +556,7 @@ _PLY_TYPES = {
 }  # fmt: skip
 
 
-def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
+def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa: C901, PLR0915 (to be split)
     """A PLY file, ASCII or binary (either byte order): its vertex x, y, z and its faces.
 
     Every element of the header is read in turn (so that the data of each is checked

@@ -108,7 +108,7 @@ def _wrap(deg: float) -> float:
     return 180.0 if d == -180.0 else d
 
 
-def compare(sim) -> dict[str, Any]:
+def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     """The discrepancy between the coupled and the reduced model of one simulation.
 
     Parameters

@@ -118,7 +118,7 @@ def _rings(poly) -> list[np.ndarray]:
     return [np.asarray(p.exterior.coords) for p in parts]
 
 
-def write_recording(
+def write_recording(  # noqa: C901, PLR0915 (to be split)
     path: str | os.PathLike[str],
     hull,
     wave,

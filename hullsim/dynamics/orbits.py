@@ -369,7 +369,7 @@ def _flip_test(Phi: np.ndarray) -> float:
     return float(np.linalg.det(Phi + np.eye(2)))
 
 
-def continue_branch(
+def continue_branch(  # noqa: C901, PLR0915 (to be split)
     sys: System,
     line: Line,
     y0: np.ndarray,
@@ -1091,7 +1091,7 @@ def check_ray_args(
     check_resolution(sys.nsteps, sys.omega, abs(alpha) * lam_max, n["steps"])
 
 
-def analyse_ray(
+def analyse_ray(  # noqa: C901, PLR0915 (to be split)
     sys: System,
     alpha: float,
     *,
