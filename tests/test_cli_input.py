@@ -208,11 +208,11 @@ def nothing_runs(monkeypatch):
         raise AssertionError("a computation started for a count above its limit")
 
     for mod, name in [
-        (basins, "_basin_kernel"),
+        (basins, "basin_kernel"),
         (orbits, "main_sequence"),
         (fg_diagram, "ray_summary"),
         (mathieu, "_margin"),
-        (mathieu, "_chart_kernel"),
+        (mathieu, "multiplier_chart"),
         (capsize_diagram, "hull_basin"),
         (sweep, "run_sweep"),
         (sweep, "_start_client"),
