@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.waves import PHI2, Wave
 
@@ -133,15 +134,36 @@ def wetted_contour(hull) -> WettedContour:
     return WettedContour(np.concatenate(st), np.concatenate(a), np.concatenate(b), breadth)
 
 
+def _subedges(contour: WettedContour, k: float) -> np.ndarray:
+    """Sub-edges per wetted edge, so that k * length <= 1 on each."""
+    d = contour.p1 - contour.p0
+    return np.maximum(1.0, np.ceil(k * np.hypot(d[:, 0], d[:, 1])))
+
+
+def check_points(contour: WettedContour, k: float, what: str = "--wave-period") -> int:
+    """The quadrature's point count for wavenumber k, within ``EXCITATION_POINTS``.
+
+    Checked before any allocation; ``what`` names the input that makes the wave short.
+    """
+    n = float(_subedges(contour, k).sum()) * GAUSS_POINTS
+    lim = limits.EXCITATION_POINTS
+    if n > lim.maximum:
+        raise HullsimError(
+            f"{what}: a wave {2 * math.pi / k:.3g} m long needs {n:,.0f} {lim.name}, more "
+            f"than the limit of {lim.maximum:,} ({lim.why})"
+        )
+    return int(n)
+
+
 def _quadrature(contour: WettedContour, k: float):
     """Gauss-Legendre points on the wetted edges: station, y, z', and the weights times
     the outward normal (w n_y, w n_z), edges cut into sub-edges of k * length <= 1."""
+    check_points(contour, k)
     xg, wg = np.polynomial.legendre.leggauss(GAUSS_POINTS)
     d = contour.p1 - contour.p0
-    length = np.hypot(d[:, 0], d[:, 1])
-    nsub = np.maximum(1, np.ceil(k * length)).astype(int)
-    e = np.repeat(np.arange(len(length)), nsub)
-    j = np.concatenate([np.arange(n) for n in nsub]) if len(nsub) else np.zeros(0, int)
+    nsub = _subedges(contour, k).astype(int)
+    e = np.repeat(np.arange(len(nsub)), nsub)
+    j = np.arange(len(e)) - np.repeat(np.cumsum(nsub) - nsub, nsub)  # index within the edge
     # sub-edge of edge e: from p0 + d j / n to p0 + d (j + 1) / n
     u = (j[:, None] + 0.5 * (xg[None, :] + 1.0)) / nsub[e][:, None]  # (Nsub, G) in [0, 1]
     y = contour.p0[e, 0][:, None] + u * d[e, 0][:, None]
@@ -183,10 +205,11 @@ class Excitation:
         return complex(self.parts["exact"][2] - self.parts["first_approximation"][2])
 
     @property
-    def extra_over_direct(self) -> complex:
-        """The extra direct roll moment over -I phi'' (real part < 0: cancelling)."""
+    def extra_over_direct(self) -> complex | None:
+        """The extra direct roll moment over -I phi'' (real part < 0: cancelling); None
+        where there is no -I phi'' (head and following seas)."""
         if self.direct_forcing == 0:
-            return complex(math.nan, math.nan)
+            return None
         return self.extra_direct / self.direct_forcing
 
 
@@ -263,9 +286,22 @@ def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excita
     parts["higher_degrees"] = parts["exact"] - sum(
         parts[n] for n in PARTS if n not in ("higher_degrees", "exact")
     )
-    parts = {n: parts[n] for n in PARTS}
+    # what symmetry makes zero is rounding: below 1e-12 of the force (moment) that the
+    # pressure rho g A would give over the whole wetted girth (times the largest lever)
+    girth = np.hypot(*(contour.p1 - contour.p0).T)
+    scale = (
+        hull.rho
+        * hull.g
+        * A
+        * float(np.dot(np.bincount(contour.station, girth, len(xs)), hull.sections.weight))
+    )
+    lever = float(np.abs(np.concatenate([contour.p0, contour.p1])).max())
+    floor = 1e-12 * scale * np.array([1.0, 1.0, lever])
+    parts = {n: np.where(np.abs(parts[n]) < floor, 0.0, parts[n]) for n in PARTS}
     lin = wave.with_linear(True)
     direct = _complex_at_centre(
         wave, x0, lambda t: -hull.inertia * lin.roll_field(x0, 0.0, t)[0, PHI2]
     )
+    if abs(direct) < floor[2]:  # head and following seas: no slope across the hull
+        direct = 0j
     return Excitation(parts, direct, x0, wave)

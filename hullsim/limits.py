@@ -958,5 +958,17 @@ RECORDING_FPS = Range(
 )
 
 
+# ------------------------------------------------------------------ excitation (issue 12)
+
+#: Gauss-Legendre points on the wetted contour of all stations (``excitation``).
+EXCITATION_POINTS = Count(
+    "quadrature points of the wetted contour",
+    4_000_000,
+    "8 Gauss points per sub-edge of k * length <= 1 on every station's wetted edges, a few "
+    "complex arrays each (about 0.5 GB at the limit); DTMB 5415 at 100 stations needs 31,000 "
+    "for a 40 m wave and 113,000 for a 1 m wave: only waves centimetres long reach it",
+)
+
+
 if __name__ == "__main__":
     print(markdown_table(), end="")

@@ -1,0 +1,60 @@
+"""The figure of ``hullsim excitation --png``: amplitudes of the parts of the excitation."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hullsim.io import atomic_path
+
+_SHOWN = ("first_approximation", "rocking_mode", "bending_mode", "exact")
+_COMPONENTS = (
+    ("sway_force_N", "sway force, N"),
+    ("heave_force_N", "heave force, N"),
+    ("roll_moment_Nm", "roll moment, N m"),
+)
+
+
+def plot_excitation(rows: list[dict], path: str, title: str) -> None:
+    """Plot the amplitudes of the excitation's parts, against the period for a sweep.
+
+    Parameters
+    ----------
+    rows
+        One result per wave (:func:`hullsim.ui.cmd_excitation.result_json`).
+    path
+        PNG file to write (atomically).
+    title
+        The hull's name.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=110)
+    periods = np.array([r["wave"]["period_s"] for r in rows])
+    for ax, (key, label) in zip(axes, _COMPONENTS):
+        for j, part in enumerate(_SHOWN):
+            amp = np.array([r["parts"][part][key]["amplitude"] for r in rows])
+            if len(rows) > 1:
+                ax.plot(periods, amp, lw=1.6 if part == "exact" else 1.0, label=part)
+            else:
+                ax.bar(j, amp[0], label=part)
+        if key == "roll_moment_Nm":
+            d = np.array([r["direct_forcing_relative_roll_Nm"]["amplitude"] for r in rows])
+            if len(rows) > 1:
+                ax.plot(periods, d, "k--", lw=1.0, label="-I phi''")
+            else:
+                ax.bar(len(_SHOWN), d[0], color="k", label="-I phi''")
+        ax.set_title(label)
+        if len(rows) > 1:
+            ax.set_xlabel("wave period, s")
+        else:
+            ax.set_xticks([])
+    axes[0].set_ylabel("amplitude")
+    axes[2].legend(fontsize=7)
+    fig.suptitle(f"{title}: linear Froude-Krylov excitation, restrained upright")
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
