@@ -963,10 +963,18 @@ RECORDING_FPS = Range(
 #: Gauss-Legendre points on the wetted contour of all stations (``excitation``).
 EXCITATION_POINTS = Count(
     "quadrature points of the wetted contour",
-    4_000_000,
+    1_000_000,
     "8 Gauss points per sub-edge of k * length <= 1 on every station's wetted edges, a few "
-    "complex arrays each (about 0.5 GB at the limit); DTMB 5415 at 100 stations needs 31,000 "
-    "for a 40 m wave and 113,000 for a 1 m wave: only waves centimetres long reach it",
+    "complex arrays each (about 150 MB at the limit); DTMB 5415 at 100 stations needs 31,000 "
+    "for a 40 m wave and 113,000 for a 1 m wave: only waves decimetres long reach it",
+)
+
+#: Wave periods of ``excitation --sweep-period``.
+EXCITATION_PERIODS = Count(
+    "periods of an excitation sweep",
+    2000,
+    "each period is one quadrature of every station and about 3 kB of JSON; 2,000 periods "
+    "draw any response curve, and take about a minute on DTMB 5415",
 )
 
 

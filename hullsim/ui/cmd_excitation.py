@@ -114,7 +114,11 @@ def _periods(args: argparse.Namespace) -> list[float]:
     if (args.wave_period is None) == (args.sweep_period is None):
         raise HullsimError("give one of --wave-period T or --sweep-period START:STOP:STEP")
     if args.sweep_period is not None:
-        return parse_range(args.sweep_period, "--sweep-period")
+        from hullsim import limits
+
+        periods = parse_range(args.sweep_period, "--sweep-period")
+        limits.EXCITATION_PERIODS.check(len(periods), "--sweep-period's number of periods")
+        return periods
     return [args.wave_period]
 
 
@@ -134,9 +138,9 @@ def cmd_excitation(args: argparse.Namespace) -> int:
     from hullsim.models.simulate import check_keel
 
     periods = _periods(args)
-    seas = _waves(args, periods)
     hull = load_hull_from_args(args)
     check_keel(hull, args.depth)
+    seas = _waves(args, periods)
     contour = wetted_contour(hull)
     what = "--sweep-period" if args.sweep_period else "--wave-period"
     for s in seas:
