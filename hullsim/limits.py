@@ -965,7 +965,7 @@ EXCITATION_POINTS = Count(
     "quadrature points of the wetted contour",
     1_000_000,
     "8 Gauss points per sub-edge of k * length <= 1 on every station's wetted edges, a few "
-    "complex arrays each (about 150 MB at the limit); DTMB 5415 at 100 stations needs 31,000 "
+    "complex arrays each (about 200 MB at the limit); DTMB 5415 at 100 stations needs 31,000 "
     "for a 40 m wave and 113,000 for a 1 m wave: only waves decimetres long reach it",
 )
 

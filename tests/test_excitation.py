@@ -288,6 +288,16 @@ def test_command_json(capsys):
     assert [r["wave"]["period_s"] for r in res["sweep"]] == [4.0, 6.0, 8.0]
 
 
+def test_command_png(tmp_path, capsys):
+    """--png writes a PNG (single period and sweep)."""
+    for i, opt in enumerate((["--wave-period", "8"], ["--sweep-period", "4:8:2"])):
+        png = tmp_path / f"e{i}.png"
+        code = main(["excitation", "box-wide", "--wave-height", "1", *opt, "--png", str(png)])
+        assert code == 0
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "extra direct roll" in capsys.readouterr().out
+
+
 @pytest.mark.parametrize(
     "argv, needles",
     [
