@@ -195,6 +195,7 @@ def _capytaine_fk(wet, wave, gauss: bool = False):
         body=wet,
         omega=float(wave.omega[0]),
         wave_direction=float(wave.heading[0]),  # direction of travel from x: as hullsim's
+        water_depth=float(wave.depth),  # inf: deep water
         rho=RHO,
         g=G,
     )
@@ -236,6 +237,25 @@ def test_box_against_capytaine(box2to1):
     for lam in (20.0, 50.0, 150.0):
         w = beam_wave(lam)
         _assert_close(excitation(box2to1, w).parts["exact"], _capytaine_fk(wet, w), 0.01, 0.5)
+
+
+def test_box_oblique_finite_depth_against_capytaine(box2to1):
+    """The same box in oblique, quartering and starboard-beam seas (headings 60, 150, 270
+    deg), deep and 20 m deep, 50 m waves, against capytaine on a 40 x 40 x 28 panel mesh
+    (phases moved to midship): amplitudes to 1 %, phases to 0.5 deg (measured 0.25 % at
+    most with the box's 20 stations, the midpoint rule along x)."""
+    from capytaine.meshes.predefined import mesh_parallelepiped
+
+    x0 = 0.5 * (box2to1.sections.x.min() + box2to1.sections.x.max())
+    mesh = mesh_parallelepiped(
+        size=(50.0, 10.0, 7.0), resolution=(40, 40, 28), center=(x0, 0, -1.5)
+    )
+    wet = _capytaine_body(mesh)
+    for heading in (60.0, 150.0, 270.0):
+        for depth in (None, 20.0):
+            w = beam_wave(50.0, heading=heading, depth=depth)
+            ref = _capytaine_fk(wet, w) * np.exp(1j * w.k[0] * math.cos(w.heading[0]) * x0)
+            _assert_close(excitation(box2to1, w).parts["exact"], ref, 0.01, 0.5)
 
 
 @pytest.mark.slow
