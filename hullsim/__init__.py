@@ -50,6 +50,12 @@ def _numba_cache_dir() -> str | None:
     on Linux) is used, or one under the temporary directory where that cannot be
     written (a read-only home).  A ``NUMBA_CACHE_DIR`` the user set is kept.
 
+    The directory has a subdirectory per version of the compiled kernels
+    (:func:`_kernel_fingerprint`): numba checks a cached function against its own source
+    file only, so a kernel that inlined a function of another ``hullsim/core`` module
+    would be loaded stale from the cache after that module changed (an upgrade, an
+    edit), with the old numbers.
+
     Returns
     -------
     str or None
@@ -62,9 +68,10 @@ def _numba_cache_dir() -> str | None:
     import platformdirs
 
     uid = getattr(_os, "getuid", lambda: "user")()
+    kernels = _kernel_fingerprint()
     for base in (
-        _os.path.join(platformdirs.user_cache_dir("hullsim"), "numba"),
-        _os.path.join(tempfile.gettempdir(), f"hullsim-numba-{uid}"),
+        _os.path.join(platformdirs.user_cache_dir("hullsim"), "numba", kernels),
+        _os.path.join(tempfile.gettempdir(), f"hullsim-numba-{uid}", kernels),
     ):
         try:
             _os.makedirs(base, exist_ok=True)
@@ -73,6 +80,20 @@ def _numba_cache_dir() -> str | None:
             continue
         return base
     return None
+
+
+def _kernel_fingerprint() -> str:
+    """A hash of the sources of the compiled kernels (every module of ``hullsim/core``)."""
+    import hashlib
+
+    core = _os.path.join(_os.path.dirname(__file__), "core")
+    digest = hashlib.sha256()
+    for name in sorted(_os.listdir(core)):
+        if name.endswith(".py"):
+            digest.update(name.encode())
+            with open(_os.path.join(core, name), "rb") as f:
+                digest.update(f.read())
+    return digest.hexdigest()[:16]
 
 
 def _configure_numba_cache() -> None:

@@ -225,10 +225,15 @@ def test_numba_cache_is_outside_the_package(tmp_path):
         used = Path(out.stdout.strip().splitlines()[-1])
         assert REPO not in used.parents and Path(sys.prefix) not in used.parents
         if expect is not None:
-            assert used == expect / "hullsim" / "numba"
+            assert used.parent == expect / "hullsim" / "numba"
             assert list(used.rglob("*.nbi"))  # the kernels compiled on load were cached there
         else:  # the user cache cannot be made: the temporary directory
-            assert used.name.startswith("hullsim-numba-")
+            assert used.parent.name.startswith("hullsim-numba-")
+        # one subdirectory per version of the kernels' sources (a stale inlined kernel
+        # would otherwise be loaded after a core module changed)
+        import hullsim
+
+        assert used.name == hullsim._kernel_fingerprint()
     own = subprocess.run(
         [sys.executable, "-c", code],
         env=env | {"NUMBA_CACHE_DIR": str(tmp_path / "mine")},
