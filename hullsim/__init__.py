@@ -26,6 +26,8 @@ API" section has a runnable example of each)::
     d = hullsim.particulars(hull, heel_deg=10.0)     # the dict of `hullsim hydrostatics`
     rep = hullsim.gz_report(hull, [0, 10, 20, 30])   # `hullsim gz`
     sea = hullsim.sea(2.0, 8.0, heading_deg=240)     # the sea of `hullsim simulate`
+    sim = hullsim.simulate(hull, sea, duration=40.0)  # `hullsim simulate`
+    v = hullsim.validate(hull, sea, duration=40.0)    # `hullsim validate`
     b = hullsim.safe_basin(F=0.06, G=0.3, grid=41)   # `hullsim basin`
     r = hullsim.analyse_ray(5.0, cascade=2)          # `hullsim bifurcation --ray 5`
 
@@ -103,6 +105,9 @@ _API = {
     "gz_curve": "hullsim.hydrostatics",
     "gz_report": "hullsim.results",
     "sea": "hullsim.waves",
+    "simulate": "hullsim.models.simulate",
+    "validate": "hullsim.models.validate",
+    "validate_sweep": "hullsim.models.validate",
     "safe_basin": "hullsim.dynamics.basin_study",
     "hull_basin": "hullsim.dynamics.basin_study",
     "analyse_ray": "hullsim.dynamics.bifurcation",

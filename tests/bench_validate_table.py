@@ -16,7 +16,7 @@ import pytest
 from hullsim import waves
 from hullsim.hull import list_hulls, load_hull
 from hullsim.models import mapping
-from hullsim.validate import validate
+from hullsim.models.validate import validate
 
 pytestmark = pytest.mark.benchmark
 

@@ -22,9 +22,8 @@ from hullsim.errors import HullsimError
 
 UI = Path(__file__).resolve().parents[1] / "hullsim" / "ui"
 MAX_LINES = 60
-#: Not yet thin: their science moves to the library with the model registry (issue 11,
-#: items 3 and 5); the lead removes this exemption when it does.
-EXEMPT = {"cmd_motion.py", "cmd_validate.py"}
+#: Files not yet thin (none left).
+EXEMPT: set[str] = set()
 
 
 def long_functions(path: Path, limit: int = MAX_LINES) -> list[str]:

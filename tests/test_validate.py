@@ -19,7 +19,7 @@ import pytest
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import mapping
-from hullsim.validate import compare, local_maxima, sweep, validate
+from hullsim.models.validate import compare, local_maxima, sweep, validate
 from tests.conftest import write_hull
 
 

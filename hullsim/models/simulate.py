@@ -19,11 +19,13 @@ angle of vanishing stability on either side (or a user-set angle).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import warnings
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -31,6 +33,14 @@ from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import MODELS
 from hullsim.models.base import QUANTITIES, ModelRun, Start
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
+    from hullsim.waves import Wave
+
+#: ``total_steps -> context manager`` whose value has ``update(n)`` (a progress bar, such as
+#: ``tqdm``'s) or is None.
+ProgressFactory = Callable[[int], contextlib.AbstractContextManager[Any]]
 
 
 @dataclass
@@ -287,6 +297,23 @@ def _deg_or_none(rad: float) -> float | None:
     return math.degrees(rad) if math.isfinite(rad) else None
 
 
+def _f(v: float | None, unit: str) -> str:
+    return "-" if v is None else f"{v:.3g}{unit}"
+
+
+def wave_text(w: Wave) -> str:
+    """A sea in a few words, for a report: ``H 2 m T 8 s heading 90°``."""
+    p = w.params
+    if w.kind == "calm":
+        return "H 0"
+    if w.kind == "irregular":
+        return f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
+    return (
+        f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
+        f"{p.get('heading_deg', 90):g}°"
+    )
+
+
 @dataclass
 class Simulation:
     """Results of :func:`simulate`: the setup and one :class:`ModelRun` per model."""
@@ -336,6 +363,45 @@ class Simulation:
             "initial_roll_deg": math.degrees(self.theta0),
             "initial_heave_m": self.heave0,
         }
+
+    def text(self) -> str:
+        """The report of ``hullsim simulate``: the sea, the canonical parameters and one
+        line per model (capsize, maximum roll, steady amplitudes)."""
+        s = self.setup
+        wave = s.wave
+        lines = [
+            f"{s.hull.name} in {wave.kind} sea ({wave_text(wave)}), dt {self.dt:g} s, "
+            f"{self.duration:g} s; capsize: {s.capsize_rule}"
+        ]
+        cp = s.canonical
+        if cp is not None and wave.kind != "irregular":
+            lines.append(
+                f"canonical ({cp.form}): beta {cp.beta:.4g}  omega {cp.omega:.4g}  "
+                f"F {cp.F:.4g}  G {cp.G:.4g}  theta_v {math.degrees(cp.theta_v):.3g}°  "
+                f"(quadratic fit error {cp.fit_error:.2%})"
+            )
+            lines += [f"  not represented: {n}" for n in cp.not_represented]
+        elif s.canonical_note:
+            lines.append(f"canonical: {s.canonical_note}")
+        lines.append(
+            f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} "
+            f"{'heave amp':>10s} {'sway amp':>9s}"
+        )
+        for name, r in self.runs.items():
+            m = r.summary
+            cap_txt = f"{m['capsize_time_s']:.1f} s" if m["capsized"] else "no"
+            lines.append(
+                f"{name:10s} {cap_txt:>10s} {m['max_roll_deg']:8.2f}° "
+                f"{_f(m['roll_amplitude_deg'], '°'):>9s} {_f(m['heave_amplitude_m'], ' m'):>10s} "
+                f"{_f(m['sway_amplitude_m'], ' m'):>9s}"
+            )
+        first = next(iter(self.runs.values())).summary
+        lines.append(
+            f"natural periods (linear, with added mass): roll "
+            f"{first['roll_natural_period_s']:.3f} s, heave {first['heave_natural_period_s']:.3f} s"
+        )
+        lines += [f"{k}: not run ({why})" for k, why in self.skipped.items()]
+        return "\n".join(lines)
 
     def _series(self) -> list[tuple[str, str, np.ndarray]]:
         """(CSV column, its description, values) of each model's columns but ``t_s``."""
@@ -438,25 +504,36 @@ def prepare_run(
 
 
 def simulate(
-    hull,
-    wave,
-    models=tuple(MODELS),
+    hull: Hull,
+    sea: Wave,
+    models: str | Sequence[str] = tuple(MODELS),
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
     initial_heave: float = 0.0,
     capsize_angle: float | None = None,
-    progress_factory=None,
+    progress_factory: ProgressFactory | None = None,
 ) -> Simulation:
-    """Run the chosen models for one hull and sea.
+    """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
+    same start: ``hullsim simulate``.
+
+    The coupled Froude-Krylov model of heave, sway and roll (eqs 25-28, the wave force
+    of eqs 1-2 with the effective gravity g_e of eqs 21-24), the reduced roll equation
+    in static balance (30a)/(31a) with the tabulated G_z(theta) (eq. 12) and slave heave
+    v_s(theta) (eqs 11, 29), and the canonical equation (36) (or its symmetric form) with
+    the parameters (32)-(35).  Each reports the relative roll theta of eq. (28), heave
+    and sway, and stops at capsize.
 
     Parameters
     ----------
-    hull, wave
-        The hull and a :class:`hullsim.waves.Wave`.
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    sea
+        The sea (:func:`hullsim.sea`): calm, regular, a pulse or irregular.
     models
         Names of :data:`hullsim.models.MODELS` (default all of them), run in this order;
-        or one name, or ``"all"``.
+        or one name, or ``"all"``.  With several, a model that does not apply (the
+        canonical one of a hull without a canonical form) is skipped, with the reason.
     duration, dt
         Simulated time and RK4 step, s.
     initial_roll
@@ -467,21 +544,22 @@ def simulate(
         :attr:`hullsim.models.base.Model.heave_sway`, the coupled one; the others are in
         static balance by construction and note that they ignore it).
     capsize_angle
-        User capsize angle on the relative roll, rad.
+        Capsize at this relative roll, rad (default the angles of vanishing stability).
     progress_factory
         ``callable(total_steps) -> context manager with .update(n)`` for a progress bar.
 
     Returns
     -------
     Simulation
+        The setup and one run per model; ``to_json()`` is ``hullsim simulate --json``
+        less the provenance block, ``csv_text()`` its time series, ``text()`` its report.
     """
+    wave = sea
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
         hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle
     )
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
-    import contextlib
-
     ctx = progress_factory(total) if progress_factory else contextlib.nullcontext(None)
     with ctx as bar:
         upd = bar.update if bar is not None else None

@@ -252,99 +252,46 @@ def run(args: argparse.Namespace) -> int:
         return _run(args, release)
 
 
-def _run(args: argparse.Namespace, release) -> int:
-    from hullsim.io import dumps, write_text
-    from hullsim.models.simulate import check_keel, simulate
-
-    theta0, cap = check_run_args(args)
-    hull = load_hull_from_args(args)
-    check_keel(hull, args.depth)
-    wave = make_wave(args, hull.g)
-    models = _models(args)
-    # a bar for runs longer than a few seconds: the coupled model makes ~5e6 station-clips/s
+def progress_bar(args: argparse.Namespace, hull, models: list[str], release):
+    """The progress factory of a run: a bar on a terminal for runs longer than a few
+    seconds (the coupled model makes ~5e6 station-clips/s); ``release`` is called first."""
     steps = int(round(args.duration / args.dt))
     per_station = any(MODELS[m].per_station for m in models)
     work = steps * (hull.sections.n_stations if per_station else 1)
     enabled = work > 5_000_000 and sys.stderr.isatty()
-    sim = simulate(
-        hull,
-        wave,
-        models,
-        args.duration,
-        args.dt,
-        theta0,
-        args.initial_heave,
-        cap,
-        progress_factory=lambda n: _progress(n, enabled, release),
-    )
-    result = sim.to_json()
+    return lambda n: _progress(n, enabled, release)
+
+
+def load_sea(args: argparse.Namespace):
+    """The hull and the sea of the options (the seabed checked against the keel first)."""
+    from hullsim.models.simulate import check_keel
+
+    hull = load_hull_from_args(args)
+    check_keel(hull, args.depth)
+    return hull, make_wave(args, hull.g)
+
+
+def _run(args: argparse.Namespace, release) -> int:
+    from hullsim.io import dumps, write_text
+    from hullsim.models.simulate import simulate
+
+    theta0, cap = check_run_args(args)
+    hull, wave = load_sea(args)
+    models = _models(args)
+    bar = progress_bar(args, hull, models, release)
+    sim = simulate(hull, wave, models, args.duration, args.dt, theta0, args.initial_heave, cap, bar)
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
-    result.update(prov)
+    result = sim.to_json() | prov
     result["seed"] = args.seed
+    lines = [sim.text()]
     if args.csv:
-        comment = "hullsim simulate: " + dumps(prov).replace("\n", " ")
-        write_text(args.csv, sim.csv_text(comment))
-    if args.rrd:
-        result["recording"] = write_rrd(args, sim, prov)
-    if args.json:
-        sys.stdout.write(dumps(result) + "\n")
-        return 0
-    lines = [
-        f"{hull.name} in {wave.kind} sea ({_wave_text(wave)}), dt {args.dt:g} s, "
-        f"{args.duration:g} s; capsize: {sim.setup.capsize_rule}"
-    ]
-    cp = sim.setup.canonical
-    if cp is not None and wave.kind != "irregular":
-        lines.append(
-            f"canonical ({cp.form}): beta {cp.beta:.4g}  omega {cp.omega:.4g}  "
-            f"F {cp.F:.4g}  G {cp.G:.4g}  theta_v {math.degrees(cp.theta_v):.3g}°  "
-            f"(quadratic fit error {cp.fit_error:.2%})"
-        )
-        for n in cp.not_represented:
-            lines.append(f"  not represented: {n}")
-    elif sim.setup.canonical_note:
-        lines.append(f"canonical: {sim.setup.canonical_note}")
-    lines.append(
-        f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} "
-        f"{'heave amp':>10s} {'sway amp':>9s}"
-    )
-    for name, r in sim.runs.items():
-        s = r.summary
-        cap_txt = f"{s['capsize_time_s']:.1f} s" if s["capsized"] else "no"
-        lines.append(
-            f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° "
-            f"{_f(s['roll_amplitude_deg'], '°'):>9s} {_f(s['heave_amplitude_m'], ' m'):>10s} "
-            f"{_f(s['sway_amplitude_m'], ' m'):>9s}"
-        )
-    first = next(iter(sim.runs.values())).summary
-    lines.append(
-        f"natural periods (linear, with added mass): roll "
-        f"{first['roll_natural_period_s']:.3f} s, heave {first['heave_natural_period_s']:.3f} s"
-    )
-    for k, why in sim.skipped.items():
-        lines.append(f"{k}: not run ({why})")
-    if args.csv:
+        write_text(args.csv, sim.csv_text("hullsim simulate: " + dumps(prov).replace("\n", " ")))
         lines.append(f"time series written to {args.csv}")
     if args.rrd:
+        result["recording"] = write_rrd(args, sim, prov)
         lines.append(
             f"rerun recording written to {args.rrd} ({result['recording']['frames']} "
             "frames): open it with `rerun " + str(args.rrd) + "`"
         )
-    sys.stdout.write("\n".join(lines) + "\n")
+    sys.stdout.write((dumps(result) if args.json else "\n".join(lines)) + "\n")
     return 0
-
-
-def _f(v, unit: str) -> str:
-    return "-" if v is None else f"{v:.3g}{unit}"
-
-
-def _wave_text(w) -> str:
-    p = w.params
-    if w.kind == "calm":
-        return "H 0"
-    if w.kind == "irregular":
-        return f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
-    return (
-        f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
-        f"{p.get('heading_deg', 90):g}°"
-    )

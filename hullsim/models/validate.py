@@ -1,0 +1,856 @@
+"""Where does the static-balance G_z reduction hold?  Coupled against reduced roll.
+
+The reduced roll equation (13)/(30a)/(31a) rests on static balance in heave (§2.2, §2.5):
+``y'' = 0`` in the heave equation (4) gives ``m = R(v, theta)`` (eq. 10), solved as the
+slave relation ``v = v_s(theta)`` (eqs 11, 29), and substituted into the roll moment
+(eq. 12).  That is good while the heave natural frequency is well above the roll
+frequency and the excitation well below heave resonance (§2.2; Appendix A6: stiffness
+terms dominate inertia terms in heave).  This module measures how far the coupled
+heave-sway-roll model (eqs 25-28) departs from it, for one hull and sea
+(:func:`compare`, :func:`validate`) and for a family of seas (:func:`validate_sweep`, a
+resumable Dask sweep of :func:`sweep_point`; :func:`sweep` in one process).
+
+Both models come from :func:`hullsim.models.simulate.simulate`: the same wave field, the
+same start (the coupled hull at static balance with the water particle's velocity), the
+same damped quantities, and the same relative roll theta of eq. (28) (README, "Comparing
+the models fairly").
+
+Two mechanisms of the roll-induced heave separate them, both of second order in the
+roll amplitude for a symmetric hull (v_s is even in theta, so the slave heave is at twice the roll
+frequency):
+
+- the dynamic heave: the coupled hull's heave lags the slave value v_s(theta(t)) and
+  resonates when twice the roll frequency meets the heave natural frequency, i.e. at an
+  encounter frequency of half the heave natural frequency (§2.8 and A6: no direct heave
+  resonance, but a roll-induced one);
+- the kinetic energy of the slave heave itself, ``(m + a33) (dv_s/dtheta)^2 theta'^2 / 2``,
+  which (13) leaves out even when heave is infinitely stiff: it adds
+  ``(m + a33) v_s'(theta)^2`` to the roll inertia.
+
+Both models see the same wave: the coupled hull takes the wave quantities of the surface
+particle that is where it is now (at that particle's label, :func:`hullsim.waves.labels`),
+the reduced one those of the particle it rides, so that the heave the coupled hull makes
+at 2 omega_e is the roll's, not an artefact of mixing the particle orbit with the
+surface elevation at a moving point.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from hullsim import limits
+from hullsim.errors import HullsimError
+from hullsim.models import MODELS
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
+    from hullsim.models.mapping import Linear
+    from hullsim.models.simulate import ProgressFactory, Simulation
+    from hullsim.sweep import SweepStats
+    from hullsim.waves import Wave
+
+#: The comparison validate makes: the static-balance reduction (13)/(30a) against the
+#: coupled model (25)-(28) it reduces.  Every other model of a run is compared with the
+#: reference too (its steady roll amplitude and capsize).
+REFERENCE, REDUCTION = "coupled", "reduced"
+
+#: The metrics of :func:`compare` that a sweep row keeps, in order.
+_ROW_METRICS = (
+    "roll_amplitude_rel_diff",
+    "max_roll_diff_rel",
+    "phase_diff_deg",
+    "heave_slave_error_m",
+    "slave_heave_amplitude_m",
+    "heave_error_2w_m",
+    "slave_heave_2w_m",
+)
+
+#: Columns of a sweep table, in order: each model of :data:`hullsim.models.MODELS` has
+#: its roll amplitude and its capsize.
+SWEEP_COLUMNS = (
+    "wave_height_m",
+    "wave_period_s",
+    "encounter_frequency_rad_s",
+    "encounter_roll_frequency_ratio",
+    "encounter_heave_frequency_ratio",
+    *(f"{name}_roll_amplitude_deg" for name in MODELS),
+    *_ROW_METRICS,
+    *(f"{name}_{key}" for name in MODELS for key in ("capsized", "capsize_time_s")),
+    "capsize_disagreement",
+)
+
+
+#: Roll amplitudes (deg) below this are taken as no roll: the models' rounding and table
+#: noise leave ~1e-12° in a head sea, where the roll is zero; a relative difference, a
+#: phase or a ratio to such an amplitude is not defined (None, with the reason in
+#: ``not_defined``), not a division by ~0.
+ROLL_RESOLUTION_DEG = 1e-6
+
+
+def encounter_frequency(wave) -> float | None:
+    """Encounter frequency omega_e of a sea, rad/s (the hull has no forward speed).
+
+    The wave frequency omega_f of a regular sea or pulse (eq. 17), the spectral peak of
+    an irregular one; ``None`` in calm water.
+    """
+    if wave.is_calm:
+        return None
+    if wave.kind == "irregular":
+        return float(wave.omega[int(np.argmax(wave.amp))])
+    return float(wave.omega[0])
+
+
+def _fundamental(t: np.ndarray, x: np.ndarray, omega: float) -> complex:
+    """Complex amplitude c of x(t) ~ mean + Re(c e^{i omega t}) by least squares."""
+    a = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(a, x, rcond=None)
+    return complex(coef[1], -coef[2])
+
+
+def _wrap(deg: float) -> float:
+    """An angle in degrees wrapped to (-180, 180]."""
+    d = (deg + 180.0) % 360.0 - 180.0
+    return 180.0 if d == -180.0 else d
+
+
+def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
+    """The discrepancy between the coupled and the reduced model of one simulation.
+
+    Parameters
+    ----------
+    sim
+        A :class:`hullsim.models.simulate.Simulation` with at least the runs of
+        :data:`REFERENCE` (coupled) and :data:`REDUCTION` (reduced); every other run
+        (canonical) is compared with the reference too.
+
+    Returns
+    -------
+    dict
+        ``roll_amplitude_rel_diff``
+            (a_coupled - a_reduced) / a_coupled of the steady relative-roll amplitudes
+            (half the peak-to-peak over the last three wave periods, as in simulate);
+            ``None`` when either capsized.
+        ``max_roll_diff_rel``
+            max |theta_coupled - theta_reduced| / max |theta_coupled| over the time both
+            ran (the whole history, transient and capsize included).
+        ``phase_diff_deg``
+            Phase lead of the coupled roll's fundamental (at omega_e; at the roll natural
+            frequency in calm water) over the reduced one's, over the steady window,
+            each taken against the wave slope phi at its own hull (the coupled hull may
+            sway off its particle, in oblique or irregular seas or after a push, and meet
+            the wave at another phase), wrapped to (-180, 180].
+        ``phase_diff_raw_deg``, ``coupled_sway_drift_m``
+            The same without that correction (against a common clock), and the coupled
+            hull's sway over the run, which explains the difference.
+        ``capsize_disagreement``
+            True when exactly one of coupled and reduced capsized.
+        ``heave_slave_error_m``
+            max |v(t) - v_s(theta(t))| of the coupled run: how far its height of G above
+            the surface (along the normal) strays from static balance (eqs 10, 11, 29).
+        ``slave_heave_amplitude_m``
+            Half the peak-to-peak of v_s(theta(t)) over the steady window: the
+            roll-induced heave the static balance predicts, for scale.
+        ``heave_error_2w_m``, ``slave_heave_2w_m``
+            Amplitudes at twice the encounter frequency, over the steady window, of
+            v - v_s(theta) and of the roll-induced slave heave v_s(theta(t)) itself.
+        ``heave_roll_frequency_ratio``
+            omega_heave / omega_roll, linear with added mass (§2.2: want it large).
+        ``encounter_heave_frequency_ratio``, ``encounter_roll_frequency_ratio``
+            omega_e / omega_heave (A6: want it small; the roll-induced heave resonates
+            at 1/2) and omega_e / omega_roll; ``None`` in calm water.
+        ``kinetic_inertia_rel``
+            (m + a33) max v_s'(theta)^2 / (I + a44) over the coupled roll range: the
+            relative roll inertia the slave heave's kinetic energy adds, which (13)
+            drops even with infinitely stiff heave.
+        ``capsize``
+            Per model ``{"capsized", "capsize_time_s"}``; and for each other model NAME
+            (canonical), ``NAME_roll_amplitude_rel_diff`` (against the coupled amplitude)
+            and ``capsize_disagreement_NAME`` (with the coupled model).
+        ``not_defined``
+            For each of the above that is ``None``, why: a capsize, or a coupled roll
+            below :data:`ROLL_RESOLUTION_DEG` (no roll to take a ratio to).
+    """
+    runs = sim.runs
+    for name in (REFERENCE, REDUCTION):
+        if name not in runs:
+            raise HullsimError(f"validate needs the {name} model run")
+    s = sim.setup
+    c, r = runs[REFERENCE], runs[REDUCTION]
+    lin = s.lin
+    we = encounter_frequency(s.wave)
+    wf = we if we is not None else lin.omega_roll
+    a_c = c.summary.get("roll_amplitude_deg")
+    a_r = r.summary.get("roll_amplitude_deg")
+    undefined: dict[str, str] = {}
+    no_roll = f"coupled roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no roll to compare"
+    capsized = "a model capsized, no steady amplitude"
+
+    def rel_to_coupled(key: str, a_other) -> float | None:
+        if a_c is None or a_other is None:
+            undefined[key] = capsized
+            return None
+        if not abs(a_c) >= ROLL_RESOLUTION_DEG:
+            undefined[key] = no_roll
+            return None
+        return (a_c - a_other) / a_c
+
+    rel = rel_to_coupled("roll_amplitude_rel_diff", a_r)
+    # the whole common history
+    th_c = c.columns["roll_deg"]
+    th_r = r.columns["roll_deg"]
+    n = min(len(th_c), len(th_r))
+    peak = float(np.abs(th_c[:n]).max())
+    max_rel = None
+    if peak >= ROLL_RESOLUTION_DEG:
+        max_rel = float(np.abs(th_c[:n] - th_r[:n]).max() / peak)
+    else:
+        undefined["max_roll_diff_rel"] = (
+            f"coupled roll below {ROLL_RESOLUTION_DEG:g}° throughout, no roll to compare"
+        )
+    # phase of the fundamental over the steady window (whole periods at the end)
+    phase = raw = None
+    if c.capsized or r.capsized:
+        undefined["phase_diff_deg"] = capsized
+    elif not (a_c >= ROLL_RESOLUTION_DEG and a_r >= ROLL_RESOLUTION_DEG):
+        undefined["phase_diff_deg"] = (
+            f"a roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no phase to measure"
+        )
+    else:
+        t = c.columns["t_s"]
+        per = 2 * math.pi / wf
+        win = min(3 * per, float(t[-1]))
+        sel = t >= t[-1] - win
+        zc = _fundamental(t[sel], np.radians(th_c[sel]), wf)
+        zr = _fundamental(t[sel], np.radians(th_r[: len(t)][sel]), wf)
+        if abs(zc) > 0 and abs(zr) > 0:
+            raw = _wrap(math.degrees(np.angle(zc / zr)))
+            phase = raw
+            if not s.wave.is_calm:
+                # each roll against the wave slope phi its own hull sees (eq. 28): the
+                # coupled hull drifts in sway and meets the wave at another phase
+                pc = _fundamental(t[sel], np.radians(c.columns["phi_deg"][sel]), wf)
+                pr = _fundamental(t[sel], np.radians(r.columns["phi_deg"][: len(t)][sel]), wf)
+                if abs(pc) > 0 and abs(pr) > 0:
+                    phase = _wrap(math.degrees(np.angle((zc / pc) / (zr / pr))))
+    # heave slave error: v(t) against v_s(theta(t)) (eq. 29)
+    th_rad = np.radians(th_c)
+    vs = s.vs_table(th_rad)
+    slave_err = float(np.abs(c.columns["v_m"] - vs).max())
+    t = c.columns["t_s"]
+    sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
+    slave_amp = float(0.5 * np.ptp(vs[sel]))
+    # the error's second harmonic against the roll-induced slave heave's (both at 2 omega)
+    e2 = s2 = None
+    if not c.capsized:
+        e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
+        s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
+    # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
+    h = s.hull
+    grid = np.linspace(th_rad.min(), th_rad.max(), 201)
+    dvs = s.vs_table.derivative(grid)
+    kin = float((h.mass + lin.a33) * np.max(dvs**2) / (h.inertia + lin.a44))
+    out: dict[str, Any] = {
+        "roll_amplitude_rel_diff": rel,
+        "max_roll_diff_rel": max_rel,
+        "phase_diff_deg": phase,
+        "phase_diff_raw_deg": raw,
+        "coupled_sway_drift_m": float(c.columns["sway_m"][-1] - c.columns["sway_m"][0]),
+        "capsize_disagreement": bool(c.capsized != r.capsized),
+        "heave_slave_error_m": slave_err,
+        "slave_heave_amplitude_m": slave_amp,
+        "heave_error_2w_m": e2,
+        "slave_heave_2w_m": s2,
+        "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
+        "encounter_frequency_rad_s": we,
+        "encounter_heave_frequency_ratio": None if we is None else we / lin.omega_heave,
+        "encounter_roll_frequency_ratio": None if we is None else we / lin.omega_roll,
+        "roll_natural_frequency_rad_s": lin.omega_roll,
+        "heave_natural_frequency_rad_s": lin.omega_heave,
+        "kinetic_inertia_rel": kin,
+        "capsize": {
+            k: {"capsized": bool(v.capsized), "capsize_time_s": v.capsize_time_s}
+            for k, v in runs.items()
+        },
+    }
+    for name, k in runs.items():
+        if name in (REFERENCE, REDUCTION):
+            continue
+        key = f"{name}_roll_amplitude_rel_diff"
+        out[key] = rel_to_coupled(key, k.summary.get("roll_amplitude_deg"))
+        out[f"capsize_disagreement_{name}"] = bool(c.capsized != k.capsized)
+    if phase is None and "phase_diff_deg" not in undefined:
+        undefined["phase_diff_deg"] = "no roll at the encounter frequency"
+    if e2 is None:
+        undefined["heave_error_2w_m"] = undefined["slave_heave_2w_m"] = capsized
+    out["not_defined"] = undefined
+    return out
+
+
+def _pct(v: float | None, sign: bool = True) -> str:
+    return "-" if v is None else (f"{100 * v:+.2f} %" if sign else f"{100 * v:.2f} %")
+
+
+def _metric(m: dict[str, Any], key: str, fmt: Callable[[Any], str]) -> str:
+    """A metric as text: ``fmt(value)``, or ``not defined (reason)`` where it is None."""
+    v = m.get(key)
+    if v is not None:
+        return fmt(v)
+    why = m.get("not_defined", {}).get(key)
+    return f"not defined ({why})" if why else "-"
+
+
+@dataclass
+class Validation:
+    """The result of :func:`validate`: the simulation and :func:`compare`'s metrics.
+
+    It unpacks as ``sim, metrics = validate(...)``, as :func:`validate` returned before it
+    had a result type.
+    """
+
+    sim: Simulation
+    metrics: dict[str, Any]
+
+    def __iter__(self) -> Iterator[Any]:
+        return iter((self.sim, self.metrics))
+
+    def to_json(self) -> dict[str, Any]:
+        """``models`` (each run's summary), the metrics of :func:`compare`,
+        ``skipped_models``, ``capsize_rule`` and ``wave``: ``hullsim validate --json``."""
+        sim = self.sim
+        out: dict[str, Any] = {"models": {k: r.summary for k, r in sim.runs.items()}}
+        out.update(self.metrics)
+        out["skipped_models"] = sim.skipped
+        out["capsize_rule"] = sim.setup.capsize_rule
+        out["wave"] = sim.setup.wave.params
+        return out
+
+    def scalars(self) -> dict[str, Any]:
+        """The metrics that are numbers or flags (a recording's properties)."""
+        return {k: v for k, v in self.metrics.items() if isinstance(v, (int, float, bool))}
+
+    def text(self) -> str:
+        """The report of ``hullsim validate`` (one run)."""
+        from hullsim.models.simulate import wave_text
+
+        sim, m = self.sim, self.metrics
+        hull, wave = sim.setup.hull, sim.setup.wave
+        lines = [
+            f"{hull.name} in {wave.kind} sea ({wave_text(wave)}), dt {sim.dt:g} s, "
+            f"{sim.duration:g} s; capsize: {sim.setup.capsize_rule}",
+            f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} {'heave amp':>10s}",
+        ]
+        for name, r in sim.runs.items():
+            s = r.summary
+            cap_txt = f"{s['capsize_time_s']:.1f} s" if s["capsized"] else "no"
+            amp = "-" if s["roll_amplitude_deg"] is None else f"{s['roll_amplitude_deg']:.3f}°"
+            ha = "-" if s["heave_amplitude_m"] is None else f"{s['heave_amplitude_m']:.3g} m"
+            lines.append(f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° {amp:>9s} {ha:>10s}")
+        lines += [
+            "roll amplitude (coupled - reduced)/coupled: "
+            + _metric(m, "roll_amplitude_rel_diff", _pct)
+            + "   max|diff|/max|coupled|: "
+            + _metric(m, "max_roll_diff_rel", lambda v: _pct(v, False))
+            + "   phase: "
+            + _metric(m, "phase_diff_deg", lambda v: f"{v:+.2f}°"),
+            f"heave slave error max|v - v_s(theta)|: {m['heave_slave_error_m']:.4g} m "
+            f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
+        ]
+        if m["heave_error_2w_m"] is not None:
+            lines.append(
+                f"  at 2 omega_e: heave error {m['heave_error_2w_m']:.3g} m, roll-induced slave "
+                f"heave {m['slave_heave_2w_m']:.3g} m"
+            )
+        lines.append(
+            f"frequency ratios: heave/roll {m['heave_roll_frequency_ratio']:.3f}, "
+            + (
+                "calm water"
+                if m["encounter_frequency_rad_s"] is None
+                else f"encounter/heave {m['encounter_heave_frequency_ratio']:.3f} "
+                f"(roll-induced heave resonance at 0.5), "
+                f"encounter/roll {m['encounter_roll_frequency_ratio']:.3f}"
+            )
+        )
+        if m["capsize_disagreement"]:
+            which = REFERENCE if sim.runs[REFERENCE].capsized else REDUCTION
+            lines.append(f"CAPSIZE DISAGREEMENT: only the {which} model capsized")
+        for name in sim.runs:
+            if m.get(f"capsize_disagreement_{name}"):
+                lines.append(f"capsize: the {name} model disagrees with the {REFERENCE} one")
+        for k, why in sim.skipped.items():
+            lines.append(f"{k}: not run ({why})")
+        return "\n".join(lines)
+
+
+def validate(
+    hull: Hull,
+    sea: Wave,
+    duration: float = 300.0,
+    dt: float = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle: float | None = None,
+    models: Sequence[str] | None = None,
+    progress_factory: ProgressFactory | None = None,
+) -> Validation:
+    """Where does the static-balance reduction hold?  The coupled model (25)-(28) against
+    the reduced one (30a)/(31a) (and the canonical (36)), from the same state in one sea.
+
+    The reduced roll equation assumes static balance in heave, ``m = R(v, theta)``
+    (eqs 10, 11, 29, §2.2, §2.5, A6); the metrics (:func:`compare`) say how far the
+    coupled heave-sway-roll model departs from it: steady roll amplitudes, phase, max
+    roll difference, capsize disagreement, heave slave error ``max|v - v_s(theta)|`` and
+    the frequency ratios.
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    sea
+        The sea (:func:`hullsim.sea`).
+    duration, dt
+        Simulated time and RK4 step, s.
+    initial_roll, initial_heave, capsize_angle, progress_factory
+        As for :func:`hullsim.simulate` (angles in rad).
+    models
+        The models to run (names of :data:`hullsim.models.MODELS`), default all of
+        them; :data:`REFERENCE` and :data:`REDUCTION` are always run.  A model that
+        does not apply to the hull (the canonical one of a hull with no canonical
+        form) is skipped.
+
+    Returns
+    -------
+    Validation
+        The simulation and the metrics; ``to_json()`` is ``hullsim validate --json``
+        less the provenance block.
+    """
+    from hullsim.models.simulate import simulate
+
+    names = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
+    sim = simulate(
+        hull,
+        sea,
+        list(dict.fromkeys(names)),
+        duration,
+        dt,
+        initial_roll,
+        initial_heave,
+        capsize_angle,
+        progress_factory=progress_factory,
+    )
+    return Validation(sim, compare(sim))
+
+
+def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dict[str, Any]:
+    """One row of a sweep table (:data:`SWEEP_COLUMNS`) from a validated simulation."""
+    row: dict[str, Any] = {
+        "wave_height_m": height,
+        "wave_period_s": period,
+        "encounter_frequency_rad_s": metrics["encounter_frequency_rad_s"],
+        "encounter_roll_frequency_ratio": metrics["encounter_roll_frequency_ratio"],
+        "encounter_heave_frequency_ratio": metrics["encounter_heave_frequency_ratio"],
+    }
+    for name in MODELS:
+        r = sim.runs.get(name)
+        row[f"{name}_roll_amplitude_deg"] = None if r is None else r.summary["roll_amplitude_deg"]
+    for key in _ROW_METRICS:
+        row[key] = metrics[key]
+    for name in MODELS:
+        r = sim.runs.get(name)
+        row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
+        row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
+    row["capsize_disagreement"] = metrics["capsize_disagreement"]
+    row["not_defined"] = {
+        k: v for k, v in metrics.get("not_defined", {}).items() if k in SWEEP_COLUMNS
+    }
+    return row
+
+
+def sweep(
+    hull,
+    make_wave: Callable[[float, float], Any],
+    heights: Sequence[float],
+    periods: Sequence[float],
+    duration: float | Callable[[float], float] = 300.0,
+    dt: float | Callable[[float], float] = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle: float | None = None,
+    models: Sequence[str] | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Validate a family of seas: every wave height with every wave period.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    make_wave
+        ``(H, T) -> Wave``: the sea of height H (m) and period T (s), with the heading,
+        depth and form of the base case.
+    heights, periods
+        The family (m, s); the table runs heights outer, periods inner.
+    duration, dt
+        Seconds, or ``T -> seconds`` (e.g. a number of wave periods).
+    initial_roll, initial_heave, capsize_angle, models
+        As for :func:`validate`.
+    progress
+        Called with 1 after each point (a progress bar's ``update``).
+
+    Returns
+    -------
+    list of dict
+        One row per point, keys :data:`SWEEP_COLUMNS`.
+    """
+    rows = []
+    for H in heights:
+        for T in periods:
+            dur = duration(T) if callable(duration) else duration
+            step = dt(T) if callable(dt) else dt
+            sim, m = validate(
+                hull,
+                make_wave(H, T),
+                dur,
+                step,
+                initial_roll,
+                initial_heave,
+                capsize_angle,
+                models,
+            )
+            rows.append(sweep_row(sim, m, H, T))
+            if progress is not None:
+                progress(1)
+    return rows
+
+
+def local_maxima(x: Iterable[float], y: Iterable[float | None]) -> list[tuple[float, float]]:
+    """Interior local maxima (x, y) of a sampled curve, skipping missing values.
+
+    A point is a local maximum when it is above both neighbours among the valid points;
+    its position is refined by the parabola through the three points.
+    """
+    pts = [(float(a), float(b)) for a, b in zip(x, y) if b is not None and math.isfinite(b)]
+    out = []
+    for i in range(1, len(pts) - 1):
+        (x0, y0), (x1, y1), (x2, y2) = pts[i - 1], pts[i], pts[i + 1]
+        if y1 > y0 and y1 > y2:
+            den = (x0 - x1) * (x0 - x2) * (x1 - x2)
+            a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / den
+            b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / den
+            xv = -b / (2 * a) if a < 0 else x1
+            out.append((min(max(xv, x0), x2), y1))
+    return out
+
+
+#: How :func:`validate_sweep` names its inputs in its errors (the command line passes its
+#: options): the sea's (:data:`hullsim.waves.SEA_NAMES`) and these.
+SWEEP_NAMES = {
+    "heights": "wave heights",
+    "periods": "wave periods",
+    "points": "wave heights x wave periods",
+}
+
+
+def _sweep_sea(hull: Hull, height: float, period: float, sea_options: Mapping[str, Any]) -> Wave:
+    """The sea of one sweep point: :func:`hullsim.waves.sea` at (height, period)."""
+    from hullsim.waves import sea
+
+    return sea(height, period, **sea_options, g=hull.g)
+
+
+def sweep_point(
+    hull: str,
+    overrides: dict[str, Any],
+    height: float,
+    period: float,
+    sea_options: dict[str, Any],
+    duration: float,
+    dt: float,
+    initial_roll: float | None,
+    initial_heave: float,
+    capsize_angle: float | None,
+) -> dict[str, Any]:
+    """One point of :func:`validate_sweep` (a Dask task, plain JSON in and out).
+
+    Parameters
+    ----------
+    hull, overrides
+        The hull as for :func:`hullsim.load_hull` (name or path, loading overrides).
+    height, period
+        The point's wave height (m) and period (s).
+    sea_options
+        The other arguments of :func:`hullsim.sea` (heading, depth, spectrum, ...).
+    duration, dt, initial_roll, initial_heave, capsize_angle
+        As for :func:`validate` (angles in rad).
+
+    Returns
+    -------
+    dict
+        The point's row of the table (:func:`sweep_row`).
+    """
+    from hullsim.hull import load_hull
+
+    with warnings.catch_warnings():
+        # every point was checked, and warned about, before the sweep was submitted
+        warnings.simplefilter("ignore")
+        h = load_hull(hull, **overrides)
+        sim, m = validate(
+            h,
+            _sweep_sea(h, height, period, sea_options),
+            duration,
+            dt,
+            initial_roll,
+            initial_heave,
+            capsize_angle,
+        )
+    return sweep_row(sim, m, height, period)
+
+
+def check_sweep(
+    hull: Hull,
+    heights: Sequence[float],
+    periods: Sequence[float],
+    sea_options: Mapping[str, Any],
+    duration: float,
+    dt: float,
+    initial_roll: float | None,
+    initial_heave: float,
+    capsize_angle: float | None,
+    names: Mapping[str, str],
+) -> None:
+    """Check every point of a validate sweep before the first task is submitted.
+
+    Each height and period within :data:`hullsim.limits.WAVE_HEIGHT` (and positive: no
+    calm water) and :data:`hullsim.limits.WAVE_PERIOD`, each point's sea (breaking,
+    depth, spectrum: :func:`hullsim.waves.sea`), and the run in the shortest wave among
+    them (:func:`hullsim.models.simulate.prepare_run`: steps, start, work, depth, time
+    step), which is what varies from point to point.  The warnings of the points are
+    given once, with the number of points they concern.
+    """
+    from hullsim.models.simulate import check_keel, prepare_run
+
+    check_keel(hull, sea_options.get("depth"))
+    for H in heights:
+        limits.WAVE_HEIGHT.check(H, names["heights"])
+        if H == 0:
+            raise HullsimError("a sweep needs positive wave heights (no calm water)")
+    for T in periods:
+        limits.WAVE_PERIOD.check(T, names["periods"])
+    shortest: tuple[float, Wave] | None = None
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for H in heights:
+            for T in periods:
+                try:
+                    wave = _sweep_sea(hull, H, T, sea_options)
+                except HullsimError as exc:
+                    raise HullsimError(f"sweep point H {H:g} m, T {T:g} s: {exc}") from None
+                top = float(max(wave.omega))
+                if shortest is None or top > shortest[0]:
+                    shortest = (top, wave)
+    messages = [str(w.message) for w in caught]
+    if messages:
+        more = len(messages) - 1
+        text = messages[0] + (f" (and {more} more sweep points)" if more else "")
+        warnings.warn(text, stacklevel=3)
+    assert shortest is not None  # at least one height and one period
+    prepare_run(
+        hull, shortest[1], list(MODELS), duration, dt, initial_roll, initial_heave, capsize_angle
+    )
+
+
+@dataclass
+class ValidationSweep:
+    """The result of :func:`validate_sweep`: one table row per (height, period).
+
+    Attributes
+    ----------
+    rows
+        The table, heights outer, periods inner (keys :data:`SWEEP_COLUMNS`).
+    hull
+        The hull the sweep ran on.
+    linear
+        Its linear coefficients (:func:`hullsim.models.mapping.linear_coefficients`).
+    stats
+        :class:`hullsim.sweep.SweepStats`: the points computed and those reused.
+    """
+
+    rows: list[dict[str, Any]]
+    hull: Hull
+    linear: Linear
+    stats: SweepStats
+
+    def to_json(self) -> dict[str, Any]:
+        """``sweep`` (the rows), the natural frequencies, the capsize disagreements and
+        ``sweep_points``: ``hullsim validate --sweep-* --json`` less the provenance."""
+        lin = self.linear
+        return {
+            "sweep": self.rows,
+            "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
+            "roll_natural_frequency_rad_s": lin.omega_roll,
+            "heave_natural_frequency_rad_s": lin.omega_heave,
+            "half_heave_natural_frequency_rad_s": 0.5 * lin.omega_heave,
+            "capsize_disagreements": sum(bool(r["capsize_disagreement"]) for r in self.rows),
+            "sweep_points": {
+                "computed": len(self.stats.computed),
+                "reused": len(self.stats.reused),
+            },
+        }
+
+    def csv_text(self, comment: str) -> str:
+        """The table as CSV (:data:`SWEEP_COLUMNS`) under a ``#`` comment block; a missing
+        or non-finite value is an empty cell."""
+        out = [f"# {line}" for line in comment.splitlines()]
+        out.append(",".join(SWEEP_COLUMNS))
+        for r in self.rows:
+            cells = []
+            for c in SWEEP_COLUMNS:
+                v = r.get(c)
+                if v is None:
+                    cells.append("")
+                elif isinstance(v, bool):
+                    cells.append("true" if v else "false")
+                elif isinstance(v, float):
+                    cells.append(f"{v:.10g}" if math.isfinite(v) else "")
+                else:
+                    cells.append(str(v))
+            out.append(",".join(cells))
+        return "\n".join(out) + "\n"
+
+    def text(self) -> str:
+        """The table of ``hullsim validate --sweep-*``."""
+        lin = self.linear
+        lines = [
+            f"{self.hull.name}: heave/roll frequency ratio "
+            f"{lin.omega_heave / lin.omega_roll:.3f}; omega_roll {lin.omega_roll:.4f}, "
+            f"omega_heave {lin.omega_heave:.4f}, omega_heave/2 {0.5 * lin.omega_heave:.4f} rad/s",
+            f"{'H m':>6s} {'T s':>7s} {'we/wr':>6s} {'we/wh':>6s} {'coupled':>8s} "
+            f"{'reduced':>8s} {'rel diff':>9s} {'max diff':>9s} {'phase':>7s} {'slave m':>8s}"
+            "  capsize",
+        ]
+        for r in self.rows:
+            ca = r["coupled_roll_amplitude_deg"]
+            ra = r["reduced_roll_amplitude_deg"]
+            ph = r["phase_diff_deg"]
+            capt = "-"
+            if r["coupled_capsized"] or r["reduced_capsized"]:
+                capt = "coupled" if r["coupled_capsized"] else ""
+                capt += ("+" if capt else "") + "reduced" if r["reduced_capsized"] else ""
+                capt += " DISAGREE" if r["capsize_disagreement"] else ""
+            lines.append(
+                f"{r['wave_height_m']:6.3g} {r['wave_period_s']:7.3f} "
+                f"{r['encounter_roll_frequency_ratio']:6.3f} "
+                f"{r['encounter_heave_frequency_ratio']:6.3f} "
+                f"{'-' if ca is None else f'{ca:.2f}°':>8s} "
+                f"{'-' if ra is None else f'{ra:.2f}°':>8s} "
+                f"{_pct(r['roll_amplitude_rel_diff']):>9s} "
+                f"{_pct(r['max_roll_diff_rel'], False):>9s} "
+                f"{'-' if ph is None else f'{ph:+.1f}°':>7s} "
+                f"{r['heave_slave_error_m']:8.4f}  {capt}"
+            )
+        return "\n".join(lines)
+
+
+def validate_sweep(
+    hull: str,
+    overrides: Mapping[str, Any] | None,
+    heights: Sequence[float],
+    periods: Sequence[float],
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    *,
+    spectrum: str | None = None,
+    seed: int | None = None,
+    pulse_cycles: float | None = None,
+    linear: bool = False,
+    duration: float = 300.0,
+    dt: float = 0.02,
+    initial_roll: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle: float | None = None,
+    out_dir: str | None = None,
+    scheduler: str | None = None,
+    checked: Callable[[], None] | None = None,
+    names: Mapping[str, str] | None = None,
+) -> ValidationSweep:
+    """:func:`validate` over a family of seas, every height with every period: a
+    resumable Dask sweep (:func:`hullsim.sweep.run_sweep`) of :func:`sweep_point`.
+
+    Where the static-balance reduction (30a)/(31a) departs from the coupled model
+    (25)-(28): near an encounter frequency of half the heave natural frequency the roll
+    drives heave resonantly (§2.8, A6), which the slave relation (eqs 11, 29) cannot.
+
+    Parameters
+    ----------
+    hull, overrides
+        The hull as for :func:`hullsim.load_hull` (name or path, and loading
+        overrides), so that workers can load it.
+    heights, periods
+        The family: wave heights (m, positive) and periods (s); rows run heights outer.
+    heading_deg, depth, spectrum, seed, pulse_cycles, linear
+        The sea of every point, as for :func:`hullsim.sea`.
+    duration, dt, initial_roll, initial_heave, capsize_angle
+        As for :func:`validate` (angles in rad).
+    out_dir, scheduler
+        Keep each finished point in ``out_dir`` (a rerun resumes); run on an existing
+        Dask scheduler.
+    checked
+        Called once every point has been checked, before the first is submitted.
+    names
+        How to name the inputs in the errors (:data:`SWEEP_NAMES` and the keys of
+        :data:`hullsim.waves.SEA_NAMES`); the command line passes its options.
+
+    Returns
+    -------
+    ValidationSweep
+        The table; ``to_json()`` is ``hullsim validate --sweep-* --json`` less the
+        provenance block.
+    """
+    from hullsim.hull import load_hull
+    from hullsim.models.mapping import linear_coefficients
+    from hullsim.sweep import Point, run_sweep
+
+    n = {**SWEEP_NAMES, **(names or {})}
+    heights, periods = [float(h) for h in heights], [float(t) for t in periods]
+    limits.SWEEP_POINTS.check(
+        len(heights) * len(periods),
+        f"{n['points']} ({len(heights):,} x {len(periods):,} points)",
+    )
+    if not heights or not periods:
+        raise HullsimError(f"a sweep needs {n['heights']} and {n['periods']}")
+    overrides = dict(overrides or {})
+    h = load_hull(hull, **overrides)
+    sea_names = {k: v for k, v in n.items() if k not in SWEEP_NAMES}
+    sea_options = {
+        "heading_deg": heading_deg,
+        "depth": depth,
+        "spectrum": spectrum,
+        "seed": seed,
+        "pulse_cycles": pulse_cycles,
+        "linear": linear,
+    }
+    run = {
+        "duration": duration,
+        "dt": dt,
+        "initial_roll": initial_roll,
+        "initial_heave": initial_heave,
+        "capsize_angle": capsize_angle,
+    }
+    check_sweep(h, heights, periods, {**sea_options, "names": sea_names}, **run, names=n)
+    if checked is not None:
+        checked()
+    common = {"hull": hull, "overrides": overrides, "sea_options": sea_options, **run}
+    points = [
+        Point(f"H{i:03d}_T{j:03d}", sweep_point, {"height": H, "period": T, **common})
+        for i, H in enumerate(heights)
+        for j, T in enumerate(periods)
+    ]
+    res, stats = run_sweep(
+        points, out_dir, {"kind": "validate"}, scheduler=scheduler, label="validate sweep"
+    )
+    return ValidationSweep([res[p.key] for p in points], h, linear_coefficients(h), stats)
