@@ -570,7 +570,7 @@ def regular_wave(
     if depth is not None:
         limits.WATER_DEPTH.check(depth, "--depth")
     lam, per = wave_length_period(length, period, depth, hull.g)
-    check_keel(hull, depth)
+    check_keel(hull, depth, {"depth": "--depth"})
     wave = waves.regular(height, per, heading_deg, depth, g=hull.g)
     params = {**wave.params, "wave_period_s": per, "wavelength_m": lam}
     return dataclasses.replace(wave, params=params)

@@ -128,6 +128,18 @@ SAME = {
         ["integrity", "--ray", "5", "--F", "0.05", "--grid", "11", "--cycles", "4"],
         lambda: hullsim.integrity_diagram(5.0, [0.05], grid=11, cycles=4, progress=False),
     ),
+    "validate": (
+        ["validate", "box-2to1", "--stations", "4", "--wave-height", "1.5"]
+        + ["--wave-period", "8", "--duration", "32"],
+        lambda: hullsim.validate(_load("box-2to1", stations=4), hullsim.sea(1.5, 8.0), 32.0),
+    ),
+    "validate sweep": (
+        ["validate", "box-2to1", "--stations", "4", "--wave-height", "1.5"]
+        + ["--sweep-period", "8:10:2", "--duration", "30", "--dt", "0.05"],
+        lambda: hullsim.validate_sweep(
+            "box-2to1", {"stations": 4}, [1.5], [8.0, 10.0], duration=30.0, dt=0.05
+        ),
+    ),
 }
 
 
@@ -144,6 +156,25 @@ def test_the_command_prints_the_study_of_the_python_api(case, capsys):
     assert {"hullsim_version", "inputs"} <= set(cli)
     cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
     assert cli == json.loads(dumps(study().to_json()))
+
+
+def test_simulate_prints_the_simulation_of_the_python_api(capsys):
+    """``hullsim simulate --json`` is :func:`hullsim.simulate`'s ``to_json()`` plus the
+    provenance block and the seed, number for number."""
+    from hullsim.io import dumps
+    from hullsim.ui.cli import main
+
+    argv = ["simulate", "box-2to1", "--stations", "4", "--wave-height", "1.5"]
+    argv += ["--wave-period", "8", "--heading", "240", "--duration", "24", "--json"]
+    assert main(argv) == 0
+    cli = json.loads(capsys.readouterr().out)
+    assert cli.pop("seed") is None
+    cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
+    sim = hullsim.simulate(
+        _load("box-2to1", stations=4), hullsim.sea(1.5, 8.0, heading_deg=240), duration=24.0
+    )
+    assert cli == json.loads(dumps(sim.to_json()))
+    assert set(sim.runs) == {"coupled", "reduced", "canonical"}
 
 
 def test_library_errors_name_inputs_not_options():
@@ -163,6 +194,12 @@ def test_library_errors_name_inputs_not_options():
         (lambda: hullsim.hull_bifurcation(box, 8.0), "give it a bias (a TCG"),
         (lambda: hullsim.hull_bifurcation(box, -8.0), "wave period must be"),
         (lambda: hullsim.hull_basin(box, 2.0, 8.0, model="coupled", grid=500), "grid"),
+        # 1.3 steps in the heave natural period of 6.3 s (RK4 needs 10)
+        (lambda: hullsim.simulate(box, hullsim.sea(1.5, 8.0), dt=5.0), "dt 5 s is too coarse"),
+        (lambda: hullsim.simulate(box, hullsim.sea(1.5, 8.0), duration=-1.0), "duration"),
+        (lambda: hullsim.validate(box, hullsim.sea(1.5, 8.0), initial_heave=50.0), "initial heave"),
+        (lambda: hullsim.validate_sweep("box-2to1", {}, [0.0], [8.0]), "positive wave heights"),
+        (lambda: hullsim.validate_sweep("box-2to1", {}, [1.0], [8.0], depth=3.0), "depth 3 m"),
     ]
     for call, text in cases:
         with pytest.raises(HullsimError) as err:

@@ -23,7 +23,7 @@ import contextlib
 import dataclasses
 import math
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -41,6 +41,23 @@ if TYPE_CHECKING:
 #: ``total_steps -> context manager`` whose value has ``update(n)`` (a progress bar, such as
 #: ``tqdm``'s) or is None.
 ProgressFactory = Callable[[int], contextlib.AbstractContextManager[Any]]
+
+#: How the checks of a run name its inputs in their errors and warnings (the command line
+#: passes its options, :data:`hullsim.ui.common.RUN_OPTIONS`).
+RUN_NAMES = {
+    "duration": "duration",
+    "dt": "dt",
+    "stations": "stations",
+    "depth": "depth",
+    "pulse_cycles": "pulse cycles",
+    "initial_roll": "initial roll",
+    "initial_heave": "initial heave",
+    "capsize_angle": "capsize angle",
+}
+
+
+def _names(names: Mapping[str, str] | None) -> dict[str, str]:
+    return {**RUN_NAMES, **(names or {})}
 
 
 @dataclass
@@ -61,7 +78,9 @@ class Setup:
     fastest: tuple[float, str] | None = None
 
 
-def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
+def prepare(
+    hull, wave, capsize_angle: float | None = None, names: Mapping[str, str] | None = None
+) -> Setup:
     """Tabulate G_z and v_s, fit the restoring curve, map to the canonical parameters.
 
     Parameters
@@ -71,6 +90,8 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     capsize_angle
         A user-set capsize angle (rad) on the relative roll; default the angles of
         vanishing stability on either side.
+    names
+        How to name the inputs in the errors (:data:`RUN_NAMES`).
     """
     from hullsim.models import mapping, reduced
 
@@ -83,7 +104,7 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     except HullsimError as exc:
         can, note = None, str(exc)
     if capsize_angle is not None:
-        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), "--capsize-angle")
+        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), _names(names)["capsize_angle"])
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
     else:
@@ -98,7 +119,7 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule)
 
 
-def run_steps(duration: float, dt: float) -> int:
+def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None) -> int:
     """The number of RK4 steps round(duration / dt) of a run, checked before anything is kept.
 
     Raises
@@ -107,28 +128,30 @@ def run_steps(duration: float, dt: float) -> int:
         A duration or step outside :data:`hullsim.limits.DURATION` / ``TIME_STEP``, a
         step longer than the run, or more steps than :data:`hullsim.limits.RUN_STEPS`.
     """
-    limits.DURATION.check(duration, "--duration")
-    limits.TIME_STEP.check(dt, "--dt")
+    n = _names(names)
+    limits.DURATION.check(duration, n["duration"])
+    limits.TIME_STEP.check(dt, n["dt"])
     if dt > duration:
-        raise HullsimError(f"--dt {dt:g} s is longer than --duration {duration:g} s")
+        raise HullsimError(f"{n['dt']} {dt:g} s is longer than {n['duration']} {duration:g} s")
     ratio = duration / dt
     if not ratio <= limits.RUN_STEPS.maximum:  # also a ratio that overflowed to inf
         raise HullsimError(
-            f"--duration/--dt: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time steps, "
-            f"above the limit of {limits.RUN_STEPS.maximum:,} ({limits.RUN_STEPS.why}): "
-            "increase --dt or shorten --duration"
+            f"{n['duration']}/{n['dt']}: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time "
+            f"steps, above the limit of {limits.RUN_STEPS.maximum:,} ({limits.RUN_STEPS.why}): "
+            f"increase {n['dt']} or shorten {n['duration']}"
         )
-    return limits.RUN_STEPS.check(int(round(ratio)), "--duration/--dt")
+    return limits.RUN_STEPS.check(int(round(ratio)), f"{n['duration']}/{n['dt']}")
 
 
-def check_work(stations: int, nsteps: int, models) -> None:
+def check_work(stations: int, nsteps: int, models, names: Mapping[str, str] | None = None) -> None:
     """Refuse a run of a model whose cost grows with the stations
     (:attr:`hullsim.models.base.Model.per_station`: the coupled model) above
     :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    n = _names(names)
     if any(MODELS[m].per_station for m in models):
         limits.COUPLED_WORK.check(
             nsteps * stations,
-            f"--duration/--dt ({nsteps:,} steps) times --stations ({stations:,})",
+            f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})",
         )
 
 
@@ -137,7 +160,7 @@ def keel_draught(hull) -> float:
     return hull.draught - hull.sections.bounds[1]
 
 
-def check_keel(hull, depth: float | None) -> None:
+def check_keel(hull, depth: float | None, names: Mapping[str, str] | None = None) -> None:
     """Refuse a seabed at or above the keel (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`).
 
     The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
@@ -146,15 +169,16 @@ def check_keel(hull, depth: float | None) -> None:
     """
     if depth is None or depth == math.inf:
         return
-    limits.WATER_DEPTH.check(depth, "--depth")
+    n = _names(names)
+    limits.WATER_DEPTH.check(depth, n["depth"])
     keel = keel_draught(hull)
     if keel > 0:
         limits.DEPTH_OVER_DRAUGHT.check(
-            depth / keel, f"--depth {depth:g} m over the keel's draught {keel:.4g} m"
+            depth / keel, f"{n['depth']} {depth:g} m over the keel's draught {keel:.4g} m"
         )
 
 
-def check_depth(hull, wave) -> None:
+def check_depth(hull, wave, names: Mapping[str, str] | None = None) -> None:
     """:func:`check_keel`, and a warning on shallow water.
 
     Below :data:`hullsim.limits.SHALLOW_DEPTH_RATIO` times the keel's draught, or with an
@@ -162,7 +186,8 @@ def check_depth(hull, wave) -> None:
     and the missing grounding make the result doubtful.
     """
     depth = float(wave.depth)
-    check_keel(hull, depth)
+    n = _names(names)
+    check_keel(hull, depth, n)
     keel = keel_draught(hull)
     if not (math.isfinite(depth) and keel > 0):
         return
@@ -170,14 +195,16 @@ def check_depth(hull, wave) -> None:
     clearance = depth - keel
     if depth < limits.SHALLOW_DEPTH_RATIO * keel or clearance < height:
         warnings.warn(
-            f"--depth {depth:g} m leaves {clearance:.3g} m under the keel (draught "
+            f"{n['depth']} {depth:g} m leaves {clearance:.3g} m under the keel (draught "
             f"{keel:.3g} m, wave height {height:g} m): the model has no seabed, so "
             "shallow-water added mass and damping, and grounding, are missing",
             stacklevel=3,
         )
 
 
-def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
+def fastest_motion(
+    hull, lin, wave, models=tuple(MODELS), names: Mapping[str, str] | None = None
+) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
     The shortest of: the shortest wave component's period; the roll natural period
@@ -211,7 +238,9 @@ def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
         cands.append((two_pi / wmax, label))
         if wave.kind == "pulse":  # each sin^2 ramp is half a period of its own
             ramp = 2.0 * wave.ramp_cycles * two_pi / wmax
-            cands.append((ramp, f"ramp of the pulse (--pulse-cycles {wave.pulse_cycles:g})"))
+            cands.append(
+                (ramp, f"ramp of the pulse ({_names(names)['pulse_cycles']} {wave.pulse_cycles:g})")
+            )
     cands.append(oscillator(lin.omega_roll, hy.roll_damping_ratio, "roll", "roll_damping_ratio"))
     q = hy.roll_damping_quadratic
     if q > 0:
@@ -236,32 +265,39 @@ def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
     return min(cands)
 
 
-def check_dt(dt: float, period: float, motion: str, duration: float | None = None) -> None:
+def check_dt(
+    dt: float,
+    period: float,
+    motion: str,
+    duration: float | None = None,
+    names: Mapping[str, str] | None = None,
+) -> None:
     """Refuse a step with fewer than :data:`hullsim.limits.STEPS_PER_PERIOD` steps in the
     fastest motion's period, warn below ``STEPS_PER_PERIOD_WARN``.
 
     Where no step within :data:`hullsim.limits.RUN_STEPS` over ``duration`` could resolve
     the motion, the message says that the input setting it is the cause.
     """
+    n = _names(names)
     steps = period / dt
     low, warn = limits.STEPS_PER_PERIOD.low, limits.STEPS_PER_PERIOD_WARN
     if steps < low:
         need = period / low
         msg = (
-            f"--dt {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
+            f"{n['dt']} {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
             f"{period:.4g} s, and RK4 needs at least {low:g} (unstable beyond 2.8 rad a step)"
         )
         if duration is not None and duration / need > limits.RUN_STEPS.maximum:
             raise HullsimError(
                 msg + f"; a step of {need:.3g} s would take more than the "
-                f"{limits.RUN_STEPS.maximum:,} steps allowed over --duration {duration:g} s: "
+                f"{limits.RUN_STEPS.maximum:,} steps allowed over {n['duration']} {duration:g} s: "
                 "the input that sets this time scale is the cause, not the step"
             )
-        raise HullsimError(msg + f": use --dt {need:.3g} or less")
+        raise HullsimError(msg + f": use {n['dt']} {need:.3g} or less")
     if steps < warn:
         warnings.warn(
-            f"--dt {dt:g} s gives only {steps:.3g} steps in the {motion} of {period:.4g} s: "
-            f"RK4 error may show; --dt {period / warn:.3g} or less is safer",
+            f"{n['dt']} {dt:g} s gives only {steps:.3g} steps in the {motion} of {period:.4g} s: "
+            f"RK4 error may show; {n['dt']} {period / warn:.3g} or less is safer",
             stacklevel=3,
         )
 
@@ -453,6 +489,7 @@ def prepare_run(
     initial_roll: float | None = None,
     initial_heave: float | None = 0.0,
     capsize_angle: float | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> tuple[Setup, int, float, float, list[str], dict[str, str]]:
     """Check every input of a run and prepare it, allocating nothing per step.
 
@@ -467,31 +504,34 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
-    nsteps = run_steps(duration, dt)
+    n = _names(names)
+    nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0
-    limits.INITIAL_HEAVE.check(initial_heave, "--initial-heave")
+    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     if abs(initial_heave) >= hull.vmax:
         raise HullsimError(
-            f"--initial-heave {initial_heave:g} m is outside the hull: beyond {hull.vmax:.4g} m "
-            "from static balance it starts wholly dry or wholly submerged"
+            f"{n['initial_heave']} {initial_heave:g} m is outside the hull: beyond "
+            f"{hull.vmax:.4g} m from static balance it starts wholly dry or wholly submerged"
         )
     if initial_roll is not None:
-        limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
+        limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
     if isinstance(models, str):  # one name, or "all"
         models = list(MODELS) if models == "all" else [models]
     models = list(dict.fromkeys(models))
     for m in models:
         if m not in MODELS:
             raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
-    check_work(hull.sections.n_stations, nsteps, models)
-    check_depth(hull, wave)
-    s = prepare(hull, wave, capsize_angle)
-    s.fastest = fastest_motion(hull, s.lin, wave, models)
-    check_dt(dt, *s.fastest, duration)
+    check_work(hull.sections.n_stations, nsteps, models, n)
+    check_depth(hull, wave, n)
+    s = prepare(hull, wave, capsize_angle, n)
+    s.fastest = fastest_motion(hull, s.lin, wave, models, n)
+    check_dt(dt, *s.fastest, duration, n)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
     if not (s.theta_lo < theta0 < s.theta_hi):
-        raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
+        raise HullsimError(
+            f"{n['initial_roll']} {math.degrees(theta0):g}° is past the capsize angle"
+        )
     skipped: dict[str, str] = {}
     for m in list(models):
         why = MODELS[m].unavailable(s)
@@ -513,6 +553,7 @@ def simulate(
     initial_heave: float = 0.0,
     capsize_angle: float | None = None,
     progress_factory: ProgressFactory | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> Simulation:
     """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
     same start: ``hullsim simulate``.
@@ -547,6 +588,9 @@ def simulate(
         Capsize at this relative roll, rad (default the angles of vanishing stability).
     progress_factory
         ``callable(total_steps) -> context manager with .update(n)`` for a progress bar.
+    names
+        How to name the inputs in the errors (:data:`RUN_NAMES`); the command line passes
+        its options.
 
     Returns
     -------
@@ -556,7 +600,7 @@ def simulate(
     """
     wave = sea
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
-        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle
+        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names
     )
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}

@@ -397,6 +397,7 @@ def validate(
     capsize_angle: float | None = None,
     models: Sequence[str] | None = None,
     progress_factory: ProgressFactory | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> Validation:
     """Where does the static-balance reduction hold?  The coupled model (25)-(28) against
     the reduced one (30a)/(31a) (and the canonical (36)), from the same state in one sea.
@@ -415,7 +416,7 @@ def validate(
         The sea (:func:`hullsim.sea`).
     duration, dt
         Simulated time and RK4 step, s.
-    initial_roll, initial_heave, capsize_angle, progress_factory
+    initial_roll, initial_heave, capsize_angle, progress_factory, names
         As for :func:`hullsim.simulate` (angles in rad).
     models
         The models to run (names of :data:`hullsim.models.MODELS`), default all of
@@ -431,17 +432,18 @@ def validate(
     """
     from hullsim.models.simulate import simulate
 
-    names = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
+    run_models = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
     sim = simulate(
         hull,
         sea,
-        list(dict.fromkeys(names)),
+        list(dict.fromkeys(run_models)),
         duration,
         dt,
         initial_roll,
         initial_heave,
         capsize_angle,
         progress_factory=progress_factory,
+        names=names,
     )
     return Validation(sim, compare(sim))
 
@@ -634,7 +636,7 @@ def check_sweep(
     """
     from hullsim.models.simulate import check_keel, prepare_run
 
-    check_keel(hull, sea_options.get("depth"))
+    check_keel(hull, sea_options.get("depth"), names)
     for H in heights:
         limits.WAVE_HEIGHT.check(H, names["heights"])
         if H == 0:
@@ -660,7 +662,15 @@ def check_sweep(
         warnings.warn(text, stacklevel=3)
     assert shortest is not None  # at least one height and one period
     prepare_run(
-        hull, shortest[1], list(MODELS), duration, dt, initial_roll, initial_heave, capsize_angle
+        hull,
+        shortest[1],
+        list(MODELS),
+        duration,
+        dt,
+        initial_roll,
+        initial_heave,
+        capsize_angle,
+        names,
     )
 
 
@@ -803,7 +813,8 @@ def validate_sweep(
         Called once every point has been checked, before the first is submitted.
     names
         How to name the inputs in the errors (:data:`SWEEP_NAMES` and the keys of
-        :data:`hullsim.waves.SEA_NAMES`); the command line passes its options.
+        :data:`hullsim.waves.SEA_NAMES` and :data:`hullsim.models.simulate.RUN_NAMES`);
+        the command line passes its options.
 
     Returns
     -------
@@ -814,6 +825,7 @@ def validate_sweep(
     from hullsim.hull import load_hull
     from hullsim.models.mapping import linear_coefficients
     from hullsim.sweep import Point, run_sweep
+    from hullsim.waves import SEA_NAMES
 
     n = {**SWEEP_NAMES, **(names or {})}
     heights, periods = [float(h) for h in heights], [float(t) for t in periods]
@@ -825,7 +837,7 @@ def validate_sweep(
         raise HullsimError(f"a sweep needs {n['heights']} and {n['periods']}")
     overrides = dict(overrides or {})
     h = load_hull(hull, **overrides)
-    sea_names = {k: v for k, v in n.items() if k not in SWEEP_NAMES}
+    sea_names = {k: v for k, v in n.items() if k in SEA_NAMES}
     sea_options = {
         "heading_deg": heading_deg,
         "depth": depth,

@@ -11,7 +11,7 @@ import warnings
 from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import MODELS
-from hullsim.ui.common import add_hull_args, load_hull_from_args, provenance
+from hullsim.ui.common import RUN_OPTIONS, add_hull_args, load_hull_from_args, provenance
 
 
 def register(sub) -> None:
@@ -214,11 +214,11 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     """
     from hullsim.models.simulate import check_work, run_steps
 
-    steps = run_steps(args.duration, args.dt)
+    steps = run_steps(args.duration, args.dt, RUN_OPTIONS)
     stations = getattr(args, "stations", None)
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
         # the work of a run, before the hull is sliced (again after, for its own)
-        check_work(stations, steps, _models(args))
+        check_work(stations, steps, _models(args), RUN_OPTIONS)
     limits.WAVE_HEADING.check(args.heading, "--heading")
     if args.initial_roll is not None:
         limits.INITIAL_ROLL.check(args.initial_roll, "--initial-roll")
@@ -267,7 +267,7 @@ def load_sea(args: argparse.Namespace):
     from hullsim.models.simulate import check_keel
 
     hull = load_hull_from_args(args)
-    check_keel(hull, args.depth)
+    check_keel(hull, args.depth, RUN_OPTIONS)
     return hull, make_wave(args, hull.g)
 
 
@@ -279,7 +279,8 @@ def _run(args: argparse.Namespace, release) -> int:
     hull, wave = load_sea(args)
     models = _models(args)
     bar = progress_bar(args, hull, models, release)
-    sim = simulate(hull, wave, models, args.duration, args.dt, theta0, args.initial_heave, cap, bar)
+    run = (args.duration, args.dt, theta0, args.initial_heave, cap)
+    sim = simulate(hull, wave, models, *run, bar, RUN_OPTIONS)
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
     result = sim.to_json() | prov
     result["seed"] = args.seed

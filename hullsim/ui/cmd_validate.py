@@ -7,7 +7,7 @@ import sys
 
 from hullsim.errors import HullsimError
 from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args, check_run_args
-from hullsim.ui.common import add_hull_args, parse_range, provenance
+from hullsim.ui.common import RUN_OPTIONS, add_hull_args, parse_range, provenance
 
 
 def register(sub) -> None:
@@ -82,7 +82,8 @@ def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
 
     hull, wave = load_sea(args)
     bar = progress_bar(args, hull, ["coupled"], release)
-    v = validate(hull, wave, args.duration, args.dt, theta0, args.initial_heave, cap, None, bar)
+    run = (args.duration, args.dt, theta0, args.initial_heave, cap)
+    v = validate(hull, wave, *run, None, bar, RUN_OPTIONS)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = v.to_json() | prov
     lines = [v.text()]
@@ -118,6 +119,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
     heights = _sweep_values(args.sweep_height, args.wave_height, "--sweep-height", "--wave-height")
     names = {
         **WAVE_OPTIONS,
+        **RUN_OPTIONS,
         "heights": "--sweep-height" if args.sweep_height else "--wave-height",
         "periods": "--sweep-period" if args.sweep_period else "--wave-period",
         "points": "--sweep-height x --sweep-period",

@@ -23,6 +23,19 @@ WAVE_OPTIONS = {
     "pulse_cycles": "--pulse-cycles",
 }
 
+#: How the checks of a run (:data:`hullsim.models.simulate.RUN_NAMES`) name its inputs on
+#: the command line.
+RUN_OPTIONS = {
+    "duration": "--duration",
+    "dt": "--dt",
+    "stations": "--stations",
+    "depth": "--depth",
+    "pulse_cycles": "--pulse-cycles",
+    "initial_roll": "--initial-roll",
+    "initial_heave": "--initial-heave",
+    "capsize_angle": "--capsize-angle",
+}
+
 
 def finite_float(text: str) -> float:
     """An argparse type: a finite number (no nan or inf)."""
