@@ -281,6 +281,7 @@ def check_dt(
     n = _names(names)
     steps = period / dt
     low, warn = limits.STEPS_PER_PERIOD.low, limits.STEPS_PER_PERIOD_WARN
+    assert low is not None  # a declared lower bound
     if steps < low:
         need = period / low
         msg = (

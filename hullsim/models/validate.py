@@ -846,7 +846,7 @@ def validate_sweep(
         "pulse_cycles": pulse_cycles,
         "linear": linear,
     }
-    run = {
+    run: dict[str, Any] = {
         "duration": duration,
         "dt": dt,
         "initial_roll": initial_roll,
