@@ -361,7 +361,10 @@ def test_divergence_from_undefined_wave_labels_names_the_wave(monkeypatch):
     )
     err = str(divergence("coupled", 5.0, s, 0.05, last))
     assert err.startswith("the coupled model diverged at t = 5 s (roll became non-finite)")
-    assert "orbits cross" in err and "--wave-height" in err and "smaller --dt" not in err
+    # in the library's terms (the command line passes its flags as the setup's names)
+    assert "orbits cross" in err and "lower wave height" in err and "smaller dt" not in err
+    s.names = {**s.names, "height": "--wave-height"}
+    assert "lower --wave-height" in str(divergence("coupled", 5.0, s, 0.05, last))
 
 
 # ----------------------------------------------------------------- validate sweeps

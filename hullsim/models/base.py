@@ -201,7 +201,7 @@ def divergence(
     It says which of the state's variables diverged and when, and why: crossing wave
     orbits at the hull (a sea too steep for the linear wave, coupled model), a step that
     is coarse for the run's fastest motion
-    (:func:`hullsim.models.simulate.fastest_motion`; then try a smaller --dt), or else an
+    (:func:`hullsim.models.simulate.fastest_motion`; then try a smaller step), or else an
     input, since the step resolves every time scale of the run.
 
     Parameters
@@ -223,21 +223,22 @@ def divergence(
     )
     if s is None or dt is None:  # nothing known to diagnose it with
         return HullsimError(head)
+    n = s.names
     y = last.get("_sway_before")
     if y is not None and math.isfinite(y) and _orbits_cross(s, y, t_end - dt, t_end):
         return HullsimError(
             head + ": the wave's particle orbits cross at the hull (a crest steeper than "
-            "linear wave theory allows), so the wave there is undefined; lower --wave-height"
+            f"linear wave theory allows), so the wave there is undefined; lower {n['height']}"
         )
     period, motion = s.fastest or (math.inf, "fastest motion")
     steps = period / dt
     if steps < limits.STEPS_PER_PERIOD_WARN:
         return HullsimError(
-            head + f": --dt {dt:g} s is only {steps:.3g} steps in the {motion} of "
-            f"{period:.4g} s; try a smaller --dt"
+            head + f": {n['dt']} {dt:g} s is only {steps:.3g} steps in the {motion} of "
+            f"{period:.4g} s; try a smaller {n['dt']}"
         )
     return HullsimError(
-        head + f", although --dt {dt:g} s resolves its fastest motion ({motion}, "
+        head + f", although {n['dt']} {dt:g} s resolves its fastest motion ({motion}, "
         f"{period:.4g} s) by {steps:.3g} steps: an input is the cause, not the step; check the "
         "hull's [hydrodynamics] coefficients, its loading and the sea",
         s.hull.source,

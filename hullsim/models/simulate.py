@@ -53,6 +53,7 @@ RUN_NAMES = {
     "initial_roll": "initial roll",
     "initial_heave": "initial heave",
     "capsize_angle": "capsize angle",
+    "height": "wave height",
 }
 
 
@@ -76,6 +77,8 @@ class Setup:
     theta_hi: float
     capsize_rule: str
     fastest: tuple[float, str] | None = None
+    #: How the run's errors name its inputs (:data:`RUN_NAMES`).
+    names: dict[str, str] = field(default_factory=lambda: dict(RUN_NAMES))
 
 
 def prepare(
@@ -116,7 +119,7 @@ def prepare(
             f"relative roll past the angles of vanishing stability "
             f"{math.degrees(lo):.2f}° / {math.degrees(hi):.2f}°"
         )
-    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule)
+    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names))
 
 
 def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None) -> int:
@@ -613,7 +616,7 @@ def simulate(
             model = MODELS[name]
             r = model.run(s, start, duration, dt, upd)
             if initial_heave and not model.heave_sway:
-                r.notes.append("--initial-heave ignored: static balance in heave")
+                r.notes.append(f"{s.names['initial_heave']} ignored: static balance in heave")
             runs[name] = r
     # steady amplitude over the last three wave periods (or roll periods in calm water)
     if wave.is_calm or wave.kind == "container":

@@ -34,6 +34,7 @@ RUN_OPTIONS = {
     "initial_roll": "--initial-roll",
     "initial_heave": "--initial-heave",
     "capsize_angle": "--capsize-angle",
+    "height": "--wave-height",
 }
 
 
