@@ -19,11 +19,13 @@ angle of vanishing stability on either side (or a user-set angle).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import warnings
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -31,6 +33,32 @@ from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import MODELS
 from hullsim.models.base import QUANTITIES, ModelRun, Start
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
+    from hullsim.waves import Wave
+
+#: ``total_steps -> context manager`` whose value has ``update(n)`` (a progress bar, such as
+#: ``tqdm``'s) or is None.
+ProgressFactory = Callable[[int], contextlib.AbstractContextManager[Any]]
+
+#: How the checks of a run name its inputs in their errors and warnings (the command line
+#: passes its options, :data:`hullsim.ui.common.RUN_OPTIONS`).
+RUN_NAMES = {
+    "duration": "duration",
+    "dt": "dt",
+    "stations": "stations",
+    "depth": "depth",
+    "pulse_cycles": "pulse cycles",
+    "initial_roll": "initial roll",
+    "initial_heave": "initial heave",
+    "capsize_angle": "capsize angle",
+    "height": "wave height",
+}
+
+
+def _names(names: Mapping[str, str] | None) -> dict[str, str]:
+    return {**RUN_NAMES, **(names or {})}
 
 
 @dataclass
@@ -49,9 +77,13 @@ class Setup:
     theta_hi: float
     capsize_rule: str
     fastest: tuple[float, str] | None = None
+    #: How the run's errors name its inputs (:data:`RUN_NAMES`).
+    names: dict[str, str] = field(default_factory=lambda: dict(RUN_NAMES))
 
 
-def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
+def prepare(
+    hull, wave, capsize_angle: float | None = None, names: Mapping[str, str] | None = None
+) -> Setup:
     """Tabulate G_z and v_s, fit the restoring curve, map to the canonical parameters.
 
     Parameters
@@ -61,6 +93,8 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     capsize_angle
         A user-set capsize angle (rad) on the relative roll; default the angles of
         vanishing stability on either side.
+    names
+        How to name the inputs in the errors (:data:`RUN_NAMES`).
     """
     from hullsim.models import mapping, reduced
 
@@ -73,7 +107,7 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
     except HullsimError as exc:
         can, note = None, str(exc)
     if capsize_angle is not None:
-        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), "--capsize-angle")
+        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), _names(names)["capsize_angle"])
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
     else:
@@ -85,10 +119,10 @@ def prepare(hull, wave, capsize_angle: float | None = None) -> Setup:
             f"relative roll past the angles of vanishing stability "
             f"{math.degrees(lo):.2f}° / {math.degrees(hi):.2f}°"
         )
-    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule)
+    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names))
 
 
-def run_steps(duration: float, dt: float) -> int:
+def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None) -> int:
     """The number of RK4 steps round(duration / dt) of a run, checked before anything is kept.
 
     Raises
@@ -97,28 +131,30 @@ def run_steps(duration: float, dt: float) -> int:
         A duration or step outside :data:`hullsim.limits.DURATION` / ``TIME_STEP``, a
         step longer than the run, or more steps than :data:`hullsim.limits.RUN_STEPS`.
     """
-    limits.DURATION.check(duration, "--duration")
-    limits.TIME_STEP.check(dt, "--dt")
+    n = _names(names)
+    limits.DURATION.check(duration, n["duration"])
+    limits.TIME_STEP.check(dt, n["dt"])
     if dt > duration:
-        raise HullsimError(f"--dt {dt:g} s is longer than --duration {duration:g} s")
+        raise HullsimError(f"{n['dt']} {dt:g} s is longer than {n['duration']} {duration:g} s")
     ratio = duration / dt
     if not ratio <= limits.RUN_STEPS.maximum:  # also a ratio that overflowed to inf
         raise HullsimError(
-            f"--duration/--dt: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time steps, "
-            f"above the limit of {limits.RUN_STEPS.maximum:,} ({limits.RUN_STEPS.why}): "
-            "increase --dt or shorten --duration"
+            f"{n['duration']}/{n['dt']}: {duration:.10g} s / {dt:.10g} s is {ratio:.7g} time "
+            f"steps, above the limit of {limits.RUN_STEPS.maximum:,} ({limits.RUN_STEPS.why}): "
+            f"increase {n['dt']} or shorten {n['duration']}"
         )
-    return limits.RUN_STEPS.check(int(round(ratio)), "--duration/--dt")
+    return limits.RUN_STEPS.check(int(round(ratio)), f"{n['duration']}/{n['dt']}")
 
 
-def check_work(stations: int, nsteps: int, models) -> None:
+def check_work(stations: int, nsteps: int, models, names: Mapping[str, str] | None = None) -> None:
     """Refuse a run of a model whose cost grows with the stations
     (:attr:`hullsim.models.base.Model.per_station`: the coupled model) above
     :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    n = _names(names)
     if any(MODELS[m].per_station for m in models):
         limits.COUPLED_WORK.check(
             nsteps * stations,
-            f"--duration/--dt ({nsteps:,} steps) times --stations ({stations:,})",
+            f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})",
         )
 
 
@@ -127,7 +163,7 @@ def keel_draught(hull) -> float:
     return hull.draught - hull.sections.bounds[1]
 
 
-def check_keel(hull, depth: float | None) -> None:
+def check_keel(hull, depth: float | None, names: Mapping[str, str] | None = None) -> None:
     """Refuse a seabed at or above the keel (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`).
 
     The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
@@ -136,15 +172,16 @@ def check_keel(hull, depth: float | None) -> None:
     """
     if depth is None or depth == math.inf:
         return
-    limits.WATER_DEPTH.check(depth, "--depth")
+    n = _names(names)
+    limits.WATER_DEPTH.check(depth, n["depth"])
     keel = keel_draught(hull)
     if keel > 0:
         limits.DEPTH_OVER_DRAUGHT.check(
-            depth / keel, f"--depth {depth:g} m over the keel's draught {keel:.4g} m"
+            depth / keel, f"{n['depth']} {depth:g} m over the keel's draught {keel:.4g} m"
         )
 
 
-def check_depth(hull, wave) -> None:
+def check_depth(hull, wave, names: Mapping[str, str] | None = None) -> None:
     """:func:`check_keel`, and a warning on shallow water.
 
     Below :data:`hullsim.limits.SHALLOW_DEPTH_RATIO` times the keel's draught, or with an
@@ -152,7 +189,8 @@ def check_depth(hull, wave) -> None:
     and the missing grounding make the result doubtful.
     """
     depth = float(wave.depth)
-    check_keel(hull, depth)
+    n = _names(names)
+    check_keel(hull, depth, n)
     keel = keel_draught(hull)
     if not (math.isfinite(depth) and keel > 0):
         return
@@ -160,14 +198,16 @@ def check_depth(hull, wave) -> None:
     clearance = depth - keel
     if depth < limits.SHALLOW_DEPTH_RATIO * keel or clearance < height:
         warnings.warn(
-            f"--depth {depth:g} m leaves {clearance:.3g} m under the keel (draught "
+            f"{n['depth']} {depth:g} m leaves {clearance:.3g} m under the keel (draught "
             f"{keel:.3g} m, wave height {height:g} m): the model has no seabed, so "
             "shallow-water added mass and damping, and grounding, are missing",
             stacklevel=3,
         )
 
 
-def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
+def fastest_motion(
+    hull, lin, wave, models=tuple(MODELS), names: Mapping[str, str] | None = None
+) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
     The shortest of: the shortest wave component's period; the roll natural period
@@ -201,7 +241,9 @@ def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
         cands.append((two_pi / wmax, label))
         if wave.kind == "pulse":  # each sin^2 ramp is half a period of its own
             ramp = 2.0 * wave.ramp_cycles * two_pi / wmax
-            cands.append((ramp, f"ramp of the pulse (--pulse-cycles {wave.pulse_cycles:g})"))
+            cands.append(
+                (ramp, f"ramp of the pulse ({_names(names)['pulse_cycles']} {wave.pulse_cycles:g})")
+            )
     cands.append(oscillator(lin.omega_roll, hy.roll_damping_ratio, "roll", "roll_damping_ratio"))
     q = hy.roll_damping_quadratic
     if q > 0:
@@ -226,32 +268,40 @@ def fastest_motion(hull, lin, wave, models=tuple(MODELS)) -> tuple[float, str]:
     return min(cands)
 
 
-def check_dt(dt: float, period: float, motion: str, duration: float | None = None) -> None:
+def check_dt(
+    dt: float,
+    period: float,
+    motion: str,
+    duration: float | None = None,
+    names: Mapping[str, str] | None = None,
+) -> None:
     """Refuse a step with fewer than :data:`hullsim.limits.STEPS_PER_PERIOD` steps in the
     fastest motion's period, warn below ``STEPS_PER_PERIOD_WARN``.
 
     Where no step within :data:`hullsim.limits.RUN_STEPS` over ``duration`` could resolve
     the motion, the message says that the input setting it is the cause.
     """
+    n = _names(names)
     steps = period / dt
     low, warn = limits.STEPS_PER_PERIOD.low, limits.STEPS_PER_PERIOD_WARN
+    assert low is not None  # a declared lower bound
     if steps < low:
         need = period / low
         msg = (
-            f"--dt {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
+            f"{n['dt']} {dt:g} s is too coarse: {steps:.3g} steps in the {motion} of "
             f"{period:.4g} s, and RK4 needs at least {low:g} (unstable beyond 2.8 rad a step)"
         )
         if duration is not None and duration / need > limits.RUN_STEPS.maximum:
             raise HullsimError(
                 msg + f"; a step of {need:.3g} s would take more than the "
-                f"{limits.RUN_STEPS.maximum:,} steps allowed over --duration {duration:g} s: "
+                f"{limits.RUN_STEPS.maximum:,} steps allowed over {n['duration']} {duration:g} s: "
                 "the input that sets this time scale is the cause, not the step"
             )
-        raise HullsimError(msg + f": use --dt {need:.3g} or less")
+        raise HullsimError(msg + f": use {n['dt']} {need:.3g} or less")
     if steps < warn:
         warnings.warn(
-            f"--dt {dt:g} s gives only {steps:.3g} steps in the {motion} of {period:.4g} s: "
-            f"RK4 error may show; --dt {period / warn:.3g} or less is safer",
+            f"{n['dt']} {dt:g} s gives only {steps:.3g} steps in the {motion} of {period:.4g} s: "
+            f"RK4 error may show; {n['dt']} {period / warn:.3g} or less is safer",
             stacklevel=3,
         )
 
@@ -285,6 +335,23 @@ def summarize(run: ModelRun, s: Setup, window: float) -> dict[str, Any]:
 def _deg_or_none(rad: float) -> float | None:
     """An angle in degrees, or None where it does not exist (NaN)."""
     return math.degrees(rad) if math.isfinite(rad) else None
+
+
+def _f(v: float | None, unit: str) -> str:
+    return "-" if v is None else f"{v:.3g}{unit}"
+
+
+def wave_text(w: Wave) -> str:
+    """A sea in a few words, for a report: ``H 2 m T 8 s heading 90°``."""
+    p = w.params
+    if w.kind == "calm":
+        return "H 0"
+    if w.kind == "irregular":
+        return f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
+    return (
+        f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
+        f"{p.get('heading_deg', 90):g}°"
+    )
 
 
 @dataclass
@@ -337,6 +404,45 @@ class Simulation:
             "initial_heave_m": self.heave0,
         }
 
+    def text(self) -> str:
+        """The report of ``hullsim simulate``: the sea, the canonical parameters and one
+        line per model (capsize, maximum roll, steady amplitudes)."""
+        s = self.setup
+        wave = s.wave
+        lines = [
+            f"{s.hull.name} in {wave.kind} sea ({wave_text(wave)}), dt {self.dt:g} s, "
+            f"{self.duration:g} s; capsize: {s.capsize_rule}"
+        ]
+        cp = s.canonical
+        if cp is not None and wave.kind != "irregular":
+            lines.append(
+                f"canonical ({cp.form}): beta {cp.beta:.4g}  omega {cp.omega:.4g}  "
+                f"F {cp.F:.4g}  G {cp.G:.4g}  theta_v {math.degrees(cp.theta_v):.3g}°  "
+                f"(quadratic fit error {cp.fit_error:.2%})"
+            )
+            lines += [f"  not represented: {n}" for n in cp.not_represented]
+        elif s.canonical_note:
+            lines.append(f"canonical: {s.canonical_note}")
+        lines.append(
+            f"{'model':10s} {'capsize':>10s} {'max roll':>9s} {'roll amp':>9s} "
+            f"{'heave amp':>10s} {'sway amp':>9s}"
+        )
+        for name, r in self.runs.items():
+            m = r.summary
+            cap_txt = f"{m['capsize_time_s']:.1f} s" if m["capsized"] else "no"
+            lines.append(
+                f"{name:10s} {cap_txt:>10s} {m['max_roll_deg']:8.2f}° "
+                f"{_f(m['roll_amplitude_deg'], '°'):>9s} {_f(m['heave_amplitude_m'], ' m'):>10s} "
+                f"{_f(m['sway_amplitude_m'], ' m'):>9s}"
+            )
+        first = next(iter(self.runs.values())).summary
+        lines.append(
+            f"natural periods (linear, with added mass): roll "
+            f"{first['roll_natural_period_s']:.3f} s, heave {first['heave_natural_period_s']:.3f} s"
+        )
+        lines += [f"{k}: not run ({why})" for k, why in self.skipped.items()]
+        return "\n".join(lines)
+
     def _series(self) -> list[tuple[str, str, np.ndarray]]:
         """(CSV column, its description, values) of each model's columns but ``t_s``."""
         several = len(self.runs) > 1
@@ -387,6 +493,7 @@ def prepare_run(
     initial_roll: float | None = None,
     initial_heave: float | None = 0.0,
     capsize_angle: float | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> tuple[Setup, int, float, float, list[str], dict[str, str]]:
     """Check every input of a run and prepare it, allocating nothing per step.
 
@@ -401,31 +508,34 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
-    nsteps = run_steps(duration, dt)
+    n = _names(names)
+    nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0
-    limits.INITIAL_HEAVE.check(initial_heave, "--initial-heave")
+    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     if abs(initial_heave) >= hull.vmax:
         raise HullsimError(
-            f"--initial-heave {initial_heave:g} m is outside the hull: beyond {hull.vmax:.4g} m "
-            "from static balance it starts wholly dry or wholly submerged"
+            f"{n['initial_heave']} {initial_heave:g} m is outside the hull: beyond "
+            f"{hull.vmax:.4g} m from static balance it starts wholly dry or wholly submerged"
         )
     if initial_roll is not None:
-        limits.INITIAL_ROLL.check(math.degrees(initial_roll), "--initial-roll")
+        limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
     if isinstance(models, str):  # one name, or "all"
         models = list(MODELS) if models == "all" else [models]
     models = list(dict.fromkeys(models))
     for m in models:
         if m not in MODELS:
             raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
-    check_work(hull.sections.n_stations, nsteps, models)
-    check_depth(hull, wave)
-    s = prepare(hull, wave, capsize_angle)
-    s.fastest = fastest_motion(hull, s.lin, wave, models)
-    check_dt(dt, *s.fastest, duration)
+    check_work(hull.sections.n_stations, nsteps, models, n)
+    check_depth(hull, wave, n)
+    s = prepare(hull, wave, capsize_angle, n)
+    s.fastest = fastest_motion(hull, s.lin, wave, models, n)
+    check_dt(dt, *s.fastest, duration, n)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
     if not (s.theta_lo < theta0 < s.theta_hi):
-        raise HullsimError(f"--initial-roll {math.degrees(theta0):g}° is past the capsize angle")
+        raise HullsimError(
+            f"{n['initial_roll']} {math.degrees(theta0):g}° is past the capsize angle"
+        )
     skipped: dict[str, str] = {}
     for m in list(models):
         why = MODELS[m].unavailable(s)
@@ -438,25 +548,37 @@ def prepare_run(
 
 
 def simulate(
-    hull,
-    wave,
-    models=tuple(MODELS),
+    hull: Hull,
+    sea: Wave,
+    models: str | Sequence[str] = tuple(MODELS),
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
     initial_heave: float = 0.0,
     capsize_angle: float | None = None,
-    progress_factory=None,
+    progress_factory: ProgressFactory | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> Simulation:
-    """Run the chosen models for one hull and sea.
+    """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
+    same start: ``hullsim simulate``.
+
+    The coupled Froude-Krylov model of heave, sway and roll (eqs 25-28, the wave force
+    of eqs 1-2 with the effective gravity g_e of eqs 21-24), the reduced roll equation
+    in static balance (30a)/(31a) with the tabulated G_z(theta) (eq. 12) and slave heave
+    v_s(theta) (eqs 11, 29), and the canonical equation (36) (or its symmetric form) with
+    the parameters (32)-(35).  Each reports the relative roll theta of eq. (28), heave
+    and sway, and stops at capsize.
 
     Parameters
     ----------
-    hull, wave
-        The hull and a :class:`hullsim.waves.Wave`.
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    sea
+        The sea (:func:`hullsim.sea`): calm, regular, a pulse or irregular.
     models
         Names of :data:`hullsim.models.MODELS` (default all of them), run in this order;
-        or one name, or ``"all"``.
+        or one name, or ``"all"``.  With several, a model that does not apply (the
+        canonical one of a hull without a canonical form) is skipped, with the reason.
     duration, dt
         Simulated time and RK4 step, s.
     initial_roll
@@ -467,21 +589,25 @@ def simulate(
         :attr:`hullsim.models.base.Model.heave_sway`, the coupled one; the others are in
         static balance by construction and note that they ignore it).
     capsize_angle
-        User capsize angle on the relative roll, rad.
+        Capsize at this relative roll, rad (default the angles of vanishing stability).
     progress_factory
         ``callable(total_steps) -> context manager with .update(n)`` for a progress bar.
+    names
+        How to name the inputs in the errors (:data:`RUN_NAMES`); the command line passes
+        its options.
 
     Returns
     -------
     Simulation
+        The setup and one run per model; ``to_json()`` is ``hullsim simulate --json``
+        less the provenance block, ``csv_text()`` its time series, ``text()`` its report.
     """
+    wave = sea
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
-        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle
+        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names
     )
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
-    import contextlib
-
     ctx = progress_factory(total) if progress_factory else contextlib.nullcontext(None)
     with ctx as bar:
         upd = bar.update if bar is not None else None
@@ -490,7 +616,7 @@ def simulate(
             model = MODELS[name]
             r = model.run(s, start, duration, dt, upd)
             if initial_heave and not model.heave_sway:
-                r.notes.append("--initial-heave ignored: static balance in heave")
+                r.notes.append(f"{s.names['initial_heave']} ignored: static balance in heave")
             runs[name] = r
     # steady amplitude over the last three wave periods (or roll periods in calm water)
     if wave.is_calm or wave.kind == "container":
