@@ -136,10 +136,11 @@ def _waves(args: argparse.Namespace, periods: list[float]) -> list:
 def cmd_excitation(args: argparse.Namespace) -> int:
     from hullsim.excitation import check_points, excitation, wetted_contour
     from hullsim.models.simulate import check_keel
+    from hullsim.ui.common import RUN_OPTIONS
 
     periods = _periods(args)
     hull = load_hull_from_args(args)
-    check_keel(hull, args.depth)
+    check_keel(hull, args.depth, RUN_OPTIONS)
     seas = _waves(args, periods)
     contour = wetted_contour(hull)
     what = "--sweep-period" if args.sweep_period else "--wave-period"
