@@ -216,7 +216,7 @@ def balance_family(
     Parameters
     ----------
     verts, ring_ptr, ring_station, weight
-        The sections (:mod:`hullsim.clip`).
+        The sections (:mod:`hullsim.core.clip`).
     xi
         (Ns,) x of each station's cell centre from G, m.
     gy, gzc

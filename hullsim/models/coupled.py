@@ -215,7 +215,7 @@ class Coupled:
         """State at static balance: relative roll theta0, G at height v above the local surface.
 
         The hull starts at the water particle's velocity with its relative roll rate zero
-        (design notes: 'start both at the same state').
+        (README, "Comparing the models fairly": the same start).
         """
         p = self.p
         rf = self.wave.roll_field(p.xm, 0.0, t0)[0]
