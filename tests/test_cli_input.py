@@ -372,7 +372,7 @@ def test_dask_sweeps_check_before_submitting_and_a_failing_task_is_one_line(
 
 def test_json_writer_refuses_non_finite_numbers_naming_where(tmp_path):
     from hullsim.io import dumps, write_json
-    from hullsim.ui.common import json_number, json_rows
+    from hullsim.results import json_number, json_rows
 
     for obj, where in [
         ({"a": [1.0, {"b": math.inf}]}, "$.a[1].b"),

@@ -10,7 +10,6 @@ from typing import Any
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.results import json_number, json_rows  # noqa: F401  (for the commands)
 
 #: How :func:`hullsim.waves.sea` names its inputs on the command line.
 WAVE_OPTIONS = {
@@ -85,10 +84,6 @@ def count_arg(limit: limits.Count) -> Callable[[str], int]:
 
     parse.__name__ = limit.name
     return parse
-
-
-#: The most values a START:STOP:STEP range may hold.
-MAX_RANGE = limits.RANGE_VALUES.maximum
 
 
 def parse_range(text: str, option: str = "range") -> list[float]:
