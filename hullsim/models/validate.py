@@ -71,6 +71,16 @@ _ROW_METRICS = (
     "slave_heave_2w_m",
 )
 
+#: The metrics of :func:`compare` added to a sweep row since issue 13 (last columns).
+_ROW_ADDED = (
+    "roll_amplitude_abs_diff_deg",
+    "roll_amplitude_rel_diff_larger",
+    "motion_disagreement",
+    "reduction_holds",
+    "regime",
+    "wavelength_hull_length_ratio",
+)
+
 #: Columns of a sweep table, in order: each model of :data:`hullsim.models.MODELS` has
 #: its roll amplitude and its capsize.
 SWEEP_COLUMNS = (
@@ -83,6 +93,7 @@ SWEEP_COLUMNS = (
     *_ROW_METRICS,
     *(f"{name}_{key}" for name in MODELS for key in ("capsized", "capsize_time_s")),
     "capsize_disagreement",
+    *_ROW_ADDED,
 )
 
 
@@ -91,6 +102,84 @@ SWEEP_COLUMNS = (
 #: phase or a ratio to such an amplitude is not defined (None, with the reason in
 #: ``not_defined``), not a division by ~0.
 ROLL_RESOLUTION_DEG = 1e-6
+
+#: ``motion_disagreement``: one model's steady roll amplitude above
+#: :data:`MOTION_LARGE_DEG` while the other's is below :data:`MOTION_SMALL_DEG` (deg): one
+#: model rolls, the other hardly moves (a relative difference to the quiet one means
+#: nothing then; the difference against the larger amplitude is bounded by 1).
+MOTION_LARGE_DEG, MOTION_SMALL_DEG = 2.0, 0.5
+
+#: Headings (deg, 0 following, 90/270 beam, 180 head) within this of beam, head or
+#: following are named so; the rest are ``oblique`` (:func:`heading_regime`).
+HEADING_BAND_DEG = 15.0
+
+#: The reduction holds at a point where |a_coupled - a_reduced| / max(a_coupled,
+#: a_reduced) is at most REDUCTION_TOLERANCE, or |a_coupled - a_reduced| at most
+#: REDUCTION_ABS_TOLERANCE_DEG (deg: both barely roll, and a ratio of two such amplitudes,
+#: a start's transient still decaying, says nothing), and no capsize disagrees
+#: (``reduction_holds``); a sweep reports the ranges of omega_e/omega_roll where it holds.
+REDUCTION_TOLERANCE, REDUCTION_ABS_TOLERANCE_DEG = 0.05, 0.1
+
+#: The text prints a relative difference to the coupled amplitude only up to this
+#: magnitude (1000 %); beyond it the coupled hull hardly moves and the number says nothing.
+REL_DIFF_PRINT_MAX = 10.0
+
+
+def heading_regime(heading_deg: float) -> str:
+    """The sea's regime by heading: ``beam``, ``head``, ``following`` or ``oblique``.
+
+    Headings relative to the ship (0 following, 90/270 beam, 180 head, taken modulo
+    360°); within :data:`HEADING_BAND_DEG` of one of these it is named so, otherwise it
+    is oblique.
+    """
+    h = float(heading_deg) % 360.0
+    for name, centres in (("beam", (90.0, 270.0)), ("head", (180.0,)), ("following", (0.0,))):
+        if any(abs(_wrap(h - c)) <= HEADING_BAND_DEG for c in centres):
+            return name
+    return "oblique"
+
+
+def sea_regime(wave, hull_length: float) -> dict[str, Any]:
+    """``regime`` (:func:`heading_regime`), ``heading_deg`` (in [0, 360)),
+    ``wavelength_m`` and ``wavelength_hull_length_ratio`` (lambda / L, L the hull's
+    length) of a sea: of its component (the spectral peak of an irregular sea); all
+    ``None`` in calm water."""
+    if wave.is_calm:
+        return dict.fromkeys(
+            ("regime", "heading_deg", "wavelength_m", "wavelength_hull_length_ratio")
+        )
+    j = int(np.argmax(wave.amp)) if wave.kind == "irregular" else 0
+    heading = math.degrees(float(wave.heading[j])) % 360.0
+    lam = 2 * math.pi / float(wave.k[j])
+    return {
+        "regime": heading_regime(heading),
+        "heading_deg": heading,
+        "wavelength_m": lam,
+        "wavelength_hull_length_ratio": lam / hull_length,
+    }
+
+
+def amplitude_gap(a_ref: float | None, a_other: float | None) -> dict[str, Any]:
+    """How two steady roll amplitudes (deg, or ``None`` after a capsize) differ, however
+    small either is.
+
+    Returns
+    -------
+    dict
+        ``abs_diff_deg`` = |a_ref - a_other|; ``rel_diff_larger`` = (a_ref - a_other) /
+        max(a_ref, a_other), in [-1, 1] (``None`` when both are below
+        :data:`ROLL_RESOLUTION_DEG`); ``motion_disagreement`` (one above
+        :data:`MOTION_LARGE_DEG`, the other below :data:`MOTION_SMALL_DEG`); each
+        ``None`` where an amplitude is.
+    """
+    if a_ref is None or a_other is None:
+        return dict.fromkeys(("abs_diff_deg", "rel_diff_larger", "motion_disagreement"))
+    big, small = max(a_ref, a_other), min(a_ref, a_other)
+    return {
+        "abs_diff_deg": abs(a_ref - a_other),
+        "rel_diff_larger": (a_ref - a_other) / big if big >= ROLL_RESOLUTION_DEG else None,
+        "motion_disagreement": bool(big > MOTION_LARGE_DEG and small < MOTION_SMALL_DEG),
+    }
 
 
 def encounter_frequency(wave) -> float | None:
@@ -150,6 +239,18 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
             hull's sway over the run, which explains the difference.
         ``capsize_disagreement``
             True when exactly one of coupled and reduced capsized.
+        ``roll_amplitude_abs_diff_deg``, ``roll_amplitude_rel_diff_larger``, ``motion_disagreement``
+            |a_coupled - a_reduced| (deg), (a_coupled - a_reduced) / max(a_coupled,
+            a_reduced) (in [-1, 1], meaningful when one model hardly moves) and whether
+            one rolls while the other hardly moves (:func:`amplitude_gap`); ``None`` when
+            either capsized.
+        ``reduction_holds``, ``reduction_tolerance``, ``reduction_abs_tolerance_deg``
+            Whether the amplitudes agree to :data:`REDUCTION_TOLERANCE` of the larger or
+            to :data:`REDUCTION_ABS_TOLERANCE_DEG`, with no capsize disagreement; and
+            those tolerances.
+        ``regime``, ``heading_deg``, ``wavelength_m``, ``wavelength_hull_length_ratio``
+            The sea: beam, head, following or oblique (:func:`heading_regime`), its
+            heading and lambda / L (:func:`sea_regime`); ``None`` in calm water.
         ``heave_slave_error_m``
             max |v(t) - v_s(theta(t))| of the coupled run: how far its height of G above
             the surface (along the normal) strays from static balance (eqs 10, 11, 29).
@@ -170,8 +271,10 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
             drops even with infinitely stiff heave.
         ``capsize``
             Per model ``{"capsized", "capsize_time_s"}``; and for each other model NAME
-            (canonical), ``NAME_roll_amplitude_rel_diff`` (against the coupled amplitude)
-            and ``capsize_disagreement_NAME`` (with the coupled model).
+            (canonical), ``NAME_roll_amplitude_rel_diff`` (against the coupled amplitude),
+            ``capsize_disagreement_NAME`` (with the coupled model),
+            ``NAME_roll_amplitude_abs_diff_deg``, ``NAME_roll_amplitude_rel_diff_larger``
+            and ``motion_disagreement_NAME``.
         ``not_defined``
             For each of the above that is ``None``, why: a capsize, or a coupled roll
             below :data:`ROLL_RESOLUTION_DEG` (no roll to take a ratio to).
@@ -278,12 +381,45 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
             for k, v in runs.items()
         },
     }
+
+    def gap(prefix: str, suffix: str, a_other) -> None:
+        g = amplitude_gap(a_c, a_other)
+        why = capsized if a_c is None or a_other is None else both_still
+        for k, key in (
+            ("abs_diff_deg", f"{prefix}roll_amplitude_abs_diff_deg"),
+            ("rel_diff_larger", f"{prefix}roll_amplitude_rel_diff_larger"),
+            ("motion_disagreement", f"motion_disagreement{suffix}"),
+        ):
+            out[key] = g[k]
+            if g[k] is None:
+                undefined[key] = why
+
+    both_still = f"both roll amplitudes below {ROLL_RESOLUTION_DEG:g}°, no roll to compare"
+
+    gap("", "", a_r)
+    holds = None
+    if out["capsize_disagreement"]:
+        holds = False
+    elif out["roll_amplitude_abs_diff_deg"] is not None:
+        rel_l = out["roll_amplitude_rel_diff_larger"]
+        holds = bool(
+            out["roll_amplitude_abs_diff_deg"] <= REDUCTION_ABS_TOLERANCE_DEG
+            or abs(rel_l) <= REDUCTION_TOLERANCE
+        )
+    else:
+        undefined["reduction_holds"] = "both models capsized, no steady amplitude"
+    out["reduction_holds"] = holds
+    out["reduction_tolerance"] = REDUCTION_TOLERANCE
+    out["reduction_abs_tolerance_deg"] = REDUCTION_ABS_TOLERANCE_DEG
+    out.update(sea_regime(s.wave, s.hull.length))
     for name, k in runs.items():
         if name in (REFERENCE, REDUCTION):
             continue
         key = f"{name}_roll_amplitude_rel_diff"
-        out[key] = rel_to_coupled(key, k.summary.get("roll_amplitude_deg"))
+        a_k = k.summary.get("roll_amplitude_deg")
+        out[key] = rel_to_coupled(key, a_k)
         out[f"capsize_disagreement_{name}"] = bool(c.capsized != k.capsized)
+        gap(f"{name}_", f"_{name}", a_k)
     if phase is None and "phase_diff_deg" not in undefined:
         undefined["phase_diff_deg"] = "no roll at the encounter frequency"
     if e2 is None:
@@ -293,7 +429,25 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
 
 
 def _pct(v: float | None, sign: bool = True) -> str:
+    """A fraction as a percentage; ``off scale`` beyond :data:`REL_DIFF_PRINT_MAX`."""
+    if v is not None and not abs(v) <= REL_DIFF_PRINT_MAX:
+        return "off scale"
     return "-" if v is None else (f"{100 * v:+.2f} %" if sign else f"{100 * v:.2f} %")
+
+
+def _yes(v: bool | None) -> str:
+    return "-" if v is None else ("yes" if v else "no")
+
+
+def regime_text(m: Mapping[str, Any]) -> str:
+    """The sea's regime of :func:`compare`'s metrics (or a sweep row) as one phrase."""
+    if m.get("regime") is None:
+        return "calm water"
+    return (
+        f"{m['regime']} sea (heading {m['heading_deg']:g}°), "
+        f"lambda/L {m['wavelength_hull_length_ratio']:.3f}, "
+        f"omega_e/omega_roll {m['encounter_roll_frequency_ratio']:.3f}"
+    )
 
 
 def _metric(m: dict[str, Any], key: str, fmt: Callable[[Any], str]) -> str:
@@ -351,9 +505,21 @@ class Validation:
             amp = "-" if s["roll_amplitude_deg"] is None else f"{s['roll_amplitude_deg']:.3f}°"
             ha = "-" if s["heave_amplitude_m"] is None else f"{s['heave_amplitude_m']:.3g} m"
             lines.append(f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° {amp:>9s} {ha:>10s}")
+        rel = m["roll_amplitude_rel_diff"]
         lines += [
+            f"regime: {regime_text(m)}",
+            "roll amplitude |coupled - reduced|: "
+            + _metric(m, "roll_amplitude_abs_diff_deg", lambda v: f"{v:.3f}°")
+            + "   (coupled - reduced)/larger: "
+            + _metric(m, "roll_amplitude_rel_diff_larger", _pct)
+            + f"   within {100 * REDUCTION_TOLERANCE:g} % (or {REDUCTION_ABS_TOLERANCE_DEG:g}°): "
+            + _metric(m, "reduction_holds", _yes),
             "roll amplitude (coupled - reduced)/coupled: "
-            + _metric(m, "roll_amplitude_rel_diff", _pct)
+            + (
+                "off scale (the coupled hull hardly moves)"
+                if rel is not None and not abs(rel) <= REL_DIFF_PRINT_MAX
+                else _metric(m, "roll_amplitude_rel_diff", _pct)
+            )
             + "   max|diff|/max|coupled|: "
             + _metric(m, "max_roll_diff_rel", lambda v: _pct(v, False))
             + "   phase: "
@@ -379,6 +545,16 @@ class Validation:
         if m["capsize_disagreement"]:
             which = REFERENCE if sim.runs[REFERENCE].capsized else REDUCTION
             lines.append(f"CAPSIZE DISAGREEMENT: only the {which} model capsized")
+        if m["motion_disagreement"]:
+            a = {k: sim.runs[k].summary["roll_amplitude_deg"] for k in (REFERENCE, REDUCTION)}
+            still = min(a, key=a.__getitem__)
+            lines.append(
+                f"MOTION DISAGREEMENT: the {max(a, key=a.__getitem__)} model rolls "
+                f"{max(a.values()):.2f}° while the {still} one hardly moves ({a[still]:.3g}°)"
+            )
+        for name in sim.runs:
+            if m.get(f"motion_disagreement_{name}"):
+                lines.append(f"motion: the {name} model disagrees with the {REFERENCE} one")
         for name in sim.runs:
             if m.get(f"capsize_disagreement_{name}"):
                 lines.append(f"capsize: the {name} model disagrees with the {REFERENCE} one")
@@ -467,6 +643,8 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
         row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
     row["capsize_disagreement"] = metrics["capsize_disagreement"]
+    for key in _ROW_ADDED:
+        row[key] = metrics[key]
     row["not_defined"] = {
         k: v for k, v in metrics.get("not_defined", {}).items() if k in SWEEP_COLUMNS
     }
@@ -528,6 +706,43 @@ def sweep(
             if progress is not None:
                 progress(1)
     return rows
+
+
+def holds_ranges(rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """Where a sweep found the reduction to hold: for each wave height, the contiguous
+    ranges of omega_e/omega_roll over which every point has ``reduction_holds``.
+
+    Parameters
+    ----------
+    rows
+        Sweep rows (:func:`sweep_row`); a point whose ``reduction_holds`` is False or
+        not defined ends a range.
+
+    Returns
+    -------
+    list of dict
+        Per wave height (in the order met), ``{"wave_height_m": H,
+        "encounter_roll_frequency_ratio": [[lo, hi], ...]}``, the ranges ascending (a
+        single point gives ``[x, x]``; no range, an empty list).
+    """
+    by_height: dict[float, list[tuple[float, bool]]] = {}
+    for r in rows:
+        x = r.get("encounter_roll_frequency_ratio")
+        if x is not None:
+            ok = r.get("reduction_holds") is True
+            by_height.setdefault(r["wave_height_m"], []).append((x, ok))
+    out = []
+    for height, pts in by_height.items():
+        spans: list[list[float]] = []
+        prev = False
+        for x, ok in sorted(pts):
+            if ok and prev:
+                spans[-1][1] = x
+            elif ok:
+                spans.append([x, x])
+            prev = ok
+        out.append({"wave_height_m": height, "encounter_roll_frequency_ratio": spans})
+    return out
 
 
 def local_maxima(x: Iterable[float], y: Iterable[float | None]) -> list[tuple[float, float]]:
@@ -706,6 +921,10 @@ class ValidationSweep:
             "heave_natural_frequency_rad_s": lin.omega_heave,
             "half_heave_natural_frequency_rad_s": 0.5 * lin.omega_heave,
             "capsize_disagreements": sum(bool(r["capsize_disagreement"]) for r in self.rows),
+            "motion_disagreements": sum(bool(r.get("motion_disagreement")) for r in self.rows),
+            "reduction_tolerance": REDUCTION_TOLERANCE,
+            "reduction_abs_tolerance_deg": REDUCTION_ABS_TOLERANCE_DEG,
+            "reduction_holds_ranges": holds_ranges(self.rows),
             "sweep_points": {
                 "computed": len(self.stats.computed),
                 "reused": len(self.stats.reused),
@@ -741,12 +960,13 @@ class ValidationSweep:
             f"omega_heave {lin.omega_heave:.4f}, omega_heave/2 {0.5 * lin.omega_heave:.4f} rad/s",
             f"{'H m':>6s} {'T s':>7s} {'we/wr':>6s} {'we/wh':>6s} {'coupled':>8s} "
             f"{'reduced':>8s} {'rel diff':>9s} {'max diff':>9s} {'phase':>7s} {'slave m':>8s}"
-            "  capsize",
+            f" {'|diff|':>7s} {'/larger':>8s} {'lam/L':>6s} holds  capsize",
         ]
         for r in self.rows:
             ca = r["coupled_roll_amplitude_deg"]
             ra = r["reduced_roll_amplitude_deg"]
             ph = r["phase_diff_deg"]
+            ad, lam = r.get("roll_amplitude_abs_diff_deg"), r.get("wavelength_hull_length_ratio")
             capt = "-"
             if r["coupled_capsized"] or r["reduced_capsized"]:
                 capt = "coupled" if r["coupled_capsized"] else ""
@@ -761,7 +981,28 @@ class ValidationSweep:
                 f"{_pct(r['roll_amplitude_rel_diff']):>9s} "
                 f"{_pct(r['max_roll_diff_rel'], False):>9s} "
                 f"{'-' if ph is None else f'{ph:+.1f}°':>7s} "
-                f"{r['heave_slave_error_m']:8.4f}  {capt}"
+                f"{r['heave_slave_error_m']:8.4f} "
+                f"{'-' if ad is None else f'{ad:.2f}°':>7s} "
+                f"{_pct(r.get('roll_amplitude_rel_diff_larger')):>8s} "
+                f"{'-' if lam is None else f'{lam:.3f}':>6s} "
+                f"{_yes(r.get('reduction_holds')):>5s}  {capt}"
+                + ("  MOTION DISAGREE" if r.get("motion_disagreement") else "")
+            )
+        regime = next((r.get("regime") for r in self.rows if r.get("regime")), None)
+        if regime is not None:
+            lines.insert(1, f"{regime} sea")
+        tol = (
+            f"{100 * REDUCTION_TOLERANCE:g} % of the larger amplitude "
+            f"(or {REDUCTION_ABS_TOLERANCE_DEG:g}°)"
+        )
+        for h in holds_ranges(self.rows):
+            spans = ", ".join(
+                f"{lo:.3f}" if lo == hi else f"{lo:.3f}-{hi:.3f}"
+                for lo, hi in h["encounter_roll_frequency_ratio"]
+            )
+            lines.append(
+                f"H {h['wave_height_m']:g} m: reduction within {tol} at omega_e/omega_roll "
+                + (spans or "nowhere in the sweep")
             )
         return "\n".join(lines)
 
