@@ -506,14 +506,13 @@ class Validation:
             ha = "-" if s["heave_amplitude_m"] is None else f"{s['heave_amplitude_m']:.3g} m"
             lines.append(f"{name:10s} {cap_txt:>10s} {s['max_roll_deg']:8.2f}° {amp:>9s} {ha:>10s}")
         rel = m["roll_amplitude_rel_diff"]
+        larger = (
+            "- (neither model rolls)"
+            if m["roll_amplitude_rel_diff_larger"] is None
+            and m["roll_amplitude_abs_diff_deg"] is not None
+            else _metric(m, "roll_amplitude_rel_diff_larger", _pct)
+        )
         lines += [
-            f"regime: {regime_text(m)}",
-            "roll amplitude |coupled - reduced|: "
-            + _metric(m, "roll_amplitude_abs_diff_deg", lambda v: f"{v:.3f}°")
-            + "   (coupled - reduced)/larger: "
-            + _metric(m, "roll_amplitude_rel_diff_larger", _pct)
-            + f"   within {100 * REDUCTION_TOLERANCE:g} % (or {REDUCTION_ABS_TOLERANCE_DEG:g}°): "
-            + _metric(m, "reduction_holds", _yes),
             "roll amplitude (coupled - reduced)/coupled: "
             + (
                 "off scale (the coupled hull hardly moves)"
@@ -524,6 +523,11 @@ class Validation:
             + _metric(m, "max_roll_diff_rel", lambda v: _pct(v, False))
             + "   phase: "
             + _metric(m, "phase_diff_deg", lambda v: f"{v:+.2f}°"),
+            "roll amplitude |coupled - reduced|: "
+            + _metric(m, "roll_amplitude_abs_diff_deg", lambda v: f"{v:.3f}°")
+            + f"   (coupled - reduced)/larger: {larger}"
+            + f"   within {100 * REDUCTION_TOLERANCE:g} % (or {REDUCTION_ABS_TOLERANCE_DEG:g}°): "
+            + _metric(m, "reduction_holds", _yes),
             f"heave slave error max|v - v_s(theta)|: {m['heave_slave_error_m']:.4g} m "
             f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
         ]
@@ -542,6 +546,7 @@ class Validation:
                 f"encounter/roll {m['encounter_roll_frequency_ratio']:.3f}"
             )
         )
+        lines.append(f"regime: {regime_text(m)}")
         if m["capsize_disagreement"]:
             which = REFERENCE if sim.runs[REFERENCE].capsized else REDUCTION
             lines.append(f"CAPSIZE DISAGREEMENT: only the {which} model capsized")

@@ -18,9 +18,12 @@ def register(sub) -> None:
         description="Run the coupled heave-sway-roll model (eqs 25-28), the reduced GZ model "
         "(30a/31a) and the canonical equation (36) in the same sea from the same state, and "
         "report where the static-balance reduction (§2.2, §2.5, A6) holds: steady roll "
-        "amplitudes and their relative difference, phase, max roll difference, capsize "
-        "disagreement, heave slave error max|v - v_s(theta)|, and the frequency ratios. "
-        "With --sweep-period/--sweep-height, a family of seas as a table and a plot.",
+        "amplitudes and their difference (absolute, relative to the coupled and to the larger "
+        "amplitude), phase, max roll difference, capsize and motion disagreement (one model "
+        "rolls, the other hardly moves), heave slave error max|v - v_s(theta)|, the regime "
+        "(beam, head, following, oblique; lambda/L) and the frequency ratios. With "
+        "--sweep-period/--sweep-height, a family of seas as a table and a plot, and the "
+        "ranges of omega_e/omega_roll where the reduction holds.",
     )
     add_hull_args(p)
     add_sea_args(p)
