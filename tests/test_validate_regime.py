@@ -165,3 +165,12 @@ def test_holds_ranges_contiguous():
         },
         {"wave_height_m": 2.0, "encounter_roll_frequency_ratio": []},
     ]
+
+
+def test_calm_water_has_no_regime(capsys):
+    """Free roll from 10° in calm water: no sea, so no regime, each with its reason."""
+    argv = [*BOX_BEAM[:4], "--wave-height", "0", "--initial-roll", "10", "--duration", "30"]
+    d, text = _run(capsys, [*argv, "--dt", "0.05"])
+    for key in ("regime", "heading_deg", "wavelength_m", "wavelength_hull_length_ratio"):
+        assert d[key] is None and d["not_defined"][key] == "calm water", key
+    assert "regime: calm water" in text and d["motion_disagreement"] is False

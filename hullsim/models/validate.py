@@ -412,6 +412,9 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     out["reduction_tolerance"] = REDUCTION_TOLERANCE
     out["reduction_abs_tolerance_deg"] = REDUCTION_ABS_TOLERANCE_DEG
     out.update(sea_regime(s.wave, s.hull.length))
+    if s.wave.is_calm:
+        keys = ("regime", "heading_deg", "wavelength_m", "wavelength_hull_length_ratio")
+        undefined.update(dict.fromkeys(keys, "calm water"))
     for name, k in runs.items():
         if name in (REFERENCE, REDUCTION):
             continue
