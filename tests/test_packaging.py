@@ -234,8 +234,8 @@ def test_numba_cache_is_outside_the_package(tmp_path):
         import hullsim
 
         assert used.name == hullsim._kernel_fingerprint()
-    own = subprocess.run(
-        [sys.executable, "-c", code],
+    own = subprocess.run(  # no kernel compiled: the setting is what is checked
+        [sys.executable, "-c", "import hullsim, numba; print(numba.config.CACHE_DIR)"],
         env=env | {"NUMBA_CACHE_DIR": str(tmp_path / "mine")},
         capture_output=True,
         text=True,
