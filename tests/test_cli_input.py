@@ -233,12 +233,12 @@ def test_memory_bound_every_count_at_limit_plus_one(capsys, nothing_runs, tmp_pa
 
     load_hull(*HULL[:1], tcg=-0.1)  # and neither is loading the hull (numba's cache)
     cases = [([str(tmp_path / a) if a == "c.png" else a for a in v], o, lim) for v, o, lim in ABOVE]
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: a busy machine does not fail it
     for argv, option, _ in cases:
         assert main(argv) == 2, argv
         err = capsys.readouterr().err
         assert option in err and "the limit of" in err, err
-    elapsed = time.perf_counter() - t0
+    elapsed = time.process_time() - t0
     assert elapsed < 1.0, elapsed
     derived = {None, limits.SWEEP_POINTS, limits.CRISIS_WORK, limits.RAMP_PERIODS}
     derived |= {limits.CHART_CELLS, limits.RANGE_VALUES, limits.COUPLED_GRID}

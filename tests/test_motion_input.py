@@ -116,13 +116,13 @@ def test_count_at_limit_plus_one_is_refused_before_allocation(capsys, case, tmp_
     main(simulate("--wave-period", "1e300"))  # imports warm (the hull loaded, then refused)
     capsys.readouterr()
     tracemalloc.start()
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: a busy machine does not fail it
     try:
         code = main(argv)
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
-    elapsed = time.perf_counter() - t0
+    elapsed = time.process_time() - t0
     err = capsys.readouterr().err
     assert_one_line(code, err, *needles)
     # a run at the limit would keep ~0.4 GB (steps), a recording ~0.2 GB per model
