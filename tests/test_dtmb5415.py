@@ -32,9 +32,9 @@ def test_published_values(dtmb):
 
 
 def _capytaine_gz(path, angles_deg, mass):
-    """GZ at fixed trim with capytaine 3.0.0: rotate about G, bisect the heave, lever of B."""
+    """GZ at fixed trim with capytaine 3.0.0: rotate about G, solve the heave (secant), lever of B."""
     import capytaine as cpt
-    from scipy.optimize import brentq
+    from scipy.optimize import newton
 
     mesh = cpt.load_mesh(str(path)).translated_z(-KG)  # G (on the centreline) at the origin
     vol = mass / RHO
@@ -46,7 +46,7 @@ def _capytaine_gz(path, angles_deg, mass):
         def excess(dz, rot=rot):
             return rot.translated_z(dz).immersed_part().volume - vol
 
-        z = brentq(excess, z - 1.0, z + 1.0, xtol=1e-7)
+        z = newton(excess, z, x1=z + 0.05, tol=1e-7, maxiter=50)  # secant from the last heel
         wet = rot.translated_z(z).with_quadrature("Gauss-Legendre 2").immersed_part()
         b = wet.center_of_buoyancy
         out.append(-b[1])  # G at y = 0: B to starboard (-y) rights a starboard-down heel
