@@ -228,8 +228,12 @@ def depth_factor(k: float, depth: float):
 
 
 def _complex_at_centre(wave: Wave, x0: float, fn) -> complex:
-    """Complex amplitude of fn(t) (linear in the wave) relative to eta at (x0, 0)."""
-    w = float(wave.omega[0])
+    """Complex amplitude of fn(t) (linear in the wave) relative to eta at (x0, 0).
+
+    Sampled at the encounter frequency (the wave's at zero speed; signed, the phase at
+    the moving hull advancing as omega_e t), which must not be zero.
+    """
+    w = float(wave.omega_e[0])
     alpha = float(wave.k[0] * math.cos(wave.heading[0]) * x0 + wave.eps[0])
     q1 = fn(alpha / w)
     q2 = fn((alpha + 0.5 * math.pi) / w)
@@ -299,9 +303,11 @@ def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excita
     floor = 1e-12 * scale * np.array([1.0, 1.0, lever])
     parts = {n: np.where(np.abs(parts[n]) < floor, 0.0, parts[n]) for n in PARTS}
     lin = wave.with_linear(True)
-    direct = _complex_at_centre(
-        wave, x0, lambda t: -hull.inertia * lin.roll_field(x0, 0.0, t)[0, PHI2]
-    )
+    direct = 0j  # riding with the wave (omega_e = 0): phi'' = 0 at the hull
+    if wave.omega_e[0] != 0.0:
+        direct = _complex_at_centre(
+            wave, x0, lambda t: -hull.inertia * lin.roll_field(x0, 0.0, t)[0, PHI2]
+        )
     if abs(direct) < floor[2]:  # head and following seas: no slope across the hull
         direct = 0j
     return Excitation(parts, direct, x0, wave)

@@ -978,5 +978,32 @@ EXCITATION_PERIODS = Count(
 )
 
 
+# ------------------------------------------------------------------ forward speed
+
+#: The ship's forward speed U (``--speed``), ahead along +x.
+SPEED = Range(
+    "forward speed",
+    0.0,
+    30.0,
+    "m/s",
+    "ahead only (a ship going astern is not modelled: give the heading of the waves "
+    "instead); above 30 m/s (58 kn) a hull planes, and the dynamic lift, sinkage and trim "
+    "that the hydrostatic strip model with fixed trim and no surge or pitch leaves out "
+    "decide its motion",
+)
+
+#: Encounter period of a study counted in encounter cycles (basin HULL, capsize-diagram).
+ENCOUNTER_PERIOD = Range(
+    "encounter period",
+    0.0,
+    1000.0,
+    "s",
+    "a study counted in encounter cycles needs cycles: in following seas where U cos "
+    "(heading) nears the phase speed omega_e -> 0 and the ship rides with the wave; above "
+    "the longest wave period (1000 s) there is no sea state to count",
+    open_low=True,
+)
+
+
 if __name__ == "__main__":
     print(markdown_table(), end="")

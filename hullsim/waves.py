@@ -30,6 +30,22 @@ the vertical, measured in the roll sense (right-handed about x):
 The linearised forms are the paper's (22)-(24); on deep water in a beam sea
 travelling towards +y, phi = (A_h/g) sin(omega t) at y = 0.
 
+Forward speed (issue 13): the ship advances at U (m/s) along +x, and every point of the
+hull is a point of the frame moving with it: the body point x is at the earth point
+x + U t.  The sea seen from the ship is the same earth-fixed field evaluated there, so
+its phase is chi_j = k_j (x cos mu + y sin mu) - omega_e,j t + eps_j with the encounter
+frequency
+
+    omega_e = omega - k U cos mu        (mu relative to the course: 180° head, 0 following)
+
+while the amplitudes of the particle velocities and accelerations stay those of omega
+(the earth-frame field); their time derivatives a', a'' follow the moving point and go
+with omega_e.  A ship overtaking the waves (following seas, U cos mu > c) has omega_e < 0:
+reported signed, with the encounter period 2 pi / |omega_e| (the crests then pass from
+bow to stern); omega_e = 0 (riding with a crest) has no encounter period.  The hull keeps
+three degrees of freedom (heave, sway, roll): no surge, pitch or yaw, and its trim is
+fixed (:data:`SPEED_NOTE`).
+
 The hot evaluation is a plain numba function on arrays,
 :func:`hullsim.core.waves.kinematics`; :class:`Wave` wraps it.
 """
@@ -51,10 +67,19 @@ from hullsim.core.waves import (  # noqa: F401 (re-exported: the columns of Wave
     AZ,
     AZ1,
     AZ2,
+    CA,
+    CCOTH,
+    CEPS,
+    CHF,
+    CKX,
+    CKY,
+    CW,
+    CWE,
     ETA,
     GE,
     GEY,
     GEZ,
+    NCOMP,
     NKIN,
     PHI,
     PHI1,
@@ -113,6 +138,44 @@ def wavenumber(omega: float, depth: float | None = None, g: float = G_STANDARD) 
     return k
 
 
+def encounter_frequency(omega, k, heading, speed: float):
+    """Encounter frequency omega_e = omega - k U cos(mu), rad/s (the one formula).
+
+    Parameters
+    ----------
+    omega, k, heading
+        Wave frequency (rad/s), wavenumber (rad/m) and direction of travel mu (rad) relative
+        to the ship's course (0 following, pi head seas); scalars or arrays.
+    speed
+        The ship's forward speed U, m/s (ahead, along +x).
+
+    Returns
+    -------
+    float or ndarray
+        omega_e, signed: negative when the ship overtakes the waves (the crests pass from
+        bow to stern); omega itself at zero speed.
+    """
+    return omega - k * speed * np.cos(heading)
+
+
+def encounter_period(omega_e: float) -> float:
+    """Encounter period 2 pi / |omega_e|, s (``inf`` where omega_e = 0: riding with the wave)."""
+    w = abs(float(omega_e))
+    return 2.0 * math.pi / w if w > 0.0 else math.inf
+
+
+#: What the 3-DOF models leave out of a ship under way (stated in the JSON of every sea).
+SPEED_NOTE = "3-DOF model: no surge, pitch or yaw; trim fixed"
+
+#: How a negative encounter frequency is reported (stated in the JSON of every sea).
+ENCOUNTER_CONVENTION = (
+    "omega_e = omega - k U cos(heading), heading relative to the course (180 head, 0 "
+    "following, 90/270 beam), U ahead along +x; omega_e is reported signed (negative: the "
+    "ship overtakes the waves, the crests pass from bow to stern) and the encounter period "
+    "is 2 pi/|omega_e| (null where omega_e = 0: the ship rides with the wave)"
+)
+
+
 def coth_kd(k: float, depth: float | None) -> float:
     """Orbit ratio A_h / A_v = coth(k d) at the surface (1 on deep water)."""
     if depth is None or not math.isfinite(depth) or k * depth > 40.0:
@@ -145,6 +208,9 @@ class Wave:
         Number of cycles of the pulse and of each of its ramps (0: no taper).
     linear
         Use the paper's linearised g_e (eqs 22-24) instead of the exact vector.
+    speed
+        The ship's forward speed U, m/s (ahead, along +x): the points at which the
+        sea is evaluated move with the ship (see the module).
     params
         The inputs, for provenance.
     """
@@ -162,27 +228,55 @@ class Wave:
     linear: bool = False
     horizontal: bool = True
     params: dict[str, Any] = field(default_factory=dict)
+    speed: float = 0.0
+
+    # --- encounter
+    @property
+    def omega_e(self) -> np.ndarray:
+        """Encounter frequency of each component, rad/s, signed (:func:`encounter_frequency`)."""
+        return encounter_frequency(
+            np.asarray(self.omega, float), np.asarray(self.k, float), self.heading, self.speed
+        )
+
+    @property
+    def main_component(self) -> int | None:
+        """Index of the component that sets the sea's period (the largest; None if calm)."""
+        return None if self.is_calm else int(np.argmax(self.amp))
+
+    @property
+    def encounter_omega(self) -> float | None:
+        """The sea's encounter frequency omega_e, rad/s, signed: of its one component (the
+        spectral peak's component of an irregular sea); None in calm water."""
+        j = self.main_component
+        return None if j is None else float(self.omega_e[j])
+
+    @property
+    def encounter_period(self) -> float | None:
+        """2 pi / |omega_e|, s (:func:`encounter_period`; ``inf`` at omega_e = 0, None calm)."""
+        we = self.encounter_omega
+        return None if we is None else encounter_period(we)
 
     # --- kernel arrays
     @property
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
-        """Arguments ``(comp, pulse)`` of :func:`kinematics`: (Nc, 7) components, taper."""
+        """Arguments ``(comp, pulse)`` of :func:`kinematics`: (Nc, NCOMP) components (columns
+        :data:`CA` ... :data:`CWE` of :mod:`hullsim.core.waves`), taper."""
         cth = np.array([coth_kd(k, self.depth) if k > 0 else 0.0 for k in self.k], dtype=float)
         hfac = np.sin(self.heading) * cth if self.horizontal else np.zeros_like(cth)
+        cols = {
+            CA: np.asarray(self.amp, float),
+            CW: np.asarray(self.omega, float),
+            CKX: self.k * np.cos(self.heading),
+            CKY: self.k * np.sin(self.heading),
+            CCOTH: cth,
+            CEPS: np.asarray(self.eps, float),
+            CHF: hfac,
+            CWE: self.omega_e,
+        }
         comp = (
-            np.column_stack(
-                [
-                    np.asarray(self.amp, float),
-                    np.asarray(self.omega, float),
-                    self.k * np.cos(self.heading),
-                    self.k * np.sin(self.heading),
-                    cth,
-                    np.asarray(self.eps, float),
-                    hfac,
-                ]
-            )
+            np.column_stack([cols[c] for c in range(NCOMP)])
             if len(self.amp)
-            else np.zeros((0, 7))
+            else np.zeros((0, NCOMP))
         )
         return (
             np.ascontiguousarray(comp, dtype=float),
@@ -230,7 +324,8 @@ class Wave:
         Parameters
         ----------
         x, y
-            Earth-frame coordinates, m (broadcast together).
+            Coordinates, m (broadcast together), in the frame moving with the ship's
+            :attr:`speed` (the earth frame at zero speed): the earth point (x + U t, y).
         t
             Time, s.
         """
@@ -349,10 +444,32 @@ def _warn_shallow(height: float, k: float, depth: float) -> None:
         )
 
 
-def calm(g: float = G_STANDARD) -> Wave:
-    """Calm water: no components."""
+def _check_speed(speed: float, what: str = "--speed") -> float:
+    """The forward speed within :data:`hullsim.limits.SPEED` (finite, not negative)."""
+    return limits.SPEED.check(speed, what)
+
+
+def _with_speed(w: Wave) -> Wave:
+    """Add the forward speed and the encounter frequency and period to ``w.params``."""
+    we = w.encounter_omega
+    te = None if we is None else encounter_period(we)
+    w.params.update(
+        {
+            "speed_m_s": w.speed,
+            "encounter_frequency_rad_s": we,
+            "encounter_period_s": te if te is not None and math.isfinite(te) else None,
+            "encounter_convention": ENCOUNTER_CONVENTION,
+            "degrees_of_freedom": SPEED_NOTE,
+        }
+    )
+    return w
+
+
+def calm(g: float = G_STANDARD, speed: float = 0.0) -> Wave:
+    """Calm water: no components (a forward speed is recorded; it meets no wave)."""
     z = np.zeros(0)
-    return Wave("calm", z, z, z, z, z, g=g, params={"kind": "calm"})
+    U = _check_speed(speed, "speed")
+    return _with_speed(Wave("calm", z, z, z, z, z, g=g, params={"kind": "calm"}, speed=U))
 
 
 def regular(
@@ -363,6 +480,7 @@ def regular(
     phase: float = 0.0,
     g: float = G_STANDARD,
     linear: bool = False,
+    speed: float = 0.0,
 ) -> Wave:
     """A regular linear wave of height H = 2A and period T (eqs 14-20; §2.7 finite depth).
 
@@ -382,6 +500,9 @@ def regular(
         Gravity.
     linear
         Use the paper's linearised g_e (eqs 22-24).
+    speed
+        The ship's forward speed U, m/s (ahead): the sea is met at the encounter
+        frequency omega_e = omega - k U cos(mu) (:func:`encounter_frequency`).
 
     Returns
     -------
@@ -390,9 +511,10 @@ def regular(
     _check_hT(height, period)
     limits.WAVE_HEADING.check(heading_deg, "--heading")
     limits.WAVE_PHASE.check(phase, "--phase")
+    U = _check_speed(speed)
     d = _check_depth(depth)
     if height == 0:
-        return calm(g)
+        return calm(g, U)
     w = 2.0 * math.pi / period
     k = wavenumber(w, depth, g)
     mu = math.radians(heading_deg)
@@ -400,7 +522,7 @@ def regular(
         raise HullsimError(f"wave amplitude {height / 2:g} m is not below the depth {d:g} m")
     _check_steepness(height, k, d)
     _warn_shallow(height, k, d)
-    return Wave(
+    wave = Wave(
         "regular",
         np.array([height / 2.0]),
         np.array([w]),
@@ -420,7 +542,9 @@ def regular(
             "wavelength_m": 2 * math.pi / k,
             "steepness_Ak": height / 2 * k,
         },
+        speed=U,
     )
+    return _with_speed(wave)
 
 
 def pulse(
@@ -431,15 +555,17 @@ def pulse(
     depth: float | None = None,
     g: float = G_STANDARD,
     linear: bool = False,
+    speed: float = 0.0,
 ) -> Wave:
     """A pulse of ``cycles`` regular waves with sin^2 ramps at both ends (§1, 'worst-case pulse').
 
     The taper travels with the phase: at the origin it starts at t = 0, rises over the
     first cycle (half the pulse if cycles < 2), holds, and falls over the last cycle.
     The taper is an approximation (a modulated linear wave, moving at the phase speed).
+    With a forward ``speed`` the cycles are counted as they are met (encounter cycles).
     """
     limits.PULSE_CYCLES.check(cycles, "--pulse-cycles")
-    w = regular(height, period, heading_deg, depth, 0.0, g, linear)
+    w = regular(height, period, heading_deg, depth, 0.0, g, linear, speed)
     if w.kind == "calm":
         return w
     import dataclasses
@@ -516,6 +642,7 @@ def irregular(
     n_components: int = 120,
     g: float = G_STANDARD,
     linear: bool = False,
+    speed: float = 0.0,
 ) -> Wave:
     """An irregular sea: a sum of ``n_components`` from a JONSWAP or PM spectrum (Hs, Tp).
 
@@ -523,15 +650,17 @@ def irregular(
     inside each band, so the record does not repeat), with random phases, both from
     ``numpy.random.default_rng(seed)``: the same seed gives the same sea.  The
     amplitudes a_j = sqrt(2 S(omega_j) d omega) are rescaled so that sum a_j^2 / 2 =
-    (Hs/4)^2 exactly.
+    (Hs/4)^2 exactly.  With a forward ``speed`` each component is met at its own
+    encounter frequency; the sea's (in ``params``) is that of its largest component.
     """
     _check_hT(hs, tp)
     kind = _spectrum_kind(kind)
     limits.WAVE_HEADING.check(heading_deg, "--heading")
+    U = _check_speed(speed)
     d = _check_depth(depth)
     n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
     if hs == 0:
-        return calm(g)
+        return calm(g, U)
     if seed is None:
         raise HullsimError("an irregular sea needs --seed N")
     seed = limits.SEED.check(seed, "--seed")
@@ -549,7 +678,7 @@ def irregular(
     a *= (hs / 4.0) / math.sqrt(0.5 * np.sum(a**2))
     k = np.array([wavenumber(wi, depth, g) for wi in w])
     mu = np.full(n_components, math.radians(heading_deg))
-    return Wave(
+    wave = Wave(
         "irregular",
         a,
         w,
@@ -569,7 +698,9 @@ def irregular(
             "heading_deg": heading_deg,
             "depth_m": depth,
         },
+        speed=U,
     )
+    return _with_speed(wave)
 
 
 #: How :func:`sea` names its inputs in its errors (the command line passes its options).
@@ -581,6 +712,7 @@ SEA_NAMES = {
     "spectrum": "spectrum",
     "seed": "seed",
     "pulse_cycles": "pulse cycles",
+    "speed": "speed",
 }
 
 
@@ -596,6 +728,7 @@ def sea(
     linear: bool = False,
     g: float = G_STANDARD,
     names: dict[str, str] | None = None,
+    speed: float = 0.0,
 ) -> Wave:
     """The sea of one description: calm, regular, a pulse, or an irregular spectrum.
 
@@ -626,12 +759,19 @@ def sea(
     names
         How to name the inputs in the errors (keys of :data:`SEA_NAMES`); the command
         line passes its options.
+    speed
+        The ship's forward speed U, m/s (ahead, along +x; :data:`hullsim.limits.SPEED`):
+        the sea is met at the encounter frequency omega_e = omega - k U cos(heading)
+        (:func:`encounter_frequency`; the heading is relative to the course, 180° head
+        seas, 0 following).  The models keep three degrees of freedom, with no surge,
+        pitch or yaw and a fixed trim (:data:`SPEED_NOTE`).
 
     Returns
     -------
     Wave
     """
     n = {**SEA_NAMES, **(names or {})}
+    U = _check_speed(speed, n["speed"])
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
         limits.WAVE_PERIOD.check(period, n["period"])
@@ -644,7 +784,7 @@ def sea(
                 f"{n['height']} 0 is calm water: no {n['spectrum']}, {n['seed']} or "
                 f"{n['pulse_cycles']}"
             )
-        return calm(g)
+        return calm(g, U)
     if period is None:
         raise HullsimError(f"{n['period']} is required for a sea")
     if spectrum:
@@ -654,9 +794,9 @@ def sea(
             raise HullsimError(
                 f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
             )
-        return irregular(H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear)
+        return irregular(H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear, speed=U)
     if seed is not None:
         raise HullsimError(f"{n['seed']} applies to {n['spectrum']} only")
     if pulse_cycles is not None:
-        return pulse(H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear)
-    return regular(H, period, heading_deg, depth, g=g, linear=linear)
+        return pulse(H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear, speed=U)
+    return regular(H, period, heading_deg, depth, g=g, linear=linear, speed=U)

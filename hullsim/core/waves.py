@@ -20,6 +20,27 @@ NKIN = 10
 #: Columns of :func:`roll_field`' output.
 PHI, PHI1, PHI2, GE, GEY, GEZ = range(6)
 
+#: Columns of the component array ``comp`` (:attr:`hullsim.waves.Wave.arrays`): elevation
+#: amplitude a, wave frequency omega (of the earth-fixed field: it sets the particle
+#: velocities and accelerations), wavenumber components k cos mu and k sin mu, coth(k d),
+#: phase eps, the factor of the horizontal motion, and the encounter frequency
+#: omega_e = omega - k U cos mu at which the phase advances at a station moving ahead
+#: at the ship's speed U (omega_e = omega at zero speed).
+CA, CW, CKX, CKY, CCOTH, CEPS, CHF, CWE = range(8)
+NCOMP = 8
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def phase(comp, j, x, y, t):
+    """Phase chi_j = k cos(mu) x + k sin(mu) y - omega_e t + eps of component j.
+
+    At the point (x, y) of the frame moving ahead (+x) with the ship's speed U, which at
+    time t is the earth point (x + U t, y): k cos(mu) (x + U t) - omega t = k cos(mu) x
+    - omega_e t with omega_e = omega - k U cos mu (column :data:`CWE`).  At zero speed
+    omega_e = omega and the frame is earth-fixed.  The one place the phase is formed.
+    """
+    return comp[j, CKX] * x + comp[j, CKY] * y - comp[j, CWE] * t + comp[j, CEPS]
+
 
 @nb.njit(cache=True, nogil=True)
 def pulse_envelope(n: float, ncyc: float, ramp: float):
@@ -54,19 +75,23 @@ def kinematics(comp, pulse, x, y, t, out):
     Parameters
     ----------
     comp
-        (Nc, 7) per component: elevation amplitude a, frequency, wavenumber components
-        (k cos mu, k sin mu), coth(k d), phase, and the factor of the horizontal
-        motion (sin mu coth(k d) normally, 0 for the container oscillation).  One
-        array rather than seven keeps the call cheap in compiled loops.
+        (Nc, NCOMP) per component (columns :data:`CA` ... :data:`CWE`): elevation
+        amplitude a, frequency, wavenumber components (k cos mu, k sin mu), coth(k d),
+        phase, the factor of the horizontal motion (sin mu coth(k d) normally, 0 for the
+        container oscillation) and the encounter frequency omega_e.  One array rather
+        than eight keeps the call cheap in compiled loops.
     pulse
         (ncycles, ramp_cycles); ncycles <= 0 for no taper.
     x, y
-        Point coordinates, m (earth frame).
+        Point coordinates, m, in the frame moving ahead with the ship's speed U (the
+        earth frame at zero speed): the point (x, y) is the earth point (x + U t, y).
     t
         Time, s.
     out
-        Columns eta, slope_y, u_y, u_z, a_y, a_z, a_y', a_z', a_y'', a_z'' (time
-        derivatives at a fixed point).
+        Columns eta, slope_y, u_y, u_z, a_y, a_z, a_y', a_z', a_y'', a_z''.  u and a are
+        the earth-frame particle velocity and acceleration there (their amplitudes go
+        with omega); a' and a'' are their time derivatives following the point (at a
+        fixed point of the moving frame: d/dt = -omega_e d/dchi).
     """
     npt = x.shape[0]
     nc = comp.shape[0]
@@ -76,13 +101,14 @@ def kinematics(comp, pulse, x, y, t, out):
         for c in range(NKIN):
             out[i, c] = 0.0
         for j in range(nc):
-            a = comp[j, 0]
+            a = comp[j, CA]
             if a == 0.0:
                 continue
-            w = comp[j, 1]
-            kyj = comp[j, 3]
-            epsj = comp[j, 5]
-            chi = comp[j, 2] * x[i] + kyj * y[i] - w * t + epsj
+            w = comp[j, CW]
+            we = comp[j, CWE]
+            kyj = comp[j, CKY]
+            epsj = comp[j, CEPS]
+            chi = phase(comp, j, x[i], y[i], t)
             cc = math.cos(chi)
             ss = math.sin(chi)
             # derivatives of P(chi) = E(chi) cos(chi) wrt chi, orders 0..4
@@ -107,20 +133,22 @@ def kinematics(comp, pulse, x, y, t, out):
                 d2 = e2 * cc - 2.0 * e1 * ss - e0 * cc
                 d3 = e3 * cc - 3.0 * e2 * ss - 3.0 * e1 * cc + e0 * ss
                 d4 = e4 * cc - 4.0 * e3 * ss - 6.0 * e2 * cc + 4.0 * e1 * ss + e0 * cc
-            hf = comp[j, 6]
+            hf = comp[j, CHF]
             w2 = w * w
+            we2 = we * we
             out[i, ETA] += a * d0
             out[i, SLOPE_Y] += a * kyj * d1
-            # vertical: time derivatives of eta (d/dt = -omega d/dchi)
+            # vertical: u_z, a_z the earth-frame time derivatives of eta (d/dt = -omega
+            # d/dchi); a_z', a_z'' following the moving point (d/dt = -omega_e d/dchi)
             out[i, UZ] += -a * w * d1
             out[i, AZ] += a * w2 * d2
-            out[i, AZ1] += -a * w2 * w * d3
-            out[i, AZ2] += a * w2 * w2 * d4
+            out[i, AZ1] += -a * w2 * we * d3
+            out[i, AZ2] += a * w2 * we2 * d4
             # horizontal (y component): u_y = omega hfac eta_j
             out[i, UY] += a * w * hf * d0
             out[i, AY] += -a * w2 * hf * d1
-            out[i, AY1] += a * w2 * w * hf * d2
-            out[i, AY2] += -a * w2 * w2 * hf * d3
+            out[i, AY1] += a * w2 * we * hf * d2
+            out[i, AY2] += -a * w2 * we2 * hf * d3
 
 
 @nb.njit(cache=True, nogil=True)
@@ -135,19 +163,19 @@ def _displacement_at(comp, pulse, ax, ay, t):
     jxy = 0.0
     jyy = 0.0
     for j in range(comp.shape[0]):
-        a = comp[j, 0]
-        if a == 0.0 or comp[j, 6] == 0.0:
+        a = comp[j, CA]
+        if a == 0.0 or comp[j, CHF] == 0.0:
             continue
-        kx = comp[j, 2]
-        ky = comp[j, 3]
+        kx = comp[j, CKX]
+        ky = comp[j, CKY]
         k = math.sqrt(kx * kx + ky * ky)
         if k == 0.0:
             continue
-        chi = kx * ax + ky * ay - comp[j, 1] * t + comp[j, 5]
+        chi = phase(comp, j, ax, ay, t)
         e = 1.0
         if ncyc > 0.0:
-            e = pulse_envelope(-(chi - comp[j, 5]) / (2.0 * math.pi), ncyc, ramp)[0]
-        f = -a * comp[j, 4] * e / k
+            e = pulse_envelope(-(chi - comp[j, CEPS]) / (2.0 * math.pi), ncyc, ramp)[0]
+        f = -a * comp[j, CCOTH] * e / k
         sn = f * math.sin(chi)
         cs = f * math.cos(chi)
         dx += sn * kx

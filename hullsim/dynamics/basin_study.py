@@ -262,6 +262,7 @@ def hull_basin(
     phase_deg: float = 0.0,
     window_deg: tuple[float, float, float, float] | None = None,
     names: dict[str, str] | None = None,
+    speed: float = 0.0,
 ) -> HullBasinStudy | CoupledBasinStudy:
     """Safe basin of a hull in a regular wave and its integrity (§3.2 for a hull).
 
@@ -290,7 +291,12 @@ def hull_basin(
         of Fig. 5 in canonical units, mapped.
     names
         How to name the inputs in the errors (``grid``, ``cycles``, ``steps``, ``phase``,
-        ``heading``, ``period``, ``height``, ``window``); the command line passes its options.
+        ``heading``, ``period``, ``height``, ``window``, ``speed``); the command line passes
+        its options.
+    speed
+        Forward speed U, m/s: the wave is met at its encounter frequency, and cycles,
+        steps and phase are of the encounter period (:func:`hullsim.dynamics.
+        capsize_diagram.encounter_omega`).
 
     Returns
     -------
@@ -306,12 +312,12 @@ def hull_basin(
     roll = cd.hull_roll(hull)
     window = canonical_window(roll, window_deg)
     # every input checked before the first start is integrated
-    rm, _ = cd.hull_model(roll, wave_height, wave_period, heading_deg, names)
+    rm, _ = cd.hull_model(roll, wave_height, wave_period, heading_deg, names, speed)
     basins.check_basin_args(
         rm, grid, cycles, steps_per_cycle, phase_deg, window, names, "capsize angles"
     )
     kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
-    kw |= {"heading_deg": heading_deg, "window": window}
+    kw |= {"heading_deg": heading_deg, "window": window, "speed": speed}
     if model == "coupled":
         return _coupled(roll, wave_height, wave_period, cycles, kw)
     hb = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, **kw)

@@ -174,12 +174,43 @@ def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
     return HullRoll(hull, rest, lin, table, x_hi, x_lo)
 
 
+def encounter_omega(
+    roll: HullRoll, period: float, heading_deg: float, speed: float, names: dict[str, str]
+) -> float:
+    """The encounter frequency (rad/s) of a deep-water wave of ``period`` met at ``speed``.
+
+    A study counted in encounter cycles needs it positive, with an encounter period within
+    :data:`hullsim.limits.ENCOUNTER_PERIOD`: a ship riding with (omega_e = 0) or
+    overtaking (omega_e < 0) a following sea is refused, naming the speed.
+    """
+    from hullsim.waves import encounter_frequency, encounter_period, wavenumber
+
+    what = names.get("speed", "speed")
+    U = limits.SPEED.check(speed, what)
+    w = 2 * math.pi / period
+    if U == 0.0:
+        return w
+    we = float(
+        encounter_frequency(w, wavenumber(w, None, roll.hull.g), math.radians(heading_deg), U)
+    )
+    if not we > 0.0:
+        raise HullsimError(
+            f"{what} {U:g} m/s at heading {heading_deg:g}° and {names.get('period', 'period')} "
+            f"{period:g} s: the encounter frequency omega_e = {we:.4g} rad/s is not positive "
+            "(the ship rides with or overtakes the waves); the basin counts encounter cycles "
+            "of a positive forcing frequency"
+        )
+    limits.ENCOUNTER_PERIOD.check(encounter_period(we), f"{what} {U:g} m/s: encounter period")
+    return we
+
+
 def hull_model(
     roll: HullRoll,
     height: float,
     period: float,
     heading_deg: float = 90.0,
     names: dict[str, str] | None = None,
+    speed: float = 0.0,
 ) -> tuple[RollModel, Any]:
     """The reduced roll model of a hull in a regular wave, in canonical variables.
 
@@ -192,8 +223,11 @@ def hull_model(
     heading_deg
         Direction of travel (90: beam sea towards port).
     names
-        How to name ``heading``, ``period`` and ``height`` in the errors (the command
-        line passes its options).
+        How to name ``heading``, ``period``, ``height`` and ``speed`` in the errors (the
+        command line passes its options).
+    speed
+        Forward speed U, m/s: the forcing is at the encounter frequency omega_e = omega -
+        k U cos(mu) (:func:`hullsim.waves.encounter_frequency`), which must be positive.
 
     Returns
     -------
@@ -218,12 +252,12 @@ def hull_model(
     if not (math.isfinite(period) and period > 0):
         raise HullsimError(f"{n['period']} must be positive, got {period}")
     # in calm water the mapping has no wave frequency; keep the wave's, for the duration
-    omega = (2 * math.pi / period) / roll.omega_n
+    omega = encounter_omega(roll, period, heading_deg, speed, n) / roll.omega_n
     wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
     limits.OMEGA.check(
         omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
     )
-    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
+    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g, speed=speed)
     can = roll.canonical(wave)
     q = roll.hull.hydro.roll_damping_quadratic
     model = RollModel(
@@ -288,6 +322,7 @@ def hull_basin(
     heading_deg: float = 90.0,
     window: tuple[float, float, float, float] = DEFAULT_WINDOW,
     unforced: bool = False,
+    speed: float = 0.0,
 ) -> HullBasin:
     """Safe basin of a hull's reduced roll model under a pulse of regular waves.
 
@@ -313,6 +348,8 @@ def hull_basin(
         ``theta' = s theta_v omega_n x'``.
     unforced
         Calm water (F = G = 0) with the same period and pulse: the normalisation.
+    speed
+        Forward speed, m/s: cycles, steps and phase are of the encounter period.
 
     Returns
     -------
@@ -320,7 +357,7 @@ def hull_basin(
     """
     from hullsim.dynamics.basins import basin_on_axes, grid_axes
 
-    model, can = hull_model(roll, height, period, heading_deg)
+    model, can = hull_model(roll, height, period, heading_deg, speed=speed)
     if unforced:
         model = model.unforced()
     check_basin_args(
@@ -352,6 +389,7 @@ def coupled_basin(
     heading_deg: float = 90.0,
     window: tuple[float, float, float, float] = DEFAULT_WINDOW,
     threads: int = 2,
+    speed: float = 0.0,
 ) -> tuple[np.ndarray, HullBasin]:
     """Safe basin of the coupled heave-sway-roll model (eqs 25-28) on a small grid.
 
@@ -367,6 +405,9 @@ def coupled_basin(
         As for :func:`hull_basin`.
     threads
         Starts integrated at once.
+    speed
+        Forward speed, m/s: the run lasts ``cycles`` encounter periods, of
+        ``steps_per_cycle`` steps each.
 
     Returns
     -------
@@ -383,20 +424,40 @@ def coupled_basin(
 
     limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
-        roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+        roll,
+        height,
+        period,
+        grid,
+        cycles,
+        steps_per_cycle,
+        phase_deg,
+        heading_deg,
+        window,
+        speed=speed,
     )
     hull = roll.hull
     lo, hi = sorted(float(roll.theta_of_x(x)) for x in (roll.x_escape, roll.x_escape_lo))
     params = C.params_for(hull, roll.linear, lo, hi)
     # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
     wave = regular(
-        height, period, heading_deg=heading_deg, phase=-math.radians(phase_deg), g=hull.g
+        height,
+        period,
+        heading_deg=heading_deg,
+        phase=-math.radians(phase_deg),
+        g=hull.g,
+        speed=speed,
     )
     model = C.Coupled(params, wave)
     th = np.radians(red.theta_deg)
     rates = np.radians(red.rate_deg_s)
-    duration = cycles * period
-    dt = period / steps_per_cycle
+    # cycles of the forcing at the hull: encounter periods (the wave period at rest)
+    te = (
+        period
+        if speed == 0.0
+        else 2 * math.pi / encounter_omega(roll, period, heading_deg, speed, {})
+    )
+    duration = cycles * te
+    dt = te / steps_per_cycle
 
     def one(ij: tuple[int, int]) -> bool:
         j, i = ij
@@ -432,6 +493,7 @@ def capsize_point(
     phase_deg: float,
     heading_deg: float,
     window: list[float],
+    speed: float = 0.0,
 ) -> dict:
     """Raw integrity of one (period, height) of the diagram: a sweep point (plain JSON).
 
@@ -456,6 +518,7 @@ def capsize_point(
         heading_deg,
         tuple(window),
         unforced=height == 0.0,
+        speed=speed,
     )
     return {"safe_fraction": hb.basin.safe_fraction, "IF": integrity_factor(hb.basin)}
 
@@ -525,6 +588,7 @@ def capsize_diagram(
     workers: int | None = None,
     progress: bool = True,
     names: dict[str, str] | None = None,
+    speed: float = 0.0,
 ) -> SweepResult:
     """Transient capsize diagram and index of capsizability of a hull (§1, §3.2).
 
@@ -555,6 +619,9 @@ def capsize_diagram(
         ``cycles``, ``steps``, ``phase``, ``heading``, ``window``); the command line
         passes its options.  Every input is checked here, before the first point of
         the sweep is submitted.
+    speed
+        Forward speed U, m/s: each period's wave is met at its encounter frequency, the
+        pulse counted in encounter cycles (``encounter_periods_s`` in the result).
 
     Returns
     -------
@@ -610,7 +677,7 @@ def capsize_diagram(
     for T, hb in zip(periods, h_break):
         top = max([h for h in heights if h <= hb], default=0.0)
         for H in {0.0, top}:
-            model, _ = hull_model(roll, H, T, heading_deg, n)
+            model, _ = hull_model(roll, H, T, heading_deg, n, speed)
             check_basin_args(
                 model,
                 grid,
@@ -631,6 +698,8 @@ def capsize_diagram(
         "heading_deg": float(heading_deg),
         "window": [float(w) for w in window],
     }
+    if speed != 0.0:  # at rest the points (and their resumable keys) stay those of before
+        common["speed"] = float(speed)
     pts = []
     for i, T in enumerate(periods):
         pts.append(Point(f"T{i:03d}_calm", capsize_point, {"height": 0.0, "period": T, **common}))
@@ -685,4 +754,26 @@ def capsize_diagram(
         "theta_v_deg": math.degrees(r.theta_v),
         "beta": float(roll.linear.b44 / ((roll.hull.inertia + roll.linear.a44) * roll.omega_n)),
     }
+    values |= speed_json(roll, periods, heading_deg, speed, n)
     return SweepResult(values, stats, out_dir)
+
+
+def speed_json(
+    roll: HullRoll,
+    periods: list[float],
+    heading_deg: float,
+    speed: float,
+    names: dict[str, str] | None = None,
+) -> dict[str, Any]:
+    """The forward speed of a study and the encounter frequency and period of each wave
+    period, with the convention and what the 3-DOF model leaves out (for the JSON)."""
+    from hullsim.waves import ENCOUNTER_CONVENTION, SPEED_NOTE
+
+    we = [encounter_omega(roll, T, heading_deg, speed, names or {}) for T in periods]
+    return {
+        "speed_m_s": float(speed),
+        "encounter_frequency_rad_s": we,
+        "encounter_periods_s": [2 * math.pi / w for w in we],
+        "encounter_convention": ENCOUNTER_CONVENTION,
+        "degrees_of_freedom": SPEED_NOTE,
+    }

@@ -422,13 +422,23 @@ def canonical_parameters(
     if wave.is_calm:
         wf, ah, av, mu, chi0 = wn, 0.0, 0.0, 0.5 * math.pi, 0.0
     else:
-        wf = float(wave.omega[0])
+        # the forcing frequency is the encounter frequency (the wave's at zero speed);
+        # the amplitudes A_h, A_v stay those of the earth-frame wave
+        wf = float(wave.omega_e[0])
+        if not wf > 0.0:
+            raise HullsimError(
+                f"the encounter frequency omega_e = {wf:.4g} rad/s is not positive (a ship "
+                "riding with or overtaking the waves): the canonical equation (36) needs a "
+                "positive forcing frequency"
+            )
         ah, av = wave.accel_amplitudes
         mu = float(wave.heading[0])
         # the component's phase k.r + eps at (xw, yw) from the kernel's own (Nc, 7) array
-        # (amplitude, omega, k cos mu, k sin mu, coth kd, eps, hfac), as kinematics forms it
+        # (columns CKX, CKY, CEPS of hullsim.core.waves), as kinematics forms it
+        from hullsim.core.waves import CEPS, CKX, CKY
+
         comp = wave.arrays[0]
-        chi0 = float(comp[0, 2] * xw + comp[0, 3] * yw + comp[0, 5])
+        chi0 = float(comp[0, CKX] * xw + comp[0, CKY] * yw + comp[0, CEPS])
     omega = wf / wn
     g = wave.g
     s = restoring.side

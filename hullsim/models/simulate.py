@@ -236,10 +236,20 @@ def fastest_motion(
     cands = []
     live = np.asarray(wave.amp) != 0
     if np.any(live):
-        wmax = float(np.max(np.asarray(wave.omega)[live]))
+        # the phase at the hull advances at the encounter frequency (the wave frequency
+        # at zero speed); riding with a wave (omega_e = 0) it sets no time scale
+        moving = wave.speed != 0.0
+        wmax = float(np.max(np.abs(wave.omega_e if moving else np.asarray(wave.omega))[live]))
         label = "wave period" if np.count_nonzero(live) == 1 else "shortest wave component"
-        cands.append((two_pi / wmax, label))
-        if wave.kind == "pulse":  # each sin^2 ramp is half a period of its own
+        if moving:
+            label = (
+                "encounter period"
+                if np.count_nonzero(live) == 1
+                else ("shortest encounter period of the wave components")
+            )
+        if wmax > 0.0:
+            cands.append((two_pi / wmax, label))
+        if wave.kind == "pulse" and wmax > 0.0:  # each sin^2 ramp: half a period of its own
             ramp = 2.0 * wave.ramp_cycles * two_pi / wmax
             cands.append(
                 (ramp, f"ramp of the pulse ({_names(names)['pulse_cycles']} {wave.pulse_cycles:g})")
@@ -306,18 +316,27 @@ def check_dt(
         )
 
 
-def summarize(run: ModelRun, s: Setup, window: float) -> dict[str, Any]:
-    """JSON summary: capsize, maximum roll, steady amplitudes over the last ``window`` s."""
+def summarize(
+    run: ModelRun, s: Setup, window: float | None, why: str | None = None
+) -> dict[str, Any]:
+    """JSON summary: capsize, maximum roll, steady amplitudes over the last ``window`` s.
+
+    ``window`` None (:func:`steady_window`): the amplitudes are null, and
+    ``steady_amplitude_not_defined`` says ``why``.
+    """
     cols = run.columns
     t = cols["t_s"]
-    sel = t >= t[-1] - window
+    sel = t >= t[-1] - (0.0 if window is None else window)
 
     def amp(name):
-        if name not in cols or run.capsized:
+        if name not in cols or run.capsized or window is None:
             return None
         x = cols[name][sel]
         return float(0.5 * (x.max() - x.min()))
 
+    extra = {} if window is None else {"steady_window_s": float(window)}
+    if window is None:
+        extra["steady_amplitude_not_defined"] = why
     return {
         "capsized": bool(run.capsized),
         "capsize_time_s": run.capsize_time_s,
@@ -329,7 +348,7 @@ def summarize(run: ModelRun, s: Setup, window: float) -> dict[str, Any]:
         "heave_natural_period_s": s.lin.heave_period,
         "duration_s": float(t[-1]),
         "notes": run.notes,
-    }
+    } | extra
 
 
 def _deg_or_none(rad: float) -> float | None:
@@ -347,11 +366,19 @@ def wave_text(w: Wave) -> str:
     if w.kind == "calm":
         return "H 0"
     if w.kind == "irregular":
-        return f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
-    return (
-        f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
-        f"{p.get('heading_deg', 90):g}°"
-    )
+        text = f"{p['spectrum']} Hs {p['hs_m']:g} m Tp {p['tp_s']:g} s seed {p['seed']}"
+    else:
+        text = (
+            f"H {p['wave_height_m']:g} m T {p['wave_period_s']:g} s heading "
+            f"{p.get('heading_deg', 90):g}°"
+        )
+    if w.speed:
+        te = p.get("encounter_period_s")
+        text += (
+            f" speed {w.speed:g} m/s, encounter omega_e {p['encounter_frequency_rad_s']:.4g} "
+            f"rad/s, T_e " + ("- (riding with the wave)" if te is None else f"{te:.4g} s")
+        )
+    return text
 
 
 @dataclass
@@ -618,14 +645,39 @@ def simulate(
             if initial_heave and not model.heave_sway:
                 r.notes.append(f"{s.names['initial_heave']} ignored: static balance in heave")
             runs[name] = r
-    # steady amplitude over the last three wave periods (or roll periods in calm water)
+    window, why = steady_window(s, duration)
+    for r in runs.values():
+        r.summary = summarize(r, s, window, why)
+    return Simulation(s, runs, dt, duration, theta0, initial_heave, skipped)
+
+
+def steady_window(s: Setup, duration: float) -> tuple[float | None, str | None]:
+    """The window of the steady amplitudes, s: the last three wave periods (encounter
+    periods under way; roll periods in calm water), at most the run; with the reason,
+    ``(None, why)``, where a steady amplitude cannot be defined.
+
+    Under way (a forward speed), the encounter period must be finite (omega_e = 0: the
+    ship rides with the wave, nothing oscillates) and the run at least one encounter
+    period long; at zero speed the window is that of before speed existed.
+    """
+    wave = s.wave
     if wave.is_calm or wave.kind == "container":
         per = s.lin.roll_period
     elif wave.kind == "irregular":
         per = 2 * math.pi / float(wave.omega[np.argmax(wave.amp)])
     else:
         per = 2 * math.pi / float(wave.omega[0])
-    window = min(3 * per, duration)
-    for r in runs.values():
-        r.summary = summarize(r, s, window)
-    return Simulation(s, runs, dt, duration, theta0, initial_heave, skipped)
+    if wave.speed != 0.0 and not (wave.is_calm or wave.kind == "container"):
+        te = wave.encounter_period
+        if not math.isfinite(te):
+            return None, (
+                "encounter frequency omega_e = 0 (the ship rides with the wave in a following "
+                "sea): no encounter period, no steady amplitude"
+            )
+        if te > duration:
+            return None, (
+                f"encounter period {te:.4g} s is longer than the run ({duration:g} s): no "
+                "steady amplitude over whole encounter periods"
+            )
+        per = te
+    return min(3 * per, duration), None

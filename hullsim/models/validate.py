@@ -183,16 +183,14 @@ def amplitude_gap(a_ref: float | None, a_other: float | None) -> dict[str, Any]:
 
 
 def encounter_frequency(wave) -> float | None:
-    """Encounter frequency omega_e of a sea, rad/s (the hull has no forward speed).
+    """Encounter frequency omega_e of a sea, rad/s, signed (:attr:`hullsim.waves.Wave.
+    encounter_omega`).
 
-    The wave frequency omega_f of a regular sea or pulse (eq. 17), the spectral peak of
-    an irregular one; ``None`` in calm water.
+    omega_e = omega - k U cos(mu) of a regular sea or pulse (the wave frequency omega_f
+    of eq. 17 at zero speed), of the largest component of an irregular one; negative
+    where the ship overtakes the waves; ``None`` in calm water.
     """
-    if wave.is_calm:
-        return None
-    if wave.kind == "irregular":
-        return float(wave.omega[int(np.argmax(wave.amp))])
-    return float(wave.omega[0])
+    return wave.encounter_omega
 
 
 def _fundamental(t: np.ndarray, x: np.ndarray, omega: float) -> complex:
@@ -287,12 +285,16 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     c, r = runs[REFERENCE], runs[REDUCTION]
     lin = s.lin
     we = encounter_frequency(s.wave)
-    wf = we if we is not None else lin.omega_roll
+    # the frequency of the steady motion: |omega_e| (overtaking the waves, omega_e < 0,
+    # is the same oscillation); the roll's own in calm water
+    wf = abs(we) if we is not None and we != 0.0 else lin.omega_roll
     a_c = c.summary.get("roll_amplitude_deg")
     a_r = r.summary.get("roll_amplitude_deg")
     undefined: dict[str, str] = {}
     no_roll = f"coupled roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no roll to compare"
-    capsized = "a model capsized, no steady amplitude"
+    # no steady amplitude at all (following seas, omega_e -> 0: simulate's steady_window)
+    no_steady = c.summary.get("steady_amplitude_not_defined")
+    capsized = no_steady or "a model capsized, no steady amplitude"
 
     def rel_to_coupled(key: str, a_other) -> float | None:
         if a_c is None or a_other is None:
@@ -318,7 +320,7 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
         )
     # phase of the fundamental over the steady window (whole periods at the end)
     phase = raw = None
-    if c.capsized or r.capsized:
+    if c.capsized or r.capsized or no_steady:
         undefined["phase_diff_deg"] = capsized
     elif not (a_c >= ROLL_RESOLUTION_DEG and a_r >= ROLL_RESOLUTION_DEG):
         undefined["phase_diff_deg"] = (
@@ -347,10 +349,12 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     slave_err = float(np.abs(c.columns["v_m"] - vs).max())
     t = c.columns["t_s"]
     sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
-    slave_amp = float(0.5 * np.ptp(vs[sel]))
+    slave_amp = None if no_steady else float(0.5 * np.ptp(vs[sel]))
+    if no_steady:
+        undefined["slave_heave_amplitude_m"] = no_steady
     # the error's second harmonic against the roll-induced slave heave's (both at 2 omega)
     e2 = s2 = None
-    if not c.capsized:
+    if not c.capsized and not no_steady:
         e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
         s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
     # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
@@ -532,7 +536,9 @@ class Validation:
             + f"   within {100 * REDUCTION_TOLERANCE:g} % (or {REDUCTION_ABS_TOLERANCE_DEG:g}°): "
             + _metric(m, "reduction_holds", _yes),
             f"heave slave error max|v - v_s(theta)|: {m['heave_slave_error_m']:.4g} m "
-            f"(slave heave amplitude {m['slave_heave_amplitude_m']:.3g} m)",
+            "(slave heave amplitude "
+            + _metric(m, "slave_heave_amplitude_m", lambda v: f"{v:.3g} m")
+            + ")",
         ]
         if m["heave_error_2w_m"] is not None:
             lines.append(
@@ -875,7 +881,7 @@ def check_sweep(
                     wave = _sweep_sea(hull, H, T, sea_options)
                 except HullsimError as exc:
                     raise HullsimError(f"sweep point H {H:g} m, T {T:g} s: {exc}") from None
-                top = float(max(wave.omega))
+                top = float(max(abs(wave.omega_e)))  # the phase rate at the hull
                 if shortest is None or top > shortest[0]:
                     shortest = (top, wave)
     messages = [str(w.message) for w in caught]
@@ -1027,6 +1033,7 @@ def validate_sweep(
     seed: int | None = None,
     pulse_cycles: float | None = None,
     linear: bool = False,
+    speed: float = 0.0,
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -1051,8 +1058,9 @@ def validate_sweep(
         overrides), so that workers can load it.
     heights, periods
         The family: wave heights (m, positive) and periods (s); rows run heights outer.
-    heading_deg, depth, spectrum, seed, pulse_cycles, linear
-        The sea of every point, as for :func:`hullsim.sea`.
+    heading_deg, depth, spectrum, seed, pulse_cycles, linear, speed
+        The sea of every point, as for :func:`hullsim.sea` (``speed``: the ship's
+        forward speed, m/s; each point is met at its encounter frequency).
     duration, dt, initial_roll, initial_heave, capsize_angle
         As for :func:`validate` (angles in rad).
     out_dir, scheduler
@@ -1095,6 +1103,8 @@ def validate_sweep(
         "pulse_cycles": pulse_cycles,
         "linear": linear,
     }
+    if speed != 0.0:  # a sweep at rest keeps the points (and the resumable keys) of before
+        sea_options["speed"] = speed
     run: dict[str, Any] = {
         "duration": duration,
         "dt": dt,

@@ -16,6 +16,7 @@ from hullsim.models import MODELS
 from hullsim.ui.common import (
     add_equation_args,
     add_hull_args,
+    add_speed_arg,
     add_study_outputs,
     count_arg,
     emit,
@@ -53,6 +54,7 @@ HULL_OPTIONS = {
     "heading": "--heading",
     "period": "--wave-period",
     "height": "--wave-height",
+    "speed": "--speed",
     "window": "--window (mapped to the canonical x, x')",
 }
 
@@ -259,6 +261,7 @@ def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
         metavar="DEG",
         help="wave direction of travel, deg (default 90: beam sea towards port)",
     )
+    add_speed_arg(g)
 
 
 def _add_sweep_args(p: argparse.ArgumentParser) -> None:
@@ -297,8 +300,8 @@ def cmd_basin(args: argparse.Namespace) -> int:
             raise HullsimError(f"--{opt.replace('_', '-')} needs a HULL")
     if args.model is not None:
         raise HullsimError("--model applies to a HULL")
-    if args.heading != 90.0 or hull_overrides(args):
-        raise HullsimError("--heading and the loading overrides apply to a HULL")
+    if args.heading != 90.0 or args.speed != 0.0 or hull_overrides(args):
+        raise HullsimError("--heading, --speed and the loading overrides apply to a HULL")
     from hullsim.dynamics.basin_study import safe_basin
 
     beta, omega, psi = equation_args(args)
@@ -380,9 +383,15 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         phase_deg=args.phase,
         window_deg=args.window,
         names=HULL_OPTIONS,
+        speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    result = res.to_json() | provenance(args)
+    from hullsim.dynamics.capsize_diagram import speed_json
+
+    sp = speed_json(res.roll, [args.wave_period], args.heading, args.speed, HULL_OPTIONS)
+    sp["encounter_frequency_rad_s"] = sp["encounter_frequency_rad_s"][0]
+    sp["encounter_period_s"] = sp.pop("encounter_periods_s")[0]
+    result = res.to_json() | sp | provenance(args)
     if args.model == "coupled":
         return _coupled_basin_outputs(args, res, result)
     _write_basin(args, res.arrays(), res.forced.basin.safe)
@@ -522,6 +531,7 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
         heading_deg=args.heading,
         measure=args.measure,
         names=names,
+        speed=args.speed,
         **({} if args.steps is None else {"steps_per_cycle": args.steps}),
         **_sweep_options(args),
     )

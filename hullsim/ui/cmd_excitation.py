@@ -9,6 +9,7 @@ from hullsim.ui.common import (
     WAVE_OPTIONS,
     add_hull_args,
     add_output_args,
+    add_speed_arg,
     emit,
     finite_float,
     load_hull_from_args,
@@ -69,6 +70,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="direction of travel: 90 beam sea towards port (default), 270 towards starboard",
     )
     w.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
+    add_speed_arg(w)
     add_output_args(p)
     p.set_defaults(func=cmd_excitation)
 
@@ -91,6 +93,16 @@ def result_json(exc, hull) -> dict:
             "wavenumber_rad_per_m": k,
             "wavelength_m": 2.0 * math.pi / k,
             "kB": k * hull.beam,
+            **{
+                key: wave.params[key]
+                for key in (
+                    "speed_m_s",
+                    "encounter_frequency_rad_s",
+                    "encounter_period_s",
+                    "encounter_convention",
+                    "degrees_of_freedom",
+                )
+            },
         },
         "parts": {
             name: {c: _amp(complex(v)) for c, v in zip(COMPONENTS, vals)}
@@ -130,7 +142,10 @@ def _waves(args: argparse.Namespace, periods: list[float]) -> list:
     if args.wave_height == 0:
         raise HullsimError("--wave-height 0 is calm water: it has no excitation")
     names = dict(WAVE_OPTIONS, period="--sweep-period" if args.sweep_period else "--wave-period")
-    return [waves.sea(args.wave_height, t, args.heading, args.depth, names=names) for t in periods]
+    return [
+        waves.sea(args.wave_height, t, args.heading, args.depth, names=names, speed=args.speed)
+        for t in periods
+    ]
 
 
 def cmd_excitation(args: argparse.Namespace) -> int:

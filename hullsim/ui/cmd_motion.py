@@ -11,7 +11,13 @@ import warnings
 from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import MODELS
-from hullsim.ui.common import RUN_OPTIONS, add_hull_args, load_hull_from_args, provenance
+from hullsim.ui.common import (
+    RUN_OPTIONS,
+    add_hull_args,
+    add_speed_arg,
+    load_hull_from_args,
+    provenance,
+)
 
 
 def register(sub) -> None:
@@ -64,6 +70,7 @@ def add_sea_args(p: argparse.ArgumentParser) -> None:
         "starboard; others oblique (default 90)",
     )
     w.add_argument("--depth", type=float, metavar="D", help="water depth, m (default deep)")
+    add_speed_arg(w)
     w.add_argument(
         "--spectrum",
         choices=["jonswap", "pm"],
@@ -159,6 +166,7 @@ def make_wave(args: argparse.Namespace, g: float):
         linear=args.linear_ge,
         g=g,
         names=WAVE_OPTIONS,
+        speed=args.speed,
     )
 
 
@@ -220,6 +228,7 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
         # the work of a run, before the hull is sliced (again after, for its own)
         check_work(stations, steps, _models(args), RUN_OPTIONS)
     limits.WAVE_HEADING.check(args.heading, "--heading")
+    limits.SPEED.check(args.speed, "--speed")
     if args.initial_roll is not None:
         limits.INITIAL_ROLL.check(args.initial_roll, "--initial-roll")
     if args.capsize_angle is not None:

@@ -138,6 +138,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         seed=args.seed,
         pulse_cycles=args.pulse_cycles,
         linear=args.linear_ge,
+        speed=args.speed,
         duration=args.duration,
         dt=args.dt,
         initial_roll=theta0,

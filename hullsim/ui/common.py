@@ -20,6 +20,7 @@ WAVE_OPTIONS = {
     "spectrum": "--spectrum",
     "seed": "--seed",
     "pulse_cycles": "--pulse-cycles",
+    "speed": "--speed",
 }
 
 #: How the checks of a run (:data:`hullsim.models.simulate.RUN_NAMES`) name its inputs on
@@ -34,7 +35,21 @@ RUN_OPTIONS = {
     "initial_heave": "--initial-heave",
     "capsize_angle": "--capsize-angle",
     "height": "--wave-height",
+    "speed": "--speed",
 }
+
+#: The help of ``--speed`` (every command with a sea: :func:`add_speed_arg`).
+SPEED_HELP = (
+    "forward speed U, m/s, ahead (default 0): the sea is met at the encounter frequency "
+    "omega_e = omega - k U cos(heading), the heading relative to the course (180 head seas, "
+    "0 following); negative omega_e (overtaking the waves) is reported signed, the "
+    "encounter period 2 pi/|omega_e|; 3-DOF model: no surge, pitch or yaw, trim fixed"
+)
+
+
+def add_speed_arg(group) -> None:
+    """``--speed U`` (m/s, default 0), checked by :data:`hullsim.limits.SPEED` where used."""
+    group.add_argument("--speed", type=float, default=0.0, metavar="U", help=SPEED_HELP)
 
 
 def finite_float(text: str) -> float:
