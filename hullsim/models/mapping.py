@@ -43,6 +43,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 
@@ -425,11 +426,12 @@ def canonical_parameters(
         # the forcing frequency is the encounter frequency (the wave's at zero speed);
         # the amplitudes A_h, A_v stay those of the earth-frame wave
         wf = float(wave.omega_e[0])
-        if not wf > 0.0:
+        if not wf * limits.ENCOUNTER_PERIOD.high > 2 * math.pi:
             raise HullsimError(
-                f"the encounter frequency omega_e = {wf:.4g} rad/s is not positive (a ship "
-                "riding with or overtaking the waves): the canonical equation (36) needs a "
-                "positive forcing frequency"
+                f"the encounter frequency omega_e = {wf:.4g} rad/s is not positive, or its "
+                f"period above {limits.ENCOUNTER_PERIOD.high:g} s (a ship riding with or "
+                "overtaking the waves): the canonical equation (36) needs a positive forcing "
+                "frequency"
             )
         ah, av = wave.accel_amplitudes
         mu = float(wave.heading[0])
