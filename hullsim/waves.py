@@ -354,6 +354,21 @@ class Wave:
         """In-plane particle velocity (u_y, u_z) at the surface, m/s: (Np, 2)."""
         return self.kinematics(x, y, t)[:, [UY, UZ]]
 
+    def riding_velocity(self, x, y, t: float) -> np.ndarray:
+        """Velocity (v_y, v_z) of a body riding the surface at the moving points, m/s: (Np, 2).
+
+        The rates of the particle displacement (at the moving label) and of the elevation
+        following the points, which go with the encounter frequency: the particle
+        velocity (u_y, u_z) of :meth:`velocity` times omega_e / omega for each component.
+        At zero speed (the earth frame) it is that velocity itself.
+        """
+        if self.speed == 0.0:
+            return self.velocity(x, y, t)
+        import dataclasses
+
+        along = dataclasses.replace(self, omega=self.omega_e, speed=0.0)
+        return along.velocity(x, y, t)
+
     def acceleration(self, x, y, t: float) -> np.ndarray:
         """In-plane particle acceleration (a_y, a_z), m/s^2: (Np, 2)."""
         return self.kinematics(x, y, t)[:, [AY, AZ]]

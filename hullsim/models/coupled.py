@@ -215,7 +215,9 @@ class Coupled:
         """State at static balance: relative roll theta0, G at height v above the local surface.
 
         The hull starts at the water particle's velocity with its relative roll rate zero
-        (README, "Comparing the models fairly": the same start).
+        (README, "Comparing the models fairly": the same start); under way, at the velocity
+        of a body riding the surface there, whose rates go with the encounter frequency
+        (:meth:`hullsim.waves.Wave.riding_velocity`), as the reduced model's heave and sway.
         """
         p = self.p
         rf = self.wave.roll_field(p.xm, 0.0, t0)[0]
@@ -225,7 +227,10 @@ class Coupled:
         # on the particle of label (xm, 0), the one the reduced model rides
         xi = np.empty((1, 2))
         displacement(self._wv, self._pulse, np.array([p.xm]), np.zeros(1), t0, xi)
-        return np.array([xi[0, 1], z, theta0 + phi, kin[UY], kin[UZ], rf[PHI1]])
+        uy, uz = kin[UY], kin[UZ]
+        if self.wave.speed != 0.0:
+            uy, uz = self.wave.riding_velocity(p.xm, 0.0, t0)[0]
+        return np.array([xi[0, 1], z, theta0 + phi, uy, uz, rf[PHI1]])
 
     def integrate(
         self, state0, duration: float, dt: float, chunk: int | None = None, progress=None

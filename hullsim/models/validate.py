@@ -411,7 +411,7 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
             or abs(rel_l) <= REDUCTION_TOLERANCE
         )
     else:
-        undefined["reduction_holds"] = "both models capsized, no steady amplitude"
+        undefined["reduction_holds"] = no_steady or "both models capsized, no steady amplitude"
     out["reduction_holds"] = holds
     out["reduction_tolerance"] = REDUCTION_TOLERANCE
     out["reduction_abs_tolerance_deg"] = REDUCTION_ABS_TOLERANCE_DEG
