@@ -309,3 +309,37 @@ def test_coupled_head_sea_under_way_moves_at_the_encounter_period():
         f = _peak_frequency(t[sel], run.columns[col][sel], lo, hi)
         assert f == pytest.approx(we, rel=0.01), col
     assert run.summary["steady_window_s"] == pytest.approx(3 * 2 * math.pi / we, rel=1e-12)
+
+
+def test_hull_basin_is_forced_at_the_encounter_frequency(capsys):
+    """``basin HULL --speed``: the canonical forcing frequency is omega_e / omega_n, and the
+    JSON states the speed, the encounter frequency and period and the convention."""
+    T, U, mu = 8.0, 3.0, 120.0
+    argv = ["basin", "box-2to1", "--stations", "4", "--wave-height", "1", "--wave-period", "8"]
+    code = main([*argv, "--heading", "120", "--speed", "3", "--grid", "5", "--json"])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    d = json.loads(out)
+    we = omega_e_formula(T, mu, U)
+    assert d["encounter_frequency_rad_s"] == pytest.approx(we, rel=1e-12)
+    assert d["encounter_period_s"] == pytest.approx(2 * math.pi / we, rel=1e-12)
+    assert d["speed_m_s"] == U and "trim fixed" in d["degrees_of_freedom"]
+    cp = d["canonical_parameters"]
+    assert cp["omega"] * cp["omega_n"] == pytest.approx(we, rel=1e-12)
+
+
+def test_excitation_direct_roll_forcing_goes_with_the_encounter_frequency(capsys):
+    """The Froude-Krylov pressure keeps its earth-frame amplitude; -I phi'' at the moving
+    hull goes with omega_e^2 (phi'' = (A_h/g) omega_e^2 sin ...), so its ratio to the
+    zero-speed value is (omega_e/omega)^2."""
+    argv = ["excitation", "box-2to1", "--stations", "4", "--wave-height", "1"]
+    argv += ["--wave-period", "6", "--heading", "135", "--json"]
+    res = []
+    for speed in ("0", "4"):
+        assert main([*argv, "--speed", speed]) == 0
+        res.append(json.loads(capsys.readouterr().out))
+    we, w = omega_e_formula(6.0, 135.0, 4.0), 2 * math.pi / 6.0
+    d0, d1 = (r["direct_forcing_relative_roll_Nm"]["amplitude"] for r in res)
+    assert d1 / d0 == pytest.approx((we / w) ** 2, rel=1e-12)
+    assert res[1]["parts"] == res[0]["parts"]
+    assert res[1]["wave"]["encounter_frequency_rad_s"] == pytest.approx(we, rel=1e-12)

@@ -17,7 +17,7 @@ These are the studies; :func:`hullsim.dynamics.basins.safe_basin` (a
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -158,6 +158,9 @@ class HullBasinStudy:
         GIM and IF normalised by the calm basin (no LIM: ``lim`` is None).
     reference
         The calm basin's safe fraction and IF.
+    sea
+        The forward speed and the encounter frequency and period
+        (:func:`~hullsim.dynamics.capsize_diagram.encounter_json`).
     """
 
     roll: cd.HullRoll
@@ -165,6 +168,7 @@ class HullBasinStudy:
     calm: cd.HullBasin
     integrity: Integrity
     reference: Reference
+    sea: dict = field(default_factory=dict)
 
     @property
     def attractors_deg(self) -> list[np.ndarray]:
@@ -190,7 +194,7 @@ class HullBasinStudy:
                 float(np.degrees(r.theta_of_x(x))) for x in (r.x_escape, r.x_escape_lo)
             ),
             "reference": {"safe_fraction": self.reference.gim, "IF": self.reference.if_},
-        }
+        } | self.sea
 
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``, canonical starts
@@ -218,12 +222,15 @@ class CoupledBasinStudy:
         (nv, nx) bool: the coupled model's safe starts in the wave and in calm water.
     reduced
         The reduced model's basin on the same starts (and its axes).
+    sea
+        The forward speed and the encounter frequency and period.
     """
 
     roll: cd.HullRoll
     safe: np.ndarray
     calm_safe: np.ndarray
     reduced: cd.HullBasin
+    sea: dict = field(default_factory=dict)
 
     def to_json(self) -> dict:
         """Safe fraction and GIM of the coupled model, the reduced model's safe fraction and
@@ -237,7 +244,7 @@ class CoupledBasinStudy:
             "window_deg": list(self.reduced.window_deg),
             "canonical_parameters": self.reduced.canonical.to_json(),
             "reference": {"safe_fraction": float(self.calm_safe.mean())},
-        }
+        } | self.sea
 
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, ``reduced_safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``."""
@@ -318,14 +325,17 @@ def hull_basin(
     )
     kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
     kw |= {"heading_deg": heading_deg, "window": window, "speed": speed}
+    sea = cd.encounter_json(roll, wave_period, heading_deg, speed, n)
     if model == "coupled":
-        return _coupled(roll, wave_height, wave_period, cycles, kw)
+        study = _coupled(roll, wave_height, wave_period, cycles, kw)
+        study.sea = sea
+        return study
     hb = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, **kw)
     calm = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
     if not calm.basin.safe.any():
         raise HullsimError("no safe starts in calm water in this window")
     ref = Reference(gim=calm.basin.safe_fraction, lim=None, if_=integrity_factor(calm.basin))
-    return HullBasinStudy(roll, hb, calm, measure(hb.basin, ref), ref)
+    return HullBasinStudy(roll, hb, calm, measure(hb.basin, ref), ref, sea)
 
 
 def _coupled(

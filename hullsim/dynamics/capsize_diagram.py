@@ -758,6 +758,21 @@ def capsize_diagram(
     return SweepResult(values, stats, out_dir)
 
 
+def encounter_json(
+    roll: HullRoll,
+    period: float,
+    heading_deg: float,
+    speed: float,
+    names: dict[str, str] | None = None,
+) -> dict[str, Any]:
+    """:func:`speed_json` of one wave period, its encounter frequency and period scalars
+    (``encounter_frequency_rad_s``, ``encounter_period_s``)."""
+    d = speed_json(roll, [period], heading_deg, speed, names)
+    d["encounter_frequency_rad_s"] = d["encounter_frequency_rad_s"][0]
+    d["encounter_period_s"] = d.pop("encounter_periods_s")[0]
+    return d
+
+
 def speed_json(
     roll: HullRoll,
     periods: list[float],

@@ -917,16 +917,21 @@ class ValidationSweep:
         Its linear coefficients (:func:`hullsim.models.mapping.linear_coefficients`).
     stats
         :class:`hullsim.sweep.SweepStats`: the points computed and those reused.
+    speed
+        The ship's forward speed, m/s (each row has its encounter frequency).
     """
 
     rows: list[dict[str, Any]]
     hull: Hull
     linear: Linear
     stats: SweepStats
+    speed: float = 0.0
 
     def to_json(self) -> dict[str, Any]:
         """``sweep`` (the rows), the natural frequencies, the capsize disagreements and
         ``sweep_points``: ``hullsim validate --sweep-* --json`` less the provenance."""
+        from hullsim.waves import ENCOUNTER_CONVENTION, SPEED_NOTE
+
         lin = self.linear
         return {
             "sweep": self.rows,
@@ -939,6 +944,9 @@ class ValidationSweep:
             "reduction_tolerance": REDUCTION_TOLERANCE,
             "reduction_abs_tolerance_deg": REDUCTION_ABS_TOLERANCE_DEG,
             "reduction_holds_ranges": holds_ranges(self.rows),
+            "speed_m_s": self.speed,
+            "encounter_convention": ENCOUNTER_CONVENTION,
+            "degrees_of_freedom": SPEED_NOTE,
             "sweep_points": {
                 "computed": len(self.stats.computed),
                 "reused": len(self.stats.reused),
@@ -1124,4 +1132,5 @@ def validate_sweep(
     res, stats = run_sweep(
         points, out_dir, {"kind": "validate"}, scheduler=scheduler, label="validate sweep"
     )
-    return ValidationSweep([res[p.key] for p in points], h, linear_coefficients(h), stats)
+    rows = [res[p.key] for p in points]
+    return ValidationSweep(rows, h, linear_coefficients(h), stats, float(speed))

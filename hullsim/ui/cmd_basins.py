@@ -386,12 +386,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    from hullsim.dynamics.capsize_diagram import speed_json
-
-    sp = speed_json(res.roll, [args.wave_period], args.heading, args.speed, HULL_OPTIONS)
-    sp["encounter_frequency_rad_s"] = sp["encounter_frequency_rad_s"][0]
-    sp["encounter_period_s"] = sp.pop("encounter_periods_s")[0]
-    result = res.to_json() | sp | provenance(args)
+    result = res.to_json() | provenance(args)
     if args.model == "coupled":
         return _coupled_basin_outputs(args, res, result)
     _write_basin(args, res.arrays(), res.forced.basin.safe)
