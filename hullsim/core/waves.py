@@ -194,7 +194,9 @@ def displacement(comp, pulse, x, y, t, out):
     a + xi(a, t), xi = -a_j coth(k d) (k / |k|) sin(chi) summed over the components, the
     time integral of the horizontal particle velocity of :func:`kinematics` (tapered
     by the pulse envelope, whose slow variation is neglected).  Components without
-    horizontal motion (the container oscillation) add nothing.
+    horizontal motion (the container oscillation) add nothing.  Labels and positions are
+    in the frame of :func:`kinematics` (moving with the ship under way: a label there is
+    the earth label less U t, the phase :func:`phase`).
     """
     for i in range(x.shape[0]):
         d = _displacement_at(comp, pulse, x[i], y[i], t)
