@@ -210,8 +210,9 @@ def fastest_motion(
 ) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
-    The shortest of: the shortest wave component's period; the roll natural period
-    2 pi / omega_roll (with added inertia), or for an overdamped roll (zeta > 1) the
+    The shortest of: the shortest wave component's period (its encounter period under
+    way, 2 pi / |omega_e|: the rate at which the phase advances at the hull); the roll
+    natural period 2 pi / omega_roll (with added inertia), or for an overdamped roll (zeta > 1) the
     decay time 2 pi / (omega (zeta + sqrt(zeta^2 - 1))) of its fast root; the quadratic
     roll damping's 2 pi / (2 q omega_roll) (its rate 2 q |theta'| at 1 rad of roll);
     and with a model of heave and sway (:attr:`hullsim.models.base.Model.heave_sway`: the
@@ -245,7 +246,7 @@ def fastest_motion(
             label = (
                 "encounter period"
                 if np.count_nonzero(live) == 1
-                else ("shortest encounter period of the wave components")
+                else "shortest encounter period of the wave components"
             )
         if wmax > 0.0:
             cands.append((two_pi / wmax, label))
