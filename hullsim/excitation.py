@@ -40,6 +40,7 @@ origin gives Q = conj(C).)
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -236,6 +237,55 @@ def _complex_at_centre(wave: Wave, x0: float, fn) -> complex:
     return complex(q1, -q2)
 
 
+def wave_terms(wave: Wave):
+    """The regular wave's k_x, k_y and depth factor f with f'(0), f''(0) (:func:`depth_factor`).
+
+    Returns
+    -------
+    (float, float, callable, float, float)
+    """
+    k, mu = float(wave.k[0]), float(wave.heading[0])
+    f, f1, f2 = depth_factor(k, float(wave.depth))
+    return k * math.cos(mu), k * math.sin(mu), f, f1, f2
+
+
+def point_loads(hull, contour: WettedContour, wave: Wave, pressures) -> dict[str, np.ndarray]:
+    """Sway, heave and roll of each quadrature point, for pressures given over (y, z').
+
+    Parameters
+    ----------
+    hull
+        The hull (its station x, weights, rho, g).
+    contour
+        Its wetted contour (:func:`wetted_contour`), (y, z') = (y, z - T).
+    wave
+        The regular wave: the pressures are in units of rho g A, each station's phase
+        relative to the hull's centre, ``exp(-i k_x (x - x0))``, applied here.
+    pressures
+        ``pressures(y, z')`` -> {name: complex array of the points}.
+
+    Returns
+    -------
+    dict
+        name -> (Npoints, 3) complex (F_y, F_z, M_x about each station's (0, T)), with the
+        station weights; sum over axis 0 for the hull's loads.
+    """
+    from hullsim.models.mapping import wave_point
+
+    k, kx = float(wave.k[0]), wave_terms(wave)[0]
+    s, y, z, wny, wnz = _quadrature(contour, k)
+    xs = np.asarray(hull.sections.x, float)
+    x0 = wave_point(hull)[0]
+    A = float(wave.amp[0])
+    ph = hull.rho * hull.g * A * np.asarray(hull.sections.weight) * np.exp(-1j * kx * (xs - x0))
+    out = {}
+    for name, p in pressures(y, z).items():
+        fy = -p * wny * ph[s]
+        fz = -p * wnz * ph[s]
+        out[name] = np.stack([fy, fz, y * fz - z * fy], axis=1)
+    return out
+
+
 def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excitation:
     """Linear Froude-Krylov sway force, heave force and roll moment on the restrained hull.
 
@@ -259,42 +309,28 @@ def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excita
         raise HullsimError("the excitation needs a regular wave (--wave-height, --wave-period)")
     if contour is None:
         contour = wetted_contour(hull)
-    A, k, mu = float(wave.amp[0]), float(wave.k[0]), float(wave.heading[0])
-    kx, ky = k * math.cos(mu), k * math.sin(mu)
+    kx, ky, f, f1, f2 = wave_terms(wave)
     x0 = wave_point(hull)[0]
-    f, f1, f2 = depth_factor(k, float(wave.depth))
-    s, y, z, wny, wnz = _quadrature(contour, k)
-    xs = np.asarray(hull.sections.x, float)
-    # each station's phase relative to the centre, times its weight, times rho g A
-    ph = hull.rho * hull.g * A * np.asarray(hull.sections.weight) * np.exp(-1j * kx * (xs - x0))
-    lat = np.exp(-1j * ky * y)
-    pressures = {
-        "first_approximation": 1.0 + f1 * z - 1j * ky * y,
-        "rocking_mode": -1j * ky * f1 * y * z,
-        "bending_mode": -0.25 * (f2 + ky * ky) * (y * y - z * z),
-        "second_degree_oblique": 0.25 * kx * kx * (y * y + z * z),
-        "exact": f(z) * lat,
-    }
-    parts = {}
-    for name, p in pressures.items():
-        fy = -p * wny
-        fz = -p * wnz
-        mx = y * fz - z * fy
-        per = np.stack([np.bincount(s, w, len(xs)) for w in (fy.real, fz.real, mx.real)])
-        per = per + 1j * np.stack([np.bincount(s, w, len(xs)) for w in (fy.imag, fz.imag, mx.imag)])
-        parts[name] = per @ ph
+    A = float(wave.amp[0])
+
+    def pressures(y, z):
+        return {
+            "first_approximation": 1.0 + f1 * z - 1j * ky * y,
+            "rocking_mode": -1j * ky * f1 * y * z,
+            "bending_mode": -0.25 * (f2 + ky * ky) * (y * y - z * z),
+            "second_degree_oblique": 0.25 * kx * kx * (y * y + z * z),
+            "exact": f(z) * np.exp(-1j * ky * y),
+        }
+
+    parts = {n: v.sum(axis=0) for n, v in point_loads(hull, contour, wave, pressures).items()}
     parts["higher_degrees"] = parts["exact"] - sum(
         parts[n] for n in PARTS if n not in ("higher_degrees", "exact")
     )
     # what symmetry makes zero is rounding: below 1e-12 of the force (moment) that the
     # pressure rho g A would give over the whole wetted girth (times the largest lever)
     girth = np.hypot(*(contour.p1 - contour.p0).T)
-    scale = (
-        hull.rho
-        * hull.g
-        * A
-        * float(np.dot(np.bincount(contour.station, girth, len(xs)), hull.sections.weight))
-    )
+    girth = np.bincount(contour.station, girth, hull.sections.n_stations)
+    scale = hull.rho * hull.g * A * float(np.dot(girth, hull.sections.weight))
     lever = float(np.abs(np.concatenate([contour.p0, contour.p1])).max())
     floor = 1e-12 * scale * np.array([1.0, 1.0, lever])
     parts = {n: np.where(np.abs(parts[n]) < floor, 0.0, parts[n]) for n in PARTS}
@@ -305,3 +341,238 @@ def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excita
     if abs(direct) < floor[2]:  # head and following seas: no slope across the hull
         direct = 0j
     return Excitation(parts, direct, x0, wave)
+
+
+def scaled_hull(hull, scale: float):
+    """The hull scaled geometrically by ``scale``: every length times S, the mass S^3.
+
+    Parameters
+    ----------
+    hull
+        A :class:`hullsim.hull.Hull`.
+    scale
+        The factor S, within :data:`hullsim.limits.HULL_SCALE`.
+
+    Returns
+    -------
+    Hull
+        Stations, draught, KG, TCG, LCG, gyradius and wind lever times S, mass times S^3
+        (the same density and the same dimensionless hydrodynamic coefficients).
+
+    Raises
+    ------
+    HullsimError
+        If S is outside its range or the scaled hull outside the limits of hull
+        coordinates and dimensions.
+    """
+    from shapely import affinity
+
+    from hullsim.geometry import build_sections
+
+    S = limits.HULL_SCALE.check(scale, "--sweep-scale")
+    sec = hull.sections
+    ref = None if sec.reference_volume is None else sec.reference_volume * S**3
+    polys = [affinity.scale(p, S, S, origin=(0.0, 0.0)) for p in sec.polygons]
+    where = f"{hull.name} scaled by {S:g} (--sweep-scale)"
+    sections = build_sections(sec.x * S, sec.weight * S, polys, where, ref)
+    return dataclasses.replace(
+        hull,
+        name=hull.name if S == 1.0 else f"{hull.name} x{S:g}",
+        sections=sections,
+        mass=hull.mass * S**3,
+        draught=hull.draught * S,
+        kg=hull.kg * S,
+        tcg=hull.tcg * S,
+        gyradius=hull.gyradius * S,
+        lcg=None if hull.lcg is None else hull.lcg * S,
+        wind=dataclasses.replace(hull.wind, lever=hull.wind.lever * S),
+    )
+
+
+def _amp(q: complex) -> dict:
+    return {"amplitude": abs(q), "phase_deg": math.degrees(math.atan2(q.imag, q.real))}
+
+
+def excitation_json(exc: Excitation, beam: float) -> dict:
+    """The JSON of one :class:`Excitation` (``hullsim excitation --json``'s wave block).
+
+    Parameters
+    ----------
+    exc
+        The excitation.
+    beam
+        The hull's beam B, m (for kB).
+    """
+    wave = exc.wave
+    k = float(wave.k[0])
+    ratio = exc.extra_over_direct
+    return {
+        "wave": {
+            "height_m": wave.params["wave_height_m"],
+            "period_s": wave.params["wave_period_s"],
+            "heading_deg": wave.params["heading_deg"],
+            "depth_m": wave.params["depth_m"],
+            "wavenumber_rad_per_m": k,
+            "wavelength_m": 2.0 * math.pi / k,
+            "kB": k * beam,
+        },
+        "parts": {
+            name: {c: _amp(complex(v)) for c, v in zip(COMPONENTS, vals)}
+            for name, vals in exc.parts.items()
+        },
+        "extra_direct_roll_moment_Nm": _amp(exc.extra_direct),
+        "direct_forcing_relative_roll_Nm": _amp(exc.direct_forcing),
+        "extra_direct_over_direct_forcing": None
+        if ratio is None
+        else {
+            "amplitude": abs(ratio),
+            "phase_deg": math.degrees(math.atan2(ratio.imag, ratio.real)),
+            "in_phase": ratio.real,
+        },
+    }
+
+
+#: JSON names of the three components, with their units.
+COMPONENTS = ("sway_force_N", "heave_force_N", "roll_moment_Nm")
+
+#: What the fitted powers of a scale sweep are.
+POWERS_NOTE = (
+    "slope of log amplitude on log beam, the whole hull scaled geometrically in a fixed "
+    "wave: the loads are of the whole length, so each is Table 1's power per unit length "
+    "plus 1 (the restrained hull's first-approximation roll moment is the stiffness times "
+    "the wave slope, 3 + 1; -I phi'' and the extra direct moment 4 + 1); null where an "
+    "amplitude is zero by symmetry"
+)
+
+
+@dataclass(frozen=True)
+class ExcitationSweep:
+    """The excitation over a sweep of wave periods or of the hull's geometric scale.
+
+    Attributes
+    ----------
+    hull
+        The hull's name (at scale 1).
+    swept
+        ``"period"`` (the hull fixed) or ``"scale"`` (the hull scaled geometrically by
+        :func:`scaled_hull`, the wave fixed: Table 1's dependence on the beam).
+    scales, beams, draughts, inertias
+        Per row: the scale factor, the beam B and draught T (m) and roll inertia I
+        (kg m^2) of the hull excited.
+    results
+        Per row: the :class:`Excitation`.
+    """
+
+    hull: str
+    swept: str
+    scales: list[float]
+    beams: list[float]
+    draughts: list[float]
+    inertias: list[float]
+    results: list[Excitation]
+
+    def rows_json(self) -> list[dict]:
+        """One JSON row per wave or scale: the hull's size and :func:`excitation_json`."""
+        return [
+            {
+                "scale": s,
+                "beam_m": b,
+                "draught_m": t,
+                "roll_inertia_kg_m2": i,
+                **excitation_json(e, b),
+            }
+            for s, b, t, i, e in zip(
+                self.scales, self.beams, self.draughts, self.inertias, self.results
+            )
+        ]
+
+    def powers_of_beam(self) -> dict | None:
+        """For a scale sweep of two or more scales: the least-squares slope of log
+        amplitude on log B of each part and component, of -I phi'' and of the extra
+        direct roll moment (Table 1's powers; None for a period sweep, or where an
+        amplitude is zero)."""
+        if self.swept != "scale" or len(set(self.beams)) < 2:
+            return None
+        logb = np.log(self.beams)
+
+        def slope(vals) -> float | None:
+            a = np.abs(np.asarray(vals, complex))
+            return float(np.polyfit(logb, np.log(a), 1)[0]) if np.all(a > 0) else None
+
+        out = {
+            name: {
+                c: slope([e.parts[name][j] for e in self.results]) for j, c in enumerate(COMPONENTS)
+            }
+            for name in PARTS
+        }
+        out["direct_forcing_relative_roll_Nm"] = slope([e.direct_forcing for e in self.results])
+        out["extra_direct_roll_moment_Nm"] = slope([e.extra_direct for e in self.results])
+        return out
+
+    def to_json(self) -> dict:
+        """The sweep: what was swept, its rows and (a scale sweep) the fitted powers."""
+        return {
+            "hull": self.hull,
+            "swept": self.swept,
+            "sweep": self.rows_json(),
+            "powers_of_beam": self.powers_of_beam(),
+            "powers_of_beam_described": POWERS_NOTE,
+        }
+
+
+def excitation_sweep(
+    hull, seas: list[Wave], scales: list[float] | None = None, what: str = "--wave-period"
+) -> ExcitationSweep:
+    """:func:`excitation` over several waves, or over geometric scales of the hull.
+
+    Parameters
+    ----------
+    hull
+        The hull (at scale 1).
+    seas
+        Regular waves: one per row, or a single one with ``scales``.
+    scales
+        Geometric scale factors (:func:`scaled_hull`, each within
+        :data:`hullsim.limits.HULL_SCALE`, at most
+        :data:`hullsim.limits.EXCITATION_SCALES`), the wave fixed; None for a sweep of
+        ``seas``.
+    what
+        The option that sets the wave (named where a quadrature would be too large).
+
+    Returns
+    -------
+    ExcitationSweep
+
+    Raises
+    ------
+    HullsimError
+        On a scale outside its range, too many scales, several waves with scales, or a
+        quadrature over :data:`hullsim.limits.EXCITATION_POINTS` (checked for every row
+        before any is computed).
+    """
+    if scales is None:
+        hulls, swept = [hull] * len(seas), "period"
+        scales = [1.0] * len(seas)
+    else:
+        limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
+        if len(seas) != 1:
+            raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
+        hulls = [scaled_hull(hull, s) for s in scales]
+        seas, swept, what = list(seas) * len(scales), "scale", "--sweep-scale"
+    contours = (
+        [wetted_contour(h) for h in hulls]
+        if swept == "scale"
+        else [wetted_contour(hull)] * len(seas)
+    )
+    for c, s in zip(contours, seas):
+        check_points(c, float(s.k[0]), what)
+    results = [excitation(h, s, c) for h, s, c in zip(hulls, seas, contours)]
+    return ExcitationSweep(
+        hull=hull.name,
+        swept=swept,
+        scales=[float(s) for s in scales],
+        beams=[h.beam for h in hulls],
+        draughts=[h.draught for h in hulls],
+        inertias=[h.inertia for h in hulls],
+        results=results,
+    )

@@ -977,6 +977,26 @@ EXCITATION_PERIODS = Count(
     "draw any response curve, and take about a minute on DTMB 5415",
 )
 
+# ------------------------------------------------------------------ appendix studies
+
+#: The geometric scale factor of ``excitation --sweep-scale`` (the hull scaled, the wave fixed).
+HULL_SCALE = Range(
+    "geometric scale of the hull",
+    1e-3,
+    1e3,
+    "",
+    "Table 1's powers of the beam need only a decade or two either side of the hull; the "
+    "scaled hull must also lie within the hull coordinate and dimension ranges",
+)
+
+#: Scale factors of ``excitation --sweep-scale``.
+EXCITATION_SCALES = Count(
+    "scales of an excitation sweep",
+    2000,
+    "each scale rebuilds the hull's stations and is one quadrature of every station, as a "
+    "period of --sweep-period is: the same bound",
+)
+
 
 if __name__ == "__main__":
     print(markdown_table(), end="")

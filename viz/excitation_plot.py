@@ -14,8 +14,11 @@ _COMPONENTS = (
 )
 
 
-def plot_excitation(rows: list[dict], path: str, title: str) -> None:
+def plot_excitation(rows: list[dict], path: str, title: str, swept: str = "period") -> None:
     """Plot the amplitudes of the excitation's parts, against the period for a sweep.
+
+    A scale sweep (``swept="scale"``, the hull scaled geometrically in a fixed wave) is
+    drawn against the beam on logarithmic axes, where Table 1's powers are slopes.
 
     Parameters
     ----------
@@ -25,6 +28,8 @@ def plot_excitation(rows: list[dict], path: str, title: str) -> None:
         PNG file to write (atomically).
     title
         The hull's name.
+    swept
+        ``"period"`` or ``"scale"`` (the rows' ``beam_m`` on the x axis).
     """
     import matplotlib
 
@@ -32,7 +37,11 @@ def plot_excitation(rows: list[dict], path: str, title: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=110)
-    periods = np.array([r["wave"]["period_s"] for r in rows])
+    by_scale = swept == "scale"
+    if by_scale:
+        periods = np.array([r["beam_m"] for r in rows])
+    else:
+        periods = np.array([r["wave"]["period_s"] for r in rows])
     for ax, (key, label) in zip(axes, _COMPONENTS):
         for j, part in enumerate(_SHOWN):
             amp = np.array([r["parts"][part][key]["amplitude"] for r in rows])
@@ -47,7 +56,11 @@ def plot_excitation(rows: list[dict], path: str, title: str) -> None:
             else:
                 ax.bar(len(_SHOWN), d[0], color="k", label="-I phi''")
         ax.set_title(label)
-        if len(rows) > 1:
+        if len(rows) > 1 and by_scale:
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("beam B, m (hull scaled, wave fixed)")
+        elif len(rows) > 1:
             ax.set_xlabel("wave period, s")
         else:
             ax.set_xticks([])

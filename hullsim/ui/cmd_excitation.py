@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 
 from hullsim.ui.common import (
     WAVE_OPTIONS,
@@ -17,7 +16,7 @@ from hullsim.ui.common import (
 )
 
 #: JSON names of the three components, with their units.
-COMPONENTS = ("sway_force_N", "heave_force_N", "roll_moment_Nm")
+COMPONENTS = ("sway_force_N", "heave_force_N", "roll_moment_Nm")  # as hullsim.excitation's
 
 PRESSURE = (
     "linear Froude-Krylov: the incident wave's dynamic pressure -rho dphi/dt = rho g A "
@@ -69,43 +68,22 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="direction of travel: 90 beam sea towards port (default), 270 towards starboard",
     )
     w.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
+    p.add_argument(
+        "--sweep-scale",
+        metavar="S | START:STOP:STEP",
+        help="scale the hull geometrically by S (lengths S, mass S^3), the wave fixed: "
+        "Table 1's dependence on the beam (with --wave-period; a range gives the fitted "
+        "powers of the beam)",
+    )
     add_output_args(p)
     p.set_defaults(func=cmd_excitation)
 
 
-def _amp(q: complex) -> dict:
-    return {"amplitude": abs(q), "phase_deg": math.degrees(math.atan2(q.imag, q.real))}
-
-
 def result_json(exc, hull) -> dict:
     """The JSON of one :class:`hullsim.excitation.Excitation`."""
-    wave = exc.wave
-    k = float(wave.k[0])
-    ratio = exc.extra_over_direct
-    return {
-        "wave": {
-            "height_m": wave.params["wave_height_m"],
-            "period_s": wave.params["wave_period_s"],
-            "heading_deg": wave.params["heading_deg"],
-            "depth_m": wave.params["depth_m"],
-            "wavenumber_rad_per_m": k,
-            "wavelength_m": 2.0 * math.pi / k,
-            "kB": k * hull.beam,
-        },
-        "parts": {
-            name: {c: _amp(complex(v)) for c, v in zip(COMPONENTS, vals)}
-            for name, vals in exc.parts.items()
-        },
-        "extra_direct_roll_moment_Nm": _amp(exc.extra_direct),
-        "direct_forcing_relative_roll_Nm": _amp(exc.direct_forcing),
-        "extra_direct_over_direct_forcing": None
-        if ratio is None
-        else {
-            "amplitude": abs(ratio),
-            "phase_deg": math.degrees(math.atan2(ratio.imag, ratio.real)),
-            "in_phase": ratio.real,
-        },
-    }
+    from hullsim.excitation import excitation_json
+
+    return excitation_json(exc, hull.beam)
 
 
 def _periods(args: argparse.Namespace) -> list[float]:
@@ -133,20 +111,33 @@ def _waves(args: argparse.Namespace, periods: list[float]) -> list:
     return [waves.sea(args.wave_height, t, args.heading, args.depth, names=names) for t in periods]
 
 
+def _scales(args: argparse.Namespace) -> list[float] | None:
+    """The scale factors of ``--sweep-scale`` (each checked), or None."""
+    if args.sweep_scale is None:
+        return None
+    from hullsim import limits
+    from hullsim.errors import HullsimError
+
+    if args.sweep_period is not None:
+        raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
+    scales = parse_range(args.sweep_scale, "--sweep-scale")
+    limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
+    return [limits.HULL_SCALE.check(s, "--sweep-scale") for s in scales]
+
+
 def cmd_excitation(args: argparse.Namespace) -> int:
-    from hullsim.excitation import check_points, excitation, wetted_contour
+    from hullsim.excitation import excitation_sweep
     from hullsim.models.simulate import check_keel
     from hullsim.ui.common import RUN_OPTIONS
 
+    scales = _scales(args)
     periods = _periods(args)
     hull = load_hull_from_args(args)
     check_keel(hull, args.depth, RUN_OPTIONS)
     seas = _waves(args, periods)
-    contour = wetted_contour(hull)
     what = "--sweep-period" if args.sweep_period else "--wave-period"
-    for s in seas:
-        check_points(contour, float(s.k[0]), what)
-    rows = [result_json(excitation(hull, s, contour), hull) for s in seas]
+    sweep = excitation_sweep(hull, seas, scales, what)
+    rows = sweep.rows_json()
     res = {
         "hull": hull.name,
         "pressure": PRESSURE,
@@ -162,15 +153,21 @@ def cmd_excitation(args: argparse.Namespace) -> int:
         "roll_inertia_kg_m2": hull.inertia,
         "stations": hull.sections.n_stations,
     }
-    if args.sweep_period:
+    if args.sweep_period or scales:
+        res["swept"] = sweep.swept
         res["sweep"] = rows
+        if scales:
+            from hullsim.excitation import POWERS_NOTE
+
+            res["powers_of_beam"] = sweep.powers_of_beam()
+            res["powers_of_beam_described"] = POWERS_NOTE
     else:
         res.update(rows[0])
     res.update(provenance(args, hull))
     if args.png:
         from viz.excitation_plot import plot_excitation
 
-        plot_excitation(rows, args.png, hull.name)
+        plot_excitation(rows, args.png, hull.name, sweep.swept)
     emit(res, args, "\n".join(text_lines(hull, rows)))
     return 0
 
@@ -183,13 +180,17 @@ def excitation_x0(hull) -> float:
 
 
 def text_lines(hull, rows: list[dict]) -> list[str]:
-    """The text output: one block per wave period."""
+    """The text output: one block per wave period (or hull scale)."""
     lines = [
         f"{hull.name}: restrained, upright at T = {hull.draught:g} m; linear Froude-Krylov "
         "(phases lead the elevation at midship)"
     ]
     for r in rows:
         w = r["wave"]
+        if r["scale"] != 1.0:
+            lines.append(
+                f"hull x{r['scale']:g} (geometric): B {r['beam_m']:.4g} m, T {r['draught_m']:.4g} m"
+            )
         lines.append(
             f"wave H {w['height_m']:g} m, T {w['period_s']:.4g} s, length "
             f"{w['wavelength_m']:.4g} m, heading {w['heading_deg']:g} deg, kB {w['kB']:.3g}"
