@@ -546,9 +546,10 @@ def excitation_sweep(
     Raises
     ------
     HullsimError
-        On a scale outside its range, too many scales, several waves with scales, or a
-        quadrature over :data:`hullsim.limits.EXCITATION_POINTS` (checked for every row
-        before any is computed).
+        On a scale outside its range, too many scales, several waves with scales, a
+        scaled keel at or below the sea bed, or a quadrature over
+        :data:`hullsim.limits.EXCITATION_POINTS` (checked for every row before any is
+        computed).
     """
     if scales is None:
         hulls, swept = [hull] * len(seas), "period"
@@ -557,7 +558,12 @@ def excitation_sweep(
         limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
         if len(seas) != 1:
             raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
+        from hullsim.models.simulate import check_keel
+
         hulls = [scaled_hull(hull, s) for s in scales]
+        depth = float(seas[0].depth)
+        for s, h in zip(scales, hulls):  # the scaled keel above the sea bed
+            check_keel(h, depth if math.isfinite(depth) else None, {"depth": f"--depth (x{s:g})"})
         seas, swept, what = list(seas) * len(scales), "scale", "--sweep-scale"
     contours = (
         [wetted_contour(h) for h in hulls]

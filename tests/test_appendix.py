@@ -277,6 +277,7 @@ def test_sweep_scale_png(tmp_path, capsys):
         (["--sweep-scale", "1:2"], ["--sweep-scale", "START:STOP:STEP"]),
         (["--sweep-scale", "0.1:900:0.001"], ["--sweep-scale", "values"]),
         (["--sweep-scale", "0:2:0.5"], ["--sweep-scale", "outside"]),
+        (["--sweep-scale", "1:3:1", "--depth", "12"], ["--depth (x3)", "keel"]),
         (["--sweep-scale", "900"], ["--sweep-scale", "length = 45000 m", "outside"]),
         (["--sweep-scale", "100", "--wave-period", "0.5"], ["--sweep-scale", "quadrature"]),
     ],
