@@ -26,13 +26,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hullsim.errors import HullsimError
 from hullsim.excitation import point_loads, scaled_hull, wave_terms, wetted_contour
 from hullsim.waves import Wave
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
 
 #: The powers of the beam of Table 1: (row, term) -> (first approximation, extra);
 #: None where the table has no entry ("—": the first approximation's direct heave is
@@ -59,7 +64,7 @@ SINK_STEP = 1e-4
 COUPLING_HEEL = 1e-2
 
 
-def _posed(hull, heel: float = 0.0, sink: float = 0.0):
+def _posed(hull: Hull, heel: float = 0.0, sink: float = 0.0):
     """The hull heeled by ``heel`` (rad, right-handed about x) about its waterline centre
     (0, T) and lowered by ``sink`` (m): the same water plane z = T + sink through the
     (moved) reference point."""
@@ -79,7 +84,7 @@ def _posed(hull, heel: float = 0.0, sink: float = 0.0):
     return dataclasses.replace(hull, draught=T + sink) if sink else hull
 
 
-def _particle_loads(hull, wave: Wave) -> dict[str, np.ndarray]:
+def _particle_loads(hull: Hull, wave: Wave) -> dict[str, np.ndarray]:
     """(F_y, F_z, M_x) of the restrained hull's pressure split (see the module):
     ``uniform`` rho g A, ``first`` rho g A (f'(0) z' - i k_y y), ``extra`` the rest."""
     kx, ky, f, f1, _ = wave_terms(wave)
@@ -99,7 +104,7 @@ def _particle_loads(hull, wave: Wave) -> dict[str, np.ndarray]:
     return loads
 
 
-def _displaced_area(hull, heel: float) -> float:
+def _displaced_area(hull: Hull, heel: float) -> float:
     """Volume below z = T of the hull heeled about (0, T), m^3."""
     from shapely import affinity, clip_by_rect
 
@@ -154,7 +159,7 @@ class Table1Terms:
         }
 
 
-def table1_terms(hull, wave: Wave) -> Table1Terms:
+def table1_terms(hull: Hull, wave: Wave) -> Table1Terms:
     """The terms of Table 1 on the hull in a regular beam wave, per unit length.
 
     Roll (equation in the roll angle):
@@ -241,7 +246,7 @@ def table1_terms(hull, wave: Wave) -> Table1Terms:
     )
 
 
-def _static_heave(hull) -> float:
+def _static_heave(hull: Hull) -> float:
     """rho g V below z = T of the (sunk) hull, N."""
     return hull.rho * hull.g * _displaced_area(hull, 0.0)
 
@@ -281,7 +286,7 @@ class Table1Fit:
         }
 
 
-def fit_table1(hull, wave: Wave, scales) -> Table1Fit:
+def fit_table1(hull: Hull, wave: Wave, scales: Sequence[float]) -> Table1Fit:
     """Table 1's powers: :func:`table1_terms` of the hull scaled by each factor in the
     same wave, and the slope of each term's logarithm on the beam's.
 
@@ -313,7 +318,7 @@ def fit_table1(hull, wave: Wave, scales) -> Table1Fit:
 # ----------------------------------------------------------------------------- §2.8
 
 
-def demihulls(hull) -> list:
+def demihulls(hull: Hull) -> list[Hull]:
     """The demihulls of a multihull: one hull per part of its sections.
 
     Each station's section must have the same number (two or more) of separate parts;
@@ -431,7 +436,7 @@ class DemihullSplit:
         }
 
 
-def demihull_split(hull, wave: Wave) -> DemihullSplit:
+def demihull_split(hull: Hull, wave: Wave) -> DemihullSplit:
     """Each demihull's heave force, lever and own moment on the restrained multihull.
 
     The whole hull's exact roll moment about its waterline centre is
@@ -549,7 +554,7 @@ def _effect(x: float) -> str:
 A5_VANISHES = 0.02
 
 
-def a5_row(hull, wave: Wave) -> A5Row:
+def a5_row(hull: Hull, wave: Wave) -> A5Row:
     """A5's ratios of the extra to the first approximation's roll terms on one hull.
 
     Parameters
@@ -584,7 +589,7 @@ def a5_row(hull, wave: Wave) -> A5Row:
     )
 
 
-def a5_table(hulls, kB: float | None = None, height: float = 0.2) -> list[A5Row]:
+def a5_table(hulls: Sequence[Hull], kB: float | None = None, height: float = 0.2) -> list[A5Row]:
     """:func:`a5_row` of each hull in a deep-water beam wave.
 
     Parameters

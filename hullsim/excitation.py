@@ -43,12 +43,16 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.waves import PHI2, Wave
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
 
 #: Gauss-Legendre points per sub-edge; an edge is cut into sub-edges of k * length <= 1.
 GAUSS_POINTS = 8
@@ -85,7 +89,7 @@ class WettedContour:
     waterline_breadth: np.ndarray
 
 
-def wetted_contour(hull) -> WettedContour:
+def wetted_contour(hull: Hull) -> WettedContour:
     """The mean wetted contour of each station: its polygon clipped below z = T.
 
     Parameters
@@ -193,12 +197,19 @@ class Excitation:
         The hull's centre (midship) x, m.
     wave
         The wave.
+    beam
+        The hull's beam B, m (for kB in :meth:`to_json`).
     """
 
     parts: dict[str, np.ndarray]
     direct_forcing: complex
     x0: float
     wave: Wave
+    beam: float = math.nan
+
+    def to_json(self) -> dict:
+        """What ``hullsim excitation --json`` prints of one wave (:func:`excitation_json`)."""
+        return excitation_json(self, self.beam)
 
     @property
     def extra_direct(self) -> complex:
@@ -249,7 +260,7 @@ def wave_terms(wave: Wave):
     return k * math.cos(mu), k * math.sin(mu), f, f1, f2
 
 
-def point_loads(hull, contour: WettedContour, wave: Wave, pressures) -> dict[str, np.ndarray]:
+def point_loads(hull: Hull, contour: WettedContour, wave: Wave, pressures) -> dict[str, np.ndarray]:
     """Sway, heave and roll of each quadrature point, for pressures given over (y, z').
 
     Parameters
@@ -286,7 +297,7 @@ def point_loads(hull, contour: WettedContour, wave: Wave, pressures) -> dict[str
     return out
 
 
-def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excitation:
+def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> Excitation:
     """Linear Froude-Krylov sway force, heave force and roll moment on the restrained hull.
 
     Parameters
@@ -340,10 +351,10 @@ def excitation(hull, wave: Wave, contour: WettedContour | None = None) -> Excita
     )
     if abs(direct) < floor[2]:  # head and following seas: no slope across the hull
         direct = 0j
-    return Excitation(parts, direct, x0, wave)
+    return Excitation(parts, direct, x0, wave, hull.beam)
 
 
-def scaled_hull(hull, scale: float):
+def scaled_hull(hull: Hull, scale: float) -> Hull:
     """The hull scaled geometrically by ``scale``: every length times S, the mass S^3.
 
     Parameters
@@ -521,7 +532,7 @@ class ExcitationSweep:
 
 
 def excitation_sweep(
-    hull, seas: list[Wave], scales: list[float] | None = None, what: str = "--wave-period"
+    hull: Hull, seas: list[Wave], scales: list[float] | None = None, what: str = "--wave-period"
 ) -> ExcitationSweep:
     """:func:`excitation` over several waves, or over geometric scales of the hull.
 

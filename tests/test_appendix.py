@@ -299,3 +299,12 @@ def test_sweep_scale_with_sweep_period(capsys):
         + ["--sweep-scale", "1:2:1"]
     )
     assert_one_line(code, capsys.readouterr().err, "--sweep-scale", "--wave-period")
+
+
+def test_excitation_to_json_is_the_command_json(capsys):
+    """Excitation.to_json() (the API's) is what `excitation --json` prints of one wave."""
+    argv = ["excitation", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--json"]
+    assert main(argv) == 0
+    res = json.loads(capsys.readouterr().out)
+    mine = excitation(hullsim.load_hull("box-2to1"), waves.regular(1.0, 8.0, 90.0)).to_json()
+    assert json.loads(json.dumps(mine)) == {k: res[k] for k in mine}
