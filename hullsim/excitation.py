@@ -145,16 +145,21 @@ def _subedges(contour: WettedContour, k: float) -> np.ndarray:
     return np.maximum(1.0, np.ceil(k * np.hypot(d[:, 0], d[:, 1])))
 
 
-def check_points(contour: WettedContour, k: float, what: str = "--wave-period") -> int:
+def check_points(
+    contour: WettedContour, k: float, what: str = "--wave-period", scale: float = 1.0
+) -> int:
     """The quadrature's point count for wavenumber k, within ``EXCITATION_POINTS``.
 
     Checked before any allocation; ``what`` names the input that makes the wave short.
+    ``scale``: the count for the hull scaled geometrically by it (its edges ``scale``
+    times as long), from the unscaled contour, before the scaled hull is built.
     """
-    n = float(_subedges(contour, k).sum()) * GAUSS_POINTS
+    n = float(_subedges(contour, k * scale).sum()) * GAUSS_POINTS
     lim = limits.EXCITATION_POINTS
     if n > lim.maximum:
+        at = "" if scale == 1.0 else f" on the hull scaled by {scale:g}"
         raise HullsimError(
-            f"{what}: a wave {2 * math.pi / k:.3g} m long needs {n:,.0f} {lim.name}, more "
+            f"{what}: a wave {2 * math.pi / k:.3g} m long needs {n:,.0f} {lim.name}{at}, more "
             f"than the limit of {lim.maximum:,} ({lim.why})"
         )
     return int(n)
@@ -559,30 +564,32 @@ def excitation_sweep(
     HullsimError
         On a scale outside its range, too many scales, several waves with scales, a
         scaled keel at or below the sea bed, or a quadrature over
-        :data:`hullsim.limits.EXCITATION_POINTS` (checked for every row before any is
-        computed).
+        :data:`hullsim.limits.EXCITATION_POINTS` in a row or
+        :data:`hullsim.limits.EXCITATION_SWEEP_POINTS` in all (checked for every row before
+        any is computed).
     """
+    base = wetted_contour(hull)
     if scales is None:
-        hulls, swept = [hull] * len(seas), "period"
+        total = sum(check_points(base, float(s.k[0]), what) for s in seas)
+        limits.EXCITATION_SWEEP_POINTS.check(total, f"{what}: the sweep's quadrature points")
+        hulls, contours, swept = [hull] * len(seas), [base] * len(seas), "period"
         scales = [1.0] * len(seas)
     else:
+        from hullsim.models.simulate import check_keel
+
         limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
         if len(seas) != 1:
             raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
-        from hullsim.models.simulate import check_keel
-
+        k = float(seas[0].k[0])
+        scales = [limits.HULL_SCALE.check(s, "--sweep-scale") for s in scales]
+        total = sum(check_points(base, k, "--sweep-scale", s) for s in scales)
+        limits.EXCITATION_SWEEP_POINTS.check(total, "--sweep-scale: the sweep's quadrature points")
         hulls = [scaled_hull(hull, s) for s in scales]
         depth = float(seas[0].depth)
         for s, h in zip(scales, hulls):  # the scaled keel above the sea bed
             check_keel(h, depth if math.isfinite(depth) else None, {"depth": f"--depth (x{s:g})"})
-        seas, swept, what = list(seas) * len(scales), "scale", "--sweep-scale"
-    contours = (
-        [wetted_contour(h) for h in hulls]
-        if swept == "scale"
-        else [wetted_contour(hull)] * len(seas)
-    )
-    for c, s in zip(contours, seas):
-        check_points(c, float(s.k[0]), what)
+        contours = [wetted_contour(h) for h in hulls]
+        seas, swept = list(seas) * len(scales), "scale"
     results = [excitation(h, s, c) for h, s, c in zip(hulls, seas, contours)]
     return ExcitationSweep(
         hull=hull.name,

@@ -997,6 +997,15 @@ EXCITATION_SCALES = Count(
     "period of --sweep-period is: the same bound",
 )
 
+#: Quadrature points of all the rows of an excitation sweep together (periods or scales).
+EXCITATION_SWEEP_POINTS = Count(
+    "quadrature points of a whole excitation sweep",
+    100_000_000,
+    "about 1 microsecond a point: some 100 s of work; a sweep of scales up to S has rows "
+    "whose points grow as S, so a wide sweep of a big hull in a short wave reaches it "
+    "(2,000 periods on DTMB 5415 with 40 m waves are 62 million)",
+)
+
 
 if __name__ == "__main__":
     print(markdown_table(), end="")

@@ -280,6 +280,7 @@ def test_sweep_scale_png(tmp_path, capsys):
         (["--sweep-scale", "1:3:1", "--depth", "12"], ["--depth (x3)", "keel"]),
         (["--sweep-scale", "900"], ["--sweep-scale", "length = 45000 m", "outside"]),
         (["--sweep-scale", "100", "--wave-period", "0.5"], ["--sweep-scale", "quadrature"]),
+        (["--sweep-scale", "1:19:0.05", "--wave-period", "0.5"], ["--sweep-scale", "100,000,000"]),
     ],
 )
 def test_sweep_scale_errors(capsys, extra, needles):

@@ -112,17 +112,14 @@ def _waves(args: argparse.Namespace, periods: list[float]) -> list:
 
 
 def _scales(args: argparse.Namespace) -> list[float] | None:
-    """The scale factors of ``--sweep-scale`` (each checked), or None."""
+    """The scale factors of ``--sweep-scale`` (checked by the library), or None."""
     if args.sweep_scale is None:
         return None
-    from hullsim import limits
     from hullsim.errors import HullsimError
 
     if args.sweep_period is not None:
         raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
-    scales = parse_range(args.sweep_scale, "--sweep-scale")
-    limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
-    return [limits.HULL_SCALE.check(s, "--sweep-scale") for s in scales]
+    return parse_range(args.sweep_scale, "--sweep-scale")
 
 
 def cmd_excitation(args: argparse.Namespace) -> int:
