@@ -977,6 +977,35 @@ EXCITATION_PERIODS = Count(
     "draw any response curve, and take about a minute on DTMB 5415",
 )
 
+# ------------------------------------------------------------------ appendix studies
+
+#: The geometric scale factor of ``excitation --sweep-scale`` (the hull scaled, the wave fixed).
+HULL_SCALE = Range(
+    "geometric scale of the hull",
+    1e-3,
+    1e3,
+    "",
+    "Table 1's powers of the beam need only a decade or two either side of the hull; the "
+    "scaled hull must also lie within the hull coordinate and dimension ranges",
+)
+
+#: Scale factors of ``excitation --sweep-scale``.
+EXCITATION_SCALES = Count(
+    "scales of an excitation sweep",
+    2000,
+    "each scale rebuilds the hull's stations and is one quadrature of every station, as a "
+    "period of --sweep-period is: the same bound",
+)
+
+#: Quadrature points of all the rows of an excitation sweep together (periods or scales).
+EXCITATION_SWEEP_POINTS = Count(
+    "quadrature points of a whole excitation sweep",
+    100_000_000,
+    "about 1 microsecond a point: some 100 s of work; a sweep of scales up to S has rows "
+    "whose points grow as S, so a wide sweep of a big hull in a short wave reaches it "
+    "(2,000 periods on DTMB 5415 with 40 m waves are 62 million)",
+)
+
 
 # ------------------------------------------------------------------ forward speed
 
