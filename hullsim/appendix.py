@@ -578,13 +578,16 @@ def a5_row(hull: Hull, wave: Wave) -> A5Row:
     heel = [_particle_loads(_posed(hull, heel=h), wave) for h in (HEEL_STEP, -HEEL_STEP)]
     d = {p: (heel[0][p][2] - heel[1][p][2]) / (2 * HEEL_STEP) for p in ("first", "extra")}
     first = d["first"] - m * g * A * f1 * (hull.kg - T)
+    ratio = e.extra_over_direct
+    if ratio is None:
+        raise HullsimError(f"{hull.name}: this wave gives no direct roll forcing (-I phi'' = 0)")
     return A5Row(
         hull=hull.name,
         beam=hull.beam,
         draught=T,
         waterline_breadth=float(wetted_contour(hull).waterline_breadth.max()),
         kB=float(wave.k[0]) * hull.beam,
-        direct_ratio=complex(e.extra_over_direct),
+        direct_ratio=complex(ratio),
         parametric_ratio=complex(d["extra"] / first),
     )
 

@@ -43,7 +43,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -531,7 +531,7 @@ class ExcitationSweep:
             a = np.abs(np.asarray(vals, complex))
             return float(np.polyfit(logb, np.log(a), 1)[0]) if np.all(a > 0) else None
 
-        out = {
+        out: dict[str, Any] = {
             name: {
                 c: slope([e.parts[name][j] for e in self.results]) for j, c in enumerate(COMPONENTS)
             }

@@ -151,8 +151,8 @@ class Sections:
 
 
 def build_sections(
-    x: Sequence[float],
-    weight: Sequence[float],
+    x: Sequence[float] | np.ndarray,
+    weight: Sequence[float] | np.ndarray,
     polygons: Sequence,
     where: str,
     reference_volume: float | None = None,

@@ -335,7 +335,7 @@ def summarize(
         x = cols[name][sel]
         return float(0.5 * (x.max() - x.min()))
 
-    extra = {} if window is None else {"steady_window_s": float(window)}
+    extra: dict[str, Any] = {} if window is None else {"steady_window_s": float(window)}
     if window is None:
         extra["steady_amplitude_not_defined"] = why
     return {
