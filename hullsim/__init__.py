@@ -139,6 +139,8 @@ _API = {
     "critical_G": "hullsim.dynamics.mathieu",
     "integrity_diagram": "hullsim.dynamics.integrity",
     "capsize_diagram": "hullsim.dynamics.capsize_diagram",
+    "excitation_sweep": "hullsim.excitation",
+    "a5_table": "hullsim.appendix",
 }
 
 __all__ = ["HullsimError", "__version__", *sorted(_API)]
