@@ -99,6 +99,12 @@ def _read_point(path: Path, fingerprint: str) -> dict[str, Any] | None:
     return data["result"]
 
 
+#: The scheduler's HTTP server (its metrics, whatever the dashboard option) on a free
+#: port of the loopback: with Dask's default, 8787, a second sweep running beside the
+#: first (or another Dask program) gets a "Port 8787 is already in use" warning.
+_NO_DASHBOARD = {"dashboard": False, "dashboard_address": "127.0.0.1:0"}
+
+
 def _start_client(scheduler: str | None, workers: int | None, connect_timeout: float):
     from distributed import Client, LocalCluster
 
@@ -115,6 +121,7 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
             threads_per_worker=1,
             processes=False,
             dashboard_address=None,
+            scheduler_kwargs=_NO_DASHBOARD,
             silence_logs=logging.ERROR,
         )
     else:
@@ -123,6 +130,7 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
+            scheduler_kwargs=_NO_DASHBOARD,
             silence_logs=logging.ERROR,
             local_directory=tempfile.gettempdir(),
         )

@@ -32,7 +32,7 @@ def test_published_values(dtmb):
 
 
 def _capytaine_gz(path, angles_deg, mass):
-    """GZ at fixed trim with capytaine 3.0.0: rotate about G, solve the heave (secant), lever of B."""
+    """GZ at fixed trim with capytaine 3.0.0: rotate about G, secant on the heave, lever of B."""
     import capytaine as cpt
     from scipy.optimize import newton
 

@@ -98,6 +98,7 @@ def test_sweep_on_existing_local_cluster(tmp_path):
         threads_per_worker=1,
         processes=False,
         dashboard_address=None,
+        scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
         silence_logs=logging.ERROR,
     ) as cluster:
         res, stats = integrity_diagram(
@@ -177,3 +178,24 @@ def test_cli_integrity_png_npz_text(tmp_path, capsys):
     np.testing.assert_allclose(d["G"], -5 * d["F"])
     assert d["GIM"][0] > d["GIM"][-1]
     assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_two_sweeps_at_once_warn_nothing():
+    """Two local clusters side by side (two sweeps, or a sweep beside another Dask program)
+    start without Dask's "Port 8787 is already in use" warning: the scheduler's HTTP
+    server takes a free port."""
+    import warnings
+
+    from hullsim import sweep
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        first = sweep._start_client(None, None, 5.0)
+        second = sweep._start_client(None, None, 5.0)
+        try:
+            assert first[0].submit(abs, -2).result() == 2
+            assert second[0].submit(abs, -3).result() == 3
+        finally:
+            for client, cluster in (first, second):
+                client.close()
+                cluster.close()
