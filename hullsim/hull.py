@@ -54,6 +54,7 @@ import numbers
 import stat
 import tomllib
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import resources
@@ -177,6 +178,65 @@ class Hull:
     wind: WindLever = field(default_factory=WindLever)
     g: float = G_STANDARD
     lcg: float | None = None
+    #: Derived properties computed once (:meth:`derived`); not a field of the loading, so
+    #: neither compared, hashed nor copied by :meth:`with_loading` (a new loading is a new
+    #: Hull with an empty cache: a cached value cannot outlive the fields it came from).
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False, hash=False)
+
+    def derived(self, key: tuple, compute: Callable[[], Any]) -> Any:
+        """A derived property of the hull, computed once per ``key`` and cached.
+
+        As trimesh caches a mesh's properties: the Hull is frozen (its fields cannot be
+        reassigned, :meth:`with_loading` returns a new Hull with an empty cache), so a
+        value keyed by its parameters (a table's step) cannot go stale.  The cached values
+        are shared: treat them as read-only.
+
+        Parameters
+        ----------
+        key
+            The property's name and the parameters it depends on, e.g. ``("gz", 0.25)``.
+        compute
+            Called without arguments the first time ``key`` is asked for.
+        """
+        if key not in self._cache:
+            self._cache[key] = compute()
+        return self._cache[key]
+
+    def gz_tables(self, step_deg: float = 0.25) -> tuple[Any, Any]:
+        """G_z and v_s over [-180°, 180°] as tables (:func:`hullsim.models.reduced.gz_tables`),
+        cached per ``step_deg``."""
+        from hullsim.models.reduced import gz_tables
+
+        step = float(step_deg)
+        return self.derived(("gz_tables", step), lambda: gz_tables(self, step))
+
+    def restoring_fit(self, step_deg: float | None = None) -> Any:
+        """The restoring fit (32) about the equilibrium
+        (:func:`hullsim.models.mapping.restoring_fit`), cached.
+
+        ``step_deg=None``: on the exact GZ curve (roots polished on the static balance);
+        a step: on the G_z table of that step (:meth:`gz_tables`), as the reduced model
+        sees it.
+        """
+        from hullsim.models.mapping import restoring_fit
+
+        if step_deg is None:
+            return self.derived(("restoring_fit", None), lambda: restoring_fit(self))
+        step = float(step_deg)
+        return self.derived(
+            ("restoring_fit", step), lambda: restoring_fit(self, self.gz_tables(step)[0])
+        )
+
+    def linear_coefficients(self, step_deg: float | None = None) -> Any:
+        """Natural frequencies and linear damping about the equilibrium of
+        :meth:`restoring_fit` (:func:`hullsim.models.mapping.linear_coefficients`), cached."""
+        from hullsim.models.mapping import linear_coefficients
+
+        key = None if step_deg is None else float(step_deg)
+        return self.derived(
+            ("linear_coefficients", key),
+            lambda: linear_coefficients(self, self.restoring_fit(key)),
+        )
 
     @property
     def inertia(self) -> float:
