@@ -55,11 +55,11 @@ def test_bench_256_basin_time():
     # the same with the restoring as a cubic table (how a hull's GZ curve plugs in)
     from dataclasses import replace
 
-    from hullsim.dynamics.basins import TabulatedRestoring
+    from hullsim.models.roll import RestoringCurve
 
     xt = np.linspace(-3.0, 3.0, 1441)
     m = replace(
-        canonical_model(0.06, 0.30), restoring=TabulatedRestoring.from_samples(xt, xt * (1 - xt))
+        canonical_model(0.06, 0.30), restoring=RestoringCurve.from_samples(xt, xt * (1 - xt))
     )
     t = _best_of(lambda: safe_basin(m, grid=256))
     print(f"the same, G = 5F, F = 0.06, restoring x(1 - x) as a 1440-interval table: {t:.3f} s")

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from hullsim.dynamics.basins import (
-    TabulatedRestoring,
     canonical_model,
     grid_axes,
     homoclinic_interior,
@@ -18,6 +17,7 @@ from hullsim.dynamics.basins import (
 )
 from hullsim.errors import HullsimError
 from hullsim.models.canonical import psi_for, rk4
+from hullsim.models.roll import RestoringCurve
 from hullsim.ui.cli import main
 
 
@@ -70,7 +70,7 @@ def test_early_exit_at_threshold_crossing():
 def test_tabulated_restoring_reproduces_canonical():
     """A table of R(x) = x(1 - x) (cubic spline: exact on a quadratic) gives the same basin."""
     x = np.linspace(-3.0, 3.0, 121)
-    tab = TabulatedRestoring.from_samples(x, x * (1 - x))
+    tab = RestoringCurve.from_samples(x, x * (1 - x))
     xt = np.linspace(-2.9, 2.9, 57)
     np.testing.assert_allclose(tab(xt), xt * (1 - xt), atol=1e-12)
     base = canonical_model(0.06, 0.3)

@@ -10,6 +10,7 @@ import pytest
 
 from hullsim.dynamics import orbits as o
 from hullsim.models.canonical import rk4
+from hullsim.models.roll import RollEquation
 from hullsim.ui.cli import main
 
 BETA, OMEGA = 0.1, 0.85
@@ -20,12 +21,12 @@ FEIGENBAUM = 4.669201609
 @pytest.fixture(scope="module")
 def seq():
     """Main sequence on the three rays of the paper at the default step (200 a period)."""
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     return {a: o.main_sequence(s, o.Line.ray(a), 0.3) for a in (0.0, 5.0, -5.0)}
 
 
 def test_variational_equations_match_finite_differences():
-    s = o.System(BETA, OMEGA, 0.7, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.7, 200)
     y = np.array([0.2, -0.1])
     F, G, dF, dG = 0.06, 0.3, 1.0, 5.0
     Py, Phi, Pp = o.period_map(s, y, F, G, 1, dF, dG)
@@ -45,7 +46,7 @@ def test_variational_equations_match_finite_differences():
 def test_small_forcing_gives_the_linear_harmonic_response():
     # x'' + beta x' + x = F sin wt: x = A sin(wt - phi), A = F / |1 - w^2 + i beta w|
     F = 1e-5
-    y, Phi = o.shoot(o.System(BETA, OMEGA, 0.0, 200), np.zeros(2), F, 0.0)
+    y, Phi = o.shoot(o.System.canonical(BETA, OMEGA, 0.0, 200), np.zeros(2), F, 0.0)
     amp = F / math.hypot(1 - OMEGA**2, BETA * OMEGA)
     phi = math.atan2(BETA * OMEGA, 1 - OMEGA**2)
     assert y[0] == pytest.approx(-amp * math.sin(phi), rel=1e-3)
@@ -66,7 +67,7 @@ def test_order_B_A_C_E_with_convergence_study(alpha):
     line = o.Line.ray(alpha)
     vals = {}
     for n in (100, 200, 400):
-        ms = o.main_sequence(o.System(BETA, OMEGA, 0.0, n), line, 0.3)
+        ms = o.main_sequence(o.System.canonical(BETA, OMEGA, 0.0, n), line, 0.3)
         vals[n] = (ms.B.F, ms.A.F, ms.C.F)
         assert ms.B.F < ms.A.F < ms.C.F
     for k in range(3):
@@ -75,7 +76,7 @@ def test_order_B_A_C_E_with_convergence_study(alpha):
         assert abs(vals[100][k] - vals[400][k]) > 4 * abs(vals[200][k] - vals[400][k])
     E = {}
     for n, nc in ((200, 500), (200, 1000), (200, 2000), (400, 1000)):
-        s = o.System(BETA, OMEGA, 0.0, n)
+        s = o.System.canonical(BETA, OMEGA, 0.0, n)
         ms = o.main_sequence(s, line, 0.3)
         cr = o.locate_crisis(
             s,
@@ -114,7 +115,7 @@ def test_multipliers_at_bifurcations_and_stability_of_branches(seq):
 def test_folds_on_both_half_rays_are_images_under_F_G_to_minus():
     # (F, G) -> (-F, -G) is a shift of half a period for every psi: the same A, B, C
     for psi in (0.0, PSI_46, 1.0):
-        s = o.System(BETA, OMEGA, psi, 200)
+        s = o.System.canonical(BETA, OMEGA, psi, 200)
         line = o.Line.ray(5.0)
         up = o.main_sequence(s, line, 0.3, direction=1.0)
         dn = o.main_sequence(s, line, 0.3, direction=-1.0)
@@ -134,7 +135,7 @@ def test_folds_on_both_half_rays_are_images_under_F_G_to_minus():
 
 
 def test_jumps_on_G0_and_G5F_restabilise_on_resonance(seq):
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     for alpha in (0.0, 5.0):
         ms, line = seq[alpha], o.Line.ray(alpha)
         ja = o.jump_outcome(s, line, ms.A, radius=1e-3)
@@ -157,7 +158,7 @@ def test_jumps_on_G0_and_G5F_restabilise_on_resonance(seq):
 
 
 def test_G_minus_5F_jump_from_A_leaves_the_well(seq):
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     ms, line = seq[-5.0], o.Line.ray(-5.0)
     # the resonant branch exists, stable from B up to its flip C, above A
     assert ms.B.F < ms.A.F < ms.C.F
@@ -172,7 +173,7 @@ def test_G_minus_5F_jump_from_A_leaves_the_well(seq):
 
 
 def test_escape_suppression_for_eq46():
-    s = o.System(BETA, OMEGA, PSI_46, 200)
+    s = o.System.canonical(BETA, OMEGA, PSI_46, 200)
     _, smp, esc = o.ramp(s, o.Line.ray(5.0), 0.0, 0.3, 1e-5)
     assert esc is None and np.all(np.isfinite(smp)) and np.max(smp[:, 0]) < 1.0
     _, _, esc = o.ramp(s, o.Line.ray(-5.0), 0.0, 0.3, 1e-5)
@@ -191,7 +192,7 @@ def test_escape_suppression_for_eq46():
 
 @pytest.mark.parametrize("alpha", [0.0, 5.0])
 def test_feigenbaum_ratios(seq, alpha):
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     flips = o.period_doubling_cascade(s, o.Line.ray(alpha), seq[alpha].C, levels=6)
     assert [f.m for f in flips] == [1, 2, 4, 8, 16, 32]
     lams = [f.lam for f in flips]
@@ -257,7 +258,7 @@ def test_fold_A_emanates_from_the_mathieu_transcritical_point():
     from hullsim.dynamics.mathieu import critical_G
 
     gc = critical_G(BETA, OMEGA, nsteps=200).G_critical
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     dev = []
     for deg in (89.9, 89.99):
         phi = math.radians(deg)
@@ -284,7 +285,7 @@ def test_cli_bifurcation_diagram(tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     assert len(out["rays"]) == 4
     assert out["mathieu_G"] == pytest.approx(0.906442, abs=1e-5)
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     for r in out["rays"]:
         assert abs(r["B"]["F"]) < abs(r["A"]["F"]) and abs(r["B"]["F"]) < abs(r["C"]["F"])
         assert abs(r["C"]["F"]) < abs(r["E"]["F"])
@@ -306,7 +307,6 @@ def test_cli_bifurcation_diagram(tmp_path, capsys):
 
 def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     from hullsim import waves
-    from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.hull import load_hull
     from hullsim.models.mapping import canonical_parameters
 
@@ -330,9 +330,11 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     assert H > 0
     # the mapping at that wave height gives the crisis F and G (F, G grow linearly with H)
     hull = load_hull("box-2to1", tcg=0.2)
-    roll = hull_roll(hull)
     can = canonical_parameters(
-        hull, waves.regular(H, 8.0, 90.0, g=hull.g), roll.restoring, roll.linear
+        hull,
+        waves.regular(H, 8.0, 90.0, g=hull.g),
+        hull.restoring_fit(0.25),
+        hull.linear_coefficients(0.25),
     )
     assert abs(can.F) == pytest.approx(out["crisis_F"], rel=1e-9)
     assert abs(can.G) == pytest.approx(abs(out["crisis_G"]), rel=1e-9)
@@ -346,10 +348,10 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
 
 
 def _quadratic_table(lo: float = -3.0, hi: float = 3.0, n: int = 241):
-    from hullsim.dynamics.basins import TabulatedRestoring
+    from hullsim.models.roll import RestoringCurve
 
     x = np.linspace(lo, hi, n)
-    return TabulatedRestoring.from_samples(x, x * (1.0 - x))
+    return RestoringCurve.from_samples(x, x * (1.0 - x))
 
 
 def test_tabulated_quadratic_restoring_reproduces_eq36():
@@ -357,8 +359,8 @@ def test_tabulated_quadratic_restoring_reproduces_eq36():
     quadratic to rounding) gives the folds A, B and flip C of eq. (36) along G = 5 F:
     the only difference is the rounding of the spline coefficients (~1e-15), so the
     located F agree far inside the location tolerance of 1e-10 used here."""
-    s0 = o.System(BETA, OMEGA, 0.0, 200)
-    s1 = o.System(BETA, OMEGA, 0.0, 200, restoring=_quadratic_table())
+    s0 = o.System.canonical(BETA, OMEGA, 0.0, 200)
+    s1 = o.System(RollEquation(beta=BETA, omega=OMEGA, restoring=_quadratic_table()), 200)
     line = o.Line.ray(5.0)
     m0 = o.main_sequence(s0, line, 0.3)
     m1 = o.main_sequence(s1, line, 0.3)
@@ -377,11 +379,11 @@ def test_variational_equations_with_table_and_quadratic_damping():
     damping beta2 x'|x'| (Jacobian -R'(x)(1 + G cos) and -beta - 2 beta2 |x'|) agree
     with central differences of the map (h = 1e-6: truncation ~1e-12, rounding
     ~1e-10 in the quotient)."""
-    from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.hull import load_hull
+    from hullsim.models.roll import hull_restoring
 
-    roll = hull_roll(load_hull("box-2to1", tcg=0.2))
-    s = o.System(0.1, 1.2, 0.0, 200, beta2=0.3, restoring=roll.table, x_escape=1.5)
+    table = hull_restoring(load_hull("box-2to1", tcg=0.2))[0]
+    s = o.System(RollEquation(beta=0.1, omega=1.2, beta2=0.3, restoring=table), 200)
     y = np.array([0.3, -0.2])
     F, G, dF, dG = 0.2, 0.15, 1.0, 0.9
     Py, Phi, Pp = o.period_map(s, y, F, G, 1, dF, dG)
@@ -406,7 +408,7 @@ def test_cli_bifurcation_hull_analyses_the_reduced_model_of_basin_hull(capsys):
     kernel over one period with the same RK4 step (agreement to rounding; 1e-9 leaves
     room for the Newton tolerance 1e-12 amplified by 1/|1 - mu| ~ 1)."""
     from hullsim.dynamics.basins import integrate_starts
-    from hullsim.dynamics.capsize_diagram import hull_model, hull_roll
+    from hullsim.dynamics.capsize_diagram import hull_model
     from hullsim.hull import load_hull
 
     base = ["bifurcation", "box-2to1", "--tcg", "0.2", "--wave-period", "8"]
@@ -420,8 +422,7 @@ def test_cli_bifurcation_hull_analyses_the_reduced_model_of_basin_hull(capsys):
     assert inputs["mapped"]["omega"] == pytest.approx(out["omega"])
     assert inputs["loading"]["tcg_m"] == 0.2
     C = out["flips"][0]
-    roll = hull_roll(load_hull("box-2to1", tcg=0.2))
-    model, _ = hull_model(roll, C["wave_height_m"], 8.0)
+    model, _ = hull_model(load_hull("box-2to1", tcg=0.2), C["wave_height_m"], 8.0)
     # this wave gives F, G < 0: the F > 0 half-ray is the same wave half a period on
     assert model.F == pytest.approx(-C["F"], rel=1e-12)
     assert model.G == pytest.approx(-C["G"], rel=1e-12)
@@ -475,7 +476,7 @@ def test_two_parameter_loci_agree_with_rays(seq):
     from hullsim.dynamics.fg_diagram import continue_locus
     from hullsim.dynamics.mathieu import critical_G
 
-    s = o.System(BETA, OMEGA, 0.0, 200)
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
     start, target = seq[0.0], seq[5.0]
     for key, kind in (("A", "fold"), ("B", "fold"), ("C", "flip")):
         q = getattr(start, key)

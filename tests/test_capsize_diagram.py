@@ -14,7 +14,6 @@ from hullsim.dynamics.capsize_diagram import (
     critical_height,
     hull_basin,
     hull_model,
-    hull_roll,
 )
 from hullsim.errors import HullsimError
 from hullsim.ui.cli import main
@@ -54,31 +53,35 @@ def _box(tmp_path, lam: float, tcg: float = -0.1) -> str:
 
 
 @pytest.fixture(scope="module")
-def box_roll(tmp_path_factory):
+def box_hull(tmp_path_factory):
     from hullsim import load_hull
 
-    return hull_roll(load_hull(_box(tmp_path_factory.mktemp("hull"), 1.0)))
+    return load_hull(_box(tmp_path_factory.mktemp("hull"), 1.0))
 
 
-def test_hull_kernel_is_the_reduced_model(box_roll):
+def _omega_n(hull) -> float:
+    return hull.linear_coefficients(0.25).omega_roll
+
+
+def test_hull_kernel_is_the_reduced_model(box_hull):
     """The kernel with the hull's tabulated moment reproduces reduced.integrate (eq. 30a)
     in the paper's linearised wave: same RK4 steps, same capsizes, to rounding."""
     from hullsim.models import reduced as R
     from hullsim.waves import regular
 
-    roll = box_roll
-    h = roll.hull
-    T = 2 * math.pi / roll.omega_n / 0.85
+    h = box_hull
+    T = 2 * math.pi / _omega_n(h) / 0.85
     H = 12.0
-    model, _ = hull_model(roll, H, T)
+    model, _ = hull_model(h, H, T)
+    roll = model.scale
     gz, vs = R.gz_tables(h)
     p = R.ReducedParams.for_hull(
         h,
-        roll.linear,
+        h.linear_coefficients(0.25),
         gz,
         vs,
-        float(roll.theta_of_x(roll.x_escape_lo)),
-        float(roll.theta_of_x(roll.x_escape)),
+        float(roll.theta_of_x(model.x_escape_lo)),
+        float(roll.theta_of_x(model.x_escape)),
     )
     wave = regular(H, T, linear=True, g=h.g)
     n, cycles = 100, 8
@@ -107,14 +110,14 @@ def test_hull_kernel_is_the_reduced_model(box_roll):
             assert status == R.CAPSIZED and len(out) - 1 == esc[i]
 
 
-def test_hull_basin_axes_and_calm_water(box_roll):
-    hb = hull_basin(box_roll, 0.0, 10.0, grid=41)
-    r = box_roll.restoring
+def test_hull_basin_axes_and_calm_water(box_hull):
+    hb = hull_basin(box_hull, 0.0, 10.0, grid=41)
+    r = box_hull.restoring_fit(0.25)
     assert np.all(np.diff(hb.theta_deg) > 0) and np.all(np.diff(hb.rate_deg_s) > 0)
     lo, hi, rlo, rhi = hb.window_deg
     assert lo == pytest.approx(math.degrees(r.theta_e - 0.8 * r.theta_v))
     assert hi == pytest.approx(math.degrees(r.theta_e + 1.2 * r.theta_v))
-    assert rhi == pytest.approx(-rlo) == pytest.approx(math.degrees(r.theta_v * box_roll.omega_n))
+    assert rhi == pytest.approx(-rlo) == pytest.approx(math.degrees(r.theta_v * _omega_n(box_hull)))
     # the equilibrium start is safe in calm water, and so is everything near it
     j = np.argmin(np.abs(hb.rate_deg_s))
     i = np.argmin(np.abs(hb.theta_deg - math.degrees(r.theta_e)))
@@ -262,19 +265,19 @@ def test_bad_wave():
         )
 
 
-def test_coupled_basin_small_grid(box_roll):
+def test_coupled_basin_small_grid(box_hull):
     """The coupled model (heave dynamic, eqs 25-28) on a small grid: the equilibrium
     start survives, a start rolling fast towards the heeled side past theta_v capsizes,
     in both models; the reduced basin of the same call is hull_basin's."""
     from hullsim.dynamics.capsize_diagram import coupled_basin
 
-    T = 2 * math.pi / box_roll.omega_n / 0.85
+    T = 2 * math.pi / _omega_n(box_hull) / 0.85
     window = (-0.2, 1.2, -0.6, 1.0)
-    safe, red = coupled_basin(box_roll, 6.0, T, grid=8, cycles=4, window=window)
+    safe, red = coupled_basin(box_hull, 6.0, T, grid=8, cycles=4, window=window)
     assert safe.shape == red.basin.safe.shape == (8, 8)
-    again = hull_basin(box_roll, 6.0, T, grid=8, pulse_cycles=4, window=window)
+    again = hull_basin(box_hull, 6.0, T, grid=8, pulse_cycles=4, window=window)
     assert np.array_equal(again.basin.safe, red.basin.safe)
-    i = np.argmin(np.abs(red.theta_deg - math.degrees(box_roll.restoring.theta_e)))
+    i = np.argmin(np.abs(red.theta_deg - math.degrees(box_hull.restoring_fit(0.25).theta_e)))
     j = np.argmin(np.abs(red.rate_deg_s))
     assert safe[j, i] and red.basin.safe[j, i]
     assert not safe[-1, -1] and not red.basin.safe[-1, -1]

@@ -84,7 +84,12 @@ def test_transcritical_point_on_G_axis(crit):
     # continuation of x = 0 along the G axis (F = 0): the test function det(Phi - I)
     # changes sign exactly where the Floquet multiplier crosses +1 ...
     br = continue_branch(
-        System(BETA, OMEGA, 0.0, 400), Line.g_axis(0.0), np.zeros(2), 0.5, lam_max=1.2, hmax=0.05
+        System.canonical(BETA, OMEGA, 0.0, 400),
+        Line.g_axis(0.0),
+        np.zeros(2),
+        0.5,
+        lam_max=1.2,
+        hmax=0.05,
     )
     sp = [s for s in br.specials if s.kind == "fold"]
     assert len(sp) == 1

@@ -2,7 +2,7 @@
 
 One layout for every table of hullsim (the G_z and v_s tables of the reduced model,
 :class:`hullsim.models.reduced.Table`, and the restoring curves R(x) of the roll
-equation, :class:`hullsim.dynamics.basins.TabulatedRestoring`):
+equation, :class:`hullsim.models.roll.RestoringCurve`):
 
 ``coef``   (m, 4) row ``j`` the cubic of interval ``j``, lowest power first:
            ``c0 + c1 d + c2 d^2 + c3 d^3`` with ``d = x - (x0 + j h)``

@@ -9,9 +9,9 @@ the reduced one.  Each returns a result with ``to_json()`` (what ``hullsim basin
 prints) and ``arrays()`` (what ``--npz`` writes).
 
 These are the studies; :func:`hullsim.dynamics.basins.safe_basin` (a
-:class:`~hullsim.dynamics.basins.RollModel` on a grid) and
-:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a
-:class:`~hullsim.dynamics.capsize_diagram.HullRoll` under a pulse) compute the basins.
+:class:`~hullsim.models.roll.RollEquation` on a grid) and
+:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a hull's equation under a pulse)
+compute the basins.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ from hullsim.dynamics import capsize_diagram as cd
 from hullsim.dynamics.basins import DEFAULT_CYCLES, DEFAULT_ESCAPE, DEFAULT_STEPS, DEFAULT_WINDOW
 from hullsim.dynamics.integrity import Integrity, Reference, integrity_factor, measure, reference
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation, RollScale
 
 
 @dataclass
@@ -129,7 +130,7 @@ def safe_basin(
 
 
 def canonical_window(
-    roll: cd.HullRoll, window_deg: tuple[float, float, float, float] | None
+    scale: RollScale, window_deg: tuple[float, float, float, float] | None
 ) -> tuple[float, float, float, float]:
     """A window of starts in roll angle and rate (deg, deg/s) as the canonical (x, x').
 
@@ -138,8 +139,8 @@ def canonical_window(
     if window_deg is None:
         return DEFAULT_WINDOW
     t0, t1, r0, r1 = window_deg
-    xa = sorted(float(v) for v in roll.x_of_theta([math.radians(t0), math.radians(t1)]))
-    va = sorted(float(v) for v in roll.v_of_rate([math.radians(r0), math.radians(r1)]))
+    xa = sorted(float(v) for v in scale.x_of_theta([math.radians(t0), math.radians(t1)]))
+    va = sorted(float(v) for v in scale.v_of_rate([math.radians(r0), math.radians(r1)]))
     return (xa[0], xa[1], va[0], va[1])
 
 
@@ -150,21 +151,24 @@ class HullBasinStudy:
     Attributes
     ----------
     roll
-        The hull's restoring and canonical scales
-        (:func:`~hullsim.dynamics.capsize_diagram.hull_roll`).
+        The hull's roll equation in the wave, with its scale back to roll angles
+        (:func:`~hullsim.dynamics.capsize_diagram.hull_model`).
     forced, calm
         The basins in the wave and in calm water (same period, pulse and window).
     integrity
         GIM and IF normalised by the calm basin (no LIM: ``lim`` is None).
     reference
         The calm basin's safe fraction and IF.
+    hull_name
+        The hull's name.
     """
 
-    roll: cd.HullRoll
+    roll: RollEquation
     forced: cd.HullBasin
     calm: cd.HullBasin
     integrity: Integrity
     reference: Reference
+    hull_name: str = ""
 
     @property
     def attractors_deg(self) -> list[np.ndarray]:
@@ -213,17 +217,20 @@ class CoupledBasinStudy:
     Attributes
     ----------
     roll
-        The hull's restoring and canonical scales.
+        The hull's reduced roll equation in the wave, with its scale.
     safe, calm_safe
         (nv, nx) bool: the coupled model's safe starts in the wave and in calm water.
     reduced
         The reduced model's basin on the same starts (and its axes).
+    hull_name
+        The hull's name.
     """
 
-    roll: cd.HullRoll
+    roll: RollEquation
     safe: np.ndarray
     calm_safe: np.ndarray
     reduced: cd.HullBasin
+    hull_name: str = ""
 
     def to_json(self) -> dict:
         """Safe fraction and GIM of the coupled model, the reduced model's safe fraction and
@@ -303,31 +310,30 @@ def hull_basin(
     n = {"grid": "grid", **(names or {})}
     if model == "coupled":  # before the hull is tabulated
         limits.COUPLED_GRID.check(grid, n["grid"])
-    roll = cd.hull_roll(hull)
-    window = canonical_window(roll, window_deg)
     # every input checked before the first start is integrated
-    rm, _ = cd.hull_model(roll, wave_height, wave_period, heading_deg, names)
+    rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names)
+    window = canonical_window(rm.scale, window_deg)
     basins.check_basin_args(
         rm, grid, cycles, steps_per_cycle, phase_deg, window, names, "capsize angles"
     )
     kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
     kw |= {"heading_deg": heading_deg, "window": window}
     if model == "coupled":
-        return _coupled(roll, wave_height, wave_period, cycles, kw)
-    hb = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, **kw)
-    calm = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
+        return _coupled(hull, rm, wave_height, wave_period, cycles, kw)
+    hb = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
+    calm = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
     if not calm.basin.safe.any():
         raise HullsimError("no safe starts in calm water in this window")
     ref = Reference(gim=calm.basin.safe_fraction, lim=None, if_=integrity_factor(calm.basin))
-    return HullBasinStudy(roll, hb, calm, measure(hb.basin, ref), ref)
+    return HullBasinStudy(rm, hb, calm, measure(hb.basin, ref), ref, hull.name)
 
 
 def _coupled(
-    roll: cd.HullRoll, height: float, period: float, cycles: int, kw: dict
+    hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: dict
 ) -> CoupledBasinStudy:
     """The coupled model's basin in the wave and in calm water, beside the reduced one."""
-    safe, red = cd.coupled_basin(roll, height, period, cycles=cycles, **kw)
-    calm, _ = cd.coupled_basin(roll, 0.0, period, cycles=cycles, **kw)
+    safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, **kw)
+    calm, _ = cd.coupled_basin(hull, 0.0, period, cycles=cycles, **kw)
     if not calm.any():
         raise HullsimError("no safe starts of the coupled model in calm water in this window")
-    return CoupledBasinStudy(roll, safe, calm, red)
+    return CoupledBasinStudy(roll, safe, calm, red, hull.name)

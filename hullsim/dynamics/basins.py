@@ -10,10 +10,11 @@ general phase, eq. (45),
     \\ddot x + \\beta \\dot x + \\beta_2 \\dot x|\\dot x|
     + R(x)\\,[1 + G\\cos(\\omega t + \\psi)] = F \\sin \\omega t,
 
-with the quadratic restoring ``R(x) = x(1 - x)`` of eq. (32) (``psi = 0``: eq. 36,
-``psi = 270°``: eq. 46) or any restoring curve given as a table
-(:class:`TabulatedRestoring`), which is how the reduced roll model of a hull plugs
-in: its GZ curve, scaled, is ``R``.
+the one roll equation of :class:`hullsim.models.roll.RollEquation`: the quadratic
+restoring ``R(x) = x(1 - x)`` of eq. (32) (``psi = 0``: eq. 36, ``psi = 270°``: eq. 46)
+or any restoring curve given as a table, which is how the reduced roll model of a hull
+plugs in (:meth:`~hullsim.models.roll.RollEquation.for_hull`): its GZ curve, scaled, is
+``R``.
 
 The kernel, :func:`hullsim.core.basins.basin_kernel`, is one compiled loop over all
 starts, threaded across the cores, with the forcing at the RK4 stage times tabulated
@@ -29,158 +30,19 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.core.basins import basin_kernel
-from hullsim.core.canonical import QUADRATIC, TABLE
-from hullsim.core.table import evaluate
 from hullsim.errors import HullsimError
+from hullsim.models.roll import (  # noqa: F401 (DEFAULT_ESCAPE, canonical_model re-exported)
+    DEFAULT_ESCAPE,
+    RollEquation,
+    canonical_model,
+)
 
 #: Default window of starts, as in Fig. 5: -0.8 < x(0) < 1.2, -1 < x'(0) < 1.
 DEFAULT_WINDOW: tuple[float, float, float, float] = (-0.8, 1.2, -1.0, 1.0)
-#: Default escape threshold on x (the hilltop is at x = 1).
-DEFAULT_ESCAPE = 1.5
 #: Default RK4 steps per forcing cycle.
 DEFAULT_STEPS = 100
 #: Default number of forcing cycles.
 DEFAULT_CYCLES = 16
-
-
-@dataclass(frozen=True)
-class TabulatedRestoring:
-    """A restoring curve ``R(x)`` as a piecewise cubic on a uniform grid.
-
-    ``R(x) = c0 + c1 d + c2 d^2 + c3 d^3`` with ``d = x - x_j`` on interval ``j``
-    of width ``h`` starting at ``x_j = x0 + j h``; beyond the table the end cubics
-    are extended (the table of :mod:`hullsim.core.table`).  Build one with
-    :meth:`from_samples`.
-
-    Attributes
-    ----------
-    coef
-        (m, 4) polynomial coefficients of each interval, lowest power first.
-    x0, h
-        Left end and width of the uniform intervals.
-    """
-
-    coef: np.ndarray
-    x0: float
-    h: float
-
-    @classmethod
-    def from_samples(cls, x: np.ndarray, r: np.ndarray) -> TabulatedRestoring:
-        """Cubic-spline table through samples ``r = R(x)`` on a uniform grid ``x``.
-
-        Parameters
-        ----------
-        x
-            Uniformly spaced, increasing sample points (at least 4).
-        r
-            Restoring values at ``x`` (for a hull: the GZ curve of eq. (32), scaled).
-
-        Returns
-        -------
-        TabulatedRestoring
-        """
-        from scipy.interpolate import CubicSpline
-
-        x = np.asarray(x, dtype=float)
-        r = np.asarray(r, dtype=float)
-        if x.ndim != 1 or x.shape != r.shape or x.size < 4:
-            raise HullsimError("a restoring table needs at least 4 matching samples")
-        dx = np.diff(x)
-        if np.any(dx <= 0) or not np.allclose(dx, dx[0], rtol=1e-9, atol=0.0):
-            raise HullsimError("a restoring table needs uniformly spaced increasing x")
-        cs = CubicSpline(x, r, bc_type="not-a-knot")
-        return cls(coef=np.ascontiguousarray(cs.c[::-1].T), x0=float(x[0]), h=float(dx[0]))
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        """Evaluate ``R`` at ``x`` (vectorised, :func:`hullsim.core.table.table_eval`)."""
-        return evaluate(self.coef, self.x0, self.h, x)
-
-
-@dataclass(frozen=True)
-class RollModel:
-    """One roll equation of the family (45) with its escape thresholds.
-
-    ``x'' + beta x' + beta2 x'|x'| + R(x)[1 + G cos(omega t + psi)] = F sin(omega t)``
-
-    Attributes
-    ----------
-    F, G
-        Direct and parametric forcing magnitudes, eqs (34), (35).
-    beta
-        Linear damping coefficient (damping ratio beta / 2 for the canonical model).
-    omega
-        Forcing frequency ratio, eq. (33).
-    psi
-        Phase of the parametric term, radians (0: eq. 36, 3 pi / 2: eq. 46).
-    beta2
-        Quadratic damping coefficient (0 for the canonical model).
-    restoring
-        ``None`` for the canonical ``R(x) = x(1 - x)`` of eq. (32), else a table.
-    x_escape
-        Escape (capsize) when ``x`` exceeds this.
-    x_escape_lo
-        Escape when ``x`` falls below this (``-inf``: never, as for eq. 32, whose
-        bias rules out capsize to negative x).
-    """
-
-    F: float
-    G: float
-    beta: float = 0.1
-    omega: float = 0.85
-    psi: float = 0.0
-    beta2: float = 0.0
-    restoring: TabulatedRestoring | None = None
-    x_escape: float = DEFAULT_ESCAPE
-    x_escape_lo: float = -math.inf
-
-    @property
-    def period(self) -> float:
-        """Forcing period ``2 pi / omega`` in the model's time unit."""
-        return 2.0 * math.pi / self.omega
-
-    def unforced(self) -> RollModel:
-        """The same model with ``F = G = 0`` (the normalisation of the integrity)."""
-        return RollModel(
-            0.0,
-            0.0,
-            self.beta,
-            self.omega,
-            self.psi,
-            self.beta2,
-            self.restoring,
-            self.x_escape,
-            self.x_escape_lo,
-        )
-
-
-def canonical_model(
-    F: float,
-    G: float,
-    beta: float = 0.1,
-    omega: float = 0.85,
-    psi: float = 0.0,
-    x_escape: float = DEFAULT_ESCAPE,
-) -> RollModel:
-    """The canonical capsize equation (36)/(46)/(45) as a :class:`RollModel`.
-
-    Parameters
-    ----------
-    F, G
-        Direct and parametric forcing, eqs (34), (35).
-    beta, omega
-        Damping coefficient and frequency ratio (paper: 0.1 and 0.85).
-    psi
-        Parametric phase in radians (see :func:`hullsim.models.canonical.psi_for`).
-    x_escape
-        Escape threshold on x (> 1, beyond the hilltop).
-
-    Returns
-    -------
-    RollModel
-    """
-    return RollModel(
-        float(F), float(G), float(beta), float(omega), float(psi), x_escape=float(x_escape)
-    )
 
 
 @dataclass
@@ -208,7 +70,7 @@ class Basin:
     escape_cycle: np.ndarray
     x_end: np.ndarray
     v_end: np.ndarray
-    model: RollModel
+    model: RollEquation
     cycles: int
     steps_per_cycle: int
     phase_deg: float
@@ -255,7 +117,7 @@ def _check_run(cycles: int, steps_per_cycle: int, names: dict[str, str] | None =
     limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
 
 
-def _check_model(model: RollModel, names: dict[str, str] | None = None) -> None:
+def _check_model(model: RollEquation, names: dict[str, str] | None = None) -> None:
     """Refuse a model outside the valid ranges of :mod:`hullsim.limits` (F, G, beta,
     omega, psi, escape thresholds)."""
     n = _names(names)
@@ -266,7 +128,7 @@ def _check_model(model: RollModel, names: dict[str, str] | None = None) -> None:
     limits.ANGLE.check(math.degrees(model.psi), f"{n['psi']} (deg)")
     if not (math.isfinite(model.beta2) and model.beta2 >= 0):
         raise HullsimError(f"quadratic damping beta2 must be finite and >= 0, got {model.beta2}")
-    if model.restoring is None:
+    if not model.restoring.tabulated:
         limits.ESCAPE.check(model.x_escape, n["escape"])
     elif not math.isfinite(model.x_escape):
         raise HullsimError(f"{n['escape']} must be finite, got {model.x_escape}")
@@ -321,7 +183,7 @@ def check_window(
 
 
 def check_basin_args(
-    model: RollModel,
+    model: RollEquation,
     grid: int | tuple[int, int],
     cycles: int,
     steps_per_cycle: int,
@@ -364,7 +226,7 @@ def check_basin_args(
 
 
 def forcing_tables(
-    model: RollModel, steps_per_cycle: int, phase_deg: float
+    model: RollEquation, steps_per_cycle: int, phase_deg: float
 ) -> tuple[np.ndarray, np.ndarray, float]:
     """Forcing at the RK4 stage times of one cycle, evaluated once for all starts.
 
@@ -390,7 +252,7 @@ def forcing_tables(
 
 
 def integrate_starts(
-    model: RollModel,
+    model: RollEquation,
     x0: np.ndarray,
     v0: np.ndarray,
     cycles: int = DEFAULT_CYCLES,
@@ -439,11 +301,7 @@ def integrate_starts(
     n = xf.size
     limits.BASIN_WORK.check(n * cycles * steps_per_cycle, "starts x cycles x steps per cycle")
     sin_tab, cos_tab, dt = forcing_tables(model, steps_per_cycle, phase_deg)
-    if model.restoring is None:
-        kind, coef, cx0, ch = QUADRATIC, np.zeros((0, 4)), 0.0, 1.0
-    else:
-        r = model.restoring
-        kind, coef, cx0, ch = TABLE, r.coef, r.x0, r.h
+    kind, coef, cx0, ch, cih = model.restoring.kernel_args
     esc = np.empty(n, dtype=np.int64)
     xe = np.empty(n)
     ve = np.empty(n)
@@ -464,7 +322,7 @@ def integrate_starts(
         coef,
         cx0,
         ch,
-        1.0 / ch,
+        cih,
         model.x_escape,
         model.x_escape_lo,
         int(record),
@@ -507,7 +365,7 @@ def grid_axes(
 
 
 def safe_basin(
-    model: RollModel,
+    model: RollEquation,
     grid: int | tuple[int, int] = 201,
     cycles: int = DEFAULT_CYCLES,
     steps_per_cycle: int = DEFAULT_STEPS,
@@ -541,7 +399,7 @@ def safe_basin(
 
 
 def basin_on_axes(
-    model: RollModel,
+    model: RollEquation,
     xs: np.ndarray,
     vs: np.ndarray,
     cycles: int,

@@ -216,7 +216,7 @@ def analyse_ray(
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.dynamics.orbits import System
 
-    system = System(beta, omega, psi, steps)
+    system = System.canonical(beta, omega, psi, steps)
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]
     run.values["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, alpha))
@@ -318,38 +318,33 @@ class HullBifurcation:
         }
 
 
-def _hull_system(roll: Any, can: Any, restoring: str, steps: int) -> tuple[System, float]:
+def _hull_system(hull: Any, can: Any, restoring: str, steps: int) -> tuple[System, float]:
     """The system analysed for a hull, and its quadratic damping beta2."""
-    from hullsim.dynamics.basins import RollModel
     from hullsim.dynamics.orbits import System
+    from hullsim.models.roll import RollEquation, hull_restoring
 
     if restoring == "quadratic":
-        return System(can.beta, can.omega, can.psi, steps), 0.0
-    beta2 = roll.hull.hydro.roll_damping_quadratic * roll.theta_v
-    model = RollModel(
-        0.0,
-        0.0,
-        can.beta,
-        can.omega,
-        can.psi,
-        beta2,
-        roll.table,
-        roll.x_escape,
-        roll.x_escape_lo,
-    )
-    return System.from_model(model, steps), beta2
+        return System.canonical(can.beta, can.omega, can.psi, steps), 0.0
+    table, x_hi, x_lo = hull_restoring(hull)
+    beta2 = hull.hydro.roll_damping_quadratic * can.theta_v
+    roll = RollEquation(0.0, 0.0, can.beta, can.omega, can.psi, beta2, table, x_hi, x_lo)
+    return System(roll, steps), beta2
 
 
-def _hull_canonical(roll: Any, period: float, heading_deg: float, depth: float | None, n: dict):
+def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float | None, n: dict):
     """The canonical parameters of the hull per metre of a regular wave, checked."""
     from hullsim import waves
+    from hullsim.models.mapping import canonical_parameters
+    from hullsim.models.roll import DEFAULT_STEP_DEG
 
-    in_wave = f"of {roll.hull.name} in a {period:g} s wave"
+    lin = hull.linear_coefficients(DEFAULT_STEP_DEG)
+    in_wave = f"of {hull.name} in a {period:g} s wave"
     limits.OMEGA.check(
-        (2 * math.pi / period) / roll.omega_n,
+        (2 * math.pi / period) / lin.omega_roll,
         f"{n['period']}: the frequency ratio omega (wave / natural roll frequency) {in_wave}",
     )
-    can = roll.canonical(waves.regular(1.0, period, heading_deg, depth, g=roll.hull.g))
+    wave = waves.regular(1.0, period, heading_deg, depth, g=hull.g)
+    can = canonical_parameters(hull, wave, hull.restoring_fit(DEFAULT_STEP_DEG), lin)
     if can.form != "biased":
         raise HullsimError(
             "the hull is unbiased (symmetric restoring x(1 - x^2)): the bifurcation analysis "
@@ -408,8 +403,8 @@ def hull_bifurcation(
     -------
     HullBifurcation
     """
-    from hullsim.dynamics.capsize_diagram import hull_roll
     from hullsim.dynamics.melnikov import melnikov_threshold
+    from hullsim.models.roll import hull_restoring
 
     if restoring not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
@@ -417,9 +412,9 @@ def hull_bifurcation(
     for key, value in (("period", wave_period), ("depth", depth)):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
-    roll = hull_roll(hull)
-    can, in_wave = _hull_canonical(roll, wave_period, heading_deg, depth, n)
-    system, beta2 = _hull_system(roll, can, restoring, steps)
+    _, x_hi, x_lo = hull_restoring(hull)  # refuses a hull that cannot capsize
+    can, in_wave = _hull_canonical(hull, wave_period, heading_deg, depth, n)
+    system, beta2 = _hull_system(hull, can, restoring, steps)
     alpha = can.G / can.F
     ray_names = {
         **n,
@@ -430,7 +425,7 @@ def hull_bifurcation(
     }
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, ray_names)
     tabulated = restoring == "tabulated"
-    x_escape = [roll.x_escape_lo, roll.x_escape] if tabulated else [None, system.x_escape]
+    x_escape = [x_lo, x_hi] if tabulated else [None, system.x_escape]
     res = HullBifurcation(hull.name, wave_period, heading_deg, restoring, can, beta2, x_escape, run)
     v = run.values
     for d in v["folds"] + v["flips"]:
@@ -522,7 +517,7 @@ def bifurcation_diagram(
     from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
     from hullsim.dynamics.orbits import System
 
-    system = System(beta, omega, psi, steps)
+    system = System.canonical(beta, omega, psi, steps)
     check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)
     diag = fg_diagram(
         system, n_rays=rays, r_max=F_max, crisis_cycles=crisis_cycles, progress=progress

@@ -15,10 +15,11 @@ eq. (30a) (:mod:`hullsim.models.reduced`), written in the canonical variables of
 with ``M(theta) = m g [G_z(theta) - l_w(theta)]`` the hull's whole biased righting
 moment, tabulated (not the quadratic fit of eq. 32, which gives back eq. 36), and
 beta, omega, F, G of eqs (33)-(35), (34a), (35a).  It runs in the same compiled
-kernel as the canonical equation (:mod:`hullsim.dynamics.basins`) through a
-:class:`~hullsim.dynamics.basins.TabulatedRestoring`.  The linearised wave of the
-paper is assumed at the hull (g_e = g (1 + G cos wt) on the roll, eqs 22-24); the
-wind lever, if any, is scaled with g_e like the rest of the moment (see
+kernel as the canonical equation (:mod:`hullsim.dynamics.basins`): it is the
+:class:`~hullsim.models.roll.RollEquation` of
+:meth:`~hullsim.models.roll.RollEquation.for_hull`, with a tabulated restoring.  The
+linearised wave of the paper is assumed at the hull (g_e = g (1 + G cos wt) on the roll,
+eqs 22-24); the wind lever, if any, is scaled with g_e like the rest of the moment (see
 :func:`hullsim.models.mapping.canonical_parameters` for the size of that misfit).
 
 A start is safe if the roll does not pass the angle of vanishing stability by
@@ -46,147 +47,41 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
-    RollModel,
-    TabulatedRestoring,
     check_basin_args,
 )
 from hullsim.errors import HullsimError
+from hullsim.models.roll import (
+    DEFAULT_STEP_DEG,
+    ESCAPE_MARGIN,  # noqa: F401 (re-exported: the capsize margin of the module docstring)
+    RollEquation,
+    hull_equation,
+    hull_restoring,
+)
 from hullsim.results import SweepResult
 
 #: Default pulse length, regular waves.
 DEFAULT_PULSE = 8
-#: Escape margin past the angle of vanishing stability, in units of theta_v.
-ESCAPE_MARGIN = 0.5
 #: The integrity level that defines the critical wave height.
 CRITICAL_LEVEL = 0.5
 
 
-@dataclass(frozen=True)
-class HullRoll:
-    """A hull's roll restoring, its linear coefficients and canonical scales.
-
-    Attributes
-    ----------
-    hull
-        The :class:`hullsim.hull.Hull`.
-    restoring, linear
-        :func:`hullsim.models.mapping.restoring_fit` and
-        :func:`~hullsim.models.mapping.linear_coefficients`.
-    table
-        R(x) of the module docstring.
-    x_escape, x_escape_lo
-        Escape thresholds on x.
-    """
-
-    hull: Any
-    restoring: Any
-    linear: Any
-    table: TabulatedRestoring
-    x_escape: float
-    x_escape_lo: float
-
-    @property
-    def theta_v(self) -> float:
-        """Canonical theta_v, rad."""
-        return self.restoring.theta_v
-
-    @property
-    def omega_n(self) -> float:
-        """Roll natural frequency about the equilibrium, rad/s."""
-        return self.linear.omega_roll
-
-    def theta_of_x(self, x: np.ndarray) -> np.ndarray:
-        """Relative roll (rad) of canonical x."""
-        r = self.restoring
-        return r.theta_e + r.side * r.theta_v * np.asarray(x)
-
-    def rate_of_v(self, v: np.ndarray) -> np.ndarray:
-        """Roll rate (rad/s) of canonical x'."""
-        r = self.restoring
-        return r.side * r.theta_v * self.omega_n * np.asarray(v)
-
-    def x_of_theta(self, theta: np.ndarray) -> np.ndarray:
-        """Canonical x of a relative roll (rad)."""
-        r = self.restoring
-        return r.side * (np.asarray(theta) - r.theta_e) / r.theta_v
-
-    def v_of_rate(self, rate: np.ndarray) -> np.ndarray:
-        """Canonical x' of a roll rate (rad/s)."""
-        r = self.restoring
-        return r.side * np.asarray(rate) / (r.theta_v * self.omega_n)
-
-    def canonical(self, wave: Any) -> Any:
-        """The canonical parameters of the hull in ``wave`` (eqs 32-35, 34a, 35a).
-
-        :func:`hullsim.models.mapping.canonical_parameters` with this restoring fit and
-        these linear coefficients: the one path from a hull to the canonical equation
-        (GZ table -> restoring fit (32) -> linear coefficients -> beta, omega, F, G).
-        """
-        from hullsim.models.mapping import canonical_parameters
-
-        return canonical_parameters(self.hull, wave, self.restoring, self.linear)
-
-
-def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
-    """Tabulate a hull's biased righting moment as the restoring R(x) of the kernel.
-
-    Parameters
-    ----------
-    hull
-        The hull (:func:`hullsim.load_hull`).
-    step_deg
-        Spacing of the G_z table over [-180°, 180°].
-
-    Returns
-    -------
-    HullRoll
-    """
-    from hullsim.models.mapping import linear_coefficients, restoring_fit
-    from hullsim.models.reduced import gz_tables
-
-    gz = gz_tables(hull, step_deg)[0]
-    rest = restoring_fit(hull, gz)
-    if not math.isfinite(rest.theta_v):
-        raise HullsimError(
-            "the hull has no angle of vanishing stability below 180°: it cannot "
-            "capsize in the reduced model",
-            hull.source,
-        )
-    lin = linear_coefficients(hull, rest, gz)
-    n = int(round(360.0 / step_deg))
-    th = np.linspace(-math.pi, math.pi, n + 1)
-    moment = hull.mass * hull.g * (gz(th) - hull.wind(th))
-    s = rest.side
-    x = s * (th - rest.theta_e) / rest.theta_v
-    r = s * moment / (rest.c * rest.theta_v)
-    if s < 0:
-        x, r = x[::-1], r[::-1]
-    # uniform in x to rounding; resample exactly uniform for the table
-    xu = np.linspace(x[0], x[-1], x.size)
-    table = TabulatedRestoring.from_samples(xu, np.interp(xu, x, r))
-    x_end_hi, x_end_lo = float(xu[-1]), float(xu[0])
-    x_hi = min(1.0 + ESCAPE_MARGIN, x_end_hi)
-    other = rest.theta_vanish_other
-    if math.isfinite(other):
-        x_lo = max(float(s * (other - rest.theta_e) / rest.theta_v) - ESCAPE_MARGIN, x_end_lo)
-    else:
-        x_lo = x_end_lo
-    return HullRoll(hull, rest, lin, table, x_hi, x_lo)
-
-
 def hull_model(
-    roll: HullRoll,
+    hull: Any,
     height: float,
     period: float,
     heading_deg: float = 90.0,
     names: dict[str, str] | None = None,
-) -> tuple[RollModel, Any]:
+) -> tuple[RollEquation, Any]:
     """The reduced roll model of a hull in a regular wave, in canonical variables.
+
+    :meth:`hullsim.models.roll.RollEquation.for_hull` in a linear deep-water regular wave,
+    with the frequency ratio of the wave period (also in calm water, ``height = 0``, for
+    the duration of a pulse), checked.
 
     Parameters
     ----------
-    roll
-        From :func:`hull_roll`.
+    hull
+        The hull (its tables cached on it: :meth:`hullsim.hull.Hull.gz_tables`).
     height, period
         Wave height H (m) and period T (s) of a deep-water regular wave.
     heading_deg
@@ -197,20 +92,23 @@ def hull_model(
 
     Returns
     -------
-    model : RollModel
-        eq. (45) with psi = 0, the tabulated restoring and quadratic damping.
+    model : RollEquation
+        eq. (45) with psi = 0, the tabulated restoring, quadratic damping and the scale
+        back to roll angles.
     canonical : hullsim.models.mapping.Canonical
         beta, omega, F, G, theta_v of the mapping (eqs 33-35).
 
     Raises
     ------
     HullsimError
-        For a wave outside the valid ranges, or one that maps the hull outside those
-        of the canonical equation (:func:`hullsim.dynamics.basins.check_basin_args`).
+        For a hull that cannot capsize, a wave outside the valid ranges, or one that maps
+        the hull outside those of the canonical equation
+        (:func:`hullsim.dynamics.basins.check_basin_args`).
     """
     from hullsim.dynamics.basins import _check_model
     from hullsim.waves import regular
 
+    hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
     limits.ANGLE.check(heading_deg, n["heading"])
     if not (math.isfinite(height) and height >= 0):
@@ -218,31 +116,33 @@ def hull_model(
     if not (math.isfinite(period) and period > 0):
         raise HullsimError(f"{n['period']} must be positive, got {period}")
     # in calm water the mapping has no wave frequency; keep the wave's, for the duration
-    omega = (2 * math.pi / period) / roll.omega_n
-    wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
+    omega = (2 * math.pi / period) / _omega_n(hull)
+    wave_of = f"of {hull.name} in a {height:g} m, {period:g} s wave"
     limits.OMEGA.check(
         omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
     )
-    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g)
-    can = roll.canonical(wave)
-    q = roll.hull.hydro.roll_damping_quadratic
-    model = RollModel(
-        F=can.F,
-        G=can.G,
-        beta=can.beta,
-        omega=omega,
-        psi=can.psi,
-        beta2=q * roll.theta_v,
-        restoring=roll.table,
-        x_escape=roll.x_escape,
-        x_escape_lo=roll.x_escape_lo,
-    )
+    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=hull.g)
+    model, can = hull_equation(hull, wave, omega=omega)
     _check_model(
         model,
         {k: f"canonical {k} {wave_of}" for k in ("F", "G", "beta", "omega", "psi")}
         | {"escape": f"capsize angle {wave_of}"},
     )
     return model, can
+
+
+def _omega_n(hull: Any) -> float:
+    """The roll natural frequency of the reduced model (on its G_z table), rad/s."""
+    return hull.linear_coefficients(DEFAULT_STEP_DEG).omega_roll
+
+
+def escape_roll(hull: Any) -> tuple[float, float]:
+    """The capsize angles of the reduced model (:func:`hullsim.models.roll.hull_restoring`)
+    as relative roll angles, rad, lower first."""
+    _, x_hi, x_lo = hull_restoring(hull)
+    r = hull.restoring_fit(DEFAULT_STEP_DEG)
+    lo, hi = sorted(float(r.theta_e + r.side * r.theta_v * x) for x in (x_hi, x_lo))
+    return lo, hi
 
 
 @dataclass
@@ -278,7 +178,7 @@ class HullBasin:
 
 
 def hull_basin(
-    roll: HullRoll,
+    hull: Any,
     height: float,
     period: float,
     grid: int = 101,
@@ -293,8 +193,8 @@ def hull_basin(
 
     Parameters
     ----------
-    roll
-        From :func:`hull_roll`.
+    hull
+        The hull.
     height, period
         Wave height (m) and period (s).
     grid
@@ -320,7 +220,7 @@ def hull_basin(
     """
     from hullsim.dynamics.basins import basin_on_axes, grid_axes
 
-    model, can = hull_model(roll, height, period, heading_deg)
+    model, can = hull_model(hull, height, period, heading_deg)
     if unforced:
         model = model.unforced()
     check_basin_args(
@@ -334,15 +234,14 @@ def hull_basin(
         escape="capsize angles",
     )
     xs, vs = grid_axes(grid, window)
-    s = roll.restoring.side
-    if s < 0:  # physical axes increasing: flip the canonical ones
+    if can.side < 0:  # physical axes increasing: flip the canonical ones
         xs, vs = xs[::-1].copy(), vs[::-1].copy()
     b = basin_on_axes(model, xs, vs, pulse_cycles, steps_per_cycle, phase_deg, window)
-    return HullBasin(b, np.degrees(roll.theta_of_x(xs)), np.degrees(roll.rate_of_v(vs)), can)
+    return HullBasin(b, np.degrees(model.theta_of_x(xs)), np.degrees(model.rate_of_v(vs)), can)
 
 
 def coupled_basin(
-    roll: HullRoll,
+    hull: Any,
     height: float,
     period: float,
     grid: int = 21,
@@ -363,7 +262,7 @@ def coupled_basin(
 
     Parameters
     ----------
-    roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+    hull, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
         As for :func:`hull_basin`.
     threads
         Starts integrated at once.
@@ -383,11 +282,10 @@ def coupled_basin(
 
     limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
-        roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+        hull, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
     )
-    hull = roll.hull
-    lo, hi = sorted(float(roll.theta_of_x(x)) for x in (roll.x_escape, roll.x_escape_lo))
-    params = C.params_for(hull, roll.linear, lo, hi)
+    lo, hi = escape_roll(hull)
+    params = C.params_for(hull, hull.linear_coefficients(DEFAULT_STEP_DEG), lo, hi)
     # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
     wave = regular(
         height, period, heading_deg=heading_deg, phase=-math.radians(phase_deg), g=hull.g
@@ -415,10 +313,11 @@ def coupled_basin(
 
 
 @functools.lru_cache(maxsize=8)
-def _roll_for(spec: str, overrides: tuple) -> HullRoll:
+def _hull_for(spec: str, overrides: tuple) -> Any:
+    """The hull of a spec, loaded once per worker (its tables then cached on it)."""
     from hullsim.hull import load_hull
 
-    return hull_roll(load_hull(spec, **dict(overrides)))
+    return load_hull(spec, **dict(overrides))
 
 
 def capsize_point(
@@ -444,9 +343,9 @@ def capsize_point(
     """
     from hullsim.dynamics.integrity import integrity_factor
 
-    roll = _roll_for(hull, tuple(tuple(o) for o in overrides))
+    h = _hull_for(hull, tuple(tuple(o) for o in overrides))
     hb = hull_basin(
-        roll,
+        h,
         height,
         period,
         grid,
@@ -494,16 +393,16 @@ def critical_height(
     return None
 
 
-def default_periods(roll: HullRoll) -> list[float]:
+def default_periods(hull: Any) -> list[float]:
     """Default periods: the roll natural period over frequency ratios 0.7 to 1.3."""
-    tn = 2 * math.pi / roll.omega_n
+    tn = 2 * math.pi / _omega_n(hull)
     return [tn / w for w in np.round(np.arange(1.3, 0.7 - 1e-9, -0.05), 10)]
 
 
-def default_heights(roll: HullRoll) -> list[float]:
+def default_heights(hull: Any) -> list[float]:
     """Default heights: 24 steps up to steepness 1/10 at the natural roll period."""
-    tn = 2 * math.pi / roll.omega_n
-    lam = roll.hull.g * tn**2 / (2 * math.pi)
+    tn = 2 * math.pi / _omega_n(hull)
+    lam = hull.g * tn**2 / (2 * math.pi)
     hmax = lam / 10.0
     return [hmax * (i + 1) / 24 for i in range(24)]
 
@@ -589,9 +488,10 @@ def capsize_diagram(
     if periods is not None and heights is not None:
         check_points()  # before the hull is tabulated
     ov = sorted((overrides or {}).items())
-    roll = _roll_for(hull_spec, tuple(ov))
-    periods = default_periods(roll) if periods is None else [float(p) for p in periods]
-    heights = default_heights(roll) if heights is None else [float(h) for h in heights]
+    hull = _hull_for(hull_spec, tuple(ov))
+    hull_restoring(hull)  # a hull that cannot capsize is refused before the defaults
+    periods = default_periods(hull) if periods is None else [float(p) for p in periods]
+    heights = default_heights(hull) if heights is None else [float(h) for h in heights]
     check_points()
     if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
         raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
@@ -603,14 +503,14 @@ def capsize_diagram(
     ):
         raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
     # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
-    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g) for T in periods]
+    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, hull.g) for T in periods]
     h_break = [BREAKING_STEEPNESS * lam for lam in lams]
     # every input checked here, not in a worker: the basin at each period's highest wave
     # below breaking (the largest |G|) and in calm water
     for T, hb in zip(periods, h_break):
         top = max([h for h in heights if h <= hb], default=0.0)
         for H in {0.0, top}:
-            model, _ = hull_model(roll, H, T, heading_deg, n)
+            model, _ = hull_model(hull, H, T, heading_deg, n)
             check_basin_args(
                 model,
                 grid,
@@ -667,7 +567,7 @@ def capsize_diagram(
     if found:
         s_min, t_min = min(found)
         index = {"steepness": s_min, "period_s": t_min}
-    r = roll.restoring
+    r, lin = hull.restoring_fit(DEFAULT_STEP_DEG), hull.linear_coefficients(DEFAULT_STEP_DEG)
     values = {
         "measure": measure,
         "level": CRITICAL_LEVEL,
@@ -680,9 +580,9 @@ def capsize_diagram(
         "wavelength_m": lams,
         "breaking_height_m": h_break,
         "index": index,
-        "roll_period_s": 2 * math.pi / roll.omega_n,
+        "roll_period_s": 2 * math.pi / lin.omega_roll,
         "theta_e_deg": math.degrees(r.theta_e),
         "theta_v_deg": math.degrees(r.theta_v),
-        "beta": float(roll.linear.b44 / ((roll.hull.inertia + roll.linear.a44) * roll.omega_n)),
+        "beta": float(lin.b44 / ((hull.inertia + lin.a44) * lin.omega_roll)),
     }
     return SweepResult(values, stats, out_dir)

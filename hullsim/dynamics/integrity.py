@@ -37,11 +37,11 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
-    RollModel,
     integrate_starts,
     safe_basin,
 )
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation
 from hullsim.results import SweepResult
 
 #: Cycles an attractor candidate is run on (after the basin's own cycles) to settle.
@@ -274,7 +274,7 @@ class Reference:
 
 
 def reference(
-    model: RollModel,
+    model: RollEquation,
     grid: int | tuple[int, int] = 201,
     cycles: int = DEFAULT_CYCLES,
     steps_per_cycle: int = DEFAULT_STEPS,
@@ -409,20 +409,24 @@ def cliff(
 
 
 def canonical_point(
-    F: float,
-    G: float,
-    beta: float,
-    omega: float,
-    psi: float,
+    roll: dict,
     grid: int,
     cycles: int,
     steps_per_cycle: int,
     phase_deg: float,
-    x_escape: float,
     window: list[float],
     attractors: bool = True,
 ) -> dict:
     """Raw integrity of one basin of eq. (45): a sweep point (plain JSON in and out).
+
+    Parameters
+    ----------
+    roll
+        The equation, :meth:`hullsim.models.roll.RollEquation.to_json`.
+    grid, cycles, steps_per_cycle, phase_deg, window
+        As for :func:`hullsim.dynamics.basins.safe_basin`.
+    attractors
+        Find the attractors.
 
     Returns
     -------
@@ -430,9 +434,7 @@ def canonical_point(
         ``safe_fraction`` (raw GIM), ``IF`` (raw), ``attractors`` (points, period,
         basin fraction and raw LIM of each, largest basin first).
     """
-    from hullsim.dynamics.basins import canonical_model
-
-    model = canonical_model(F, G, beta, omega, psi, x_escape)
+    model = RollEquation.from_json(roll)
     b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, tuple(window))
     att = find_attractors(b) if attractors else []
     return {
@@ -460,6 +462,7 @@ def integrity_diagram(
     progress: bool = True,
     attractors: bool = True,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> SweepResult:
     """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
 
@@ -476,6 +479,9 @@ def integrity_diagram(
         Damping, frequency ratio, parametric phase (radians) of eq. (45).
     grid, cycles, steps_per_cycle, phase_deg, x_escape, window
         Basin options (:func:`hullsim.dynamics.basins.safe_basin`).
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`, its F and G not
+        used), instead of ``beta``, ``omega``, ``psi`` and ``x_escape``: any restoring.
     out_dir, scheduler, workers, progress
         Sweep options (:func:`hullsim.sweep.run_sweep`).
     attractors
@@ -498,6 +504,9 @@ def integrity_diagram(
     from hullsim.dynamics.basins import canonical_model, check_basin_args
     from hullsim.sweep import Point, run_sweep
 
+    if roll is None:
+        roll = canonical_model(0.0, 0.0, beta, omega, psi, x_escape)
+
     n = {"F": "F", "alpha": "alpha", "G": "G = alpha F", "escape": "x_escape", **(names or {})}
     limits.SWEEP_POINTS.check(len(Fs) + 1, f"{n['F']} values + 1 sweep points")
     Fs = [limits.FORCING_F.check(f, n["F"]) for f in Fs]
@@ -506,23 +515,20 @@ def integrity_diagram(
     limits.RAY_SLOPE.check(alpha, n["alpha"])
     # every input checked here, not in a worker: the basins at both ends of the ray
     for F in {Fs[0], Fs[-1]}:
-        model = canonical_model(F, alpha * F, beta, omega, psi, x_escape)
-        check_basin_args(model, grid, cycles, steps_per_cycle, phase_deg, window, n)
+        check_basin_args(
+            roll.forced(F, alpha * F), grid, cycles, steps_per_cycle, phase_deg, window, n
+        )
     common = {
-        "beta": float(beta),
-        "omega": float(omega),
-        "psi": float(psi),
         "grid": int(grid),
         "cycles": int(cycles),
         "steps_per_cycle": int(steps_per_cycle),
         "phase_deg": float(phase_deg),
-        "x_escape": float(x_escape),
         "window": [float(w) for w in window],
         "attractors": bool(attractors),
     }
-    pts = [Point("ref", canonical_point, {"F": 0.0, "G": 0.0, **common})]
+    pts = [Point("ref", canonical_point, {"roll": roll.unforced().to_json(), **common})]
     pts += [
-        Point(f"F{i:04d}", canonical_point, {"F": F, "G": alpha * F, **common})
+        Point(f"F{i:04d}", canonical_point, {"roll": roll.forced(F, alpha * F).to_json(), **common})
         for i, F in enumerate(Fs)
     ]
     res, stats = run_sweep(
@@ -553,7 +559,9 @@ def integrity_diagram(
         "n_attractors": natt,
         "attractors": [r["attractors"] for r in rows],
         "reference": ref,
-        "F_M": f_m if math.isfinite(f_m := melnikov_F(beta, omega, alpha, psi)) else None,
+        "F_M": f_m
+        if math.isfinite(f_m := melnikov_F(roll.beta, roll.omega, alpha, roll.psi))
+        else None,
         "F_escape": steady_escape_F(Fs, natt) if attractors else None,
         "cliff": {
             "F_above_0.85": None if math.isnan(f_hi) else f_hi,

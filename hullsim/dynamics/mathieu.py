@@ -245,7 +245,7 @@ def transcritical_branch(
     w, V = np.linalg.eig(P)
     e = np.real(V[:, int(np.argmin(np.abs(w - 1.0)))])
     e /= np.linalg.norm(e)
-    sys_ = System(beta, omega, 0.0, nsteps)
+    sys_ = System.canonical(beta, omega, 0.0, nsteps)
     line = Line.g_axis(0.0)
     z = np.array([amplitude * e[0], amplitude * e[1], crit.G_critical])
     for _ in range(50):

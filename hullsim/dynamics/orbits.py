@@ -34,10 +34,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hullsim import limits
-from hullsim.core.canonical import QUADRATIC, TABLE
 from hullsim.core.orbits import XESC, cloud, flow_var, strobe_ramp
-from hullsim.dynamics.basins import RollModel, TabulatedRestoring, check_resolution
+from hullsim.dynamics.basins import check_resolution
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation
 
 
 class ConvergenceError(RuntimeError):
@@ -51,56 +51,77 @@ class ConvergenceError(RuntimeError):
 
 @dataclass(frozen=True)
 class System:
-    """Eq. (45) at fixed damping, frequency and phase, with its integration step.
+    """A roll equation (45) with the RK4 step of its period map.
+
+    The equation is the one :class:`~hullsim.models.roll.RollEquation` of every study
+    (its F, G are the continuation's parameters here, so they are not used): the same
+    restoring (eq. 32 or a hull's table), damping and escape thresholds as the basins
+    integrate.  For the orbits, an escape threshold is at least :data:`XESC` away for the
+    polynomials (the orbits are followed past the basins' threshold), and a lower
+    threshold at ``-inf`` is ``-XESC``.
 
     Attributes
     ----------
-    beta, omega, psi
-        Damping, forcing frequency (eq. 33) and phase of the parametric term.
+    roll
+        The equation.
     nsteps
         RK4 steps per forcing period.
     """
 
-    beta: float = 0.1
-    omega: float = 0.85
-    psi: float = 0.0
+    roll: RollEquation = field(default_factory=RollEquation)
     nsteps: int = 200
-    beta2: float = 0.0
-    restoring: TabulatedRestoring | None = field(default=None, compare=False)
-    x_escape: float = XESC
-    x_escape_lo: float = -XESC
+
+    @classmethod
+    def canonical(
+        cls, beta: float = 0.1, omega: float = 0.85, psi: float = 0.0, nsteps: int = 200
+    ) -> System:
+        """Eq. (45) with the quadratic restoring of (32) at ``nsteps`` steps a period."""
+        return cls(RollEquation(beta=beta, omega=omega, psi=psi), int(nsteps))
+
+    @property
+    def beta(self) -> float:
+        """Linear damping."""
+        return self.roll.beta
+
+    @property
+    def omega(self) -> float:
+        """Forcing frequency ratio (eq. 33)."""
+        return self.roll.omega
+
+    @property
+    def psi(self) -> float:
+        """Phase of the parametric term, rad."""
+        return self.roll.psi
+
+    @property
+    def beta2(self) -> float:
+        """Quadratic damping."""
+        return self.roll.beta2
 
     @property
     def period(self) -> float:
         """Forcing period ``T = 2 pi / omega``."""
-        return 2.0 * math.pi / self.omega
+        return self.roll.period
 
-    @classmethod
-    def from_model(cls, model: RollModel, nsteps: int = 200) -> System:
-        """The system of a :class:`~hullsim.dynamics.basins.RollModel` (its F, G dropped):
-        the same restoring (table or eq. 32), damping and escape thresholds, so that the
-        orbits are those of the model that the basins integrate (e.g. a hull's reduced
-        roll model from :func:`hullsim.dynamics.capsize_diagram.hull_model`)."""
-        lo = model.x_escape_lo if math.isfinite(model.x_escape_lo) else -XESC
-        hi = model.x_escape if model.restoring is not None else max(model.x_escape, XESC)
-        return cls(model.beta, model.omega, model.psi, nsteps, model.beta2, model.restoring, hi, lo)
+    @property
+    def x_escape(self) -> float:
+        """Upper escape threshold of the orbits (the class docstring)."""
+        r = self.roll
+        return r.x_escape if r.restoring.tabulated else max(r.x_escape, XESC)
+
+    @property
+    def x_escape_lo(self) -> float:
+        """Lower escape threshold of the orbits (the class docstring)."""
+        lo = self.roll.x_escape_lo
+        return lo if math.isfinite(lo) else -XESC
 
     @functools.cached_property
     def kernel_args(self) -> tuple:
         """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for
         the kernels of :mod:`hullsim.core.orbits` (the table of :mod:`hullsim.core.table`)."""
-        if self.restoring is None:
-            kind, coef, cx0, ch = QUADRATIC, np.zeros((0, 4)), 0.0, 1.0
-        else:
-            r = self.restoring
-            kind, coef, cx0, ch = TABLE, r.coef, float(r.x0), float(r.h)
         return (
-            float(self.beta2),
-            kind,
-            coef,
-            cx0,
-            ch,
-            1.0 / ch,
+            self.beta2,
+            *self.roll.restoring.kernel_args,
             float(self.x_escape),
             float(self.x_escape_lo),
         )

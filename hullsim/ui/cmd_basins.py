@@ -386,7 +386,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
     if args.model == "coupled":
         return _coupled_basin_outputs(args, res, result)
     _write_basin(args, res.arrays(), res.forced.basin.safe)
-    hb, name = res.forced, res.roll.hull.name
+    hb, name = res.forced, res.hull_name
     if args.png:
         from viz.basin_plots import basin_portrait
 
@@ -415,7 +415,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
 
 def _coupled_basin_outputs(args: argparse.Namespace, res, result: dict) -> int:
     """The outputs of ``basin HULL --model coupled``."""
-    red, name = res.reduced, res.roll.hull.name
+    red, name = res.reduced, res.hull_name
     if args.npz:
         write_npz(args.npz, res.arrays())
     if args.png:
