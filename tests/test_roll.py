@@ -163,3 +163,37 @@ def test_a_hull_that_cannot_capsize_is_refused():
 
     with pytest.raises(HullsimError, match="vanishing stability"):
         RollEquation.for_hull(load_hull("box-2to1", kg=0.2), regular(1.0, 8.0))
+
+
+def test_the_orbits_take_the_equation_with_their_escape_thresholds():
+    """orbits.System is the equation with its RK4 step: the polynomials' thresholds are at
+    least XESC away (orbits are followed past the basins' 1.5), a table's are its own."""
+    from hullsim.core.orbits import XESC
+    from hullsim.dynamics.orbits import System
+
+    s = System(canonical_model(0.0, 0.0, 0.2, 0.9, 0.4), 150)
+    assert (s.beta, s.omega, s.psi, s.nsteps) == (0.2, 0.9, 0.4, 150)
+    assert (s.x_escape, s.x_escape_lo) == (XESC, -XESC)
+    table = RestoringCurve.from_samples(X, X * (1 - X))
+    t = System(RollEquation(restoring=table, x_escape=1.2, x_escape_lo=-0.7))
+    assert (t.x_escape, t.x_escape_lo) == (1.2, -0.7)
+    assert t.kernel_args[1:3] == (table.kernel_args[0], table.coef)
+
+
+def test_melnikov_and_mathieu_take_the_equation():
+    from hullsim.dynamics.mathieu import mathieu
+    from hullsim.dynamics.melnikov import melnikov
+
+    eq = canonical_model(0.0, 0.0, 0.12, 0.9, 1.5 * math.pi)
+    assert (
+        melnikov(roll=eq, alpha=5.0).threshold == melnikov(0.12, 0.9, 1.5 * math.pi, 5.0).threshold
+    )
+    a = mathieu(roll=eq, G_max=1.0, steps=200).to_json()
+    assert a == mathieu(0.12, 0.9, 1.5 * math.pi, G_max=1.0, steps=200).to_json()
+    table = RollEquation(restoring=RestoringCurve.from_samples(X, X * (1 - X)))
+    with pytest.raises(HullsimError, match="quadratic restoring"):
+        melnikov(roll=table)
+    with pytest.raises(HullsimError, match="not a table"):
+        mathieu(roll=table)
+    with pytest.raises(HullsimError, match="beta2"):
+        melnikov(roll=RollEquation(beta2=0.1))

@@ -63,6 +63,14 @@ class BasinStudy:
             "window": list(self.basin.window),
         }
 
+    def text(self) -> str:
+        """Safe fraction, normalised GIM and IF, the number of attractors."""
+        i = self.integrity
+        return (
+            f"safe fraction {self.basin.safe_fraction:.4f} of the window, integrity (GIM) "
+            f"{i.gim:.4f}, IF {i.if_:.4f}, {len(i.attractors)} attractor(s)"
+        )
+
     def arrays(self) -> dict[str, np.ndarray]:
         """The basin's arrays: ``safe``, starts ``x0``, ``v0``, ``escape_cycle``, end states."""
         b = self.basin
@@ -196,6 +204,15 @@ class HullBasinStudy:
             "reference": {"safe_fraction": self.reference.gim, "IF": self.reference.if_},
         }
 
+    def text(self) -> str:
+        """The hull's safe fraction, GIM and IF, and its canonical parameters."""
+        b, c = self.forced.basin, self.forced.canonical
+        return (
+            f"{self.hull_name}: safe fraction {b.safe_fraction:.4f} of the window, "
+            f"integrity (GIM) {self.integrity.gim:.4f}, IF {self.integrity.if_:.4f} "
+            f"(canonical F = {c.F:.4g}, G = {c.G:.4g}, omega = {c.omega:.4g}, beta = {c.beta:.4g})"
+        )
+
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``, canonical starts
         ``x0``, ``v0`` and ``escape_cycle``."""
@@ -245,6 +262,17 @@ class CoupledBasinStudy:
             "canonical_parameters": self.reduced.canonical.to_json(),
             "reference": {"safe_fraction": float(self.calm_safe.mean())},
         }
+
+    def text(self) -> str:
+        """The coupled model's safe fraction and GIM beside the reduced model's."""
+        r = self.to_json()
+        nv, nx = self.safe.shape
+        return (
+            f"{self.hull_name} (coupled model, {nx}x{nv}): safe fraction "
+            f"{r['safe_fraction']:.4f}, integrity (GIM) {r['integrity']:.4f}; "
+            f"reduced model {r['reduced_safe_fraction']:.4f}, same verdict on "
+            f"{r['agreement_with_reduced'] * 100:.1f} % of the starts"
+        )
 
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, ``reduced_safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``."""

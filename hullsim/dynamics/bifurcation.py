@@ -28,6 +28,7 @@ from hullsim.results import equation_json, json_number, json_rows
 
 if TYPE_CHECKING:
     from hullsim.dynamics.orbits import System
+    from hullsim.models.roll import RollEquation
 
 # numba-compiled modules (orbits, basins) are imported inside the functions, so that the
 # command line can read FEIGENBAUM_MIN_LEVELS and HULL_RESTORINGS for its help without them
@@ -124,6 +125,51 @@ def _run_ray(
     return RayRun(res, branch, arrays, system.nsteps, crisis_cycles)
 
 
+def ray_text(r: dict, head: str | None = None, melnikov: str = "Melnikov F_M") -> str:
+    """The text of a ray's results (the JSON ``r`` of :meth:`RayBifurcation.to_json`):
+    folds with where their jumps end, flips, the cascade and its Feigenbaum ratios, the
+    crisis E, the Melnikov threshold and the quasi-static sweep."""
+
+    def f(v):
+        return "-" if v is None else f"{v:.6f}"
+
+    lines = [
+        head
+        or f"eq. ({r['equation']}) along G = {r['ray_alpha']:g} F, beta = {r['beta']:g}, "
+        f"omega = {r['omega']:g}"
+    ]
+    for d in r["folds"]:
+        j = d["jump"]
+        lines.append(
+            f"  fold {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}  "
+            f"jump ends: {j['ends']} (escaped {j['fraction_escaped']:.0%} of "
+            f"{j['n_starts']})"
+        )
+    for d in r["flips"]:
+        lines.append(f"  flip {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}")
+    pd = r["period_doubling"]
+    if len(pd["F"]) > 1:
+        lines.append("  period doubling F: " + ", ".join(f"{v:.7f}" for v in pd["F"]))
+    if pd["ratios"]:
+        tag = (
+            ""
+            if pd.get("feigenbaum_converged", True)
+            else f"  (UNCONVERGED: {len(pd['F'])} flips; give --cascade "
+            f"{FEIGENBAUM_MIN_LEVELS} or more)"
+        )
+        lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]) + tag)
+    lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
+    lines.append(f"  {melnikov} = {f(r['melnikov_F'])}")
+    if "ramp" in r:
+        rp = r["ramp"]
+        lines.append(
+            f"  sweep up from rest at dF = {rp['rate_dF_per_cycle']:g}/period: first "
+            f"jump at F = {f(rp['up_first_jump_F'])}, escape at F = "
+            f"{f(rp['up_escape_F'])}"
+        )
+    return "\n".join(lines)
+
+
 @dataclass
 class RayBifurcation:
     """Folds, flips, cascade, crisis and jumps of eq. (45) along ``G = alpha F``.
@@ -153,6 +199,10 @@ class RayBifurcation:
         """The results of the ray (``run.values``)."""
         return self.run.values
 
+    def text(self) -> str:
+        """The results of the ray as text (:func:`ray_text`)."""
+        return ray_text(self.to_json())
+
     def to_json(self) -> dict:
         """The equation, ``ray_alpha``, the results of the ray and the ``numerics``."""
         return {
@@ -177,6 +227,7 @@ def analyse_ray(
     equation: str | None = None,
     progress: Callable[[str], None] | None = None,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> RayBifurcation:
     """Bifurcations of the canonical equation (45) along the control ray ``G = alpha F``.
 
@@ -208,6 +259,11 @@ def analyse_ray(
     names
         How to name the inputs in the errors (keys of
         :data:`hullsim.dynamics.orbits.NAMES`); the command line passes its options.
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`, its F and G not
+        used), instead of ``beta``, ``omega`` and ``psi``: any restoring, quadratic
+        damping and escape thresholds (the Melnikov threshold stays that of eq. 45 with
+        the quadratic restoring of (32) at its beta, omega and psi).
 
     Returns
     -------
@@ -216,7 +272,8 @@ def analyse_ray(
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.dynamics.orbits import System
 
-    system = System.canonical(beta, omega, psi, steps)
+    system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
+    beta, omega, psi = system.beta, system.omega, system.psi
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]
     run.values["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, alpha))
@@ -280,6 +337,32 @@ class HullBifurcation:
     def height(self, F: float | None) -> float | None:
         """The wave height (m) of a canonical F on the ray (linear waves)."""
         return None if F is None else abs(F) / abs(self.canonical.F)
+
+    def text(self, name: str | None = None) -> str:
+        """The ray's results (:func:`ray_text`), then the wave heights; ``name`` the hull's
+        (default :attr:`hull_name`)."""
+        r, can, alpha = self.to_json(), self.canonical, self.alpha
+        name = self.hull_name if name is None else name
+        along = f"along G = {alpha:.5g} F, beta = {can.beta:.4g}, omega = {can.omega:.4g}"
+        if self.tabulated:
+            head = (
+                f"{name}, reduced roll model (tabulated G_z, beta2 = {self.beta2:.4g}; as "
+                f"basin HULL) {along}"
+            )
+            fit = f"  (quadratic fit (32), not used here: error {can.fit_error:.1%})"
+            of = ""
+        else:
+            head = f"{name}, quadratic fit (32) of the restoring: eq. (36) {along}"
+            fit = f"  fit error of (32): {can.fit_error:.1%} of the largest moment up to theta_v"
+            of = " (quadratic model)"
+        lines = [ray_text(r, head, "Melnikov F_M (quadratic fit 32)"), fit]
+        lines.append(f"  wave height per unit F: {1 / abs(can.F):.4g} m")
+        for kind, ds in (("fold", r["folds"]), ("flip", r["flips"])):
+            for d in ds:
+                lines.append(f"  {kind} {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m{of}")
+        if r["crisis_wave_height_m"] is not None:
+            lines.append(f"  crisis E at H = {r['crisis_wave_height_m']:.4g} m{of}")
+        return "\n".join(lines)
 
     def to_json(self) -> dict:
         """The hull, wave and model, the mapping, the results of the ray with wave heights,
@@ -467,6 +550,17 @@ class BifurcationDiagram:
         """On how many rays each of A, B, C and E was located."""
         return {k: sum(1 for r in self.diagram["rays"] if r.get(k) is not None) for k in "ABCE"}
 
+    def text(self) -> str:
+        """The rays and on how many each of A, B, C, E was located; the Mathieu point."""
+        eq = equation_json(self.beta, self.omega, self.psi, self.equation)["equation"]
+        n = self.located()
+        rays = sum(1 for r in self.diagram["rays"] if not r.get("mirrored"))
+        return (
+            f"(F, G) diagram of eq. ({eq}): {rays} rays, located "
+            f"A on {n['A']}, B on {n['B']}, C on {n['C']}, E on {n['E']}; "
+            f"Mathieu point G = +-{self.diagram['mathieu_G']}"
+        )
+
     def to_json(self) -> dict:
         """The equation and the diagram; the Melnikov curve's rows where the tangency runs
         to infinity (eq. 46) are null."""
@@ -489,6 +583,7 @@ def bifurcation_diagram(
     equation: str | None = None,
     progress: Callable[[], None] | None = None,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> BifurcationDiagram:
     """The (F, G) diagram of eq. (45): loci of A, B, C, E, the Mathieu points, Melnikov.
 
@@ -509,6 +604,9 @@ def bifurcation_diagram(
     names
         How to name the inputs in the errors (``rays``, ``r_max``, ``crisis``, ``steps``
         and those of :data:`hullsim.dynamics.orbits.NAMES`).
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`), instead of
+        ``beta``, ``omega`` and ``psi``, as for :func:`analyse_ray`.
 
     Returns
     -------
@@ -517,7 +615,8 @@ def bifurcation_diagram(
     from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
     from hullsim.dynamics.orbits import System
 
-    system = System.canonical(beta, omega, psi, steps)
+    system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
+    beta, omega, psi = system.beta, system.omega, system.psi
     check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)
     diag = fg_diagram(
         system, n_rays=rays, r_max=F_max, crisis_cycles=crisis_cycles, progress=progress

@@ -407,6 +407,44 @@ def default_heights(hull: Any) -> list[float]:
     return [hmax * (i + 1) / 24 for i in range(24)]
 
 
+class CapsizeDiagram(SweepResult):
+    """The transient capsize diagram of :func:`capsize_diagram`: values, text and arrays."""
+
+    def text(self) -> str:
+        """Critical height and steepness per period, and the index of capsizability."""
+        v = self.values
+        lines = [f"{'T, s':>8} {'H_crit, m':>10} {'H/lambda':>9}"]
+        for T, h, st in zip(v["periods_s"], v["critical_height_m"], v["critical_steepness"]):
+            lines.append(
+                f"{T:8.3f} {'-' if h is None else f'{h:.3f}':>10} "
+                f"{'-' if st is None else f'{st:.4f}':>9}"
+            )
+        idx = v["index"]
+        lines.append(
+            "index of capsizability: "
+            + (
+                "none (no critical height in the heights swept)"
+                if idx is None
+                else f"H/lambda = {idx['steepness']:.4f} at T = {idx['period_s']:.3f} s"
+            )
+        )
+        return "\n".join(lines)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``periods_s``, ``heights_m``, ``integrity`` (NaN above breaking),
+        ``critical_height_m`` (NaN: none) and ``breaking_height_m``."""
+        v = self.values
+        return {
+            "periods_s": np.array(v["periods_s"]),
+            "heights_m": np.array(v["heights_m"]),
+            "integrity": np.array(v["integrity"], dtype=float),
+            "critical_height_m": np.array(
+                [np.nan if h is None else h for h in v["critical_height_m"]]
+            ),
+            "breaking_height_m": np.array(v["breaking_height_m"]),
+        }
+
+
 def capsize_diagram(
     hull_spec: str,
     overrides: dict | None = None,
@@ -424,7 +462,7 @@ def capsize_diagram(
     workers: int | None = None,
     progress: bool = True,
     names: dict[str, str] | None = None,
-) -> SweepResult:
+) -> CapsizeDiagram:
     """Transient capsize diagram and index of capsizability of a hull (§1, §3.2).
 
     At each period, the integrity (GIM or IF, normalised by calm water) of the hull's
@@ -457,7 +495,7 @@ def capsize_diagram(
 
     Returns
     -------
-    SweepResult
+    CapsizeDiagram
         ``(values, stats, out_dir)``: ``values`` holds ``periods_s``, ``heights_m``,
         ``integrity`` (per period, per height), ``critical_height_m`` and
         ``critical_steepness`` per period (``None`` where the integrity stays above 0.5),
@@ -585,4 +623,4 @@ def capsize_diagram(
         "theta_v_deg": math.degrees(r.theta_v),
         "beta": float(lin.b44 / ((hull.inertia + lin.a44) * lin.omega_roll)),
     }
-    return SweepResult(values, stats, out_dir)
+    return CapsizeDiagram(values, stats, out_dir)

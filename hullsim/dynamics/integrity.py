@@ -444,6 +444,42 @@ def canonical_point(
     }
 
 
+class IntegrityDiagram(SweepResult):
+    """The integrity diagram of :func:`integrity_diagram`: its values, text and arrays."""
+
+    def text(self) -> str:
+        """F, G, GIM, IF and the attractors per row; the Melnikov, escape and cliff F."""
+        v = self.values
+        lines = [f"{'F':>10} {'G':>10} {'GIM':>8} {'IF':>8}  attractors"]
+        for F, G, g, i, n in zip(v["F"], v["G"], v["integrity"], v["IF"], v["n_attractors"]):
+            lines.append(f"{F:10.5f} {G:10.5f} {g:8.4f} {i:8.4f}  {n}")
+        lines.append(
+            f"Melnikov F_M: {v['F_M']}, steady-state escape F: {v['F_escape']}, cliff: {v['cliff']}"
+        )
+        return "\n".join(lines)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``F``, ``G``, ``GIM``, ``IF`` and ``safe_fraction`` per F (what ``--npz`` writes)."""
+        keys = {"F": "F", "G": "G", "GIM": "integrity", "IF": "IF"}
+        keys["safe_fraction"] = "safe_fraction"
+        return {k: np.array(self.values[key]) for k, key in keys.items()}
+
+    def curve(self, label: str, lim: bool = True) -> dict:
+        """The curve of ``viz.basin_plots.integrity_diagram``: GIM, IF and (``lim``: the
+        attractors were searched) the LIM of the largest basin."""
+        v = self.values
+        lims = [row[0] if row and row[0] is not None else 0.0 for row in v["LIM"]]
+        return {
+            "label": label,
+            "F": v["F"],
+            "GIM": v["integrity"],
+            "IF": v["IF"],
+            "LIM": lims if lim else None,
+            "F_M": v["F_M"],
+            "F_escape": v["F_escape"],
+        }
+
+
 def integrity_diagram(
     alpha: float,
     Fs: list[float],
@@ -463,7 +499,7 @@ def integrity_diagram(
     attractors: bool = True,
     names: dict[str, str] | None = None,
     roll: RollEquation | None = None,
-) -> SweepResult:
+) -> IntegrityDiagram:
     """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
 
     Each F is one point of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`),
@@ -493,7 +529,7 @@ def integrity_diagram(
 
     Returns
     -------
-    SweepResult
+    IntegrityDiagram
         ``(values, stats, out_dir)``: ``values`` holds ``F``, ``G``, ``integrity``
         (normalised GIM), ``IF``, ``LIM`` (per F, a list per attractor),
         ``safe_fraction``, ``n_attractors``, ``F_M`` (Melnikov, or ``None``), ``F_escape``
@@ -568,4 +604,4 @@ def integrity_diagram(
             "F_below_0.15": None if math.isnan(f_lo) else f_lo,
         },
     }
-    return SweepResult(values, stats, out_dir)
+    return IntegrityDiagram(values, stats, out_dir)

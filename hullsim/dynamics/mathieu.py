@@ -29,6 +29,7 @@ from hullsim.core.mathieu import multiplier_chart
 from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.basins import check_resolution
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation
 
 
 def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.ndarray:
@@ -334,6 +335,16 @@ class MathieuResult:
             return "harmonic (transcritical)"
         return "subharmonic (period 2T)"
 
+    def text(self) -> str:
+        """``G_critical``, the multiplier that crosses and the mode (or stable up to G_max)."""
+        crit, b, w = self.critical, self.beta, self.omega
+        if crit is None:
+            return f"x = 0 stays stable up to |G| = {self.G_max:g} (beta = {b:g}, omega = {w:g})"
+        return (
+            f"G_critical = {crit.G_critical:.8g}: a Floquet multiplier of x = 0 crosses "
+            f"{crit.multiplier:+d} ({self.mode}; beta = {b:g}, omega = {w:g})"
+        )
+
     def to_json(self) -> dict:
         """The equation, ``G_critical``, the multiplier crossing the unit circle, the mode
         and both multipliers (as [re, im]); all None if x = 0 stays stable."""
@@ -363,6 +374,7 @@ def mathieu(
     chart_Gs: list[float] | np.ndarray | None = None,
     equation: str | None = None,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> MathieuResult:
     """Critical |G| of the tilted equilibrium x = 0 (F = 0), and the Ince-Strutt chart.
 
@@ -380,11 +392,24 @@ def mathieu(
         The equation's name for the JSON (default from ``psi``).
     names
         How to name ``steps``, ``chart_omega`` and ``chart_G`` in the errors.
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`), instead of
+        ``beta``, ``omega`` and ``psi``: its linearisation about x = 0 is Mathieu's,
+        ``x'' + beta x' + x (1 + G cos wt) = 0``, for the polynomial restorings (eq. 32 and
+        the symmetric form, ``R'(0) = 1`` exactly; beta2 drops out).  A hull's table is
+        refused: its slope at 0 is 1 only to the table's accuracy.
 
     Returns
     -------
     MathieuResult
     """
+    if roll is not None:
+        if roll.restoring.tabulated:
+            raise HullsimError(
+                "the Mathieu analysis is for the polynomial restorings (slope 1 at x = 0), "
+                "not a table"
+            )
+        beta, omega, psi = roll.beta, roll.omega, roll.psi
     n = {"steps": "steps", **(names or {})}
     check_resolution(steps, omega, G_max, n["steps"])
     chart = chart_omegas is not None or chart_Gs is not None

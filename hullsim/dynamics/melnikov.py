@@ -40,6 +40,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation
 
 #: Half-length of the quadrature interval; sech^2(L/2) ~ 4e-35.
 _HALF_SPAN = 80.0
@@ -326,6 +327,20 @@ class MelnikovResult:
         """The tangency boundary in the (F, G) plane (:func:`melnikov_curve`)."""
         return melnikov_curve(self.beta, self.omega, self.psi, n, integrals=self.integrals)
 
+    def text(self) -> str:
+        """``F_M`` (``G_M`` on the G axis) with the equation and the ray."""
+        from hullsim.results import equation_json
+
+        eq = equation_json(self.beta, self.omega, self.psi, self.equation)["equation"]
+        where = "G_M" if self.on_g_axis else "F_M"
+        value = "none (the forcing terms cancel on this ray)"
+        if self.tangency:
+            value = f"{self.threshold:.8g}"
+        return (
+            f"{where} = {value}  (eq. {eq}, psi = {math.degrees(self.psi):g} deg, "
+            f"ray alpha = {self.alpha:g}, beta = {self.beta:g}, omega = {self.omega:g})"
+        )
+
     def to_json(self) -> dict:
         """The equation, ``ray_alpha`` (None on the G axis), ``F_M`` and ``G_M`` (None with
         no tangency), the closed form of direct forcing alone, and the integrals beside
@@ -362,6 +377,7 @@ def melnikov(
     psi: float = 0.0,
     alpha: float = 0.0,
     equation: str | None = None,
+    roll: RollEquation | None = None,
 ) -> MelnikovResult:
     """The Melnikov threshold of the hilltop homoclinic tangency along ``G = alpha F``.
 
@@ -373,11 +389,22 @@ def melnikov(
         Slope of the ray; ``math.inf`` for the G axis.
     equation
         The equation's name for the JSON (default from ``psi``).
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`), instead of
+        ``beta``, ``omega`` and ``psi``: the quadratic restoring of (32) with linear
+        damping only (the homoclinic orbit is that of ``x'' + x - x^2 = 0``).
 
     Returns
     -------
     MelnikovResult
     """
+    if roll is not None:
+        if roll.restoring.kind != "quadratic" or roll.beta2 != 0.0:
+            raise HullsimError(
+                "the Melnikov threshold is for the quadratic restoring x(1 - x) of (32) with "
+                f"linear damping, not a {roll.restoring.kind} restoring with beta2 = {roll.beta2:g}"
+            )
+        beta, omega, psi = roll.beta, roll.omega, roll.psi
     I = melnikov_integrals(omega)
     thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
     return MelnikovResult(beta, omega, psi, alpha, thr, I, equation)

@@ -326,12 +326,7 @@ def cmd_basin(args: argparse.Namespace) -> int:
         title = f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg"
         points = [a.points for a in res.integrity.attractors]
         basin_portrait(res.basin.safe, args.window, args.png, title=title, attractors=points)
-    i = res.integrity
-    text = (
-        f"safe fraction {res.basin.safe_fraction:.4f} of the window, integrity (GIM) "
-        f"{i.gim:.4f}, IF {i.if_:.4f}, {len(i.attractors)} attractor(s)"
-    )
-    emit(res.to_json() | provenance(args, psi_rad=psi), args, text)
+    emit(res.to_json() | provenance(args, psi_rad=psi), args, res.text())
     return 0
 
 
@@ -382,71 +377,49 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         names=HULL_OPTIONS,
         **{k: v for k, v in given.items() if v is not None},
     )
-    result = res.to_json() | provenance(args)
     if args.model == "coupled":
-        return _coupled_basin_outputs(args, res, result)
-    _write_basin(args, res.arrays(), res.forced.basin.safe)
-    hb, name = res.forced, res.hull_name
+        return _coupled_basin_outputs(args, res)
+    hb = res.forced
+    _write_basin(args, res.arrays(), hb.basin.safe)
     if args.png:
-        from viz.basin_plots import basin_portrait
-
-        title = (
-            f"{name}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
-            f"{hb.basin.cycles} waves"
-        )
-        basin_portrait(
-            hb.basin.safe,
-            hb.window_deg,
-            args.png,
-            title=title,
-            attractors=res.attractors_deg,
-            xlabel="roll angle at start, deg",
-            vlabel="roll rate at start, deg/s",
-        )
-    c = hb.canonical
-    text = (
-        f"{name}: safe fraction {hb.basin.safe_fraction:.4f} of the window, "
-        f"integrity (GIM) {result['integrity']:.4f}, IF {result['IF']:.4f} "
-        f"(canonical F = {c.F:.4g}, G = {c.G:.4g}, omega = {c.omega:.4g}, beta = {c.beta:.4g})"
-    )
-    emit(result, args, text)
+        _hull_portrait(args, res.hull_name, hb.basin, hb.window_deg, res.attractors_deg)
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
 
 
-def _coupled_basin_outputs(args: argparse.Namespace, res, result: dict) -> int:
+def _hull_portrait(args: argparse.Namespace, name: str, basin, window, attractors=None, safe=None):
+    """``--png`` of a hull's basin (``safe``: the coupled model's), in roll angle and rate."""
+    from viz.basin_plots import basin_portrait
+
+    coupled = " (coupled)" if safe is not None else ""
+    title = (
+        f"{name}{coupled}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
+        f"{basin.cycles} waves"
+    )
+    basin_portrait(
+        basin.safe if safe is None else safe,
+        window,
+        args.png,
+        title=title,
+        attractors=attractors,
+        xlabel="roll angle at start, deg",
+        vlabel="roll rate at start, deg/s",
+    )
+
+
+def _coupled_basin_outputs(args: argparse.Namespace, res) -> int:
     """The outputs of ``basin HULL --model coupled``."""
-    red, name = res.reduced, res.hull_name
+    red = res.reduced
     if args.npz:
         write_npz(args.npz, res.arrays())
     if args.png:
-        from viz.basin_plots import basin_portrait
-
-        title = (
-            f"{name} (coupled): H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
-            f"{red.basin.cycles} waves"
-        )
-        basin_portrait(
-            res.safe,
-            red.window_deg,
-            args.png,
-            title=title,
-            xlabel="roll angle at start, deg",
-            vlabel="roll rate at start, deg/s",
-        )
-    text = (
-        f"{name} (coupled model, {args.grid}x{args.grid}): safe fraction "
-        f"{result['safe_fraction']:.4f}, integrity (GIM) {result['integrity']:.4f}; "
-        f"reduced model {red.basin.safe_fraction:.4f}, same verdict on "
-        f"{result['agreement_with_reduced'] * 100:.1f} % of the starts"
-    )
-    emit(result, args, text)
+        _hull_portrait(args, res.hull_name, red.basin, red.window_deg, safe=res.safe)
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
 
 
 def cmd_integrity(args: argparse.Namespace) -> int:
     """``hullsim integrity``: integrity diagram along a ray, as a resumable sweep."""
-    import numpy as np
-
     from hullsim.dynamics.integrity import integrity_diagram
 
     Fs = parse_range(args.F, "--F")
@@ -468,38 +441,19 @@ def cmd_integrity(args: argparse.Namespace) -> int:
         names={**BASIN_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
         **_sweep_options(args),
     )
-    v = res.values
     if args.npz:
-        keys = {"F": "F", "G": "G", "GIM": "integrity", "IF": "IF"}
-        keys["safe_fraction"] = "safe_fraction"
-        write_npz(args.npz, {k: np.array(v[key]) for k, key in keys.items()})
+        write_npz(args.npz, res.arrays())
     if args.png:
-        _plot_integrity(args, v)
-    lines = [f"{'F':>10} {'G':>10} {'GIM':>8} {'IF':>8}  attractors"]
-    for F, G, g, i, n in zip(v["F"], v["G"], v["integrity"], v["IF"], v["n_attractors"]):
-        lines.append(f"{F:10.5f} {G:10.5f} {g:8.4f} {i:8.4f}  {n}")
-    lines.append(
-        f"Melnikov F_M: {v['F_M']}, steady-state escape F: {v['F_escape']}, cliff: {v['cliff']}"
-    )
-    emit(res.to_json() | provenance(args), args, "\n".join(lines))
+        from viz.basin_plots import integrity_diagram as plot
+
+        curve = res.curve(f"G = {args.ray:g}F", lim=not args.no_attractors)
+        plot(
+            [curve],
+            args.png,
+            title=f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}",
+        )
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
-
-
-def _plot_integrity(args: argparse.Namespace, v: dict) -> None:
-    from viz.basin_plots import integrity_diagram as plot
-
-    lim = [row[0] if row and row[0] is not None else 0.0 for row in v["LIM"]]
-    curve = {
-        "label": f"G = {args.ray:g}F",
-        "F": v["F"],
-        "GIM": v["integrity"],
-        "IF": v["IF"],
-        "LIM": None if args.no_attractors else lim,
-        "F_M": v["F_M"],
-        "F_escape": v["F_escape"],
-    }
-    title = f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}"
-    plot([curve], args.png, title=title)
 
 
 def cmd_capsize_diagram(args: argparse.Namespace) -> int:
@@ -527,7 +481,7 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     )
     v = res.values
     if args.npz:
-        _capsize_npz(args.npz, v)
+        write_npz(args.npz, res.arrays())
     if args.png:
         from viz.basin_plots import capsize_diagram as plot
 
@@ -540,40 +494,5 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
             index=None if idx is None else (idx["period_s"], idx["steepness"]),
             breaking=v["breaking_height_m"],
         )
-    emit(res.to_json() | provenance(args), args, _capsize_text(v))
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
-
-
-def _capsize_npz(path: str, v: dict) -> None:
-    import numpy as np
-
-    crit = v["critical_height_m"]
-    write_npz(
-        path,
-        {
-            "periods_s": np.array(v["periods_s"]),
-            "heights_m": np.array(v["heights_m"]),
-            "integrity": np.array(v["integrity"], dtype=float),  # NaN above breaking
-            "critical_height_m": np.array([np.nan if h is None else h for h in crit]),
-            "breaking_height_m": np.array(v["breaking_height_m"]),
-        },
-    )
-
-
-def _capsize_text(v: dict) -> str:
-    lines = [f"{'T, s':>8} {'H_crit, m':>10} {'H/lambda':>9}"]
-    for T, h, st in zip(v["periods_s"], v["critical_height_m"], v["critical_steepness"]):
-        lines.append(
-            f"{T:8.3f} {'-' if h is None else f'{h:.3f}':>10} "
-            f"{'-' if st is None else f'{st:.4f}':>9}"
-        )
-    idx = v["index"]
-    lines.append(
-        "index of capsizability: "
-        + (
-            "none (no critical height in the heights swept)"
-            if idx is None
-            else f"H/lambda = {idx['steepness']:.4f} at T = {idx['period_s']:.3f} s"
-        )
-    )
-    return "\n".join(lines)

@@ -238,15 +238,7 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
 
         title = f"Melnikov threshold, eq. ({args.eq}), beta={beta:g}, omega={omega:g}"
         plot_melnikov(args.png, res.curve(), res.point, title=title)
-    where = "G_M" if res.on_g_axis else "F_M"
-    value = "none (the forcing terms cancel on this ray)"
-    if res.tangency:
-        value = f"{res.threshold:.8g}"
-    text = (
-        f"{where} = {value}  (eq. {args.eq}, psi = {math.degrees(psi):g} deg, "
-        f"ray alpha = {args.ray:g}, beta = {beta:g}, omega = {omega:g})"
-    )
-    emit(res.to_json() | provenance(args), args, text)
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
 
 
@@ -276,14 +268,7 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
         point = None if crit is None else (omega, crit.G_critical)
         title = f"Ince-Strutt chart of x = 0, beta = {beta:g}"
         plot_ince_strutt(args.png, res.chart_omegas, res.chart_Gs, res.chart, point, title=title)
-    if crit is None:
-        text = f"x = 0 stays stable up to |G| = {args.G_max:g} (beta = {beta:g}, omega = {omega:g})"
-    else:
-        text = (
-            f"G_critical = {crit.G_critical:.8g}: a Floquet multiplier of x = 0 crosses "
-            f"{crit.multiplier:+d} ({res.mode}; beta = {beta:g}, omega = {omega:g})"
-        )
-    emit(res.to_json() | provenance(args), args, text)
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
 
 
@@ -346,50 +331,8 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
 
         title = f"eq. ({args.eq}), G = {args.ray:g} F, beta = {beta:g}, omega = {omega:g}"
         plot_branch(args.png, res.run.branch, res.values, res.run.ramp_arrays, title=title)
-    result = res.to_json()
-    emit(result | provenance(args), args, _bifurcation_text(result))
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
-
-
-def _bifurcation_text(r: dict, head: str | None = None, melnikov: str = "Melnikov F_M") -> str:
-    def f(v):
-        return "-" if v is None else f"{v:.6f}"
-
-    lines = [
-        head
-        or f"eq. ({r['equation']}) along G = {r['ray_alpha']:g} F, beta = {r['beta']:g}, "
-        f"omega = {r['omega']:g}"
-    ]
-    for d in r["folds"]:
-        j = d["jump"]
-        lines.append(
-            f"  fold {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}  "
-            f"jump ends: {j['ends']} (escaped {j['fraction_escaped']:.0%} of "
-            f"{j['n_starts']})"
-        )
-    for d in r["flips"]:
-        lines.append(f"  flip {d['label'] or '?':2s} F = {d['F']:.6f}  G = {d['G']:.6f}")
-    pd = r["period_doubling"]
-    if len(pd["F"]) > 1:
-        lines.append("  period doubling F: " + ", ".join(f"{v:.7f}" for v in pd["F"]))
-    if pd["ratios"]:
-        tag = (
-            ""
-            if pd.get("feigenbaum_converged", True)
-            else f"  (UNCONVERGED: {len(pd['F'])} flips; give --cascade "
-            f"{FEIGENBAUM_MIN_LEVELS} or more)"
-        )
-        lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]) + tag)
-    lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
-    lines.append(f"  {melnikov} = {f(r['melnikov_F'])}")
-    if "ramp" in r:
-        rp = r["ramp"]
-        lines.append(
-            f"  sweep up from rest at dF = {rp['rate_dF_per_cycle']:g}/period: first "
-            f"jump at F = {f(rp['up_first_jump_F'])}, escape at F = "
-            f"{f(rp['up_escape_F'])}"
-        )
-    return "\n".join(lines)
 
 
 def _bifurcation_hull(args: argparse.Namespace) -> int:
@@ -434,33 +377,8 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
             f"G = {res.alpha:.3g} F, beta = {can.beta:.3g}, omega = {can.omega:.3g}"
         )
         plot_branch(args.png, res.run.branch, res.values, res.run.ramp_arrays, title=title)
-    emit(result, args, _hull_bifurcation_text(args.hull, res, result))
+    emit(result, args, res.text(args.hull))
     return 0
-
-
-def _hull_bifurcation_text(spec: str, res, r: dict) -> str:
-    """The text of ``bifurcation HULL``: the ray's results, then the wave heights."""
-    can, alpha = res.canonical, res.alpha
-    along = f"along G = {alpha:.5g} F, beta = {can.beta:.4g}, omega = {can.omega:.4g}"
-    if res.tabulated:
-        head = (
-            f"{spec}, reduced roll model (tabulated G_z, beta2 = {res.beta2:.4g}; as basin "
-            f"HULL) {along}"
-        )
-        fit = f"  (quadratic fit (32), not used here: error {can.fit_error:.1%})"
-        of = ""
-    else:
-        head = f"{spec}, quadratic fit (32) of the restoring: eq. (36) {along}"
-        fit = f"  fit error of (32): {can.fit_error:.1%} of the largest moment up to theta_v"
-        of = " (quadratic model)"
-    text = _bifurcation_text(r, head, "Melnikov F_M (quadratic fit 32)")
-    lines = [text, fit, f"  wave height per unit F: {1 / abs(can.F):.4g} m"]
-    for kind, ds in (("fold", r["folds"]), ("flip", r["flips"])):
-        for d in ds:
-            lines.append(f"  {kind} {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m{of}")
-    if r["crisis_wave_height_m"] is not None:
-        lines.append(f"  crisis E at H = {r['crisis_wave_height_m']:.4g} m{of}")
-    return "\n".join(lines)
 
 
 def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
@@ -491,11 +409,5 @@ def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
 
         title = f"eq. ({args.eq}), beta = {beta:g}, omega = {omega:g}"
         plot_fg_diagram(args.png, res.diagram, title=title)
-    n = res.located()
-    text = (
-        f"(F, G) diagram of eq. ({args.eq}): {args.rays} rays, located "
-        f"A on {n['A']}, B on {n['B']}, C on {n['C']}, E on {n['E']}; "
-        f"Mathieu point G = +-{res.diagram['mathieu_G']}"
-    )
-    emit(res.to_json() | provenance(args), args, text)
+    emit(res.to_json() | provenance(args), args, res.text())
     return 0
