@@ -390,7 +390,7 @@ def _flip_test(Phi: np.ndarray) -> float:
     return float(np.linalg.det(Phi + np.eye(2)))
 
 
-def continue_branch(  # noqa: C901, PLR0915 (to be split)
+def continue_branch(
     sys: System,
     line: Line,
     y0: np.ndarray,
@@ -458,28 +458,17 @@ def continue_branch(  # noqa: C901, PLR0915 (to be split)
     branch = Branch(line, m, np.empty((0, 3)), np.empty((0, 2), complex))
     h = h0
     fold_prev, flip_prev = _fold_test(Phi), _flip_test(Phi)
-    reason = "max_points"
     while len(zs) < max_points:
         try:
-            zn, Jn, Phin, its = _correct(sys, line, z, t, h, m)
-            tn = _tangent(Jn, t)
-            if np.dot(tn, t) < 0.95:
-                raise ConvergenceError("tangent turned too sharply")
-            fold_new, flip_new = _fold_test(Phin), _flip_test(Phin)
-            found: list[Special] = []
-            for kind, a, b, fun in (
-                ("fold", fold_prev, fold_new, _fold_test),
-                ("flip", flip_prev, flip_new, _flip_test),
-            ):
-                if a * b < 0:
-                    found.append(_locate(sys, line, z, t, h, m, kind, fun, locate_tol, len(zs)))
+            zn, tn, Phin, its, tests, found = _arclength_step(
+                sys, line, z, t, h, m, (fold_prev, flip_prev), locate_tol, len(zs)
+            )
         except (ConvergenceError, np.linalg.LinAlgError, ValueError):
             h *= 0.5
             if h < hmin:
                 reason = "step_too_small"
                 break
             continue
-        found.sort(key=lambda s: s.arc)
         for s in found:
             if s.kind == "fold":
                 s.sense = 1 if t[2] > 0 else -1
@@ -487,26 +476,67 @@ def continue_branch(  # noqa: C901, PLR0915 (to be split)
                 if s.lam < 0:
                     s.sense = -s.sense
             branch.specials.append(s)
-        z, t, fold_prev, flip_prev = zn, tn, fold_new, flip_new
+        z, t, (fold_prev, flip_prev) = zn, tn, tests
         zs.append(z.copy())
         mus.append(floquet_multipliers(Phin))
         if stop is not None and any(stop(branch, s) for s in found):
             reason = "stop"
             break
-        if not (lam_min <= z[2] <= lam_max):
-            reason = "lam_range"
-            break
-        if abs(z[0]) > x_max:
-            reason = "x_max"
+        reason = _out_of_range(z, lam_min, lam_max, x_max)
+        if reason:
             break
         if its <= 3:
             h = min(h * 1.5, hmax)
         elif its >= 6:
             h *= 0.5
+    else:
+        reason = "max_points"
     branch.z = np.array(zs)
     branch.multipliers = np.array(mus)
     branch.stop_reason = reason
     return branch
+
+
+def _arclength_step(
+    sys: System,
+    line: Line,
+    z: np.ndarray,
+    t: np.ndarray,
+    h: float,
+    m: int,
+    tests: tuple[float, float],
+    tol: float,
+    index: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, tuple[float, float], list[Special]]:
+    """One predictor-corrector step of :func:`continue_branch` from ``z`` along ``t``.
+
+    Returns the new point, tangent, monodromy matrix, corrector iterations, fold and flip
+    test values, and the bifurcations located between the points (in arclength order);
+    raises :class:`ConvergenceError` (or a linear-algebra error) for a failed step.
+    """
+    zn, Jn, Phin, its = _correct(sys, line, z, t, h, m)
+    tn = _tangent(Jn, t)
+    if np.dot(tn, t) < 0.95:
+        raise ConvergenceError("tangent turned too sharply")
+    new = (_fold_test(Phin), _flip_test(Phin))
+    found: list[Special] = []
+    for kind, a, b, fun in (
+        ("fold", tests[0], new[0], _fold_test),
+        ("flip", tests[1], new[1], _flip_test),
+    ):
+        if a * b < 0:
+            found.append(_locate(sys, line, z, t, h, m, kind, fun, tol, index))
+    found.sort(key=lambda s: s.arc)
+    return zn, tn, Phin, its, new, found
+
+
+def _out_of_range(z: np.ndarray, lam_min: float, lam_max: float, x_max: float) -> str | None:
+    """Why the branch stops at ``z`` (``lam_range``, ``x_max``), or None."""
+    if not (lam_min <= z[2] <= lam_max):
+        return "lam_range"
+    if abs(z[0]) > x_max:
+        return "x_max"
+    return None
 
 
 def _locate(sys, line, z, t, h, m, kind, fun, tol, index) -> Special:
@@ -1112,7 +1142,7 @@ def check_ray_args(
     check_resolution(sys.nsteps, sys.omega, abs(alpha) * lam_max, n["steps"])
 
 
-def analyse_ray(  # noqa: C901, PLR0915 (to be split)
+def analyse_ray(
     sys: System,
     alpha: float,
     *,
@@ -1163,31 +1193,12 @@ def analyse_ray(  # noqa: C901, PLR0915 (to be split)
     say("continuation")
     ms = main_sequence(sys, line, lam_max, hmax=hmax)
     out: dict = {"alpha": alpha}
-    folds = []
-    for s in ms.folds:
-        d = s.as_dict()
-        say(f"jump from fold {s.label or '?'}")
-        d["jump"] = jump_outcome(sys, line, s, n_starts=jump_starts, ncycles=jump_cycles).as_dict()
-        d["sense"] = "upper" if s.sense > 0 else "lower"
-        folds.append(d)
-    out["folds"] = folds
+    out["folds"] = _fold_jumps(sys, line, ms, jump_starts, jump_cycles, say)
     out["flips"] = [s.as_dict() for s in ms.flips]
     for name in "ABC":
         s = getattr(ms, name)
         out[name] = None if s is None else s.F
-    # period doubling
-    pd = {"F": [], "G": [], "ratios": []}
-    if ms.C is not None and cascade_levels > 1:
-        say("period-doubling cascade")
-        flips = period_doubling_cascade(sys, line, ms.C, levels=cascade_levels)
-        pd["F"] = [f.F for f in flips]
-        pd["G"] = [f.G for f in flips]
-        pd["period"] = [f.m for f in flips]
-        pd["ratios"] = feigenbaum_ratios([f.lam for f in flips])
-    elif ms.C is not None:
-        pd["F"], pd["G"], pd["period"] = [ms.C.F], [ms.C.G], [1]
-    out["period_doubling"] = pd
-    # crisis
+    out["period_doubling"] = _cascade(sys, line, ms, cascade_levels, say)
     out["E"] = out["crisis_F"] = out["crisis_G"] = None
     if ms.C is not None and crisis_cycles > 0:
         say("crisis")
@@ -1206,25 +1217,9 @@ def analyse_ray(  # noqa: C901, PLR0915 (to be split)
             out["E"] = out["crisis_F"] = cr.F
             out["crisis_G"] = cr.G
             out["crisis_bracket_F"] = list(cr.bracket)
-    # quasi-static sweeps
     if ramp_rate:
         say("ramps")
-        lam_up, s_up, esc_up = ramp(sys, line, 0.0, lam_max, ramp_rate)
-        r = {
-            "rate_dF_per_cycle": ramp_rate,
-            "up_escape_F": esc_up,
-            "up_first_jump_F": _first_jump(lam_up, s_up, 0.02),
-        }
-        if ms.C is not None:
-            lam_dn, s_dn, esc_dn = ramp(
-                sys, line, ms.C.lam * (1 - 1e-3), 0.0, ramp_rate, np.array([ms.C.x, ms.C.xdot])
-            )
-            r["down_escape_F"] = esc_dn
-            r["down_first_jump_F"] = _first_jump(lam_dn, s_dn, 0.02)
-        else:
-            lam_dn = s_dn = None
-        out["ramp"] = r
-        out["_ramp_arrays"] = (lam_up, s_up, lam_dn, s_dn)
+        out["ramp"], out["_ramp_arrays"] = _ramps(sys, line, ms, lam_max, ramp_rate)
     br = ms.branch
     F, G = br.FG()
     out["branch"] = {
@@ -1236,3 +1231,53 @@ def analyse_ray(  # noqa: C901, PLR0915 (to be split)
         "stop_reason": br.stop_reason,
     }
     return out
+
+
+def _fold_jumps(
+    sys: System, line: Line, ms: MainSequence, n_starts: int, ncycles: int, say: Callable
+) -> list[dict]:
+    """Each fold of the main sequence with where its jump ends (:func:`jump_outcome`)."""
+    folds = []
+    for s in ms.folds:
+        d = s.as_dict()
+        say(f"jump from fold {s.label or '?'}")
+        d["jump"] = jump_outcome(sys, line, s, n_starts=n_starts, ncycles=ncycles).as_dict()
+        d["sense"] = "upper" if s.sense > 0 else "lower"
+        folds.append(d)
+    return folds
+
+
+def _cascade(sys: System, line: Line, ms: MainSequence, levels: int, say: Callable) -> dict:
+    """The period-doubling flips from C (``F``, ``G``, ``period``) and Feigenbaum ratios."""
+    pd: dict = {"F": [], "G": [], "ratios": []}
+    if ms.C is not None and levels > 1:
+        say("period-doubling cascade")
+        flips = period_doubling_cascade(sys, line, ms.C, levels=levels)
+        pd["F"] = [f.F for f in flips]
+        pd["G"] = [f.G for f in flips]
+        pd["period"] = [f.m for f in flips]
+        pd["ratios"] = feigenbaum_ratios([f.lam for f in flips])
+    elif ms.C is not None:
+        pd["F"], pd["G"], pd["period"] = [ms.C.F], [ms.C.G], [1]
+    return pd
+
+
+def _ramps(
+    sys: System, line: Line, ms: MainSequence, lam_max: float, rate: float
+) -> tuple[dict, tuple]:
+    """The quasi-static sweeps up from rest and down from C: the F of their first jump and
+    escape, and the arrays ``(lam_up, s_up, lam_dn, s_dn)``."""
+    lam_up, s_up, esc_up = ramp(sys, line, 0.0, lam_max, rate)
+    r = {
+        "rate_dF_per_cycle": rate,
+        "up_escape_F": esc_up,
+        "up_first_jump_F": _first_jump(lam_up, s_up, 0.02),
+    }
+    lam_dn = s_dn = None
+    if ms.C is not None:
+        lam_dn, s_dn, esc_dn = ramp(
+            sys, line, ms.C.lam * (1 - 1e-3), 0.0, rate, np.array([ms.C.x, ms.C.xdot])
+        )
+        r["down_escape_F"] = esc_dn
+        r["down_first_jump_F"] = _first_jump(lam_dn, s_dn, 0.02)
+    return r, (lam_up, s_up, lam_dn, s_dn)

@@ -11,6 +11,7 @@ import argparse
 import contextlib
 import math
 import sys
+from typing import Any
 
 from hullsim import limits
 from hullsim.dynamics.bifurcation import FEIGENBAUM_MIN_LEVELS, HULL_RESTORINGS
@@ -247,7 +248,7 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
     from hullsim.dynamics.mathieu import mathieu
 
     beta, omega, psi = equation_args(args)
-    chart = {}
+    chart: dict[str, Any] = {}
     if args.png:
         chart["chart_omegas"] = parse_range(args.chart_omega, "--chart-omega")
         chart["chart_Gs"] = parse_range(args.chart_G, "--chart-G")
