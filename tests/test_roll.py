@@ -197,3 +197,17 @@ def test_melnikov_and_mathieu_take_the_equation():
         mathieu(roll=table)
     with pytest.raises(HullsimError, match="beta2"):
         melnikov(roll=RollEquation(beta2=0.1))
+
+
+def test_the_integrity_sweep_carries_the_equation():
+    """Its tasks get the equation as JSON: the same numbers as from the loose floats, and a
+    tabulated restoring has no Melnikov F (that of the quadratic restoring only)."""
+    from hullsim.dynamics.integrity import integrity_diagram
+
+    kw = {"grid": 11, "cycles": 4, "progress": False, "attractors": False}
+    loose = integrity_diagram(5.0, [0.05], beta=0.12, **kw).values
+    eq = canonical_model(0.0, 0.0, beta=0.12)
+    assert integrity_diagram(5.0, [0.05], roll=eq, **kw).values == loose
+    assert loose["F_M"] is not None
+    tab = RollEquation(beta=0.12, restoring=RestoringCurve.from_samples(X, X * (1 - X)))
+    assert integrity_diagram(5.0, [0.05], roll=tab, **kw).values["F_M"] is None

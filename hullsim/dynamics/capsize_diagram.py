@@ -106,7 +106,6 @@ def hull_model(
         (:func:`hullsim.dynamics.basins.check_basin_args`).
     """
     from hullsim.dynamics.basins import _check_model
-    from hullsim.waves import regular
 
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
@@ -121,14 +120,33 @@ def hull_model(
     limits.OMEGA.check(
         omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
     )
-    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=hull.g)
-    model, can = hull_equation(hull, wave, omega=omega)
+    model, can = hull_equation(hull, hull_wave(hull, height, period, heading_deg), omega=omega)
     _check_model(
         model,
         {k: f"canonical {k} {wave_of}" for k in ("F", "G", "beta", "omega", "psi")}
         | {"escape": f"capsize angle {wave_of}"},
     )
     return model, can
+
+
+def hull_wave(
+    hull: Any,
+    height: float,
+    period: float,
+    heading_deg: float = 90.0,
+    *,
+    linear: bool = True,
+    phase_deg: float | None = None,
+) -> Any:
+    """The deep-water regular wave of the hull basins and diagrams (the one place they
+    build their sea): linearised for the reduced model (the paper's g_e), full for the
+    coupled one, of phase ``-phase_deg`` at t = 0 (the start phase omega t0; None: the
+    wave's phase 0, the reduced model's start phase entering through its forcing tables).
+    """
+    from hullsim.waves import regular
+
+    phase = 0.0 if phase_deg is None else -math.radians(phase_deg)
+    return regular(height, period, heading_deg=heading_deg, linear=linear, phase=phase, g=hull.g)
 
 
 def _omega_n(hull: Any) -> float:
@@ -278,7 +296,6 @@ def coupled_basin(
 
     from hullsim.hydrostatics import static_balance
     from hullsim.models import coupled as C
-    from hullsim.waves import regular
 
     limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
@@ -287,9 +304,7 @@ def coupled_basin(
     lo, hi = escape_roll(hull)
     params = C.params_for(hull, hull.linear_coefficients(DEFAULT_STEP_DEG), lo, hi)
     # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
-    wave = regular(
-        height, period, heading_deg=heading_deg, phase=-math.radians(phase_deg), g=hull.g
-    )
+    wave = hull_wave(hull, height, period, heading_deg, linear=False, phase_deg=phase_deg)
     model = C.Coupled(params, wave)
     th = np.radians(red.theta_deg)
     rates = np.radians(red.rate_deg_s)
@@ -504,7 +519,6 @@ def capsize_diagram(
         ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
     from hullsim.sweep import Point, run_sweep
-    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
     n = {
         "periods": "periods",
@@ -531,34 +545,8 @@ def capsize_diagram(
     periods = default_periods(hull) if periods is None else [float(p) for p in periods]
     heights = default_heights(hull) if heights is None else [float(h) for h in heights]
     check_points()
-    if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
-        raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
-    if (
-        not heights
-        or not all(math.isfinite(h) for h in heights)
-        or heights[0] <= 0
-        or any(b <= a for a, b in zip(heights, heights[1:]))
-    ):
-        raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
-    # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
-    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, hull.g) for T in periods]
-    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
-    # every input checked here, not in a worker: the basin at each period's highest wave
-    # below breaking (the largest |G|) and in calm water
-    for T, hb in zip(periods, h_break):
-        top = max([h for h in heights if h <= hb], default=0.0)
-        for H in {0.0, top}:
-            model, _ = hull_model(hull, H, T, heading_deg, n)
-            check_basin_args(
-                model,
-                grid,
-                pulse_cycles,
-                steps_per_cycle,
-                phase_deg,
-                window,
-                n,
-                escape="capsize angles",
-            )
+    basin = (grid, pulse_cycles, steps_per_cycle, phase_deg, window)
+    lams, h_break = _check_diagram(hull, periods, heights, heading_deg, n, basin)
     common = {
         "hull": hull_spec,
         "overrides": [list(o) for o in ov],
@@ -587,24 +575,7 @@ def capsize_diagram(
         label="capsize-diagram",
     )
     key = "safe_fraction" if measure == "GIM" else "IF"
-    integ, crit, steep = [], [], []
-    for i, T in enumerate(periods):
-        calm = res[f"T{i:03d}_calm"][key]
-        if calm <= 0:
-            raise HullsimError(f"no safe starts in calm water at T = {T:g} s")
-        row = [
-            res[f"T{i:03d}_H{j:03d}"][key] / calm if f"T{i:03d}_H{j:03d}" in res else None
-            for j in range(len(heights))
-        ]
-        integ.append(row)
-        hc = critical_height(heights, row)
-        crit.append(hc)
-        steep.append(None if hc is None else hc / lams[i])
-    found = [(s, T) for s, T in zip(steep, periods) if s is not None]
-    index = None
-    if found:
-        s_min, t_min = min(found)
-        index = {"steepness": s_min, "period_s": t_min}
+    integ, crit, steep, index = _critical_heights(res, key, periods, heights, lams)
     r, lin = hull.restoring_fit(DEFAULT_STEP_DEG), hull.linear_coefficients(DEFAULT_STEP_DEG)
     values = {
         "measure": measure,
@@ -624,3 +595,63 @@ def capsize_diagram(
         "beta": float(lin.b44 / ((hull.inertia + lin.a44) * lin.omega_roll)),
     }
     return CapsizeDiagram(values, stats, out_dir)
+
+
+def _check_diagram(
+    hull: Any, periods: list[float], heights: list[float], heading_deg: float, n: dict, basin
+) -> tuple[list[float], list[float]]:
+    """Every input of :func:`capsize_diagram` checked before a point is submitted: the
+    periods and heights, and the basin (``grid, cycles, steps, phase, window``) at each
+    period's highest wave below breaking (the largest |G|) and in calm water.
+
+    Returns
+    -------
+    wavelengths, breaking_heights : list of float
+        Deep water, m; heights above breaking (H/lambda > 0.142, Miche) are skipped.
+    """
+    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
+
+    if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
+        raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
+    if (
+        not heights
+        or not all(math.isfinite(h) for h in heights)
+        or heights[0] <= 0
+        or any(b <= a for a, b in zip(heights, heights[1:]))
+    ):
+        raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
+    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, hull.g) for T in periods]
+    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
+    for T, hb in zip(periods, h_break):
+        top = max([h for h in heights if h <= hb], default=0.0)
+        for H in {0.0, top}:
+            model, _ = hull_model(hull, H, T, heading_deg, n)
+            check_basin_args(model, *basin, n, escape="capsize angles")
+    return lams, h_break
+
+
+def _critical_heights(
+    res: dict, key: str, periods: list[float], heights: list[float], lams: list[float]
+) -> tuple[list, list, list, dict | None]:
+    """From the sweep's points: the integrity normalised by calm water per period and
+    height (None above breaking), the critical height and steepness per period, and the
+    index of capsizability (the lowest critical steepness, or None)."""
+    integ, crit, steep = [], [], []
+    for i, T in enumerate(periods):
+        calm = res[f"T{i:03d}_calm"][key]
+        if calm <= 0:
+            raise HullsimError(f"no safe starts in calm water at T = {T:g} s")
+        row = [
+            res[f"T{i:03d}_H{j:03d}"][key] / calm if f"T{i:03d}_H{j:03d}" in res else None
+            for j in range(len(heights))
+        ]
+        integ.append(row)
+        hc = critical_height(heights, row)
+        crit.append(hc)
+        steep.append(None if hc is None else hc / lams[i])
+    found = [(s, T) for s, T in zip(steep, periods) if s is not None]
+    index = None
+    if found:
+        s_min, t_min = min(found)
+        index = {"steepness": s_min, "period_s": t_min}
+    return integ, crit, steep, index

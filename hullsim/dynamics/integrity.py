@@ -576,6 +576,17 @@ def integrity_diagram(
         progress=progress,
         label="integrity",
     )
+    values = _diagram_values(res, alpha, Fs, roll, attractors)
+    return IntegrityDiagram(values, stats, out_dir)
+
+
+def _diagram_values(
+    res: dict, alpha: float, Fs: list[float], roll: RollEquation, attractors: bool
+) -> dict:
+    """The values of :func:`integrity_diagram` from its sweep's points ``ref`` and
+    ``F0000``...: the measures normalised by the unforced basin, the Melnikov F (of the
+    quadratic restoring with linear damping only; None otherwise), the steady-state escape
+    and the cliff."""
     ref = res["ref"]
     if ref["safe_fraction"] == 0.0:
         raise HullsimError("the unforced model has no safe starts in the window")
@@ -584,7 +595,10 @@ def integrity_diagram(
     gim = [r["safe_fraction"] / ref["safe_fraction"] for r in rows]
     natt = [len(r["attractors"]) for r in rows]
     f_hi, f_lo = cliff(np.array(Fs), np.array(gim))
-    values = {
+    f_m = math.nan
+    if roll.restoring.kind == "quadratic" and roll.beta2 == 0.0:
+        f_m = melnikov_F(roll.beta, roll.omega, alpha, roll.psi)
+    return {
         "alpha": float(alpha),
         "F": Fs,
         "G": [alpha * F for F in Fs],
@@ -595,13 +609,10 @@ def integrity_diagram(
         "n_attractors": natt,
         "attractors": [r["attractors"] for r in rows],
         "reference": ref,
-        "F_M": f_m
-        if math.isfinite(f_m := melnikov_F(roll.beta, roll.omega, alpha, roll.psi))
-        else None,
+        "F_M": f_m if math.isfinite(f_m) else None,
         "F_escape": steady_escape_F(Fs, natt) if attractors else None,
         "cliff": {
             "F_above_0.85": None if math.isnan(f_hi) else f_hi,
             "F_below_0.15": None if math.isnan(f_lo) else f_lo,
         },
     }
-    return IntegrityDiagram(values, stats, out_dir)
