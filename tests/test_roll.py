@@ -211,3 +211,12 @@ def test_the_integrity_sweep_carries_the_equation():
     assert loose["F_M"] is not None
     tab = RollEquation(beta=0.12, restoring=RestoringCurve.from_samples(X, X * (1 - X)))
     assert integrity_diagram(5.0, [0.05], roll=tab, **kw).values["F_M"] is None
+
+
+def test_the_basin_study_takes_the_equation():
+    from hullsim.dynamics.basin_study import safe_basin
+
+    kw = {"grid": 21, "cycles": 4}
+    a = safe_basin(0.06, 0.3, **kw)
+    b = safe_basin(roll=canonical_model(0.06, 0.3), **kw)
+    assert np.array_equal(a.basin.safe, b.basin.safe) and a.to_json() == b.to_json()

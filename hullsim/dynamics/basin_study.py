@@ -98,6 +98,7 @@ def safe_basin(
     phase_deg: float = 0.0,
     window: tuple[float, float, float, float] = DEFAULT_WINDOW,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> BasinStudy:
     """Safe basin of the canonical equation (45) and its integrity (§3.2, Fig. 5).
 
@@ -120,12 +121,15 @@ def safe_basin(
     names
         How to name the inputs in the errors (keys of
         :data:`hullsim.dynamics.basins.NAMES`); the command line passes its options.
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`, any restoring),
+        instead of ``F``, ``G``, ``beta``, ``omega``, ``psi`` and ``x_escape``.
 
     Returns
     -------
     BasinStudy
     """
-    model = basins.canonical_model(F, G, beta, omega, psi, x_escape)
+    model = basins.canonical_model(F, G, beta, omega, psi, x_escape) if roll is None else roll
     kw = {"grid": grid, "cycles": cycles, "steps_per_cycle": steps_per_cycle}
     kw |= {"phase_deg": phase_deg, "window": window}
     basins.check_basin_args(model, **kw, names=names)
