@@ -9,9 +9,9 @@ the reduced one.  Each returns a result with ``to_json()`` (what ``hullsim basin
 prints) and ``arrays()`` (what ``--npz`` writes).
 
 These are the studies; :func:`hullsim.dynamics.basins.safe_basin` (a
-:class:`~hullsim.dynamics.basins.RollModel` on a grid) and
-:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a
-:class:`~hullsim.dynamics.capsize_diagram.HullRoll` under a pulse) compute the basins.
+:class:`~hullsim.models.roll.RollEquation` on a grid) and
+:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a hull's equation under a pulse)
+compute the basins.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ from hullsim.dynamics import capsize_diagram as cd
 from hullsim.dynamics.basins import DEFAULT_CYCLES, DEFAULT_ESCAPE, DEFAULT_STEPS, DEFAULT_WINDOW
 from hullsim.dynamics.integrity import Integrity, Reference, integrity_factor, measure, reference
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation, RollScale
 
 
 @dataclass
@@ -62,6 +63,14 @@ class BasinStudy:
             "window": list(self.basin.window),
         }
 
+    def text(self) -> str:
+        """Safe fraction, normalised GIM and IF, the number of attractors."""
+        i = self.integrity
+        return (
+            f"safe fraction {self.basin.safe_fraction:.4f} of the window, integrity (GIM) "
+            f"{i.gim:.4f}, IF {i.if_:.4f}, {len(i.attractors)} attractor(s)"
+        )
+
     def arrays(self) -> dict[str, np.ndarray]:
         """The basin's arrays: ``safe``, starts ``x0``, ``v0``, ``escape_cycle``, end states."""
         b = self.basin
@@ -89,6 +98,7 @@ def safe_basin(
     phase_deg: float = 0.0,
     window: tuple[float, float, float, float] = DEFAULT_WINDOW,
     names: dict[str, str] | None = None,
+    roll: RollEquation | None = None,
 ) -> BasinStudy:
     """Safe basin of the canonical equation (45) and its integrity (§3.2, Fig. 5).
 
@@ -111,12 +121,15 @@ def safe_basin(
     names
         How to name the inputs in the errors (keys of
         :data:`hullsim.dynamics.basins.NAMES`); the command line passes its options.
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`, any restoring),
+        instead of ``F``, ``G``, ``beta``, ``omega``, ``psi`` and ``x_escape``.
 
     Returns
     -------
     BasinStudy
     """
-    model = basins.canonical_model(F, G, beta, omega, psi, x_escape)
+    model = basins.canonical_model(F, G, beta, omega, psi, x_escape) if roll is None else roll
     kw = {"grid": grid, "cycles": cycles, "steps_per_cycle": steps_per_cycle}
     kw |= {"phase_deg": phase_deg, "window": window}
     basins.check_basin_args(model, **kw, names=names)
@@ -129,7 +142,7 @@ def safe_basin(
 
 
 def canonical_window(
-    roll: cd.HullRoll, window_deg: tuple[float, float, float, float] | None
+    scale: RollScale, window_deg: tuple[float, float, float, float] | None
 ) -> tuple[float, float, float, float]:
     """A window of starts in roll angle and rate (deg, deg/s) as the canonical (x, x').
 
@@ -138,8 +151,8 @@ def canonical_window(
     if window_deg is None:
         return DEFAULT_WINDOW
     t0, t1, r0, r1 = window_deg
-    xa = sorted(float(v) for v in roll.x_of_theta([math.radians(t0), math.radians(t1)]))
-    va = sorted(float(v) for v in roll.v_of_rate([math.radians(r0), math.radians(r1)]))
+    xa = sorted(float(v) for v in scale.x_of_theta([math.radians(t0), math.radians(t1)]))
+    va = sorted(float(v) for v in scale.v_of_rate([math.radians(r0), math.radians(r1)]))
     return (xa[0], xa[1], va[0], va[1])
 
 
@@ -150,24 +163,27 @@ class HullBasinStudy:
     Attributes
     ----------
     roll
-        The hull's restoring and canonical scales
-        (:func:`~hullsim.dynamics.capsize_diagram.hull_roll`).
+        The hull's roll equation in the wave, with its scale back to roll angles
+        (:func:`~hullsim.dynamics.capsize_diagram.hull_model`).
     forced, calm
         The basins in the wave and in calm water (same period, pulse and window).
     integrity
         GIM and IF normalised by the calm basin (no LIM: ``lim`` is None).
     reference
         The calm basin's safe fraction and IF.
+    hull_name
+        The hull's name.
     sea
         The forward speed and the encounter frequency and period
         (:func:`~hullsim.dynamics.capsize_diagram.encounter_json`).
     """
 
-    roll: cd.HullRoll
+    roll: RollEquation
     forced: cd.HullBasin
     calm: cd.HullBasin
     integrity: Integrity
     reference: Reference
+    hull_name: str = ""
     sea: dict = field(default_factory=dict)
 
     @property
@@ -196,6 +212,15 @@ class HullBasinStudy:
             "reference": {"safe_fraction": self.reference.gim, "IF": self.reference.if_},
         } | self.sea
 
+    def text(self) -> str:
+        """The hull's safe fraction, GIM and IF, and its canonical parameters."""
+        b, c = self.forced.basin, self.forced.canonical
+        return (
+            f"{self.hull_name}: safe fraction {b.safe_fraction:.4f} of the window, "
+            f"integrity (GIM) {self.integrity.gim:.4f}, IF {self.integrity.if_:.4f} "
+            f"(canonical F = {c.F:.4g}, G = {c.G:.4g}, omega = {c.omega:.4g}, beta = {c.beta:.4g})"
+        )
+
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``, canonical starts
         ``x0``, ``v0`` and ``escape_cycle``."""
@@ -217,19 +242,22 @@ class CoupledBasinStudy:
     Attributes
     ----------
     roll
-        The hull's restoring and canonical scales.
+        The hull's reduced roll equation in the wave, with its scale.
     safe, calm_safe
         (nv, nx) bool: the coupled model's safe starts in the wave and in calm water.
     reduced
         The reduced model's basin on the same starts (and its axes).
+    hull_name
+        The hull's name.
     sea
         The forward speed and the encounter frequency and period.
     """
 
-    roll: cd.HullRoll
+    roll: RollEquation
     safe: np.ndarray
     calm_safe: np.ndarray
     reduced: cd.HullBasin
+    hull_name: str = ""
     sea: dict = field(default_factory=dict)
 
     def to_json(self) -> dict:
@@ -245,6 +273,17 @@ class CoupledBasinStudy:
             "canonical_parameters": self.reduced.canonical.to_json(),
             "reference": {"safe_fraction": float(self.calm_safe.mean())},
         } | self.sea
+
+    def text(self) -> str:
+        """The coupled model's safe fraction and GIM beside the reduced model's."""
+        r = self.to_json()
+        nv, nx = self.safe.shape
+        return (
+            f"{self.hull_name} (coupled model, {nx}x{nv}): safe fraction "
+            f"{r['safe_fraction']:.4f}, integrity (GIM) {r['integrity']:.4f}; "
+            f"reduced model {r['reduced_safe_fraction']:.4f}, same verdict on "
+            f"{r['agreement_with_reduced'] * 100:.1f} % of the starts"
+        )
 
     def arrays(self) -> dict[str, np.ndarray]:
         """``safe``, ``reduced_safe``, start angles ``theta0_deg`` and rates ``rate0_deg_s``."""
@@ -316,34 +355,33 @@ def hull_basin(
     n = {"grid": "grid", **(names or {})}
     if model == "coupled":  # before the hull is tabulated
         limits.COUPLED_GRID.check(grid, n["grid"])
-    roll = cd.hull_roll(hull)
-    window = canonical_window(roll, window_deg)
     # every input checked before the first start is integrated
-    rm, _ = cd.hull_model(roll, wave_height, wave_period, heading_deg, names, speed)
+    rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names, speed)
+    window = canonical_window(rm.scale, window_deg)
     basins.check_basin_args(
         rm, grid, cycles, steps_per_cycle, phase_deg, window, names, "capsize angles"
     )
     kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
     kw |= {"heading_deg": heading_deg, "window": window, "speed": speed}
-    sea = cd.encounter_json(roll, wave_period, heading_deg, speed, n)
+    sea = cd.encounter_json(hull, wave_period, heading_deg, speed, n)
     if model == "coupled":
-        study = _coupled(roll, wave_height, wave_period, cycles, kw)
+        study = _coupled(hull, rm, wave_height, wave_period, cycles, kw)
         study.sea = sea
         return study
-    hb = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, **kw)
-    calm = cd.hull_basin(roll, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
+    hb = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
+    calm = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
     if not calm.basin.safe.any():
         raise HullsimError("no safe starts in calm water in this window")
     ref = Reference(gim=calm.basin.safe_fraction, lim=None, if_=integrity_factor(calm.basin))
-    return HullBasinStudy(roll, hb, calm, measure(hb.basin, ref), ref, sea)
+    return HullBasinStudy(rm, hb, calm, measure(hb.basin, ref), ref, hull.name, sea)
 
 
 def _coupled(
-    roll: cd.HullRoll, height: float, period: float, cycles: int, kw: dict
+    hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: dict
 ) -> CoupledBasinStudy:
     """The coupled model's basin in the wave and in calm water, beside the reduced one."""
-    safe, red = cd.coupled_basin(roll, height, period, cycles=cycles, **kw)
-    calm, _ = cd.coupled_basin(roll, 0.0, period, cycles=cycles, **kw)
+    safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, **kw)
+    calm, _ = cd.coupled_basin(hull, 0.0, period, cycles=cycles, **kw)
     if not calm.any():
         raise HullsimError("no safe starts of the coupled model in calm water in this window")
-    return CoupledBasinStudy(roll, safe, calm, red)
+    return CoupledBasinStudy(roll, safe, calm, red, hull.name)

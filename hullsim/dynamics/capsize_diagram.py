@@ -15,10 +15,11 @@ eq. (30a) (:mod:`hullsim.models.reduced`), written in the canonical variables of
 with ``M(theta) = m g [G_z(theta) - l_w(theta)]`` the hull's whole biased righting
 moment, tabulated (not the quadratic fit of eq. 32, which gives back eq. 36), and
 beta, omega, F, G of eqs (33)-(35), (34a), (35a).  It runs in the same compiled
-kernel as the canonical equation (:mod:`hullsim.dynamics.basins`) through a
-:class:`~hullsim.dynamics.basins.TabulatedRestoring`.  The linearised wave of the
-paper is assumed at the hull (g_e = g (1 + G cos wt) on the roll, eqs 22-24); the
-wind lever, if any, is scaled with g_e like the rest of the moment (see
+kernel as the canonical equation (:mod:`hullsim.dynamics.basins`): it is the
+:class:`~hullsim.models.roll.RollEquation` of
+:meth:`~hullsim.models.roll.RollEquation.for_hull`, with a tabulated restoring.  The
+linearised wave of the paper is assumed at the hull (g_e = g (1 + G cos wt) on the roll,
+eqs 22-24); the wind lever, if any, is scaled with g_e like the rest of the moment (see
 :func:`hullsim.models.mapping.canonical_parameters` for the size of that misfit).
 
 A start is safe if the roll does not pass the angle of vanishing stability by
@@ -46,136 +47,119 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
-    RollModel,
-    TabulatedRestoring,
     check_basin_args,
 )
 from hullsim.errors import HullsimError
+from hullsim.models.roll import (
+    DEFAULT_STEP_DEG,
+    ESCAPE_MARGIN,  # noqa: F401 (re-exported: the capsize margin of the module docstring)
+    RollEquation,
+    hull_equation,
+    hull_restoring,
+)
 from hullsim.results import SweepResult
 
 #: Default pulse length, regular waves.
 DEFAULT_PULSE = 8
-#: Escape margin past the angle of vanishing stability, in units of theta_v.
-ESCAPE_MARGIN = 0.5
 #: The integrity level that defines the critical wave height.
 CRITICAL_LEVEL = 0.5
 
 
-@dataclass(frozen=True)
-class HullRoll:
-    """A hull's roll restoring, its linear coefficients and canonical scales.
+def hull_model(
+    hull: Any,
+    height: float,
+    period: float,
+    heading_deg: float = 90.0,
+    names: dict[str, str] | None = None,
+    speed: float = 0.0,
+) -> tuple[RollEquation, Any]:
+    """The reduced roll model of a hull in a regular wave, in canonical variables.
 
-    Attributes
-    ----------
-    hull
-        The :class:`hullsim.hull.Hull`.
-    restoring, linear
-        :func:`hullsim.models.mapping.restoring_fit` and
-        :func:`~hullsim.models.mapping.linear_coefficients`.
-    table
-        R(x) of the module docstring.
-    x_escape, x_escape_lo
-        Escape thresholds on x.
-    """
-
-    hull: Any
-    restoring: Any
-    linear: Any
-    table: TabulatedRestoring
-    x_escape: float
-    x_escape_lo: float
-
-    @property
-    def theta_v(self) -> float:
-        """Canonical theta_v, rad."""
-        return self.restoring.theta_v
-
-    @property
-    def omega_n(self) -> float:
-        """Roll natural frequency about the equilibrium, rad/s."""
-        return self.linear.omega_roll
-
-    def theta_of_x(self, x: np.ndarray) -> np.ndarray:
-        """Relative roll (rad) of canonical x."""
-        r = self.restoring
-        return r.theta_e + r.side * r.theta_v * np.asarray(x)
-
-    def rate_of_v(self, v: np.ndarray) -> np.ndarray:
-        """Roll rate (rad/s) of canonical x'."""
-        r = self.restoring
-        return r.side * r.theta_v * self.omega_n * np.asarray(v)
-
-    def x_of_theta(self, theta: np.ndarray) -> np.ndarray:
-        """Canonical x of a relative roll (rad)."""
-        r = self.restoring
-        return r.side * (np.asarray(theta) - r.theta_e) / r.theta_v
-
-    def v_of_rate(self, rate: np.ndarray) -> np.ndarray:
-        """Canonical x' of a roll rate (rad/s)."""
-        r = self.restoring
-        return r.side * np.asarray(rate) / (r.theta_v * self.omega_n)
-
-    def canonical(self, wave: Any) -> Any:
-        """The canonical parameters of the hull in ``wave`` (eqs 32-35, 34a, 35a).
-
-        :func:`hullsim.models.mapping.canonical_parameters` with this restoring fit and
-        these linear coefficients: the one path from a hull to the canonical equation
-        (GZ table -> restoring fit (32) -> linear coefficients -> beta, omega, F, G).
-        """
-        from hullsim.models.mapping import canonical_parameters
-
-        return canonical_parameters(self.hull, wave, self.restoring, self.linear)
-
-
-def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
-    """Tabulate a hull's biased righting moment as the restoring R(x) of the kernel.
+    :meth:`hullsim.models.roll.RollEquation.for_hull` in a linear deep-water regular wave,
+    with the frequency ratio of the wave period (also in calm water, ``height = 0``, for
+    the duration of a pulse), checked.
 
     Parameters
     ----------
     hull
-        The hull (:func:`hullsim.load_hull`).
-    step_deg
-        Spacing of the G_z table over [-180°, 180°].
+        The hull (its tables cached on it: :meth:`hullsim.hull.Hull.gz_tables`).
+    height, period
+        Wave height H (m) and period T (s) of a deep-water regular wave.
+    heading_deg
+        Direction of travel (90: beam sea towards port).
+    names
+        How to name ``heading``, ``period``, ``height`` and ``speed`` in the errors (the
+        command line passes its options).
+    speed
+        Forward speed U, m/s: the forcing is at the encounter frequency omega_e = omega -
+        k U cos(mu) (:func:`hullsim.waves.encounter_frequency`), which must be positive.
 
     Returns
     -------
-    HullRoll
-    """
-    from hullsim.models.mapping import linear_coefficients, restoring_fit
-    from hullsim.models.reduced import gz_tables
+    model : RollEquation
+        eq. (45) with psi = 0, the tabulated restoring, quadratic damping and the scale
+        back to roll angles.
+    canonical : hullsim.models.mapping.Canonical
+        beta, omega, F, G, theta_v of the mapping (eqs 33-35).
 
-    gz = gz_tables(hull, step_deg)[0]
-    rest = restoring_fit(hull, gz)
-    if not math.isfinite(rest.theta_v):
-        raise HullsimError(
-            "the hull has no angle of vanishing stability below 180°: it cannot "
-            "capsize in the reduced model",
-            hull.source,
-        )
-    lin = linear_coefficients(hull, rest, gz)
-    n = int(round(360.0 / step_deg))
-    th = np.linspace(-math.pi, math.pi, n + 1)
-    moment = hull.mass * hull.g * (gz(th) - hull.wind(th))
-    s = rest.side
-    x = s * (th - rest.theta_e) / rest.theta_v
-    r = s * moment / (rest.c * rest.theta_v)
-    if s < 0:
-        x, r = x[::-1], r[::-1]
-    # uniform in x to rounding; resample exactly uniform for the table
-    xu = np.linspace(x[0], x[-1], x.size)
-    table = TabulatedRestoring.from_samples(xu, np.interp(xu, x, r))
-    x_end_hi, x_end_lo = float(xu[-1]), float(xu[0])
-    x_hi = min(1.0 + ESCAPE_MARGIN, x_end_hi)
-    other = rest.theta_vanish_other
-    if math.isfinite(other):
-        x_lo = max(float(s * (other - rest.theta_e) / rest.theta_v) - ESCAPE_MARGIN, x_end_lo)
-    else:
-        x_lo = x_end_lo
-    return HullRoll(hull, rest, lin, table, x_hi, x_lo)
+    Raises
+    ------
+    HullsimError
+        For a hull that cannot capsize, a wave outside the valid ranges, or one that maps
+        the hull outside those of the canonical equation
+        (:func:`hullsim.dynamics.basins.check_basin_args`).
+    """
+    from hullsim.dynamics.basins import _check_model
+
+    hull_restoring(hull)  # a hull that cannot capsize is refused first
+    n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
+    limits.ANGLE.check(heading_deg, n["heading"])
+    if not (math.isfinite(height) and height >= 0):
+        raise HullsimError(f"{n['height']} must be a non-negative number, got {height}")
+    if not (math.isfinite(period) and period > 0):
+        raise HullsimError(f"{n['period']} must be positive, got {period}")
+    # in calm water the mapping has no wave frequency; keep the wave's, for the duration
+    omega = encounter_omega(hull, period, heading_deg, speed, n) / _omega_n(hull)
+    wave_of = f"of {hull.name} in a {height:g} m, {period:g} s wave"
+    limits.OMEGA.check(
+        omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
+    )
+    sea = hull_wave(hull, height, period, heading_deg, speed=speed)
+    model, can = hull_equation(hull, sea, omega=omega)
+    _check_model(
+        model,
+        {k: f"canonical {k} {wave_of}" for k in ("F", "G", "beta", "omega", "psi")}
+        | {"escape": f"capsize angle {wave_of}"},
+    )
+    return model, can
+
+
+def hull_wave(
+    hull: Any,
+    height: float,
+    period: float,
+    heading_deg: float = 90.0,
+    *,
+    linear: bool = True,
+    phase_deg: float | None = None,
+    speed: float = 0.0,
+) -> Any:
+    """The deep-water regular wave of the hull basins and diagrams (the one place they
+    build their sea): linearised for the reduced model (the paper's g_e), full for the
+    coupled one, of phase ``-phase_deg`` at t = 0 (the start phase omega t0; None: the
+    wave's phase 0, the reduced model's start phase entering through its forcing tables),
+    met at forward speed ``speed`` (m/s).
+    """
+    from hullsim.waves import regular
+
+    phase = 0.0 if phase_deg is None else -math.radians(phase_deg)
+    return regular(
+        height, period, heading_deg=heading_deg, linear=linear, phase=phase, g=hull.g, speed=speed
+    )
 
 
 def encounter_omega(
-    roll: HullRoll, period: float, heading_deg: float, speed: float, names: dict[str, str]
+    hull: Any, period: float, heading_deg: float, speed: float, names: dict[str, str]
 ) -> float:
     """The encounter frequency (rad/s) of a deep-water wave of ``period`` met at ``speed``.
 
@@ -190,9 +174,7 @@ def encounter_omega(
     w = 2 * math.pi / period
     if U == 0.0:
         return w
-    we = float(
-        encounter_frequency(w, wavenumber(w, None, roll.hull.g), math.radians(heading_deg), U)
-    )
+    we = float(encounter_frequency(w, wavenumber(w, None, hull.g), math.radians(heading_deg), U))
     if not we > 0.0:
         raise HullsimError(
             f"{what} {U:g} m/s at heading {heading_deg:g}° and {names.get('period', 'period')} "
@@ -204,79 +186,18 @@ def encounter_omega(
     return we
 
 
-def hull_model(
-    roll: HullRoll,
-    height: float,
-    period: float,
-    heading_deg: float = 90.0,
-    names: dict[str, str] | None = None,
-    speed: float = 0.0,
-) -> tuple[RollModel, Any]:
-    """The reduced roll model of a hull in a regular wave, in canonical variables.
+def _omega_n(hull: Any) -> float:
+    """The roll natural frequency of the reduced model (on its G_z table), rad/s."""
+    return hull.linear_coefficients(DEFAULT_STEP_DEG).omega_roll
 
-    Parameters
-    ----------
-    roll
-        From :func:`hull_roll`.
-    height, period
-        Wave height H (m) and period T (s) of a deep-water regular wave.
-    heading_deg
-        Direction of travel (90: beam sea towards port).
-    names
-        How to name ``heading``, ``period``, ``height`` and ``speed`` in the errors (the
-        command line passes its options).
-    speed
-        Forward speed U, m/s: the forcing is at the encounter frequency omega_e = omega -
-        k U cos(mu) (:func:`hullsim.waves.encounter_frequency`), which must be positive.
 
-    Returns
-    -------
-    model : RollModel
-        eq. (45) with psi = 0, the tabulated restoring and quadratic damping.
-    canonical : hullsim.models.mapping.Canonical
-        beta, omega, F, G, theta_v of the mapping (eqs 33-35).
-
-    Raises
-    ------
-    HullsimError
-        For a wave outside the valid ranges, or one that maps the hull outside those
-        of the canonical equation (:func:`hullsim.dynamics.basins.check_basin_args`).
-    """
-    from hullsim.dynamics.basins import _check_model
-    from hullsim.waves import regular
-
-    n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
-    limits.ANGLE.check(heading_deg, n["heading"])
-    if not (math.isfinite(height) and height >= 0):
-        raise HullsimError(f"{n['height']} must be a non-negative number, got {height}")
-    if not (math.isfinite(period) and period > 0):
-        raise HullsimError(f"{n['period']} must be positive, got {period}")
-    # in calm water the mapping has no wave frequency; keep the wave's, for the duration
-    omega = encounter_omega(roll, period, heading_deg, speed, n) / roll.omega_n
-    wave_of = f"of {roll.hull.name} in a {height:g} m, {period:g} s wave"
-    limits.OMEGA.check(
-        omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
-    )
-    wave = regular(height, period, heading_deg=heading_deg, linear=True, g=roll.hull.g, speed=speed)
-    can = roll.canonical(wave)
-    q = roll.hull.hydro.roll_damping_quadratic
-    model = RollModel(
-        F=can.F,
-        G=can.G,
-        beta=can.beta,
-        omega=omega,
-        psi=can.psi,
-        beta2=q * roll.theta_v,
-        restoring=roll.table,
-        x_escape=roll.x_escape,
-        x_escape_lo=roll.x_escape_lo,
-    )
-    _check_model(
-        model,
-        {k: f"canonical {k} {wave_of}" for k in ("F", "G", "beta", "omega", "psi")}
-        | {"escape": f"capsize angle {wave_of}"},
-    )
-    return model, can
+def escape_roll(hull: Any) -> tuple[float, float]:
+    """The capsize angles of the reduced model (:func:`hullsim.models.roll.hull_restoring`)
+    as relative roll angles, rad, lower first."""
+    _, x_hi, x_lo = hull_restoring(hull)
+    r = hull.restoring_fit(DEFAULT_STEP_DEG)
+    lo, hi = sorted(float(r.theta_e + r.side * r.theta_v * x) for x in (x_hi, x_lo))
+    return lo, hi
 
 
 @dataclass
@@ -312,7 +233,7 @@ class HullBasin:
 
 
 def hull_basin(
-    roll: HullRoll,
+    hull: Any,
     height: float,
     period: float,
     grid: int = 101,
@@ -328,8 +249,8 @@ def hull_basin(
 
     Parameters
     ----------
-    roll
-        From :func:`hull_roll`.
+    hull
+        The hull.
     height, period
         Wave height (m) and period (s).
     grid
@@ -357,7 +278,7 @@ def hull_basin(
     """
     from hullsim.dynamics.basins import basin_on_axes, grid_axes
 
-    model, can = hull_model(roll, height, period, heading_deg, speed=speed)
+    model, can = hull_model(hull, height, period, heading_deg, speed=speed)
     if unforced:
         model = model.unforced()
     check_basin_args(
@@ -371,15 +292,14 @@ def hull_basin(
         escape="capsize angles",
     )
     xs, vs = grid_axes(grid, window)
-    s = roll.restoring.side
-    if s < 0:  # physical axes increasing: flip the canonical ones
+    if can.side < 0:  # physical axes increasing: flip the canonical ones
         xs, vs = xs[::-1].copy(), vs[::-1].copy()
     b = basin_on_axes(model, xs, vs, pulse_cycles, steps_per_cycle, phase_deg, window)
-    return HullBasin(b, np.degrees(roll.theta_of_x(xs)), np.degrees(roll.rate_of_v(vs)), can)
+    return HullBasin(b, np.degrees(model.theta_of_x(xs)), np.degrees(model.rate_of_v(vs)), can)
 
 
 def coupled_basin(
-    roll: HullRoll,
+    hull: Any,
     height: float,
     period: float,
     grid: int = 21,
@@ -401,7 +321,7 @@ def coupled_basin(
 
     Parameters
     ----------
-    roll, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
+    hull, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
         As for :func:`hull_basin`.
     threads
         Starts integrated at once.
@@ -420,11 +340,10 @@ def coupled_basin(
 
     from hullsim.hydrostatics import static_balance
     from hullsim.models import coupled as C
-    from hullsim.waves import regular
 
     limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
-        roll,
+        hull,
         height,
         period,
         grid,
@@ -435,27 +354,17 @@ def coupled_basin(
         window,
         speed=speed,
     )
-    hull = roll.hull
-    lo, hi = sorted(float(roll.theta_of_x(x)) for x in (roll.x_escape, roll.x_escape_lo))
-    params = C.params_for(hull, roll.linear, lo, hi)
+    lo, hi = escape_roll(hull)
+    params = C.params_for(hull, hull.linear_coefficients(DEFAULT_STEP_DEG), lo, hi)
     # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
-    wave = regular(
-        height,
-        period,
-        heading_deg=heading_deg,
-        phase=-math.radians(phase_deg),
-        g=hull.g,
-        speed=speed,
+    wave = hull_wave(
+        hull, height, period, heading_deg, linear=False, phase_deg=phase_deg, speed=speed
     )
     model = C.Coupled(params, wave)
     th = np.radians(red.theta_deg)
     rates = np.radians(red.rate_deg_s)
     # cycles of the forcing at the hull: encounter periods (the wave period at rest)
-    te = (
-        period
-        if speed == 0.0
-        else 2 * math.pi / encounter_omega(roll, period, heading_deg, speed, {})
-    )
+    te = 2 * math.pi / encounter_omega(hull, period, heading_deg, speed, {}) if speed else period
     duration = cycles * te
     dt = te / steps_per_cycle
 
@@ -476,10 +385,11 @@ def coupled_basin(
 
 
 @functools.lru_cache(maxsize=8)
-def _roll_for(spec: str, overrides: tuple) -> HullRoll:
+def _hull_for(spec: str, overrides: tuple) -> Any:
+    """The hull of a spec, loaded once per worker (its tables then cached on it)."""
     from hullsim.hull import load_hull
 
-    return hull_roll(load_hull(spec, **dict(overrides)))
+    return load_hull(spec, **dict(overrides))
 
 
 def capsize_point(
@@ -506,9 +416,9 @@ def capsize_point(
     """
     from hullsim.dynamics.integrity import integrity_factor
 
-    roll = _roll_for(hull, tuple(tuple(o) for o in overrides))
+    h = _hull_for(hull, tuple(tuple(o) for o in overrides))
     hb = hull_basin(
-        roll,
+        h,
         height,
         period,
         grid,
@@ -557,18 +467,56 @@ def critical_height(
     return None
 
 
-def default_periods(roll: HullRoll) -> list[float]:
+def default_periods(hull: Any) -> list[float]:
     """Default periods: the roll natural period over frequency ratios 0.7 to 1.3."""
-    tn = 2 * math.pi / roll.omega_n
+    tn = 2 * math.pi / _omega_n(hull)
     return [tn / w for w in np.round(np.arange(1.3, 0.7 - 1e-9, -0.05), 10)]
 
 
-def default_heights(roll: HullRoll) -> list[float]:
+def default_heights(hull: Any) -> list[float]:
     """Default heights: 24 steps up to steepness 1/10 at the natural roll period."""
-    tn = 2 * math.pi / roll.omega_n
-    lam = roll.hull.g * tn**2 / (2 * math.pi)
+    tn = 2 * math.pi / _omega_n(hull)
+    lam = hull.g * tn**2 / (2 * math.pi)
     hmax = lam / 10.0
     return [hmax * (i + 1) / 24 for i in range(24)]
+
+
+class CapsizeDiagram(SweepResult):
+    """The transient capsize diagram of :func:`capsize_diagram`: values, text and arrays."""
+
+    def text(self) -> str:
+        """Critical height and steepness per period, and the index of capsizability."""
+        v = self.values
+        lines = [f"{'T, s':>8} {'H_crit, m':>10} {'H/lambda':>9}"]
+        for T, h, st in zip(v["periods_s"], v["critical_height_m"], v["critical_steepness"]):
+            lines.append(
+                f"{T:8.3f} {'-' if h is None else f'{h:.3f}':>10} "
+                f"{'-' if st is None else f'{st:.4f}':>9}"
+            )
+        idx = v["index"]
+        lines.append(
+            "index of capsizability: "
+            + (
+                "none (no critical height in the heights swept)"
+                if idx is None
+                else f"H/lambda = {idx['steepness']:.4f} at T = {idx['period_s']:.3f} s"
+            )
+        )
+        return "\n".join(lines)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``periods_s``, ``heights_m``, ``integrity`` (NaN above breaking),
+        ``critical_height_m`` (NaN: none) and ``breaking_height_m``."""
+        v = self.values
+        return {
+            "periods_s": np.array(v["periods_s"]),
+            "heights_m": np.array(v["heights_m"]),
+            "integrity": np.array(v["integrity"], dtype=float),
+            "critical_height_m": np.array(
+                [np.nan if h is None else h for h in v["critical_height_m"]]
+            ),
+            "breaking_height_m": np.array(v["breaking_height_m"]),
+        }
 
 
 def capsize_diagram(
@@ -589,7 +537,7 @@ def capsize_diagram(
     progress: bool = True,
     names: dict[str, str] | None = None,
     speed: float = 0.0,
-) -> SweepResult:
+) -> CapsizeDiagram:
     """Transient capsize diagram and index of capsizability of a hull (§1, §3.2).
 
     At each period, the integrity (GIM or IF, normalised by calm water) of the hull's
@@ -625,7 +573,7 @@ def capsize_diagram(
 
     Returns
     -------
-    SweepResult
+    CapsizeDiagram
         ``(values, stats, out_dir)``: ``values`` holds ``periods_s``, ``heights_m``,
         ``integrity`` (per period, per height), ``critical_height_m`` and
         ``critical_steepness`` per period (``None`` where the integrity stays above 0.5),
@@ -634,7 +582,6 @@ def capsize_diagram(
         ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
     from hullsim.sweep import Point, run_sweep
-    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
     n = {
         "periods": "periods",
@@ -656,38 +603,13 @@ def capsize_diagram(
     if periods is not None and heights is not None:
         check_points()  # before the hull is tabulated
     ov = sorted((overrides or {}).items())
-    roll = _roll_for(hull_spec, tuple(ov))
-    periods = default_periods(roll) if periods is None else [float(p) for p in periods]
-    heights = default_heights(roll) if heights is None else [float(h) for h in heights]
+    hull = _hull_for(hull_spec, tuple(ov))
+    hull_restoring(hull)  # a hull that cannot capsize is refused before the defaults
+    periods = default_periods(hull) if periods is None else [float(p) for p in periods]
+    heights = default_heights(hull) if heights is None else [float(h) for h in heights]
     check_points()
-    if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
-        raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
-    if (
-        not heights
-        or not all(math.isfinite(h) for h in heights)
-        or heights[0] <= 0
-        or any(b <= a for a, b in zip(heights, heights[1:]))
-    ):
-        raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
-    # heights above breaking (H/lambda > 0.142, Miche, deep water) are not waves: skipped
-    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, roll.hull.g) for T in periods]
-    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
-    # every input checked here, not in a worker: the basin at each period's highest wave
-    # below breaking (the largest |G|) and in calm water
-    for T, hb in zip(periods, h_break):
-        top = max([h for h in heights if h <= hb], default=0.0)
-        for H in {0.0, top}:
-            model, _ = hull_model(roll, H, T, heading_deg, n, speed)
-            check_basin_args(
-                model,
-                grid,
-                pulse_cycles,
-                steps_per_cycle,
-                phase_deg,
-                window,
-                n,
-                escape="capsize angles",
-            )
+    basin = (grid, pulse_cycles, steps_per_cycle, phase_deg, window)
+    lams, h_break = _check_diagram(hull, periods, heights, heading_deg, n, basin, speed)
     common = {
         "hull": hull_spec,
         "overrides": [list(o) for o in ov],
@@ -718,6 +640,74 @@ def capsize_diagram(
         label="capsize-diagram",
     )
     key = "safe_fraction" if measure == "GIM" else "IF"
+    integ, crit, steep, index = _critical_heights(res, key, periods, heights, lams)
+    r, lin = hull.restoring_fit(DEFAULT_STEP_DEG), hull.linear_coefficients(DEFAULT_STEP_DEG)
+    values = {
+        "measure": measure,
+        "level": CRITICAL_LEVEL,
+        "pulse_cycles": int(pulse_cycles),
+        "periods_s": periods,
+        "heights_m": heights,
+        "integrity": integ,
+        "critical_height_m": crit,
+        "critical_steepness": steep,
+        "wavelength_m": lams,
+        "breaking_height_m": h_break,
+        "index": index,
+        "roll_period_s": 2 * math.pi / lin.omega_roll,
+        "theta_e_deg": math.degrees(r.theta_e),
+        "theta_v_deg": math.degrees(r.theta_v),
+        "beta": float(lin.b44 / ((hull.inertia + lin.a44) * lin.omega_roll)),
+    }
+    values |= speed_json(hull, periods, heading_deg, speed, n)
+    return CapsizeDiagram(values, stats, out_dir)
+
+
+def _check_diagram(
+    hull: Any,
+    periods: list[float],
+    heights: list[float],
+    heading_deg: float,
+    n: dict,
+    basin,
+    speed: float = 0.0,
+) -> tuple[list[float], list[float]]:
+    """Every input of :func:`capsize_diagram` checked before a point is submitted: the
+    periods and heights, and the basin (``grid, cycles, steps, phase, window``) at each
+    period's highest wave below breaking (the largest |G|) and in calm water.
+
+    Returns
+    -------
+    wavelengths, breaking_heights : list of float
+        Deep water, m; heights above breaking (H/lambda > 0.142, Miche) are skipped.
+    """
+    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
+
+    if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
+        raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
+    if (
+        not heights
+        or not all(math.isfinite(h) for h in heights)
+        or heights[0] <= 0
+        or any(b <= a for a, b in zip(heights, heights[1:]))
+    ):
+        raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
+    lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, hull.g) for T in periods]
+    h_break = [BREAKING_STEEPNESS * lam for lam in lams]
+    for T, hb in zip(periods, h_break):
+        top = max([h for h in heights if h <= hb], default=0.0)
+        for H in {0.0, top}:
+            model, _ = hull_model(hull, H, T, heading_deg, n, speed)
+            check_basin_args(model, *basin, n, escape="capsize angles")
+    return lams, h_break
+
+
+def _critical_heights(
+    res: dict, key: str, periods: list[float], heights: list[float], lams: list[float]
+) -> tuple[list, list, list, dict | None]:
+    """From the sweep's points: the integrity normalised by calm water per period and
+    height (None above breaking), the critical height and steepness per period, and the
+    index of capsizability (the lowest critical steepness, or None)."""
     integ, crit, steep = [], [], []
     for i, T in enumerate(periods):
         calm = res[f"T{i:03d}_calm"][key]
@@ -736,30 +726,11 @@ def capsize_diagram(
     if found:
         s_min, t_min = min(found)
         index = {"steepness": s_min, "period_s": t_min}
-    r = roll.restoring
-    values = {
-        "measure": measure,
-        "level": CRITICAL_LEVEL,
-        "pulse_cycles": int(pulse_cycles),
-        "periods_s": periods,
-        "heights_m": heights,
-        "integrity": integ,
-        "critical_height_m": crit,
-        "critical_steepness": steep,
-        "wavelength_m": lams,
-        "breaking_height_m": h_break,
-        "index": index,
-        "roll_period_s": 2 * math.pi / roll.omega_n,
-        "theta_e_deg": math.degrees(r.theta_e),
-        "theta_v_deg": math.degrees(r.theta_v),
-        "beta": float(roll.linear.b44 / ((roll.hull.inertia + roll.linear.a44) * roll.omega_n)),
-    }
-    values |= speed_json(roll, periods, heading_deg, speed, n)
-    return SweepResult(values, stats, out_dir)
+    return integ, crit, steep, index
 
 
 def encounter_json(
-    roll: HullRoll,
+    hull: Any,
     period: float,
     heading_deg: float,
     speed: float,
@@ -767,14 +738,14 @@ def encounter_json(
 ) -> dict[str, Any]:
     """:func:`speed_json` of one wave period, its encounter frequency and period scalars
     (``encounter_frequency_rad_s``, ``encounter_period_s``)."""
-    d = speed_json(roll, [period], heading_deg, speed, names)
+    d = speed_json(hull, [period], heading_deg, speed, names)
     d["encounter_frequency_rad_s"] = d["encounter_frequency_rad_s"][0]
     d["encounter_period_s"] = d.pop("encounter_periods_s")[0]
     return d
 
 
 def speed_json(
-    roll: HullRoll,
+    hull: Any,
     periods: list[float],
     heading_deg: float,
     speed: float,
@@ -784,7 +755,7 @@ def speed_json(
     period, with the convention and what the 3-DOF model leaves out (for the JSON)."""
     from hullsim.waves import ENCOUNTER_CONVENTION, SPEED_NOTE
 
-    we = [encounter_omega(roll, T, heading_deg, speed, names or {}) for T in periods]
+    we = [encounter_omega(hull, T, heading_deg, speed, names or {}) for T in periods]
     return {
         "speed_m_s": float(speed),
         "encounter_frequency_rad_s": we,

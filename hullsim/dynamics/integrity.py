@@ -37,11 +37,11 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
-    RollModel,
     integrate_starts,
     safe_basin,
 )
 from hullsim.errors import HullsimError
+from hullsim.models.roll import RollEquation
 from hullsim.results import SweepResult
 
 #: Cycles an attractor candidate is run on (after the basin's own cycles) to settle.
@@ -274,7 +274,7 @@ class Reference:
 
 
 def reference(
-    model: RollModel,
+    model: RollEquation,
     grid: int | tuple[int, int] = 201,
     cycles: int = DEFAULT_CYCLES,
     steps_per_cycle: int = DEFAULT_STEPS,
@@ -409,20 +409,24 @@ def cliff(
 
 
 def canonical_point(
-    F: float,
-    G: float,
-    beta: float,
-    omega: float,
-    psi: float,
+    roll: dict,
     grid: int,
     cycles: int,
     steps_per_cycle: int,
     phase_deg: float,
-    x_escape: float,
     window: list[float],
     attractors: bool = True,
 ) -> dict:
     """Raw integrity of one basin of eq. (45): a sweep point (plain JSON in and out).
+
+    Parameters
+    ----------
+    roll
+        The equation, :meth:`hullsim.models.roll.RollEquation.to_json`.
+    grid, cycles, steps_per_cycle, phase_deg, window
+        As for :func:`hullsim.dynamics.basins.safe_basin`.
+    attractors
+        Find the attractors.
 
     Returns
     -------
@@ -430,9 +434,7 @@ def canonical_point(
         ``safe_fraction`` (raw GIM), ``IF`` (raw), ``attractors`` (points, period,
         basin fraction and raw LIM of each, largest basin first).
     """
-    from hullsim.dynamics.basins import canonical_model
-
-    model = canonical_model(F, G, beta, omega, psi, x_escape)
+    model = RollEquation.from_json(roll)
     b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, tuple(window))
     att = find_attractors(b) if attractors else []
     return {
@@ -440,6 +442,42 @@ def canonical_point(
         "IF": integrity_factor(b),
         "attractors": [a.to_json() for a in att],
     }
+
+
+class IntegrityDiagram(SweepResult):
+    """The integrity diagram of :func:`integrity_diagram`: its values, text and arrays."""
+
+    def text(self) -> str:
+        """F, G, GIM, IF and the attractors per row; the Melnikov, escape and cliff F."""
+        v = self.values
+        lines = [f"{'F':>10} {'G':>10} {'GIM':>8} {'IF':>8}  attractors"]
+        for F, G, g, i, n in zip(v["F"], v["G"], v["integrity"], v["IF"], v["n_attractors"]):
+            lines.append(f"{F:10.5f} {G:10.5f} {g:8.4f} {i:8.4f}  {n}")
+        lines.append(
+            f"Melnikov F_M: {v['F_M']}, steady-state escape F: {v['F_escape']}, cliff: {v['cliff']}"
+        )
+        return "\n".join(lines)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``F``, ``G``, ``GIM``, ``IF`` and ``safe_fraction`` per F (what ``--npz`` writes)."""
+        keys = {"F": "F", "G": "G", "GIM": "integrity", "IF": "IF"}
+        keys["safe_fraction"] = "safe_fraction"
+        return {k: np.array(self.values[key]) for k, key in keys.items()}
+
+    def curve(self, label: str, lim: bool = True) -> dict:
+        """The curve of ``viz.basin_plots.integrity_diagram``: GIM, IF and (``lim``: the
+        attractors were searched) the LIM of the largest basin."""
+        v = self.values
+        lims = [row[0] if row and row[0] is not None else 0.0 for row in v["LIM"]]
+        return {
+            "label": label,
+            "F": v["F"],
+            "GIM": v["integrity"],
+            "IF": v["IF"],
+            "LIM": lims if lim else None,
+            "F_M": v["F_M"],
+            "F_escape": v["F_escape"],
+        }
 
 
 def integrity_diagram(
@@ -460,7 +498,8 @@ def integrity_diagram(
     progress: bool = True,
     attractors: bool = True,
     names: dict[str, str] | None = None,
-) -> SweepResult:
+    roll: RollEquation | None = None,
+) -> IntegrityDiagram:
     """Integrity diagram (Fig. 6) of eq. (45) along the control ray ``G = alpha F``.
 
     Each F is one point of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`),
@@ -476,6 +515,9 @@ def integrity_diagram(
         Damping, frequency ratio, parametric phase (radians) of eq. (45).
     grid, cycles, steps_per_cycle, phase_deg, x_escape, window
         Basin options (:func:`hullsim.dynamics.basins.safe_basin`).
+    roll
+        The equation itself (:class:`hullsim.models.roll.RollEquation`, its F and G not
+        used), instead of ``beta``, ``omega``, ``psi`` and ``x_escape``: any restoring.
     out_dir, scheduler, workers, progress
         Sweep options (:func:`hullsim.sweep.run_sweep`).
     attractors
@@ -487,7 +529,7 @@ def integrity_diagram(
 
     Returns
     -------
-    SweepResult
+    IntegrityDiagram
         ``(values, stats, out_dir)``: ``values`` holds ``F``, ``G``, ``integrity``
         (normalised GIM), ``IF``, ``LIM`` (per F, a list per attractor),
         ``safe_fraction``, ``n_attractors``, ``F_M`` (Melnikov, or ``None``), ``F_escape``
@@ -498,6 +540,9 @@ def integrity_diagram(
     from hullsim.dynamics.basins import canonical_model, check_basin_args
     from hullsim.sweep import Point, run_sweep
 
+    if roll is None:
+        roll = canonical_model(0.0, 0.0, beta, omega, psi, x_escape)
+
     n = {"F": "F", "alpha": "alpha", "G": "G = alpha F", "escape": "x_escape", **(names or {})}
     limits.SWEEP_POINTS.check(len(Fs) + 1, f"{n['F']} values + 1 sweep points")
     Fs = [limits.FORCING_F.check(f, n["F"]) for f in Fs]
@@ -506,23 +551,20 @@ def integrity_diagram(
     limits.RAY_SLOPE.check(alpha, n["alpha"])
     # every input checked here, not in a worker: the basins at both ends of the ray
     for F in {Fs[0], Fs[-1]}:
-        model = canonical_model(F, alpha * F, beta, omega, psi, x_escape)
-        check_basin_args(model, grid, cycles, steps_per_cycle, phase_deg, window, n)
+        check_basin_args(
+            roll.forced(F, alpha * F), grid, cycles, steps_per_cycle, phase_deg, window, n
+        )
     common = {
-        "beta": float(beta),
-        "omega": float(omega),
-        "psi": float(psi),
         "grid": int(grid),
         "cycles": int(cycles),
         "steps_per_cycle": int(steps_per_cycle),
         "phase_deg": float(phase_deg),
-        "x_escape": float(x_escape),
         "window": [float(w) for w in window],
         "attractors": bool(attractors),
     }
-    pts = [Point("ref", canonical_point, {"F": 0.0, "G": 0.0, **common})]
+    pts = [Point("ref", canonical_point, {"roll": roll.unforced().to_json(), **common})]
     pts += [
-        Point(f"F{i:04d}", canonical_point, {"F": F, "G": alpha * F, **common})
+        Point(f"F{i:04d}", canonical_point, {"roll": roll.forced(F, alpha * F).to_json(), **common})
         for i, F in enumerate(Fs)
     ]
     res, stats = run_sweep(
@@ -534,6 +576,17 @@ def integrity_diagram(
         progress=progress,
         label="integrity",
     )
+    values = _diagram_values(res, alpha, Fs, roll, attractors)
+    return IntegrityDiagram(values, stats, out_dir)
+
+
+def _diagram_values(
+    res: dict, alpha: float, Fs: list[float], roll: RollEquation, attractors: bool
+) -> dict:
+    """The values of :func:`integrity_diagram` from its sweep's points ``ref`` and
+    ``F0000``...: the measures normalised by the unforced basin, the Melnikov F (of the
+    quadratic restoring with linear damping only; None otherwise), the steady-state escape
+    and the cliff."""
     ref = res["ref"]
     if ref["safe_fraction"] == 0.0:
         raise HullsimError("the unforced model has no safe starts in the window")
@@ -542,7 +595,10 @@ def integrity_diagram(
     gim = [r["safe_fraction"] / ref["safe_fraction"] for r in rows]
     natt = [len(r["attractors"]) for r in rows]
     f_hi, f_lo = cliff(np.array(Fs), np.array(gim))
-    values = {
+    f_m = math.nan
+    if roll.restoring.kind == "quadratic" and roll.beta2 == 0.0:
+        f_m = melnikov_F(roll.beta, roll.omega, alpha, roll.psi)
+    return {
         "alpha": float(alpha),
         "F": Fs,
         "G": [alpha * F for F in Fs],
@@ -553,11 +609,10 @@ def integrity_diagram(
         "n_attractors": natt,
         "attractors": [r["attractors"] for r in rows],
         "reference": ref,
-        "F_M": f_m if math.isfinite(f_m := melnikov_F(beta, omega, alpha, psi)) else None,
+        "F_M": f_m if math.isfinite(f_m) else None,
         "F_escape": steady_escape_F(Fs, natt) if attractors else None,
         "cliff": {
             "F_above_0.85": None if math.isnan(f_hi) else f_hi,
             "F_below_0.15": None if math.isnan(f_lo) else f_lo,
         },
     }
-    return SweepResult(values, stats, out_dir)
