@@ -210,9 +210,16 @@ def wetted_region(
     return section_earth.intersection(Polygon(ring))
 
 
-def _hull_wetted_segments(section_earth, w, x, t, split_at_zero: bool) -> np.ndarray:
-    """The hull's wetted edges (M, 2, 2): each ring edge cut where it crosses z = eta."""
-    lam = 2.0 * math.pi / w.kmax if w.kmax > 0 else math.inf
+def hull_wetted_segments(
+    section_earth, surface: Callable, wavelength: float, split_at_zero: bool = False
+) -> np.ndarray:
+    """The hull's wetted edges (M, 2, 2), oriented (the hull on their left).
+
+    Each edge of the section's rings (earth frame) is cut where it crosses the surface
+    ``z = surface(y)`` (vectorised in y): sampled ``SAMPLES_PER_WAVELENGTH`` times per
+    ``wavelength`` along the edge, each sign change refined by Brent's method; the parts
+    below the surface are kept.  ``split_at_zero``: cut the edges at z = 0 too.
+    """
     segs = []
     for ring in _rings(section_earth):
         for p0, p1 in zip(ring[:-1], ring[1:]):
@@ -222,14 +229,13 @@ def _hull_wetted_segments(section_earth, w, x, t, split_at_zero: bool) -> np.nda
                 continue
 
             def f(s, p0=p0, d=d):
-                y = p0[0] + s * d[0]
-                return p0[1] + s * d[1] - elevation(w, x, y, t)
+                s = np.atleast_1d(s)
+                return p0[1] + s * d[1] - surface(p0[0] + s * d[0])
 
-            m = max(2, math.ceil(SAMPLES_PER_WAVELENGTH * L / lam) + 1) if w.a.size else 2
+            m = max(2, math.ceil(SAMPLES_PER_WAVELENGTH * L / wavelength) + 1)
             s = np.linspace(0.0, 1.0, m)
             fs = f(s)
-            cuts = [0.0, 1.0]
-            cuts += list(s[fs == 0.0])
+            cuts = [0.0, 1.0, *s[fs == 0.0]]
             for i in np.nonzero(fs[:-1] * fs[1:] < 0.0)[0]:
                 cuts.append(
                     brentq(lambda u: float(f(u)[0]), s[i], s[i + 1], xtol=1e-14, rtol=1e-15)
@@ -237,14 +243,14 @@ def _hull_wetted_segments(section_earth, w, x, t, split_at_zero: bool) -> np.nda
             if split_at_zero and (p0[1] < 0.0) != (p1[1] < 0.0):
                 cuts.append(-p0[1] / d[1])
             cuts = np.unique(np.clip(cuts, 0.0, 1.0))
-            mid = 0.5 * (cuts[:-1] + cuts[1:])
-            wet = f(mid) < 0.0
+            wet = f(0.5 * (cuts[:-1] + cuts[1:])) < 0.0
             for a, b in zip(cuts[:-1][wet], cuts[1:][wet]):
                 segs.append([p0 + a * d, p0 + b * d])
     return np.asarray(segs, float).reshape(-1, 2, 2)
 
 
-def _closed_segments(region) -> np.ndarray:
+def closed_segments(region) -> np.ndarray:
+    """Every edge of the region's oriented rings (M, 2, 2)."""
     segs = []
     for ring in _rings(region):
         segs.extend(zip(ring[:-1], ring[1:]))
@@ -331,11 +337,14 @@ def section_loads(
     about = (pose[0], pose[1]) if about is None else about
     sec = to_earth(section, g_body, pose)
     if contour == "hull":
-        segs = _hull_wetted_segments(sec, w, x, t, stretching == "linear")
+        lam = 2.0 * math.pi / w.kmax if w.kmax > 0 else math.inf
+        segs = hull_wetted_segments(
+            sec, lambda y: elevation(w, x, y, t), lam, stretching == "linear"
+        )
     elif contour == "closed":
         if stretching != "wheeler":
             raise ValueError("contour='closed' needs p = 0 on the surface: Wheeler only")
-        segs = _closed_segments(wetted_region(sec, w, x, t, n_surface))
+        segs = closed_segments(wetted_region(sec, w, x, t, n_surface))
     else:
         raise ValueError(f"contour must be 'hull' or 'closed', not {contour!r}")
     return integrate_pressure(
@@ -512,7 +521,12 @@ def compare_fk(
 
 
 def first_order_amplitudes(
-    hull, wave, pose=None, about: tuple[float, float] | None = None, scale: float = 1e-4
+    hull,
+    wave,
+    pose=None,
+    about: tuple[float, float] | None = None,
+    scale: float = 1e-4,
+    stretching: str = "wheeler",
 ) -> np.ndarray:
     """Complex first-order amplitudes Q of ``(F_y, F_z, M)`` in a regular wave.
 
@@ -523,6 +537,7 @@ def first_order_amplitudes(
     q(t) = Re(Q exp(i (omega_e t - chi_0))), the convention of
     :class:`hullsim.excitation.Excitation` (Q per the wave's own amplitude A).
     ``about``: the moment's earth point (default: the upright waterline centre (0, 0)).
+    ``pose``: :func:`upright_pose` by default.
     """
     from hullsim.models.mapping import wave_point
 
@@ -536,6 +551,6 @@ def first_order_amplitudes(
         v = []
         for sgn in (1.0, -1.0):
             wv = dataclasses.replace(wave, amp=np.asarray(wave.amp) * sgn * scale)
-            v.append(hull_loads(hull, wv, t, pose, about=about).vector)
+            v.append(hull_loads(hull, wv, t, pose, about=about, stretching=stretching).vector)
         out.append(0.5 * (v[0] - v[1]) / scale)
     return out[0] - 1j * out[1]
