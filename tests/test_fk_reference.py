@@ -155,23 +155,24 @@ def test_box_small_wave_closed_form(kb):
 
 
 CASES = [
-    ("box-2to1", 6.0, 90.0, None),
-    ("box-2to1", 12.0, 90.0, None),
-    ("box-2to1", 8.0, 135.0, 30.0),  # oblique, finite depth
-    ("trawler", 5.0, 90.0, None),
-    ("trawler", 10.0, 270.0, None),
-    ("trawler", 7.0, 60.0, 20.0),
+    ("box-2to1", 6.0, 90.0, None, 0.0),
+    ("box-2to1", 12.0, 90.0, None, 0.0),
+    ("box-2to1", 8.0, 135.0, 30.0, 0.0),  # oblique, finite depth
+    ("trawler", 5.0, 90.0, None, 0.0),
+    ("trawler", 10.0, 270.0, None, 0.0),
+    ("trawler", 7.0, 60.0, 20.0, 0.0),
+    ("trawler", 7.0, 150.0, None, 4.0),  # under way: met at the encounter frequency
 ]
 
 
-@pytest.mark.parametrize(("name", "period", "heading", "depth"), CASES)
-def test_small_amplitude_limit_is_the_linear_excitation(name, period, heading, depth):
+@pytest.mark.parametrize(("name", "period", "heading", "depth", "speed"), CASES)
+def test_small_amplitude_limit_is_the_linear_excitation(name, period, heading, depth, speed):
     """Small amplitude: the reference's first-order (F_y, F_z, M about the waterline centre)
     equal hullsim.excitation's 'exact' linear Froude-Krylov parts (checked against
     capytaine), relative to the largest component, to 1e-8 (reached: ~1e-10; the limit is
     the rounding of the +-1e-4 a odd part beside the static buoyancy, ~4e5 times larger)."""
     hull = hullsim.load_hull(name)
-    wave = waves.regular(0.5, period, heading, depth)
+    wave = waves.regular(0.5, period, heading, depth, speed=speed)
     want = excitation(hull, wave).parts["exact"]
     got = fr.first_order_amplitudes(hull, wave)
     assert np.abs(got - want).max() <= 1e-8 * np.abs(want).max()
