@@ -270,3 +270,70 @@ def test_conventions_are_the_coupled_models_in_calm_water(name):
     assert res["max_error"].max() <= 1e-12
     assert res["reference"][1, 0] == pytest.approx(0.0, abs=1e-9 * res["reference"][1, 1])
     assert abs(res["reference"][1, 2]) > 1e-3 * RHO * G * hull.volume  # a righting moment
+
+
+def _grad_p_deep(w, x, t, y, z):
+    """Gradient of the deep-water Wheeler pressure, written out: with z' = z - eta,
+    p / (rho g) = sum a e^{k z'} cos chi - z, so d/dz = sum a k e^{k z'} cos chi - 1 and
+    d/dy = sum a e^{k z'} (-k eta_y cos chi - k_y sin chi), eta_y = -sum a k_y sin chi."""
+    chi = w.kx * x + w.ky * y[:, None] - w.omega_e * t + w.eps
+    c, s = np.cos(chi), np.sin(chi)
+    eta = c @ w.a
+    eta_y = -(s * w.ky) @ w.a
+    e = np.exp(w.k * (z - eta)[:, None])
+    pz = (e * c * w.k) @ w.a - 1.0
+    py = (e * (-w.k * eta_y[:, None] * c - w.ky * s)) @ w.a
+    return RHO * G * py, RHO * G * pz
+
+
+def _area_loads(region, grad, about, n=8):
+    """-int grad p dA and -int (r x grad p) dA over the region: constrained Delaunay
+    triangles (shapely), each mapped from the square by Duffy's collapse, n x n
+    Gauss-Legendre."""
+    import shapely
+
+    tris = shapely.get_parts(shapely.constrained_delaunay_triangles(region))
+    v = np.array([np.asarray(tr.exterior.coords)[:3] for tr in tris])  # (Nt, 3, 2)
+    xg, wg = np.polynomial.legendre.leggauss(n)
+    u, wu = 0.5 * (xg + 1.0), 0.5 * wg
+    U, V = np.meshgrid(u, u, indexing="ij")
+    W = np.outer(wu, wu) * (1.0 - U)  # the Jacobian of (u, v) -> (u, (1 - u) v)
+    a, b = U.ravel(), ((1.0 - U) * V).ravel()
+    p = v[:, 0, None, :] + a[None, :, None] * (v[:, 1] - v[:, 0])[:, None, :]
+    p = p + b[None, :, None] * (v[:, 2] - v[:, 0])[:, None, :]
+    d1, d2 = v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]
+    jac = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0])
+    y, z = p[..., 0].ravel(), p[..., 1].ravel()
+    gy, gz = grad(y, z)
+    wt = (jac[:, None] * W.ravel()[None, :]).ravel()
+    return -np.array(
+        [
+            (wt * gy).sum(),
+            (wt * gz).sum(),
+            (wt * ((y - about[0]) * gz - (z - about[1]) * gy)).sum(),
+        ]
+    )
+
+
+def test_finite_amplitude_contour_equals_the_area_integral():
+    """At finite amplitude (H/lambda = 1/20, oblique deep sea, the trawler heeled 20 deg,
+    swayed and heaved so that the deck edge is wet), the reference's contour integral over
+    the hull's wetted edges equals the divergence theorem's area integral of the gradient of
+    the written-out Wheeler pressure over the shapely wetted region (p = 0 on the surface):
+    to 1e-8 of rho g A (A B for the moment): reached ~1e-9, the chord error of the
+    8001-point surface polyline."""
+    hull = hullsim.load_hull("trawler")
+    i = hull.sections.n_stations // 2
+    section, x = hull.sections.polygons[i], float(hull.sections.x[i])
+    wave = waves.regular(2.0 * math.pi / waves.wavenumber(2.0 * math.pi / 6.0) / 20.0, 6.0, 110.0)
+    w = fr.wave_arrays(wave)
+    y0, z0, _ = fr.upright_pose(hull)
+    pose = (y0 + 0.5, z0 - 0.6, math.radians(20.0))
+    gb = (hull.tcg, hull.kg)
+    for t in (0.4, 2.9):
+        got = fr.section_loads(section, x, t, w, pose, gb, RHO, G)
+        region = fr.wetted_region(fr.to_earth(section, gb, pose), w, x, t, n_surface=8001)
+        want = _area_loads(region, lambda y, z, t=t: _grad_p_deep(w, x, t, y, z), pose[:2])
+        f = RHO * G * region.area
+        _close(got, want, 1e-8 * f * np.array([1, 1, hull.beam]))
+        assert abs(got[0]) > 1e-3 * f  # a real sway force
