@@ -48,6 +48,15 @@ Conventions (the same as :mod:`hullsim.core.coupled`'s state and ``rhs_at``)
   below the surface polyline ``z = eta`` sampled at ``n_surface`` points across the
   section (a polygon closed far below): its surface edges carry p ~ 0 (zero at their
   ends); it agrees with ``"hull"`` to the polyline's chord error, ~ (k dy)^2 a / 8.
+
+Use
+---
+``reference_loads(hull, wave, t, y_g, z_g, theta, stretching="wheeler")`` -> ndarray
+``(F_y, F_z, M_G)`` of the whole hull; ``compare_fk(model_loads, hull, wave, cases=None,
+stretching="wheeler")`` with ``model_loads(t, y_g, z_g, theta) -> (F_y, F_z, M_G)`` runs
+both over :func:`finite_amplitude_cases` (or given :class:`Case` s) and returns the
+differences scaled by rho g V (rho g V B for the moment).  ~0.05 s per whole-hull
+evaluation on a 20-station box, ~0.3 s on the 40-station Wigley.
 """
 
 from __future__ import annotations
