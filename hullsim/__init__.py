@@ -141,6 +141,7 @@ _API = {
     "capsize_diagram": "hullsim.dynamics.capsize_diagram",
     "excitation_sweep": "hullsim.excitation",
     "a5_table": "hullsim.appendix",
+    "RollEquation": "hullsim.models.roll",
 }
 
 __all__ = ["HullsimError", "__version__", *sorted(_API)]
