@@ -977,6 +977,29 @@ EXCITATION_PERIODS = Count(
     "draw any response curve, and take about a minute on DTMB 5415",
 )
 
+# ------------------------------------------------------------------ reduction in waves
+
+#: Wave phases over a period of the reduced model's table in a wave along the hull.
+REDUCTION_PHASES = Count(
+    "wave phases of the reduced model's wave table",
+    256,
+    "each phase is a static balance at every 0.25 degrees of roll (1,441 balances) and two "
+    "tables of 1,440 cubics per harmonic kept; 256 phases resolve 127 harmonics, while a "
+    "GM in waves varies with a few",
+    minimum=8,
+)
+
+#: Higher harmonics of the stiffness in waves, over the first, for a single (F, G).
+CANONICAL_HARMONICS = Range(
+    "higher harmonics of the roll stiffness over a wave period, relative to the first",
+    0.0,
+    0.25,
+    "",
+    "the canonical equation (36) has one parametric harmonic G cos(omega t + psi): beyond a "
+    "quarter of it in the second and higher harmonics (the rms of their amplitudes), the "
+    "variation of GM in waves is not one harmonic and a single (F, G) misrepresents it",
+)
+
 
 if __name__ == "__main__":
     print(markdown_table(), end="")

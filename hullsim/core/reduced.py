@@ -4,6 +4,13 @@ The equation, its terms and the tables are described in :mod:`hullsim.models.red
 which builds the arguments (:class:`~hullsim.models.reduced.ReducedParams`) and calls
 :func:`reduced_rk4`.  The wave is :mod:`hullsim.core.waves`' at the hull's mean
 position, the G_z and v_s tables those of :mod:`hullsim.core.table`.
+
+With a wave that varies along the hull (:mod:`hullsim.models.reduction`) the same loop
+takes the restoring m g_e G_z(theta, psi), the height of G and the stations' mean wave
+angle phi(psi) from tables over the relative roll and the wave phase psi: each a Fourier
+series in psi whose coefficients are cubic tables in theta (:func:`wave_series`).  The
+phase at time t is ``psi0 + rate * t`` (:func:`phase_at`, the one place it is formed).
+In a wave uniform along the hull ``along`` is False and the midship path runs unchanged.
 """
 
 from __future__ import annotations
@@ -21,6 +28,71 @@ R_T, R_TH, R_OM, R_PHI, R_GE, R_GZ, R_ETA, R_SWAY, R_HEAVE = range(9)
 R_NCOL = 9
 
 OK, CAPSIZED, NONFINITE = 0, 1, 2
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def phase_at(psi0, rate, t):
+    """The wave phase psi seen by the hull at time t (crest amidships at psi = 0 mod 2 pi)."""
+    return psi0 + rate * t
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _harmonics(psi, nh, cs):
+    """cs[0] = 1, cs[2h-1] = cos(h psi), cs[2h] = sin(h psi) for h = 1..nh (recurrence)."""
+    c1 = math.cos(psi)
+    s1 = math.sin(psi)
+    cs[0] = 1.0
+    c = 1.0
+    s = 0.0
+    for h in range(1, nh + 1):
+        c, s = c * c1 - s * s1, s * c1 + c * s1
+        cs[2 * h - 1] = c
+        cs[2 * h] = s
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def wave_series(fc, x0, h, ih, th, cs, nterm):
+    """sum_j table_j(th) cs[j]: a Fourier series in psi with theta tables as coefficients."""
+    acc = 0.0
+    for j in range(nterm):
+        acc += table_eval(fc[j], x0, h, ih, th) * cs[j]
+    return acc
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _along_acc(t, th, om, coef, wt, cs):
+    """Roll acceleration with the restoring and phi of the wave along the hull.
+
+    ``wt`` = (moment table, height table, theta0, step, 1 / step, harmonics, psi0, rate,
+    phi series, lever-g series); returns (acceleration, phi, |g_e| of the lever, G_z).
+    """
+    m, I, Ia, b44, quad, lw, nw, g = coef
+    mc, zc, x0, h, ih, nh, psi0, rate, phs, ges = wt
+    _harmonics(phase_at(psi0, rate, t), nh, cs)
+    nterm = 2 * nh + 1
+    mom_g = wave_series(mc, x0, h, ih, th, cs, nterm)  # g_e G_z, m^2/s^2
+    phi = 0.0
+    phi2 = 0.0
+    ge = 0.0
+    for j in range(nterm):
+        phi += phs[j] * cs[j]
+        ge += ges[j] * cs[j]
+        k = (j + 1) // 2
+        phi2 -= k * k * phs[j] * cs[j]
+    phi2 *= rate * rate  # d^2/dt^2 of a harmonic in psi0 + rate t
+    mom = -b44 * om - quad * Ia * abs(om) * om - m * mom_g - I * phi2  # I phi'' (30a)
+    if lw != 0.0:
+        c = math.cos(th + phi)
+        mom += m * g * lw * math.copysign(abs(c) ** nw, c)
+    return mom / Ia, phi, ge, mom_g / ge
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs):
+    """The midship acceleration (:func:`_reduced_acc`) or the along-hull one."""
+    if along:
+        return _along_acc(t, th, om, coef, wt, cs)
+    return _reduced_acc(t, th, om, coef, gzt, wave, buf)
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
@@ -76,11 +148,15 @@ def reduced_rk4(
     lin,
     th_lo,
     th_hi,
+    along,
+    wt,
 ):
     """Integrate eq. (30a) with classical RK4; writes rows i0+1 .. into ``out``.
 
     ``state`` = [theta, theta', sway_particle] is updated in place.  Returns
-    (steps done, status) with status OK, CAPSIZED or NONFINITE.
+    (steps done, status) with status OK, CAPSIZED or NONFINITE.  With ``along`` the
+    restoring, phi and the height of G come from the wave tables ``wt`` (see
+    :func:`_along_acc`); the wave at (x0, y0) still gives eta and the particle's sway.
     """
     px = np.array([x0])
     py = np.array([y0])
@@ -91,11 +167,15 @@ def reduced_rk4(
     vsi = 1.0 / vsh
     wave = (wv, pulse, lin)
     buf = (px, py, kin, rf)
+    nh = wt[5]
+    cs = np.empty(2 * nh + 1)
     th = state[0]
     om = state[1]
     sw = state[2]
     t = t0
-    a1, _, _, _ = _reduced_acc(t, th, om, coef, gzt, wave, buf)
+    a1, _, _, _ = _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs)
+    if along:
+        kinematics(wv, pulse, px, py, t, kin)
     u1 = kin[0, UY]
     for n in range(nsteps):
         # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
@@ -108,7 +188,9 @@ def reduced_rk4(
             c = 0.5 if j < 3 else 1.0
             thj = th + c * dt * kth
             omj = om + c * dt * kom
-            aj, _, _, _ = _reduced_acc(t + c * dt, thj, omj, coef, gzt, wave, buf)
+            aj, _, _, _ = _acc(t + c * dt, thj, omj, coef, gzt, wave, buf, along, wt, cs)
+            if along and j != 2:
+                kinematics(wv, pulse, px, py, t + c * dt, kin)
             kth = omj
             kom = aj
             w = 2.0 if j < 3 else 1.0
@@ -120,7 +202,9 @@ def reduced_rk4(
         om = om + dt / 6.0 * som
         sw = sw + dt / 6.0 * su
         t = t0 + (n + 1) * dt
-        a1, phi, ge, gzv = _reduced_acc(t, th, om, coef, gzt, wave, buf)
+        a1, phi, ge, gzv = _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs)
+        if along:
+            kinematics(wv, pulse, px, py, t, kin)
         u1 = kin[0, UY]
         r = i0 + n + 1
         out[r, R_T] = t
@@ -131,7 +215,10 @@ def reduced_rk4(
         out[r, R_GZ] = gzv
         out[r, R_ETA] = kin[0, 0]
         out[r, R_SWAY] = sw
-        out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
+        if along:  # the height of G from the balance in the wave along the hull
+            out[r, R_HEAVE] = wave_series(wt[1], wt[2], wt[3], wt[4], th, cs, 2 * nh + 1)
+        else:
+            out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
         state[0] = th
         state[1] = om
         state[2] = sw

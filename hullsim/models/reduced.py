@@ -117,6 +117,9 @@ class ReducedParams:
         Capsize limits on the relative roll, rad.
     gz, vs
         The G_z and v_s tables.
+    waves
+        The tables of the wave along the hull
+        (:class:`hullsim.models.reduction.WaveTables`), or None: the midship reduction.
     """
 
     mass: float
@@ -133,6 +136,7 @@ class ReducedParams:
     theta_hi: float
     gz: Table
     vs: Table
+    waves: object = None
 
     @classmethod
     def for_hull(
@@ -159,11 +163,37 @@ class ReducedParams:
         )
 
 
+def _harmonic_row(psi: float, nh: int) -> np.ndarray:
+    """1, cos psi, sin psi, ..., cos(nh psi), sin(nh psi) (the kernel's order)."""
+    out = np.empty(2 * nh + 1)
+    out[0] = 1.0
+    h = np.arange(1, nh + 1)
+    out[1::2] = np.cos(h * psi)
+    out[2::2] = np.sin(h * psi)
+    return out
+
+
 def initial_row(p: ReducedParams, wave, theta0: float, t0: float = 0.0) -> np.ndarray:
     """Output row of the starting state (relative roll theta0 at rest relative to the surface)."""
     rf = wave.roll_field(p.x0, p.y0, t0)[0]
     kin = wave.kinematics(p.x0, p.y0, t0)[0]
     row = np.zeros(R_NCOL)
+    if p.waves is not None:
+        from hullsim.core.table import evaluate as ev
+
+        wt = p.waves
+        psi = wt.psi0 + wt.rate * t0
+        cs = _harmonic_row(psi, wt.harmonics)
+        mom = float(sum(ev(c, wt.theta0, wt.h, theta0) * a for c, a in zip(wt.moment, cs)))
+        ge = float(wt.series("lever_g", psi))
+        row[R_T] = t0
+        row[R_TH] = theta0
+        row[R_PHI] = float(wt.series("phi", psi))
+        row[R_GE] = ge
+        row[R_GZ] = mom / ge
+        row[R_ETA] = kin[0]
+        row[R_HEAVE] = float(sum(ev(c, wt.theta0, wt.h, theta0) * a for c, a in zip(wt.height, cs)))
+        return row
     row[R_T] = t0
     row[R_TH] = theta0
     row[R_OM] = 0.0
@@ -200,6 +230,10 @@ def integrate(
     out[0, R_OM] = omega0
     state = np.array([theta0, omega0, 0.0])
     wv, pulse = wave.arrays
+    from hullsim.models.reduction import midship_args
+
+    along = p.waves is not None
+    wt = p.waves.kernel_args() if along else midship_args()
     done = 0
     chunk = chunk or nsteps
     status = OK
@@ -233,6 +267,8 @@ def integrate(
             wave.linear,
             p.theta_lo,
             p.theta_hi,
+            along,
+            wt,
         )
         done += k
         if progress is not None:
@@ -269,11 +305,17 @@ class ReducedModel(Model):
         """Integrate eq. (30a) from relative roll ``start.roll`` at rest relative to the
         water; heave and sway are those of static balance on the particle it rides (the
         slave heave v_s(theta) of eq. 29), from the calm-water equilibrium height."""
+        import dataclasses
+
         from hullsim.hydrostatics import static_balance
+        from hullsim.models import reduction
 
         s = setup
         h = s.hull
         p = ReducedParams.for_hull(h, s.lin, s.gz_table, s.vs_table, s.theta_lo, s.theta_hi)
+        along, note = reduction.plan(s.wave, getattr(s, "reduction", "along-hull"))
+        if along:
+            p = dataclasses.replace(p, waves=s.wave_tables())
         out, status = integrate(p, s.wave, start.roll, duration, dt, chunk=20000, progress=progress)
         z_eq = static_balance(h, s.restoring.theta_e)
         cols = {
@@ -290,7 +332,10 @@ class ReducedModel(Model):
         }
         last = {"roll": out[-1, R_TH], "roll rate": out[-1, R_OM]}
         cap, tc = outcome(self.name, status, float(out[-1, R_T]), s, dt, last)
-        return ModelRun(self.name, cols, cap, tc, notes=list(self.notes))
+        notes = list(self.notes) + ([note] if note else [])
+        if along:
+            notes.append("reduction along-hull: " + reduction.REDUCTIONS["along-hull"])
+        return ModelRun(self.name, cols, cap, tc, notes=notes)
 
 
 #: The registry's ``reduced`` model.

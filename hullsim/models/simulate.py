@@ -79,6 +79,18 @@ class Setup:
     fastest: tuple[float, str] | None = None
     #: How the run's errors name its inputs (:data:`RUN_NAMES`).
     names: dict[str, str] = field(default_factory=lambda: dict(RUN_NAMES))
+    #: The reduced model's reduction (:data:`hullsim.models.reduction.REDUCTIONS`).
+    reduction: str = "along-hull"
+    _wave_tables: Any = None
+
+    def wave_tables(self):
+        """The reduced model's tables of the wave along the hull, built once
+        (:func:`hullsim.models.reduction.wave_tables`)."""
+        if self._wave_tables is None:
+            from hullsim.models.reduction import wave_tables
+
+            self._wave_tables = wave_tables(self.hull, self.wave)
+        return self._wave_tables
 
 
 def prepare(
@@ -494,6 +506,7 @@ def prepare_run(
     initial_heave: float | None = 0.0,
     capsize_angle: float | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> tuple[Setup, int, float, float, list[str], dict[str, str]]:
     """Check every input of a run and prepare it, allocating nothing per step.
 
@@ -508,7 +521,10 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
+    from hullsim.models.reduction import plan
+
     n = _names(names)
+    plan(wave, reduction)  # a bad --reduction before any work
     nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0
@@ -529,6 +545,7 @@ def prepare_run(
     check_work(hull.sections.n_stations, nsteps, models, n)
     check_depth(hull, wave, n)
     s = prepare(hull, wave, capsize_angle, n)
+    s.reduction = reduction
     s.fastest = fastest_motion(hull, s.lin, wave, models, n)
     check_dt(dt, *s.fastest, duration, n)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
@@ -558,6 +575,7 @@ def simulate(
     capsize_angle: float | None = None,
     progress_factory: ProgressFactory | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> Simulation:
     """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
     same start: ``hullsim simulate``.
@@ -595,6 +613,10 @@ def simulate(
     names
         How to name the inputs in the errors (:data:`RUN_NAMES`); the command line passes
         its options.
+    reduction
+        The reduced model's reduction: ``"along-hull"`` (default; in a wave uniform along
+        the hull it is eq. 30a itself) or ``"midship"``
+        (:data:`hullsim.models.reduction.REDUCTIONS`).
 
     Returns
     -------
@@ -604,8 +626,9 @@ def simulate(
     """
     wave = sea
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
-        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names
-    )
+        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names,
+        reduction,
+    )  # fmt: skip
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
     ctx = progress_factory(total) if progress_factory else contextlib.nullcontext(None)
