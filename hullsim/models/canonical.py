@@ -177,7 +177,8 @@ class CanonicalModel(Model):
         r = np.empty(len(out))
         K.restoring_values(np.ascontiguousarray(out[:, 0]), kind, none, 0.0, 1.0, 1.0, r)
         h = s.hull
-        gz = c.side * s.restoring.c * c.theta_v * r / (h.mass * h.g)
+        stiff = c.stiffness if math.isfinite(c.stiffness) else s.restoring.c
+        gz = c.side * stiff * c.theta_v * r / (h.mass * h.g)
         env = np.ones_like(t)
         if ncyc > 0:
             cyc = c.omega * wn * t / (2 * math.pi) + cyc0

@@ -337,6 +337,15 @@ class Canonical:
         omega_f); the forcing's time origin is t0 = wave_phase / omega (:attr:`t0`).
     not_represented
         What the canonical equation leaves out, each with its size.
+    reduction
+        ``"midship"`` (the wave at midship, eqs 34a/35a) or ``"along-hull"`` (G from the
+        variation of the restoring over a wave period, :func:`along_hull_terms`).
+    stiffness
+        The linear stiffness c of the time scale omega_n^2 = c / (I + a44), N m/rad: the
+        still-water c, or along the hull its mean over a wave period.
+    gm_in_waves
+        Along the hull: the GM in waves over a period and whether one (F, G) represents
+        it (:func:`along_hull_terms`); None at midship.
     """
 
     form: str
@@ -356,6 +365,9 @@ class Canonical:
     wave_x: float = 0.0
     wave_phase: float = 0.0
     not_represented: list[str] = field(default_factory=list)
+    reduction: str = "midship"
+    stiffness: float = math.nan
+    gm_in_waves: dict | None = None
 
     @property
     def t0(self) -> float:
@@ -380,8 +392,90 @@ class Canonical:
         return self.theta_e + self.side * self.theta_v * np.asarray(x)
 
 
+def along_hull_terms(hull, restoring: Restoring, tables) -> dict:
+    """The canonical terms of the wave along the hull: mean stiffness, G and F with phases.
+
+    The restoring moment's stiffness about theta_e over a wave period,
+    c(psi) = m dM/dtheta (theta_e, psi) (M = g_e G_z of
+    :class:`hullsim.models.reduction.WaveTables`), is c_mean [1 + G cos(psi - delta) + ...]:
+    G is the first harmonic's amplitude over the mean (the GM-in-waves amplitude over the
+    mean GM), and the direct forcing I phi-bar'' has the first harmonic P of the stations'
+    mean wave angle (F = s (I / (I + a44)) omega^2 P / theta_v, omega against the mean
+    omega_n).  One (F, G) represents the hull when the higher harmonics of c(psi) (the rms of
+    their amplitudes) are within :data:`hullsim.limits.CANONICAL_HARMONICS` of the first
+    and c stays positive over the period (GM does not go negative on a crest).
+
+    Returns
+    -------
+    dict
+        ``c_mean``, ``G``, ``delta`` (rad), ``P`` (rad), ``delta_phi`` (rad) and
+        ``gm_in_waves`` (JSON-ready: mean, amplitude, min, max GM in m, the higher
+        harmonics' ratio, ``representable`` and the ``reason`` where not).
+    """
+    from hullsim import limits
+
+    m, g = hull.mass, hull.g
+    cs = m * tables.stiffness_series(restoring.theta_e)  # N m/rad, Fourier in psi
+    c_mean = float(cs[0])
+    a1, b1 = (float(cs[1]), float(cs[2])) if len(cs) > 1 else (0.0, 0.0)
+    amp = math.hypot(a1, b1)
+    higher = np.hypot(cs[3::2], cs[4::2]) if len(cs) > 3 else np.zeros(0)
+    ratio = float(math.sqrt(np.sum(higher**2)) / amp) if amp > 0 else 0.0
+    psi = np.linspace(0.0, 2.0 * math.pi, 721)
+    from hullsim.models.reduction import _sum
+
+    c_psi = _sum(cs, psi)
+    reasons = []
+    if ratio > limits.CANONICAL_HARMONICS.high:
+        reasons.append(
+            f"the variation of GM in waves is not one harmonic: its higher harmonics are "
+            f"{ratio:.3g} of the first, beyond {limits.CANONICAL_HARMONICS.high:g} "
+            f"({limits.CANONICAL_HARMONICS.why})"
+        )
+    if float(c_psi.min()) <= 0.0:
+        reasons.append(
+            f"GM goes negative over part of the wave period (min {float(c_psi.min()) / (m * g):.3g}"
+            " m): the restoring about the equilibrium changes sign, which no c x (1 - x / "
+            "theta_v) [1 + G cos] with |G| < 1 represents"
+        )
+    if not c_mean > 0:
+        raise HullsimError(
+            "the mean GM over a wave period along the hull is not positive: the upright "
+            "state has no roll natural frequency in this sea",
+            hull.source,
+        )
+    ph = tables.phi
+    pa, pb = (float(ph[1]), float(ph[2])) if len(ph) > 1 else (0.0, 0.0)
+    P = math.hypot(pa, pb)
+    gm = {
+        "mean_m": c_mean / (m * g),
+        "amplitude_m": amp / (m * g),
+        "min_m": float(c_psi.min()) / (m * g),
+        "max_m": float(c_psi.max()) / (m * g),
+        "still_water_m": restoring.c / (m * g),
+        "higher_harmonics_ratio": ratio,
+        "representable": not reasons,
+        "reason": "; ".join(reasons) if reasons else None,
+        "phases": int(len(tables.phases)),
+    }
+    return {
+        "c_mean": c_mean,
+        "G": amp / c_mean,
+        "delta": math.atan2(b1, a1),
+        "P": P,
+        "delta_phi": math.atan2(pb, pa),
+        "gm_in_waves": gm,
+    }
+
+
 def canonical_parameters(
-    hull, wave, restoring: Restoring | None = None, lin: Linear | None = None
+    hull,
+    wave,
+    restoring: Restoring | None = None,
+    lin: Linear | None = None,
+    *,
+    tables=None,
+    reduction: str = "along-hull",
 ) -> Canonical:
     """Map a hull and a regular wave to beta, omega, F, G, theta_v (eqs 32-35, 34a, 35a).
 
@@ -393,6 +487,13 @@ def canonical_parameters(
         A regular wave, pulse, container or calm :class:`hullsim.waves.Wave`.
     restoring, lin
         Precomputed :func:`restoring_fit` and :func:`linear_coefficients`.
+    tables
+        Precomputed :func:`hullsim.models.reduction.wave_tables` of this hull and wave.
+    reduction
+        ``"along-hull"`` (default): in a regular wave that varies along the hull, G from
+        the GM-in-waves amplitude and F from the stations' mean wave angle
+        (:func:`along_hull_terms`), with a warning where one (F, G) cannot represent the
+        hull; in a wave uniform along the hull, or with ``"midship"``, eqs (34a)/(35a).
 
     Returns
     -------
@@ -456,7 +557,7 @@ def canonical_parameters(
         notes.append(
             "unbiased hull: symmetric form x'' + beta x' + x(1 - x^2)[1 + G cos wt] = F sin wt"
         )
-    return Canonical(
+    can = Canonical(
         form=restoring.form,
         beta=beta,
         omega=omega,
@@ -474,4 +575,62 @@ def canonical_parameters(
         wave_x=xw,
         wave_phase=chi0,
         not_represented=notes,
+        stiffness=restoring.c,
+    )
+    from hullsim.models.reduction import plan
+
+    if plan(wave, reduction)[0]:
+        return _along_hull(can, hull, wave, restoring, lin, tables)
+    return can
+
+
+def _along_hull(can: Canonical, hull, wave, restoring: Restoring, lin: Linear, tables) -> Canonical:
+    """``can`` with omega_n, beta, omega, F, G, psi and the phase of the wave along the hull.
+
+    With psi = psi0 - omega_f tau the phase of :func:`hullsim.models.reduction.phase_law`,
+    the stiffness c_mean [1 + G cos(psi - delta)] is c_mean [1 + G cos(omega t - chi0 +
+    psi_G)] with psi_G = chi0 - psi0 + delta, and the direct moment I omega_f^2 P
+    cos(psi - delta_phi) is I omega_f^2 P sin(omega t - chi0) with chi0 = psi0 - delta_phi
+    - pi/2 (chi0 = psi0 where there is none, P = 0: head and following seas).
+    """
+    import dataclasses
+    import warnings
+
+    from hullsim.models.reduction import wave_tables
+
+    if tables is None:
+        tables = wave_tables(hull, wave)
+    ia = hull.inertia + lin.a44
+    t = along_hull_terms(hull, restoring, tables)
+    wn = math.sqrt(t["c_mean"] / ia)
+    omega = float(wave.omega[0]) / wn
+    psi0, P = tables.psi0, t["P"]
+    if P > 1e-12:
+        chi0 = psi0 - t["delta_phi"] - 0.5 * math.pi
+    else:
+        chi0, P = psi0, 0.0
+    gm = t["gm_in_waves"]
+    note = (
+        "reduction along-hull: G is the GM-in-waves amplitude over the mean GM "
+        f"({gm['amplitude_m']:.4g} m over {gm['mean_m']:.4g} m), omega_n that of the mean"
+    )
+    if not gm["representable"]:
+        note += "; NOT representable by one (F, G): " + gm["reason"]
+        warnings.warn(
+            "a single (F, G) cannot represent the hull in this sea: " + gm["reason"],
+            stacklevel=3,
+        )
+    return dataclasses.replace(
+        can,
+        beta=lin.b44 / (ia * wn),
+        omega=omega,
+        F=restoring.side * (hull.inertia / ia) * omega**2 * P / restoring.theta_v,
+        G=t["G"],
+        psi=chi0 - psi0 + t["delta"],
+        omega_n=wn,
+        wave_phase=chi0,
+        not_represented=[*can.not_represented, note],
+        reduction="along-hull",
+        stiffness=t["c_mean"],
+        gm_in_waves=gm,
     )

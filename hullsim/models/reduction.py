@@ -259,6 +259,15 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
     )
 
 
+def check_reduction(reduction: object) -> str:
+    """``reduction`` if it names one of :data:`REDUCTIONS`, else a :class:`HullsimError`."""
+    from hullsim.errors import HullsimError
+
+    if not isinstance(reduction, str) or reduction not in REDUCTIONS:
+        raise HullsimError(f"--reduction must be one of {', '.join(REDUCTIONS)}, got {reduction!r}")
+    return reduction
+
+
 def plan(wave, reduction: str = "along-hull") -> tuple[bool, str | None]:
     """Whether the reduced model takes the wave along the hull, and the note that says why not.
 
@@ -275,10 +284,7 @@ def plan(wave, reduction: str = "along-hull") -> tuple[bool, str | None]:
         True for the along-hull tables; otherwise the note of the run (None where the
         midship path is the along-hull model itself, a wave uniform along the hull).
     """
-    from hullsim.errors import HullsimError
-
-    if reduction not in REDUCTIONS:
-        raise HullsimError(f"--reduction must be one of {', '.join(REDUCTIONS)}, got {reduction!r}")
+    check_reduction(reduction)
     if reduction == "midship":
         return False, "reduction midship: " + REDUCTIONS["midship"]
     if not wave.varies_along_x:

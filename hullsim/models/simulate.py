@@ -94,7 +94,11 @@ class Setup:
 
 
 def prepare(
-    hull, wave, capsize_angle: float | None = None, names: Mapping[str, str] | None = None
+    hull,
+    wave,
+    capsize_angle: float | None = None,
+    names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> Setup:
     """Tabulate G_z and v_s, fit the restoring curve, map to the canonical parameters.
 
@@ -107,14 +111,22 @@ def prepare(
         vanishing stability on either side.
     names
         How to name the inputs in the errors (:data:`RUN_NAMES`).
+    reduction
+        The reduced and canonical models' reduction
+        (:data:`hullsim.models.reduction.REDUCTIONS`): along the hull, the tables of
+        :func:`hullsim.models.reduction.wave_tables` are built once here.
     """
     from hullsim.models import mapping, reduced
+    from hullsim.models import reduction as red
 
     gz_t, vs_t = reduced.gz_tables(hull)
     rest = mapping.restoring_fit(hull, gz_t)
     lin = mapping.linear_coefficients(hull, rest)
+    tables = red.wave_tables(hull, wave) if red.plan(wave, reduction)[0] else None
     try:
-        can = mapping.canonical_parameters(hull, wave, rest, lin)
+        can = mapping.canonical_parameters(
+            hull, wave, rest, lin, tables=tables, reduction=reduction
+        )
         note = None
     except HullsimError as exc:
         can, note = None, str(exc)
@@ -131,7 +143,10 @@ def prepare(
             f"relative roll past the angles of vanishing stability "
             f"{math.degrees(lo):.2f}° / {math.degrees(hi):.2f}°"
         )
-    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names))
+    return Setup(
+        hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names),
+        reduction=reduction, _wave_tables=tables,
+    )  # fmt: skip
 
 
 def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None) -> int:
@@ -391,6 +406,7 @@ class Simulation:
             "canonical_parameters": cp,
             "canonical_note": s.canonical_note,
             "capsize_rule": s.capsize_rule,
+            "reduction": s.reduction,
             "hull": {
                 "name": s.hull.name,
                 "source": s.hull.source,
@@ -544,8 +560,7 @@ def prepare_run(
             raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
     check_work(hull.sections.n_stations, nsteps, models, n)
     check_depth(hull, wave, n)
-    s = prepare(hull, wave, capsize_angle, n)
-    s.reduction = reduction
+    s = prepare(hull, wave, capsize_angle, n, reduction)
     s.fastest = fastest_motion(hull, s.lin, wave, models, n)
     check_dt(dt, *s.fastest, duration, n)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)

@@ -478,13 +478,17 @@ class Validation:
 
     def to_json(self) -> dict[str, Any]:
         """``models`` (each run's summary), the metrics of :func:`compare`,
-        ``skipped_models``, ``capsize_rule`` and ``wave``: ``hullsim validate --json``."""
+        ``skipped_models``, ``capsize_rule``, ``wave``, ``reduction`` and the canonical
+        mapping's ``gm_in_waves`` (None at midship): ``hullsim validate --json``."""
         sim = self.sim
         out: dict[str, Any] = {"models": {k: r.summary for k, r in sim.runs.items()}}
         out.update(self.metrics)
         out["skipped_models"] = sim.skipped
         out["capsize_rule"] = sim.setup.capsize_rule
         out["wave"] = sim.setup.wave.params
+        out["reduction"] = sim.setup.reduction
+        can = sim.setup.canonical
+        out["gm_in_waves"] = None if can is None else can.gm_in_waves
         return out
 
     def scalars(self) -> dict[str, Any]:
@@ -582,6 +586,7 @@ def validate(
     models: Sequence[str] | None = None,
     progress_factory: ProgressFactory | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> Validation:
     """Where does the static-balance reduction hold?  The coupled model (25)-(28) against
     the reduced one (30a)/(31a) (and the canonical (36)), from the same state in one sea.
@@ -607,6 +612,9 @@ def validate(
         them; :data:`REFERENCE` and :data:`REDUCTION` are always run.  A model that
         does not apply to the hull (the canonical one of a hull with no canonical
         form) is skipped.
+    reduction
+        The reduced model's reduction (``"along-hull"`` or ``"midship"``,
+        :data:`hullsim.models.reduction.REDUCTIONS`).
 
     Returns
     -------
@@ -628,6 +636,7 @@ def validate(
         capsize_angle,
         progress_factory=progress_factory,
         names=names,
+        reduction=reduction,
     )
     return Validation(sim, compare(sim))
 
@@ -799,6 +808,7 @@ def sweep_point(
     initial_roll: float | None,
     initial_heave: float,
     capsize_angle: float | None,
+    reduction: str = "along-hull",
 ) -> dict[str, Any]:
     """One point of :func:`validate_sweep` (a Dask task, plain JSON in and out).
 
@@ -810,7 +820,7 @@ def sweep_point(
         The point's wave height (m) and period (s).
     sea_options
         The other arguments of :func:`hullsim.sea` (heading, depth, spectrum, ...).
-    duration, dt, initial_roll, initial_heave, capsize_angle
+    duration, dt, initial_roll, initial_heave, capsize_angle, reduction
         As for :func:`validate` (angles in rad).
 
     Returns
@@ -832,6 +842,7 @@ def sweep_point(
             initial_roll,
             initial_heave,
             capsize_angle,
+            reduction=reduction,
         )
     return sweep_row(sim, m, height, period)
 
@@ -1036,6 +1047,7 @@ def validate_sweep(
     scheduler: str | None = None,
     checked: Callable[[], None] | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> ValidationSweep:
     """:func:`validate` over a family of seas, every height with every period: a
     resumable Dask sweep (:func:`hullsim.sweep.run_sweep`) of :func:`sweep_point`.
@@ -1053,7 +1065,7 @@ def validate_sweep(
         The family: wave heights (m, positive) and periods (s); rows run heights outer.
     heading_deg, depth, spectrum, seed, pulse_cycles, linear
         The sea of every point, as for :func:`hullsim.sea`.
-    duration, dt, initial_roll, initial_heave, capsize_angle
+    duration, dt, initial_roll, initial_heave, capsize_angle, reduction
         As for :func:`validate` (angles in rad).
     out_dir, scheduler
         Keep each finished point in ``out_dir`` (a rerun resumes); run on an existing
@@ -1102,10 +1114,14 @@ def validate_sweep(
         "initial_heave": initial_heave,
         "capsize_angle": capsize_angle,
     }
+    from hullsim.models.reduction import check_reduction
+
+    check_reduction(reduction)
     check_sweep(h, heights, periods, {**sea_options, "names": sea_names}, **run, names=n)
     if checked is not None:
         checked()
     common = {"hull": hull, "overrides": overrides, "sea_options": sea_options, **run}
+    common["reduction"] = reduction
     points = [
         Point(f"H{i:03d}_T{j:03d}", sweep_point, {"height": H, "period": T, **common})
         for i, H in enumerate(heights)

@@ -110,6 +110,14 @@ def add_run_args(r) -> None:
         metavar="DEG",
         help="capsize at this relative roll (default: angle of vanishing stability)",
     )
+    r.add_argument(
+        "--reduction",
+        default="along-hull",
+        metavar="R",
+        help="the reduced model's wave: along-hull (default: static balance in the wave along "
+        "the hull, each station its own surface and g_e; in long beam seas eq. 30a itself) or "
+        "midship (the midship wave as if uniform along the hull, for comparison)",
+    )
 
 
 def add_recording_args(p: argparse.ArgumentParser) -> None:
@@ -280,7 +288,7 @@ def _run(args: argparse.Namespace, release) -> int:
     models = _models(args)
     bar = progress_bar(args, hull, models, release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
-    sim = simulate(hull, wave, models, *run, bar, RUN_OPTIONS)
+    sim = simulate(hull, wave, models, *run, bar, RUN_OPTIONS, reduction=args.reduction)
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
     result = sim.to_json() | prov
     result["seed"] = args.seed

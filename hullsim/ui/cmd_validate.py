@@ -86,7 +86,7 @@ def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
     hull, wave = load_sea(args)
     bar = progress_bar(args, hull, ["coupled"], release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
-    v = validate(hull, wave, *run, None, bar, RUN_OPTIONS)
+    v = validate(hull, wave, *run, None, bar, RUN_OPTIONS, reduction=args.reduction)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = v.to_json() | prov
     lines = [v.text()]
@@ -138,6 +138,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         seed=args.seed,
         pulse_cycles=args.pulse_cycles,
         linear=args.linear_ge,
+        reduction=args.reduction,
         duration=args.duration,
         dt=args.dt,
         initial_roll=theta0,
