@@ -129,7 +129,10 @@ def test_sign_rule_four_combinations(box, heading, tcg):
 def test_oblique_wave_sees_transverse_component(box):
     h = box.with_loading(tcg=-0.3)
     beam = mapping.canonical_parameters(h, waves.regular(1.0, 9.0, 270.0))
-    obl = mapping.canonical_parameters(h, waves.regular(1.0, 9.0, 270.0 - 40.0))
+    # the midship reduction (34a)/(35a); along the hull see tests/test_reduced_waves.py
+    obl = mapping.canonical_parameters(
+        h, waves.regular(1.0, 9.0, 270.0 - 40.0), reduction="midship"
+    )
     assert obl.F == pytest.approx(beam.F * math.cos(math.radians(40.0)), rel=1e-12)
     assert obl.G == pytest.approx(beam.G, rel=1e-12)
 
@@ -184,7 +187,8 @@ def test_wave_point_and_phase_off_centre_hull(tmp_path):
     w = 2 * math.pi / T
     k = waves.wavenumber(w)
     for heading in (30.0, 240.0, 300.0):
-        c = mapping.canonical_parameters(h, waves.regular(1.0, T, heading, phase=eps), r, lin)
+        wave = waves.regular(1.0, T, heading, phase=eps)
+        c = mapping.canonical_parameters(h, wave, r, lin, reduction="midship")
         chi0 = k * math.cos(math.radians(heading)) * x0 + eps
         assert c.wave_x == x0
         assert c.wave_phase == pytest.approx(chi0, rel=1e-14)

@@ -148,7 +148,8 @@ def test_identity_with_eq36_oblique_off_centre_hull(offbox, heading, tcg):
     wave = waves.regular(1.5, 8.0, heading, phase=0.7, linear=True)
     r, lin, p = _quadratic_setup(h, wave)
     assert p.x0 == reduced.ReducedParams.for_hull(h, lin, p.gz, p.vs, -1.0, 1.0).x0 == 50.0
-    cp = mapping.canonical_parameters(h, wave, r, lin)
+    # the midship reduction (the reduced model here takes the wave at midship too)
+    cp = mapping.canonical_parameters(h, wave, r, lin, reduction="midship")
     k = waves.wavenumber(2 * math.pi / 8.0)
     assert cp.wave_phase == pytest.approx(k * math.cos(math.radians(heading)) * 50.0 + 0.7)
     dt, x0 = 0.01, 0.05

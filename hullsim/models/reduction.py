@@ -297,3 +297,152 @@ def plan(wave, reduction: str = "along-hull") -> tuple[bool, str | None]:
             "reduction is used"
         )
     return True, None
+
+
+# ----------------------------------------------------------------------------- parametric onset
+
+
+def roll_growth_rate(
+    hull,
+    wave,
+    model: str = "reduced",
+    roll0: float = math.radians(0.5),
+    duration: float | None = None,
+    dt: float = 0.02,
+    reduction: str = "along-hull",
+) -> float:
+    """Exponential growth rate of a small roll about the upright state in ``wave``, 1/s.
+
+    ``model`` is run from the relative roll ``roll0`` (rad) at rest for ``duration``
+    (default 40 wave periods); the rate is the least-squares slope of log |theta| at
+    its peaks over the second half of the run (the dominant Floquet mode by then):
+    positive where the upright state is parametrically unstable.
+    """
+    from hullsim.models.simulate import simulate
+
+    per = 2.0 * math.pi / float(wave.omega[0])
+    duration = 40.0 * per if duration is None else duration
+    sim = simulate(hull, wave, [model], duration, dt, roll0, reduction=reduction)
+    run = sim.runs[model]
+    if run.capsized:
+        return math.inf
+    t, th = run.columns["t_s"], np.abs(np.radians(run.columns["roll_deg"]))
+    i = np.flatnonzero((th[1:-1] >= th[:-2]) & (th[1:-1] > th[2:])) + 1
+    i = i[t[i] >= 0.5 * t[-1]]
+    if len(i) < 2:
+        return math.nan
+    return float(np.polyfit(t[i], np.log(np.maximum(th[i], 1e-300)), 1)[0])
+
+
+def _regula_falsi(f, lo: float, hi: float, rtol: float, fl=None, fh=None) -> float:
+    """A root of f in [lo, hi] (f(lo) < 0 < f(hi)) by the Illinois method, to rtol of it."""
+    fl = f(lo) if fl is None else fl
+    fh = f(hi) if fh is None else fh
+    side = 0
+    for _ in range(60):
+        x = hi - fh * (hi - lo) / (fh - fl)
+        fx = f(x)
+        if fx > 0:
+            hi, fh = x, fx
+            if side == 1:
+                fl *= 0.5
+            side = 1
+        else:
+            lo, fl = x, fx
+            if side == -1:
+                fh *= 0.5
+            side = -1
+        if hi - lo <= rtol * x:
+            break
+    return 0.5 * (lo + hi)
+
+
+def onset_height(
+    hull,
+    period: float,
+    heading_deg: float = 180.0,
+    model: str = "reduced",
+    bracket: tuple[float, float] = (0.05, 2.0),
+    rtol: float = 2e-3,
+    **run,
+) -> float:
+    """The wave height at which ``model``'s upright state becomes unstable (a sweep on H).
+
+    The roll growth rate (:func:`roll_growth_rate`) is found at the ends of ``bracket``
+    (m) and its zero by regula falsi to ``rtol``: decay below the returned height,
+    growth above.  ``run`` goes to :func:`roll_growth_rate`.
+
+    Raises
+    ------
+    HullsimError
+        Where the bracket does not hold the onset.
+    """
+    from hullsim import waves
+    from hullsim.errors import HullsimError
+
+    def rate(h):  # a capsize counts as growth (bounded, for the secant)
+        w = waves.regular(h, period, heading_deg, g=hull.g)
+        return min(roll_growth_rate(hull, w, model, **run), 1.0)
+
+    lo, hi = bracket
+    fl, fh = rate(lo), rate(hi)
+    if not (fl < 0 < fh):
+        raise HullsimError(
+            f"no parametric onset between H = {lo:g} and {hi:g} m (growth rates {fl:.3g}, "
+            f"{fh:.3g} 1/s)"
+        )
+    return _regula_falsi(rate, lo, hi, rtol, fl, fh)
+
+
+def mathieu_onset(
+    hull,
+    period: float,
+    heading_deg: float = 180.0,
+    bracket: tuple[float, float] = (0.05, 2.0),
+    rtol: float = 1e-4,
+) -> dict:
+    """The onset height the Ince-Strutt chart predicts for the hull (``hullsim mathieu``).
+
+    At height H the reduced model's stiffness about the upright state is c_mean(H) [1 +
+    G(H) cos(psi - delta) + ...] (:func:`hullsim.models.mapping.along_hull_terms`): its
+    linearisation is the damped Mathieu equation xi'' + beta xi' + xi [1 + G cos(omega t)]
+    = 0 with omega_n^2 = c_mean / (I + a44), beta = b44 / ((I + a44) omega_n) and omega =
+    omega_e / omega_n.  The damping is the linear b44 of the hull: the quadratic term
+    q (I + a44) |theta'| theta' has no linear part at the upright state (its equivalent
+    linear damping, (8 / 3 pi) q (I + a44) omega theta_a, vanishes with the amplitude).
+    The prediction is the H at which G(H) equals the critical G of
+    :func:`hullsim.dynamics.mathieu.critical_G` at that beta and omega.
+
+    Returns
+    -------
+    dict
+        ``height_m``, ``G``, ``G_critical``, ``beta``, ``omega``, ``gm_mean_m``,
+        ``gm_amplitude_m``.
+    """
+    from scipy.optimize import brentq
+
+    from hullsim import waves
+    from hullsim.dynamics.mathieu import critical_G
+    from hullsim.models import mapping
+
+    rest = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, rest)
+    ia = hull.inertia + lin.a44
+    info: dict = {}
+
+    def gap(h):
+        w = waves.regular(h, period, heading_deg, g=hull.g)
+        t = mapping.along_hull_terms(hull, rest, wave_tables(hull, w))
+        wn = math.sqrt(t["c_mean"] / ia)
+        beta, omega = lin.b44 / (ia * wn), float(w.omega[0]) / wn
+        crit = critical_G(beta, omega)
+        gc = math.inf if crit is None else crit.G_critical
+        info.update(
+            height_m=h, G=t["G"], G_critical=gc, beta=beta, omega=omega,
+            gm_mean_m=t["gm_in_waves"]["mean_m"], gm_amplitude_m=t["gm_in_waves"]["amplitude_m"],
+        )  # fmt: skip
+        return t["G"] - gc
+
+    h = brentq(gap, *bracket, rtol=rtol)
+    gap(h)
+    return dict(info)
