@@ -27,8 +27,8 @@ balance is solved at the heel theta + phi-bar(psi).
 
 Tables.  M(theta, psi) and the height of G z_G(theta, psi) are sampled on the roll grid of
 today's G_z table (0.25 degrees over +-180 degrees) at N equally spaced phases
-(:data:`DEFAULT_PHASES`), Fourier-analysed in psi (harmonics 0 .. N/2 - 1, those below
-:data:`HARMONIC_FLOOR` of the largest dropped) and each coefficient made a not-a-knot cubic
+(:data:`DEFAULT_PHASES`), Fourier-analysed in psi (the trigonometric interpolant,
+harmonics 0 .. N/2, trailing ones below :data:`HARMONIC_FLOOR` of the largest dropped) and each coefficient made a not-a-knot cubic
 table in theta (:class:`hullsim.models.reduced.Table`): the kernel sums the series
 (:func:`hullsim.core.reduced.wave_series`).  phi-bar and the mean |g_e| are Fourier series
 in psi; phi-bar'' is the series differentiated twice, times the phase rate squared.
@@ -158,14 +158,21 @@ def midship_args() -> tuple:
 
 
 def _fourier(samples: np.ndarray) -> np.ndarray:
-    """(2H+1, ...) coefficients of samples over N phases 2 pi j / N (axis 0), H = N/2 - 1."""
+    """(2H+1, ...) coefficients of samples over N phases 2 pi j / N (axis 0), H = N // 2.
+
+    The trigonometric interpolant: the series equals the samples at the phases (for an
+    even N the Nyquist harmonic is a cosine alone, with half the weight).
+    """
     n = samples.shape[0]
     x = np.fft.rfft(samples, axis=0) / n
-    nh = (n - 1) // 2
-    out = np.empty((2 * nh + 1,) + samples.shape[1:])
+    nh = n // 2
+    out = np.zeros((2 * nh + 1,) + samples.shape[1:])
     out[0] = x[0].real
     out[1::2] = 2.0 * x[1 : nh + 1].real
     out[2::2] = -2.0 * x[1 : nh + 1].imag
+    if n % 2 == 0:  # the Nyquist term: cos(N/2 psi_j) = (-1)^j, sin(N/2 psi_j) = 0
+        out[2 * nh - 1] = x[nh].real
+        out[2 * nh] = 0.0
     return out
 
 
@@ -224,7 +231,11 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
     th = np.linspace(-math.pi, math.pi, n + 1)
     mom = np.empty((npsi, n + 1))
     zg = np.empty((npsi, n + 1))
-    for j in range(npsi):
+    if np.abs(phibar).max() <= 1e-12:  # head and following seas: one family, all phases
+        c = stability.balance(hull, th, water, trim="fixed")
+        mom[:] = c.gz * water.lever_g[:, None]
+        zg[:] = c.zg
+    for j in range(npsi if np.abs(phibar).max() > 1e-12 else 0):
         one = stability.Water(
             water.eta[j : j + 1],
             water.phi[j : j + 1],
