@@ -476,6 +476,7 @@ def canonical_parameters(
     *,
     tables=None,
     reduction: str = "along-hull",
+    warn: bool = True,
 ) -> Canonical:
     """Map a hull and a regular wave to beta, omega, F, G, theta_v (eqs 32-35, 34a, 35a).
 
@@ -494,6 +495,9 @@ def canonical_parameters(
         the GM-in-waves amplitude and F from the stations' mean wave angle
         (:func:`along_hull_terms`), with a warning where one (F, G) cannot represent the
         hull; in a wave uniform along the hull, or with ``"midship"``, eqs (34a)/(35a).
+    warn
+        Warn where one (F, G) cannot represent the hull (the JSON's ``gm_in_waves`` says
+        so either way); the runner warns itself, only when the canonical model runs.
 
     Returns
     -------
@@ -580,11 +584,13 @@ def canonical_parameters(
     from hullsim.models.reduction import plan
 
     if plan(wave, reduction)[0]:
-        return _along_hull(can, hull, wave, restoring, lin, tables)
+        return _along_hull(can, hull, wave, restoring, lin, tables, warn)
     return can
 
 
-def _along_hull(can: Canonical, hull, wave, restoring: Restoring, lin: Linear, tables) -> Canonical:
+def _along_hull(
+    can: Canonical, hull, wave, restoring: Restoring, lin: Linear, tables, warn: bool = True
+) -> Canonical:
     """``can`` with omega_n, beta, omega, F, G, psi and the phase of the wave along the hull.
 
     With psi = psi0 - omega_f tau the phase of :func:`hullsim.models.reduction.phase_law`,
@@ -616,6 +622,7 @@ def _along_hull(can: Canonical, hull, wave, restoring: Restoring, lin: Linear, t
     )
     if not gm["representable"]:
         note += "; NOT representable by one (F, G): " + gm["reason"]
+    if warn and not gm["representable"]:
         warnings.warn(
             "a single (F, G) cannot represent the hull in this sea: " + gm["reason"],
             stacklevel=3,

@@ -28,8 +28,9 @@ balance is solved at the heel theta + phi-bar(psi).
 Tables.  M(theta, psi) and the height of G z_G(theta, psi) are sampled on the roll grid of
 today's G_z table (0.25 degrees over +-180 degrees) at N equally spaced phases
 (:data:`DEFAULT_PHASES`), Fourier-analysed in psi (the trigonometric interpolant,
-harmonics 0 .. N/2, trailing ones below :data:`HARMONIC_FLOOR` of the largest dropped) and each coefficient made a not-a-knot cubic
-table in theta (:class:`hullsim.models.reduced.Table`): the kernel sums the series
+harmonics 0 .. N/2, trailing ones below :data:`HARMONIC_FLOOR` of the largest dropped),
+and each coefficient made a not-a-knot cubic table in theta
+(:class:`hullsim.models.reduced.Table`): the kernel sums the series
 (:func:`hullsim.core.reduced.wave_series`).  phi-bar and the mean |g_e| are Fourier series
 in psi; phi-bar'' is the series differentiated twice, times the phase rate squared.
 

@@ -125,7 +125,7 @@ def prepare(
     tables = red.wave_tables(hull, wave) if red.plan(wave, reduction)[0] else None
     try:
         can = mapping.canonical_parameters(
-            hull, wave, rest, lin, tables=tables, reduction=reduction
+            hull, wave, rest, lin, tables=tables, reduction=reduction, warn=False
         )
         note = None
     except HullsimError as exc:
@@ -567,6 +567,12 @@ def prepare_run(
     if not (s.theta_lo < theta0 < s.theta_hi):
         raise HullsimError(
             f"{n['initial_roll']} {math.degrees(theta0):g}° is past the capsize angle"
+        )
+    gm = None if s.canonical is None else s.canonical.gm_in_waves
+    if "canonical" in models and gm and not gm["representable"]:
+        warnings.warn(
+            "a single (F, G) cannot represent the hull in this sea: " + gm["reason"],
+            stacklevel=3,
         )
     skipped: dict[str, str] = {}
     for m in list(models):
