@@ -20,7 +20,7 @@ import math
 import numba as nb
 import numpy as np
 
-from hullsim.core.table import table_eval
+from hullsim.core.table import table_cell, table_eval
 from hullsim.core.waves import GE, NKIN, PHI, PHI2, UY, kinematics, roll_field
 
 #: Columns of the reduced model's output.
@@ -51,47 +51,64 @@ def _harmonics(psi, nh, cs):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def wave_series(fc, x0, h, ih, th, cs, nterm):
-    """sum_j table_j(th) cs[j]: a Fourier series in psi with theta tables as coefficients."""
-    acc = 0.0
-    for j in range(nterm):
-        acc += table_eval(fc[j], x0, h, ih, th) * cs[j]
-    return acc
+def wave_series(fc, x0, h, ih, th, cs, nterm, cub):
+    """sum_m table_m(th) cs[m]: a Fourier series in psi with theta tables as coefficients.
+
+    ``fc`` (cells, terms, 4) holds the tables cell by cell: the series' cubic on th's cell
+    is formed first (into the (1, 4) scratch ``cub``) and evaluated once.
+    """
+    j, _ = table_cell(fc, x0, h, ih, th)
+    for k in range(4):
+        acc = 0.0
+        for m in range(nterm):
+            acc += fc[j, m, k] * cs[m]
+        cub[0, k] = acc
+    return table_eval(cub, x0 + j * h, h, ih, th)
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _along_acc(t, th, om, coef, wt, cs):
+def _along_acc(t, th, om, coef, wt, scr):
     """Roll acceleration with the restoring and phi of the wave along the hull.
 
     ``wt`` = (moment table, height table, theta0, step, 1 / step, harmonics, psi0, rate,
-    phi series, lever-g series); returns (acceleration, phi, |g_e| of the lever, G_z).
+    phi series, lever-g series), ``scr`` = (harmonics, cubic scratch, their time); returns
+    (acceleration, 0, 0, M = g_e G_z): the loop forms phi-bar, |g_e| and G_z of its output
+    rows from the harmonics left in ``scr``.
     """
     m, I, Ia, b44, quad, lw, nw, g = coef
     mc, zc, x0, h, ih, nh, psi0, rate, phs, ges = wt
-    _harmonics(phase_at(psi0, rate, t), nh, cs)
+    cs, cub, tl = scr
+    if t != tl[0]:  # RK4's stages 2 and 3 share their time
+        _harmonics(phase_at(psi0, rate, t), nh, cs)
+        tl[0] = t
     nterm = 2 * nh + 1
-    mom_g = wave_series(mc, x0, h, ih, th, cs, nterm)  # g_e G_z, m^2/s^2
-    phi = 0.0
+    mom_g = wave_series(mc, x0, h, ih, th, cs, nterm, cub)  # g_e G_z, m^2/s^2
     phi2 = 0.0
-    ge = 0.0
-    for j in range(nterm):
-        phi += phs[j] * cs[j]
-        ge += ges[j] * cs[j]
+    for j in range(1, nterm):
         k = (j + 1) // 2
         phi2 -= k * k * phs[j] * cs[j]
     phi2 *= rate * rate  # d^2/dt^2 of a harmonic in psi0 + rate t
     mom = -b44 * om - quad * Ia * abs(om) * om - m * mom_g - I * phi2  # I phi'' (30a)
     if lw != 0.0:
-        c = math.cos(th + phi)
+        c = math.cos(th + _series(phs, cs, nterm))
         mom += m * g * lw * math.copysign(abs(c) ** nw, c)
-    return mom / Ia, phi, ge, mom_g / ge
+    return mom / Ia, 0.0, 0.0, mom_g  # phi, |g_e| and G_z for the output: _along_row
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs):
+def _series(a, cs, nterm):
+    """sum_j a[j] cs[j]: a Fourier series in psi at the harmonics ``cs``."""
+    acc = 0.0
+    for j in range(nterm):
+        acc += a[j] * cs[j]
+    return acc
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr):
     """The midship acceleration (:func:`_reduced_acc`) or the along-hull one."""
     if along:
-        return _along_acc(t, th, om, coef, wt, cs)
+        return _along_acc(t, th, om, coef, wt, scr)
     return _reduced_acc(t, th, om, coef, gzt, wave, buf)
 
 
@@ -169,11 +186,13 @@ def reduced_rk4(
     buf = (px, py, kin, rf)
     nh = wt[5]
     cs = np.empty(2 * nh + 1)
+    cub = np.empty((1, 4))
+    scr = (cs, cub, np.full(1, np.nan))
     th = state[0]
     om = state[1]
     sw = state[2]
     t = t0
-    a1, _, _, _ = _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs)
+    a1, _, _, _ = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
     if along:
         kinematics(wv, pulse, px, py, t, kin)
     u1 = kin[0, UY]
@@ -188,8 +207,8 @@ def reduced_rk4(
             c = 0.5 if j < 3 else 1.0
             thj = th + c * dt * kth
             omj = om + c * dt * kom
-            aj, _, _, _ = _acc(t + c * dt, thj, omj, coef, gzt, wave, buf, along, wt, cs)
-            if along and j != 2:
+            aj, _, _, _ = _acc(t + c * dt, thj, omj, coef, gzt, wave, buf, along, wt, scr)
+            if along and j != 2:  # the particle (eta, sway) at t + dt/2 and t + dt
                 kinematics(wv, pulse, px, py, t + c * dt, kin)
             kth = omj
             kom = aj
@@ -202,10 +221,12 @@ def reduced_rk4(
         om = om + dt / 6.0 * som
         sw = sw + dt / 6.0 * su
         t = t0 + (n + 1) * dt
-        a1, phi, ge, gzv = _acc(t, th, om, coef, gzt, wave, buf, along, wt, cs)
-        if along:
-            kinematics(wv, pulse, px, py, t, kin)
-        u1 = kin[0, UY]
+        a1, phi, ge, gzv = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
+        u1 = kin[0, UY]  # along the hull, kin holds the particle at t + dt of stage 4
+        if along:  # phi-bar, the mean |g_e| and G_z = M / |g_e| at the phase of t
+            phi = _series(wt[8], cs, 2 * nh + 1)
+            ge = _series(wt[9], cs, 2 * nh + 1)
+            gzv = gzv / ge
         r = i0 + n + 1
         out[r, R_T] = t
         out[r, R_TH] = th
@@ -216,7 +237,7 @@ def reduced_rk4(
         out[r, R_ETA] = kin[0, 0]
         out[r, R_SWAY] = sw
         if along:  # the height of G from the balance in the wave along the hull
-            out[r, R_HEAVE] = wave_series(wt[1], wt[2], wt[3], wt[4], th, cs, 2 * nh + 1)
+            out[r, R_HEAVE] = wave_series(wt[1], wt[2], wt[3], wt[4], th, cs, 2 * nh + 1, cub)
         else:
             out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
         state[0] = th

@@ -126,10 +126,11 @@ class WaveTables:
     thetas: np.ndarray
 
     def kernel_args(self) -> tuple:
-        """The ``wt`` tuple of :func:`hullsim.core.reduced.reduced_rk4`."""
+        """The ``wt`` tuple of :func:`hullsim.core.reduced.reduced_rk4` (the tables cell by
+        cell, (cells, terms, 4), as :func:`hullsim.core.reduced.wave_series` reads them)."""
         return (
-            self.moment,
-            self.height,
+            np.ascontiguousarray(self.moment.transpose(1, 0, 2)),
+            np.ascontiguousarray(self.height.transpose(1, 0, 2)),
             self.theta0,
             self.h,
             1.0 / self.h,
