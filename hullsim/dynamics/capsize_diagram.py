@@ -124,7 +124,12 @@ class HullRoll:
         """
         from hullsim.models.mapping import canonical_parameters
 
-        return canonical_parameters(self.hull, wave, self.restoring, self.linear)
+        # the midship mapping (34a)/(35a): these studies scale time by the still-water
+        # omega_n and take the still-water restoring R(x) (the along-hull G and omega_n of
+        # the mapping would not match them; in beam seas the two mappings are the same)
+        return canonical_parameters(
+            self.hull, wave, self.restoring, self.linear, reduction="midship"
+        )
 
 
 def hull_roll(hull, step_deg: float = 0.25) -> HullRoll:
