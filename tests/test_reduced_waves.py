@@ -236,3 +236,19 @@ def test_bad_reduction_is_one_line(capsys, value):
     code = main(["simulate", "trawler", "--wave-height", "1", "--wave-period", "4",
                  "--duration", "1", "--reduction", value])  # fmt: skip
     assert_one_line(code, capsys.readouterr().err, "--reduction", "must be one of")
+
+
+def test_no_balance_in_the_wave_falls_back_with_a_note(trawler, monkeypatch):
+    """Where the balance in the wave fails at some roll and phase, the reduced and canonical
+    models take the midship form and say why; the coupled model still runs."""
+    from hullsim.errors import HullsimError
+
+    def fail(*a, **k):
+        raise HullsimError("static balance at 170 deg heel (wave phase 3): did not converge")
+
+    monkeypatch.setattr(reduction, "wave_tables", fail)
+    wave = waves.regular(1.0, 4.0, 180.0, g=trawler.g)
+    sim = simulate(trawler, wave, ["reduced", "canonical"], 5.0, 0.02)
+    notes = " ".join(sim.runs["reduced"].notes)
+    assert "not possible in this sea" in notes and "170 deg" in notes
+    assert sim.setup.canonical.reduction == "midship"

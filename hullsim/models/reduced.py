@@ -314,6 +314,8 @@ class ReducedModel(Model):
         h = s.hull
         p = ReducedParams.for_hull(h, s.lin, s.gz_table, s.vs_table, s.theta_lo, s.theta_hi)
         along, note = reduction.plan(s.wave, getattr(s, "reduction", "along-hull"))
+        if along and s.wave_tables() is None:  # no balance in this wave: the midship form
+            along, note = False, s.reduction_note
         if along:
             p = dataclasses.replace(p, waves=s.wave_tables())
         out, status = integrate(p, s.wave, start.roll, duration, dt, chunk=20000, progress=progress)

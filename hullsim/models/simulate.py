@@ -82,15 +82,28 @@ class Setup:
     #: The reduced model's reduction (:data:`hullsim.models.reduction.REDUCTIONS`).
     reduction: str = "along-hull"
     _wave_tables: Any = None
+    #: Why the reduction along the hull fell back to the midship one (or None).
+    reduction_note: str | None = None
 
     def wave_tables(self):
         """The reduced model's tables of the wave along the hull, built once
-        (:func:`hullsim.models.reduction.wave_tables`)."""
-        if self._wave_tables is None:
-            from hullsim.models.reduction import wave_tables
-
-            self._wave_tables = wave_tables(self.hull, self.wave)
+        (:func:`hullsim.models.reduction.wave_tables`); None where they cannot be built
+        (no static balance at some roll and phase: :attr:`reduction_note` says why)."""
+        if self._wave_tables is None and self.reduction_note is None:
+            self._wave_tables, self.reduction_note = _tables_or_note(self.hull, self.wave)
         return self._wave_tables
+
+
+def _tables_or_note(hull, wave):
+    """(tables, None), or (None, the reason) where the balance in the wave fails."""
+    from hullsim.models.reduction import wave_tables
+
+    try:
+        return wave_tables(hull, wave), None
+    except HullsimError as exc:
+        return None, (
+            f"reduction along-hull not possible in this sea ({exc}): the midship reduction is used"
+        )
 
 
 def prepare(
@@ -122,11 +135,12 @@ def prepare(
     gz_t, vs_t = reduced.gz_tables(hull)
     rest = mapping.restoring_fit(hull, gz_t)
     lin = mapping.linear_coefficients(hull, rest)
-    tables = red.wave_tables(hull, wave) if red.plan(wave, reduction)[0] else None
+    tables, rnote = _tables_or_note(hull, wave) if red.plan(wave, reduction)[0] else (None, None)
     try:
         can = mapping.canonical_parameters(
-            hull, wave, rest, lin, tables=tables, reduction=reduction, warn=False
-        )
+            hull, wave, rest, lin, tables=tables, warn=False,
+            reduction="midship" if rnote else reduction,
+        )  # fmt: skip
         note = None
     except HullsimError as exc:
         can, note = None, str(exc)
@@ -145,7 +159,7 @@ def prepare(
         )
     return Setup(
         hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names),
-        reduction=reduction, _wave_tables=tables,
+        reduction=reduction, _wave_tables=tables, reduction_note=rnote,
     )  # fmt: skip
 
 
