@@ -14,6 +14,12 @@ absolute roll and does not scale with g_e.  The added inertia a44 multiplies the
 relative acceleration only: (I + a44)(theta'' + phi'') = ... + a44 phi'' gives the
 -I phi'' on the right, so damping acts on the relative roll rate.
 
+That is the reduction of a wave uniform along the hull (long beam seas).  Where the wave
+varies along the hull the same equation takes m g_e G_z(theta, psi) from the static
+balance in the wave along the hull, tabulated over roll and wave phase, and phi from the
+stations' mean wave angle (:mod:`hullsim.models.reduction`, ``--reduction along-hull``,
+the default; ``midship`` keeps the midship wave for comparison).
+
 The GZ curve is tabulated once on a uniform grid over [-pi, pi] and interpolated by a
 not-a-knot cubic spline (exact for cubics, so a quadratic restoring curve is
 reproduced to rounding) in a compiled RK4 loop (:mod:`hullsim.core.reduced`).  The
@@ -304,7 +310,12 @@ class ReducedModel(Model):
     def run(self, setup, start: Start, duration: float, dt: float, progress=None) -> ModelRun:
         """Integrate eq. (30a) from relative roll ``start.roll`` at rest relative to the
         water; heave and sway are those of static balance on the particle it rides (the
-        slave heave v_s(theta) of eq. 29), from the calm-water equilibrium height."""
+        slave heave v_s(theta) of eq. 29), from the calm-water equilibrium height.
+
+        In a regular wave that varies along the hull (and ``setup.reduction`` is
+        ``"along-hull"``, the default) the restoring, phi and the heave are those of the
+        balance in the wave along the hull (:mod:`hullsim.models.reduction`); the notes
+        say which reduction ran, and why where it fell back to the midship one."""
         import dataclasses
 
         from hullsim.hydrostatics import static_balance
