@@ -4,7 +4,8 @@ Run with ``python -m pytest tests/bench_reduced_waves.py -m benchmark -s``.  Tar
 "Speed"): the reduced model in a head and an oblique sea, with its tables over roll and
 wave phase (:mod:`hullsim.models.reduction`), at least 100x the coupled model's RK4 steps
 per second, measured in the same run on the same hull and wave; the one-off cost of the
-tables is printed beside it.  Prints figures; asserts nothing about speed.
+tables is printed beside it.  Times are the best CPU time of a few runs.  Prints figures;
+asserts nothing about speed.
 """
 
 from __future__ import annotations
@@ -22,11 +23,13 @@ from hullsim.models import coupled, reduced, reduction, simulate
 
 
 def _best(fn, repeat=3):
+    """Best CPU time of ``repeat`` calls, s (CPU, not wall, time: on a shared machine the
+    other processes' share would otherwise enter both models' figures unequally)."""
     best = math.inf
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return best
 
 

@@ -91,6 +91,11 @@ def test_along_hull_tables_in_a_beam_sea_reproduce_30a(trawler):
     assert np.abs(o1[:, reduced.R_PHI] - o2[:, reduced.R_PHI]).max() < 1e-10
     assert np.abs(o1[:, reduced.R_HEAVE] - o2[:, reduced.R_HEAVE]).max() < 1e-9
     assert np.abs(o1[:, reduced.R_TH]).max() > math.radians(4)
+    # eta and the particle's sway from their series in psi (the sway integrated exactly,
+    # today's by Simpson's rule: its error is of order dt^4 omega^5 A / 2880, ~1e-10 m)
+    assert np.abs(o1[:, reduced.R_ETA] - o2[:, reduced.R_ETA]).max() < 1e-10
+    assert np.abs(o1[:, reduced.R_SWAY] - o2[:, reduced.R_SWAY]).max() < 1e-8
+    assert np.abs(o1[:, reduced.R_SWAY]).max() > 0.3
 
 
 # ------------------------------------------------------------------- the wave tables

@@ -71,12 +71,12 @@ def _along_acc(t, th, om, coef, wt, scr):
     """Roll acceleration with the restoring and phi of the wave along the hull.
 
     ``wt`` = (moment table, height table, theta0, step, 1 / step, harmonics, psi0, rate,
-    phi series, lever-g series), ``scr`` = (harmonics, cubic scratch, their time); returns
-    (acceleration, 0, 0, M = g_e G_z): the loop forms phi-bar, |g_e| and G_z of its output
-    rows from the harmonics left in ``scr``.
+    phi series, lever-g series, eta series, sway series, mean u_y), ``scr`` = (harmonics,
+    cubic scratch, their time); returns (acceleration, 0, 0, M = g_e G_z): the loop forms
+    phi-bar, |g_e| and G_z of its output rows from the harmonics left in ``scr``.
     """
     m, I, Ia, b44, quad, lw, nw, g = coef
-    mc, zc, x0, h, ih, nh, psi0, rate, phs, ges = wt
+    mc, zc, x0, h, ih, nh, psi0, rate, phs, ges, _, _, _ = wt
     cs, cub, tl = scr
     if t != tl[0]:  # RK4's stages 2 and 3 share their time
         _harmonics(phase_at(psi0, rate, t), nh, cs)
@@ -84,22 +84,22 @@ def _along_acc(t, th, om, coef, wt, scr):
     nterm = 2 * nh + 1
     mom_g = wave_series(mc, x0, h, ih, th, cs, nterm, cub)  # g_e G_z, m^2/s^2
     phi2 = 0.0
-    for j in range(1, nterm):
+    for j in range(1, phs.shape[0]):  # phs is [0] where phi-bar vanishes (head seas)
         k = (j + 1) // 2
         phi2 -= k * k * phs[j] * cs[j]
     phi2 *= rate * rate  # d^2/dt^2 of a harmonic in psi0 + rate t
     mom = -b44 * om - quad * Ia * abs(om) * om - m * mom_g - I * phi2  # I phi'' (30a)
     if lw != 0.0:
-        c = math.cos(th + _series(phs, cs, nterm))
+        c = math.cos(th + _series(phs, cs))
         mom += m * g * lw * math.copysign(abs(c) ** nw, c)
     return mom / Ia, 0.0, 0.0, mom_g  # phi, |g_e| and G_z for the output: _along_row
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _series(a, cs, nterm):
-    """sum_j a[j] cs[j]: a Fourier series in psi at the harmonics ``cs``."""
+def _series(a, cs):
+    """sum_j a[j] cs[j]: a Fourier series in psi at the harmonics ``cs`` (a no longer)."""
     acc = 0.0
-    for j in range(nterm):
+    for j in range(a.shape[0]):
         acc += a[j] * cs[j]
     return acc
 
@@ -173,7 +173,9 @@ def reduced_rk4(
     ``state`` = [theta, theta', sway_particle] is updated in place.  Returns
     (steps done, status) with status OK, CAPSIZED or NONFINITE.  With ``along`` the
     restoring, phi and the height of G come from the wave tables ``wt`` (see
-    :func:`_along_acc`); the wave at (x0, y0) still gives eta and the particle's sway.
+    :func:`_along_acc`), and so do eta and the particle's sway at midship (``wt[10]``,
+    ``wt[11]``: Fourier series in psi of eta and of the integral of u_y, ``wt[12]`` the
+    mean u_y): no wave kinematics is evaluated.
     """
     px = np.array([x0])
     py = np.array([y0])
@@ -193,9 +195,8 @@ def reduced_rk4(
     sw = state[2]
     t = t0
     a1, _, _, _ = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
-    if along:
-        kinematics(wv, pulse, px, py, t, kin)
     u1 = kin[0, UY]
+    s_prev = _series(wt[11], cs) if along else 0.0
     for n in range(nsteps):
         # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
         kth = om
@@ -208,8 +209,6 @@ def reduced_rk4(
             thj = th + c * dt * kth
             omj = om + c * dt * kom
             aj, _, _, _ = _acc(t + c * dt, thj, omj, coef, gzt, wave, buf, along, wt, scr)
-            if along and j != 2:  # the particle (eta, sway) at t + dt/2 and t + dt
-                kinematics(wv, pulse, px, py, t + c * dt, kin)
             kth = omj
             kom = aj
             w = 2.0 if j < 3 else 1.0
@@ -219,14 +218,20 @@ def reduced_rk4(
                 su += (4.0 if j == 1 else 1.0) * kin[0, UY]
         th = th + dt / 6.0 * sth
         om = om + dt / 6.0 * som
-        sw = sw + dt / 6.0 * su
         t = t0 + (n + 1) * dt
         a1, phi, ge, gzv = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
-        u1 = kin[0, UY]  # along the hull, kin holds the particle at t + dt of stage 4
-        if along:  # phi-bar, the mean |g_e| and G_z = M / |g_e| at the phase of t
-            phi = _series(wt[8], cs, 2 * nh + 1)
-            ge = _series(wt[9], cs, 2 * nh + 1)
+        u1 = kin[0, UY]
+        eta = kin[0, 0]
+        if along:  # phi-bar, |g_e|, G_z = M / |g_e|, eta and the sway at the phase of t
+            phi = _series(wt[8], cs)
+            ge = _series(wt[9], cs)
             gzv = gzv / ge
+            eta = _series(wt[10], cs)
+            s_new = _series(wt[11], cs)
+            sw = sw + (s_new - s_prev) + wt[12] * dt
+            s_prev = s_new
+        else:
+            sw = sw + dt / 6.0 * su
         r = i0 + n + 1
         out[r, R_T] = t
         out[r, R_TH] = th
@@ -234,7 +239,7 @@ def reduced_rk4(
         out[r, R_PHI] = phi
         out[r, R_GE] = ge
         out[r, R_GZ] = gzv
-        out[r, R_ETA] = kin[0, 0]
+        out[r, R_ETA] = eta
         out[r, R_SWAY] = sw
         if along:  # the height of G from the balance in the wave along the hull
             out[r, R_HEAVE] = wave_series(wt[1], wt[2], wt[3], wt[4], th, cs, 2 * nh + 1, cub)

@@ -103,13 +103,18 @@ class WaveTables:
     psi0, rate
         :func:`phase_law`.
     phi, lever_g
-        (2H+1,) Fourier coefficients of phi-bar (rad) and of the mean |g_e| (m/s^2).
+        (2H+1,) Fourier coefficients of phi-bar (rad) and of the mean |g_e| (m/s^2);
+        ``phi`` is ``[0]`` where phi-bar vanishes (head and following seas).
     phases
         The phases sampled.
     samples
         (N, n+1) M at the sampled phases and rolls (the mapping's GM in waves).
     thetas
         (n+1,) the roll grid, rad.
+    eta, sway, drift
+        Fourier coefficients in psi of the elevation at midship (m) and of the integral
+        over time of the midship particle's u_y (m, its mean ``drift`` in m/s apart): the
+        model's eta and sway columns, the particle it rides as today's model.
     """
 
     moment: np.ndarray
@@ -124,6 +129,9 @@ class WaveTables:
     phases: np.ndarray
     samples: np.ndarray
     thetas: np.ndarray
+    eta: np.ndarray
+    sway: np.ndarray
+    drift: float
 
     def kernel_args(self) -> tuple:
         """The ``wt`` tuple of :func:`hullsim.core.reduced.reduced_rk4` (the tables cell by
@@ -139,6 +147,9 @@ class WaveTables:
             self.rate,
             self.phi,
             self.lever_g,
+            self.eta,
+            self.sway,
+            self.drift,
         )
 
     def series(self, name: str, psi) -> np.ndarray:
@@ -156,7 +167,7 @@ def midship_args() -> tuple:
     """A ``wt`` tuple of the kernel's types for the midship path (never read)."""
     z3 = np.zeros((1, 1, 4))
     z1 = np.zeros(1)
-    return (z3, z3, 0.0, 1.0, 1.0, 0, 0.0, 0.0, z1, z1)
+    return (z3, z3, 0.0, 1.0, 1.0, 0, 0.0, 0.0, z1, z1, z1, z1, 0.0)
 
 
 def _fourier(samples: np.ndarray) -> np.ndarray:
@@ -184,6 +195,17 @@ def _sum(coef: np.ndarray, psi: np.ndarray) -> np.ndarray:
     for h in range(1, (len(coef) - 1) // 2 + 1):
         out = out + coef[2 * h - 1] * np.cos(h * psi) + coef[2 * h] * np.sin(h * psi)
     return out
+
+
+def _trim(c: np.ndarray) -> np.ndarray:
+    """A 1-D series cut after its last harmonic above :data:`HARMONIC_FLOOR` of its largest."""
+    a = np.abs(c)
+    top = a.max()
+    if top == 0.0:
+        return np.zeros(1)
+    amp = np.maximum(a[1::2], a[2::2])
+    big = np.flatnonzero(amp > HARMONIC_FLOOR * top)
+    return np.ascontiguousarray(c[: 2 * (int(big[-1]) + 1) + 1] if len(big) else c[:1])
 
 
 def _kept(coefs: list[np.ndarray]) -> int:
@@ -222,6 +244,7 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
         (:func:`hullsim.stability.balance`).
     """
     from hullsim import stability
+    from hullsim import waves as waves_mod
     from hullsim.models.reduced import Table
 
     npsi = limits.REDUCTION_PHASES.check(phases, "phases of the reduced model's wave table")
@@ -248,6 +271,14 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
         c = stability.balance(hull, th + phibar[j], one, trim="fixed")
         mom[j] = c.gz[0] * water.lever_g[j]
         zg[j] = c.zg[0]
+    psi0, rate = phase_law(hull, wave)
+    kin = np.array([wave.kinematics(0.0, 0.0, -p / float(wave.omega[0]))[0] for p in psi])
+    ce, cu = _fourier(kin[:, waves_mod.ETA]), _fourier(kin[:, waves_mod.UY])
+    # int u_y dt with psi = psi0 + rate t: a cos(h psi) -> a sin(h psi) / (h rate), ...
+    csw = np.zeros_like(cu)
+    for k in range(1, (len(cu) - 1) // 2 + 1):
+        csw[2 * k - 1] = -cu[2 * k] / (k * rate)
+        csw[2 * k] = cu[2 * k - 1] / (k * rate)
     cm, cz = _fourier(mom), _fourier(zg)
     cp, cg = _fourier(phibar), _fourier(water.lever_g)
     nh = _kept([cm, cz, cp, cg])
@@ -262,13 +293,17 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
         theta0=float(th[0]),
         h=float(th[1] - th[0]),
         harmonics=nh,
-        psi0=phase_law(hull, wave)[0],
-        rate=phase_law(hull, wave)[1],
-        phi=np.ascontiguousarray(cp[sl]),
+        psi0=psi0,
+        rate=rate,
+        # no wave angle at all (head and following seas): one zero term, no work in the kernel
+        phi=np.zeros(1) if np.abs(cp).max() <= 1e-12 else np.ascontiguousarray(cp[sl]),
         lever_g=np.ascontiguousarray(cg[sl]),
         phases=psi,
         samples=mom,
         thetas=th,
+        eta=_trim(ce),
+        sway=_trim(csw),
+        drift=float(cu[0]),
     )
 
 
