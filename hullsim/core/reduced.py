@@ -58,11 +58,20 @@ def wave_series(fc, x0, h, ih, th, cs, nterm, cub):
     is formed first (into the (1, 4) scratch ``cub``) and evaluated once.
     """
     j, _ = table_cell(fc, x0, h, ih, th)
-    for k in range(4):
-        acc = 0.0
-        for m in range(nterm):
-            acc += fc[j, m, k] * cs[m]
-        cub[0, k] = acc
+    c0 = 0.0
+    c1 = 0.0
+    c2 = 0.0
+    c3 = 0.0
+    for m in range(nterm):  # four independent sums over contiguous memory
+        w = cs[m]
+        c0 += fc[j, m, 0] * w
+        c1 += fc[j, m, 1] * w
+        c2 += fc[j, m, 2] * w
+        c3 += fc[j, m, 3] * w
+    cub[0, 0] = c0
+    cub[0, 1] = c1
+    cub[0, 2] = c2
+    cub[0, 3] = c3
     return table_eval(cub, x0 + j * h, h, ih, th)
 
 

@@ -45,6 +45,7 @@ the model falls back to the midship reduction and says so in its notes (:func:`p
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -135,7 +136,12 @@ class WaveTables:
 
     def kernel_args(self) -> tuple:
         """The ``wt`` tuple of :func:`hullsim.core.reduced.reduced_rk4` (the tables cell by
-        cell, (cells, terms, 4), as :func:`hullsim.core.reduced.wave_series` reads them)."""
+        cell, (cells, terms, 4), as :func:`hullsim.core.reduced.wave_series` reads them),
+        formed once."""
+        return self._kernel_args
+
+    @functools.cached_property
+    def _kernel_args(self) -> tuple:
         return (
             np.ascontiguousarray(self.moment.transpose(1, 0, 2)),
             np.ascontiguousarray(self.height.transpose(1, 0, 2)),
