@@ -427,7 +427,8 @@ def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float |
         f"{n['period']}: the frequency ratio omega (wave / natural roll frequency) {in_wave}",
     )
     wave = waves.regular(1.0, period, heading_deg, depth, g=hull.g)
-    can = canonical_parameters(hull, wave, hull.restoring_fit(DEFAULT_STEP_DEG), lin)
+    rest = hull.restoring_fit(DEFAULT_STEP_DEG)
+    can = canonical_parameters(hull, wave, rest, lin, reduction="midship")  # as the basins'
     if can.form != "biased":
         raise HullsimError(
             "the hull is unbiased (symmetric restoring x(1 - x^2)): the bifurcation analysis "

@@ -386,7 +386,10 @@ def hull_equation(
     table, x_hi, x_lo = hull_restoring(hull, step_deg)
     rest = hull.restoring_fit(step_deg)
     lin = hull.linear_coefficients(step_deg)
-    can = canonical_parameters(hull, wave, rest, lin)
+    # the midship mapping (34a)/(35a): the studies scale time by the still-water omega_n and
+    # take the still-water restoring R(x), which the along-hull G and omega_n would not
+    # match (in beam seas the two mappings are the same)
+    can = canonical_parameters(hull, wave, rest, lin, reduction="midship")
     eq = RollEquation(
         F=can.F,
         G=can.G,

@@ -79,10 +79,39 @@ class Setup:
     fastest: tuple[float, str] | None = None
     #: How the run's errors name its inputs (:data:`RUN_NAMES`).
     names: dict[str, str] = field(default_factory=lambda: dict(RUN_NAMES))
+    #: The reduced model's reduction (:data:`hullsim.models.reduction.REDUCTIONS`).
+    reduction: str = "along-hull"
+    _wave_tables: Any = None
+    #: Why the reduction along the hull fell back to the midship one (or None).
+    reduction_note: str | None = None
+
+    def wave_tables(self):
+        """The reduced model's tables of the wave along the hull, built once
+        (:func:`hullsim.models.reduction.wave_tables`); None where they cannot be built
+        (no static balance at some roll and phase: :attr:`reduction_note` says why)."""
+        if self._wave_tables is None and self.reduction_note is None:
+            self._wave_tables, self.reduction_note = _tables_or_note(self.hull, self.wave)
+        return self._wave_tables
+
+
+def _tables_or_note(hull, wave):
+    """(tables, None), or (None, the reason) where the balance in the wave fails."""
+    from hullsim.models.reduction import wave_tables
+
+    try:
+        return wave_tables(hull, wave), None
+    except HullsimError as exc:
+        return None, (
+            f"reduction along-hull not possible in this sea ({exc}): the midship reduction is used"
+        )
 
 
 def prepare(
-    hull, wave, capsize_angle: float | None = None, names: Mapping[str, str] | None = None
+    hull,
+    wave,
+    capsize_angle: float | None = None,
+    names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> Setup:
     """Tabulate G_z and v_s, fit the restoring curve, map to the canonical parameters.
 
@@ -95,14 +124,23 @@ def prepare(
         vanishing stability on either side.
     names
         How to name the inputs in the errors (:data:`RUN_NAMES`).
+    reduction
+        The reduced and canonical models' reduction
+        (:data:`hullsim.models.reduction.REDUCTIONS`): along the hull, the tables of
+        :func:`hullsim.models.reduction.wave_tables` are built once here.
     """
     from hullsim.models import mapping, reduced
+    from hullsim.models import reduction as red
 
     gz_t, vs_t = reduced.gz_tables(hull)
     rest = mapping.restoring_fit(hull, gz_t)
     lin = mapping.linear_coefficients(hull, rest)
+    tables, rnote = _tables_or_note(hull, wave) if red.plan(wave, reduction)[0] else (None, None)
     try:
-        can = mapping.canonical_parameters(hull, wave, rest, lin)
+        can = mapping.canonical_parameters(
+            hull, wave, rest, lin, tables=tables, warn=False,
+            reduction="midship" if rnote else reduction,
+        )  # fmt: skip
         note = None
     except HullsimError as exc:
         can, note = None, str(exc)
@@ -119,7 +157,10 @@ def prepare(
             f"relative roll past the angles of vanishing stability "
             f"{math.degrees(lo):.2f}° / {math.degrees(hi):.2f}°"
         )
-    return Setup(hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names))
+    return Setup(
+        hull, wave, rest, lin, gz_t, vs_t, can, note, lo, hi, rule, names=_names(names),
+        reduction=reduction, _wave_tables=tables, reduction_note=rnote,
+    )  # fmt: skip
 
 
 def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None) -> int:
@@ -407,6 +448,7 @@ class Simulation:
             "canonical_parameters": cp,
             "canonical_note": s.canonical_note,
             "capsize_rule": s.capsize_rule,
+            "reduction": s.reduction,
             "hull": {
                 "name": s.hull.name,
                 "source": s.hull.source,
@@ -522,6 +564,7 @@ def prepare_run(
     initial_heave: float | None = 0.0,
     capsize_angle: float | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> tuple[Setup, int, float, float, list[str], dict[str, str]]:
     """Check every input of a run and prepare it, allocating nothing per step.
 
@@ -536,7 +579,10 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
+    from hullsim.models.reduction import plan
+
     n = _names(names)
+    plan(wave, reduction)  # a bad --reduction before any work
     nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0
@@ -556,13 +602,19 @@ def prepare_run(
             raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
     check_work(hull.sections.n_stations, nsteps, models, n)
     check_depth(hull, wave, n)
-    s = prepare(hull, wave, capsize_angle, n)
+    s = prepare(hull, wave, capsize_angle, n, reduction)
     s.fastest = fastest_motion(hull, s.lin, wave, models, n)
     check_dt(dt, *s.fastest, duration, n)
     theta0 = s.restoring.theta_e if initial_roll is None else float(initial_roll)
     if not (s.theta_lo < theta0 < s.theta_hi):
         raise HullsimError(
             f"{n['initial_roll']} {math.degrees(theta0):g}° is past the capsize angle"
+        )
+    gm = None if s.canonical is None else s.canonical.gm_in_waves
+    if "canonical" in models and gm and not gm["representable"]:
+        warnings.warn(
+            "a single (F, G) cannot represent the hull in this sea: " + gm["reason"],
+            stacklevel=3,
         )
     skipped: dict[str, str] = {}
     for m in list(models):
@@ -586,6 +638,7 @@ def simulate(
     capsize_angle: float | None = None,
     progress_factory: ProgressFactory | None = None,
     names: Mapping[str, str] | None = None,
+    reduction: str = "along-hull",
 ) -> Simulation:
     """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
     same start: ``hullsim simulate``.
@@ -623,6 +676,10 @@ def simulate(
     names
         How to name the inputs in the errors (:data:`RUN_NAMES`); the command line passes
         its options.
+    reduction
+        The reduced model's reduction: ``"along-hull"`` (default; in a wave uniform along
+        the hull it is eq. 30a itself) or ``"midship"``
+        (:data:`hullsim.models.reduction.REDUCTIONS`).
 
     Returns
     -------
@@ -632,8 +689,9 @@ def simulate(
     """
     wave = sea
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
-        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names
-    )
+        hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names,
+        reduction,
+    )  # fmt: skip
     total = nsteps * len(models)
     runs: dict[str, ModelRun] = {}
     ctx = progress_factory(total) if progress_factory else contextlib.nullcontext(None)
