@@ -978,5 +978,30 @@ EXCITATION_PERIODS = Count(
 )
 
 
+# ------------------------------------------------------------------ fk model
+
+#: Gauss-Legendre points on each wetted piece of a section edge (the ``fk`` model).
+FK_EDGE_POINTS = Count(
+    "Gauss points per wetted edge piece",
+    16,
+    "at least 2, so that the first approximation's linear pressure, and its moment (a "
+    "quadratic along the edge), are integrated exactly (fk then reproduces coupled); every "
+    "point is one pressure evaluation per station and step, and 16 already integrate the "
+    "exponential decay over an edge a wavelength long to rounding",
+    minimum=2,
+)
+
+#: Points of the surface polyline across each section (the ``fk`` model).
+FK_SURFACE_POINTS = Count(
+    "surface polyline points across a section",
+    257,
+    "at least 3 to draw a curved surface; each point is one elevation (and Newton's method "
+    "for a truncated pressure) per station and evaluation, and an edge may be cut at every "
+    "one of them; 257 points resolve the elevation across the beam to 1e-6 of the wave "
+    "height for a wave as short as the beam",
+    minimum=3,
+)
+
+
 if __name__ == "__main__":
     print(markdown_table(), end="")

@@ -15,6 +15,7 @@ import numba as nb
 import numpy as np
 
 from hullsim.core.clip import NOUT, clip_sections
+from hullsim.core.fk import fk_forces
 from hullsim.core.waves import (
     AY,
     AZ,
@@ -56,8 +57,13 @@ OK, CAPSIZED, NONFINITE = 0, 1, 2
 
 
 @nb.njit(cache=True, nogil=True)
-def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag):
+def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[9].
+
+    ``fk`` chooses the station force: its mask ``fk[0]`` 0 is the coupled model's (the
+    clip against the straight local surface); otherwise the exact Froude-Krylov pressure
+    on the contour under the curved surface, :func:`hullsim.core.fk.fk_forces`, with the
+    tuple of :func:`hullsim.core.fk.fk_args`.  The equations of motion are the same.
 
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
     eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
@@ -136,22 +142,39 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag):
         uz = kinm[0, UZ]
         ay = kinm[0, AY]
         az = kinm[0, AZ]
-    clip_sections(verts, ring_ptr, ring_station, gy, gzc, ny, nz, hh, clip_out)
-    fy = 0.0
-    fz = 0.0
-    mom = 0.0
-    for s in range(ns):
-        if spatial:
-            ges = rf[s, GE]
-            phs = rf[s, PHI]
-        else:
-            ges = rfm[0, GE]
-            phs = rfm[0, PHI]
-        f = rho * ges * weight[s]
-        a_s = clip_out[s, 0]
-        fy += -f * a_s * math.sin(phs)
-        fz += f * a_s * math.cos(phs)
-        mom += f * (clip_out[s, 1] * nz[s] - clip_out[s, 2] * ny[s])
+    if fk[0] != 0:
+        sta = fk[9]
+        for s in range(ns):
+            if spatial:
+                sta[s, 0] = rf[s, GE]
+                sta[s, 1] = rf[s, PHI]
+                sta[s, 2] = kin[s, ETA]
+                sta[s, 3] = lab[s, 0]
+                sta[s, 4] = lab[s, 1]
+            else:
+                sta[s, 0] = rfm[0, GE]
+                sta[s, 1] = rfm[0, PHI]
+                sta[s, 2] = kinm[0, ETA]
+                sta[s, 3] = lab[ns, 0]
+                sta[s, 4] = lab[ns, 1]
+        fy, fz, mom = fk_forces(t, st, geo, gy, gzc, rho, g, wv, pulse, sta, fk)
+    else:
+        clip_sections(verts, ring_ptr, ring_station, gy, gzc, ny, nz, hh, clip_out)
+        fy = 0.0
+        fz = 0.0
+        mom = 0.0
+        for s in range(ns):
+            if spatial:
+                ges = rf[s, GE]
+                phs = rf[s, PHI]
+            else:
+                ges = rfm[0, GE]
+                phs = rfm[0, PHI]
+            f = rho * ges * weight[s]
+            a_s = clip_out[s, 0]
+            fy += -f * a_s * math.sin(phs)
+            fz += f * a_s * math.cos(phs)
+            mom += f * (clip_out[s, 1] * nz[s] - clip_out[s, 2] * ny[s])
     phi = rfm[0, PHI]
     phi1 = rfm[0, PHI1]
     phi2 = rfm[0, PHI2]
@@ -195,8 +218,10 @@ def _work(ns):
 
 
 @nb.njit(cache=True, nogil=True)
-def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial):
-    """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics."""
+def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial, fk):
+    """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics.
+
+    ``fk``: the station force (:func:`_rhs`; :func:`hullsim.core.fk.fk_args`)."""
     xs = geo[4]
     ns = xs.shape[0]
     wk = _work(ns)
@@ -204,18 +229,19 @@ def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial):
     wk[4][0, 0] = ph[15]  # midship
     acc = np.empty(3)
     diag = np.empty(9)
-    f = _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
+    f = _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
     return acc, diag, f
 
 
 @nb.njit(cache=True, nogil=True)
-def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial):
+def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial, fk):
     """Integrate the coupled model with classical RK4, writing rows i0+1 .. of ``out``.
 
     ``state`` = [y, z, theta_a, y', z', theta_a'] is updated in place.  Returns
     (steps done, status) with status OK, CAPSIZED (relative roll outside
     [ph[16], ph[17]]) or NONFINITE.  ``geo`` is (verts, ring_ptr, ring_station, weight,
-    xs).
+    xs); ``fk`` the station force (:func:`_rhs`: the coupled clip, or the exact
+    Froude-Krylov pressure of the ``fk`` model).
     """
     xs = geo[4]
     ns = xs.shape[0]
@@ -231,7 +257,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
     s2 = np.empty(6)
     st = state.copy()
     h = dt
-    _rhs(t0, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
+    _rhs(t0, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
     for n in range(nsteps):
         t = t0 + n * h
         # stage 1 from the evaluation at st; stages 2-4 at the intermediate states;
@@ -252,7 +278,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
                     st[i] = st[i] + h / 6.0 * ksum[i]
                     s2[i] = st[i]
                 tj = t0 + (n + 1) * h
-            _rhs(tj, s2, geo, ph, wv, pulse, lin, spatial, wk, acc, diag)
+            _rhs(tj, s2, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
             if j < 4:
                 for i in range(3):
                     kj[i] = s2[3 + i]

@@ -62,6 +62,7 @@ from hullsim.core.coupled import (  # noqa: F401 (re-exported: the columns of in
     coupled_rk4,
     rhs_at,
 )
+from hullsim.core.fk import fk_args
 from hullsim.core.waves import ETA, PHI, PHI1, UY, UZ, displacement
 from hullsim.models.base import Model, ModelRun, Start, described, outcome
 
@@ -187,14 +188,19 @@ class Coupled:
         :class:`CoupledParams` (see :func:`params_for`).
     wave
         A :class:`hullsim.waves.Wave`.
+    fk
+        The station force: None for the coupled model's (the clip against the straight
+        local surface), else the tuple of :func:`hullsim.core.fk.fk_args` (the ``fk``
+        model, :mod:`hullsim.models.fk`).
     """
 
-    def __init__(self, params: CoupledParams, wave) -> None:
+    def __init__(self, params: CoupledParams, wave, fk: tuple | None = None) -> None:
         self.p = params
         self.wave = wave
         self._wv, self._pulse = wave.arrays
         self._spatial = wave.varies_along_x
         self._ph = params.phys
+        self._fk = fk if fk is not None else fk_args(0, 0, 2, self._wv, math.inf, 1.0, 2, [0], [])
 
     def _args(self):
         p = self.p
@@ -205,6 +211,7 @@ class Coupled:
             self._pulse,
             self.wave.linear,
             self._spatial,
+            self._fk,
         )
 
     def rhs(self, t: float, state) -> tuple[np.ndarray, np.ndarray, tuple[float, float, float]]:
@@ -313,6 +320,10 @@ class CoupledModel(Model):
     basin = True
     notes: tuple[str, ...] = ()
 
+    def kernel(self, params: CoupledParams, wave) -> Coupled:
+        """The compiled model of one run: :class:`Coupled` with this model's station force."""
+        return Coupled(params, wave)
+
     def run(self, setup, start: Start, duration: float, dt: float, progress=None) -> ModelRun:
         """Integrate eqs (25)-(28) from relative roll ``start.roll`` and G ``start.heave``
         above its static balance, with the water particle's velocity (:meth:`Coupled.
@@ -321,7 +332,7 @@ class CoupledModel(Model):
 
         s = setup
         p = params_for(s.hull, s.lin, s.theta_lo, s.theta_hi)
-        model = Coupled(p, s.wave)
+        model = self.kernel(p, s.wave)
         z0 = float(static_balance(s.hull, start.roll)) + start.heave
         st0 = model.initial_state(start.roll, z0)
         out, status = model.integrate(st0, duration, dt, chunk=2000, progress=progress)

@@ -1,0 +1,224 @@
+"""The exact Froude-Krylov model ``fk``: heave, sway and roll under the curved surface
+(paper, Appendix A1-A6).
+
+The equations of motion are those of :mod:`hullsim.models.coupled` (eqs 25-28 in general
+form, the same state, the same empirical added masses and damping acting on the motion
+relative to the water particle, the same RK4 loop, :func:`hullsim.core.coupled.coupled_rk4`);
+only the station force differs.  Where ``coupled`` clips each station against the straight
+surface through the surface particle above G, normal to g_e, and takes the pressure as
+rho |g_e| times the depth below it (the uniform gradient of the main text, §2.4), ``fk``
+cuts each station by the wave surface itself (a polyline of the elevation across the
+section, earth frame) and integrates the incident wave's pressure over the wetted contour
+(Gauss quadrature on every wetted edge, :mod:`hullsim.core.fk`):
+
+    p = rho g (sum_j a_j f_j(z') cos chi_j - z),   f_j = cosh(k (z' + d)) / cosh(k d),
+
+the linear potential of :mod:`hullsim.waves` (every component: any depth, heading,
+irregular seas, the pulse's taper; the container's rigid oscillation), extended above the
+mean level by Wheeler stretching z' = (z - eta) d / (d + eta) (deep water z - eta), so that
+p vanishes on the surface the model draws, or by linear extrapolation (``extension =
+"linear"``, f_j = 1 + f_j'(0) z above z = 0).
+
+The pressure is split about each station's surface particle into switchable terms
+(:data:`TERMS`, the names of :mod:`hullsim.excitation`): ``first`` (the first
+approximation, exactly the pressure of ``coupled``), ``rocking`` and ``bending`` (the
+second-degree harmonics r^2 sin 2 theta and r^2 cos 2 theta of A2), ``oblique`` (the
+axisymmetric second-degree part of an oblique sea) and ``rest`` (the exact pressure less
+all of these).  The surface drawn is where the chosen pressure vanishes: with ``first``
+alone it is ``coupled``'s straight line, and ``fk`` reproduces ``coupled`` to rounding.
+
+What it leaves out, as ``coupled`` does: diffraction and radiation (the empirical
+coefficients stand for them), the wave's own nonlinearity beyond the stretching.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from hullsim import limits
+from hullsim.core import fk as core_fk
+from hullsim.errors import HullsimError
+from hullsim.models.base import described
+from hullsim.models.coupled import Coupled, CoupledModel, CoupledParams
+
+#: Term name -> bit of :mod:`hullsim.core.fk`, in the order of :mod:`hullsim.excitation`'s
+#: parts (first_approximation, rocking_mode, bending_mode, second_degree_oblique,
+#: higher_degrees).
+TERMS: dict[str, int] = {
+    "first": core_fk.FIRST,
+    "rocking": core_fk.ROCKING,
+    "bending": core_fk.BENDING,
+    "oblique": core_fk.OBLIQUE,
+    "rest": core_fk.REST,
+}
+
+#: Extension name -> code of :mod:`hullsim.core.fk`.
+EXTENSIONS: dict[str, int] = {"wheeler": core_fk.WHEELER, "linear": core_fk.LINEAR}
+
+#: What each extension is, for the run's notes and JSON.
+EXTENSION_TEXT = {
+    "wheeler": "Wheeler stretching z' = (z - eta) d / (d + eta) above and below the mean level",
+    "linear": "linear extrapolation of the potential's depth factor above the mean level",
+}
+
+#: Defaults: Gauss points per wetted edge piece, surface polyline points per section.
+EDGE_POINTS = 2
+SURFACE_POINTS = 9
+
+
+def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[str, ...]:
+    """The pressure terms named by ``spec`` (comma-separated, or ``all``), in order.
+
+    Raises
+    ------
+    HullsimError
+        An unknown or repeated name, or none.
+    """
+    names = spec.split(",") if isinstance(spec, str) else list(spec)
+    names = [str(n).strip().lower() for n in names]
+    if names == ["all"]:
+        return tuple(TERMS)
+    bad = [n for n in names if n not in TERMS]
+    if bad or not names or names == [""]:
+        raise HullsimError(
+            f"{what}: {', '.join(repr(b) for b in bad) or 'no term'} is not a pressure term: "
+            f"choose from {', '.join(TERMS)} (comma-separated) or all"
+        )
+    if len(set(names)) != len(names):
+        raise HullsimError(f"{what}: a term is named twice in {','.join(names)}")
+    return tuple(n for n in TERMS if n in names)
+
+
+def parse_extension(name: str, what: str = "--fk-extension") -> str:
+    """``"wheeler"`` or ``"linear"`` (any case), else a :class:`HullsimError` naming it."""
+    key = name.strip().lower() if isinstance(name, str) else None
+    if key not in EXTENSIONS:
+        raise HullsimError(f"{what} {name!r} is not an extension: choose wheeler or linear")
+    return key
+
+
+def fk_station_force(
+    params: CoupledParams,
+    wave,
+    terms: Iterable[str] = tuple(TERMS),
+    extension: str = "wheeler",
+    edge_points: int = EDGE_POINTS,
+    surface_points: int = SURFACE_POINTS,
+) -> tuple:
+    """The station force of the ``fk`` model for :class:`hullsim.models.coupled.Coupled`.
+
+    Parameters
+    ----------
+    params
+        The coupled model's parameters (:func:`hullsim.models.coupled.params_for`).
+    wave
+        The sea.
+    terms
+        Names of :data:`TERMS` to keep.
+    extension
+        ``"wheeler"`` or ``"linear"``.
+    edge_points, surface_points
+        Gauss points per wetted edge piece and polyline points per section, within
+        :data:`hullsim.limits.FK_EDGE_POINTS` / ``FK_SURFACE_POINTS``.
+
+    Returns
+    -------
+    tuple
+        The ``fk`` argument of :func:`hullsim.core.coupled.coupled_rk4`.
+    """
+    names = parse_terms(terms)
+    ext = parse_extension(extension)
+    ng = limits.FK_EDGE_POINTS.check(edge_points, "edge_points")
+    npl = limits.FK_SURFACE_POINTS.check(surface_points, "surface_points")
+    mask = sum(TERMS[n] for n in names)
+    comp, _ = wave.arrays
+    return core_fk.fk_args(
+        mask,
+        EXTENSIONS[ext],
+        npl,
+        comp,
+        float(wave.depth),
+        float(wave.g),
+        ng,
+        params.ring_ptr,
+        params.ring_station,
+    )
+
+
+class FKModel(CoupledModel):
+    """The ``fk`` model as an entry of :data:`hullsim.models.MODELS` (see the module).
+
+    Parameters
+    ----------
+    terms, extension, edge_points, surface_points
+        As for :func:`fk_station_force` (checked here, at the point of input).
+    """
+
+    name = "fk"
+    description = (
+        "exact Froude-Krylov: the incident wave's pressure on the contour under the curved "
+        "surface, eqs (25)-(28) and Appendix A1-A6"
+    )
+    columns = described(
+        "t_s",
+        "roll_deg",
+        "abs_roll_deg",
+        "heave_m",
+        "sway_m",
+        "roll_rate_deg_s",
+        "abs_roll_rate_deg_s",
+        "heave_rate_m_s",
+        "sway_rate_m_s",
+        "gz_m",
+        "ge_m_s2",
+        "phi_deg",
+        "eta_m",
+        "v_m",
+    )
+
+    def __init__(
+        self,
+        terms: str | Iterable[str] = "all",
+        extension: str = "wheeler",
+        edge_points: int = EDGE_POINTS,
+        surface_points: int = SURFACE_POINTS,
+    ) -> None:
+        self.terms = parse_terms(terms)
+        self.extension = parse_extension(extension)
+        self.edge_points = limits.FK_EDGE_POINTS.check(edge_points, "edge_points")
+        self.surface_points = limits.FK_SURFACE_POINTS.check(surface_points, "surface_points")
+
+    @property
+    def options(self) -> dict:
+        """The model's options, for the JSON and the notes."""
+        return {
+            "pressure_terms": list(self.terms),
+            "pressure_extension": self.extension,
+            "gauss_points_per_edge": self.edge_points,
+            "surface_points_per_section": self.surface_points,
+        }
+
+    @property
+    def notes(self) -> tuple[str, ...]:  # type: ignore[override]
+        """Stated in the summary of every run: the pressure, its extension and terms."""
+        return (
+            "fk: the linear incident wave's pressure integrated over each station's wetted "
+            "contour under the wave surface (no diffraction or radiation beyond the empirical "
+            f"coefficients); above the mean level {EXTENSION_TEXT[self.extension]}; pressure "
+            f"terms {', '.join(self.terms)}; {self.edge_points} Gauss points per wetted edge "
+            f"piece, {self.surface_points} surface points per section",
+        )
+
+    def kernel(self, params: CoupledParams, wave) -> Coupled:
+        """:class:`Coupled` with the exact Froude-Krylov station force."""
+        return Coupled(
+            params,
+            wave,
+            fk_station_force(
+                params, wave, self.terms, self.extension, self.edge_points, self.surface_points
+            ),
+        )
+
+
+#: The registry's ``fk`` model (every term, Wheeler stretching).
+MODEL = FKModel()

@@ -1,0 +1,202 @@
+"""The exact Froude-Krylov model ``fk`` (issue 12): consistency with ``coupled`` by
+construction, the small-wave limit against the linear Froude-Krylov excitation, the
+second-degree harmonics, the A6 heave resonance, and its options.
+
+Cheap cases: boxes of two to four stations, the trawler's seven, tens of wave periods.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import hullsim.hydrostatics as hs
+from hullsim import waves
+from hullsim.errors import HullsimError
+from hullsim.excitation import _complex_at_centre, excitation
+from hullsim.hull import load_hull
+from hullsim.models import coupled, mapping
+from hullsim.models.fk import FKModel, fk_station_force, parse_extension, parse_terms
+
+
+def _params(hull, **kw):
+    r = mapping.restoring_fit(hull)
+    lin = mapping.linear_coefficients(hull, r)
+    return coupled.params_for(hull, lin, **kw), lin
+
+
+def _pair(hull, wave, terms="all", extension="wheeler", **kw):
+    """(coupled, fk) kernels of one hull in one wave, the same parameters."""
+    p, lin = _params(hull, **kw)
+    c = coupled.Coupled(p, wave)
+    f = coupled.Coupled(p, wave, fk_station_force(p, wave, parse_terms(terms), extension))
+    return c, f, lin
+
+
+def _run(model, hull, theta0, duration, dt):
+    s0 = model.initial_state(theta0, hs.static_balance(hull, theta0))
+    out, st = model.integrate(s0, duration, dt)
+    assert st == coupled.OK
+    return out
+
+
+# ------------------------------------------------------------------ consistency by construction
+
+
+@pytest.mark.parametrize(
+    "name, stations, heading",
+    [
+        ("box-2to1", 4, 90.0),
+        ("box-2to1", 4, 240.0),
+        ("trawler", None, 90.0),
+        ("trawler", None, 30.0),
+    ],
+)
+def test_first_degree_pressure_reproduces_coupled(name, stations, heading):
+    """Truncated to its first-degree part about the surface particle, the pressure is
+    coupled's (rho |g_e| times the depth below the straight surface through the particle,
+    normal to g_e) and so is the surface drawn: the state after 20 wave periods agrees to
+    1e-9 relative (beam and oblique seas; the kernels differ only in how they integrate:
+    the clip's area moments against Gauss quadrature on the wetted edges)."""
+    hull = load_hull(name, stations=stations)
+    T = 7.0
+    wave = waves.regular(1.0, T, heading)
+    c, f, _ = _pair(hull, wave, terms="first")
+    a = _run(c, hull, 0.15, 20 * T, T / 40)
+    b = _run(f, hull, 0.15, 20 * T, T / 40)
+    scale = np.abs(a[:, 1:7]).max(axis=0)
+    rel = np.abs(b[-1, 1:7] - a[-1, 1:7]) / scale
+    print(f"{name} {heading}: max relative difference {rel.max():.2e}")
+    assert rel.max() < 1e-9
+    # the full pressure is a different model: it does move the hull differently
+    full = coupled.Coupled(f.p, wave, fk_station_force(f.p, wave))
+    d = _run(full, hull, 0.15, 2 * T, T / 40)
+    assert np.abs(d[-1, 1:7] - a[80, 1:7]).max() > 1e-4
+
+
+@pytest.mark.parametrize("name, stations", [("box-2to1", 4), ("trawler", None)])
+def test_calm_water_fk_equals_coupled(name, stations):
+    """Calm water: the pressure is hydrostatic, every term but the first is zero and the
+    surface is the plane z = 0, so fk is coupled to rounding (a 10 degree roll decay)."""
+    hull = load_hull(name, stations=stations)
+    c, f, lin = _pair(hull, waves.calm(hull.g))
+    a = _run(c, hull, math.radians(10.0), 3 * lin.roll_period, lin.roll_period / 60)
+    b = _run(f, hull, math.radians(10.0), 3 * lin.roll_period, lin.roll_period / 60)
+    # (the symmetric box does not sway in coupled: its sway is held to 1e-11 of the heave)
+    scale = np.maximum(np.abs(a[:, 1:7]).max(axis=0), np.abs(a[:, 2] - a[0, 2]).max())
+    assert (np.abs(b[:, 1:7] - a[:, 1:7]) / scale).max() < 1e-11
+
+
+def test_calm_water_energy_drift_as_coupled():
+    """Undamped, unforced (calm water, no damping): the energy of eqs (6)-(7) (kinetic with
+    added mass, m g z, U) drifts by less than 1e-6 of the energy released over 20 roll
+    periods, as for coupled (tests/test_coupled.py), and by the same amount."""
+    hull = load_hull("box-2to1", stations=2)
+    c, f, lin = _pair(hull, waves.calm(hull.g), damping=False)
+    th0 = math.radians(20.0)
+    out_c = _run(c, hull, th0, 20 * lin.roll_period, 0.04)
+    out_f = _run(f, hull, th0, 20 * lin.roll_period, 0.04)
+    e_c = c.energy(out_c[::10])
+    e_f = f.energy(out_f[::10])
+    e_eq = c.energy(_run(c, hull, 0.0, 0.04, 0.04)[:1])[0]
+    released = e_c[0] - e_eq
+    drift_f = np.abs(e_f - e_f[0]).max() / released
+    drift_c = np.abs(e_c - e_c[0]).max() / released
+    print(f"energy drift fk {drift_f:.2e}, coupled {drift_c:.2e}")
+    assert drift_f < 1e-6
+    assert drift_f == pytest.approx(drift_c, rel=1e-3, abs=1e-12)
+
+
+# ------------------------------------------------------------------ the small-wave limit
+
+
+def _restrained(hull, wave, terms="all", points=(8, 33)):
+    """Complex amplitudes (sway, heave, roll about the waterline centre) of fk's force on
+    the restrained upright hull at its calm-water draught, less the calm buoyancy."""
+    p, _ = _params(hull)
+    fk = fk_station_force(p, wave, parse_terms(terms), "wheeler", *points)
+    model = coupled.Coupled(p, wave, fk)
+    calm = coupled.Coupled(p, waves.calm(hull.g), fk_station_force(p, waves.calm(hull.g)))
+    z = hs.static_balance(hull, 0.0)
+    st = np.array([hull.tcg, z, 0.0, 0.0, 0.0, 0.0])
+    f0 = np.array(calm.rhs(0.0, st)[2])
+    x0 = mapping.wave_point(hull)[0]
+
+    def force(i):
+        def fn(t):
+            fy, fz, m = np.array(model.rhs(t, st)[2]) - f0
+            return (fy, fz, m - z * fy + hull.tcg * fz)[i]  # about (0, z = T): earth (0, 0)
+
+        return _complex_at_centre(wave, x0, fn)
+
+    return np.array([force(i) for i in range(3)])
+
+
+@pytest.mark.parametrize("name, stations, period", [("box-2to1", 2, 6.0), ("trawler", None, 4.0)])
+def test_small_waves_give_the_linear_froude_krylov_force(name, stations, period):
+    """In a wave of 2 mm the force is linear in the wave: the sway force, heave force and
+    roll moment about the waterline centre agree with :func:`hullsim.excitation.excitation`
+    (the linear Froude-Krylov force on the mean wetted contour, checked there against
+    capytaine) to 1e-3 of the largest force, the size of the second-order terms (k A) and
+    of the surface polyline's chords."""
+    hull = load_hull(name, stations=stations)
+    wave = waves.regular(0.002, period, 90.0)
+    ours = _restrained(hull, wave)
+    ref = excitation(hull, wave).parts["exact"]
+    for i, what in enumerate(("sway", "heave", "roll")):
+        print(f"{name} {what}: fk {ours[i]:.6g}, linear {ref[i]:.6g}")
+    fmax = np.abs(ref[:2]).max()
+    lever = max(abs(v) for v in hull.sections.bounds)
+    assert np.abs(ours[:2] - ref[:2]).max() < 1e-3 * fmax
+    assert abs(ours[2] - ref[2]) < 1e-3 * fmax * lever
+
+
+def test_second_degree_harmonics_carry_the_leading_correction():
+    """On a restrained box-wide (B/T = 6) in beam waves, the exact force less the first
+    approximation is mostly the rocking and bending terms of A2: what the rest adds
+    (degree 3 and up) falls a power of kB faster, its share of that correction halving
+    (0.4 to 0.65: heave 0.48, roll 0.58) from kB = 0.5 to 0.25.  The split is that of
+    :func:`hullsim.excitation.excitation` (to 1e-3 of the first part)."""
+    hull = load_hull("box-wide", stations=2)
+    share = {}
+    for kb in (0.5, 0.25):
+        lam = 2 * math.pi * 18.0 / kb  # B = 18 m
+        wave = waves.regular(0.002, math.sqrt(2 * math.pi * lam / 9.80665), 90.0)
+        exact = _restrained(hull, wave)
+        first = _restrained(hull, wave, "first")
+        second = _restrained(hull, wave, "first,rocking,bending,oblique")
+        share[kb] = np.abs(exact - second)[1:] / np.abs(exact - first)[1:]
+        print(f"kB {kb}: rest / (exact - first) heave, roll {share[kb]}")
+    assert np.all(share[0.5] < 0.2)
+    assert np.all((share[0.25] / share[0.5] > 0.4) & (share[0.25] / share[0.5] < 0.65))
+    parts = excitation(hull, wave).parts
+    rocking = _restrained(hull, wave, "first,rocking") - first
+    bending = _restrained(hull, wave, "first,bending") - first
+    tol = 1e-3 * np.abs(parts["first_approximation"]).max()
+    assert np.abs(first - parts["first_approximation"]).max() < tol
+    assert np.abs(rocking - parts["rocking_mode"]).max() < tol
+    assert np.abs(bending - parts["bending_mode"]).max() < tol
+
+
+# ------------------------------------------------------------------ options
+
+
+def test_term_and_extension_names_are_checked():
+    assert parse_terms("all") == ("first", "rocking", "bending", "oblique", "rest")
+    assert parse_terms("rest, First") == ("first", "rest")
+    for bad in ("first,foo", "", "first,first", "all,first"):
+        with pytest.raises(HullsimError) as e:
+            parse_terms(bad)
+        msg = str(e.value)
+        assert "\n" not in msg and "--fk-terms" in msg
+    with pytest.raises(HullsimError, match="--fk-extension 'cubic'"):
+        parse_extension("cubic")
+    with pytest.raises(HullsimError, match="surface_points"):
+        FKModel(surface_points=2)
+    with pytest.raises(HullsimError, match="edge_points"):
+        FKModel(edge_points=1)
+    m = FKModel("first", "linear")
+    assert m.options["pressure_terms"] == ["first"]
+    assert "linear extrapolation" in m.notes[0]
