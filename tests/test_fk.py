@@ -180,6 +180,44 @@ def test_second_degree_harmonics_carry_the_leading_correction():
     assert np.abs(bending - parts["bending_mode"]).max() < tol
 
 
+# ------------------------------------------------------------------ A6: heave resonance
+
+
+def test_heave_resonance_under_the_curved_surface():
+    """A6 and the container of §2.8: box-wide (B/T = 6, upright, beam sea: its roll drives
+    no heave), waves of 0.2 m swept through the linear heave natural period
+    2 pi sqrt((m + a33) / (rho g A_wp)).  coupled keeps the hull on its particle: its heave
+    relative to the surface (v less its calm value) stays below 0.5 % of the wave
+    amplitude at every period, no resonance.  fk's extra direct heave force (the pressure
+    of the short wave averaged over the beam, kB = 2.4 to 3.6) drives it: the relative
+    heave peaks (a parabola through the sweep's largest three) within 5 % of the natural
+    period, at more than a third of the wave amplitude."""
+    hull = load_hull("box-wide", stations=2)
+    up = hs.upright(hull)
+    _, _, lin = _pair(hull, waves.calm(hull.g))
+    th = 2 * math.pi * math.sqrt((hull.mass + lin.a33) / (hull.rho * hull.g * up.waterplane_area))
+    z0 = hs.static_balance(hull, 0.0)
+    ratios = np.array([0.9, 0.95, 1.0, 1.05, 1.1])
+    amp = {"coupled": [], "fk": []}
+    for r in ratios:
+        T = r * th
+        c, f, _ = _pair(hull, waves.regular(0.2, T, 90.0))
+        for name, m in (("coupled", c), ("fk", f)):
+            out, st = m.integrate(m.initial_state(0.0, z0), 16 * T, T / 40)
+            assert st == coupled.OK
+            v = out[-4 * 40 :, coupled.C_V]  # the last four periods
+            amp[name].append(0.5 * (v.max() - v.min()))
+    a = np.array(amp["fk"])
+    i = int(np.clip(np.argmax(a), 1, len(a) - 2))
+    y0, y1, y2 = a[i - 1 : i + 2]
+    peak = ratios[i] + 0.05 * 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)
+    print(f"heave natural period {th:.3f} s; relative heave amplitude (m) at T/T_heave {ratios}:")
+    print(f"  coupled {np.array(amp['coupled'])}\n  fk {a}\n  fk peak at T/T_heave = {peak:.4f}")
+    assert max(amp["coupled"]) < 0.005 * 0.1
+    assert abs(peak - 1.0) < 0.05
+    assert a.max() > 0.1 / 3
+
+
 # ------------------------------------------------------------------ options
 
 

@@ -65,7 +65,7 @@ def beam_sea(biased):
 def test_registry_entries_keep_the_interface():
     """Each entry is a :class:`Model` under its own name, with the columns the runner
     needs and a one-line description."""
-    assert NAMES == ["coupled", "reduced", "canonical"]  # the order of the CSV and tables
+    assert NAMES == ["coupled", "reduced", "canonical", "fk"]  # the order of the CSV and tables
     for name, model in MODELS.items():
         assert isinstance(model, Model) and model.name == name
         assert model.description and "\n" not in model.description
@@ -81,7 +81,7 @@ def test_registry_names_cost_no_numba_import():
         "print(names, 'numba' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "['coupled', 'reduced', 'canonical'] False"
+    assert out.stdout.strip() == "['coupled', 'reduced', 'canonical', 'fk'] False"
 
 
 @pytest.mark.parametrize("name", NAMES)

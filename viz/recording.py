@@ -43,6 +43,7 @@ COLOURS = {
     "coupled": (230, 120, 20),
     "reduced": (40, 120, 230),
     "canonical": (40, 170, 80),
+    "fk": (200, 40, 160),
 }
 SERIES = ("roll_deg", "abs_roll_deg", "heave_m", "sway_m", "gz_m", "ge_over_g", "r_over_mg")
 

@@ -1,6 +1,9 @@
 """The motion models of one hull in one sea, and their registry :data:`MODELS`.
 
-Three fidelity levels: coupled (eqs 25-28), reduced (30a/31a) and canonical (36/45/46).
+Three fidelity levels of the main text: coupled (eqs 25-28), reduced (30a/31a) and
+canonical (36/45/46), run by default (:data:`DEFAULT`); and fk, the exact Froude-Krylov
+pressure under the curved surface (Appendix A1-A6), an order of magnitude slower, run when
+asked (by name, or ``all``).
 Each model is an object of the :class:`hullsim.models.base.Model` protocol, kept at the end
 of the module of its physics; :data:`MODELS` maps its name to it.  Adding a model is
 adding its module and one line here: ``simulate``, ``validate``, the recordings and the
@@ -52,11 +55,16 @@ class Registry(Mapping[str, "Model"]):
         return f"Registry({self._entries!r})"
 
 
-#: Name -> model (:class:`hullsim.models.base.Model`), from the highest fidelity down.
+#: Name -> model (:class:`hullsim.models.base.Model`): the main text's from the highest
+#: fidelity down, then the Appendix's.
 MODELS: Registry = Registry(
     {
         "coupled": "hullsim.models.coupled:MODEL",
         "reduced": "hullsim.models.reduced:MODEL",
         "canonical": "hullsim.models.canonical:MODEL",
+        "fk": "hullsim.models.fk:MODEL",
     }
 )
+
+#: The models run when none is named (``simulate``, ``validate``): the main text's three.
+DEFAULT: tuple[str, ...] = ("coupled", "reduced", "canonical")

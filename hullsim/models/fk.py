@@ -57,8 +57,8 @@ EXTENSIONS: dict[str, int] = {"wheeler": core_fk.WHEELER, "linear": core_fk.LINE
 
 #: What each extension is, for the run's notes and JSON.
 EXTENSION_TEXT = {
-    "wheeler": "Wheeler stretching z' = (z - eta) d / (d + eta) above and below the mean level",
-    "linear": "linear extrapolation of the potential's depth factor above the mean level",
+    "wheeler": "Wheeler stretching, z' = (z - eta) d / (d + eta) in the depth factor",
+    "linear": "linear extrapolation of the depth factor, f = 1 + f'(0) z",
 }
 
 #: Defaults: Gauss points per wetted edge piece, surface polyline points per section.
@@ -76,13 +76,16 @@ def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[st
     """
     names = spec.split(",") if isinstance(spec, str) else list(spec)
     names = [str(n).strip().lower() for n in names]
+    names = [n for n in names if n]
+    choose = f"choose from {', '.join(TERMS)} (comma-separated) or all"
+    if not names:
+        raise HullsimError(f"{what}: no term named: {choose}")
     if names == ["all"]:
         return tuple(TERMS)
     bad = [n for n in names if n not in TERMS]
-    if bad or not names or names == [""]:
+    if bad:
         raise HullsimError(
-            f"{what}: {', '.join(repr(b) for b in bad) or 'no term'} is not a pressure term: "
-            f"choose from {', '.join(TERMS)} (comma-separated) or all"
+            f"{what}: {', '.join(repr(b) for b in bad)} is not a pressure term: {choose}"
         )
     if len(set(names)) != len(names):
         raise HullsimError(f"{what}: a term is named twice in {','.join(names)}")
@@ -201,12 +204,13 @@ class FKModel(CoupledModel):
     @property
     def notes(self) -> tuple[str, ...]:  # type: ignore[override]
         """Stated in the summary of every run: the pressure, its extension and terms."""
+        ext = EXTENSION_TEXT[self.extension]
         return (
             "fk: the linear incident wave's pressure integrated over each station's wetted "
             "contour under the wave surface (no diffraction or radiation beyond the empirical "
-            f"coefficients); above the mean level {EXTENSION_TEXT[self.extension]}; pressure "
-            f"terms {', '.join(self.terms)}; {self.edge_points} Gauss points per wetted edge "
-            f"piece, {self.surface_points} surface points per section",
+            f"coefficients); the pressure above the mean level by {ext}; pressure terms "
+            f"{', '.join(self.terms)}; {self.edge_points} Gauss points per wetted edge piece, "
+            f"{self.surface_points} surface points per section",
         )
 
     def kernel(self, params: CoupledParams, wave) -> Coupled:

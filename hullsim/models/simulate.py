@@ -8,7 +8,9 @@ model of the registry (:class:`hullsim.models.base.Model`), today
 - reduced: eqs (30a)/(31a), :mod:`hullsim.models.reduced`;
 - canonical: eq. (36) (biased hull) or its symmetric form (unbiased hull), with the
   parameters of :func:`hullsim.models.mapping.canonical_parameters`,
-  :mod:`hullsim.models.canonical`.
+  :mod:`hullsim.models.canonical`;
+- fk: the exact Froude-Krylov pressure under the curved surface (Appendix A1-A6),
+  :mod:`hullsim.models.fk`, when asked (not in :data:`hullsim.models.DEFAULT`).
 
 All start from the same state (README, "Comparing the models fairly": relative roll
 theta0 at static balance, with the water particle's velocity) and report the same
@@ -31,8 +33,8 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import MODELS
-from hullsim.models.base import QUANTITIES, ModelRun, Start
+from hullsim.models import DEFAULT, MODELS
+from hullsim.models.base import QUANTITIES, Model, ModelRun, Start
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -206,7 +208,7 @@ def check_depth(hull, wave, names: Mapping[str, str] | None = None) -> None:
 
 
 def fastest_motion(
-    hull, lin, wave, models=tuple(MODELS), names: Mapping[str, str] | None = None
+    hull, lin, wave, models=DEFAULT, names: Mapping[str, str] | None = None
 ) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
@@ -487,7 +489,7 @@ class Simulation:
 def prepare_run(
     hull,
     wave,
-    models=tuple(MODELS),
+    models=DEFAULT,
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -550,7 +552,7 @@ def prepare_run(
 def simulate(
     hull: Hull,
     sea: Wave,
-    models: str | Sequence[str] = tuple(MODELS),
+    models: str | Sequence[str] = DEFAULT,
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -558,6 +560,7 @@ def simulate(
     capsize_angle: float | None = None,
     progress_factory: ProgressFactory | None = None,
     names: Mapping[str, str] | None = None,
+    configured: Mapping[str, Model] | None = None,
 ) -> Simulation:
     """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
     same start: ``hullsim simulate``.
@@ -576,8 +579,9 @@ def simulate(
     sea
         The sea (:func:`hullsim.sea`): calm, regular, a pulse or irregular.
     models
-        Names of :data:`hullsim.models.MODELS` (default all of them), run in this order;
-        or one name, or ``"all"``.  With several, a model that does not apply (the
+        Names of :data:`hullsim.models.MODELS` (default :data:`hullsim.models.DEFAULT`,
+        the main text's three), run in this order; or one name, or ``"all"`` (every
+        model of the registry, fk included).  With several, a model that does not apply (the
         canonical one of a hull without a canonical form) is skipped, with the reason.
     duration, dt
         Simulated time and RK4 step, s.
@@ -595,6 +599,9 @@ def simulate(
     names
         How to name the inputs in the errors (:data:`RUN_NAMES`); the command line passes
         its options.
+    configured
+        Name -> a model object to run instead of the registry's entry of that name (the
+        ``fk`` model with other pressure terms, :class:`hullsim.models.fk.FKModel`).
 
     Returns
     -------
@@ -613,7 +620,7 @@ def simulate(
         upd = bar.update if bar is not None else None
         start = Start(theta0, initial_heave)
         for name in models:
-            model = MODELS[name]
+            model = (configured or {}).get(name) or MODELS[name]
             r = model.run(s, start, duration, dt, upd)
             if initial_heave and not model.heave_sway:
                 r.notes.append(f"{s.names['initial_heave']} ignored: static balance in heave")

@@ -46,7 +46,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import MODELS
+from hullsim.models import DEFAULT
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -81,7 +81,7 @@ _ROW_ADDED = (
     "wavelength_hull_length_ratio",
 )
 
-#: Columns of a sweep table, in order: each model of :data:`hullsim.models.MODELS` has
+#: Columns of a sweep table, in order: each model of :data:`hullsim.models.DEFAULT` has
 #: its roll amplitude and its capsize.
 SWEEP_COLUMNS = (
     "wave_height_m",
@@ -89,9 +89,9 @@ SWEEP_COLUMNS = (
     "encounter_frequency_rad_s",
     "encounter_roll_frequency_ratio",
     "encounter_heave_frequency_ratio",
-    *(f"{name}_roll_amplitude_deg" for name in MODELS),
+    *(f"{name}_roll_amplitude_deg" for name in DEFAULT),
     *_ROW_METRICS,
-    *(f"{name}_{key}" for name in MODELS for key in ("capsized", "capsize_time_s")),
+    *(f"{name}_{key}" for name in DEFAULT for key in ("capsized", "capsize_time_s")),
     "capsize_disagreement",
     *_ROW_ADDED,
 )
@@ -603,10 +603,10 @@ def validate(
     initial_roll, initial_heave, capsize_angle, progress_factory, names
         As for :func:`hullsim.simulate` (angles in rad).
     models
-        The models to run (names of :data:`hullsim.models.MODELS`), default all of
-        them; :data:`REFERENCE` and :data:`REDUCTION` are always run.  A model that
-        does not apply to the hull (the canonical one of a hull with no canonical
-        form) is skipped.
+        The models to run (names of :data:`hullsim.models.MODELS`), default
+        :data:`hullsim.models.DEFAULT` (fk only when named); :data:`REFERENCE` and
+        :data:`REDUCTION` are always run.  A model that does not apply to the hull (the
+        canonical one of a hull with no canonical form) is skipped.
 
     Returns
     -------
@@ -616,7 +616,7 @@ def validate(
     """
     from hullsim.models.simulate import simulate
 
-    run_models = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
+    run_models = [REFERENCE, REDUCTION, *(DEFAULT if models is None else models)]
     sim = simulate(
         hull,
         sea,
@@ -641,12 +641,12 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         "encounter_roll_frequency_ratio": metrics["encounter_roll_frequency_ratio"],
         "encounter_heave_frequency_ratio": metrics["encounter_heave_frequency_ratio"],
     }
-    for name in MODELS:
+    for name in DEFAULT:
         r = sim.runs.get(name)
         row[f"{name}_roll_amplitude_deg"] = None if r is None else r.summary["roll_amplitude_deg"]
     for key in _ROW_METRICS:
         row[key] = metrics[key]
-    for name in MODELS:
+    for name in DEFAULT:
         r = sim.runs.get(name)
         row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
         row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
@@ -887,7 +887,7 @@ def check_sweep(
     prepare_run(
         hull,
         shortest[1],
-        list(MODELS),
+        list(DEFAULT),
         duration,
         dt,
         initial_roll,

@@ -10,7 +10,7 @@ import warnings
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import MODELS
+from hullsim.models import DEFAULT, MODELS
 from hullsim.ui.common import RUN_OPTIONS, add_hull_args, load_hull_from_args, provenance
 
 
@@ -29,10 +29,23 @@ def register(sub) -> None:
     r.add_argument(
         "--model",
         choices=[*MODELS, "all"],
-        default="all",
-        help="the model to run (default all, in this order)",
+        default=None,
+        help="the model to run (default coupled, reduced and canonical, in this order; all "
+        "adds fk, the exact Froude-Krylov pressure under the curved surface)",
     )
     add_run_args(r)
+    r.add_argument(
+        "--fk-terms",
+        metavar="TERMS",
+        help="the fk model's pressure terms, comma-separated from first, rocking, bending, "
+        "oblique, rest (default all: the exact pressure; first alone is coupled's)",
+    )
+    r.add_argument(
+        "--fk-extension",
+        metavar="NAME",
+        help="the fk model's pressure above the mean level: wheeler (stretching, the "
+        "default) or linear (extrapolation)",
+    )
     p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     add_recording_args(p)
@@ -241,8 +254,11 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
 
 
 def _models(args: argparse.Namespace) -> list[str]:
-    """The models ``--model`` names (all of :data:`hullsim.models.MODELS` for ``all``)."""
-    name = getattr(args, "model", "all")  # validate runs them all
+    """The models ``--model`` names (all of :data:`hullsim.models.MODELS` for ``all``,
+    :data:`hullsim.models.DEFAULT` without it)."""
+    name = getattr(args, "model", None)  # validate runs the default ones
+    if name is None:
+        return list(DEFAULT)
     return list(MODELS) if name == "all" else [name]
 
 
@@ -271,16 +287,36 @@ def load_sea(args: argparse.Namespace):
     return hull, make_wave(args, hull.g)
 
 
+def fk_model(args: argparse.Namespace) -> dict:
+    """``{"fk": FKModel(...)}`` for ``--fk-terms`` / ``--fk-extension`` (checked here, one
+    line naming the option for an unknown name), ``{}`` without them."""
+    terms = getattr(args, "fk_terms", None)
+    ext = getattr(args, "fk_extension", None)
+    if terms is None and ext is None:
+        return {}
+    from hullsim.models.fk import FKModel
+
+    return {
+        "fk": FKModel(terms if terms is not None else "all", ext if ext is not None else "wheeler")
+    }
+
+
 def _run(args: argparse.Namespace, release) -> int:
     from hullsim.io import dumps, write_text
     from hullsim.models.simulate import simulate
 
     theta0, cap = check_run_args(args)
+    configured = fk_model(args)
     hull, wave = load_sea(args)
     models = _models(args)
+    if configured and "fk" not in models:
+        warnings.warn(
+            "--fk-terms and --fk-extension apply to the fk model only (--model fk or all)",
+            stacklevel=2,
+        )
     bar = progress_bar(args, hull, models, release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
-    sim = simulate(hull, wave, models, *run, bar, RUN_OPTIONS)
+    sim = simulate(hull, wave, models, *run, bar, RUN_OPTIONS, configured=configured)
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
     result = sim.to_json() | prov
     result["seed"] = args.seed
