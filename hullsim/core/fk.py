@@ -333,7 +333,16 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
                     continue  # dry
                 # the pieces of the edge between the polyline's vertices (Y strictly
                 # inside the edge's span), on each of which the depth below it is linear
-                whole = max(za, za + dzz) < smin
+                if max(za, za + dzz) < smin and npt + ng <= nbuf:  # wholly wet
+                    for k in range(ng):
+                        u = gauss[k, 0]
+                        ys[npt] = ya + u * dyy
+                        zs[npt] = za + u * dzz
+                        wy[npt] = -gauss[k, 1] * dzz
+                        wz[npt] = gauss[k, 1] * dyy
+                        npt += 1
+                    continue
+                whole = False
                 nbk = 0
                 ifirst = 0
                 istep = 1

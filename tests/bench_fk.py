@@ -1,0 +1,55 @@
+"""Speed of the fk model (exact Froude-Krylov pressure under the curved surface) against
+the coupled model, on the 60-station Wigley hull in beam seas, measured in one run.
+
+Run with ``python -m pytest tests/bench_fk.py -m benchmark -s``.  Target (issue 12): fk
+at least 1/4 of coupled's RK4 steps per second.  Prints the figures (CPU time, the best
+of three, so that other work on the machine counts less); asserts nothing about speed.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import pytest
+
+import hullsim.hydrostatics as hs
+from hullsim import waves
+from hullsim.hull import load_hull
+from hullsim.models import coupled, simulate
+from hullsim.models.fk import FKModel
+
+
+def _best(fn, repeat=3):
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+@pytest.mark.benchmark
+def test_bench_fk_vs_coupled():
+    hull = load_hull("wigley", stations=60)
+    assert hull.sections.n_stations == 60
+    wave = waves.regular(3.0, 10.0, 90.0)
+    setup = simulate.prepare(hull, wave)
+    p = coupled.params_for(hull, setup.lin, setup.theta_lo, setup.theta_hi)
+    th0 = math.radians(5.0)
+    z0 = hs.static_balance(hull, th0)
+    dt = 0.02
+    kernels = {
+        "coupled": coupled.Coupled(p, wave),
+        "fk": FKModel().kernel(p, wave),
+        "fk (first term only)": FKModel("first").kernel(p, wave),
+    }
+    rate = {}
+    for name, model in kernels.items():
+        s0 = model.initial_state(th0, z0)
+        model.integrate(s0, 1.0, dt)  # compile / load the cache
+        n = 20000 if name == "coupled" else 2000
+        rate[name] = n / _best(lambda m=model, s=s0, k=n: m.integrate(s, k * dt, dt))
+    for name, r in rate.items():
+        print(f"{name}: {r:,.0f} steps/s ({r / rate['coupled']:.3f} of coupled)")
+    print(f"fk / coupled steps per second: {rate['fk'] / rate['coupled']:.3f} (target >= 0.25)")
