@@ -62,3 +62,40 @@ def test_fk_options_without_fk_warn(capsys):
     assert main([*RUN, "--model", "coupled", "--fk-terms", "first"]) == 0
     err = capsys.readouterr().err
     assert "apply to the fk model only" in err and len(err.strip().splitlines()) == 1
+
+
+VALIDATE = [
+    "validate", "box-2to1", "--stations", "2", "--wave-height", "1", "--wave-period", "8",
+    "--duration", "24", "--dt", "0.1",
+]  # fmt: skip
+
+
+def test_validate_with_fk_reports_the_three_levels(capsys):
+    """``validate --with-fk`` adds fk and the gaps between the levels; each gap is the
+    difference of the two models' steady roll amplitudes in ``models``; without it the
+    output has neither (the default keys unchanged)."""
+    assert main([*VALIDATE, "--with-fk", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert list(out["models"]) == ["coupled", "reduced", "canonical", "fk"]
+    lv = out["levels"]
+    assert list(lv) == [
+        "exact_fk_vs_first_approximation",
+        "first_approximation_vs_reduction",
+        "exact_fk_vs_reduction",
+    ]
+    for g in lv.values():
+        hi, lo = (out["models"][m]["roll_amplitude_deg"] for m in g["models"])
+        assert g["roll_amplitude_abs_diff_deg"] == pytest.approx(abs(hi - lo), rel=1e-12)
+    assert lv["first_approximation_vs_reduction"]["roll_amplitude_abs_diff_deg"] == (
+        pytest.approx(out["roll_amplitude_abs_diff_deg"], rel=1e-12)
+    )
+    assert main(VALIDATE + ["--json"]) == 0
+    plain = json.loads(capsys.readouterr().out)
+    assert "levels" not in plain and "fk" not in plain["models"]
+    assert main([*VALIDATE, "--with-fk"]) == 0
+    assert "exact FK - first approximation (fk - coupled)" in capsys.readouterr().out
+
+
+def test_validate_with_fk_is_one_run(capsys):
+    code = main([*VALIDATE, "--with-fk", "--sweep-period", "6:8:1"])
+    assert_one_line(code, capsys.readouterr().err, "--with-fk", "--sweep-period")

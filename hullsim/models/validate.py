@@ -431,6 +431,62 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     return out
 
 
+#: The three levels of the model, highest first: exact Froude-Krylov (Appendix A1-A6), the
+#: first approximation (main text, eqs 25-28), the static-balance reduction (30a/31a).
+LEVELS = (
+    ("exact_fk_vs_first_approximation", "fk", "coupled"),
+    ("first_approximation_vs_reduction", "coupled", "reduced"),
+    ("exact_fk_vs_reduction", "fk", "reduced"),
+)
+
+
+def levels(sim) -> dict[str, Any]:
+    """The gaps between the three levels of one simulation that ran fk (``--with-fk``).
+
+    ``exact_fk_vs_first_approximation`` (fk against coupled) is what the Appendix adds:
+    the pressure's spatial variation under the curved surface (rocking and bending
+    modes, A5, A6); ``first_approximation_vs_reduction`` (coupled against reduced) is
+    what the static-balance reduction leaves out (heave and sway dynamics, §2.5); and
+    ``exact_fk_vs_reduction`` both.  Each: the steady roll amplitudes of the pair
+    (:func:`amplitude_gap`: ``abs_diff_deg``, ``rel_diff_larger``,
+    ``motion_disagreement``), the heave amplitudes' difference ``heave_amplitude_diff_m``
+    (None for a model without heave) and ``capsize_disagreement``.
+    """
+    out: dict[str, Any] = {}
+    for key, hi, lo in LEVELS:
+        a, b = sim.runs[hi], sim.runs[lo]
+        g = amplitude_gap(a.summary.get("roll_amplitude_deg"), b.summary.get("roll_amplitude_deg"))
+        ha, hb = a.summary.get("heave_amplitude_m"), b.summary.get("heave_amplitude_m")
+        out[key] = {
+            "models": [hi, lo],
+            "roll_amplitude_abs_diff_deg": g["abs_diff_deg"],
+            "roll_amplitude_rel_diff_larger": g["rel_diff_larger"],
+            "motion_disagreement": g["motion_disagreement"],
+            "heave_amplitude_diff_m": None if ha is None or hb is None else ha - hb,
+            "capsize_disagreement": bool(a.capsized != b.capsized),
+        }
+    return out
+
+
+def levels_text(lv: Mapping[str, Any]) -> list[str]:
+    """The report's lines of :func:`levels`."""
+    what = {
+        "exact_fk_vs_first_approximation": "exact FK - first approximation (fk - coupled)",
+        "first_approximation_vs_reduction": "first approximation - reduction (coupled - reduced)",
+        "exact_fk_vs_reduction": "exact FK - reduction (fk - reduced)",
+    }
+    lines = ["levels (steady roll amplitude):"]
+    for key, name in what.items():
+        g = lv[key]
+        d = g["roll_amplitude_abs_diff_deg"]
+        r = g["roll_amplitude_rel_diff_larger"]
+        txt = "- (a capsize)" if d is None else f"{d:.3f}°" + ("" if r is None else f" ({_pct(r)})")
+        if g["capsize_disagreement"]:
+            txt += ", capsize disagreement"
+        lines.append(f"  {name}: {txt}")
+    return lines
+
+
 def _pct(v: float | None, sign: bool = True) -> str:
     """A fraction as a percentage; ``off scale`` beyond :data:`REL_DIFF_PRINT_MAX`."""
     if v is not None and not abs(v) <= REL_DIFF_PRINT_MAX:
@@ -485,6 +541,8 @@ class Validation:
         out["skipped_models"] = sim.skipped
         out["capsize_rule"] = sim.setup.capsize_rule
         out["wave"] = sim.setup.wave.params
+        if all(m in sim.runs for _, hi, lo in LEVELS for m in (hi, lo)):
+            out["levels"] = levels(sim)
         return out
 
     def scalars(self) -> dict[str, Any]:
@@ -568,6 +626,8 @@ class Validation:
                 lines.append(f"capsize: the {name} model disagrees with the {REFERENCE} one")
         for k, why in sim.skipped.items():
             lines.append(f"{k}: not run ({why})")
+        if all(m in sim.runs for _, hi, lo in LEVELS for m in (hi, lo)):
+            lines += levels_text(levels(sim))
         return "\n".join(lines)
 
 

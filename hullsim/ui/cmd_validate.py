@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from hullsim.errors import HullsimError
+from hullsim.models import DEFAULT
 from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args, check_run_args
 from hullsim.ui.common import RUN_OPTIONS, add_hull_args, parse_range, provenance
 
@@ -29,6 +30,13 @@ def register(sub) -> None:
     add_sea_args(p)
     r = p.add_argument_group("run")
     add_run_args(r)
+    r.add_argument(
+        "--with-fk",
+        action="store_true",
+        help="also run fk, the exact Froude-Krylov pressure under the curved surface, and "
+        "report the three levels: exact FK vs first approximation (fk - coupled), first "
+        "approximation vs reduction (coupled - reduced) (one run, not a sweep)",
+    )
     s = p.add_argument_group("sweep")
     s.add_argument(
         "--sweep-period",
@@ -67,6 +75,8 @@ def run(args: argparse.Namespace) -> int:
     from hullsim.ui.cmd_motion import warnings_after_checks
 
     sweeping = args.sweep_period is not None or args.sweep_height is not None
+    if sweeping and args.with_fk:
+        raise HullsimError("--with-fk compares one run: leave out --sweep-period/--sweep-height")
     if sweeping and (args.rrd or args.spawn):
         raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
     if not sweeping and (args.out or args.scheduler):
@@ -86,7 +96,8 @@ def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
     hull, wave = load_sea(args)
     bar = progress_bar(args, hull, ["coupled"], release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
-    v = validate(hull, wave, *run, None, bar, RUN_OPTIONS)
+    models = [*DEFAULT, "fk"] if args.with_fk else None
+    v = validate(hull, wave, *run, models, bar, RUN_OPTIONS)
     prov = provenance(args, hull, seed=args.seed, dt=args.dt)
     result = v.to_json() | prov
     lines = [v.text()]
