@@ -238,3 +238,48 @@ def test_term_and_extension_names_are_checked():
     m = FKModel("first", "linear")
     assert m.options["pressure_terms"] == ["first"]
     assert "linear extrapolation" in m.notes[0]
+
+
+# ------------------------------------------------------------------ the pressure and the recording
+
+
+def test_pressure_head_vanishes_on_the_surface():
+    """Wheeler stretching: the head is zero on the surface z = eta (to rounding) and
+    -z + eta e^{k (z - eta)}-like below it; linear extrapolation leaves k eta^2 there;
+    calm water is hydrostatic, -z."""
+    from hullsim.models.fk import pressure_head
+
+    w = waves.regular(2.0, 6.0, 90.0, depth=30.0)
+    y = np.linspace(-10.0, 10.0, 21)
+    eta = w.elevation(np.zeros_like(y), y, 2.0)
+    assert np.abs(pressure_head(w, 0.0, y, eta, 2.0)).max() < 1e-14
+    k = w.k[0]
+    lin = pressure_head(w, 0.0, y, eta, 2.0, "linear")
+    # above the mean level f = 1 + k tanh(kd) z: the head there is eta * f'(0) * eta
+    up = eta > 0
+    np.testing.assert_allclose(lin[up], eta[up] ** 2 * k * math.tanh(k * 30.0), rtol=1e-12)
+    np.testing.assert_allclose(pressure_head(waves.calm(), 0.0, y, -3.0, 0.0), 3.0, rtol=1e-15)
+
+
+def test_recording_draws_the_curved_surface_and_the_pressure(tmp_path):
+    """The fk hull in the recording: its waterline is the wave surface across the section,
+    and the pressure arrows on the wetted edges point into the hull, 0.1 m a metre of
+    head (in calm water the hydrostatic head, the depth of each edge's midpoint)."""
+    from hullsim.models.simulate import simulate
+    from viz.recording import _curved_surface, _pressure_arrows, write_recording
+
+    w = waves.regular(1.0, 8.0, 90.0)
+    s = _curved_surface(w, 0.0, 0.3, 10.0, 1.5)
+    np.testing.assert_allclose(s[:, 1], w.elevation(np.zeros(33), s[:, 0], 1.5), rtol=0)
+    ring = np.array([[-5.0, -3.0], [5.0, -3.0], [5.0, 2.0], [-5.0, 2.0], [-5.0, -3.0]])
+    o, v = _pressure_arrows(waves.calm(), 0.0, ring, 0.0)
+    assert len(o) == 3  # the bottom and the two sides; the deck is dry
+    np.testing.assert_allclose(np.hypot(*v.T), -0.1 * o[:, 1], rtol=1e-12)
+    assert np.all(np.einsum("ij,ij->i", v, -o) > 0)  # inwards (towards the centre)
+    hull = load_hull("box-2to1", stations=2)
+    sim = simulate(hull, w, ["coupled", "fk"], 2.0, 0.1)
+    from viz.recording import tracks_from_simulation
+
+    res = write_recording(tmp_path / "r.rrd", hull, w, tracks_from_simulation(sim), fps=5)
+    assert "/section/fk/pressure" in res["entities"]
+    assert "/section/coupled/pressure" not in res["entities"]

@@ -114,6 +114,29 @@ def _outline_stations(hull) -> list[int]:
     return [mid, int(np.argmax(s.x)), 0]
 
 
+def _curved_surface(wave, x: float, y0: float, beam: float, t: float) -> np.ndarray:
+    """The wave surface across a section at x, around y0: the fk model's waterline."""
+    ys = np.linspace(y0 - 1.2 * beam, y0 + 1.2 * beam, 33)
+    return np.column_stack([ys, wave.elevation(np.full_like(ys, x), ys, t)])
+
+
+def _pressure_arrows(wave, x: float, ring: np.ndarray, t: float):
+    """Arrows of the incident wave's pressure on the wetted edges of one section ring
+    (earth frame, closed): from each wetted edge's midpoint along its inward normal,
+    0.1 m long for each metre of head (:func:`hullsim.models.fk.pressure_head`)."""
+    from hullsim.models.fk import pressure_head
+
+    d = np.diff(ring, axis=0)
+    mid = 0.5 * (ring[:-1] + ring[1:])
+    area2 = float(np.sum(ring[:-1, 0] * ring[1:, 1] - ring[1:, 0] * ring[:-1, 1]))
+    out = np.column_stack([d[:, 1], -d[:, 0]]) * (1.0 if area2 > 0 else -1.0)
+    length = np.hypot(out[:, 0], out[:, 1])
+    wet = (mid[:, 1] < wave.elevation(np.full(len(mid), x), mid[:, 0], float(t))) & (length > 0)
+    q = pressure_head(wave, x, mid[wet, 0], mid[wet, 1], float(t))
+    vec = -out[wet] / length[wet, None] * (0.1 * q)[:, None]
+    return mid[wet], vec
+
+
 def _rings(poly) -> list[np.ndarray]:
     parts = list(poly.geoms) if hasattr(poly, "geoms") else [poly]
     return [np.asarray(p.exterior.coords) for p in parts]
@@ -214,6 +237,7 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
         mg = hull.mass * hull.g
         beam = hull.beam
         stations = _outline_stations(hull)
+        x_mid = float(hull.sections.x[stations[0]])
         outlines = [
             r - np.array([hull.tcg, hull.kg])
             for s in stations
@@ -269,6 +293,8 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
             ones = np.ones(len(frames), dtype=int)
             g_pts = np.column_stack([tr.sway[frames], tr.heave[frames]])
             hull_strips, water, b_pts, buoy, gevec, levers = [], [], [], [], [], []
+            curved = name == "fk"  # the surface it cuts the sections by, and its pressure
+            p_org, p_vec, p_n = [], [], []
             for j, i in enumerate(frames):
                 c, s = math.cos(tr.roll_abs[i]), math.sin(tr.roll_abs[i])
                 rot = np.array([[c, -s], [s, c]])
@@ -282,7 +308,14 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
                 p = pose(hull, float(tr.roll_rel[i]), v, float(tr.ge[i]))
                 b_pt = g_pt + rot @ (np.array(p.centre_of_buoyancy) - [hull.tcg, hull.kg])
                 b_pts.append(b_pt)
-                water.append([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e])
+                if curved:
+                    water.append(_curved_surface(wave, x_mid, tr.sway[i], beam, float(tr.t[i])))
+                    o, vec = _pressure_arrows(wave, x_mid, outlines[0] @ rot.T + g_pt, tr.t[i])
+                    p_org.append(o)
+                    p_vec.append(vec)
+                    p_n.append(len(o))
+                else:
+                    water.append([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e])
                 buoy.append(n_e * beam * p.buoyancy / mg)
                 gevec.append(-n_e * beam * tr.ge[i] / hull.g)
                 levers.append([g_pt, g_pt + float(np.dot(b_pt - g_pt, t_e)) * t_e])
@@ -307,6 +340,16 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
                 "g_e": rr.Arrows2D.columns(origins=g_pts, vectors=gevec).partition(ones),
                 "gz": rr.LineStrips2D.columns(strips=levers).partition(ones),
             }
+            if curved:
+                rec.log(
+                    f"{base}/pressure",
+                    rr.Arrows2D.from_fields(colors=[(120, 20, 110)], radii=0.02),
+                    static=True,
+                )
+                cols["pressure"] = rr.Arrows2D.columns(
+                    origins=np.concatenate(p_org), vectors=np.concatenate(p_vec)
+                ).partition(np.asarray(p_n, dtype=int))
+                entities.add(f"{base}/pressure")
             for ent, col in cols.items():
                 rec.send_columns(f"{base}/{ent}", indexes=tf, columns=col)
             if name == names[0]:

@@ -35,6 +35,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import numpy as np
+
 from hullsim import limits
 from hullsim.core import fk as core_fk
 from hullsim.errors import HullsimError
@@ -178,6 +180,9 @@ class FKModel(CoupledModel):
         "eta_m",
         "v_m",
     )
+    #: ``basin HULL --model fk`` is not offered yet: the basin study
+    #: (:mod:`hullsim.dynamics.basin_study`) builds the coupled kernel itself.
+    basin = False
 
     def __init__(
         self,
@@ -226,3 +231,53 @@ class FKModel(CoupledModel):
 
 #: The registry's ``fk`` model (every term, Wheeler stretching).
 MODEL = FKModel()
+
+
+def pressure_head(wave, x: float, y, z, t: float, extension: str = "wheeler"):
+    """The incident wave's exact pressure as a head p / (rho g), m, at earth points.
+
+    The pressure of every term (:data:`TERMS`) of :func:`hullsim.core.fk.heads`: the
+    linear potential's, extended above the mean level by ``extension``.
+
+    Parameters
+    ----------
+    wave
+        The sea.
+    x
+        The section's x, m.
+    y, z
+        Points across it (earth frame), m; arrays of one shape.
+    t
+        Time, s.
+    extension
+        ``"wheeler"`` or ``"linear"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The head at each point (negative above the surface).
+    """
+    ext = EXTENSIONS[parse_extension(extension)]
+    ys, zs = (np.ascontiguousarray(a, dtype=float).ravel() for a in np.broadcast_arrays(y, z))
+    comp, pulse = wave.arrays
+    n = ys.size
+    q, dq, eta = np.empty(n), np.empty(n), np.empty(n)
+    core_fk.heads(
+        core_fk.ALL_TERMS,
+        (0.0,) * 8,
+        comp,
+        core_fk.component_factors(comp, float(wave.depth), float(wave.g)),
+        pulse,
+        float(wave.depth),
+        ext,
+        float(x),
+        float(t),
+        ys,
+        zs,
+        n,
+        np.empty(max(comp.shape[0], 1)),
+        q,
+        dq,
+        eta,
+    )
+    return q.reshape(np.shape(np.broadcast_arrays(y, z)[0]))
