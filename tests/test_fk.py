@@ -52,6 +52,7 @@ def _run(model, hull, theta0, duration, dt):
         ("box-2to1", 4, 240.0),
         ("trawler", None, 90.0),
         ("trawler", None, 30.0),
+        ("catamaran", 2, 90.0),
     ],
 )
 def test_first_degree_pressure_reproduces_coupled(name, stations, heading):
@@ -216,6 +217,41 @@ def test_heave_resonance_under_the_curved_surface():
     assert max(amp["coupled"]) < 0.005 * 0.1
     assert abs(peak - 1.0) < 0.05
     assert a.max() > 0.1 / 3
+
+
+@pytest.mark.parametrize("name, stations", [("box-wide", 2), ("trawler", None)])
+def test_heave_response_to_the_extra_force_resonates(name, stations):
+    """A6 on the trawler too: its extra direct heave force (exact less first
+    approximation, on the restrained hull) falls six-fold from 0.9 to 1.1 heave periods
+    (kB 2.7 to 1.8), which hides the peak of the relative heave itself; the response per
+    unit of that force (times the waterplane stiffness rho g A_wp) is the heave
+    oscillator's amplification: it peaks within 5 % of the linear heave natural period,
+    at 1/(2 zeta) = 5 (zeta = 0.1, the hull file's heave damping) within 15 %."""
+    hull = load_hull(name, stations=stations)
+    up = hs.upright(hull)
+    _, _, lin = _pair(hull, waves.calm(hull.g))
+    stiff = hull.rho * hull.g * up.waterplane_area
+    th = 2 * math.pi * math.sqrt((hull.mass + lin.a33) / stiff)
+    zeta = lin.b33 / (2 * math.sqrt((hull.mass + lin.a33) * stiff))
+    z0 = hs.static_balance(hull, 0.0)
+    ratios = np.array([0.9, 0.95, 1.0, 1.05, 1.1])
+    gain = []
+    for r in ratios:
+        T = r * th
+        _, f, _ = _pair(hull, waves.regular(0.2, T, 90.0))
+        out, st = f.integrate(f.initial_state(0.0, z0), 16 * T, T / 40)
+        assert st == coupled.OK
+        v = out[-4 * 40 :, coupled.C_V]
+        small = waves.regular(0.002, T, 90.0)  # the force is linear in the wave: x 100
+        extra = 100 * abs(_restrained(hull, small)[1] - _restrained(hull, small, "first")[1])
+        gain.append(0.5 * (v.max() - v.min()) * stiff / extra)
+    a = np.array(gain)
+    i = int(np.clip(np.argmax(a), 1, len(a) - 2))
+    y0, y1, y2 = a[i - 1 : i + 2]
+    peak = ratios[i] + 0.05 * 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)
+    print(f"{name}: amplification {a} at T/T_heave {ratios}, peak at {peak:.4f}")
+    assert abs(peak - 1.0) < 0.05
+    assert a.max() == pytest.approx(1 / (2 * zeta), rel=0.15)
 
 
 # ------------------------------------------------------------------ options
