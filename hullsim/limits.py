@@ -991,6 +991,15 @@ FK_EDGE_POINTS = Count(
     minimum=2,
 )
 
+#: Station-steps of one fk run (steps x stations), as COUPLED_WORK for the coupled model.
+FK_WORK = Count(
+    "fk-model station-steps",
+    100_000_000,
+    "the fk model integrates the pressure over every station's wetted contour four times a "
+    "step, some 6e4 station-steps a second on one core (the 60-station Wigley): this limit "
+    "is about half an hour",
+)
+
 #: Points of the surface polyline across each section (the ``fk`` model).
 FK_SURFACE_POINTS = Count(
     "surface polyline points across a section",

@@ -99,3 +99,11 @@ def test_validate_with_fk_reports_the_three_levels(capsys):
 def test_validate_with_fk_is_one_run(capsys):
     code = main([*VALIDATE, "--with-fk", "--sweep-period", "6:8:1"])
     assert_one_line(code, capsys.readouterr().err, "--with-fk", "--sweep-period")
+
+
+def test_fk_work_limit_one_line(capsys):
+    """fk costs ~15 coupled station-steps: a run past FK_WORK (but within COUPLED_WORK) is
+    refused before it starts, naming the options."""
+    argv = ["simulate", "wigley", "--stations", "200", "--wave-height", "1", "--wave-period"]
+    code = main([*argv, "8", "--duration", "20000", "--dt", "0.02", "--model", "fk"])
+    assert_one_line(code, capsys.readouterr().err, "--duration/--dt", "--stations", "fk model")

@@ -183,6 +183,8 @@ class FKModel(CoupledModel):
     #: ``basin HULL --model fk`` is not offered yet: the basin study
     #: (:mod:`hullsim.dynamics.basin_study`) builds the coupled kernel itself.
     basin = False
+    #: Its station-steps limit (:func:`hullsim.models.simulate.check_work`).
+    work_limit = limits.FK_WORK
 
     def __init__(
         self,

@@ -151,13 +151,16 @@ def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None
 def check_work(stations: int, nsteps: int, models, names: Mapping[str, str] | None = None) -> None:
     """Refuse a run of a model whose cost grows with the stations
     (:attr:`hullsim.models.base.Model.per_station`: the coupled model) above
-    :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    :data:`hullsim.limits.COUPLED_WORK` (steps x stations), or above a model's own
+    ``work_limit`` (fk: :data:`hullsim.limits.FK_WORK`)."""
     n = _names(names)
+    what = f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})"
     if any(MODELS[m].per_station for m in models):
-        limits.COUPLED_WORK.check(
-            nsteps * stations,
-            f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})",
-        )
+        limits.COUPLED_WORK.check(nsteps * stations, what)
+    for m in models:  # a model with a work limit of its own (fk: FK_WORK)
+        own = getattr(MODELS[m], "work_limit", None)
+        if own is not None:
+            own.check(nsteps * stations, what)
 
 
 def keel_draught(hull) -> float:
