@@ -77,6 +77,36 @@ def test_first_degree_pressure_reproduces_coupled(name, stations, heading):
     assert np.abs(d[-1, 1:7] - a[80, 1:7]).max() > 1e-4
 
 
+SEAS = {
+    "finite depth": lambda: waves.regular(1.0, 7.0, 70.0, depth=15.0),
+    "irregular": lambda: waves.irregular(1.5, 8.0, 7, heading_deg=120.0, n_components=12),
+    "pulse": lambda: waves.pulse(1.0, 7.0, 3, 90.0),
+    "container": lambda: waves.container(1.0, 5.0),
+    "linearised g_e": lambda: waves.regular(1.0, 7.0, 90.0, linear=True),
+}
+
+
+@pytest.mark.parametrize("sea", list(SEAS))
+def test_first_degree_reproduces_coupled_in_every_sea(sea):
+    """Every kind of sea the waves module makes (finite depth, an irregular oblique sea,
+    the pulse's taper, the container's rigid oscillation, the linearised g_e): the
+    first-degree pressure is coupled's, to 1e-9 after 10 periods; the full pressure runs
+    to the end.  In the container (no wave, g_e vertical and uniform) the exact pressure is
+    rho (g + a_z) (eta - z), the first approximation itself: fk is coupled there too."""
+    hull = load_hull("box-2to1", stations=2)
+    wave = SEAS[sea]()
+    c, f, _ = _pair(hull, wave, terms="first")
+    a = _run(c, hull, 0.1, 70.0, 0.1)
+    b = _run(f, hull, 0.1, 70.0, 0.1)
+    scale = np.maximum(np.abs(a[:, 1:7]).max(axis=0), 1e-3)
+    assert (np.abs(b[-1, 1:7] - a[-1, 1:7]) / scale).max() < 1e-9
+    full = coupled.Coupled(f.p, wave, fk_station_force(f.p, wave))
+    d = _run(full, hull, 0.1, 70.0, 0.1)
+    assert np.all(np.isfinite(d))
+    if sea == "container":
+        assert (np.abs(d[-1, 1:7] - a[-1, 1:7]) / scale).max() < 1e-9
+
+
 @pytest.mark.parametrize("name, stations", [("box-2to1", 4), ("trawler", None)])
 def test_calm_water_fk_equals_coupled(name, stations):
     """Calm water: the pressure is hydrostatic, every term but the first is zero and the
