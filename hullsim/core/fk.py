@@ -192,6 +192,23 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
 
 
 @nb.njit(cache=True, nogil=True)
+def elevations(comp, pulse, x, t, ys, n, out):
+    """The elevation eta(x, ys[i], t), i < n, into ``out`` (the surface of the exact
+    Wheeler pressure, on which it vanishes: the eta of :func:`heads`)."""
+    for i in range(n):
+        e = 0.0
+        for j in range(comp.shape[0]):
+            a = comp[j, 0]
+            if a == 0.0:
+                continue
+            c = chi(comp, j, x, ys[i], t)
+            if pulse[0] > 0.0:
+                a *= pulse_envelope(-(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1])[0]
+            e += a * math.cos(c)
+        out[i] = e
+
+
+@nb.njit(cache=True, nogil=True)
 def station_coefficients(comp, fkc, pulse, t, g, ge, phs, y0, e0, lx, ly):
     """The station's coefficients ``sc`` of :func:`_head`: the first approximation's
     (|g_e|/g, sin phi, cos phi, the point (y_G, eta_s)) and the second-degree harmonics'
@@ -298,9 +315,7 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
             ys[i] = ylo + i * hy
             zs[i] = sc[4] + tn * (ys[i] - yG)
         if mask == ALL_TERMS and ext == WHEELER:  # the elevation itself
-            heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npl, cw, qb, dqb, eb)
-            for i in range(npl):
-                zs[i] = eb[i]
+            elevations(wv, pulse, x, t, ys, npl, zs)
         elif mask != FIRST:
             for _it in range(30):
                 heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npl, cw, qb, dqb, eb)
