@@ -32,6 +32,7 @@ def assert_one_line(code, err, *needles):
         (["--fk-terms", ","], ("--fk-terms", "no term")),
         (["--fk-terms", "rest,rest"], ("--fk-terms", "named twice")),
         (["--fk-terms", "all,first"], ("--fk-terms", "'all' is not a pressure term")),
+        (["--fk-terms", "rocking,rest"], ("--fk-terms", "leaves out first")),
         (["--fk-extension", "cubic"], ("--fk-extension 'cubic'", "wheeler or linear")),
         (["--fk-extension", ""], ("--fk-extension ''", "wheeler or linear")),
     ],

@@ -74,7 +74,7 @@ def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[st
     Raises
     ------
     HullsimError
-        An unknown or repeated name, or none.
+        An unknown or repeated name, none, or a set without ``first`` (no buoyancy).
     """
     names = spec.split(",") if isinstance(spec, str) else list(spec)
     names = [str(n).strip().lower() for n in names]
@@ -91,6 +91,11 @@ def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[st
         )
     if len(set(names)) != len(names):
         raise HullsimError(f"{what}: a term is named twice in {','.join(names)}")
+    if "first" not in names:
+        raise HullsimError(
+            f"{what}: {','.join(names)} leaves out first, the hydrostatic and first-degree "
+            "pressure (the buoyancy itself): the other terms are corrections to it"
+        )
     return tuple(n for n in TERMS if n in names)
 
 
