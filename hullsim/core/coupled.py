@@ -4,7 +4,10 @@ The equations, the clip of each station against its own local surface and the wa
 quantities are described in :mod:`hullsim.models.coupled`, which builds the arguments
 (:class:`~hullsim.models.coupled.CoupledParams`) and calls :func:`coupled_rk4` and
 :func:`rhs_at`.  The clip is :func:`hullsim.core.clip.clip_sections`, the wave
-:mod:`hullsim.core.waves`.
+:mod:`hullsim.core.waves`.  The station force is a switchable piece: the ``fk`` argument
+selects the clip (coupled) or the exact Froude-Krylov pressure on the contour under the
+curved surface (:func:`hullsim.core.fk.fk_forces`, the ``fk`` model of
+:mod:`hullsim.models.fk`); the equations of motion and the RK4 loop are the same.
 """
 
 from __future__ import annotations

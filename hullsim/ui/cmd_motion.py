@@ -18,7 +18,8 @@ def register(sub) -> None:
     """Add the ``simulate`` command to the CLI's subparsers."""
     p = sub.add_parser(
         "simulate",
-        help="simulate heave, sway and roll in waves (coupled, reduced, canonical models)",
+        help="simulate heave, sway and roll in waves (coupled, reduced, canonical models; fk on "
+        "request)",
         description="Simulate a hull in a sea with the coupled Froude-Krylov model (eqs 25-28), "
         "the reduced GZ model (30a/31a) and the canonical equation (36); report roll (relative "
         "to the wave normal, from upright), heave, sway and capsize.",
