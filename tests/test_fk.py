@@ -349,3 +349,29 @@ def test_recording_draws_the_curved_surface_and_the_pressure(tmp_path):
     res = write_recording(tmp_path / "r.rrd", hull, w, tracks_from_simulation(sim), fps=5)
     assert "/section/fk/pressure" in res["entities"]
     assert "/section/coupled/pressure" not in res["entities"]
+
+
+@pytest.mark.parametrize(
+    "sea",
+    [
+        lambda: waves.regular(2.0, 6.0, 90.0),
+        lambda: waves.regular(2.0, 6.0, 60.0, depth=20.0),
+        lambda: waves.irregular(2.0, 8.0, 3, heading_deg=100.0, n_components=30),
+        lambda: waves.pulse(1.0, 6.0, 3, 90.0),
+    ],
+    ids=["deep", "finite depth", "irregular", "pulse"],
+)
+def test_pressure_carried_along_a_contour_is_the_direct_one(sea):
+    """The kernel carries cos, sin chi and e^{k z'} from point to point along a contour by
+    the increments' Taylor series (re-evaluated every 16 points): on a closely sampled
+    ellipse it equals the pressure evaluated afresh at each point to 1e-14."""
+    from hullsim.models.fk import pressure_head
+
+    w = sea()
+    th = np.linspace(0.0, 2.0 * math.pi, 4001)[:-1]
+    y, z = 4.0 * np.cos(th), -1.5 + 1.2 * np.sin(th)
+    carried = pressure_head(w, 3.0, y, z, 7.3)[::37]
+    fresh = np.array(
+        [pressure_head(w, 3.0, y[i : i + 1], z[i : i + 1], 7.3)[0] for i in range(0, 4000, 37)]
+    )
+    assert np.abs(carried - fresh).max() < 1e-14 * np.abs(fresh).max()

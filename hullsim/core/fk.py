@@ -103,6 +103,15 @@ def component_factors(comp: np.ndarray, depth: float, g: float) -> np.ndarray:
     return out
 
 
+#: 1/n!, the Taylor coefficients of the small rotations and stretchings in :func:`heads`.
+F2, F3, F4, F5, F6, F7, F8, F9 = (1.0 / math.factorial(n) for n in range(2, 10))
+#: :func:`heads` steps cos, sin chi_j and e^{k_j z'} from one point to the next by the
+#: Taylor series of the increment (to 1e-16 for increments up to SMALL_STEP), and
+#: evaluates them afresh for a larger one and every ANCHOR_POINTS points.
+SMALL_STEP = 0.05
+ANCHOR_POINTS = 16
+
+
 @nb.njit(cache=True, nogil=True)
 def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, eta):
     """Head q = p / (rho g) of the chosen terms at the earth points (x, ys[i], zs[i]),
@@ -110,8 +119,12 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
 
     With ``REST`` in ``mask`` the exact head less the polynomial terms left out, else the
     sum of the polynomial terms chosen; ``sc`` the station's coefficients of
-    :func:`station_coefficients`.  ``cw`` is scratch (Nc,).  One call per batch of
-    points: the loop over the points and the components is the hot one.
+    :func:`station_coefficients`.  ``cw`` is scratch (Nc, 5).  One call per batch of
+    points: the loop over the points and the components is the hot one.  Consecutive
+    points are close (along a contour): cos, sin chi_j and e^{k_j z'} are carried from
+    one point to the next by the increment's Taylor series (to rounding, see
+    :data:`SMALL_STEP`), cos(chi + d) = cos chi cos d - sin chi sin d and e^{k z'} e^{k dz'},
+    instead of the transcendental functions at every point.
     """
     gr, sp, cp, y0, e0, cr, cb, co = sc
     poly = mask & (FIRST | ROCKING | BENDING | OBLIQUE)
@@ -121,6 +134,8 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
         sign = -1.0
     nc = comp.shape[0]
     finite = math.isfinite(depth)
+    run = 0  # points since cos, sin and exp were last evaluated afresh
+    zprev = 0.0
     for i in range(n):
         yy = ys[i]
         zz = zs[i]
@@ -128,16 +143,35 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
         dqi = 0.0
         ei = 0.0
         if mask & REST:
+            fresh = run == 0
+            if not fresh:
+                for j in range(nc):
+                    if comp[j, 0] != 0.0 and abs(chi(comp, j, x, yy, t) - cw[j, 1]) > SMALL_STEP:
+                        fresh = True
+                        break
             for j in range(nc):
                 a = comp[j, 0]
                 if a == 0.0:
-                    cw[j] = 0.0
+                    cw[j, 0] = 0.0
                     continue
                 c = chi(comp, j, x, yy, t)
+                if fresh:
+                    cc = math.cos(c)
+                    ss = math.sin(c)
+                else:
+                    d = c - cw[j, 1]
+                    d2 = d * d
+                    cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
+                    sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
+                    cc = cw[j, 2] * cd - cw[j, 3] * sd
+                    ss = cw[j, 3] * cd + cw[j, 2] * sd
+                cw[j, 1] = c
+                cw[j, 2] = cc
+                cw[j, 3] = ss
                 if pulse[0] > 0.0:
                     a *= pulse_envelope(-(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1])[0]
-                cw[j] = a * math.cos(c)
-                ei += cw[j]
+                cw[j, 0] = a * cc
+                ei += cw[j, 0]
             st = 1.0
             if ext == LINEAR:
                 zp = zz
@@ -149,24 +183,37 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
             qi = -zz
             dqi = -1.0
             for j in range(nc):
-                w = cw[j]
-                if w == 0.0:
+                if comp[j, 0] == 0.0:
                     continue
                 k = fkc[j, FK_K]
                 th = fkc[j, FK_TANH]
+                if k != 0.0:  # e^{k z'}, carried like cos chi
+                    dd = k * (zp - zprev)
+                    if fresh or abs(dd) > SMALL_STEP:
+                        cw[j, 4] = math.exp(k * zp)
+                    else:
+                        e7 = F4 + dd * (F5 + dd * (F6 + dd * F7))
+                        cw[j, 4] *= 1.0 + dd * (1.0 + dd * (0.5 + dd * (F3 + dd * e7)))
+                w = cw[j, 0]
+                if w == 0.0:
+                    continue
                 if k == 0.0 or (ext == LINEAR and zp > 0.0):
                     f = 1.0 + fkc[j, FK_F1] * zp
                     fp = fkc[j, FK_F1]
                 elif th == 1.0:
-                    f = math.exp(k * zp)
+                    f = cw[j, 4]
                     fp = k * f
-                else:
-                    ch = math.cosh(k * zp)
-                    sh = math.sinh(k * zp)
-                    f = ch + th * sh
-                    fp = k * (sh + th * ch)
+                else:  # cosh(k z') + tanh(k d) sinh(k z')
+                    ep = cw[j, 4]
+                    em = 1.0 / ep
+                    f = 0.5 * ((1.0 + th) * ep + (1.0 - th) * em)
+                    fp = 0.5 * k * ((1.0 + th) * ep - (1.0 - th) * em)
                 qi += w * f
                 dqi += w * fp * st
+            zprev = zp
+            run = 1 if fresh else run + 1
+            if run == ANCHOR_POINTS:
+                run = 0
         if poly:
             y = yy - y0
             z = zz - e0
@@ -446,7 +493,7 @@ def fk_args(
     the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
     :func:`component_factors`, the depth, :func:`gauss_nodes`, and scratch: the earth
     position of every vertex (Nv, 2), the points of one station (8, n) (an edge has at
-    most ``npl`` + 1 pieces, each with ``ng`` points), (Nc,), and the per-station wave
+    most ``npl`` + 1 pieces, each with ``ng`` points), (Nc, 5), and the per-station wave
     quantities (Ns, 5).
     """
     ring_ptr = np.asarray(ring_ptr)
@@ -464,6 +511,6 @@ def fk_args(
         gauss_nodes(ng),
         np.empty((max(nv, 1), 2)),
         np.empty((8, npt)),
-        np.empty(max(comp.shape[0], 1)),
+        np.empty((max(comp.shape[0], 1), 5)),
         np.empty((ns, 5)),
     )
