@@ -144,22 +144,17 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
         ei = 0.0
         if mask & REST:
             fresh = run == 0
-            if not fresh:
-                for j in range(nc):
-                    if comp[j, 0] != 0.0 and abs(chi(comp, j, x, yy, t) - cw[j, 1]) > SMALL_STEP:
-                        fresh = True
-                        break
             for j in range(nc):
                 a = comp[j, 0]
                 if a == 0.0:
                     cw[j, 0] = 0.0
                     continue
                 c = chi(comp, j, x, yy, t)
-                if fresh:
+                d = c - cw[j, 1]
+                if fresh or abs(d) > SMALL_STEP:
                     cc = math.cos(c)
                     ss = math.sin(c)
                 else:
-                    d = c - cw[j, 1]
                     d2 = d * d
                     cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
                     sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
