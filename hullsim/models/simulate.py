@@ -8,7 +8,9 @@ model of the registry (:class:`hullsim.models.base.Model`), today
 - reduced: eqs (30a)/(31a), :mod:`hullsim.models.reduced`;
 - canonical: eq. (36) (biased hull) or its symmetric form (unbiased hull), with the
   parameters of :func:`hullsim.models.mapping.canonical_parameters`,
-  :mod:`hullsim.models.canonical`.
+  :mod:`hullsim.models.canonical`;
+- fk: the exact Froude-Krylov pressure under the curved surface (Appendix A1-A6),
+  :mod:`hullsim.models.fk`, when asked (not in :data:`hullsim.models.DEFAULT`).
 
 All start from the same state (README, "Comparing the models fairly": relative roll
 theta0 at static balance, with the water particle's velocity) and report the same
@@ -31,8 +33,8 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import MODELS
-from hullsim.models.base import QUANTITIES, ModelRun, Start
+from hullsim.models import DEFAULT, MODELS
+from hullsim.models.base import QUANTITIES, Model, ModelRun, Start
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -190,13 +192,16 @@ def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None
 def check_work(stations: int, nsteps: int, models, names: Mapping[str, str] | None = None) -> None:
     """Refuse a run of a model whose cost grows with the stations
     (:attr:`hullsim.models.base.Model.per_station`: the coupled model) above
-    :data:`hullsim.limits.COUPLED_WORK` (steps x stations)."""
+    :data:`hullsim.limits.COUPLED_WORK` (steps x stations), or above a model's own
+    ``work_limit`` (fk: :data:`hullsim.limits.FK_WORK`)."""
     n = _names(names)
+    what = f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})"
     if any(MODELS[m].per_station for m in models):
-        limits.COUPLED_WORK.check(
-            nsteps * stations,
-            f"{n['duration']}/{n['dt']} ({nsteps:,} steps) times {n['stations']} ({stations:,})",
-        )
+        limits.COUPLED_WORK.check(nsteps * stations, what)
+    for m in models:  # a model with a work limit of its own (fk: FK_WORK)
+        own = getattr(MODELS[m], "work_limit", None)
+        if own is not None:
+            own.check(nsteps * stations, what)
 
 
 def keel_draught(hull) -> float:
@@ -247,7 +252,7 @@ def check_depth(hull, wave, names: Mapping[str, str] | None = None) -> None:
 
 
 def fastest_motion(
-    hull, lin, wave, models=tuple(MODELS), names: Mapping[str, str] | None = None
+    hull, lin, wave, models=DEFAULT, names: Mapping[str, str] | None = None
 ) -> tuple[float, str]:
     """The period (s) of the fastest motion a run's time step must resolve, and its name.
 
@@ -557,7 +562,7 @@ class Simulation:
 def prepare_run(
     hull,
     wave,
-    models=tuple(MODELS),
+    models=DEFAULT,
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -630,7 +635,7 @@ def prepare_run(
 def simulate(
     hull: Hull,
     sea: Wave,
-    models: str | Sequence[str] = tuple(MODELS),
+    models: str | Sequence[str] = DEFAULT,
     duration: float = 300.0,
     dt: float = 0.02,
     initial_roll: float | None = None,
@@ -639,6 +644,7 @@ def simulate(
     progress_factory: ProgressFactory | None = None,
     names: Mapping[str, str] | None = None,
     reduction: str = "along-hull",
+    configured: Mapping[str, Model] | None = None,
 ) -> Simulation:
     """One hull in one sea through the models of :data:`hullsim.models.MODELS`, from the
     same start: ``hullsim simulate``.
@@ -657,8 +663,9 @@ def simulate(
     sea
         The sea (:func:`hullsim.sea`): calm, regular, a pulse or irregular.
     models
-        Names of :data:`hullsim.models.MODELS` (default all of them), run in this order;
-        or one name, or ``"all"``.  With several, a model that does not apply (the
+        Names of :data:`hullsim.models.MODELS` (default :data:`hullsim.models.DEFAULT`,
+        the main text's three), run in this order; or one name, or ``"all"`` (every
+        model of the registry, fk included).  With several, a model that does not apply (the
         canonical one of a hull without a canonical form) is skipped, with the reason.
     duration, dt
         Simulated time and RK4 step, s.
@@ -680,6 +687,9 @@ def simulate(
         The reduced model's reduction: ``"along-hull"`` (default; in a wave uniform along
         the hull it is eq. 30a itself) or ``"midship"``
         (:data:`hullsim.models.reduction.REDUCTIONS`).
+    configured
+        Name -> a model object to run instead of the registry's entry of that name (the
+        ``fk`` model with other pressure terms, :class:`hullsim.models.fk.FKModel`).
 
     Returns
     -------
@@ -699,7 +709,7 @@ def simulate(
         upd = bar.update if bar is not None else None
         start = Start(theta0, initial_heave)
         for name in models:
-            model = MODELS[name]
+            model = (configured or {}).get(name) or MODELS[name]
             r = model.run(s, start, duration, dt, upd)
             if initial_heave and not model.heave_sway:
                 r.notes.append(f"{s.names['initial_heave']} ignored: static balance in heave")

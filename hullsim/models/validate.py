@@ -46,7 +46,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import MODELS
+from hullsim.models import DEFAULT
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -81,7 +81,7 @@ _ROW_ADDED = (
     "wavelength_hull_length_ratio",
 )
 
-#: Columns of a sweep table, in order: each model of :data:`hullsim.models.MODELS` has
+#: Columns of a sweep table, in order: each model of :data:`hullsim.models.DEFAULT` has
 #: its roll amplitude and its capsize.
 SWEEP_COLUMNS = (
     "wave_height_m",
@@ -89,9 +89,9 @@ SWEEP_COLUMNS = (
     "encounter_frequency_rad_s",
     "encounter_roll_frequency_ratio",
     "encounter_heave_frequency_ratio",
-    *(f"{name}_roll_amplitude_deg" for name in MODELS),
+    *(f"{name}_roll_amplitude_deg" for name in DEFAULT),
     *_ROW_METRICS,
-    *(f"{name}_{key}" for name in MODELS for key in ("capsized", "capsize_time_s")),
+    *(f"{name}_{key}" for name in DEFAULT for key in ("capsized", "capsize_time_s")),
     "capsize_disagreement",
     *_ROW_ADDED,
 )
@@ -435,6 +435,62 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     return out
 
 
+#: The three levels of the model, highest first: exact Froude-Krylov (Appendix A1-A6), the
+#: first approximation (main text, eqs 25-28), the static-balance reduction (30a/31a).
+LEVELS = (
+    ("exact_fk_vs_first_approximation", "fk", "coupled"),
+    ("first_approximation_vs_reduction", "coupled", "reduced"),
+    ("exact_fk_vs_reduction", "fk", "reduced"),
+)
+
+
+def levels(sim) -> dict[str, Any]:
+    """The gaps between the three levels of one simulation that ran fk (``--with-fk``).
+
+    ``exact_fk_vs_first_approximation`` (fk against coupled) is what the Appendix adds:
+    the pressure's spatial variation under the curved surface (rocking and bending
+    modes, A5, A6); ``first_approximation_vs_reduction`` (coupled against reduced) is
+    what the static-balance reduction leaves out (heave and sway dynamics, §2.5); and
+    ``exact_fk_vs_reduction`` both.  Each: the steady roll amplitudes of the pair
+    (:func:`amplitude_gap`: ``abs_diff_deg``, ``rel_diff_larger``,
+    ``motion_disagreement``), the heave amplitudes' difference ``heave_amplitude_diff_m``
+    (None for a model without heave) and ``capsize_disagreement``.
+    """
+    out: dict[str, Any] = {}
+    for key, hi, lo in LEVELS:
+        a, b = sim.runs[hi], sim.runs[lo]
+        g = amplitude_gap(a.summary.get("roll_amplitude_deg"), b.summary.get("roll_amplitude_deg"))
+        ha, hb = a.summary.get("heave_amplitude_m"), b.summary.get("heave_amplitude_m")
+        out[key] = {
+            "models": [hi, lo],
+            "roll_amplitude_abs_diff_deg": g["abs_diff_deg"],
+            "roll_amplitude_rel_diff_larger": g["rel_diff_larger"],
+            "motion_disagreement": g["motion_disagreement"],
+            "heave_amplitude_diff_m": None if ha is None or hb is None else ha - hb,
+            "capsize_disagreement": bool(a.capsized != b.capsized),
+        }
+    return out
+
+
+def levels_text(lv: Mapping[str, Any]) -> list[str]:
+    """The report's lines of :func:`levels`."""
+    what = {
+        "exact_fk_vs_first_approximation": "exact FK - first approximation (fk - coupled)",
+        "first_approximation_vs_reduction": "first approximation - reduction (coupled - reduced)",
+        "exact_fk_vs_reduction": "exact FK - reduction (fk - reduced)",
+    }
+    lines = ["levels (steady roll amplitude):"]
+    for key, name in what.items():
+        g = lv[key]
+        d = g["roll_amplitude_abs_diff_deg"]
+        r = g["roll_amplitude_rel_diff_larger"]
+        txt = "- (a capsize)" if d is None else f"{d:.3f}°" + ("" if r is None else f" ({_pct(r)})")
+        if g["capsize_disagreement"]:
+            txt += ", capsize disagreement"
+        lines.append(f"  {name}: {txt}")
+    return lines
+
+
 def _pct(v: float | None, sign: bool = True) -> str:
     """A fraction as a percentage; ``off scale`` beyond :data:`REL_DIFF_PRINT_MAX`."""
     if v is not None and not abs(v) <= REL_DIFF_PRINT_MAX:
@@ -493,6 +549,8 @@ class Validation:
         out["reduction"] = sim.setup.reduction
         can = sim.setup.canonical
         out["gm_in_waves"] = None if can is None else can.gm_in_waves
+        if all(m in sim.runs for _, hi, lo in LEVELS for m in (hi, lo)):
+            out["levels"] = levels(sim)
         return out
 
     def scalars(self) -> dict[str, Any]:
@@ -578,6 +636,8 @@ class Validation:
                 lines.append(f"capsize: the {name} model disagrees with the {REFERENCE} one")
         for k, why in sim.skipped.items():
             lines.append(f"{k}: not run ({why})")
+        if all(m in sim.runs for _, hi, lo in LEVELS for m in (hi, lo)):
+            lines += levels_text(levels(sim))
         return "\n".join(lines)
 
 
@@ -614,10 +674,10 @@ def validate(
     initial_roll, initial_heave, capsize_angle, progress_factory, names
         As for :func:`hullsim.simulate` (angles in rad).
     models
-        The models to run (names of :data:`hullsim.models.MODELS`), default all of
-        them; :data:`REFERENCE` and :data:`REDUCTION` are always run.  A model that
-        does not apply to the hull (the canonical one of a hull with no canonical
-        form) is skipped.
+        The models to run (names of :data:`hullsim.models.MODELS`), default
+        :data:`hullsim.models.DEFAULT` (fk only when named); :data:`REFERENCE` and
+        :data:`REDUCTION` are always run.  A model that does not apply to the hull (the
+        canonical one of a hull with no canonical form) is skipped.
     reduction
         The reduced model's reduction (``"along-hull"`` or ``"midship"``,
         :data:`hullsim.models.reduction.REDUCTIONS`).
@@ -630,7 +690,7 @@ def validate(
     """
     from hullsim.models.simulate import simulate
 
-    run_models = [REFERENCE, REDUCTION, *(MODELS if models is None else models)]
+    run_models = [REFERENCE, REDUCTION, *(DEFAULT if models is None else models)]
     sim = simulate(
         hull,
         sea,
@@ -656,12 +716,12 @@ def sweep_row(sim, metrics: dict[str, Any], height: float, period: float) -> dic
         "encounter_roll_frequency_ratio": metrics["encounter_roll_frequency_ratio"],
         "encounter_heave_frequency_ratio": metrics["encounter_heave_frequency_ratio"],
     }
-    for name in MODELS:
+    for name in DEFAULT:
         r = sim.runs.get(name)
         row[f"{name}_roll_amplitude_deg"] = None if r is None else r.summary["roll_amplitude_deg"]
     for key in _ROW_METRICS:
         row[key] = metrics[key]
-    for name in MODELS:
+    for name in DEFAULT:
         r = sim.runs.get(name)
         row[f"{name}_capsized"] = None if r is None else bool(r.capsized)
         row[f"{name}_capsize_time_s"] = None if r is None else r.capsize_time_s
@@ -904,7 +964,7 @@ def check_sweep(
     prepare_run(
         hull,
         shortest[1],
-        list(MODELS),
+        list(DEFAULT),
         duration,
         dt,
         initial_roll,
