@@ -337,3 +337,48 @@ def test_finite_amplitude_contour_equals_the_area_integral():
         f = RHO * G * region.area
         _close(got, want, 1e-8 * f * np.array([1, 1, hull.beam]))
         assert abs(got[0]) > 1e-3 * f  # a real sway force
+
+
+FK_SEAS: dict[str, tuple[str, dict]] = {
+    "box-beam": ("box-2to1", dict(height=2.5, period=5.66, heading_deg=90.0)),
+    "trawler-oblique-shallow": (
+        "trawler",
+        dict(height=1.2, period=3.9, heading_deg=120.0, depth=20.0),
+    ),
+    "trawler-bow-under-way": (
+        "trawler",
+        dict(height=1.2, period=3.9, heading_deg=150.0, speed=4.0),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(FK_SEAS))
+def test_fk_kernel_converges_to_the_reference_at_finite_amplitude(case):
+    """The compiled ``fk`` station force (hullsim.core.fk through the coupled model's rhs)
+    against this independent reference at H/lambda = 1/20, upright, heeled 20 deg, heaved
+    T/4 and swayed B/4 at four times of the encounter period (beam, oblique in 20 m of
+    water, bow seas under way): the difference falls with the kernel's quadrature (Gauss
+    points per wetted piece, points of the surface polyline) to rounding.  Measured:
+    2.9e-4, 4.7e-8, 9.1e-12, 5.8e-13 of rho g V (V B for the moment) on the box, whose
+    wave is shortest (kB 1.3); the default (2, 9) is the model's, its error is stated."""
+    from hullsim.models.fk import fk_station_force
+
+    name, sea = FK_SEAS[case][0], dict(FK_SEAS[case][1])
+    hull = hullsim.load_hull(name)
+    wave = waves.regular(sea.pop("height"), sea.pop("period"), **sea)
+    zero = SimpleNamespace(a22=0.0, a33=0.0, a44=0.0, b22=0.0, b33=0.0, b44=0.0)
+    params = coupled.params_for(hull, zero)
+    errors = []
+    for ng, npl in ((2, 9), (4, 33), (8, 129), (16, 257)):
+        model = coupled.Coupled(
+            params, wave, fk_station_force(params, wave, edge_points=ng, surface_points=npl)
+        )
+
+        def loads(t, y_g, z_g, theta, model=model):
+            return model.rhs(t, np.array([y_g, z_g, theta, 0.0, 0.0, 0.0]))[2]
+
+        errors.append(float(fr.compare_fk(loads, hull, wave)["max_error"].max()))
+    print(case, errors)
+    assert errors[0] < 1e-3  # the default quadrature
+    assert errors[2] < 1e-10 and errors[3] < 1e-11  # to rounding
+    assert errors[1] < errors[0]
