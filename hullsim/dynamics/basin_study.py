@@ -237,14 +237,15 @@ class HullBasinStudy:
 
 @dataclass
 class CoupledBasinStudy:
-    """The safe basin of the coupled model (25)-(28) beside that of the reduced model.
+    """The safe basin of a 3-DOF model (25)-(28) beside that of the reduced model: the
+    coupled model, or ``fk`` (the same equations with the exact Froude-Krylov pressure).
 
     Attributes
     ----------
     roll
         The hull's reduced roll equation in the wave, with its scale.
     safe, calm_safe
-        (nv, nx) bool: the coupled model's safe starts in the wave and in calm water.
+        (nv, nx) bool: the model's safe starts in the wave and in calm water.
     reduced
         The reduced model's basin on the same starts (and its axes).
     hull_name
@@ -259,12 +260,13 @@ class CoupledBasinStudy:
     reduced: cd.HullBasin
     hull_name: str = ""
     sea: dict = field(default_factory=dict)
+    model: str = "coupled"
 
     def to_json(self) -> dict:
         """Safe fraction and GIM of the coupled model, the reduced model's safe fraction and
         the share of starts on which both agree, the window and canonical parameters."""
         return {
-            "model": "coupled",
+            "model": self.model,
             "safe_fraction": float(self.safe.mean()),
             "integrity": float(self.safe.mean() / self.calm_safe.mean()),
             "reduced_safe_fraction": self.reduced.basin.safe_fraction,
@@ -279,7 +281,7 @@ class CoupledBasinStudy:
         r = self.to_json()
         nv, nx = self.safe.shape
         return (
-            f"{self.hull_name} (coupled model, {nx}x{nv}): safe fraction "
+            f"{self.hull_name} ({self.model} model, {nx}x{nv}): safe fraction "
             f"{r['safe_fraction']:.4f}, integrity (GIM) {r['integrity']:.4f}; "
             f"reduced model {r['reduced_safe_fraction']:.4f}, same verdict on "
             f"{r['agreement_with_reduced'] * 100:.1f} % of the starts"
@@ -348,12 +350,16 @@ def hull_basin(
     -------
     HullBasinStudy or CoupledBasinStudy
     """
-    if model not in ("reduced", "coupled"):
-        raise HullsimError(f"model must be reduced or coupled, got {model!r}")
+    from hullsim.models import MODELS
+
+    if model not in MODELS or not MODELS[model].basin:
+        offered = ", ".join(m for m in MODELS if MODELS[m].basin)
+        raise HullsimError(f"model must be one of {offered} (a HULL basin), got {model!r}")
+    free = MODELS[model].heave_sway  # one integration of the 3-DOF model per start
     if grid is None:
-        grid = 21 if model == "coupled" else 201
+        grid = 21 if free else 201
     n = {"grid": "grid", **(names or {})}
-    if model == "coupled":  # before the hull is tabulated
+    if free:  # before the hull is tabulated
         limits.COUPLED_GRID.check(grid, n["grid"])
     # every input checked before the first start is integrated
     rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names, speed)
@@ -364,8 +370,8 @@ def hull_basin(
     kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
     kw |= {"heading_deg": heading_deg, "window": window, "speed": speed}
     sea = cd.encounter_json(hull, wave_period, heading_deg, speed, n)
-    if model == "coupled":
-        study = _coupled(hull, rm, wave_height, wave_period, cycles, kw)
+    if free:
+        study = _coupled(hull, rm, wave_height, wave_period, cycles, kw | {"model": model})
         study.sea = sea
         return study
     hb = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
@@ -379,9 +385,12 @@ def hull_basin(
 def _coupled(
     hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: dict
 ) -> CoupledBasinStudy:
-    """The coupled model's basin in the wave and in calm water, beside the reduced one."""
+    """The 3-DOF model's basin (``kw["model"]``) in the wave and in calm water, beside the
+    reduced one."""
     safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, **kw)
     calm, _ = cd.coupled_basin(hull, 0.0, period, cycles=cycles, **kw)
     if not calm.any():
-        raise HullsimError("no safe starts of the coupled model in calm water in this window")
-    return CoupledBasinStudy(roll, safe, calm, red, hull.name)
+        raise HullsimError(
+            f"no safe starts of the {kw['model']} model in calm water in this window"
+        )
+    return CoupledBasinStudy(roll, safe, calm, red, hull.name, model=kw["model"])

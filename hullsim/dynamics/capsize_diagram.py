@@ -310,6 +310,7 @@ def coupled_basin(
     window: tuple[float, float, float, float] = DEFAULT_WINDOW,
     threads: int = 2,
     speed: float = 0.0,
+    model: str = "coupled",
 ) -> tuple[np.ndarray, HullBasin]:
     """Safe basin of the coupled heave-sway-roll model (eqs 25-28) on a small grid.
 
@@ -328,6 +329,9 @@ def coupled_basin(
     speed
         Forward speed, m/s: the run lasts ``cycles`` encounter periods, of
         ``steps_per_cycle`` steps each.
+    model
+        The 3-DOF model of :data:`hullsim.models.MODELS` (``"coupled"`` or ``"fk"``, the
+        same equations with the exact Froude-Krylov pressure): its kernel integrates.
 
     Returns
     -------
@@ -360,7 +364,11 @@ def coupled_basin(
     wave = hull_wave(
         hull, height, period, heading_deg, linear=False, phase_deg=phase_deg, speed=speed
     )
-    model = C.Coupled(params, wave)
+    from hullsim.models import MODELS
+
+    three_dof = MODELS[model]
+    if not isinstance(three_dof, C.CoupledModel):
+        raise HullsimError(f"model {model!r} is not a heave-sway-roll model (coupled, fk)")
     th = np.radians(red.theta_deg)
     rates = np.radians(red.rate_deg_s)
     # cycles of the forcing at the hull: encounter periods (the wave period at rest)
@@ -370,9 +378,11 @@ def coupled_basin(
 
     def one(ij: tuple[int, int]) -> bool:
         j, i = ij
-        st = model.initial_state(float(th[i]), static_balance(hull, float(th[i])))
+        # a kernel per start: fk's carries scratch arrays, which threads must not share
+        kernel = three_dof.kernel(params, wave)
+        st = kernel.initial_state(float(th[i]), static_balance(hull, float(th[i])))
         st[5] += rates[j]  # relative roll rate on top of the surface's
-        _, status = model.integrate(st, duration, dt)
+        _, status = kernel.integrate(st, duration, dt)
         return status == 0  # OK; capsized or non-finite count as unsafe
 
     cells = [(j, i) for j in range(len(rates)) for i in range(len(th))]

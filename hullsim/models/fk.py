@@ -185,9 +185,9 @@ class FKModel(CoupledModel):
         "eta_m",
         "v_m",
     )
-    #: ``basin HULL --model fk`` is not offered yet: the basin study
-    #: (:mod:`hullsim.dynamics.basin_study`) builds the coupled kernel itself.
-    basin = False
+    #: ``basin HULL --model fk``: one integration per start, as the coupled model's
+    #: (:func:`hullsim.dynamics.capsize_diagram.coupled_basin`), on small grids.
+    basin = True
     #: Its station-steps limit (:func:`hullsim.models.simulate.check_work`).
     work_limit = limits.FK_WORK
 
