@@ -200,7 +200,7 @@ def table1_terms(hull: Hull, wave: Wave) -> Table1Terms:
     from hullsim.hydrostatics import upright
 
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
-        raise HullsimError("--heading: Table 1 is of beam seas (heading 90 or 270 deg)")
+        raise HullsimError("heading: Table 1 is of beam seas (heading 90 or 270 deg)")
     L, B, T, m, g = hull.length, hull.beam, hull.draught, hull.mass, hull.g
     A = float(wave.amp[0])
     f1 = wave_terms(wave)[3]
@@ -571,7 +571,7 @@ def a5_row(hull: Hull, wave: Wave) -> A5Row:
     from hullsim.excitation import excitation
 
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
-        raise HullsimError("--heading: A5 compares the roll terms in beam seas")
+        raise HullsimError("heading: A5 compares the roll terms in beam seas")
     e = excitation(hull, wave)
     T, m, g, A = hull.draught, hull.mass, hull.g, float(wave.amp[0])
     f1 = wave_terms(wave)[3]

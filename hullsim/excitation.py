@@ -146,7 +146,7 @@ def _subedges(contour: WettedContour, k: float) -> np.ndarray:
 
 
 def check_points(
-    contour: WettedContour, k: float, what: str = "--wave-period", scale: float = 1.0
+    contour: WettedContour, k: float, what: str = "wave period", scale: float = 1.0
 ) -> int:
     """The quadrature's point count for wavenumber k, within ``EXCITATION_POINTS``.
 
@@ -326,7 +326,7 @@ def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> 
     from hullsim.models.mapping import wave_point
 
     if len(wave.amp) != 1 or wave.kind != "regular":
-        raise HullsimError("the excitation needs a regular wave (--wave-height, --wave-period)")
+        raise HullsimError("the excitation needs a regular wave (one height and one period)")
     if contour is None:
         contour = wetted_contour(hull)
     kx, ky, f, f1, f2 = wave_terms(wave)
@@ -365,7 +365,7 @@ def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> 
     return Excitation(parts, direct, x0, wave, hull.beam)
 
 
-def scaled_hull(hull: Hull, scale: float) -> Hull:
+def scaled_hull(hull: Hull, scale: float, what: str = "scale factor") -> Hull:
     """The hull scaled geometrically by ``scale``: every length times S, the mass S^3.
 
     Parameters
@@ -374,6 +374,8 @@ def scaled_hull(hull: Hull, scale: float) -> Hull:
         A :class:`hullsim.hull.Hull`.
     scale
         The factor S, within :data:`hullsim.limits.HULL_SCALE`.
+    what
+        How to name S in the errors.
 
     Returns
     -------
@@ -391,11 +393,11 @@ def scaled_hull(hull: Hull, scale: float) -> Hull:
 
     from hullsim.geometry import build_sections
 
-    S = limits.HULL_SCALE.check(scale, "--sweep-scale")
+    S = limits.HULL_SCALE.check(scale, what)
     sec = hull.sections
     ref = None if sec.reference_volume is None else sec.reference_volume * S**3
     polys = [affinity.scale(p, S, S, origin=(0.0, 0.0)) for p in sec.polygons]
-    where = f"{hull.name} scaled by {S:g} (--sweep-scale)"
+    where = f"{hull.name} scaled by {S:g} ({what})"
     sections = build_sections(sec.x * S, sec.weight * S, polys, where, ref)
     return dataclasses.replace(
         hull,
@@ -552,8 +554,24 @@ class ExcitationSweep:
         }
 
 
+#: How :func:`excitation_sweep` and :func:`excitation_study` name their inputs in errors
+#: (the command line passes its options).
+EXCITATION_NAMES = {
+    "height": "wave height",
+    "period": "wave period",
+    "heading": "heading",
+    "depth": "depth",
+    "speed": "speed",
+    "scale": "scale factor",
+}
+
+
 def excitation_sweep(
-    hull: Hull, seas: list[Wave], scales: list[float] | None = None, what: str = "--wave-period"
+    hull: Hull,
+    seas: list[Wave],
+    scales: list[float] | None = None,
+    what: str | None = None,
+    names: dict[str, str] | None = None,
 ) -> ExcitationSweep:
     """:func:`excitation` over several waves, or over geometric scales of the hull.
 
@@ -569,7 +587,10 @@ def excitation_sweep(
         :data:`hullsim.limits.EXCITATION_SCALES`), the wave fixed; None for a sweep of
         ``seas``.
     what
-        The option that sets the wave (named where a quadrature would be too large).
+        The input that sets the wave (named where a quadrature would be too large; by
+        default ``names["period"]``).
+    names
+        How to name the inputs in the errors (keys of :data:`EXCITATION_NAMES`).
 
     Returns
     -------
@@ -584,6 +605,9 @@ def excitation_sweep(
         :data:`hullsim.limits.EXCITATION_SWEEP_POINTS` in all (checked for every row before
         any is computed).
     """
+    n = {**EXCITATION_NAMES, **(names or {})}
+    what = what or n["period"]
+    sc = n["scale"]
     base = wetted_contour(hull)
     if scales is None:
         total = sum(check_points(base, float(s.k[0]), what) for s in seas)
@@ -593,17 +617,18 @@ def excitation_sweep(
     else:
         from hullsim.models.simulate import check_keel
 
-        limits.EXCITATION_SCALES.check(len(scales), "--sweep-scale's number of scales")
+        limits.EXCITATION_SCALES.check(len(scales), f"{sc}'s number of scales")
         if len(seas) != 1:
-            raise HullsimError("--sweep-scale scales the hull in one wave: give --wave-period")
+            raise HullsimError(f"{sc} scales the hull in one wave: give one {n['period']}")
         k = float(seas[0].k[0])
-        scales = [limits.HULL_SCALE.check(s, "--sweep-scale") for s in scales]
-        total = sum(check_points(base, k, "--sweep-scale", s) for s in scales)
-        limits.EXCITATION_SWEEP_POINTS.check(total, "--sweep-scale: the sweep's quadrature points")
-        hulls = [scaled_hull(hull, s) for s in scales]
+        scales = [limits.HULL_SCALE.check(s, sc) for s in scales]
+        total = sum(check_points(base, k, sc, s) for s in scales)
+        limits.EXCITATION_SWEEP_POINTS.check(total, f"{sc}: the sweep's quadrature points")
+        hulls = [scaled_hull(hull, s, sc) for s in scales]
         depth = float(seas[0].depth)
         for s, h in zip(scales, hulls):  # the scaled keel above the sea bed
-            check_keel(h, depth if math.isfinite(depth) else None, {"depth": f"--depth (x{s:g})"})
+            d = depth if math.isfinite(depth) else None
+            check_keel(h, d, {"depth": f"{n['depth']} (x{s:g})"})
         contours = [wetted_contour(h) for h in hulls]
         seas, swept = list(seas) * len(scales), "scale"
     results = [excitation(h, s, c) for h, s, c in zip(hulls, seas, contours)]
@@ -616,3 +641,176 @@ def excitation_sweep(
         inertias=[h.inertia for h in hulls],
         results=results,
     )
+
+
+# ----------------------------------------------------------------------------- the study
+
+PRESSURE = (
+    "linear Froude-Krylov: the incident wave's dynamic pressure -rho dphi/dt = rho g A "
+    "cosh(k(z'+d))/cosh(kd) cos(chi) integrated over each station's mean wetted contour "
+    "(below z = T, the waterline lid excluded; Gauss-Legendre on every edge) with the "
+    "station weights; the hydrostatic part over the fixed mean surface is the constant "
+    "buoyancy and is left out"
+)
+
+PHASE = (
+    "q(t) = amplitude cos(omega t - chi_0 + phase) with the elevation at the hull's centre "
+    "eta = A cos(omega t - chi_0): a positive phase leads the elevation"
+)
+
+#: What each part of :data:`PARTS` is, for the JSON.
+PART_DOC = {
+    "first_approximation": "pressure to first degree about each station's waterline centre: "
+    "the uniform gradient rho g_e of the main text",
+    "rocking_mode": "second degree, the circular harmonic 2 y z' (A2): direct roll",
+    "bending_mode": "second degree, the circular harmonic y^2 - z'^2 (A2): heave, parametric",
+    "second_degree_oblique": "second degree, (k_x^2/4)(y^2 + z'^2): oblique seas only",
+    "higher_degrees": "degree 3 and above: exact minus the parts above",
+    "exact": "the whole linear incident-wave pressure",
+}
+
+
+@dataclass(frozen=True)
+class ExcitationReport:
+    """What ``hullsim excitation`` reports (:func:`excitation_study`).
+
+    Attributes
+    ----------
+    hull
+        The hull (at scale 1).
+    sweep
+        The :class:`ExcitationSweep` of its waves or scales.
+    single
+        One wave, reported flat (no ``sweep`` list).
+    """
+
+    hull: Hull
+    sweep: ExcitationSweep
+    single: bool
+
+    @property
+    def rows(self) -> list[dict]:
+        """One JSON row per wave or scale (:meth:`ExcitationSweep.rows_json`)."""
+        return self.sweep.rows_json()
+
+    def to_json(self) -> dict:
+        """The JSON of ``hullsim excitation --json`` without its provenance."""
+        from hullsim.models.mapping import wave_point
+
+        hull, rows = self.hull, self.rows
+        res: dict[str, Any] = {
+            "hull": hull.name,
+            "pressure": PRESSURE,
+            "phase_convention": PHASE,
+            "parts_described": PART_DOC,
+            "reference_point": {
+                "x_m": wave_point(hull)[0],
+                "y_m": 0.0,
+                "z_above_baseline_m": hull.draught,
+                "what": "the roll moment is about the waterline centre (y = 0, z = T), "
+                "right-handed about x; forces y to port, z up",
+            },
+            "roll_inertia_kg_m2": hull.inertia,
+            "stations": hull.sections.n_stations,
+        }
+        if self.single:
+            return res | rows[0]
+        res["swept"] = self.sweep.swept
+        res["sweep"] = rows
+        if self.sweep.swept == "scale":
+            res["powers_of_beam"] = self.sweep.powers_of_beam()
+            res["powers_of_beam_described"] = POWERS_NOTE
+        return res
+
+    def text(self) -> str:
+        """The text output: one block per wave period (or hull scale)."""
+        hull = self.hull
+        lines = [
+            f"{hull.name}: restrained, upright at T = {hull.draught:g} m; linear Froude-Krylov "
+            "(phases lead the elevation at midship)"
+        ]
+        for r in self.rows:
+            lines += _row_lines(r)
+        return "\n".join(lines)
+
+
+def _row_lines(r: dict) -> list[str]:
+    """The text of one row of :meth:`ExcitationSweep.rows_json`."""
+    w = r["wave"]
+    lines = []
+    if r["scale"] != 1.0:
+        lines.append(
+            f"hull x{r['scale']:g} (geometric): B {r['beam_m']:.4g} m, T {r['draught_m']:.4g} m"
+        )
+    lines.append(
+        f"wave H {w['height_m']:g} m, T {w['period_s']:.4g} s, length "
+        f"{w['wavelength_m']:.4g} m, heading {w['heading_deg']:g} deg, kB {w['kB']:.3g}"
+    )
+    lines.append(f"  {'part':<22} {'sway N':>22} {'heave N':>22} {'roll N m':>22}")
+    for name, comp in r["parts"].items():
+        cells = [f"{comp[c]['amplitude']:12.5g} {comp[c]['phase_deg']:7.1f}deg" for c in COMPONENTS]
+        lines.append(f"  {name:<22} " + " ".join(f"{c:>22}" for c in cells))
+    d = r["direct_forcing_relative_roll_Nm"]
+    e = r["extra_direct_roll_moment_Nm"]
+    q = r["extra_direct_over_direct_forcing"]
+    ratio = (
+        "no -I phi'' (no slope across the hull)"
+        if q is None
+        else f"ratio in phase {q['in_phase']:+.4g} "
+        f"({'cancels' if q['in_phase'] < 0 else 'augments'})"
+    )
+    lines.append(
+        f"  extra direct roll (exact - first) {e['amplitude']:.5g} N m; -I phi'' "
+        f"{d['amplitude']:.5g} N m at {d['phase_deg']:.1f} deg; {ratio}"
+    )
+    return lines
+
+
+def excitation_study(
+    hull: Hull,
+    height: float,
+    periods: float | list[float],
+    heading_deg: float = 90.0,
+    depth: float | None = None,
+    *,
+    speed: float = 0.0,
+    scales: list[float] | None = None,
+    names: dict[str, str] | None = None,
+) -> ExcitationReport:
+    """``hullsim excitation``: the excitation in one wave, over periods, or over scales.
+
+    Parameters
+    ----------
+    hull
+        The hull (upright at its calm-water draught, restrained).
+    height
+        Wave height H, m (not 0: calm water has no excitation).
+    periods
+        One period T, s (reported flat), or a list of them (a sweep,
+        :data:`hullsim.limits.EXCITATION_PERIODS` at most).
+    heading_deg, depth, speed
+        The regular wave's direction (deg), water depth (m, None: deep) and the ship's
+        forward speed (m/s) (:func:`hullsim.waves.sea`).
+    scales
+        Geometric scale factors of the hull in the one wave (:func:`excitation_sweep`).
+    names
+        How to name the inputs in the errors (keys of :data:`EXCITATION_NAMES`).
+
+    Returns
+    -------
+    ExcitationReport
+    """
+    from hullsim import waves
+    from hullsim.models.simulate import check_keel
+
+    n = {**EXCITATION_NAMES, **(names or {})}
+    single = isinstance(periods, (int, float))
+    ts: list[float] = [float(periods)] if isinstance(periods, (int, float)) else list(periods)
+    limits.EXCITATION_PERIODS.check(len(ts), f"{n['period']}'s number of periods")
+    check_keel(hull, depth, {"depth": n["depth"]})
+    if height == 0:
+        raise HullsimError(f"{n['height']} 0 is calm water: it has no excitation")
+    sea_names = {k: n[k] for k in ("height", "period", "heading", "depth", "speed")}
+    seas = [waves.sea(height, t, heading_deg, depth, names=sea_names, speed=speed) for t in ts]
+    sweep = excitation_sweep(hull, seas, scales, names=n)
+    return ExcitationReport(hull, sweep, single and scales is None)

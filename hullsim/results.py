@@ -118,6 +118,63 @@ class GZReport:
         """The report, as ``hullsim gz --json`` prints it without its provenance."""
         return dict(self.data)
 
+    def text(self) -> str:
+        """The report as ``hullsim gz`` prints it: the figures, then the table."""
+        res = self.data
+        avs = res["angle_of_vanishing_stability_deg"]
+        lines = [
+            f"{res['hull']}: GM {res['gm_m']:.4f} m, max GZ {res['max_gz_m']:.4f} m at "
+            f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at "
+            + ("none below 180 deg" if avs is None else f"{avs:.2f} deg")
+            + f" (still water, {res['trim']} trim, LCG {res['lcg_m']:.4f} m)",
+            f"areas: 0-30 deg {res['area_0_30_mrad']:.4f} m rad, "
+            f"0-40 deg {res['area_0_40_mrad']:.4f} m rad",
+        ]
+        wave = res.get("wave")
+        if not wave:
+            lines.append(f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}")
+            rows = zip(res["angles_deg"], res["gz_m"], res["heave_m"], res["trim_deg"])
+            lines += [f"{a:9.2f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, g, h, t in rows]
+            return "\n".join(lines)
+        lines.append(
+            f"wave: H {wave['height_m']:g} m, length {wave['length_m']:.4g} m, period "
+            f"{wave['period_s']:.4g} s, heading {wave['heading_deg']:g} deg; pressure "
+            f"{res['pressure']}; GM still water {res['gm_still_water_m']:.4f} m"
+        )
+        family = isinstance(res["wave_gm_m"], list)
+        return "\n".join(lines + (self._family_lines() if family else self._wave_lines()))
+
+    def _family_lines(self) -> list[str]:
+        """The text of a family over wave phases, with its envelope."""
+        res = self.data
+        lines = []
+        for ph, x, gm, mx in zip(
+            res["phase_deg"], res["crest_at_m"], res["wave_gm_m"], res["wave_max_gz_m"]
+        ):
+            at = "" if x is None else f", crest at {x:+.3f} m"
+            lines.append(f"  phase {ph:6.1f} deg{at}: GM {gm:.4f} m, max GZ {mx:.4f} m")
+        lines.append(f"{'heel deg':>9} {'still GZ m':>10} {'min GZ m':>9} {'max GZ m':>9}")
+        rows = zip(
+            res["angles_deg"],
+            res["still_water_gz_m"],
+            res["envelope_min_gz_m"],
+            res["envelope_max_gz_m"],
+        )
+        return lines + [f"{a:9.2f} {s:10.4f} {lo:9.4f} {hi:9.4f}" for a, s, lo, hi in rows]
+
+    def _wave_lines(self) -> list[str]:
+        """The text of the curve with one crest position."""
+        res = self.data
+        lines = [
+            f"  crest at {res['crest_at_m']:+.3f} m: GM {res['wave_gm_m']:.4f} m, max GZ "
+            f"{res['wave_max_gz_m']:.4f} m at {res['wave_angle_of_max_gz_deg']:.2f} deg",
+            f"{'heel deg':>9} {'still GZ m':>10} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}",
+        ]
+        rows = zip(
+            res["angles_deg"], res["still_water_gz_m"], res["gz_m"], res["heave_m"], res["trim_deg"]
+        )
+        return lines + [f"{a:9.2f} {s:10.4f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, s, g, h, t in rows]
+
 
 def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     """The GZ curve of ``hull`` at ``angles_deg`` with its particulars (eqs 10-12, 29).
@@ -129,10 +186,10 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     angles_deg
         Heel angles, degrees (any range, past the vanishing angle and beyond 90°).
     **options
-        ``trim`` (``"free"``, the default, or ``"fixed"``) and a wave
-        (``wave_height``, ``wave_length`` or ``wave_period``, ``heading_deg``,
-        ``depth``, ``crest_at`` or ``phases``, ``pressure``): see
-        :func:`hullsim.stability.gz_report`.
+        ``trim`` (``"free"``, the default, or ``"fixed"``), a wave (``wave_height``,
+        ``wave_length`` or ``wave_period``, ``heading_deg``, ``depth``, ``crest_at`` or
+        ``phases``, ``pressure``) and ``names`` for the errors
+        (:data:`hullsim.stability.GZ_NAMES`): see :func:`hullsim.stability.gz_report`.
 
     Returns
     -------
@@ -141,3 +198,94 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     from hullsim.stability import gz_report as report
 
     return GZReport(report(hull, angles_deg, **options))
+
+
+def _opt(value: float | None, fmt: str, unit: str = "") -> str:
+    """A number for a text output, or "n/a" where it is undefined."""
+    return "n/a" if value is None else f"{value:{fmt}}{unit}"
+
+
+@dataclass(frozen=True)
+class HydrostaticsReport:
+    """What ``hullsim hydrostatics`` reports (:func:`hydrostatics_report`), as a result.
+
+    Attributes
+    ----------
+    data
+        The JSON-ready particulars of :func:`hullsim.stability.particulars`.
+    name, description
+        The hull's, for the text.
+    """
+
+    data: dict
+    name: str
+    description: str = ""
+
+    def to_json(self) -> dict:
+        """The report, as ``hullsim hydrostatics --json`` prints it without its provenance."""
+        return dict(self.data)
+
+    def text(self) -> str:
+        """The report as ``hullsim hydrostatics`` prints it."""
+        res, a = self.data, self.data["at_heel"]
+        return "\n".join(
+            [
+                f"{self.name}: {self.description}",
+                f"  mass        {res['mass_kg']:.6g} kg   volume {res['volume_m3']:.6g} m^3",
+                f"  draught     {res['draught_m']:.4f} m   KG {res['kg_m']:.4f} m   "
+                f"TCG {res['tcg_m']:.4f} m",
+                f"  KB {res['kb_m']:.4f} m   BM {res['bm_m']:.4f} m   KM {res['km_m']:.4f} m   "
+                f"GM {res['gm_m']:.4f} m",
+                f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}",
+                *form_lines(res),
+                f"  at {res['heel_deg']:g} deg ({res['trim']} trim): v_s {a['v_s_m']:.4f} m   "
+                f"GZ {a['gz_m']:.4f} m   trim {a['trim_deg']:+.4f} deg (+ bow down)",
+            ]
+        )
+
+
+def form_lines(res: dict) -> list[str]:
+    """Text lines of the form particulars of :func:`hullsim.hydrostatics.particulars`."""
+    ends = res["waterline_ends_x_m"]
+    aft, fore = res["hull_x_extent_m"]
+    return [
+        f"  waterline   Lwl {res['lwl_m']:.3f} m   Bwl {res['bwl_m']:.3f} m   "
+        + ("no waterline" if ends is None else f"ends x = {ends[0]:.3f} to {ends[1]:.3f} m")
+        + f"   (hull x = {aft:.3f} to {fore:.3f} m)",
+        f"  coefficients  CB {_opt(res['cb'], '.4f')}   Cwp {_opt(res['cwp'], '.4f')}   "
+        f"CM {_opt(res['cm'], '.4f')}   CP {_opt(res['cp'], '.4f')}",
+        f"  LCB {res['lcb_from_aft_m']:.3f} m from aft, {res['lcb_from_midship_m']:+.3f} m "
+        f"from midship   LCF {_opt(res['lcf_from_aft_m'], '.3f', ' m')} from aft, "
+        f"{_opt(res['lcf_from_midship_m'], '+.3f', ' m')} from midship (+ forward)",
+        f"  wetted surface {res['wetted_surface_m2']:.6g} m^2   "
+        f"TPC {res['tpc_t_per_cm']:.4g} t/cm   "
+        f"MCT 1 cm {_opt(res['mct_1cm_t_m_per_cm'], '.4g', ' t m/cm')}",
+        f"  BM_L {_opt(res['bml_m'], '.4f', ' m')}   GM_L {_opt(res['gml_m'], '.4f', ' m')}",
+    ]
+
+
+def hydrostatics_report(
+    hull: Any, heel_deg: float = 0.0, trim: str = "free", what: str = "heel angle"
+) -> HydrostaticsReport:
+    """The upright particulars of ``hull`` and its balance at ``heel_deg`` (eqs 10-12).
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    heel_deg
+        The heel of the balance, degrees (:data:`hullsim.limits.HEEL`).
+    trim
+        ``"free"`` (default) or ``"fixed"`` (:func:`hullsim.stability.particulars`).
+    what
+        How to name the heel in an error (the command line passes ``--heel``).
+
+    Returns
+    -------
+    HydrostaticsReport
+    """
+    from hullsim.limits import HEEL
+    from hullsim.stability import particulars
+
+    heel = HEEL.check(heel_deg, what)
+    return HydrostaticsReport(particulars(hull, heel, trim), hull.name, hull.description)

@@ -333,7 +333,7 @@ def lcg_of(hull: Hull) -> float:
     return float(w @ (a * hull.sections.cell_centres)) / float(w @ a)
 
 
-def check_trim(trim: str, what: str = "--trim") -> str:
+def check_trim(trim: str, what: str = "trim") -> str:
     """``trim`` if it is ``"free"`` or ``"fixed"``, else a :class:`HullsimError`."""
     if trim not in TRIM_MODES:
         raise HullsimError(f"{what} must be free or fixed, got {trim!r}")
@@ -496,31 +496,56 @@ def curves_with_gm(
 
 # ----------------------------------------------------------------------------- the wave
 
+#: How :func:`gz_report` (and the wave functions below) name their inputs in errors: the
+#: library's terms; the command line passes its options (``hullsim gz --crest-at``...).
+GZ_NAMES = {
+    "angles": "heel angle",
+    "trim": "trim",
+    "wave_height": "wave height",
+    "wave_length": "wave length",
+    "wave_period": "wave period",
+    "heading": "heading",
+    "depth": "depth",
+    "crest_at": "crest position",
+    "phases": "wave phases",
+    "pressure": "pressure",
+}
+
+
+def _gz_names(names: dict[str, str] | None) -> dict[str, str]:
+    return {**GZ_NAMES, **(names or {})}
+
 
 def wave_length_period(
-    length: float | None, period: float | None, depth: float | None = None, g: float = G_STANDARD
+    length: float | None,
+    period: float | None,
+    depth: float | None = None,
+    g: float = G_STANDARD,
+    names: dict[str, str] | None = None,
 ) -> tuple[float, float]:
     """(lambda, T) of a regular wave given by its length, its period, or both (agreeing).
 
     The dispersion relation omega^2 = g k tanh(k d) (eq. 20, deep water omega^2 = g k) gives
     the other; both given, they must agree to :data:`hullsim.limits.DISPERSION_AGREEMENT`.
+    ``names`` name the inputs in the errors (keys of :data:`GZ_NAMES`).
     """
     from hullsim import waves
 
+    n = _gz_names(names)
     if length is None and period is None:
-        raise HullsimError("a wave needs --wave-length L or --wave-period T")
+        raise HullsimError(f"a wave needs {n['wave_length']} or {n['wave_period']}")
     if period is not None:
-        limits.WAVE_PERIOD.check(period, "--wave-period")
+        limits.WAVE_PERIOD.check(period, n["wave_period"])
         lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
     if length is None:
         return lam, float(period)
-    limits.WAVE_LENGTH.check(length, "--wave-length")
+    limits.WAVE_LENGTH.check(length, n["wave_length"])
     if period is not None:
         gap = abs(length - lam) / lam
         if gap > limits.DISPERSION_AGREEMENT.high:
             raise HullsimError(
-                f"--wave-length {length:g} m and --wave-period {period:g} s disagree: the "
-                f"dispersion relation gives {lam:.6g} m for {period:g} s "
+                f"{n['wave_length']} {length:g} m and {n['wave_period']} {period:g} s disagree: "
+                f"the dispersion relation gives {lam:.6g} m for {period:g} s "
                 f"({'deep water' if depth is None else f'depth {depth:g} m'}), "
                 f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high:g} % "
                 "(give one of them)"
@@ -528,7 +553,7 @@ def wave_length_period(
     k = 2.0 * math.pi / length
     th = 1.0 if depth is None or k * depth > 20.0 else math.tanh(k * depth)
     from_length = 2.0 * math.pi / math.sqrt(g * k * th)
-    limits.WAVE_PERIOD.check(from_length, "the period of --wave-length")
+    limits.WAVE_PERIOD.check(from_length, f"the period of {n['wave_length']}")
     return float(length), from_length
 
 
@@ -539,6 +564,7 @@ def regular_wave(
     period: float | None = None,
     heading_deg: float = 180.0,
     depth: float | None = None,
+    names: dict[str, str] | None = None,
 ):
     """The regular wave of GZ in waves, from its length or its period (or both, agreeing).
 
@@ -554,6 +580,8 @@ def regular_wave(
         Direction of travel, deg: 180 head seas (towards -x), 0 following, 90/270 beam.
     depth
         Water depth, m (None: deep water).
+    names
+        How to name the inputs in the errors (keys of :data:`GZ_NAMES`).
 
     Returns
     -------
@@ -565,13 +593,16 @@ def regular_wave(
     from hullsim import waves
     from hullsim.models.simulate import check_keel
 
-    limits.WAVE_HEIGHT.check(height, "--wave-height")
-    limits.WAVE_HEADING.check(heading_deg, "--heading")
+    n = _gz_names(names)
+    limits.WAVE_HEIGHT.check(height, n["wave_height"])
+    limits.WAVE_HEADING.check(heading_deg, n["heading"])
     if depth is not None:
-        limits.WATER_DEPTH.check(depth, "--depth")
-    lam, per = wave_length_period(length, period, depth, hull.g)
-    check_keel(hull, depth, {"depth": "--depth"})
-    wave = waves.regular(height, per, heading_deg, depth, g=hull.g)
+        limits.WATER_DEPTH.check(depth, n["depth"])
+    lam, per = wave_length_period(length, period, depth, hull.g, n)
+    check_keel(hull, depth, {"depth": n["depth"]})
+    sea_names = {"height": n["wave_height"], "period": n["wave_period"]}
+    sea_names |= {"heading": n["heading"], "depth": n["depth"]}
+    wave = waves.regular(height, per, heading_deg, depth, g=hull.g, names=sea_names)
     params = {**wave.params, "wave_period_s": per, "wavelength_m": lam}
     return dataclasses.replace(wave, params=params)
 
@@ -583,7 +614,7 @@ def apparent_length(wave) -> float:
     return lam / c if c > 1e-12 else math.inf
 
 
-def crest_phase(hull: Hull, wave, crest_at: float) -> float:
+def crest_phase(hull: Hull, wave, crest_at: float, names: dict[str, str] | None = None) -> float:
     """The phase psi that puts a crest at ``crest_at`` m forward of midship (on the hull).
 
     Raises
@@ -592,14 +623,15 @@ def crest_phase(hull: Hull, wave, crest_at: float) -> float:
         A crest off the hull (:data:`hullsim.limits.CREST_AT`), or in beam seas, where the
         crests run along the hull and a position along it means nothing.
     """
+    n = _gz_names(names)
     aft, fore = hull.sections.x_extent
     half = 0.5 * (fore - aft)
     rng = limits.CREST_AT
     if not (isinstance(crest_at, (int, float)) and math.isfinite(crest_at)):
-        raise HullsimError(f"--crest-at must be a finite number, got {crest_at!r}")
+        raise HullsimError(f"{n['crest_at']} must be a finite number, got {crest_at!r}")
     if not rng.low <= crest_at / half <= rng.high:
         raise HullsimError(
-            f"--crest-at {crest_at:g} m is off the hull: it runs from {-half:g} to {half:g} m "
+            f"{n['crest_at']} {crest_at:g} m is off the hull: it runs from {-half:g} to {half:g} m "
             f"about midship (x = {aft + half:g} m): {rng.why}"
         )
     if wave.is_calm:
@@ -607,8 +639,8 @@ def crest_phase(hull: Hull, wave, crest_at: float) -> float:
     c = math.cos(float(wave.heading[0]))
     if abs(c) <= 1e-12:
         raise HullsimError(
-            "--crest-at has no meaning in beam seas (heading 90 or 270: the crests run along "
-            "the hull); use --wave-phases N"
+            f"{n['crest_at']} has no meaning in beam seas (heading 90 or 270: the crests run "
+            f"along the hull); use {n['phases']}"
         )
     return -float(wave.k[0]) * crest_at * c
 
@@ -699,6 +731,7 @@ def gz_report(
     crest_at: float | None = None,
     phases: int | None = None,
     pressure: str = "hydrostatic",
+    names: dict[str, str] | None = None,
 ) -> dict:
     """Everything ``hullsim gz`` reports: the still-water curve, and the curve in a wave.
 
@@ -720,6 +753,9 @@ def gz_report(
         envelope (:data:`hullsim.limits.GZ_WAVE_PHASES`).
     pressure
         The pressure model in the wave (:data:`PRESSURES`).
+    names
+        How to name the inputs in the errors (keys of :data:`GZ_NAMES`; the command line
+        passes its options).
 
     Returns
     -------
@@ -738,29 +774,30 @@ def gz_report(
     """
     from hullsim.hydrostatics import particulars, peak_at
 
-    check_trim(trim)
-    angles = [limits.HEEL.check(a, "--angles") for a in angles_deg]
+    n = _gz_names(names)
+    check_trim(trim, n["trim"])
+    angles = [limits.HEEL.check(a, n["angles"]) for a in angles_deg]
     wave_args = (wave_length, wave_period, crest_at, phases)
     if wave_height is None:
         if any(v is not None for v in wave_args) or pressure != "hydrostatic":
             raise HullsimError(
-                "--wave-length, --wave-period, --crest-at, --wave-phases and --wave-pressure "
-                "describe a wave: give --wave-height H with them"
+                f"{n['wave_length']}, {n['wave_period']}, {n['crest_at']}, {n['phases']} and "
+                f"{n['pressure']} describe a wave: give {n['wave_height']} with them"
             )
     if crest_at is not None and phases is not None:
-        raise HullsimError("give --crest-at X or --wave-phases N, not both")
+        raise HullsimError(f"give {n['crest_at']} or {n['phases']}, not both")
     if phases is not None:
-        phases = limits.GZ_WAVE_PHASES.check(phases, "--wave-phases")
-        limits.GZ_WAVE_WORK.check(phases * len(angles), "--wave-phases x --angles")
+        phases = limits.GZ_WAVE_PHASES.check(phases, n["phases"])
+        limits.GZ_WAVE_WORK.check(phases * len(angles), f"{n['phases']} x {n['angles']}")
     if pressure not in PRESSURES:
-        raise HullsimError(f"--wave-pressure must be one of {', '.join(PRESSURES)}")
+        raise HullsimError(f"{n['pressure']} must be one of {', '.join(PRESSURES)}")
     wave = None
     if wave_height is not None:
-        wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth)
+        wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth, n)
         psi = (
             2.0 * np.pi * np.arange(phases) / phases
             if phases is not None
-            else np.array([crest_phase(hull, wave, 0.0 if crest_at is None else crest_at)])
+            else np.array([crest_phase(hull, wave, 0.0 if crest_at is None else crest_at, n)])
         )
         _check_sampling(hull, wave)
 

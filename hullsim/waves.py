@@ -124,7 +124,7 @@ def wavenumber(omega: float, depth: float | None = None, g: float = G_STANDARD) 
     if depth is None or not math.isfinite(depth):
         return k_deep
     if depth <= 0:
-        raise HullsimError(f"--depth must be positive, got {depth!r}")
+        raise HullsimError(f"water depth must be positive, got {depth!r}")
     # Newton on f(k) = g k tanh(k d) - omega^2 from the shallow/deep blend
     k = max(k_deep, omega / math.sqrt(g * depth))
     for _ in range(100):
@@ -412,7 +412,14 @@ class Wave:
 BREAKING_STEEPNESS = 0.142
 
 
-def _check_steepness(height: float, k: float, depth: float, what: str = "wave") -> None:
+def _names(names: dict[str, str] | None) -> dict[str, str]:
+    """:data:`SEA_NAMES` with the caller's names (the command line's options) over them."""
+    return {**SEA_NAMES, **(names or {})}
+
+
+def _check_steepness(
+    height: float, k: float, depth: float, what: str = "wave", names: dict | None = None
+) -> None:
     """Refuse a wave steeper than breaking: H/lambda > 0.142 tanh(k d) (Miche).
 
     Below it k A coth(k d) < 0.45, so the linear particle orbits never cross and the
@@ -421,26 +428,29 @@ def _check_steepness(height: float, k: float, depth: float, what: str = "wave") 
     limit = BREAKING_STEEPNESS * (math.tanh(k * depth) if math.isfinite(depth) else 1.0)
     steep = height * k / (2.0 * math.pi)
     if steep > limit:
+        n = _names(names)
         raise HullsimError(
             f"the {what} is steeper than breaking: H/lambda = {steep:.3g} above the limit "
-            f"{limit:.3g} (Miche, 0.142 tanh kd); lower --wave-height or lengthen --wave-period"
+            f"{limit:.3g} (Miche, 0.142 tanh kd); lower {n['height']} or lengthen "
+            f"{n['period']}"
         )
 
 
-def _check_hT(height: float, period: float) -> None:
+def _check_hT(height: float, period: float, names: dict | None = None) -> None:
     """Height and period within :data:`hullsim.limits.WAVE_HEIGHT` and ``WAVE_PERIOD``."""
-    limits.WAVE_HEIGHT.check(height, "--wave-height")
-    limits.WAVE_PERIOD.check(period, "--wave-period")
+    n = _names(names)
+    limits.WAVE_HEIGHT.check(height, n["height"])
+    limits.WAVE_PERIOD.check(period, n["period"])
 
 
-def _check_depth(depth: float | None) -> float:
+def _check_depth(depth: float | None, names: dict | None = None) -> float:
     """The depth as a float (``inf`` for deep water, ``None``), within ``WATER_DEPTH``."""
     if depth is None:
         return math.inf
-    return limits.WATER_DEPTH.check(depth, "--depth")
+    return limits.WATER_DEPTH.check(depth, _names(names)["depth"])
 
 
-def _warn_shallow(height: float, k: float, depth: float) -> None:
+def _warn_shallow(height: float, k: float, depth: float, names: dict | None = None) -> None:
     """Warn when the Ursell number H lambda^2 / d^3 says linear theory is doubtful.
 
     Above :data:`hullsim.limits.URSELL_LINEAR` (26) a finite-depth wave is a
@@ -452,14 +462,14 @@ def _warn_shallow(height: float, k: float, depth: float) -> None:
     ursell = height * (2.0 * math.pi / k) ** 2 / depth**3
     if ursell > limits.URSELL_LINEAR:
         warnings.warn(
-            f"--depth {depth:g} m is shallow for this wave: the Ursell number H lambda^2/d^3 "
-            f"= {ursell:.3g} is above {limits.URSELL_LINEAR:g}, where linear (Airy) wave "
-            "theory describes the wave poorly (a cnoidal, shallow-water wave)",
+            f"{_names(names)['depth']} {depth:g} m is shallow for this wave: the Ursell "
+            f"number H lambda^2/d^3 = {ursell:.3g} is above {limits.URSELL_LINEAR:g}, where "
+            "linear (Airy) wave theory describes the wave poorly (a cnoidal, shallow-water wave)",
             stacklevel=3,
         )
 
 
-def _check_speed(speed: float, what: str = "--speed") -> float:
+def _check_speed(speed: float, what: str = "speed") -> float:
     """The forward speed within :data:`hullsim.limits.SPEED` (finite, not negative)."""
     return limits.SPEED.check(speed, what)
 
@@ -496,6 +506,8 @@ def regular(
     g: float = G_STANDARD,
     linear: bool = False,
     speed: float = 0.0,
+    *,
+    names: dict[str, str] | None = None,
 ) -> Wave:
     """A regular linear wave of height H = 2A and period T (eqs 14-20; §2.7 finite depth).
 
@@ -518,16 +530,19 @@ def regular(
     speed
         The ship's forward speed U, m/s (ahead): the sea is met at the encounter
         frequency omega_e = omega - k U cos(mu) (:func:`encounter_frequency`).
+    names
+        How to name the inputs in the errors (keys of :data:`SEA_NAMES`).
 
     Returns
     -------
     Wave
     """
-    _check_hT(height, period)
-    limits.WAVE_HEADING.check(heading_deg, "--heading")
-    limits.WAVE_PHASE.check(phase, "--phase")
-    U = _check_speed(speed)
-    d = _check_depth(depth)
+    n = _names(names)
+    _check_hT(height, period, n)
+    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    limits.WAVE_PHASE.check(phase, n["phase"])
+    U = _check_speed(speed, n["speed"])
+    d = _check_depth(depth, n)
     if height == 0:
         return calm(g, U)
     w = 2.0 * math.pi / period
@@ -535,8 +550,8 @@ def regular(
     mu = math.radians(heading_deg)
     if depth is not None and height / 2.0 >= d:
         raise HullsimError(f"wave amplitude {height / 2:g} m is not below the depth {d:g} m")
-    _check_steepness(height, k, d)
-    _warn_shallow(height, k, d)
+    _check_steepness(height, k, d, names=n)
+    _warn_shallow(height, k, d, n)
     wave = Wave(
         "regular",
         np.array([height / 2.0]),
@@ -571,6 +586,8 @@ def pulse(
     g: float = G_STANDARD,
     linear: bool = False,
     speed: float = 0.0,
+    *,
+    names: dict[str, str] | None = None,
 ) -> Wave:
     """A pulse of ``cycles`` regular waves with sin^2 ramps at both ends (§1, 'worst-case pulse').
 
@@ -579,8 +596,8 @@ def pulse(
     The taper is an approximation (a modulated linear wave, moving at the phase speed).
     With a forward ``speed`` the cycles are counted as they are met (encounter cycles).
     """
-    limits.PULSE_CYCLES.check(cycles, "--pulse-cycles")
-    w = regular(height, period, heading_deg, depth, 0.0, g, linear, speed)
+    limits.PULSE_CYCLES.check(cycles, _names(names)["pulse_cycles"])
+    w = regular(height, period, heading_deg, depth, 0.0, g, linear, speed, names=names)
     if w.kind == "calm":
         return w
     import dataclasses
@@ -613,11 +630,11 @@ def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
     )
 
 
-def _spectrum_kind(kind: object) -> str:
-    """``"jonswap"`` or ``"pm"`` (any case), or a :class:`HullsimError` naming --spectrum."""
+def _spectrum_kind(kind: object, what: str = "spectrum") -> str:
+    """``"jonswap"`` or ``"pm"`` (any case), or a :class:`HullsimError` naming ``what``."""
     name = kind.lower() if isinstance(kind, str) else None
     if name not in ("jonswap", "pm"):
-        raise HullsimError(f"--spectrum {kind!r} is not a spectrum: choose jonswap or pm")
+        raise HullsimError(f"{what} {kind!r} is not a spectrum: choose jonswap or pm")
     return name
 
 
@@ -658,6 +675,8 @@ def irregular(
     g: float = G_STANDARD,
     linear: bool = False,
     speed: float = 0.0,
+    *,
+    names: dict[str, str] | None = None,
 ) -> Wave:
     """An irregular sea: a sum of ``n_components`` from a JONSWAP or PM spectrum (Hs, Tp).
 
@@ -668,20 +687,21 @@ def irregular(
     (Hs/4)^2 exactly.  With a forward ``speed`` each component is met at its own
     encounter frequency; the sea's (in ``params``) is that of its largest component.
     """
-    _check_hT(hs, tp)
-    kind = _spectrum_kind(kind)
-    limits.WAVE_HEADING.check(heading_deg, "--heading")
-    U = _check_speed(speed)
-    d = _check_depth(depth)
+    n = _names(names)
+    _check_hT(hs, tp, n)
+    kind = _spectrum_kind(kind, n["spectrum"])
+    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    U = _check_speed(speed, n["speed"])
+    d = _check_depth(depth, n)
     n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
     if hs == 0:
         return calm(g, U)
     if seed is None:
-        raise HullsimError("an irregular sea needs --seed N")
-    seed = limits.SEED.check(seed, "--seed")
+        raise HullsimError(f"an irregular sea needs a {n['seed']}")
+    seed = limits.SEED.check(seed, n["seed"])
     kp = wavenumber(2 * math.pi / tp, depth, g)
-    _check_steepness(hs, kp, d, "sea (Hs over the peak wavelength)")
-    _warn_shallow(hs, kp, d)
+    _check_steepness(hs, kp, d, "sea (Hs over the peak wavelength)", n)
+    _warn_shallow(hs, kp, d, n)
     rng = np.random.default_rng(seed)
     wp = 2 * math.pi / tp
     edges = np.linspace(0.5 * wp, 3.5 * wp, n_components + 1)
@@ -728,6 +748,7 @@ SEA_NAMES = {
     "seed": "seed",
     "pulse_cycles": "pulse cycles",
     "speed": "speed",
+    "phase": "phase",
 }
 
 
@@ -785,7 +806,7 @@ def sea(
     -------
     Wave
     """
-    n = {**SEA_NAMES, **(names or {})}
+    n = _names(names)
     U = _check_speed(speed, n["speed"])
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
@@ -809,9 +830,13 @@ def sea(
             raise HullsimError(
                 f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
             )
-        return irregular(H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear, speed=U)
+        return irregular(
+            H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear, speed=U, names=n
+        )
     if seed is not None:
         raise HullsimError(f"{n['seed']} applies to {n['spectrum']} only")
     if pulse_cycles is not None:
-        return pulse(H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear, speed=U)
-    return regular(H, period, heading_deg, depth, g=g, linear=linear, speed=U)
+        return pulse(
+            H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear, speed=U, names=n
+        )
+    return regular(H, period, heading_deg, depth, g=g, linear=linear, speed=U, names=n)

@@ -154,11 +154,11 @@ def test_spectrum_components_and_seed_limits():
         with pytest.raises(HullsimError, match="n_components"):
             waves.irregular(2.0, 10.0, seed=1, n_components=n)
     for seed in (-1, 2**32, 3.5, "7"):
-        with pytest.raises(HullsimError, match="--seed"):
+        with pytest.raises(HullsimError, match="^seed"):
             waves.irregular(2.0, 10.0, seed=seed)
     with pytest.raises(HullsimError, match="gamma"):
         waves.spectrum(np.array([0.6]), 2.0, 10.0, "jonswap", gamma=0.5)
-    with pytest.raises(HullsimError, match="--spectrum"):
+    with pytest.raises(HullsimError, match="^spectrum 'bretschneider'"):
         waves.irregular(2.0, 10.0, seed=1, kind="bretschneider")
 
 
@@ -213,18 +213,19 @@ def test_validate_takes_the_same_ranges(capsys, case):
 
 
 def test_wave_library_checks_every_caller():
-    """The checks live in hullsim.waves, so every command building a sea gets them."""
+    """The checks live in hullsim.waves, so every command building a sea gets them (named
+    in the library's terms; the command line passes its options)."""
     for kwargs, needle in (
-        ({"period": 1e300}, "--wave-period"),
-        ({"heading_deg": math.nan}, "--heading"),
-        ({"depth": -1.0}, "--depth"),
-        ({"phase": math.inf}, "--phase"),
-        ({"height": 1e300}, "--wave-height"),
+        ({"period": 1e300}, "^wave period"),
+        ({"heading_deg": math.nan}, "^heading"),
+        ({"depth": -1.0}, "^depth"),
+        ({"phase": math.inf}, "^phase"),
+        ({"height": 1e300}, "^wave height"),
     ):
         args = {"height": 1.0, "period": 9.0} | kwargs
         with pytest.raises(HullsimError, match=needle):
             waves.regular(**args)
-    with pytest.raises(HullsimError, match="--pulse-cycles"):
+    with pytest.raises(HullsimError, match="^pulse cycles"):
         waves.pulse(1.0, 9.0, 0.0)
     # any heading is an angle modulo 360°: the same sea
     a, b = waves.regular(1.0, 9.0, 90.0), waves.regular(1.0, 9.0, 90.0 + 3600.0)

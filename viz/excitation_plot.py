@@ -23,7 +23,7 @@ def plot_excitation(rows: list[dict], path: str, title: str, swept: str = "perio
     Parameters
     ----------
     rows
-        One result per wave (:func:`hullsim.ui.cmd_excitation.result_json`).
+        One result per wave (:attr:`hullsim.excitation.ExcitationReport.rows`).
     path
         PNG file to write (atomically).
     title

@@ -29,8 +29,8 @@ EQ_PSI: dict[str, float] = {"36": 0.0, "46": 1.5 * math.pi}
 _NO_TABLE = np.zeros((0, 4))
 
 
-def psi_for(eq: str, psi_deg: float | None = None) -> float:
-    """Phase psi (radians) of the parametric term for ``--eq 36|46|45``.
+def psi_for(eq: str, psi_deg: float | None = None, names: dict[str, str] | None = None) -> float:
+    """Phase psi (radians) of the parametric term of equation (36), (46) or (45).
 
     Parameters
     ----------
@@ -39,6 +39,9 @@ def psi_for(eq: str, psi_deg: float | None = None) -> float:
         (general phase, ``psi_deg`` required).
     psi_deg
         Phase in degrees for eq. (45).
+    names
+        How to name ``eq`` and ``psi`` in the errors (the command line passes ``--eq``
+        and ``--psi``).
 
     Returns
     -------
@@ -47,14 +50,15 @@ def psi_for(eq: str, psi_deg: float | None = None) -> float:
     """
     from hullsim.errors import HullsimError
 
+    n = {"eq": "equation", "psi": "psi_deg", **(names or {})}
     if eq == "45":
         if psi_deg is None:
-            raise HullsimError("--eq 45 needs --psi DEG")
+            raise HullsimError(f"{n['eq']} 45 needs {n['psi']}")
         return math.radians(psi_deg)
     if eq not in EQ_PSI:
         raise HullsimError(f"unknown equation {eq!r}: choose 36, 46 or 45")
     if psi_deg is not None:
-        raise HullsimError(f"--psi applies to --eq 45 only, not {eq}")
+        raise HullsimError(f"{n['psi']} applies to {n['eq']} 45 only, not {eq}")
     return EQ_PSI[eq]
 
 

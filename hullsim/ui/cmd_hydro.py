@@ -111,63 +111,34 @@ def cmd_hulls(args: argparse.Namespace) -> int:
     return 0
 
 
-def _opt(value: float | None, fmt: str, unit: str = "") -> str:
-    """A number for the text output, or "n/a" where it is undefined."""
-    return "n/a" if value is None else f"{value:{fmt}}{unit}"
-
-
-def form_lines(res: dict) -> list[str]:
-    """Text lines of the form particulars of :func:`hullsim.hydrostatics.particulars`."""
-    ends = res["waterline_ends_x_m"]
-    aft, fore = res["hull_x_extent_m"]
-    return [
-        f"  waterline   Lwl {res['lwl_m']:.3f} m   Bwl {res['bwl_m']:.3f} m   "
-        + ("no waterline" if ends is None else f"ends x = {ends[0]:.3f} to {ends[1]:.3f} m")
-        + f"   (hull x = {aft:.3f} to {fore:.3f} m)",
-        f"  coefficients  CB {_opt(res['cb'], '.4f')}   Cwp {_opt(res['cwp'], '.4f')}   "
-        f"CM {_opt(res['cm'], '.4f')}   CP {_opt(res['cp'], '.4f')}",
-        f"  LCB {res['lcb_from_aft_m']:.3f} m from aft, {res['lcb_from_midship_m']:+.3f} m "
-        f"from midship   LCF {_opt(res['lcf_from_aft_m'], '.3f', ' m')} from aft, "
-        f"{_opt(res['lcf_from_midship_m'], '+.3f', ' m')} from midship (+ forward)",
-        f"  wetted surface {res['wetted_surface_m2']:.6g} m^2   "
-        f"TPC {res['tpc_t_per_cm']:.4g} t/cm   "
-        f"MCT 1 cm {_opt(res['mct_1cm_t_m_per_cm'], '.4g', ' t m/cm')}",
-        f"  BM_L {_opt(res['bml_m'], '.4f', ' m')}   GM_L {_opt(res['gml_m'], '.4f', ' m')}",
-    ]
+#: How :func:`hullsim.stability.gz_report` names its inputs on the command line.
+GZ_OPTIONS = {
+    "angles": "--angles",
+    "trim": "--trim",
+    "wave_height": "--wave-height",
+    "wave_length": "--wave-length",
+    "wave_period": "--wave-period",
+    "heading": "--heading",
+    "depth": "--depth",
+    "crest_at": "--crest-at",
+    "phases": "--wave-phases",
+    "pressure": "--wave-pressure",
+}
 
 
 def cmd_hydrostatics(args: argparse.Namespace) -> int:
-    from hullsim.limits import HEEL
-    from hullsim.stability import particulars
+    from hullsim.results import hydrostatics_report
 
-    heel = HEEL.check(args.heel, "--heel")
     hull = load_hull_from_args(args)
-    res = particulars(hull, heel_deg=heel, trim=args.trim)
-    res.update(provenance(args, hull))
-    a = res["at_heel"]
-    text = "\n".join(
-        [
-            f"{hull.name}: {hull.description}",
-            f"  mass        {res['mass_kg']:.6g} kg   volume {res['volume_m3']:.6g} m^3",
-            f"  draught     {res['draught_m']:.4f} m   KG {res['kg_m']:.4f} m   "
-            f"TCG {res['tcg_m']:.4f} m",
-            f"  KB {res['kb_m']:.4f} m   BM {res['bm_m']:.4f} m   KM {res['km_m']:.4f} m   "
-            f"GM {res['gm_m']:.4f} m",
-            f"  waterplane  {res['waterplane_area_m2']:.6g} m^2   stations {res['stations']}",
-            *form_lines(res),
-            f"  at {heel:g} deg ({args.trim} trim): v_s {a['v_s_m']:.4f} m   "
-            f"GZ {a['gz_m']:.4f} m   trim {a['trim_deg']:+.4f} deg (+ bow down)",
-        ]
-    )
-    emit(res, args, text)
+    rep = hydrostatics_report(hull, args.heel, args.trim, "--heel")
+    emit(rep.to_json() | provenance(args, hull), args, rep.text())
     return 0
 
 
 def cmd_gz(args: argparse.Namespace) -> int:
-    from hullsim.limits import HEEL
     from hullsim.results import gz_report
 
-    angles = [HEEL.check(a, "--angles") for a in parse_range(args.angles, "--angles")]
+    angles = parse_range(args.angles, "--angles")
     hull = load_hull_from_args(args)
     rep = gz_report(
         hull,
@@ -181,60 +152,12 @@ def cmd_gz(args: argparse.Namespace) -> int:
         crest_at=args.crest_at,
         phases=args.wave_phases,
         pressure=args.wave_pressure,
+        names=GZ_OPTIONS,
     )
     res = rep.to_json() | provenance(args, hull)
     if args.png:
         from viz.gz_plot import plot_gz
 
         plot_gz(res, args.png)
-    emit(res, args, "\n".join(gz_lines(res)))
+    emit(res, args, rep.text())
     return 0
-
-
-def gz_lines(res: dict) -> list[str]:
-    """Text lines of :func:`hullsim.stability.gz_report`."""
-    avs = res["angle_of_vanishing_stability_deg"]
-    lines = [
-        f"{res['hull']}: GM {res['gm_m']:.4f} m, max GZ {res['max_gz_m']:.4f} m at "
-        f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at "
-        + ("none below 180 deg" if avs is None else f"{avs:.2f} deg")
-        + f" (still water, {res['trim']} trim, LCG {res['lcg_m']:.4f} m)",
-        f"areas: 0-30 deg {res['area_0_30_mrad']:.4f} m rad, "
-        f"0-40 deg {res['area_0_40_mrad']:.4f} m rad",
-    ]
-    wave = res.get("wave")
-    if not wave:
-        lines.append(f"{'heel deg':>9} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}")
-        rows = zip(res["angles_deg"], res["gz_m"], res["heave_m"], res["trim_deg"])
-        lines += [f"{a:9.2f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, g, h, t in rows]
-        return lines
-    lines.append(
-        f"wave: H {wave['height_m']:g} m, length {wave['length_m']:.4g} m, period "
-        f"{wave['period_s']:.4g} s, heading {wave['heading_deg']:g} deg; pressure "
-        f"{res['pressure']}; GM still water {res['gm_still_water_m']:.4f} m"
-    )
-    if isinstance(res["wave_gm_m"], list):
-        for ph, x, gm, mx in zip(
-            res["phase_deg"], res["crest_at_m"], res["wave_gm_m"], res["wave_max_gz_m"]
-        ):
-            at = "" if x is None else f", crest at {x:+.3f} m"
-            lines.append(f"  phase {ph:6.1f} deg{at}: GM {gm:.4f} m, max GZ {mx:.4f} m")
-        lines.append(f"{'heel deg':>9} {'still GZ m':>10} {'min GZ m':>9} {'max GZ m':>9}")
-        rows = zip(
-            res["angles_deg"],
-            res["still_water_gz_m"],
-            res["envelope_min_gz_m"],
-            res["envelope_max_gz_m"],
-        )
-        lines += [f"{a:9.2f} {s:10.4f} {lo:9.4f} {hi:9.4f}" for a, s, lo, hi in rows]
-        return lines
-    lines.append(
-        f"  crest at {res['crest_at_m']:+.3f} m: GM {res['wave_gm_m']:.4f} m, max GZ "
-        f"{res['wave_max_gz_m']:.4f} m at {res['wave_angle_of_max_gz_deg']:.2f} deg"
-    )
-    lines.append(f"{'heel deg':>9} {'still GZ m':>10} {'GZ m':>9} {'heave m':>9} {'trim deg':>9}")
-    rows = zip(
-        res["angles_deg"], res["still_water_gz_m"], res["gz_m"], res["heave_m"], res["trim_deg"]
-    )
-    lines += [f"{a:9.2f} {s:10.4f} {g:9.4f} {h:9.4f} {t:9.4f}" for a, s, g, h, t in rows]
-    return lines

@@ -259,7 +259,7 @@ def equation_args(args: argparse.Namespace) -> tuple[float, float, float]:
     """(beta, omega, psi) of the canonical equation's options (psi in radians)."""
     from hullsim.models.canonical import psi_for
 
-    return args.beta, args.omega, psi_for(args.eq, args.psi)
+    return args.beta, args.omega, psi_for(args.eq, args.psi, {"eq": "--eq", "psi": "--psi"})
 
 
 def write_npz(path: str, arrays: dict) -> None:
