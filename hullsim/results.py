@@ -200,6 +200,45 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     return GZReport(report(hull, angles_deg, **options))
 
 
+def loading_json(hull: Any) -> dict:
+    """The resolved loading condition of ``hull`` (what every JSON's provenance records,
+    so that defaults and values derived from a draught are recorded too).
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+
+    Returns
+    -------
+    dict
+        ``source``, ``mass_kg``, ``draught_m``, ``kg_m``, ``tcg_m``, ``lcg_m``,
+        ``gyradius_m``, ``rho_kg_m3``, ``stations`` and, for a mesh, ``mesh``: how it was
+        placed (hull = scale (mesh - baseline)).
+    """
+    out = {
+        "source": hull.source,
+        "mass_kg": hull.mass,
+        "draught_m": hull.draught,
+        "kg_m": hull.kg,
+        "tcg_m": hull.tcg,
+        "lcg_m": hull.lcg,
+        "gyradius_m": hull.gyradius,
+        "rho_kg_m3": hull.rho,
+        "stations": hull.sections.n_stations,
+    }
+    mesh = getattr(hull.sections, "mesh", None)
+    if mesh is not None:
+        out["mesh"] = {
+            "file": mesh.file,
+            "axes": mesh.axes,
+            "scale": mesh.scale,
+            "baseline_z": mesh.baseline_z,
+            "waterline_z": mesh.waterline_z,
+        }
+    return out
+
+
 def _opt(value: float | None, fmt: str, unit: str = "") -> str:
     """A number for a text output, or "n/a" where it is undefined."""
     return "n/a" if value is None else f"{value:{fmt}}{unit}"

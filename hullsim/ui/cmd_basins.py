@@ -16,47 +16,28 @@ from hullsim.models import MODELS
 from hullsim.ui.common import (
     add_equation_args,
     add_hull_args,
-    add_speed_arg,
     add_study_outputs,
+    add_wave_args,
     count_arg,
-    emit,
     equation_args,
-    finite_float,
+    finish,
+    flags,
     hull_overrides,
     load_hull_from_args,
     parse_range,
-    provenance,
     range_arg,
-    write_npz,
 )
 
 #: The options of the canonical basin, as the library's checks name their inputs
 #: (:data:`hullsim.dynamics.basins.NAMES`).
-BASIN_OPTIONS = {
-    "F": "--F",
-    "G": "--G",
-    "beta": "--beta",
-    "omega": "--omega",
-    "psi": "--psi",
-    "escape": "--escape",
-    "grid": "--grid",
-    "cycles": "--cycles",
-    "steps": "--steps",
-    "phase": "--phase",
-    "window": "--window",
-}
+BASIN_OPTIONS = flags(
+    "F", "G", "beta", "omega", "psi", "escape", "grid", "cycles", "steps", "phase", "window"
+)
 #: The options of a hull's basin (its F, G, beta, omega come from the mapping).
-HULL_OPTIONS = {
-    "grid": "--grid",
-    "cycles": "--cycles",
-    "steps": "--steps",
-    "phase": "--phase",
-    "heading": "--heading",
-    "period": "--wave-period",
-    "height": "--wave-height",
-    "speed": "--speed",
-    "window": "--window (mapped to the canonical x, x')",
-}
+HULL_OPTIONS = flags(
+    "grid", "cycles", "steps", "phase", "heading", "speed", period="--wave-period",
+    height="--wave-height", window="--window (mapped to the canonical x, x')",
+)  # fmt: skip
 
 
 def _window_arg(text: str) -> tuple[float, float, float, float]:
@@ -76,31 +57,30 @@ def _window_arg(text: str) -> tuple[float, float, float, float]:
     return w  # type: ignore[return-value]
 
 
+def _add_starts(g, grid: int | None, grid_help: str, steps_help: str, phase_help: str) -> None:
+    """``--grid``, ``--steps`` and ``--phase``: the starts of a basin and their integration."""
+    g.add_argument("--grid", type=count_arg(limits.GRID), default=grid, help=grid_help)
+    g.add_argument("--steps", type=count_arg(limits.BASIN_STEPS), help=steps_help)
+    g.add_argument(
+        "--phase", type=range_arg(limits.ANGLE), default=0.0, metavar="DEG", help=phase_help
+    )
+
+
 def _add_basin_args(p: argparse.ArgumentParser) -> None:
     # defaults are None and resolved from hullsim.dynamics.basins inside the commands, so
     # that registering the commands does not import numba
     g = p.add_argument_group("basin")
-    g.add_argument(
-        "--grid",
-        type=count_arg(limits.GRID),
-        help="starts per side (default 201; 21 with --model coupled)",
+    _add_starts(
+        g,
+        None,
+        "starts per side (default 201; 21 with --model coupled)",
+        "RK4 steps per forcing cycle (default 100)",
+        "start phase omega t0, degrees (default 0)",
     )
     g.add_argument(
         "--cycles",
         type=count_arg(limits.CYCLES),
         help="forcing cycles a safe start survives (default 16)",
-    )
-    g.add_argument(
-        "--steps",
-        type=count_arg(limits.BASIN_STEPS),
-        help="RK4 steps per forcing cycle (default 100)",
-    )
-    g.add_argument(
-        "--phase",
-        type=range_arg(limits.ANGLE),
-        default=0.0,
-        metavar="DEG",
-        help="start phase omega t0, degrees (default 0)",
     )
     g.add_argument(
         "--escape", type=range_arg(limits.ESCAPE), help="escape threshold on x (default 1.5)"
@@ -113,6 +93,10 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
         help="window of starts x, x' (default -0.8,1.2,-1,1 as in Fig. 5); with HULL roll "
         "angle and rate, deg and deg/s (default that window mapped by (32)-(35))",
     )
+    _add_npz(p)
+
+
+def _add_npz(p: argparse.ArgumentParser) -> None:
     p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
 
 
@@ -228,40 +212,23 @@ def _register_capsize_diagram(sub) -> None:
         default="GIM",
         help="integrity measure for the critical level (default GIM)",
     )
-    p.add_argument(
-        "--grid", type=count_arg(limits.GRID), default=101, help="starts per side (default 101)"
-    )
-    p.add_argument(
-        "--steps",
-        type=count_arg(limits.BASIN_STEPS),
-        help="RK4 steps per wave period (default 100)",
-    )
-    p.add_argument(
-        "--phase",
-        type=range_arg(limits.ANGLE),
-        default=0.0,
-        metavar="DEG",
-        help="wave phase at the start, deg (default 0: crest at the hull)",
+    _add_starts(
+        p,
+        101,
+        "starts per side (default 101)",
+        "RK4 steps per wave period (default 100)",
+        "wave phase at the start, deg (default 0: crest at the hull)",
     )
     _add_wave_args(p, single=False)
     _add_sweep_args(p)
-    p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
+    _add_npz(p)
     add_study_outputs(p, cmd_capsize_diagram)
 
 
 def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
     g = p.add_argument_group("wave (with HULL)")
-    if single:
-        g.add_argument("--wave-height", type=finite_float, metavar="H", help="wave height H, m")
-        g.add_argument("--wave-period", type=finite_float, metavar="T", help="wave period T, s")
-    g.add_argument(
-        "--heading",
-        type=range_arg(limits.ANGLE),
-        default=90.0,
-        metavar="DEG",
-        help="wave direction of travel, deg (default 90: beam sea towards port)",
-    )
-    add_speed_arg(g)
+    period = "wave period T, s" if single else None
+    add_wave_args(g, height=single, period=period, depth=False, speed=True, angle=True)
 
 
 def _add_sweep_args(p: argparse.ArgumentParser) -> None:
@@ -322,22 +289,16 @@ def cmd_basin(args: argparse.Namespace) -> int:
         window=args.window,
         names=BASIN_OPTIONS,
     )
-    _write_basin(args, res.arrays(), res.basin.safe)
-    if args.png:
+    args.rrd_images = {"safe_basin": res.basin.safe}
+
+    def plot(path: str) -> None:
         from viz.basin_plots import basin_portrait
 
         title = f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg"
         points = [a.points for a in res.integrity.attractors]
-        basin_portrait(res.basin.safe, args.window, args.png, title=title, attractors=points)
-    emit(res.to_json() | provenance(args, psi_rad=psi), args, res.text())
-    return 0
+        basin_portrait(res.basin.safe, args.window, path, title=title, attractors=points)
 
-
-def _write_basin(args: argparse.Namespace, arrays: dict, safe) -> None:
-    """``--npz`` the basin's arrays; the safe set for ``--rrd``."""
-    if args.npz:
-        write_npz(args.npz, arrays)
-    args.rrd_images = {"safe_basin": safe}
+    return finish(args, res, plot=plot, psi_rad=psi)
 
 
 def _check_hull_basin_args(args: argparse.Namespace) -> None:
@@ -381,45 +342,28 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    if args.model == "coupled":
-        return _coupled_basin_outputs(args, res)
-    hb = res.forced
-    _write_basin(args, res.arrays(), hb.basin.safe)
-    if args.png:
-        _hull_portrait(args, res.hull_name, hb.basin, hb.window_deg, res.attractors_deg)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+    coupled = args.model == "coupled"
+    basin = res.reduced.basin if coupled else res.forced.basin
+    if not coupled:
+        args.rrd_images = {"safe_basin": basin.safe}
 
+    def plot(path: str) -> None:
+        from viz.basin_plots import basin_portrait
 
-def _hull_portrait(args: argparse.Namespace, name: str, basin, window, attractors=None, safe=None):
-    """``--png`` of a hull's basin (``safe``: the coupled model's), in roll angle and rate."""
-    from viz.basin_plots import basin_portrait
+        extra = {} if coupled else {"attractors": res.attractors_deg}
+        name = f"{res.hull_name} (coupled)" if coupled else res.hull_name
+        basin_portrait(
+            res.safe if coupled else basin.safe,
+            (res.reduced if coupled else res.forced).window_deg,
+            path,
+            title=f"{name}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
+            f"{basin.cycles} waves",
+            xlabel="roll angle at start, deg",
+            vlabel="roll rate at start, deg/s",
+            **extra,
+        )
 
-    coupled = " (coupled)" if safe is not None else ""
-    title = (
-        f"{name}{coupled}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
-        f"{basin.cycles} waves"
-    )
-    basin_portrait(
-        basin.safe if safe is None else safe,
-        window,
-        args.png,
-        title=title,
-        attractors=attractors,
-        xlabel="roll angle at start, deg",
-        vlabel="roll rate at start, deg/s",
-    )
-
-
-def _coupled_basin_outputs(args: argparse.Namespace, res) -> int:
-    """The outputs of ``basin HULL --model coupled``."""
-    red = res.reduced
-    if args.npz:
-        write_npz(args.npz, res.arrays())
-    if args.png:
-        _hull_portrait(args, res.hull_name, red.basin, red.window_deg, safe=res.safe)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+    return finish(args, res, plot=plot)
 
 
 def cmd_integrity(args: argparse.Namespace) -> int:
@@ -445,19 +389,15 @@ def cmd_integrity(args: argparse.Namespace) -> int:
         names={**BASIN_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
         **_sweep_options(args),
     )
-    if args.npz:
-        write_npz(args.npz, res.arrays())
-    if args.png:
-        from viz.basin_plots import integrity_diagram as plot
+
+    def plot(path: str) -> None:
+        from viz.basin_plots import integrity_diagram as draw
 
         curve = res.curve(f"G = {args.ray:g}F", lim=not args.no_attractors)
-        plot(
-            [curve],
-            args.png,
-            title=f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}",
-        )
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+        title = f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}"
+        draw([curve], path, title=title)
+
+    return finish(args, res, plot=plot)
 
 
 def cmd_capsize_diagram(args: argparse.Namespace) -> int:
@@ -468,7 +408,6 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     heights = None if args.heights is None else parse_range(args.heights, "--heights")
     load_hull_from_args(args)  # a bad hull or loading fails here, in one line
     names = {**HULL_OPTIONS, "window": "window", "cycles": "--pulse-cycles"}
-    names |= {"periods": "--periods", "heights": "--heights"}
     res = capsize_diagram(
         args.hull,
         hull_overrides(args),
@@ -479,25 +418,24 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
         phase_deg=args.phase,
         heading_deg=args.heading,
         measure=args.measure,
-        names=names,
+        names=names | flags("periods", "heights"),
         speed=args.speed,
         **({} if args.steps is None else {"steps_per_cycle": args.steps}),
         **_sweep_options(args),
     )
-    v = res.values
-    if args.npz:
-        write_npz(args.npz, res.arrays())
-    if args.png:
-        from viz.basin_plots import capsize_diagram as plot
 
+    def plot(path: str) -> None:
+        from viz.basin_plots import capsize_diagram as draw
+
+        v = res.values
         idx = v["index"]
-        plot(
+        draw(
             v["periods_s"],
             v["critical_height_m"],
-            args.png,
+            path,
             title=f"{args.hull}: transient capsize diagram, {args.pulse_cycles} waves",
             index=None if idx is None else (idx["period_s"], idx["steepness"]),
             breaking=v["breaking_height_m"],
         )
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+
+    return finish(args, res, plot=plot)

@@ -20,10 +20,12 @@ from hullsim.ui.common import (
     add_equation_args,
     add_hull_args,
     add_study_outputs,
+    add_wave_args,
     count_arg,
     emit,
     equation_args,
-    finite_float,
+    finish,
+    flags,
     load_hull_from_args,
     parse_range,
     provenance,
@@ -32,23 +34,14 @@ from hullsim.ui.common import (
 
 #: The options of the orbit analyses, as the library's checks name their inputs
 #: (:data:`hullsim.dynamics.orbits.NAMES`).
-RAY_OPTIONS = {
-    "beta": "--beta",
-    "omega": "--omega",
-    "psi": "--psi",
-    "steps": "--steps",
-    "alpha": "--ray",
-    "lam_max": "--F-max",
-    "cascade": "--cascade",
-    "crisis": "--crisis-cycles",
-    "ramp": "--ramp-rate",
-    "rays": "--rays",
-    "r_max": "--F-max",
-}
+RAY_OPTIONS = flags(
+    "beta", "omega", "psi", "steps", "cascade", "rays", alpha="--ray", lam_max="--F-max",
+    crisis="--crisis-cycles", ramp="--ramp-rate", r_max="--F-max",
+)  # fmt: skip
 #: ... and of ``bifurcation HULL`` (its beta, omega, psi and ray come from the wave).
-HULL_RAY_OPTIONS = {**RAY_OPTIONS, "period": "--wave-period", "depth": "--depth", "tcg": "--tcg"}
+HULL_RAY_OPTIONS = RAY_OPTIONS | flags("depth", "tcg", period="--wave-period")
 #: The options of ``mathieu``'s chart.
-CHART_OPTIONS = {"steps": "--steps", "chart_omega": "--chart-omega", "chart_G": "--chart-G"}
+CHART_OPTIONS = flags("steps", "chart_omega", "chart_G")
 
 
 def _ray(text: str) -> float:
@@ -98,22 +91,12 @@ def _register_bifurcation(sub) -> None:
     )
     add_hull_args(p, optional=True)
     p.add_argument(
-        "--wave-period", type=finite_float, metavar="T", help="wave period for a HULL, s"
-    )
-    p.add_argument(
         "--restoring",
         choices=list(HULL_RESTORINGS),
         help="a HULL's restoring: tabulated (its reduced roll model, as basin HULL; default) "
         "or quadratic (the fit (32): eq. 36)",
     )
-    p.add_argument(
-        "--heading",
-        type=range_arg(limits.ANGLE),
-        default=90.0,
-        metavar="DEG",
-        help="wave direction for a HULL: 90 beam sea towards port (default 90)",
-    )
-    p.add_argument("--depth", type=finite_float, metavar="D", help="water depth for a HULL, m")
+    add_wave_args(p, height=False, period="wave period for a HULL, s", angle=True)
     p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
     add_equation_args(p)
     g = _numerics(
@@ -234,13 +217,14 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
             "the ray has no homoclinic tangency (its forcing terms cancel in the Melnikov "
             "function): no threshold to plot; leave out --png"
         )
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.dynamics_plots import plot_melnikov
 
         title = f"Melnikov threshold, eq. ({args.eq}), beta={beta:g}, omega={omega:g}"
-        plot_melnikov(args.png, res.curve(), res.point, title=title)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+        plot_melnikov(path, res.curve(), res.point, title=title)
+
+    return finish(args, res, plot=plot)
 
 
 def cmd_mathieu(args: argparse.Namespace) -> int:
@@ -262,15 +246,16 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
         names=CHART_OPTIONS,
         **chart,
     )
-    crit = res.critical
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.dynamics_plots import plot_ince_strutt
 
+        crit = res.critical
         point = None if crit is None else (omega, crit.G_critical)
         title = f"Ince-Strutt chart of x = 0, beta = {beta:g}"
-        plot_ince_strutt(args.png, res.chart_omegas, res.chart_Gs, res.chart, point, title=title)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+        plot_ince_strutt(path, res.chart_omegas, res.chart_Gs, res.chart, point, title=title)
+
+    return finish(args, res, plot=plot)
 
 
 @contextlib.contextmanager
@@ -301,6 +286,17 @@ def _ray_numerics(args: argparse.Namespace) -> dict:
     }
 
 
+def _branch_plot(res, title: str):
+    """``--png`` of a ray's analysis: its branch, the points found and the ramps."""
+
+    def plot(path: str) -> None:
+        from viz.dynamics_plots import plot_branch
+
+        plot_branch(path, res.run.branch, res.values, res.run.ramp_arrays, title=title)
+
+    return plot
+
+
 def cmd_bifurcation(args: argparse.Namespace) -> int:
     """``hullsim bifurcation``: folds, flips, cascade, crisis and jumps along a ray."""
     if args.hull is not None or args.wave_period is not None:
@@ -327,18 +323,12 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
             progress=say,
             names=RAY_OPTIONS,
         )
-    if args.png:
-        from viz.dynamics_plots import plot_branch
-
-        title = f"eq. ({args.eq}), G = {args.ray:g} F, beta = {beta:g}, omega = {omega:g}"
-        plot_branch(args.png, res.run.branch, res.values, res.run.ramp_arrays, title=title)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+    title = f"eq. ({args.eq}), G = {args.ray:g} F, beta = {beta:g}, omega = {omega:g}"
+    return finish(args, res, plot=_branch_plot(res, title))
 
 
-def _bifurcation_hull(args: argparse.Namespace) -> int:
-    """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T
-    (:func:`hullsim.dynamics.bifurcation.hull_bifurcation`)."""
+def _check_hull_ray_args(args: argparse.Namespace) -> None:
+    """Refuse the canonical equation's options with a HULL."""
     if args.hull is None or args.wave_period is None:
         raise HullsimError("a hull needs both HULL and --wave-period T")
     if args.ray is not None:
@@ -351,6 +341,12 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
             "--eq, --psi, --beta and --omega apply to the canonical equation; a "
             "HULL takes its own from the mapping (33)-(35)"
         )
+
+
+def _bifurcation_hull(args: argparse.Namespace) -> int:
+    """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T
+    (:func:`hullsim.dynamics.bifurcation.hull_bifurcation`)."""
+    _check_hull_ray_args(args)
     from hullsim.dynamics.bifurcation import hull_bifurcation
 
     hull = load_hull_from_args(args)
@@ -366,18 +362,16 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
             progress=say,
             names=HULL_RAY_OPTIONS,
         )
+    can = res.canonical
+    title = (
+        f"{args.hull}, T = {args.wave_period:g} s, {args.restoring} restoring: "
+        f"G = {res.alpha:.3g} F, beta = {can.beta:.3g}, omega = {can.omega:.3g}"
+    )
+    if args.png:
+        _branch_plot(res, title)(args.png)
     canonical = ("eq", "psi", "beta", "omega")
     used = argparse.Namespace(**{k: v for k, v in vars(args).items() if k not in canonical})
     result = res.to_json() | provenance(used, hull, mapped=res.mapped)
-    if args.png:
-        from viz.dynamics_plots import plot_branch
-
-        can = res.canonical
-        title = (
-            f"{args.hull}, T = {args.wave_period:g} s, {args.restoring} restoring: "
-            f"G = {res.alpha:.3g} F, beta = {can.beta:.3g}, omega = {can.omega:.3g}"
-        )
-        plot_branch(args.png, res.run.branch, res.values, res.run.ramp_arrays, title=title)
     emit(result, args, res.text(args.hull))
     return 0
 
@@ -405,10 +399,11 @@ def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
         )
     finally:
         bar.close()
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.dynamics_plots import plot_fg_diagram
 
         title = f"eq. ({args.eq}), beta = {beta:g}, omega = {omega:g}"
-        plot_fg_diagram(args.png, res.diagram, title=title)
-    emit(res.to_json() | provenance(args), args, res.text())
-    return 0
+        plot_fg_diagram(path, res.diagram, title=title)
+
+    return finish(args, res, plot=plot)

@@ -9,9 +9,8 @@ from hullsim.ui.common import (
     WAVE_OPTIONS,
     add_hull_args,
     add_output_args,
-    add_speed_arg,
+    add_wave_args,
     emit,
-    finite_float,
     load_hull_from_args,
     parse_range,
     provenance,
@@ -27,24 +26,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     add_hull_args(p)
     w = p.add_argument_group("regular wave")
-    w.add_argument(
-        "--wave-height", type=finite_float, required=True, metavar="H", help="wave height H, m"
-    )
-    w.add_argument("--wave-period", type=finite_float, metavar="T", help="wave period, s")
+    add_wave_args(w, period="wave period, s", speed=True, required=True)
     w.add_argument(
         "--sweep-period",
         metavar="START:STOP:STEP",
         help="periods, s, instead of --wave-period (STOP included)",
     )
-    w.add_argument(
-        "--heading",
-        type=finite_float,
-        default=90.0,
-        metavar="DEG",
-        help="direction of travel: 90 beam sea towards port (default), 270 towards starboard",
-    )
-    w.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
-    add_speed_arg(w)
     p.add_argument(
         "--sweep-scale",
         metavar="S | START:STOP:STEP",

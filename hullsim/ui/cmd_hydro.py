@@ -8,6 +8,7 @@ from hullsim import limits
 from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
+    add_wave_args,
     count_arg,
     emit,
     finite_float,
@@ -30,22 +31,10 @@ def _add_trim_arg(p: argparse.ArgumentParser) -> None:
 def _add_wave_args(p: argparse.ArgumentParser) -> None:
     """``gz``'s options of a regular wave along the hull (GZ in waves)."""
     w = p.add_argument_group("GZ in a regular wave (static balance on the wave's profile)")
-    w.add_argument("--wave-height", type=finite_float, metavar="H", help="wave height H, m")
+    add_wave_args(
+        w, heading=180.0, period="wave period, s (instead of --wave-length; both: they must agree)"
+    )
     w.add_argument("--wave-length", type=finite_float, metavar="L", help="wave length, m")
-    w.add_argument(
-        "--wave-period",
-        type=finite_float,
-        metavar="T",
-        help="wave period, s (instead of --wave-length; both: they must agree)",
-    )
-    w.add_argument(
-        "--heading",
-        type=finite_float,
-        default=180.0,
-        metavar="DEG",
-        help="direction of travel: 180 head seas (default), 0 following, 90/270 beam",
-    )
-    w.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
     at = w.add_mutually_exclusive_group()
     at.add_argument(
         "--crest-at",

@@ -52,6 +52,46 @@ def add_speed_arg(group) -> None:
     group.add_argument("--speed", type=float, default=0.0, metavar="U", help=SPEED_HELP)
 
 
+def flags(*keys: str, **special: str) -> dict[str, str]:
+    """How a library's checks name their inputs on the command line: each key ``k`` as the
+    option ``--k`` (underscores as hyphens), and the ``special`` ones as given."""
+    return {k: "--" + k.replace("_", "-") for k in keys} | special
+
+
+def add_wave_args(
+    g,
+    *,
+    heading: float = 90.0,
+    height: bool = True,
+    period: str | None = "wave period T, s",
+    depth: bool = True,
+    speed: bool = False,
+    angle: bool = False,
+    required: bool = False,
+) -> None:
+    """The options of a regular wave, one help each: ``--wave-height H`` (``required``),
+    ``--wave-period T`` (with the help ``period``; None: none), ``--heading DEG`` (default
+    ``heading``; ``angle``: within :data:`hullsim.limits.ANGLE` as it is parsed, else any
+    finite number, checked by the library), ``--depth D`` and ``--speed U``."""
+    if height:
+        h = "wave height H, m"
+        g.add_argument("--wave-height", type=finite_float, required=required, metavar="H", help=h)
+    if period:
+        g.add_argument("--wave-period", type=finite_float, metavar="T", help=period)
+    g.add_argument(
+        "--heading",
+        type=range_arg(limits.ANGLE) if angle else finite_float,
+        default=heading,
+        metavar="DEG",
+        help=f"direction of travel, deg (default {heading:g}): 90 beam sea towards port, "
+        "270 towards starboard, 180 head seas, 0 following",
+    )
+    if depth:
+        g.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
+    if speed:
+        add_speed_arg(g)
+
+
 def finite_float(text: str) -> float:
     """An argparse type: a finite number (no nan or inf)."""
     try:
@@ -303,26 +343,9 @@ def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, A
         if k not in ("func", "json", "rrd_images") and v is not None
     }
     if hull is not None:
-        inputs["loading"] = {
-            "source": hull.source,
-            "mass_kg": hull.mass,
-            "draught_m": hull.draught,
-            "kg_m": hull.kg,
-            "tcg_m": hull.tcg,
-            "lcg_m": hull.lcg,
-            "gyradius_m": hull.gyradius,
-            "rho_kg_m3": hull.rho,
-            "stations": hull.sections.n_stations,
-        }
-        mesh = getattr(hull.sections, "mesh", None)
-        if mesh is not None:  # how the mesh was placed: hull = scale (mesh - baseline)
-            inputs["loading"]["mesh"] = {
-                "file": mesh.file,
-                "axes": mesh.axes,
-                "scale": mesh.scale,
-                "baseline_z": mesh.baseline_z,
-                "waterline_z": mesh.waterline_z,
-            }
+        from hullsim.results import loading_json
+
+        inputs["loading"] = loading_json(hull)
     inputs.update(extra)
     return {"hullsim_version": __version__, "inputs": inputs}
 
@@ -341,6 +364,20 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
         sys.stdout.write(dumps(result) + "\n")
     else:
         sys.stdout.write(text.rstrip("\n") + "\n")
+
+
+def finish(
+    args: argparse.Namespace, res: Any, hull: Any = None, plot: Any = None, **extra: Any
+) -> int:
+    """A command's outputs of its result ``res`` (``to_json()``, ``text()``): ``--npz``
+    its ``arrays()`` (where the command has the option), ``--png`` by ``plot(path)``, and
+    the JSON (with :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text."""
+    if getattr(args, "npz", None):
+        write_npz(args.npz, res.arrays())
+    if plot is not None and getattr(args, "png", None):
+        plot(args.png)
+    emit(res.to_json() | provenance(args, hull, **extra), args, res.text())
+    return 0
 
 
 def add_study_outputs(p: argparse.ArgumentParser, func) -> None:

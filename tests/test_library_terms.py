@@ -1,0 +1,154 @@
+"""Library errors say what is wrong in the library's terms; the command line names its flags.
+
+Each library call below gets a bad input from Python and must raise a
+:class:`hullsim.errors.HullsimError` whose message names the input as the library calls it
+(``wave period``, ``crest position``...) and no command-line option (``--x``); the same
+input given on the command line must still name the option, in one line on stderr with
+exit status 2 (the ``names`` the command modules pass).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import pytest
+
+from hullsim import stability, waves
+from hullsim.errors import HullsimError
+from hullsim.excitation import excitation_study, scaled_hull
+from hullsim.hull import load_hull
+from hullsim.models.canonical import psi_for
+from hullsim.ui.cli import main
+
+FLAG = re.compile(r"(^|[\s(])--[a-zA-Z]")
+
+
+@pytest.fixture(scope="module")
+def box():
+    return load_hull("box-2to1")
+
+
+def _library_message(call) -> str:
+    with pytest.raises(HullsimError) as err:
+        call()
+    msg = str(err.value)
+    assert not FLAG.search(msg), f"a command-line flag in a library error: {msg}"
+    return msg
+
+
+def _cli_line(capsys, argv: list[str]) -> str:
+    code = main(argv)
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2 and len(lines) == 1 and "Traceback" not in err, err
+    return lines[0]
+
+
+#: (library call on the box hull, what the library names, the command line, what it names)
+CASES = {
+    "breaking wave": (
+        lambda box: waves.regular(10.0, 5.0),
+        ("steeper than breaking", "lower wave height or lengthen wave period"),
+        ["simulate", "box-2to1", "--wave-height", "10", "--wave-period", "5"],
+        ("steeper than breaking", "lower --wave-height or lengthen --wave-period"),
+    ),
+    "pulse of no cycles": (
+        lambda box: waves.pulse(1.0, 9.0, 0.0),
+        ("pulse cycles",),
+        ["simulate", "box-2to1", "--wave-height", "1", "--wave-period", "9", "--pulse-cycles", "0"],
+        ("--pulse-cycles",),
+    ),
+    "unknown spectrum": (
+        lambda box: waves.irregular(2.0, 10.0, seed=1, kind="bretschneider"),
+        ("spectrum 'bretschneider'",),
+        None,
+        None,
+    ),
+    "crest in beam seas": (
+        lambda box: stability.gz_report(box, [0.0, 10.0], wave_height=1.0, wave_length=20.0,
+                                        heading_deg=90.0, crest_at=3.0),
+        ("crest position has no meaning in beam seas", "use wave phases"),
+        ["gz", "box-2to1", "--wave-height", "1", "--wave-length", "20", "--heading", "90",
+         "--crest-at", "3"],
+        ("--crest-at has no meaning in beam seas", "use --wave-phases"),
+    ),
+    "a wave without a height": (
+        lambda box: stability.gz_report(box, [0.0], crest_at=3.0),
+        ("crest position", "give wave height with them"),
+        ["gz", "box-2to1", "--crest-at", "3"],
+        ("--crest-at", "give --wave-height with them"),
+    ),
+    "length and period disagree": (
+        lambda box: stability.gz_report(box, [0.0], wave_height=1.0, wave_length=20.0,
+                                        wave_period=9.0),
+        ("wave length 20 m and wave period 9 s disagree",),
+        ["gz", "box-2to1", "--wave-height", "1", "--wave-length", "20", "--wave-period", "9"],
+        ("--wave-length 20 m and --wave-period 9 s disagree",),
+    ),
+    "eq 45 without psi": (
+        lambda box: psi_for("45"),
+        ("equation 45 needs psi_deg",),
+        ["basin", "--eq", "45"],
+        ("--eq 45 needs --psi",),
+    ),
+    "psi with eq 36": (
+        lambda box: psi_for("36", 30.0),
+        ("psi_deg applies to equation 45 only",),
+        ["mathieu", "--psi", "30"],
+        ("--psi applies to --eq 45 only",),
+    ),
+    "scale factor zero": (
+        lambda box: scaled_hull(box, 0.0),
+        ("scale factor",),
+        ["excitation", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--sweep-scale",
+         "0"],
+        ("--sweep-scale", "outside"),
+    ),
+    "excitation in calm water": (
+        lambda box: excitation_study(box, 0.0, 8.0),
+        ("wave height 0 is calm water",),
+        ["excitation", "box-2to1", "--wave-height", "0", "--wave-period", "8"],
+        ("--wave-height 0 is calm water",),
+    ),
+    "excitation period out of range": (
+        lambda box: excitation_study(box, 1.0, [8.0, 1e9]),
+        ("wave period",),
+        ["excitation", "box-2to1", "--wave-height", "1", "--sweep-period", "8:1e9:5e8"],
+        ("--sweep-period", "outside"),
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_library_names_its_terms_and_the_cli_its_flags(capsys, box, case):
+    call, lib_needles, argv, cli_needles = CASES[case]
+    msg = _library_message(lambda: call(box))
+    for n in lib_needles:
+        assert n in msg, (n, msg)
+    if argv is None:
+        return
+    line = _cli_line(capsys, argv)
+    for n in cli_needles:
+        assert n in line, (n, line)
+
+
+def test_the_check_finds_a_flag():
+    """The pattern that the library's messages must not match does match a flag."""
+    assert FLAG.search("give --wave-height H") and FLAG.search("(--tcg)")
+    assert not FLAG.search("H/lambda -- below") and not FLAG.search("x = -0.5")
+
+
+def test_every_wave_input_in_library_terms():
+    """Each input of a regular wave, bad from Python, is named as :data:`waves.SEA_NAMES`."""
+    for kwargs, term in (
+        ({"period": 1e300}, "wave period"),
+        ({"height": 1e300}, "wave height"),
+        ({"heading_deg": math.nan}, "heading"),
+        ({"depth": -1.0}, "depth"),
+        ({"phase": math.inf}, "phase"),
+        ({"speed": -1.0}, "speed"),
+    ):
+        args = {"height": 1.0, "period": 9.0} | kwargs
+        msg = _library_message(lambda a=args: waves.regular(**a))
+        assert msg.startswith(term), msg
