@@ -12,6 +12,7 @@ from hullsim.ui.common import (
     count_arg,
     emit,
     finite_float,
+    flags,
     load_hull_from_args,
     parse_range,
     provenance,
@@ -60,7 +61,7 @@ def _add_wave_args(p: argparse.ArgumentParser) -> None:
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the hydrostatics commands to the ``hullsim`` parser."""
     p = sub.add_parser("hulls", help="list the bundled hulls")
-    p.add_argument("--json", action="store_true", help="print the list as JSON")
+    add_output_args(p, png=False)
     p.set_defaults(func=cmd_hulls)
 
     p = sub.add_parser("hydrostatics", help="upright particulars and the balance at a heel")
@@ -101,18 +102,10 @@ def cmd_hulls(args: argparse.Namespace) -> int:
 
 
 #: How :func:`hullsim.stability.gz_report` names its inputs on the command line.
-GZ_OPTIONS = {
-    "angles": "--angles",
-    "trim": "--trim",
-    "wave_height": "--wave-height",
-    "wave_length": "--wave-length",
-    "wave_period": "--wave-period",
-    "heading": "--heading",
-    "depth": "--depth",
-    "crest_at": "--crest-at",
-    "phases": "--wave-phases",
-    "pressure": "--wave-pressure",
-}
+GZ_OPTIONS = flags(
+    "angles", "trim", "wave_height", "wave_length", "wave_period", "heading", "depth",
+    "crest_at", phases="--wave-phases", pressure="--wave-pressure",
+)  # fmt: skip
 
 
 def cmd_hydrostatics(args: argparse.Namespace) -> int:

@@ -11,32 +11,25 @@ from typing import Any
 from hullsim import limits
 from hullsim.errors import HullsimError
 
+
+def flags(*keys: str, **special: str) -> dict[str, str]:
+    """How a library's checks name their inputs on the command line: each key ``k`` as the
+    option ``--k`` (underscores as hyphens), and the ``special`` ones as given."""
+    return {k: "--" + k.replace("_", "-") for k in keys} | special
+
+
 #: How :func:`hullsim.waves.sea` names its inputs on the command line.
-WAVE_OPTIONS = {
-    "height": "--wave-height",
-    "period": "--wave-period",
-    "heading": "--heading",
-    "depth": "--depth",
-    "spectrum": "--spectrum",
-    "seed": "--seed",
-    "pulse_cycles": "--pulse-cycles",
-    "speed": "--speed",
-}
+WAVE_OPTIONS = flags(
+    "heading", "depth", "spectrum", "seed", "pulse_cycles", "speed",
+    height="--wave-height", period="--wave-period",
+)  # fmt: skip
 
 #: How the checks of a run (:data:`hullsim.models.simulate.RUN_NAMES`) name its inputs on
 #: the command line.
-RUN_OPTIONS = {
-    "duration": "--duration",
-    "dt": "--dt",
-    "stations": "--stations",
-    "depth": "--depth",
-    "pulse_cycles": "--pulse-cycles",
-    "initial_roll": "--initial-roll",
-    "initial_heave": "--initial-heave",
-    "capsize_angle": "--capsize-angle",
-    "height": "--wave-height",
-    "speed": "--speed",
-}
+RUN_OPTIONS = flags(
+    "duration", "dt", "stations", "depth", "pulse_cycles", "initial_roll", "initial_heave",
+    "capsize_angle", "speed", height="--wave-height",
+)  # fmt: skip
 
 #: The help of ``--speed`` (every command with a sea: :func:`add_speed_arg`).
 SPEED_HELP = (
@@ -50,12 +43,6 @@ SPEED_HELP = (
 def add_speed_arg(group) -> None:
     """``--speed U`` (m/s, default 0), checked by :data:`hullsim.limits.SPEED` where used."""
     group.add_argument("--speed", type=float, default=0.0, metavar="U", help=SPEED_HELP)
-
-
-def flags(*keys: str, **special: str) -> dict[str, str]:
-    """How a library's checks name their inputs on the command line: each key ``k`` as the
-    option ``--k`` (underscores as hyphens), and the ``special`` ones as given."""
-    return {k: "--" + k.replace("_", "-") for k in keys} | special
 
 
 def add_wave_args(
