@@ -777,20 +777,8 @@ def gz_report(
     n = _gz_names(names)
     check_trim(trim, n["trim"])
     angles = [limits.HEEL.check(a, n["angles"]) for a in angles_deg]
-    wave_args = (wave_length, wave_period, crest_at, phases)
-    if wave_height is None:
-        if any(v is not None for v in wave_args) or pressure != "hydrostatic":
-            raise HullsimError(
-                f"{n['wave_length']}, {n['wave_period']}, {n['crest_at']}, {n['phases']} and "
-                f"{n['pressure']} describe a wave: give {n['wave_height']} with them"
-            )
-    if crest_at is not None and phases is not None:
-        raise HullsimError(f"give {n['crest_at']} or {n['phases']}, not both")
-    if phases is not None:
-        phases = limits.GZ_WAVE_PHASES.check(phases, n["phases"])
-        limits.GZ_WAVE_WORK.check(phases * len(angles), f"{n['phases']} x {n['angles']}")
-    if pressure not in PRESSURES:
-        raise HullsimError(f"{n['pressure']} must be one of {', '.join(PRESSURES)}")
+    given = wave_length is not None or wave_period is not None or crest_at is not None
+    phases = _check_wave_options(n, len(angles), wave_height, given, crest_at, phases, pressure)
     wave = None
     if wave_height is not None:
         wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth, n)
@@ -827,20 +815,9 @@ def gz_report(
     def one(a):
         return a.tolist() if family else a[0].tolist()
 
-    p = wave.params
     res.update(
         {
-            "wave": {
-                "height_m": wave_height,
-                "length_m": p["wavelength_m"],
-                "period_s": p.get("wave_period_s"),
-                "heading_deg": heading_deg,
-                "depth_m": depth,
-                "steepness_H_over_lambda": (
-                    0.0 if wave.is_calm else wave_height * float(wave.k[0]) / (2.0 * math.pi)
-                ),
-                "length_along_hull_m": None if wave.is_calm else _finite(apparent_length(wave)),
-            },
+            "wave": _wave_json(wave, wave_height, heading_deg, depth),
             "pressure": pressure,
             "pressure_model": PRESSURES[pressure],
             "phase_deg": one(np.degrees(psi)),
@@ -865,6 +842,48 @@ def gz_report(
         res["envelope_min_gz_m"] = wc.gz.min(axis=0).tolist()
         res["envelope_max_gz_m"] = wc.gz.max(axis=0).tolist()
     return res
+
+
+def _check_wave_options(
+    n: dict[str, str],
+    n_angles: int,
+    wave_height: float | None,
+    given: bool,
+    crest_at: float | None,
+    phases: int | None,
+    pressure: str,
+) -> int | None:
+    """Refuse wave options without a wave height, a crest position with phases, too many
+    phases and an unknown pressure model; the number of phases, checked (or None)."""
+    if wave_height is None and (given or phases is not None or pressure != "hydrostatic"):
+        raise HullsimError(
+            f"{n['wave_length']}, {n['wave_period']}, {n['crest_at']}, {n['phases']} and "
+            f"{n['pressure']} describe a wave: give {n['wave_height']} with them"
+        )
+    if crest_at is not None and phases is not None:
+        raise HullsimError(f"give {n['crest_at']} or {n['phases']}, not both")
+    if phases is not None:
+        phases = limits.GZ_WAVE_PHASES.check(phases, n["phases"])
+        limits.GZ_WAVE_WORK.check(phases * n_angles, f"{n['phases']} x {n['angles']}")
+    if pressure not in PRESSURES:
+        raise HullsimError(f"{n['pressure']} must be one of {', '.join(PRESSURES)}")
+    return phases
+
+
+def _wave_json(wave, height: float, heading_deg: float, depth: float | None) -> dict:
+    """The ``wave`` block of :func:`gz_report`."""
+    p = wave.params
+    return {
+        "height_m": height,
+        "length_m": p["wavelength_m"],
+        "period_s": p.get("wave_period_s"),
+        "heading_deg": heading_deg,
+        "depth_m": depth,
+        "steepness_H_over_lambda": (
+            0.0 if wave.is_calm else height * float(wave.k[0]) / (2.0 * math.pi)
+        ),
+        "length_along_hull_m": None if wave.is_calm else _finite(apparent_length(wave)),
+    }
 
 
 def _finite(v: float) -> float | None:
