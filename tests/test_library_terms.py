@@ -19,6 +19,7 @@ from hullsim.errors import HullsimError
 from hullsim.excitation import excitation_study, scaled_hull
 from hullsim.hull import load_hull
 from hullsim.models.canonical import psi_for
+from hullsim.results import gz_report, hydrostatics_report
 from hullsim.ui.cli import main
 
 FLAG = re.compile(r"(^|[\s(])--[a-zA-Z]")
@@ -152,3 +153,54 @@ def test_every_wave_input_in_library_terms():
         args = {"height": 1.0, "period": 9.0} | kwargs
         msg = _library_message(lambda a=args: waves.regular(**a))
         assert msg.startswith(term), msg
+
+
+# ------------------------------------- the commands print the results of the library
+
+
+#: command line -> the same result from Python
+SAME = {
+    "hydrostatics": (
+        ["hydrostatics", "box-2to1", "--heel", "10", "--trim", "fixed"],
+        lambda box: hydrostatics_report(box, 10.0, "fixed"),
+    ),
+    "gz in a wave family": (
+        ["gz", "box-2to1", "--angles", "0:30:10", "--wave-height", "1", "--wave-length", "30"]
+        + ["--wave-phases", "4"],
+        lambda box: gz_report(
+            box, [0.0, 10.0, 20.0, 30.0], wave_height=1.0, wave_length=30.0, phases=4
+        ),
+    ),
+    "excitation": (
+        ["excitation", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--heading", "60"],
+        lambda box: excitation_study(box, 1.0, 8.0, 60.0),
+    ),
+    "excitation sweep": (
+        ["excitation", "box-2to1", "--wave-height", "1", "--sweep-period", "6:8:2"],
+        lambda box: excitation_study(box, 1.0, [6.0, 8.0]),
+    ),
+    "excitation scales": (
+        ["excitation", "box-2to1", "--wave-height", "1", "--wave-period", "8"]
+        + ["--sweep-scale", "1:2:1"],
+        lambda box: excitation_study(box, 1.0, 8.0, scales=[1.0, 2.0]),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(SAME))
+def test_the_command_prints_the_result_of_the_library(capsys, box, case):
+    """``--json`` is the result's ``to_json()`` plus the provenance, and the text is its
+    ``text()``: the command formats nothing itself."""
+    import json
+
+    from hullsim.io import dumps
+
+    argv, study = SAME[case]
+    res = study(box)
+    assert main([*argv, "--json"]) == 0
+    cli = json.loads(capsys.readouterr().out)
+    assert {"hullsim_version", "inputs"} <= set(cli)
+    cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
+    assert cli == json.loads(dumps(res.to_json()))
+    assert main(argv) == 0
+    assert capsys.readouterr().out == res.text().rstrip("\n") + "\n"

@@ -61,16 +61,23 @@ def _numerics(p, F_max: float, F_help: str, steps: int, crisis: int, crisis_help
     ``--crisis-cycles`` (returned, for more)."""
     g = p.add_argument_group("numerics")
     g.add_argument("--F-max", type=range_arg(limits.F_MAX), default=F_max, help=F_help)
-    g.add_argument(
-        "--steps",
-        type=count_arg(limits.ORBIT_STEPS),
-        default=steps,
-        help=f"RK4 steps per period (default {steps})",
-    )
+    _steps_arg(g, steps)
     g.add_argument(
         "--crisis-cycles", type=count_arg(limits.CRISIS_CYCLES), default=crisis, help=crisis_help
     )
     return g
+
+
+def _steps_arg(g, steps: int) -> None:
+    """``--steps``: RK4 steps per period of the orbit commands (default ``steps``)."""
+    h = f"RK4 steps per period (default {steps})"
+    g.add_argument("--steps", type=count_arg(limits.ORBIT_STEPS), default=steps, help=h)
+
+
+def _ray_arg(p, default: float | None = None, note: str = "") -> None:
+    """``--ray ALPHA``: the control ray G = ALPHA F (:func:`_ray`)."""
+    h = f"control ray G = ALPHA F{note}"
+    p.add_argument("--ray", type=_ray, default=default, metavar="ALPHA", help=h)
 
 
 def register(sub) -> None:
@@ -97,7 +104,7 @@ def _register_bifurcation(sub) -> None:
         "or quadratic (the fit (32): eq. 36)",
     )
     add_wave_args(p, height=False, period="wave period for a HULL, s", angle=True)
-    p.add_argument("--ray", type=_ray, metavar="ALPHA", help="control ray G = ALPHA F")
+    _ray_arg(p)
     add_equation_args(p)
     g = _numerics(
         p,
@@ -157,13 +164,7 @@ def _register_melnikov(sub) -> None:
         "along the ray G = ALPHA F, by quadrature along the homoclinic orbit of "
         "x'' + x - x^2 = 0; ALPHA = inf gives the threshold |G| on the G axis.",
     )
-    p.add_argument(
-        "--ray",
-        type=_ray,
-        default=0.0,
-        metavar="ALPHA",
-        help="control ray G = ALPHA F (default 0: direct forcing only)",
-    )
+    _ray_arg(p, 0.0, " (default 0: direct forcing only)")
     add_equation_args(p)
     add_study_outputs(p, cmd_melnikov)
 
@@ -184,12 +185,7 @@ def _register_mathieu(sub) -> None:
         default=5.0,
         help="largest |G| searched for G_critical (default 5)",
     )
-    p.add_argument(
-        "--steps",
-        type=count_arg(limits.ORBIT_STEPS),
-        default=400,
-        help="RK4 steps per period (default 400)",
-    )
+    _steps_arg(p, 400)
     for opt, default, what in (
         ("--chart-omega", "0.2:2.6:0.01", "frequencies"),
         ("--chart-G", "0:2.5:0.01", "parametric magnitudes"),
