@@ -60,7 +60,8 @@ PROSE_DOCSTRINGS = {"list_hulls", "particulars", "upright"}
 @pytest.mark.parametrize("name", API)
 def test_public_api_is_typed_and_documented(name):
     """Each function of ``hullsim.__all__`` resolves lazily, has type hints on its
-    parameters and return, and a numpy docstring with Parameters and Returns."""
+    parameters and return, and a numpy docstring with Parameters and Returns (a class:
+    Attributes)."""
     fn = getattr(hullsim, name)
     assert callable(fn) and fn.__name__ == name
     sig = inspect.signature(fn)
@@ -70,6 +71,9 @@ def test_public_api_is_typed_and_documented(name):
     doc = inspect.getdoc(fn) or ""
     assert doc, f"{name}: no docstring"
     if name in PROSE_DOCSTRINGS:
+        return
+    if inspect.isclass(fn):  # a dataclass: its fields are its parameters
+        assert "Attributes\n----------" in doc or "Parameters\n----------" in doc, name
         return
     if sig.parameters:
         assert "Parameters\n----------" in doc, f"{name}: no Parameters section"
