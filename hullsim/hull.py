@@ -58,13 +58,20 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar, overload
 
 import numpy as np
 
 from hullsim import geometry, limits, meshio
 from hullsim.errors import HullsimError
+
+if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
+
+#: A dataclass of number fields (:func:`_table`).
+_T = TypeVar("_T", bound="DataclassInstance")
 
 #: Standard gravity, m/s^2.
 G_STANDARD = 9.80665
@@ -121,13 +128,21 @@ class WindLever:
     lever: float = 0.0
     exponent: float = 2.0
 
-    def __call__(self, theta):
-        """Lever at roll angle ``theta`` (radians)."""
+    @overload
+    def __call__(self, theta: float) -> float: ...
+    @overload
+    def __call__(self, theta: np.ndarray) -> np.ndarray: ...
+    def __call__(self, theta: float | np.ndarray) -> float | np.ndarray:
+        """Lever at roll angle ``theta`` (radians), a float or an array like ``theta``."""
         c = np.cos(theta)
         return self.lever * np.sign(c) * np.abs(c) ** self.exponent
 
-    def derivative(self, theta):
-        """d l_w / d theta (radians)."""
+    @overload
+    def derivative(self, theta: float) -> float: ...
+    @overload
+    def derivative(self, theta: np.ndarray) -> np.ndarray: ...
+    def derivative(self, theta: float | np.ndarray) -> float | np.ndarray:
+        """d l_w / d theta (radians), a float or an array like ``theta``."""
         if self.exponent == 0.0:  # a constant lever (its sign flip at 90° aside)
             return np.zeros_like(np.asarray(theta, dtype=float))
         c = np.cos(theta)
@@ -278,7 +293,7 @@ class Hull:
 # ----------------------------------------------------------------------------- loading
 
 
-def bundled_dir():
+def bundled_dir() -> Traversable:
     """The directory of bundled hull files (package data ``hullsim.hulls``)."""
     return resources.files("hullsim.hulls")
 
@@ -417,7 +432,12 @@ _MESH_OPTIONS = {"scale": "--scale", "baseline_z": "--baseline-z", "waterline_z"
 
 
 def _mesh_placement(
-    data: dict, where: str, base: Path | None, overrides: dict, axes: str | None, **options
+    data: dict[str, Any],
+    where: str,
+    base: Path | None,
+    overrides: dict[str, Any],
+    axes: str | None,
+    **options: float | None,
 ) -> None:
     """Put ``--scale``, ``--baseline-z`` and ``--waterline-z`` into the mesh geometry.
 
@@ -434,7 +454,7 @@ def _mesh_placement(
             f"geometry is {kind!r} (change its size or baseline in its hull file)",
             where,
         )
-    if not is_mesh:
+    if not is_mesh or not isinstance(geo, dict):
         return
     geo = data["geometry"] = dict(geo)
     labels = {k: f"geometry.{k}" for k in _MESH_OPTIONS}
@@ -679,17 +699,14 @@ def _number(
     where: str,
     name: str,
     *,
-    required: bool = False,
-    default: float | None = None,
     positive: bool = False,
     nonneg: bool = False,
     rng: limits.Range | None = None,
-) -> float | None:
-    """A number field of ``table`` (``name.key`` in messages), finite, optionally in ``rng``."""
+) -> float:
+    """A number field of ``table`` (``name.key`` in messages), required, finite, optionally
+    in ``rng``."""
     if key not in table:
-        if required:
-            raise HullsimError(f"missing field {key} in [{name}]", where)
-        return default
+        raise HullsimError(f"missing field {key} in [{name}]", where)
     val = table[key]
     if not _is_number(val):
         raise HullsimError(f"{name}.{key} must be a number, got {_describe(val)}", where)
@@ -797,13 +814,13 @@ def _build(
     load = _loading(data["loading"], overrides, sections, where, base)
     beam = load["beam"]
     lever = limits.WIND_LEVER_BEAMS
-    if not lever.low * beam <= wind.lever <= lever.high * beam:
+    if not lever.low_end * beam <= wind.lever <= lever.high_end * beam:
         raise HullsimError(
             f"wind.lever = {wind.lever:g} m is beyond the hull's beam ({beam:g} m): {lever.why}",
             where,
         )
     err = sections.volume_error(load["areas"])
-    if err > limits.STATION_VOLUME_ERROR.high:
+    if err > limits.STATION_VOLUME_ERROR.high_end:
         table = geo.get("type") == "offsets"
         warnings.warn(
             f"{where}: {sections.n_stations} station{'' if sections.n_stations == 1 else 's'} "
@@ -871,7 +888,7 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
     ymin, zmin, ymax, zmax = sections.bounds
     beam, height = ymax - ymin, zmax - zmin
     full = sections.total_volume()
-    least = limits.DISPLACEMENT_FRACTION.low
+    least = limits.DISPLACEMENT_FRACTION.low_end
     if "draught" in values:
         draught, label = values["draught"], labels["draught"]
         if not zmin < draught <= zmax:
@@ -919,17 +936,17 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
             )
         areas = _clip_upright(sections, draught)[1]
     freeboard = zmax - draught
-    if freeboard < limits.FREEBOARD_FRACTION.low * height:
+    if freeboard < limits.FREEBOARD_FRACTION.low_end * height:
         warnings.warn(
             f"{where}: the freeboard is only {freeboard:.3g} m, under "
-            f"{100 * limits.FREEBOARD_FRACTION.low:g} % of the hull's height: the deck edge "
+            f"{100 * limits.FREEBOARD_FRACTION.low_end:g} % of the hull's height: the deck edge "
             "immerses at the slightest heel",
             stacklevel=4,
         )
 
     kg, label = values["kg"], labels["kg"]
     size = max(float(sections.weight.sum()), beam, height)
-    reach = limits.KG_REACH.high * size
+    reach = limits.KG_REACH.high_end * size
     if not zmin - reach <= kg <= zmax + reach:
         side, edge = ("deck", zmax) if kg > zmax else ("keel", zmin)
         raise HullsimError(
@@ -945,16 +962,17 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
     tcg = values.get("tcg", 0.0)
     label = labels.get("tcg", "TCG (by default 0: give --tcg)")
     side, edge = ("port", ymax) if tcg > 0 else ("starboard", ymin)
-    if not abs(tcg) < limits.TCG_HALF_BEAM.high * (edge if tcg > 0 else -edge):
+    if not abs(tcg) < limits.TCG_HALF_BEAM.high_end * (edge if tcg > 0 else -edge):
         raise HullsimError(
             f"{label} = {tcg:g} m puts G at or beyond the hull's {side} side "
             f"(y = {edge:g} m): {limits.TCG_HALF_BEAM.why}",
             where,
         )
-    if abs(tcg) > limits.TCG_USUAL.high * beam:
+    usual_tcg = limits.TCG_USUAL.high_end
+    if abs(tcg) > usual_tcg * beam:
         warnings.warn(
-            f"{where}: TCG {tcg:g} m is more than {100 * limits.TCG_USUAL.high:g} % of the beam "
-            f"({limits.TCG_USUAL.high * beam:g} m): {limits.TCG_USUAL.why}",
+            f"{where}: TCG {tcg:g} m is more than {100 * usual_tcg:g} % of the beam "
+            f"({usual_tcg * beam:g} m): {limits.TCG_USUAL.why}",
             stacklevel=4,
         )
 
@@ -962,7 +980,7 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
 
     gyradius = values.get("gyradius", 0.4 * beam)
     label = labels.get("gyradius", "loading.gyradius")
-    lowest = limits.GYRADIUS_MIN.low * beam
+    lowest = limits.GYRADIUS_MIN.low_end * beam
     if not gyradius >= lowest:
         raise HullsimError(
             f"{label} = {gyradius:g} m is below {limits.GYRADIUS_MIN.low:g} of the beam "
@@ -977,7 +995,7 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
             where,
         )
     usual = limits.GYRADIUS_USUAL
-    if not usual.low * beam <= gyradius <= usual.high * beam:
+    if not usual.low_end * beam <= gyradius <= usual.high_end * beam:
         warnings.warn(
             f"{where}: gyradius {gyradius:g} m is {gyradius / beam:.2g} of the beam, outside "
             f"the usual {usual.low:g} to {usual.high:g} of it: {usual.why}",
@@ -997,7 +1015,11 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
 
 
 def _check_lcg(
-    lcg: float | None, label: str | None, sections: geometry.Sections, areas, where: str
+    lcg: float | None,
+    label: str | None,
+    sections: geometry.Sections,
+    areas: np.ndarray,
+    where: str,
 ) -> float | None:
     """LCG within the hull's length (:data:`hullsim.limits.LCG_LENGTH`), warned of beyond
     :data:`hullsim.limits.LCG_USUAL` of the length from the upright LCB; None stays None
@@ -1008,7 +1030,7 @@ def _check_lcg(
     length = fore - aft
     frac = (lcg - aft) / length
     rng = limits.LCG_LENGTH
-    if not rng.low < frac < rng.high:
+    if not rng.low_end < frac < rng.high_end:
         raise HullsimError(
             f"{label} = {lcg:g} m puts G at or beyond the hull's {'fore' if frac > 0.5 else 'aft'} "
             f"end (hull x = {aft:g} to {fore:g} m): {rng.why}",
@@ -1018,16 +1040,17 @@ def _check_lcg(
     if vol > 0:
         lcb = float(np.dot(sections.weight, areas * sections.cell_centres)) / vol
         usual = limits.LCG_USUAL
-        if abs(lcg - lcb) > usual.high * length:
+        if abs(lcg - lcb) > usual.high_end * length:
             warnings.warn(
                 f"{where}: LCG {lcg:g} m is {abs(lcg - lcb):.3g} m from the upright LCB "
-                f"({lcb:.4g} m), more than {100 * usual.high:g} % of the length: {usual.why}",
+                f"({lcb:.4g} m), more than {100 * usual.high_end:g} % of the length: {usual.why}",
                 stacklevel=5,
             )
     return float(lcg)
 
 
-def _table(table: dict, cls, where: str, name: str):
+def _table(table: dict[str, Any], cls: type[_T], where: str, name: str) -> _T:
+    """The dataclass ``cls`` from the number fields of ``table`` ([``name``])."""
     fields = {f.name for f in dataclasses.fields(cls)}
     _check_keys(table, fields, where, name)
     vals = {k: _number(table, k, where, name, rng=_TABLE_RANGES.get(k)) for k in table}
@@ -1045,7 +1068,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  #
         )
     if kind == "section":
         _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
-        length = _number(geo, "length", where, "geometry", required=True, rng=limits.DIMENSION)
+        length = _number(geo, "length", where, "geometry", rng=limits.DIMENSION)
         n = _int(geo, "stations", where, "geometry", 20)
         if ("polygon" in geo) == ("polygons" in geo):
             raise HullsimError("[geometry] needs one of polygon or polygons", where)
@@ -1074,7 +1097,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  #
         for i, row in enumerate(rows):
             name = f"geometry.station[{i}]"
             _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
-            xs.append(_number(row, "x", where, name, required=True, rng=limits.COORDINATE))
+            xs.append(_number(row, "x", where, name, rng=limits.COORDINATE))
             if ("polygon" in row) == ("half_breadths" in row):
                 raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
             if "polygon" in row:
@@ -1114,7 +1137,7 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  #
             geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"
         )
         vals = {
-            k: _number(geo, k, where, "geometry", required=True, rng=limits.DIMENSION)
+            k: _number(geo, k, where, "geometry", rng=limits.DIMENSION)
             for k in ("length", "beam", "draught", "depth")
         }
         if vals["depth"] < vals["draught"]:

@@ -109,6 +109,20 @@ class Range:
             )
         return x
 
+    @property
+    def low_end(self) -> float:
+        """:attr:`low` of a range bounded below, for arithmetic (ValueError if unbounded)."""
+        if self.low is None:
+            raise ValueError(f"the range of {self.name} has no low end")
+        return self.low
+
+    @property
+    def high_end(self) -> float:
+        """:attr:`high` of a range bounded above, for arithmetic (ValueError if unbounded)."""
+        if self.high is None:
+            raise ValueError(f"the range of {self.name} has no high end")
+        return self.high
+
     def describe(self) -> str:
         """The interval as text, e.g. ``(0, 1e+06] m``."""
         lo = "-inf" if self.low is None else f"{self.low:g}"
