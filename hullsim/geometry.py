@@ -14,6 +14,7 @@ import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import shapely
@@ -22,6 +23,10 @@ from shapely.geometry.polygon import orient
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+
+if TYPE_CHECKING:
+    import trimesh
+    from shapely.geometry import LinearRing
 
 
 @dataclass(frozen=True)
@@ -50,7 +55,7 @@ class Sections:
 
     x: np.ndarray
     weight: np.ndarray
-    polygons: list
+    polygons: list[Polygon | MultiPolygon]
     verts: np.ndarray = field(repr=False)
     ring_ptr: np.ndarray = field(repr=False)
     ring_station: np.ndarray = field(repr=False)
@@ -153,7 +158,7 @@ class Sections:
 def build_sections(
     x: Sequence[float] | np.ndarray,
     weight: Sequence[float] | np.ndarray,
-    polygons: Sequence,
+    polygons: Sequence[Polygon | MultiPolygon],
     where: str,
     reference_volume: float | None = None,
 ) -> Sections:
@@ -234,7 +239,7 @@ def _check_extent(sections: Sections, where: str) -> None:
         limits.DIMENSION.check(size, f"the sections' overall {what}", where)
 
 
-def check_polygon(poly, where: str, what: str) -> None:
+def check_polygon(poly: Polygon | MultiPolygon, where: str, what: str) -> None:
     """Raise :class:`HullsimError` unless ``poly`` is a valid section of positive area."""
     if poly.is_empty:
         raise HullsimError(f"{what} is empty", where)
@@ -248,7 +253,7 @@ def check_polygon(poly, where: str, what: str) -> None:
         raise HullsimError(f"{what} has zero area", where)
 
 
-def polygon_from_points(points, where: str, what: str) -> Polygon:
+def polygon_from_points(points: object, where: str, what: str) -> Polygon:
     """A shapely Polygon from a closed ring of [y, z] points, with clear errors.
 
     The ring must be closed: its last point repeats the first (as in GeoJSON).
@@ -296,18 +301,18 @@ def prismatic(polygons: list[Polygon], length: float, n_stations: int, where: st
     )
 
 
-def offsets(xs: Sequence[float], polygons: list, where: str) -> Sections:
+def offsets(xs: Sequence[float], polygons: list[Polygon], where: str) -> Sections:
     """Stations from an offsets table, weighted by the trapezoidal rule along x."""
-    xs = np.asarray(xs, dtype=float)
-    if len(xs) < 2:
+    x = np.asarray(xs, dtype=float)
+    if len(x) < 2:
         raise HullsimError("an offsets table needs at least 2 stations", where)
-    if np.any(np.diff(xs) <= 0):
+    if np.any(np.diff(x) <= 0):
         raise HullsimError("offset stations must be listed with x increasing", where)
-    w = np.zeros(len(xs))
-    dx = np.diff(xs)
+    w = np.zeros(len(x))
+    dx = np.diff(x)
     w[:-1] += 0.5 * dx
     w[1:] += 0.5 * dx
-    return build_sections(xs, w, polygons, where)
+    return build_sections(x, w, polygons, where)
 
 
 def wigley_polygon(
@@ -416,7 +421,9 @@ def mesh_vertices(path: Path, axes: str, where: str) -> tuple[np.ndarray, np.nda
     return vertices @ m.T, faces
 
 
-def load_mesh(path: Path, axes: str, scale: float, where: str, baseline_z: float = 0.0):
+def load_mesh(
+    path: Path, axes: str, scale: float, where: str, baseline_z: float = 0.0
+) -> trimesh.Trimesh:
     """Load a closed triangle mesh in hull axes and metres, refusing what cannot be a hull.
 
     Parameters
@@ -495,7 +502,7 @@ def load_mesh(path: Path, axes: str, scale: float, where: str, baseline_z: float
     return mesh
 
 
-def _not_closed(mesh, size: float) -> str:
+def _not_closed(mesh: trimesh.Trimesh, size: float) -> str:
     """Why a mesh is not watertight, in words (open and over-shared edges)."""
     edges, shared = np.unique(mesh.edges_sorted, axis=0, return_counts=True)
     open_edges = edges[shared == 1]
@@ -518,7 +525,7 @@ def _not_closed(mesh, size: float) -> str:
     return msg
 
 
-def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
+def mesh_sections(mesh: trimesh.Trimesh, n_stations: int, where: str) -> Sections:
     """Slice a closed mesh into ``n_stations`` midpoint stations along x (trimesh).
 
     Each station's section is integrated over its own cell of width dx (the
@@ -534,7 +541,13 @@ def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
         paths = mesh.section_multiplane(
             plane_origin=[0.0, 0.0, 0.0], plane_normal=[1.0, 0.0, 0.0], heights=list(xs)
         )
-        polygons = [[] if p is None else list(p.polygons_full) for p in paths]
+        # each station's section parts in hull (y, z); a station without a path has none
+        sections = [
+            []
+            if p is None
+            else [_to_yz(poly, np.asarray(p.metadata["to_3D"])) for poly in p.polygons_full]
+            for p in paths
+        ]
     except Exception as exc:  # trimesh's slicing fails in many ways on a bad surface
         raise HullsimError(
             f"slicing the mesh into {n_stations} stations failed ({type(exc).__name__}): "
@@ -548,8 +561,7 @@ def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
     k = np.searchsorted(lo, xs)
     crossed = (k > 0) & (reach[np.maximum(k - 1, 0)] > xs)
     keep_x, keep_p = [], []
-    for xi, path, polys, cut in zip(xs, paths, polygons, crossed):
-        parts = [_to_yz(poly, np.asarray(path.metadata["to_3D"])) for poly in polys]
+    for xi, parts, cut in zip(xs, sections, crossed):
         if not parts:
             if cut:
                 raise HullsimError(
@@ -572,7 +584,7 @@ def mesh_sections(mesh, n_stations: int, where: str) -> Sections:
 def _to_yz(poly: Polygon, to_3d: np.ndarray) -> Polygon:
     """Map a section polygon from trimesh's plane frame to hull (y, z)."""
 
-    def conv(ring) -> np.ndarray:
+    def conv(ring: LinearRing) -> np.ndarray:
         c = np.asarray(ring.coords)[:, :2]
         p3 = c @ to_3d[:3, :2].T + to_3d[:3, 3]
         return p3[:, 1:3]
