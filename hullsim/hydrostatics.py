@@ -15,8 +15,10 @@ theta] (eq. 12) is the GZ curve of the naval literature.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
@@ -24,8 +26,12 @@ from hullsim.core import clip
 from hullsim.errors import HullsimError
 from hullsim.hull import G_STANDARD, Hull
 
+if TYPE_CHECKING:
+    from shapely.geometry import MultiPolygon, Polygon
+    from shapely.geometry.base import BaseGeometry
 
-def _arrays(hull: Hull):
+
+def _arrays(hull: Hull) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     s = hull.sections
     return s.verts, s.ring_ptr, s.ring_station, s.weight
 
@@ -116,6 +122,10 @@ def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
     )
 
 
+@overload
+def static_balance(hull: Hull, theta: float) -> float: ...
+@overload
+def static_balance(hull: Hull, theta: np.ndarray) -> np.ndarray: ...
 def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
     """Slave heave v_s(theta): the v at which rho W(v, theta) = m (eqs 10, 11, 29).
 
@@ -138,7 +148,7 @@ def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
     return float(vs[0]) if np.ndim(theta) == 0 else vs
 
 
-def _curve(hull: Hull, thetas: np.ndarray):
+def _curve(hull: Hull, thetas: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     verts, ptr, rs, w = _arrays(hull)
     v0 = hull.kg - hull.draught
     order = np.argsort(np.abs(thetas), kind="stable")  # continuation from upright outwards
@@ -337,7 +347,11 @@ class GZSummary:
     area_0_40: float
 
 
-def gz_summary(hull: Hull, step_deg: float = 0.25, curve=None) -> GZSummary:
+def gz_summary(
+    hull: Hull,
+    step_deg: float = 0.25,
+    curve: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> GZSummary:
     """Maximum GZ, vanishing angle and areas, refined to 1e-9 rad by root finding.
 
     Parameters
@@ -484,7 +498,7 @@ def _stations_at(hull: Hull, z: float) -> np.ndarray:
     return out
 
 
-def _clearance(poly, z: float) -> float:
+def _clearance(poly: Polygon | MultiPolygon, z: float) -> float:
     """Distance between a section that does not cross the plane at height z and that plane."""
     import shapely
 
@@ -560,14 +574,14 @@ def waterline_ends(hull: Hull, z: float, breadth: np.ndarray) -> tuple[float, fl
     return end(int(wet[0]), -1, aft), end(int(wet[-1]), 1, fore)
 
 
-def _wetted_contour(poly, z: float) -> tuple[np.ndarray, np.ndarray]:
+def _wetted_contour(poly: Polygon | MultiPolygon, z: float) -> tuple[np.ndarray, np.ndarray]:
     """Midpoints (m, 2) and lengths (m,) of the segments of a section's boundary below z."""
     import shapely
 
     ymin, zmin, ymax, zmax = poly.bounds
     pad = 1.0 + (ymax - ymin) + (zmax - zmin)
     cut = poly.boundary.intersection(shapely.box(ymin - pad, zmin - pad, ymax + pad, z))
-    lines = []
+    lines: list[BaseGeometry] = []
     for part in shapely.get_parts(cut):
         lines.extend(shapely.get_parts(part) if part.geom_type.startswith("Multi") else [part])
     mids, lens = [np.zeros((0, 2))], [np.zeros(0)]
@@ -582,7 +596,9 @@ def _wetted_contour(poly, z: float) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(mids), np.concatenate(lens)
 
 
-def _signed_distance(poly, pts: np.ndarray, own=None) -> np.ndarray:
+def _signed_distance(
+    poly: Polygon | MultiPolygon, pts: np.ndarray, own: Polygon | MultiPolygon | None = None
+) -> np.ndarray:
     """Signed distance from points to a section's boundary (negative inside), m.
 
     ``own`` is the section the points lie on: where ``poly`` is the very same shape (a
@@ -762,7 +778,7 @@ def hull_form(hull: Hull, up: Upright | None = None) -> HullForm:
     )
 
 
-def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict:
+def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict[str, Any]:
     """Hydrostatic particulars and the balance at a heel, as a JSON-ready dict.
 
     Mirrors ``hullsim hydrostatics HULL --heel DEG``: the upright stability
