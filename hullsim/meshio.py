@@ -22,7 +22,9 @@ import lzma
 import re
 import stat
 import zlib
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -138,7 +140,11 @@ def check_file(path: Path, what: str, where: str) -> int:
 
 def _decompress(data: bytes, comp: str, where: str) -> bytes:
     """Decompress ``data``, at most :data:`limits.MESH_BYTES` of it (no zip bombs)."""
-    opener = {".gz": lambda f: gzip.GzipFile(fileobj=f), ".bz2": bz2.BZ2File, ".xz": lzma.LZMAFile}
+    opener: dict[str, Callable[[io.BytesIO], io.BufferedIOBase]] = {
+        ".gz": lambda f: gzip.GzipFile(fileobj=f),
+        ".bz2": bz2.BZ2File,
+        ".xz": lzma.LZMAFile,
+    }
     name = COMPRESSIONS[comp]
     most = limits.MESH_BYTES.maximum
     try:
@@ -464,7 +470,9 @@ def _read_obj(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
     return _arrays(verts, faces)
 
 
-def _arrays(verts, faces) -> tuple[np.ndarray, np.ndarray]:
+def _arrays(
+    verts: Sequence[Sequence[float]], faces: Sequence[Sequence[int]]
+) -> tuple[np.ndarray, np.ndarray]:
     v = np.array(verts, dtype=np.float64).reshape(-1, 3)
     return v, np.array(faces, dtype=np.int64).reshape(-1, 3)
 
@@ -548,6 +556,15 @@ def _read_off(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
 
 # ----------------------------------------------------------------------------- PLY
 
+#: A PLY property: its name, its numpy type (a list's count type) and a list's item type
+#: (None for a scalar property).
+_PlyProperty = tuple[bytes, str, str | None]
+#: A PLY element of the header: its name, its count and its properties.
+_PlyElement = tuple[bytes, int, list[_PlyProperty]]
+#: The data of a PLY file: per element, per property, an array or a list of the items'
+#: values (numbers, or lists of numbers for a list property).
+_PlyData = dict[bytes, dict[bytes, Any]]
+
 _PLY_TYPES = {
     b"char": "i1", b"int8": "i1", b"uchar": "u1", b"uint8": "u1",
     b"short": "i2", b"int16": "i2", b"ushort": "u2", b"uint16": "u2",
@@ -568,7 +585,7 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
     if end is None:
         raise HullsimError("PLY header is cut off: no 'end_header' line", where)
     fmt = None
-    elements: list[tuple[bytes, int, list]] = []
+    elements: list[_PlyElement] = []
     for lineno, raw in enumerate(data[: end.start()].split(b"\n")[1:], 2):
         p = raw.split()
         if not p or p[0] in (b"comment", b"obj_info"):
@@ -630,10 +647,10 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
     return verts, np.array(faces, dtype=np.int64).reshape(-1, 3)
 
 
-def _ply_ascii(body: bytes, fmt: str, elements: list, where: str) -> dict:
+def _ply_ascii(body: bytes, fmt: str, elements: list[_PlyElement], where: str) -> _PlyData:
     tokens = body.split()
     pos = 0
-    out = {}
+    out: _PlyData = {}
     for name, count, props in elements:
         label = name.decode(errors="replace")
         if not props:
@@ -660,7 +677,7 @@ def _ply_ascii(body: bytes, fmt: str, elements: list, where: str) -> dict:
             out[name] = {p[0]: arr[:, j] for j, p in enumerate(props)}
             pos += width * count
             continue
-        cols: dict = {p[0]: [] for p in props}
+        cols: dict[bytes, list[Any]] = {p[0]: [] for p in props}
         for item in range(count):
             for pname, _, itype in props:
                 try:
@@ -705,9 +722,9 @@ def _is_number(tok: bytes) -> bool:
     return len(tok) <= 64
 
 
-def _ply_binary(body: bytes, order: str, elements: list, where: str) -> dict:
+def _ply_binary(body: bytes, order: str, elements: list[_PlyElement], where: str) -> _PlyData:
     pos = 0
-    out = {}
+    out: _PlyData = {}
     for name, count, props in elements:
         label = name.decode(errors="replace")
         if not props:
@@ -722,7 +739,7 @@ def _ply_binary(body: bytes, order: str, elements: list, where: str) -> dict:
                 pos += fast.itemsize * count
                 continue
         # lists of varying length, or too little data: read item by item
-        cols: dict = {p[0]: [] for p in props}
+        cols: dict[bytes, list[Any]] = {p[0]: [] for p in props}
         for item in range(count):
             for pname, ctype, itype in props:
                 size = np.dtype(ctype).itemsize
@@ -754,9 +771,12 @@ def _ply_binary(body: bytes, order: str, elements: list, where: str) -> dict:
     return out
 
 
-def _ply_fixed_dtype(body: bytes, pos: int, order: str, props: list) -> np.dtype | None:
+def _ply_fixed_dtype(
+    body: bytes, pos: int, order: str, props: list[_PlyProperty]
+) -> np.dtype | None:
     """The record of one element if every list in it is as long as in its first item."""
-    fields, at = [], pos
+    fields: list[tuple[str, str] | tuple[str, str, tuple[int]]] = []
+    at = pos
     for j, (_, ctype, itype) in enumerate(props):
         if itype is None:
             fields.append((f"p{j}", order + ctype))
@@ -772,7 +792,7 @@ def _ply_fixed_dtype(body: bytes, pos: int, order: str, props: list) -> np.dtype
     return np.dtype(fields)
 
 
-def _ply_cut(label: str, count: int, item: int, where: str) -> None:
+def _ply_cut(label: str, count: int, item: int, where: str) -> NoReturn:
     raise HullsimError(
         f"PLY is cut off: its header says {count:,} {label} elements, but the data ends "
         f"inside element {item + 1:,}",
