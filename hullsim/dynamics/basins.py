@@ -179,7 +179,28 @@ def check_window(
     if not (w[1] > w[0] and w[3] > w[2]):
         raise HullsimError(f"empty {what} {window}")
     limits.WINDOW_WIDTH.check(min(w[1] - w[0], w[3] - w[2]), f"{what}: its narrower side")
-    return w  # type: ignore[return-value]
+    xmin, xmax, vmin, vmax = w
+    return xmin, xmax, vmin, vmax
+
+
+def grid_sides(grid: int | tuple[int, int], what: str = "grid") -> tuple[int, int]:
+    """Cells ``(nx, nv)`` along x(0) and x'(0) of a grid given as one count for both sides
+    or as two, each within :data:`hullsim.limits.GRID`.
+
+    Parameters
+    ----------
+    grid
+        Cells per side, or ``(nx, nv)``.
+    what
+        How to name the grid in an error.
+    """
+    if isinstance(grid, (tuple, list, np.ndarray)):
+        if len(grid) != 2:
+            raise HullsimError(f"{what} must be one count or two (nx, nv), got {len(grid)}")
+        nx, nv = grid
+    else:
+        nx = nv = grid
+    return limits.GRID.check(nx, what), limits.GRID.check(nv, what)
 
 
 def check_basin_args(
@@ -210,9 +231,7 @@ def check_basin_args(
     """
     n = _names(names)
     _check_model(model, names)
-    nx, nv = (grid, grid) if np.isscalar(grid) else grid
-    limits.GRID.check(nx, n["grid"])
-    limits.GRID.check(nv, n["grid"])
+    nx, nv = grid_sides(grid, n["grid"])
     _check_run(cycles, steps_per_cycle, names)
     limits.ANGLE.check(phase_deg, n["phase"])
     xmin, xmax, _, _ = check_window(window, n["window"])
@@ -355,9 +374,7 @@ def grid_axes(
     -------
     xs, vs : ndarray
     """
-    nx, nv = (grid, grid) if np.isscalar(grid) else grid
-    limits.GRID.check(nx, "grid")
-    limits.GRID.check(nv, "grid")
+    nx, nv = grid_sides(grid)
     xmin, xmax, vmin, vmax = check_window(window)
     dx = (xmax - xmin) / nx
     dv = (vmax - vmin) / nv
@@ -426,7 +443,7 @@ def basin_on_axes(
         cycles=int(cycles),
         steps_per_cycle=int(steps_per_cycle),
         phase_deg=float(phase_deg),
-        window=tuple(float(w) for w in window),
+        window=(float(window[0]), float(window[1]), float(window[2]), float(window[3])),
     )
 
 
