@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypedDict
 
 import numpy as np
 
@@ -130,15 +130,26 @@ def safe_basin(
     BasinStudy
     """
     model = basins.canonical_model(F, G, beta, omega, psi, x_escape) if roll is None else roll
-    kw = {"grid": grid, "cycles": cycles, "steps_per_cycle": steps_per_cycle}
-    kw |= {"phase_deg": phase_deg, "window": window}
-    basins.check_basin_args(model, **kw, names=names)
-    b = basins.safe_basin(model, **kw)
-    ref = reference(model, **kw)
+    run = (grid, cycles, steps_per_cycle, phase_deg, window)
+    basins.check_basin_args(model, *run, names=names)
+    b = basins.safe_basin(model, *run)
+    ref = reference(model, *run)
     return BasinStudy(b, measure(b, ref), ref)
 
 
 # ------------------------------------------------------------------------------ a hull
+
+
+class _HullRun(TypedDict):
+    """The arguments that the reduced and the coupled hull basins share
+    (:func:`hullsim.dynamics.capsize_diagram.hull_basin`, ``coupled_basin``)."""
+
+    grid: int
+    steps_per_cycle: int
+    phase_deg: float
+    heading_deg: float
+    window: tuple[float, float, float, float]
+    speed: float
 
 
 def canonical_window(
@@ -357,12 +368,20 @@ def hull_basin(
         limits.COUPLED_GRID.check(grid, n["grid"])
     # every input checked before the first start is integrated
     rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names, speed)
+    if rm.scale is None:  # hull_model gives a hull's equation, which has its scale
+        raise HullsimError("the hull's roll equation has no roll-angle scale")
     window = canonical_window(rm.scale, window_deg)
     basins.check_basin_args(
         rm, grid, cycles, steps_per_cycle, phase_deg, window, names, "capsize angles"
     )
-    kw = {"grid": grid, "steps_per_cycle": steps_per_cycle, "phase_deg": phase_deg}
-    kw |= {"heading_deg": heading_deg, "window": window, "speed": speed}
+    kw = _HullRun(
+        grid=grid,
+        steps_per_cycle=steps_per_cycle,
+        phase_deg=phase_deg,
+        heading_deg=heading_deg,
+        window=window,
+        speed=speed,
+    )
     sea = cd.encounter_json(hull, wave_period, heading_deg, speed, n)
     if model == "coupled":
         study = _coupled(hull, rm, wave_height, wave_period, cycles, kw)
@@ -377,7 +396,7 @@ def hull_basin(
 
 
 def _coupled(
-    hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: dict
+    hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: _HullRun
 ) -> CoupledBasinStudy:
     """The coupled model's basin in the wave and in calm water, beside the reduced one."""
     safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, **kw)
