@@ -30,3 +30,21 @@ def test_grid_sides() -> None:
     assert xs.tolist() == [0.125, 0.375, 0.625, 0.875] and vs.tolist() == [-0.5, 0.5]
     with pytest.raises(HullsimError, match="--grid must be one count or two"):
         grid_sides((3, 4, 5), "--grid")
+
+
+def test_switch_at_flip_needs_a_flip() -> None:
+    """Branch switching starts along a flip's eigenvector: a fold, or a flip without its
+    eigenvector, is refused by name (it was a TypeError on ``None[0]``)."""
+    import numpy as np
+
+    from hullsim.dynamics import orbits as o
+    from hullsim.errors import HullsimError
+
+    sys, line = o.System.canonical(0.1, 0.85, 0.0, 100), o.Line.ray(0.0)
+    mu = np.array([-1.0, 0.5])
+    for special in (
+        o.Special(0.1, 0.1, 0.0, 0.0, 0.0, mu, kind="fold", eigvec=np.array([1.0, 0.0])),
+        o.Special(0.1, 0.1, 0.0, 0.0, 0.0, mu, kind="flip"),
+    ):
+        with pytest.raises(HullsimError, match="switch_at_flip needs a flip"):
+            o.switch_at_flip(sys, line, special)

@@ -332,7 +332,9 @@ class Branch:
         return self.line.F0 + lam * self.line.dF, self.line.G0 + lam * self.line.dG
 
 
-def _residual(sys: System, line: Line, z: np.ndarray, m: int):
+def _residual(
+    sys: System, line: Line, z: np.ndarray, m: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     F, G = line.at(z[2])
     Py, Phi, Pp = period_map(sys, z[:2], F, G, m, line.dF, line.dG)
     R = Py - z[:2]
@@ -365,7 +367,7 @@ def _correct(
     m: int,
     tol: float = 1e-11,
     maxit: int = 12,
-):
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """Pseudo-arclength corrector from ``z_prev + h t_prev``; returns (z, J, Phi, iters)."""
     z = z_prev + h * t_prev
     for it in range(maxit):
@@ -530,19 +532,31 @@ def _arclength_step(
     return zn, tn, Phin, its, new, found
 
 
-def _out_of_range(z: np.ndarray, lam_min: float, lam_max: float, x_max: float) -> str | None:
-    """Why the branch stops at ``z`` (``lam_range``, ``x_max``), or None."""
+def _out_of_range(z: np.ndarray, lam_min: float, lam_max: float, x_max: float) -> str:
+    """Why the branch stops at ``z`` (``lam_range``, ``x_max``), or "" (it goes on)."""
     if not (lam_min <= z[2] <= lam_max):
         return "lam_range"
     if abs(z[0]) > x_max:
         return "x_max"
-    return None
+    return ""
 
 
-def _locate(sys, line, z, t, h, m, kind, fun, tol, index) -> Special:
+def _locate(
+    sys: System,
+    line: Line,
+    z: np.ndarray,
+    t: np.ndarray,
+    h: float,
+    m: int,
+    kind: str,
+    fun: Callable[[np.ndarray], float],
+    tol: float,
+    index: int,
+) -> Special:
+    """The bifurcation ``kind`` where ``fun`` changes sign within the step ``h`` from ``z``."""
     from scipy.optimize import brentq
 
-    cache: dict[float, tuple] = {}
+    cache: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
     def g(s: float) -> float:
         if s == 0.0:
@@ -645,7 +659,9 @@ def main_sequence(
     )
     folds = [s for s in br.specials if s.kind == "fold"]
     flips = [s for s in br.specials if s.kind == "flip"]
-    A = B = C = None
+    A: Special | None = None
+    B: Special | None = None
+    C: Special | None = None
     for s in folds:
         if A is None and s.sense > 0:
             A = s
@@ -656,9 +672,9 @@ def main_sequence(
         C = later[0] if later else None
     elif A is None and flips:
         C = flips[0]
-    for s, name in ((A, "A"), (B, "B"), (C, "C")):
-        if s is not None:
-            s.label = name
+    for labelled, name in ((A, "A"), (B, "B"), (C, "C")):
+        if labelled is not None:
+            labelled.label = name
     n = {1: 1, -1: 1}
     for s in folds:  # further folds: A2, B2, ... by their sense
         if not s.label:
@@ -692,6 +708,8 @@ def switch_at_flip(
     """
     m2 = 2 * flip.m
     e = flip.eigvec
+    if flip.kind != "flip" or e is None:
+        raise HullsimError("switch_at_flip needs a flip located on a branch (with its eigenvector)")
     y_f = np.array([flip.x, flip.xdot])
     for a in (amplitude, -amplitude, 3 * amplitude, -3 * amplitude, 0.3 * amplitude):
         z = np.array([y_f[0] + a * e[0], y_f[1] + a * e[1], flip.lam])
