@@ -24,6 +24,7 @@ once per cycle (:func:`forcing_tables`) and 16 starts stepped side by side.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -163,7 +164,7 @@ def check_resolution(steps: int, omega: float, G: float = 0.0, what: str = "step
 
 
 def check_window(
-    window: tuple[float, float, float, float], what: str = "window"
+    window: Sequence[float], what: str = "window"
 ) -> tuple[float, float, float, float]:
     """A window of starts ``(xmin, xmax, vmin, vmax)``, checked: four finite numbers
     within :data:`hullsim.limits.WINDOW`, each side at least

@@ -48,6 +48,7 @@ from hullsim.dynamics.basins import (
     DEFAULT_WINDOW,
     Basin,
     check_basin_args,
+    check_window,
 )
 from hullsim.errors import HullsimError
 from hullsim.models.roll import (
@@ -426,7 +427,7 @@ def capsize_point(
         steps_per_cycle,
         phase_deg,
         heading_deg,
-        tuple(window),
+        check_window(window),
         unforced=height == 0.0,
         speed=speed,
     )
@@ -434,7 +435,7 @@ def capsize_point(
 
 
 def critical_height(
-    heights: list[float], integrity: list[float], level: float = CRITICAL_LEVEL
+    heights: list[float], integrity: list[float | None], level: float = CRITICAL_LEVEL
 ) -> float | None:
     """The wave height at which the integrity first falls through ``level``.
 
@@ -594,20 +595,20 @@ def capsize_diagram(
     if measure not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
 
-    def check_points() -> None:
+    def check_points(periods: list[float], heights: list[float]) -> None:
         limits.SWEEP_POINTS.check(
             len(periods) * (len(heights) + 1),
             f"{n['periods']} x ({n['heights']} + 1) sweep points",
         )
 
     if periods is not None and heights is not None:
-        check_points()  # before the hull is tabulated
+        check_points(periods, heights)  # before the hull is tabulated
     ov = sorted((overrides or {}).items())
     hull = _hull_for(hull_spec, tuple(ov))
     hull_restoring(hull)  # a hull that cannot capsize is refused before the defaults
     periods = default_periods(hull) if periods is None else [float(p) for p in periods]
     heights = default_heights(hull) if heights is None else [float(h) for h in heights]
-    check_points()
+    check_points(periods, heights)
     basin = (grid, pulse_cycles, steps_per_cycle, phase_deg, window)
     lams, h_break = _check_diagram(hull, periods, heights, heading_deg, n, basin, speed)
     common = {
@@ -668,8 +669,8 @@ def _check_diagram(
     periods: list[float],
     heights: list[float],
     heading_deg: float,
-    n: dict,
-    basin,
+    n: dict[str, str],
+    basin: tuple[int, int, int, float, tuple[float, float, float, float]],
     speed: float = 0.0,
 ) -> tuple[list[float], list[float]]:
     """Every input of :func:`capsize_diagram` checked before a point is submitted: the
