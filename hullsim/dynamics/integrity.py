@@ -37,6 +37,7 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
+    check_window,
     integrate_starts,
     safe_basin,
 )
@@ -186,6 +187,7 @@ def find_attractors(
         phase_deg=basin.phase_deg,
         record=RECORD_CYCLES,
     )
+    assert rec is not None  # record > 0: the last cycles of every start are recorded
     attractors: list[Attractor] = []
     for c in np.flatnonzero(esc < 0):
         pts = rec[c]
@@ -435,7 +437,7 @@ def canonical_point(
         basin fraction and raw LIM of each, largest basin first).
     """
     model = RollEquation.from_json(roll)
-    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, tuple(window))
+    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, check_window(window))
     att = find_attractors(b) if attractors else []
     return {
         "safe_fraction": b.safe_fraction,
