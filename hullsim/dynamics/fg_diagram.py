@@ -231,7 +231,7 @@ __all__ = ["fg_diagram", "ray_summary", "analyse_ray"]
 # --------------------------------------------------------------------------------------
 
 
-def _locus_residual(sys: System, u: np.ndarray, kind: str, m: int):
+def _locus_residual(sys: System, u: np.ndarray, kind: str, m: int) -> tuple[np.ndarray, np.ndarray]:
     """Residual and Jacobian of ``P^m(y) = y, det(Phi -+ I) = 0`` at ``u = (x, x', F, G)``."""
     from hullsim.dynamics.orbits import period_map
 
@@ -250,8 +250,9 @@ def _locus_residual(sys: System, u: np.ndarray, kind: str, m: int):
     for k in range(4):
         du = np.zeros(4)
         du[k] = eps
-        a = period_map(sys, (u + du)[:2], *(u + du)[2:], m)[1]
-        b = period_map(sys, (u - du)[:2], *(u - du)[2:], m)[1]
+        up, down = u + du, u - du
+        a = period_map(sys, up[:2], float(up[2]), float(up[3]), m)[1]
+        b = period_map(sys, down[:2], float(down[2]), float(down[3]), m)[1]
         J[2, k] = (np.linalg.det(a + sgn * np.eye(2)) - np.linalg.det(b + sgn * np.eye(2))) / (
             2 * eps
         )
