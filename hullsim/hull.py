@@ -852,9 +852,13 @@ def _build(
     )
 
 
-def _loading(  # noqa: C901, PLR0915 (to be split)
-    table: dict, overrides: dict, sections: geometry.Sections, where: str, base: Path | None
-) -> dict:
+def _loading(
+    table: dict[str, Any],
+    overrides: dict[str, Any],
+    sections: geometry.Sections,
+    where: str,
+    base: Path | None,
+) -> dict[str, Any]:
     """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
 
     Returns mass, draught, kg, tcg, lcg (None: the upright LCB), gyradius and rho, with
@@ -863,6 +867,50 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
     Impossible values are refused, naming ``loading.<key>`` or ``--<key>``; suspect ones
     are warned of (see the ranges of :mod:`hullsim.limits`).
     """
+    values, labels = _loading_values(table, overrides, where, base)
+    rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
+    ymin, zmin, ymax, zmax = sections.bounds
+    beam, height = ymax - ymin, zmax - zmin
+    if "draught" in values:
+        draught, label = values["draught"], labels["draught"]
+        volume, areas = _displaced_at(draught, label, sections, where)
+        mass = rho * volume
+    else:
+        mass, label = values["mass"], labels["mass"]
+        draught, areas = _floating_at(mass, label, rho, sections, where)
+    freeboard = zmax - draught
+    if freeboard < limits.FREEBOARD_FRACTION.low_end * height:
+        warnings.warn(
+            f"{where}: the freeboard is only {freeboard:.3g} m, under "
+            f"{100 * limits.FREEBOARD_FRACTION.low_end:g} % of the hull's height: the deck edge "
+            "immerses at the slightest heel",
+            stacklevel=4,
+        )
+    kg = _check_kg(values["kg"], labels["kg"], sections, where)
+    tcg = values.get("tcg", 0.0)
+    _check_tcg(tcg, labels.get("tcg", "TCG (by default 0: give --tcg)"), sections, where)
+    lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
+    gyradius = values.get("gyradius", 0.4 * beam)
+    label = labels.get("gyradius", "loading.gyradius")
+    _check_gyradius(gyradius, label, sections, tcg, kg, where)
+    return dict(
+        mass=float(mass),
+        draught=float(draught),
+        kg=float(kg),
+        tcg=float(tcg),
+        lcg=lcg,
+        gyradius=float(gyradius),
+        rho=float(rho),
+        beam=beam,
+        areas=areas,
+    )
+
+
+def _loading_values(
+    table: dict[str, Any], overrides: dict[str, Any], where: str, base: Path | None
+) -> tuple[dict[str, float], dict[str, str]]:
+    """The numbers of [loading] with the overrides in their place, and the label of each
+    (``loading.<key>`` or ``--<key>``); a draught or a mass, and KG, must be among them."""
     values = {k: _number(table, k, where, "loading") for k in table}
     labels = {k: f"loading.{k}" for k in values}
     if ("mass" in overrides) and ("draught" in overrides):
@@ -884,67 +932,77 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
         raise HullsimError(f"{src} needs a draught or a mass (--draught or --mass)", where)
     if "kg" not in values:
         raise HullsimError(f"{src} needs KG (--kg)", where)
-    rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
-    ymin, zmin, ymax, zmax = sections.bounds
-    beam, height = ymax - ymin, zmax - zmin
+    return values, labels
+
+
+def _displaced_at(
+    draught: float, label: str, sections: geometry.Sections, where: str
+) -> tuple[float, np.ndarray]:
+    """The volume displaced upright at a given draught and the stations' submerged areas;
+    a draught outside the hull, at the deck or displacing too little is refused."""
+    _, zmin, _, zmax = sections.bounds
+    height = zmax - zmin
     full = sections.total_volume()
     least = limits.DISPLACEMENT_FRACTION.low_end
-    if "draught" in values:
-        draught, label = values["draught"], labels["draught"]
-        if not zmin < draught <= zmax:
-            raise HullsimError(
-                f"{label} = {draught:g} m is outside the hull's height "
-                f"({zmin:g} to {zmax:g} m above the baseline)",
-                where,
-            )
-        if zmax - draught <= 1e-9 * height:
-            raise HullsimError(
-                f"{label} = {draught:g} m is at the deck ({zmax:g} m above the baseline): the "
-                "hull would be awash, with no freeboard and no waterplane of its own",
-                where,
-            )
-        volume, areas = _clip_upright(sections, draught)
-        if volume < least * full:
-            raise HullsimError(
-                f"{label} = {draught:g} m displaces only {volume / full:.2g} of the whole hull's "
-                f"volume, below {least:g} ({limits.DISPLACEMENT_FRACTION.why})",
-                where,
-            )
-        mass = rho * volume
-    else:
-        mass, label = values["mass"], labels["mass"]
-        if not mass > 0:
-            raise HullsimError(f"{label} must be positive, got {mass:g} kg", where)
-        if mass >= rho * full:
-            raise HullsimError(
-                f"{label} = {mass:g} kg cannot float: the whole hull displaces only "
-                f"{rho * full:g} kg",
-                where,
-            )
-        if mass < least * rho * full:
-            raise HullsimError(
-                f"{label} = {mass:g} kg is below {least:g} of the whole hull's displacement "
-                f"({rho * full:g} kg): {limits.DISPLACEMENT_FRACTION.why}",
-                where,
-            )
-        draught = _draught_for(sections, mass / rho)
-        if zmax - draught <= 1e-9 * height:
-            raise HullsimError(
-                f"{label} = {mass:g} kg would float with the deck awash (draught {draught:g} m, "
-                f"the deck at {zmax:g} m): no freeboard and no waterplane of its own",
-                where,
-            )
-        areas = _clip_upright(sections, draught)[1]
-    freeboard = zmax - draught
-    if freeboard < limits.FREEBOARD_FRACTION.low_end * height:
-        warnings.warn(
-            f"{where}: the freeboard is only {freeboard:.3g} m, under "
-            f"{100 * limits.FREEBOARD_FRACTION.low_end:g} % of the hull's height: the deck edge "
-            "immerses at the slightest heel",
-            stacklevel=4,
+    if not zmin < draught <= zmax:
+        raise HullsimError(
+            f"{label} = {draught:g} m is outside the hull's height "
+            f"({zmin:g} to {zmax:g} m above the baseline)",
+            where,
         )
+    if zmax - draught <= 1e-9 * height:
+        raise HullsimError(
+            f"{label} = {draught:g} m is at the deck ({zmax:g} m above the baseline): the "
+            "hull would be awash, with no freeboard and no waterplane of its own",
+            where,
+        )
+    volume, areas = _clip_upright(sections, draught)
+    if volume < least * full:
+        raise HullsimError(
+            f"{label} = {draught:g} m displaces only {volume / full:.2g} of the whole hull's "
+            f"volume, below {least:g} ({limits.DISPLACEMENT_FRACTION.why})",
+            where,
+        )
+    return volume, areas
 
-    kg, label = values["kg"], labels["kg"]
+
+def _floating_at(
+    mass: float, label: str, rho: float, sections: geometry.Sections, where: str
+) -> tuple[float, np.ndarray]:
+    """The upright draught of a given mass and the stations' submerged areas; a mass that
+    sinks the hull, floats it awash or is too small a part of its displacement is refused."""
+    _, zmin, _, zmax = sections.bounds
+    height = zmax - zmin
+    full = sections.total_volume()
+    least = limits.DISPLACEMENT_FRACTION.low_end
+    if not mass > 0:
+        raise HullsimError(f"{label} must be positive, got {mass:g} kg", where)
+    if mass >= rho * full:
+        raise HullsimError(
+            f"{label} = {mass:g} kg cannot float: the whole hull displaces only {rho * full:g} kg",
+            where,
+        )
+    if mass < least * rho * full:
+        raise HullsimError(
+            f"{label} = {mass:g} kg is below {least:g} of the whole hull's displacement "
+            f"({rho * full:g} kg): {limits.DISPLACEMENT_FRACTION.why}",
+            where,
+        )
+    draught = _draught_for(sections, mass / rho)
+    if zmax - draught <= 1e-9 * height:
+        raise HullsimError(
+            f"{label} = {mass:g} kg would float with the deck awash (draught {draught:g} m, "
+            f"the deck at {zmax:g} m): no freeboard and no waterplane of its own",
+            where,
+        )
+    return draught, _clip_upright(sections, draught)[1]
+
+
+def _check_kg(kg: float, label: str, sections: geometry.Sections, where: str) -> float:
+    """KG within :data:`hullsim.limits.KG_REACH` of the hull, warned of above the deck or
+    below the keel."""
+    ymin, zmin, ymax, zmax = sections.bounds
+    beam, height = ymax - ymin, zmax - zmin
     size = max(float(sections.weight.sum()), beam, height)
     reach = limits.KG_REACH.high_end * size
     if not zmin - reach <= kg <= zmax + reach:
@@ -955,12 +1013,17 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
             where,
         )
     if kg > zmax:
-        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=4)
+        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=5)
     elif kg < zmin:
-        warnings.warn(f"{where}: KG {kg:g} m is below the keel ({zmin:g} m)", stacklevel=4)
+        warnings.warn(f"{where}: KG {kg:g} m is below the keel ({zmin:g} m)", stacklevel=5)
+    return kg
 
-    tcg = values.get("tcg", 0.0)
-    label = labels.get("tcg", "TCG (by default 0: give --tcg)")
+
+def _check_tcg(tcg: float, label: str, sections: geometry.Sections, where: str) -> None:
+    """TCG inside the hull's side (:data:`hullsim.limits.TCG_HALF_BEAM`), warned of beyond
+    :data:`hullsim.limits.TCG_USUAL` of the beam."""
+    ymin, _, ymax, _ = sections.bounds
+    beam = ymax - ymin
     side, edge = ("port", ymax) if tcg > 0 else ("starboard", ymin)
     if not abs(tcg) < limits.TCG_HALF_BEAM.high_end * (edge if tcg > 0 else -edge):
         raise HullsimError(
@@ -973,13 +1036,17 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
         warnings.warn(
             f"{where}: TCG {tcg:g} m is more than {100 * usual_tcg:g} % of the beam "
             f"({usual_tcg * beam:g} m): {limits.TCG_USUAL.why}",
-            stacklevel=4,
+            stacklevel=5,
         )
 
-    lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
 
-    gyradius = values.get("gyradius", 0.4 * beam)
-    label = labels.get("gyradius", "loading.gyradius")
+def _check_gyradius(
+    gyradius: float, label: str, sections: geometry.Sections, tcg: float, kg: float, where: str
+) -> None:
+    """The gyradius at least :data:`hullsim.limits.GYRADIUS_MIN` of the beam and within the
+    hull's reach from G, warned of outside :data:`hullsim.limits.GYRADIUS_USUAL`."""
+    ymin, _, ymax, _ = sections.bounds
+    beam = ymax - ymin
     lowest = limits.GYRADIUS_MIN.low_end * beam
     if not gyradius >= lowest:
         raise HullsimError(
@@ -999,19 +1066,8 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
         warnings.warn(
             f"{where}: gyradius {gyradius:g} m is {gyradius / beam:.2g} of the beam, outside "
             f"the usual {usual.low:g} to {usual.high:g} of it: {usual.why}",
-            stacklevel=4,
+            stacklevel=5,
         )
-    return dict(
-        mass=float(mass),
-        draught=float(draught),
-        kg=float(kg),
-        tcg=float(tcg),
-        lcg=lcg,
-        gyradius=float(gyradius),
-        rho=float(rho),
-        beam=beam,
-        areas=areas,
-    )
 
 
 def _check_lcg(
