@@ -1113,7 +1113,8 @@ def _table(table: dict[str, Any], cls: type[_T], where: str, name: str) -> _T:
     return cls(**vals)
 
 
-def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  # noqa: C901, PLR0915 (to be split)
+def _geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
+    """The stations of [geometry], of its type (section, offsets, mesh or wigley)."""
     if not isinstance(geo, dict):
         raise HullsimError(f"[geometry] must be a table, got {_describe(geo)}", where)
     _check_types(geo, _GEOMETRY_FIELDS, where, "geometry")
@@ -1123,88 +1124,108 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  #
             "missing field type in [geometry] (section, offsets, mesh or wigley)", where
         )
     if kind == "section":
-        _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
-        length = _number(geo, "length", where, "geometry", rng=limits.DIMENSION)
-        n = _int(geo, "stations", where, "geometry", 20)
-        if ("polygon" in geo) == ("polygons" in geo):
-            raise HullsimError("[geometry] needs one of polygon or polygons", where)
-        if "polygon" in geo:
-            parts, names = [geo["polygon"]], ["section part 0 (geometry.polygon)"]
-        else:
-            parts = geo["polygons"]
-            if not parts:
-                raise HullsimError("geometry.polygons is empty: it needs a polygon", where)
-            limits.POLYGON_PARTS.check(len(parts), "number of parts in geometry.polygons", where)
-            names = [f"section part {i} (geometry.polygons[{i}])" for i in range(len(parts))]
-        polys = [
-            geometry.polygon_from_points(_points(p, where, what), where, what)
-            for p, what in zip(parts, names)
-        ]
-        for p, what in zip(polys, names):
-            geometry.check_polygon(p, where, what)
-        return geometry.prismatic(polys, length, n, where)
+        return _section_geometry(geo, where)
     if kind == "offsets":
-        _check_keys(geo, {"type", "station"}, where, "geometry")
-        rows = geo.get("station")
-        if not rows:
-            raise HullsimError("an offsets geometry needs [[geometry.station]] entries", where)
-        limits.STATIONS.check(len(rows), "number of [[geometry.station]] entries", where)
-        xs, polys = [], []
-        for i, row in enumerate(rows):
-            name = f"geometry.station[{i}]"
-            _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
-            xs.append(_number(row, "x", where, name, rng=limits.COORDINATE))
-            if ("polygon" in row) == ("half_breadths" in row):
-                raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
-            if "polygon" in row:
-                pts = _points(row["polygon"], where, f"{name}.polygon")
-            else:
-                what = f"{name}.half_breadths"
-                hb = _points(row["half_breadths"], where, what, "[z, y]")
-                if len(hb) < 2:
-                    raise HullsimError(f"{what} needs at least 2 [z, y] pairs", where)
-                if np.any(hb[:, 1] < 0):
-                    raise HullsimError(
-                        f"{what} has a negative half-breadth (y is measured from the "
-                        "centreline, port side)",
-                        where,
-                    )
-                z, y = hb[:, 0], hb[:, 1]
-                pts = np.vstack([np.column_stack([-y, z]), np.column_stack([y, z])[::-1]])
-                # drop duplicate points on the centreline (keel or deck at y = 0)
-                keep = np.ones(len(pts), bool)
-                keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
-                pts = pts[keep]
-                pts = np.vstack([pts, pts[:1]])
-            polys.append(geometry.polygon_from_points(pts, where, f"{name} (x = {xs[-1]:g})"))
-        return geometry.offsets(xs, polys, where)
+        return _offsets_geometry(geo, where)
     if kind == "mesh":
-        _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
-        path, axes, mesh_where = _mesh_file(geo, where, base)
-        scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
-        baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
-        n = _int(geo, "stations", where, "geometry", 100)
-        mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
-        sections = geometry.mesh_sections(mesh, n, mesh_where)
-        placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
-        return dataclasses.replace(sections, mesh=placement)
+        return _mesh_geometry(geo, where, base)
     if kind == "wigley":
-        _check_keys(
-            geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"
-        )
-        vals = {
-            k: _number(geo, k, where, "geometry", rng=limits.DIMENSION)
-            for k in ("length", "beam", "draught", "depth")
-        }
-        if vals["depth"] < vals["draught"]:
-            raise HullsimError("geometry.depth must not be below geometry.draught", where)
-        n = _int(geo, "stations", where, "geometry", 40)
-        return geometry.wigley(
-            vals["length"], vals["beam"], vals["draught"], vals["depth"], n, where
-        )
+        return _wigley_geometry(geo, where)
     raise HullsimError(
         f"geometry.type must be section, offsets, mesh or wigley, got {kind!r}", where
     )
+
+
+def _section_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """A prismatic hull: one section (polygon, or polygons for several parts) and a length."""
+    _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
+    length = _number(geo, "length", where, "geometry", rng=limits.DIMENSION)
+    n = _int(geo, "stations", where, "geometry", 20)
+    if ("polygon" in geo) == ("polygons" in geo):
+        raise HullsimError("[geometry] needs one of polygon or polygons", where)
+    if "polygon" in geo:
+        parts, names = [geo["polygon"]], ["section part 0 (geometry.polygon)"]
+    else:
+        parts = geo["polygons"]
+        if not parts:
+            raise HullsimError("geometry.polygons is empty: it needs a polygon", where)
+        limits.POLYGON_PARTS.check(len(parts), "number of parts in geometry.polygons", where)
+        names = [f"section part {i} (geometry.polygons[{i}])" for i in range(len(parts))]
+    polys = [
+        geometry.polygon_from_points(_points(p, where, what), where, what)
+        for p, what in zip(parts, names)
+    ]
+    for p, what in zip(polys, names):
+        geometry.check_polygon(p, where, what)
+    return geometry.prismatic(polys, length, n, where)
+
+
+def _offsets_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """A table of stations, each with x and a polygon or half-breadths."""
+    _check_keys(geo, {"type", "station"}, where, "geometry")
+    rows = geo.get("station")
+    if not rows:
+        raise HullsimError("an offsets geometry needs [[geometry.station]] entries", where)
+    limits.STATIONS.check(len(rows), "number of [[geometry.station]] entries", where)
+    xs, polys = [], []
+    for i, row in enumerate(rows):
+        name = f"geometry.station[{i}]"
+        _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
+        xs.append(_number(row, "x", where, name, rng=limits.COORDINATE))
+        if ("polygon" in row) == ("half_breadths" in row):
+            raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
+        if "polygon" in row:
+            pts = _points(row["polygon"], where, f"{name}.polygon")
+        else:
+            pts = _half_breadths_ring(row["half_breadths"], where, f"{name}.half_breadths")
+        polys.append(geometry.polygon_from_points(pts, where, f"{name} (x = {xs[-1]:g})"))
+    return geometry.offsets(xs, polys, where)
+
+
+def _half_breadths_ring(val: object, where: str, what: str) -> np.ndarray:
+    """The closed ring of [y, z] points of a station's port half-breadths [[z, y], ...]
+    (keel to deck), mirrored to starboard."""
+    hb = _points(val, where, what, "[z, y]")
+    if len(hb) < 2:
+        raise HullsimError(f"{what} needs at least 2 [z, y] pairs", where)
+    if np.any(hb[:, 1] < 0):
+        raise HullsimError(
+            f"{what} has a negative half-breadth (y is measured from the centreline, port side)",
+            where,
+        )
+    z, y = hb[:, 0], hb[:, 1]
+    pts = np.vstack([np.column_stack([-y, z]), np.column_stack([y, z])[::-1]])
+    # drop duplicate points on the centreline (keel or deck at y = 0)
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
+    pts = pts[keep]
+    return np.vstack([pts, pts[:1]])
+
+
+def _mesh_geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
+    """A closed triangle mesh sliced into stations."""
+    _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
+    path, axes, mesh_where = _mesh_file(geo, where, base)
+    scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
+    baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
+    n = _int(geo, "stations", where, "geometry", 100)
+    mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
+    sections = geometry.mesh_sections(mesh, n, mesh_where)
+    placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
+    return dataclasses.replace(sections, mesh=placement)
+
+
+def _wigley_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """The Wigley hull of a length, beam, draught and depth."""
+    _check_keys(geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry")
+    vals = {
+        k: _number(geo, k, where, "geometry", rng=limits.DIMENSION)
+        for k in ("length", "beam", "draught", "depth")
+    }
+    if vals["depth"] < vals["draught"]:
+        raise HullsimError("geometry.depth must not be below geometry.draught", where)
+    n = _int(geo, "stations", where, "geometry", 40)
+    return geometry.wigley(vals["length"], vals["beam"], vals["draught"], vals["depth"], n, where)
 
 
 def _clip_upright(sections: geometry.Sections, z: float) -> tuple[float, np.ndarray]:
