@@ -573,7 +573,7 @@ _PLY_TYPES = {
 }  # fmt: skip
 
 
-def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa: C901, PLR0915 (to be split)
+def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
     """A PLY file, ASCII or binary (either byte order): its vertex x, y, z and its faces.
 
     Every element of the header is read in turn (so that the data of each is checked
@@ -584,9 +584,22 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
     end = re.search(rb"\bend_header[ \t]*\r?\n", data)
     if end is None:
         raise HullsimError("PLY header is cut off: no 'end_header' line", where)
+    fmt, elements = _ply_header(data[: end.start()], where)
+    key = _ply_check_elements(elements, where)
+    body = data[end.end() :]
+    reader = _ply_ascii if fmt == "ascii" else _ply_binary
+    values = reader(body, fmt, elements, where)
+    vx = values[b"vertex"]
+    verts = np.column_stack([np.asarray(vx[c], dtype=np.float64) for c in (b"x", b"y", b"z")])
+    return verts, _ply_triangles(values[b"face"][key], where)
+
+
+def _ply_header(header: bytes, where: str) -> tuple[str, list[_PlyElement]]:
+    """The format (``"ascii"``, ``"<"`` or ``">"``) and the elements of a PLY header (its
+    text before ``end_header``)."""
     fmt = None
     elements: list[_PlyElement] = []
-    for lineno, raw in enumerate(data[: end.start()].split(b"\n")[1:], 2):
+    for lineno, raw in enumerate(header.split(b"\n")[1:], 2):
         p = raw.split()
         if not p or p[0] in (b"comment", b"obj_info"):
             continue
@@ -611,6 +624,12 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
             ) from None
     if fmt is None:
         raise HullsimError("PLY header has no 'format' line", where)
+    return fmt, elements
+
+
+def _ply_check_elements(elements: list[_PlyElement], where: str) -> bytes:
+    """Check that a PLY header has vertices with x, y, z and faces with a list of vertex
+    indices, each count within its limit; returns the name of the faces' list."""
     names = [e[0] for e in elements]
     for need in (b"vertex", b"face"):
         if need not in names:
@@ -625,12 +644,12 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
     key = next((k for k in (b"vertex_indices", b"vertex_index") if k in fprops), None)
     if key is None:
         raise HullsimError("PLY's face element has no vertex_indices list", where)
-    body = data[end.end() :]
-    reader = _ply_ascii if fmt == "ascii" else _ply_binary
-    values = reader(body, fmt, elements, where)
-    vx = values[b"vertex"]
-    verts = np.column_stack([np.asarray(vx[c], dtype=np.float64) for c in (b"x", b"y", b"z")])
-    polys = values[b"face"][key]
+    return key
+
+
+def _ply_triangles(polys: Any, where: str) -> np.ndarray:
+    """The triangles (n, 3) of the PLY faces' vertex lists: an (n, k) array when every face
+    has k vertices, else a list of lists; each face of k vertices is a fan of k - 2."""
     if isinstance(polys, np.ndarray):  # all of one length k: k - 2 triangles each
         idx = polys.astype(np.int64)
         if idx.shape[1] < 3 and len(idx):
@@ -638,13 +657,13 @@ def _read_ply(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:  # noqa
                 f"PLY's faces have {idx.shape[1]} vertices each, not 3 or more", where
             )
         first = np.repeat(idx[:, :1], max(idx.shape[1] - 2, 0), axis=1)
-        return verts, np.stack([first, idx[:, 1:-1], idx[:, 2:]], axis=-1).reshape(-1, 3)
+        return np.stack([first, idx[:, 1:-1], idx[:, 2:]], axis=-1).reshape(-1, 3)
     faces: list[list[int]] = []
     for f, poly in enumerate(polys):
         if len(poly) < 3:
             raise HullsimError(f"PLY face {f + 1} has fewer than 3 vertices", where)
         faces.extend(_fan([int(i) for i in poly]))
-    return verts, np.array(faces, dtype=np.int64).reshape(-1, 3)
+    return np.array(faces, dtype=np.int64).reshape(-1, 3)
 
 
 def _ply_ascii(body: bytes, fmt: str, elements: list[_PlyElement], where: str) -> _PlyData:
