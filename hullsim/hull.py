@@ -58,13 +58,20 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar, overload
 
 import numpy as np
 
 from hullsim import geometry, limits, meshio
 from hullsim.errors import HullsimError
+
+if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
+
+#: A dataclass of number fields (:func:`_table`).
+_T = TypeVar("_T", bound="DataclassInstance")
 
 #: Standard gravity, m/s^2.
 G_STANDARD = 9.80665
@@ -121,13 +128,21 @@ class WindLever:
     lever: float = 0.0
     exponent: float = 2.0
 
-    def __call__(self, theta):
-        """Lever at roll angle ``theta`` (radians)."""
+    @overload
+    def __call__(self, theta: float) -> float: ...
+    @overload
+    def __call__(self, theta: np.ndarray) -> np.ndarray: ...
+    def __call__(self, theta: float | np.ndarray) -> float | np.ndarray:
+        """Lever at roll angle ``theta`` (radians), a float or an array like ``theta``."""
         c = np.cos(theta)
         return self.lever * np.sign(c) * np.abs(c) ** self.exponent
 
-    def derivative(self, theta):
-        """d l_w / d theta (radians)."""
+    @overload
+    def derivative(self, theta: float) -> float: ...
+    @overload
+    def derivative(self, theta: np.ndarray) -> np.ndarray: ...
+    def derivative(self, theta: float | np.ndarray) -> float | np.ndarray:
+        """d l_w / d theta (radians), a float or an array like ``theta``."""
         if self.exponent == 0.0:  # a constant lever (its sign flip at 90° aside)
             return np.zeros_like(np.asarray(theta, dtype=float))
         c = np.cos(theta)
@@ -278,7 +293,7 @@ class Hull:
 # ----------------------------------------------------------------------------- loading
 
 
-def bundled_dir():
+def bundled_dir() -> Traversable:
     """The directory of bundled hull files (package data ``hullsim.hulls``)."""
     return resources.files("hullsim.hulls")
 
@@ -417,7 +432,12 @@ _MESH_OPTIONS = {"scale": "--scale", "baseline_z": "--baseline-z", "waterline_z"
 
 
 def _mesh_placement(
-    data: dict, where: str, base: Path | None, overrides: dict, axes: str | None, **options
+    data: dict[str, Any],
+    where: str,
+    base: Path | None,
+    overrides: dict[str, Any],
+    axes: str | None,
+    **options: float | None,
 ) -> None:
     """Put ``--scale``, ``--baseline-z`` and ``--waterline-z`` into the mesh geometry.
 
@@ -434,7 +454,7 @@ def _mesh_placement(
             f"geometry is {kind!r} (change its size or baseline in its hull file)",
             where,
         )
-    if not is_mesh:
+    if not is_mesh or not isinstance(geo, dict):
         return
     geo = data["geometry"] = dict(geo)
     labels = {k: f"geometry.{k}" for k in _MESH_OPTIONS}
@@ -679,17 +699,14 @@ def _number(
     where: str,
     name: str,
     *,
-    required: bool = False,
-    default: float | None = None,
     positive: bool = False,
     nonneg: bool = False,
     rng: limits.Range | None = None,
-) -> float | None:
-    """A number field of ``table`` (``name.key`` in messages), finite, optionally in ``rng``."""
+) -> float:
+    """A number field of ``table`` (``name.key`` in messages), required, finite, optionally
+    in ``rng``."""
     if key not in table:
-        if required:
-            raise HullsimError(f"missing field {key} in [{name}]", where)
-        return default
+        raise HullsimError(f"missing field {key} in [{name}]", where)
     val = table[key]
     if not _is_number(val):
         raise HullsimError(f"{name}.{key} must be a number, got {_describe(val)}", where)
@@ -797,13 +814,13 @@ def _build(
     load = _loading(data["loading"], overrides, sections, where, base)
     beam = load["beam"]
     lever = limits.WIND_LEVER_BEAMS
-    if not lever.low * beam <= wind.lever <= lever.high * beam:
+    if not lever.low_end * beam <= wind.lever <= lever.high_end * beam:
         raise HullsimError(
             f"wind.lever = {wind.lever:g} m is beyond the hull's beam ({beam:g} m): {lever.why}",
             where,
         )
     err = sections.volume_error(load["areas"])
-    if err > limits.STATION_VOLUME_ERROR.high:
+    if err > limits.STATION_VOLUME_ERROR.high_end:
         table = geo.get("type") == "offsets"
         warnings.warn(
             f"{where}: {sections.n_stations} station{'' if sections.n_stations == 1 else 's'} "
@@ -835,9 +852,13 @@ def _build(
     )
 
 
-def _loading(  # noqa: C901, PLR0915 (to be split)
-    table: dict, overrides: dict, sections: geometry.Sections, where: str, base: Path | None
-) -> dict:
+def _loading(
+    table: dict[str, Any],
+    overrides: dict[str, Any],
+    sections: geometry.Sections,
+    where: str,
+    base: Path | None,
+) -> dict[str, Any]:
     """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
 
     Returns mass, draught, kg, tcg, lcg (None: the upright LCB), gyradius and rho, with
@@ -846,6 +867,50 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
     Impossible values are refused, naming ``loading.<key>`` or ``--<key>``; suspect ones
     are warned of (see the ranges of :mod:`hullsim.limits`).
     """
+    values, labels = _loading_values(table, overrides, where, base)
+    rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
+    ymin, zmin, ymax, zmax = sections.bounds
+    beam, height = ymax - ymin, zmax - zmin
+    if "draught" in values:
+        draught, label = values["draught"], labels["draught"]
+        volume, areas = _displaced_at(draught, label, sections, where)
+        mass = rho * volume
+    else:
+        mass, label = values["mass"], labels["mass"]
+        draught, areas = _floating_at(mass, label, rho, sections, where)
+    freeboard = zmax - draught
+    if freeboard < limits.FREEBOARD_FRACTION.low_end * height:
+        warnings.warn(
+            f"{where}: the freeboard is only {freeboard:.3g} m, under "
+            f"{100 * limits.FREEBOARD_FRACTION.low_end:g} % of the hull's height: the deck edge "
+            "immerses at the slightest heel",
+            stacklevel=4,
+        )
+    kg = _check_kg(values["kg"], labels["kg"], sections, where)
+    tcg = values.get("tcg", 0.0)
+    _check_tcg(tcg, labels.get("tcg", "TCG (by default 0: give --tcg)"), sections, where)
+    lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
+    gyradius = values.get("gyradius", 0.4 * beam)
+    label = labels.get("gyradius", "loading.gyradius")
+    _check_gyradius(gyradius, label, sections, tcg, kg, where)
+    return dict(
+        mass=float(mass),
+        draught=float(draught),
+        kg=float(kg),
+        tcg=float(tcg),
+        lcg=lcg,
+        gyradius=float(gyradius),
+        rho=float(rho),
+        beam=beam,
+        areas=areas,
+    )
+
+
+def _loading_values(
+    table: dict[str, Any], overrides: dict[str, Any], where: str, base: Path | None
+) -> tuple[dict[str, float], dict[str, str]]:
+    """The numbers of [loading] with the overrides in their place, and the label of each
+    (``loading.<key>`` or ``--<key>``); a draught or a mass, and KG, must be among them."""
     values = {k: _number(table, k, where, "loading") for k in table}
     labels = {k: f"loading.{k}" for k in values}
     if ("mass" in overrides) and ("draught" in overrides):
@@ -867,69 +932,79 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
         raise HullsimError(f"{src} needs a draught or a mass (--draught or --mass)", where)
     if "kg" not in values:
         raise HullsimError(f"{src} needs KG (--kg)", where)
-    rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
+    return values, labels
+
+
+def _displaced_at(
+    draught: float, label: str, sections: geometry.Sections, where: str
+) -> tuple[float, np.ndarray]:
+    """The volume displaced upright at a given draught and the stations' submerged areas;
+    a draught outside the hull, at the deck or displacing too little is refused."""
+    _, zmin, _, zmax = sections.bounds
+    height = zmax - zmin
+    full = sections.total_volume()
+    least = limits.DISPLACEMENT_FRACTION.low_end
+    if not zmin < draught <= zmax:
+        raise HullsimError(
+            f"{label} = {draught:g} m is outside the hull's height "
+            f"({zmin:g} to {zmax:g} m above the baseline)",
+            where,
+        )
+    if zmax - draught <= 1e-9 * height:
+        raise HullsimError(
+            f"{label} = {draught:g} m is at the deck ({zmax:g} m above the baseline): the "
+            "hull would be awash, with no freeboard and no waterplane of its own",
+            where,
+        )
+    volume, areas = _clip_upright(sections, draught)
+    if volume < least * full:
+        raise HullsimError(
+            f"{label} = {draught:g} m displaces only {volume / full:.2g} of the whole hull's "
+            f"volume, below {least:g} ({limits.DISPLACEMENT_FRACTION.why})",
+            where,
+        )
+    return volume, areas
+
+
+def _floating_at(
+    mass: float, label: str, rho: float, sections: geometry.Sections, where: str
+) -> tuple[float, np.ndarray]:
+    """The upright draught of a given mass and the stations' submerged areas; a mass that
+    sinks the hull, floats it awash or is too small a part of its displacement is refused."""
+    _, zmin, _, zmax = sections.bounds
+    height = zmax - zmin
+    full = sections.total_volume()
+    least = limits.DISPLACEMENT_FRACTION.low_end
+    if not mass > 0:
+        raise HullsimError(f"{label} must be positive, got {mass:g} kg", where)
+    if mass >= rho * full:
+        raise HullsimError(
+            f"{label} = {mass:g} kg cannot float: the whole hull displaces only {rho * full:g} kg",
+            where,
+        )
+    if mass < least * rho * full:
+        raise HullsimError(
+            f"{label} = {mass:g} kg is below {least:g} of the whole hull's displacement "
+            f"({rho * full:g} kg): {limits.DISPLACEMENT_FRACTION.why}",
+            where,
+        )
+    draught = _draught_for(sections, mass / rho)
+    if zmax - draught <= 1e-9 * height:
+        raise HullsimError(
+            f"{label} = {mass:g} kg would float with the deck awash (draught {draught:g} m, "
+            f"the deck at {zmax:g} m): no freeboard and no waterplane of its own",
+            where,
+        )
+    return draught, _clip_upright(sections, draught)[1]
+
+
+def _check_kg(kg: float, label: str, sections: geometry.Sections, where: str) -> float:
+    """KG within :data:`hullsim.limits.KG_REACH` of the hull, warned of above the deck or
+    below the keel."""
     ymin, zmin, ymax, zmax = sections.bounds
     beam, height = ymax - ymin, zmax - zmin
-    full = sections.total_volume()
-    least = limits.DISPLACEMENT_FRACTION.low
-    if "draught" in values:
-        draught, label = values["draught"], labels["draught"]
-        if not zmin < draught <= zmax:
-            raise HullsimError(
-                f"{label} = {draught:g} m is outside the hull's height "
-                f"({zmin:g} to {zmax:g} m above the baseline)",
-                where,
-            )
-        if zmax - draught <= 1e-9 * height:
-            raise HullsimError(
-                f"{label} = {draught:g} m is at the deck ({zmax:g} m above the baseline): the "
-                "hull would be awash, with no freeboard and no waterplane of its own",
-                where,
-            )
-        volume, areas = _clip_upright(sections, draught)
-        if volume < least * full:
-            raise HullsimError(
-                f"{label} = {draught:g} m displaces only {volume / full:.2g} of the whole hull's "
-                f"volume, below {least:g} ({limits.DISPLACEMENT_FRACTION.why})",
-                where,
-            )
-        mass = rho * volume
-    else:
-        mass, label = values["mass"], labels["mass"]
-        if not mass > 0:
-            raise HullsimError(f"{label} must be positive, got {mass:g} kg", where)
-        if mass >= rho * full:
-            raise HullsimError(
-                f"{label} = {mass:g} kg cannot float: the whole hull displaces only "
-                f"{rho * full:g} kg",
-                where,
-            )
-        if mass < least * rho * full:
-            raise HullsimError(
-                f"{label} = {mass:g} kg is below {least:g} of the whole hull's displacement "
-                f"({rho * full:g} kg): {limits.DISPLACEMENT_FRACTION.why}",
-                where,
-            )
-        draught = _draught_for(sections, mass / rho)
-        if zmax - draught <= 1e-9 * height:
-            raise HullsimError(
-                f"{label} = {mass:g} kg would float with the deck awash (draught {draught:g} m, "
-                f"the deck at {zmax:g} m): no freeboard and no waterplane of its own",
-                where,
-            )
-        areas = _clip_upright(sections, draught)[1]
-    freeboard = zmax - draught
-    if freeboard < limits.FREEBOARD_FRACTION.low * height:
-        warnings.warn(
-            f"{where}: the freeboard is only {freeboard:.3g} m, under "
-            f"{100 * limits.FREEBOARD_FRACTION.low:g} % of the hull's height: the deck edge "
-            "immerses at the slightest heel",
-            stacklevel=4,
-        )
-
-    kg, label = values["kg"], labels["kg"]
     size = max(float(sections.weight.sum()), beam, height)
-    reach = limits.KG_REACH.high * size
+    reach = limits.KG_REACH.high_end * size
     if not zmin - reach <= kg <= zmax + reach:
         side, edge = ("deck", zmax) if kg > zmax else ("keel", zmin)
         raise HullsimError(
@@ -938,31 +1013,41 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
             where,
         )
     if kg > zmax:
-        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=4)
+        warnings.warn(f"{where}: KG {kg:g} m is above the deck ({zmax:g} m)", stacklevel=5)
     elif kg < zmin:
-        warnings.warn(f"{where}: KG {kg:g} m is below the keel ({zmin:g} m)", stacklevel=4)
+        warnings.warn(f"{where}: KG {kg:g} m is below the keel ({zmin:g} m)", stacklevel=5)
+    return kg
 
-    tcg = values.get("tcg", 0.0)
-    label = labels.get("tcg", "TCG (by default 0: give --tcg)")
+
+def _check_tcg(tcg: float, label: str, sections: geometry.Sections, where: str) -> None:
+    """TCG inside the hull's side (:data:`hullsim.limits.TCG_HALF_BEAM`), warned of beyond
+    :data:`hullsim.limits.TCG_USUAL` of the beam."""
+    ymin, _, ymax, _ = sections.bounds
+    beam = ymax - ymin
     side, edge = ("port", ymax) if tcg > 0 else ("starboard", ymin)
-    if not abs(tcg) < limits.TCG_HALF_BEAM.high * (edge if tcg > 0 else -edge):
+    if not abs(tcg) < limits.TCG_HALF_BEAM.high_end * (edge if tcg > 0 else -edge):
         raise HullsimError(
             f"{label} = {tcg:g} m puts G at or beyond the hull's {side} side "
             f"(y = {edge:g} m): {limits.TCG_HALF_BEAM.why}",
             where,
         )
-    if abs(tcg) > limits.TCG_USUAL.high * beam:
+    usual_tcg = limits.TCG_USUAL.high_end
+    if abs(tcg) > usual_tcg * beam:
         warnings.warn(
-            f"{where}: TCG {tcg:g} m is more than {100 * limits.TCG_USUAL.high:g} % of the beam "
-            f"({limits.TCG_USUAL.high * beam:g} m): {limits.TCG_USUAL.why}",
-            stacklevel=4,
+            f"{where}: TCG {tcg:g} m is more than {100 * usual_tcg:g} % of the beam "
+            f"({usual_tcg * beam:g} m): {limits.TCG_USUAL.why}",
+            stacklevel=5,
         )
 
-    lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
 
-    gyradius = values.get("gyradius", 0.4 * beam)
-    label = labels.get("gyradius", "loading.gyradius")
-    lowest = limits.GYRADIUS_MIN.low * beam
+def _check_gyradius(
+    gyradius: float, label: str, sections: geometry.Sections, tcg: float, kg: float, where: str
+) -> None:
+    """The gyradius at least :data:`hullsim.limits.GYRADIUS_MIN` of the beam and within the
+    hull's reach from G, warned of outside :data:`hullsim.limits.GYRADIUS_USUAL`."""
+    ymin, _, ymax, _ = sections.bounds
+    beam = ymax - ymin
+    lowest = limits.GYRADIUS_MIN.low_end * beam
     if not gyradius >= lowest:
         raise HullsimError(
             f"{label} = {gyradius:g} m is below {limits.GYRADIUS_MIN.low:g} of the beam "
@@ -977,27 +1062,20 @@ def _loading(  # noqa: C901, PLR0915 (to be split)
             where,
         )
     usual = limits.GYRADIUS_USUAL
-    if not usual.low * beam <= gyradius <= usual.high * beam:
+    if not usual.low_end * beam <= gyradius <= usual.high_end * beam:
         warnings.warn(
             f"{where}: gyradius {gyradius:g} m is {gyradius / beam:.2g} of the beam, outside "
             f"the usual {usual.low:g} to {usual.high:g} of it: {usual.why}",
-            stacklevel=4,
+            stacklevel=5,
         )
-    return dict(
-        mass=float(mass),
-        draught=float(draught),
-        kg=float(kg),
-        tcg=float(tcg),
-        lcg=lcg,
-        gyradius=float(gyradius),
-        rho=float(rho),
-        beam=beam,
-        areas=areas,
-    )
 
 
 def _check_lcg(
-    lcg: float | None, label: str | None, sections: geometry.Sections, areas, where: str
+    lcg: float | None,
+    label: str | None,
+    sections: geometry.Sections,
+    areas: np.ndarray,
+    where: str,
 ) -> float | None:
     """LCG within the hull's length (:data:`hullsim.limits.LCG_LENGTH`), warned of beyond
     :data:`hullsim.limits.LCG_USUAL` of the length from the upright LCB; None stays None
@@ -1008,7 +1086,7 @@ def _check_lcg(
     length = fore - aft
     frac = (lcg - aft) / length
     rng = limits.LCG_LENGTH
-    if not rng.low < frac < rng.high:
+    if not rng.low_end < frac < rng.high_end:
         raise HullsimError(
             f"{label} = {lcg:g} m puts G at or beyond the hull's {'fore' if frac > 0.5 else 'aft'} "
             f"end (hull x = {aft:g} to {fore:g} m): {rng.why}",
@@ -1018,23 +1096,25 @@ def _check_lcg(
     if vol > 0:
         lcb = float(np.dot(sections.weight, areas * sections.cell_centres)) / vol
         usual = limits.LCG_USUAL
-        if abs(lcg - lcb) > usual.high * length:
+        if abs(lcg - lcb) > usual.high_end * length:
             warnings.warn(
                 f"{where}: LCG {lcg:g} m is {abs(lcg - lcb):.3g} m from the upright LCB "
-                f"({lcb:.4g} m), more than {100 * usual.high:g} % of the length: {usual.why}",
+                f"({lcb:.4g} m), more than {100 * usual.high_end:g} % of the length: {usual.why}",
                 stacklevel=5,
             )
     return float(lcg)
 
 
-def _table(table: dict, cls, where: str, name: str):
+def _table(table: dict[str, Any], cls: type[_T], where: str, name: str) -> _T:
+    """The dataclass ``cls`` from the number fields of ``table`` ([``name``])."""
     fields = {f.name for f in dataclasses.fields(cls)}
     _check_keys(table, fields, where, name)
     vals = {k: _number(table, k, where, name, rng=_TABLE_RANGES.get(k)) for k in table}
     return cls(**vals)
 
 
-def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  # noqa: C901, PLR0915 (to be split)
+def _geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
+    """The stations of [geometry], of its type (section, offsets, mesh or wigley)."""
     if not isinstance(geo, dict):
         raise HullsimError(f"[geometry] must be a table, got {_describe(geo)}", where)
     _check_types(geo, _GEOMETRY_FIELDS, where, "geometry")
@@ -1044,88 +1124,108 @@ def _geometry(geo: dict, where: str, base: Path | None) -> geometry.Sections:  #
             "missing field type in [geometry] (section, offsets, mesh or wigley)", where
         )
     if kind == "section":
-        _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
-        length = _number(geo, "length", where, "geometry", required=True, rng=limits.DIMENSION)
-        n = _int(geo, "stations", where, "geometry", 20)
-        if ("polygon" in geo) == ("polygons" in geo):
-            raise HullsimError("[geometry] needs one of polygon or polygons", where)
-        if "polygon" in geo:
-            parts, names = [geo["polygon"]], ["section part 0 (geometry.polygon)"]
-        else:
-            parts = geo["polygons"]
-            if not parts:
-                raise HullsimError("geometry.polygons is empty: it needs a polygon", where)
-            limits.POLYGON_PARTS.check(len(parts), "number of parts in geometry.polygons", where)
-            names = [f"section part {i} (geometry.polygons[{i}])" for i in range(len(parts))]
-        polys = [
-            geometry.polygon_from_points(_points(p, where, what), where, what)
-            for p, what in zip(parts, names)
-        ]
-        for p, what in zip(polys, names):
-            geometry.check_polygon(p, where, what)
-        return geometry.prismatic(polys, length, n, where)
+        return _section_geometry(geo, where)
     if kind == "offsets":
-        _check_keys(geo, {"type", "station"}, where, "geometry")
-        rows = geo.get("station")
-        if not rows:
-            raise HullsimError("an offsets geometry needs [[geometry.station]] entries", where)
-        limits.STATIONS.check(len(rows), "number of [[geometry.station]] entries", where)
-        xs, polys = [], []
-        for i, row in enumerate(rows):
-            name = f"geometry.station[{i}]"
-            _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
-            xs.append(_number(row, "x", where, name, required=True, rng=limits.COORDINATE))
-            if ("polygon" in row) == ("half_breadths" in row):
-                raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
-            if "polygon" in row:
-                pts = _points(row["polygon"], where, f"{name}.polygon")
-            else:
-                what = f"{name}.half_breadths"
-                hb = _points(row["half_breadths"], where, what, "[z, y]")
-                if len(hb) < 2:
-                    raise HullsimError(f"{what} needs at least 2 [z, y] pairs", where)
-                if np.any(hb[:, 1] < 0):
-                    raise HullsimError(
-                        f"{what} has a negative half-breadth (y is measured from the "
-                        "centreline, port side)",
-                        where,
-                    )
-                z, y = hb[:, 0], hb[:, 1]
-                pts = np.vstack([np.column_stack([-y, z]), np.column_stack([y, z])[::-1]])
-                # drop duplicate points on the centreline (keel or deck at y = 0)
-                keep = np.ones(len(pts), bool)
-                keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
-                pts = pts[keep]
-                pts = np.vstack([pts, pts[:1]])
-            polys.append(geometry.polygon_from_points(pts, where, f"{name} (x = {xs[-1]:g})"))
-        return geometry.offsets(xs, polys, where)
+        return _offsets_geometry(geo, where)
     if kind == "mesh":
-        _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
-        path, axes, mesh_where = _mesh_file(geo, where, base)
-        scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
-        baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
-        n = _int(geo, "stations", where, "geometry", 100)
-        mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
-        sections = geometry.mesh_sections(mesh, n, mesh_where)
-        placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
-        return dataclasses.replace(sections, mesh=placement)
+        return _mesh_geometry(geo, where, base)
     if kind == "wigley":
-        _check_keys(
-            geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry"
-        )
-        vals = {
-            k: _number(geo, k, where, "geometry", required=True, rng=limits.DIMENSION)
-            for k in ("length", "beam", "draught", "depth")
-        }
-        if vals["depth"] < vals["draught"]:
-            raise HullsimError("geometry.depth must not be below geometry.draught", where)
-        n = _int(geo, "stations", where, "geometry", 40)
-        return geometry.wigley(
-            vals["length"], vals["beam"], vals["draught"], vals["depth"], n, where
-        )
+        return _wigley_geometry(geo, where)
     raise HullsimError(
         f"geometry.type must be section, offsets, mesh or wigley, got {kind!r}", where
     )
+
+
+def _section_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """A prismatic hull: one section (polygon, or polygons for several parts) and a length."""
+    _check_keys(geo, {"type", "length", "stations", "polygon", "polygons"}, where, "geometry")
+    length = _number(geo, "length", where, "geometry", rng=limits.DIMENSION)
+    n = _int(geo, "stations", where, "geometry", 20)
+    if ("polygon" in geo) == ("polygons" in geo):
+        raise HullsimError("[geometry] needs one of polygon or polygons", where)
+    if "polygon" in geo:
+        parts, names = [geo["polygon"]], ["section part 0 (geometry.polygon)"]
+    else:
+        parts = geo["polygons"]
+        if not parts:
+            raise HullsimError("geometry.polygons is empty: it needs a polygon", where)
+        limits.POLYGON_PARTS.check(len(parts), "number of parts in geometry.polygons", where)
+        names = [f"section part {i} (geometry.polygons[{i}])" for i in range(len(parts))]
+    polys = [
+        geometry.polygon_from_points(_points(p, where, what), where, what)
+        for p, what in zip(parts, names)
+    ]
+    for p, what in zip(polys, names):
+        geometry.check_polygon(p, where, what)
+    return geometry.prismatic(polys, length, n, where)
+
+
+def _offsets_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """A table of stations, each with x and a polygon or half-breadths."""
+    _check_keys(geo, {"type", "station"}, where, "geometry")
+    rows = geo.get("station")
+    if not rows:
+        raise HullsimError("an offsets geometry needs [[geometry.station]] entries", where)
+    limits.STATIONS.check(len(rows), "number of [[geometry.station]] entries", where)
+    xs, polys = [], []
+    for i, row in enumerate(rows):
+        name = f"geometry.station[{i}]"
+        _check_keys(row, {"x", "polygon", "half_breadths"}, where, name)
+        xs.append(_number(row, "x", where, name, rng=limits.COORDINATE))
+        if ("polygon" in row) == ("half_breadths" in row):
+            raise HullsimError(f"{name} needs one of polygon or half_breadths", where)
+        if "polygon" in row:
+            pts = _points(row["polygon"], where, f"{name}.polygon")
+        else:
+            pts = _half_breadths_ring(row["half_breadths"], where, f"{name}.half_breadths")
+        polys.append(geometry.polygon_from_points(pts, where, f"{name} (x = {xs[-1]:g})"))
+    return geometry.offsets(xs, polys, where)
+
+
+def _half_breadths_ring(val: object, where: str, what: str) -> np.ndarray:
+    """The closed ring of [y, z] points of a station's port half-breadths [[z, y], ...]
+    (keel to deck), mirrored to starboard."""
+    hb = _points(val, where, what, "[z, y]")
+    if len(hb) < 2:
+        raise HullsimError(f"{what} needs at least 2 [z, y] pairs", where)
+    if np.any(hb[:, 1] < 0):
+        raise HullsimError(
+            f"{what} has a negative half-breadth (y is measured from the centreline, port side)",
+            where,
+        )
+    z, y = hb[:, 0], hb[:, 1]
+    pts = np.vstack([np.column_stack([-y, z]), np.column_stack([y, z])[::-1]])
+    # drop duplicate points on the centreline (keel or deck at y = 0)
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)
+    pts = pts[keep]
+    return np.vstack([pts, pts[:1]])
+
+
+def _mesh_geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
+    """A closed triangle mesh sliced into stations."""
+    _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
+    path, axes, mesh_where = _mesh_file(geo, where, base)
+    scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
+    baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
+    n = _int(geo, "stations", where, "geometry", 100)
+    mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
+    sections = geometry.mesh_sections(mesh, n, mesh_where)
+    placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
+    return dataclasses.replace(sections, mesh=placement)
+
+
+def _wigley_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
+    """The Wigley hull of a length, beam, draught and depth."""
+    _check_keys(geo, {"type", "length", "beam", "draught", "depth", "stations"}, where, "geometry")
+    vals = {
+        k: _number(geo, k, where, "geometry", rng=limits.DIMENSION)
+        for k in ("length", "beam", "draught", "depth")
+    }
+    if vals["depth"] < vals["draught"]:
+        raise HullsimError("geometry.depth must not be below geometry.draught", where)
+    n = _int(geo, "stations", where, "geometry", 40)
+    return geometry.wigley(vals["length"], vals["beam"], vals["draught"], vals["depth"], n, where)
 
 
 def _clip_upright(sections: geometry.Sections, z: float) -> tuple[float, np.ndarray]:
