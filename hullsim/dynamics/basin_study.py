@@ -390,7 +390,7 @@ def hull_basin(
     )
     sea = cd.encounter_json(hull, wave_period, heading_deg, speed, n)
     if free:
-        study = _coupled(hull, rm, wave_height, wave_period, cycles, kw | {"model": model})
+        study = _coupled(hull, rm, wave_height, wave_period, cycles, kw, model)
         study.sea = sea
         return study
     hb = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
@@ -402,14 +402,18 @@ def hull_basin(
 
 
 def _coupled(
-    hull: Any, roll: RollEquation, height: float, period: float, cycles: int, kw: _HullRun
+    hull: Any,
+    roll: RollEquation,
+    height: float,
+    period: float,
+    cycles: int,
+    kw: _HullRun,
+    model: str = "coupled",
 ) -> CoupledBasinStudy:
-    """The 3-DOF model's basin (``kw["model"]``) in the wave and in calm water, beside the
-    reduced one."""
-    safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, **kw)
-    calm, _ = cd.coupled_basin(hull, 0.0, period, cycles=cycles, **kw)
+    """The 3-DOF model's basin (``model``: coupled or fk) in the wave and in calm water,
+    beside the reduced one."""
+    safe, red = cd.coupled_basin(hull, height, period, cycles=cycles, model=model, **kw)
+    calm, _ = cd.coupled_basin(hull, 0.0, period, cycles=cycles, model=model, **kw)
     if not calm.any():
-        raise HullsimError(
-            f"no safe starts of the {kw['model']} model in calm water in this window"
-        )
-    return CoupledBasinStudy(roll, safe, calm, red, hull.name, model=kw["model"])
+        raise HullsimError(f"no safe starts of the {model} model in calm water in this window")
+    return CoupledBasinStudy(roll, safe, calm, red, hull.name, model=model)
