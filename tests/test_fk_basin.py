@@ -34,3 +34,23 @@ def test_only_models_with_a_basin(box):
         hullsim.hull_basin(box, 2.0, 8.0, model="canonical", grid=5)
     with pytest.raises(HullsimError, match="fk"):  # the message offers it
         hullsim.hull_basin(box, 2.0, 8.0, model="nonsense", grid=5)
+
+
+def test_cli_basin_hull_model_fk(capsys, tmp_path):
+    """``hullsim basin HULL --model fk``: the JSON names the model and its numbers are the
+    library's; the text says which model ran."""
+    import json
+
+    from hullsim.ui.cli import main
+
+    argv = ["basin", "box-2to1", "--tcg", "-0.1", "--stations", "4", "--wave-height", "2"]
+    argv += ["--wave-period", "8", "--model", "fk", "--grid", "5", "--cycles", "2"]
+    assert main([*argv, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    box = hullsim.load_hull("box-2to1", tcg=-0.1, stations=4)
+    lib = hullsim.hull_basin(box, 2.0, 8.0, model="fk", grid=5, cycles=2)
+    assert out["model"] == "fk"
+    assert out["safe_fraction"] == lib.to_json()["safe_fraction"]
+    assert main([*argv, "--png", str(tmp_path / "b.png")]) == 0
+    assert "(fk model, 5x5)" in capsys.readouterr().out
+    assert (tmp_path / "b.png").stat().st_size > 0

@@ -73,7 +73,7 @@ def _add_basin_args(p: argparse.ArgumentParser) -> None:
     _add_starts(
         g,
         None,
-        "starts per side (default 201; 21 with --model coupled)",
+        "starts per side (default 201; 21 with --model coupled or fk)",
         "RK4 steps per forcing cycle (default 100)",
         "start phase omega t0, degrees (default 0)",
     )
@@ -146,7 +146,8 @@ def _register_basin(sub) -> None:
         choices=list(MODELS),
         default=None,
         help="with HULL: the reduced roll model (30a, default), or the coupled "
-        "heave-sway-roll model (25-28) on a small grid; a model without a HULL basin "
+        "heave-sway-roll model (25-28) or fk (the same with the exact Froude-Krylov "
+        "pressure, Appendix) on a small grid; a model without a HULL basin "
         "(canonical: `basin` without HULL is its basin) is refused",
     )
     _add_basin_args(p)
@@ -322,12 +323,13 @@ def _check_hull_basin_args(args: argparse.Namespace) -> None:
 
 
 def _cmd_hull_basin(args: argparse.Namespace) -> int:
-    """``hullsim basin HULL``: the hull's reduced (or coupled) model in a regular wave."""
+    """``hullsim basin HULL``: the hull's reduced (or coupled, or fk) model in a regular wave."""
     _check_hull_basin_args(args)
     from hullsim.dynamics.basin_study import hull_basin
 
+    coupled = MODELS[args.model].heave_sway  # the 3-DOF models: coupled, fk
     if args.grid is None:
-        args.grid = 21 if args.model == "coupled" else 201
+        args.grid = 21 if coupled else 201
     given = {"cycles": args.cycles, "steps_per_cycle": args.steps}
     res = hull_basin(
         load_hull_from_args(args),
@@ -342,7 +344,6 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    coupled = args.model == "coupled"
     basin = res.reduced.basin if coupled else res.forced.basin
     if not coupled:
         args.rrd_images = {"safe_basin": basin.safe}
@@ -351,7 +352,7 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         from viz.basin_plots import basin_portrait
 
         extra = {} if coupled else {"attractors": res.attractors_deg}
-        name = f"{res.hull_name} (coupled)" if coupled else res.hull_name
+        name = f"{res.hull_name} ({args.model})" if coupled else res.hull_name
         basin_portrait(
             res.safe if coupled else basin.safe,
             (res.reduced if coupled else res.forced).window_deg,
