@@ -83,6 +83,11 @@ def _kernel(poly, gy, gz, ny, nz, h):
 )
 def test_kernel_equals_shapely(poly, ang, h, gy, gz):
     ny, nz = math.sin(ang), math.cos(ang)
+    # an edge lying on the water line: the chord jumps there (its length from above, 0 from
+    # below), a measure-zero pose where either one-sided value is right (found by
+    # hypothesis: a star's flat bottom at h = 0); area and moments stay continuous
+    d = (np.asarray(poly.exterior.coords) - [gy, gz]) @ [ny, nz] - h
+    assume(not np.any((np.abs(d[:-1]) < 1e-9) & (np.abs(d[1:]) < 1e-9)))
     A, Sy, Sz, chord = _reference(poly, gy, gz, ny, nz, h)
     out = _kernel(poly, gy, gz, ny, nz, h)
     scale = poly.area

@@ -493,8 +493,8 @@ def mathieu_onset(
     from hullsim.dynamics.mathieu import critical_G
     from hullsim.models import mapping
 
-    rest = mapping.restoring_fit(hull)
-    lin = mapping.linear_coefficients(hull, rest)
+    rest = hull.restoring_fit()
+    lin = hull.linear_coefficients()
     ia = hull.inertia + lin.a44
     info: dict = {}
 

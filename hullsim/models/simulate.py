@@ -131,12 +131,12 @@ def prepare(
         (:data:`hullsim.models.reduction.REDUCTIONS`): along the hull, the tables of
         :func:`hullsim.models.reduction.wave_tables` are built once here.
     """
-    from hullsim.models import mapping, reduced
+    from hullsim.models import mapping
     from hullsim.models import reduction as red
 
-    gz_t, vs_t = reduced.gz_tables(hull)
-    rest = mapping.restoring_fit(hull, gz_t)
-    lin = mapping.linear_coefficients(hull, rest)
+    gz_t, vs_t = hull.gz_tables(0.25)  # cached on the hull, as its fit and coefficients
+    rest = hull.restoring_fit(0.25)
+    lin = hull.linear_coefficients(0.25)
     tables, rnote = _tables_or_note(hull, wave) if red.plan(wave, reduction)[0] else (None, None)
     try:
         can = mapping.canonical_parameters(

@@ -206,7 +206,7 @@ def _wrap(deg: float) -> float:
     return 180.0 if d == -180.0 else d
 
 
-def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
+def compare(sim) -> dict[str, Any]:
     """The discrepancy between the coupled and the reduced model of one simulation.
 
     Parameters
@@ -306,62 +306,10 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
         return (a_c - a_other) / a_c
 
     rel = rel_to_coupled("roll_amplitude_rel_diff", a_r)
-    # the whole common history
-    th_c = c.columns["roll_deg"]
-    th_r = r.columns["roll_deg"]
-    n = min(len(th_c), len(th_r))
-    peak = float(np.abs(th_c[:n]).max())
-    max_rel = None
-    if peak >= ROLL_RESOLUTION_DEG:
-        max_rel = float(np.abs(th_c[:n] - th_r[:n]).max() / peak)
-    else:
-        undefined["max_roll_diff_rel"] = (
-            f"coupled roll below {ROLL_RESOLUTION_DEG:g}° throughout, no roll to compare"
-        )
-    # phase of the fundamental over the steady window (whole periods at the end)
-    phase = raw = None
-    if c.capsized or r.capsized or no_steady:
-        undefined["phase_diff_deg"] = capsized
-    elif not (a_c >= ROLL_RESOLUTION_DEG and a_r >= ROLL_RESOLUTION_DEG):
-        undefined["phase_diff_deg"] = (
-            f"a roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no phase to measure"
-        )
-    else:
-        t = c.columns["t_s"]
-        per = 2 * math.pi / wf
-        win = min(3 * per, float(t[-1]))
-        sel = t >= t[-1] - win
-        zc = _fundamental(t[sel], np.radians(th_c[sel]), wf)
-        zr = _fundamental(t[sel], np.radians(th_r[: len(t)][sel]), wf)
-        if abs(zc) > 0 and abs(zr) > 0:
-            raw = _wrap(math.degrees(np.angle(zc / zr)))
-            phase = raw
-            if not s.wave.is_calm:
-                # each roll against the wave slope phi its own hull sees (eq. 28): the
-                # coupled hull drifts in sway and meets the wave at another phase
-                pc = _fundamental(t[sel], np.radians(c.columns["phi_deg"][sel]), wf)
-                pr = _fundamental(t[sel], np.radians(r.columns["phi_deg"][: len(t)][sel]), wf)
-                if abs(pc) > 0 and abs(pr) > 0:
-                    phase = _wrap(math.degrees(np.angle((zc / pc) / (zr / pr))))
-    # heave slave error: v(t) against v_s(theta(t)) (eq. 29)
-    th_rad = np.radians(th_c)
-    vs = s.vs_table(th_rad)
-    slave_err = float(np.abs(c.columns["v_m"] - vs).max())
-    t = c.columns["t_s"]
-    sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
-    slave_amp = None if no_steady else float(0.5 * np.ptp(vs[sel]))
-    if no_steady:
-        undefined["slave_heave_amplitude_m"] = no_steady
-    # the error's second harmonic against the roll-induced slave heave's (both at 2 omega)
-    e2 = s2 = None
-    if not c.capsized and not no_steady:
-        e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
-        s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
-    # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
-    h = s.hull
-    grid = np.linspace(th_rad.min(), th_rad.max(), 201)
-    dvs = s.vs_table.derivative(grid)
-    kin = float((h.mass + lin.a33) * np.max(dvs**2) / (h.inertia + lin.a44))
+    max_rel = _max_roll_diff(c, r, undefined)
+    phase, raw = _phase_diff(sim, wf, a_c, a_r, no_steady or capsized, undefined)
+    slave = _heave_slave(sim, wf, no_steady, undefined)
+    e2 = slave["heave_error_2w_m"]
     out: dict[str, Any] = {
         "roll_amplitude_rel_diff": rel,
         "max_roll_diff_rel": max_rel,
@@ -369,17 +317,17 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
         "phase_diff_raw_deg": raw,
         "coupled_sway_drift_m": float(c.columns["sway_m"][-1] - c.columns["sway_m"][0]),
         "capsize_disagreement": bool(c.capsized != r.capsized),
-        "heave_slave_error_m": slave_err,
-        "slave_heave_amplitude_m": slave_amp,
+        "heave_slave_error_m": slave["heave_slave_error_m"],
+        "slave_heave_amplitude_m": slave["slave_heave_amplitude_m"],
         "heave_error_2w_m": e2,
-        "slave_heave_2w_m": s2,
+        "slave_heave_2w_m": slave["slave_heave_2w_m"],
         "heave_roll_frequency_ratio": lin.omega_heave / lin.omega_roll,
         "encounter_frequency_rad_s": we,
         "encounter_heave_frequency_ratio": None if we is None else we / lin.omega_heave,
         "encounter_roll_frequency_ratio": None if we is None else we / lin.omega_roll,
         "roll_natural_frequency_rad_s": lin.omega_roll,
         "heave_natural_frequency_rad_s": lin.omega_heave,
-        "kinetic_inertia_rel": kin,
+        "kinetic_inertia_rel": slave["kinetic_inertia_rel"],
         "capsize": {
             k: {"capsized": bool(v.capsized), "capsize_time_s": v.capsize_time_s}
             for k, v in runs.items()
@@ -401,24 +349,10 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
     both_still = f"both roll amplitudes below {ROLL_RESOLUTION_DEG:g}°, no roll to compare"
 
     gap("", "", a_r)
-    holds = None
-    if out["capsize_disagreement"]:
-        holds = False
-    elif out["roll_amplitude_abs_diff_deg"] is not None:
-        rel_l = out["roll_amplitude_rel_diff_larger"]
-        holds = bool(
-            out["roll_amplitude_abs_diff_deg"] <= REDUCTION_ABS_TOLERANCE_DEG
-            or abs(rel_l) <= REDUCTION_TOLERANCE
-        )
-    else:
-        undefined["reduction_holds"] = no_steady or "both models capsized, no steady amplitude"
-    out["reduction_holds"] = holds
+    out["reduction_holds"] = _reduction_holds(out, no_steady, undefined)
     out["reduction_tolerance"] = REDUCTION_TOLERANCE
     out["reduction_abs_tolerance_deg"] = REDUCTION_ABS_TOLERANCE_DEG
-    out.update(sea_regime(s.wave, s.hull.length))
-    if s.wave.is_calm:
-        keys = ("regime", "heading_deg", "wavelength_m", "wavelength_hull_length_ratio")
-        undefined.update(dict.fromkeys(keys, "calm water"))
+    out.update(_sea_keys(s, undefined))
     for name, k in runs.items():
         if name in (REFERENCE, REDUCTION):
             continue
@@ -433,6 +367,117 @@ def compare(sim) -> dict[str, Any]:  # noqa: C901, PLR0915 (to be split)
         undefined["heave_error_2w_m"] = undefined["slave_heave_2w_m"] = capsized
     out["not_defined"] = undefined
     return out
+
+
+def _sea_keys(s, undefined: dict) -> dict[str, Any]:
+    """The sea's regime, heading and lambda / L (:func:`sea_regime`), their reason in
+    ``undefined`` in calm water."""
+    if s.wave.is_calm:
+        keys = ("regime", "heading_deg", "wavelength_m", "wavelength_hull_length_ratio")
+        undefined.update(dict.fromkeys(keys, "calm water"))
+    return sea_regime(s.wave, s.hull.length)
+
+
+def _max_roll_diff(c, r, undefined: dict) -> float | None:
+    """max |theta_c - theta_r| / max |theta_c| over the whole common history
+    (:func:`compare`'s ``max_roll_diff_rel``), None where the coupled hull hardly rolls."""
+    th_c = c.columns["roll_deg"]
+    th_r = r.columns["roll_deg"]
+    n = min(len(th_c), len(th_r))
+    peak = float(np.abs(th_c[:n]).max())
+    if peak >= ROLL_RESOLUTION_DEG:
+        return float(np.abs(th_c[:n] - th_r[:n]).max() / peak)
+    undefined["max_roll_diff_rel"] = (
+        f"coupled roll below {ROLL_RESOLUTION_DEG:g}° throughout, no roll to compare"
+    )
+    return None
+
+
+def _phase_diff(
+    sim, wf: float, a_c: float | None, a_r: float | None, why: str | None, undefined: dict
+) -> tuple[float | None, float | None]:
+    """Phase lead of the coupled roll's fundamental at ``wf`` over the reduced one's over
+    the steady window (whole periods at the end), each against the wave slope phi at its
+    own hull, and the raw one against a common clock (:func:`compare`); None, with the
+    reason in ``undefined``, where there is no steady roll to measure (``why``: a
+    capsize or no steady amplitude)."""
+    c, r = sim.runs[REFERENCE], sim.runs[REDUCTION]
+    steady = not c.summary.get("steady_amplitude_not_defined")
+    if c.capsized or r.capsized or not steady or a_c is None or a_r is None:
+        undefined["phase_diff_deg"] = why
+        return None, None
+    if not (a_c >= ROLL_RESOLUTION_DEG and a_r >= ROLL_RESOLUTION_DEG):
+        undefined["phase_diff_deg"] = (
+            f"a roll amplitude below {ROLL_RESOLUTION_DEG:g}°, no phase to measure"
+        )
+        return None, None
+    th_c, th_r = c.columns["roll_deg"], r.columns["roll_deg"]
+    t = c.columns["t_s"]
+    per = 2 * math.pi / wf
+    win = min(3 * per, float(t[-1]))
+    sel = t >= t[-1] - win
+    zc = _fundamental(t[sel], np.radians(th_c[sel]), wf)
+    zr = _fundamental(t[sel], np.radians(th_r[: len(t)][sel]), wf)
+    if not (abs(zc) > 0 and abs(zr) > 0):
+        return None, None
+    raw = _wrap(math.degrees(np.angle(zc / zr)))
+    phase = raw
+    if not sim.setup.wave.is_calm:
+        # each roll against the wave slope phi its own hull sees (eq. 28): the
+        # coupled hull drifts in sway and meets the wave at another phase
+        pc = _fundamental(t[sel], np.radians(c.columns["phi_deg"][sel]), wf)
+        pr = _fundamental(t[sel], np.radians(r.columns["phi_deg"][: len(t)][sel]), wf)
+        if abs(pc) > 0 and abs(pr) > 0:
+            phase = _wrap(math.degrees(np.angle((zc / pc) / (zr / pr))))
+    return phase, raw
+
+
+def _heave_slave(sim, wf: float, no_steady: str | None, undefined: dict) -> dict[str, Any]:
+    """How far the coupled heave strays from static balance (eqs 10, 11, 29), the
+    slave heave's amplitude and second harmonics, and its kinetic energy as added roll
+    inertia (:func:`compare`'s keys)."""
+    s, c = sim.setup, sim.runs[REFERENCE]
+    lin = s.lin
+    # heave slave error: v(t) against v_s(theta(t)) (eq. 29)
+    th_rad = np.radians(c.columns["roll_deg"])
+    vs = s.vs_table(th_rad)
+    t = c.columns["t_s"]
+    sel = t >= t[-1] - min(3 * 2 * math.pi / wf, float(t[-1]))
+    if no_steady:
+        undefined["slave_heave_amplitude_m"] = no_steady
+    # the error's second harmonic against the roll-induced slave heave's (both at 2 omega)
+    e2 = s2 = None
+    if not c.capsized and not no_steady:
+        e2 = abs(_fundamental(t[sel], c.columns["v_m"][sel] - vs[sel], 2 * wf))
+        s2 = abs(_fundamental(t[sel], vs[sel], 2 * wf))
+    # slave heave kinetic energy as added roll inertia, (m + a33) v_s'^2 / (I + a44)
+    h = s.hull
+    grid = np.linspace(th_rad.min(), th_rad.max(), 201)
+    dvs = s.vs_table.derivative(grid)
+    return {
+        "heave_slave_error_m": float(np.abs(c.columns["v_m"] - vs).max()),
+        "slave_heave_amplitude_m": None if no_steady else float(0.5 * np.ptp(vs[sel])),
+        "heave_error_2w_m": e2,
+        "slave_heave_2w_m": s2,
+        "kinetic_inertia_rel": float((h.mass + lin.a33) * np.max(dvs**2) / (h.inertia + lin.a44)),
+    }
+
+
+def _reduction_holds(out: dict[str, Any], no_steady: str | None, undefined: dict) -> bool | None:
+    """Whether the reduction holds (:func:`compare`'s ``reduction_holds``): no capsize
+    disagreement and the amplitudes within :data:`REDUCTION_ABS_TOLERANCE_DEG` or
+    :data:`REDUCTION_TOLERANCE` of the larger; None (the reason in ``undefined``) where
+    neither model has a steady amplitude."""
+    if out["capsize_disagreement"]:
+        return False
+    if out["roll_amplitude_abs_diff_deg"] is not None:
+        rel_l = out["roll_amplitude_rel_diff_larger"]
+        return bool(
+            out["roll_amplitude_abs_diff_deg"] <= REDUCTION_ABS_TOLERANCE_DEG
+            or abs(rel_l) <= REDUCTION_TOLERANCE
+        )
+    undefined["reduction_holds"] = no_steady or "both models capsized, no steady amplitude"
+    return None
 
 
 #: The three levels of the model, highest first: exact Froude-Krylov (Appendix A1-A6), the
