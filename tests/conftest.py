@@ -24,3 +24,17 @@ def write_hull(tmp_path: Path, name: str, text: str) -> Path:
     p = tmp_path / f"{name}.toml"
     p.write_text(text)
     return p
+
+
+#: The files whose tests take longest (a fresh venv and a wheel from the registry; the
+#: capytaine GZ cross-check): run first, so that with ``-n auto --dist loadfile`` one
+#: worker starts on them while the others share the rest, instead of their minutes
+#: coming last.
+SLOW_FILES = ("test_packaging.py", "test_dtmb5415.py")
+
+
+def pytest_collection_modifyitems(items: list) -> None:
+    """Put the tests of :data:`SLOW_FILES` first, in that order (a stable sort: the rest
+    keep theirs)."""
+    rank = {name: i for i, name in enumerate(SLOW_FILES)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))
