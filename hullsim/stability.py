@@ -376,7 +376,7 @@ def balance(hull: Hull, thetas, water: Water | None = None, trim: str = "free") 
     npw, na = water.eta.shape[0], len(th)
     order = np.argsort(np.abs(th), kind="stable")
     reach = float(np.abs(xi).max())
-    tmax = math.radians(limits.FREE_TRIM.high)
+    tmax = math.radians(limits.FREE_TRIM.high_end)
     span = 2.0 * hull.vmax + math.sin(tmax) * reach
     z_up = hull.kg - hull.draught
     zlo = water.eta.min(axis=1) - span
@@ -532,22 +532,22 @@ def wave_length_period(
     from hullsim import waves
 
     n = _gz_names(names)
-    if length is None and period is None:
-        raise HullsimError(f"a wave needs {n['wave_length']} or {n['wave_period']}")
     if period is not None:
         limits.WAVE_PERIOD.check(period, n["wave_period"])
         lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
+        if length is None:
+            return lam, float(period)
     if length is None:
-        return lam, float(period)
+        raise HullsimError(f"a wave needs {n['wave_length']} or {n['wave_period']}")
     limits.WAVE_LENGTH.check(length, n["wave_length"])
     if period is not None:
         gap = abs(length - lam) / lam
-        if gap > limits.DISPERSION_AGREEMENT.high:
+        if gap > limits.DISPERSION_AGREEMENT.high_end:
             raise HullsimError(
                 f"{n['wave_length']} {length:g} m and {n['wave_period']} {period:g} s disagree: "
                 f"the dispersion relation gives {lam:.6g} m for {period:g} s "
                 f"({'deep water' if depth is None else f'depth {depth:g} m'}), "
-                f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high:g} % "
+                f"{100 * gap:.3g} % off, beyond {100 * limits.DISPERSION_AGREEMENT.high_end:g} % "
                 "(give one of them)"
             )
     k = 2.0 * math.pi / length
@@ -629,7 +629,7 @@ def crest_phase(hull: Hull, wave, crest_at: float, names: dict[str, str] | None 
     rng = limits.CREST_AT
     if not (isinstance(crest_at, (int, float)) and math.isfinite(crest_at)):
         raise HullsimError(f"{n['crest_at']} must be a finite number, got {crest_at!r}")
-    if not rng.low <= crest_at / half <= rng.high:
+    if not rng.low_end <= crest_at / half <= rng.high_end:
         raise HullsimError(
             f"{n['crest_at']} {crest_at:g} m is off the hull: it runs from {-half:g} to {half:g} m "
             f"about midship (x = {aft + half:g} m): {rng.why}"
@@ -663,7 +663,7 @@ def _check_sampling(hull: Hull, wave) -> None:
     n = hull.sections.n_stations
     spacing = (hull.sections.x_extent[1] - hull.sections.x_extent[0]) / max(n, 1)
     per = lam / spacing
-    if per < limits.WAVE_STATIONS.low:
+    if per < limits.WAVE_STATIONS.low_end:
         warnings.warn(
             f"the wave along the hull ({lam:.4g} m) spans only {per:.3g} station spacings "
             f"({spacing:.3g} m): {limits.WAVE_STATIONS.why}; use more stations",
@@ -708,8 +708,8 @@ def still_water_curve(hull: Hull, angles_deg, trim: str = "free") -> dict:
         gz, heave, tr = c.gz, c.heave, np.zeros_like(th)
         summary = c.summary
     else:
-        c = balance(hull, th, trim="free")
-        gz, heave, tr = c.gz[0], c.heave[0], c.trim[0]
+        sc = balance(hull, th, trim="free")
+        gz, heave, tr = sc.gz[0], sc.heave[0], sc.trim[0]
         summary = gz_summary(hull, curve=lambda t: static_gz(hull, t, "free"))
     return {
         "gz_m": gz.tolist(),
@@ -779,7 +779,6 @@ def gz_report(
     angles = [limits.HEEL.check(a, n["angles"]) for a in angles_deg]
     given = wave_length is not None or wave_period is not None or crest_at is not None
     phases = _check_wave_options(n, len(angles), wave_height, given, crest_at, phases, pressure)
-    wave = None
     if wave_height is not None:
         wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth, n)
         psi = (
@@ -798,7 +797,7 @@ def gz_report(
     res["dynamic_models"] = DYNAMIC_MODELS_TRIM
     still = still_water_curve(hull, angles, trim)
     res.update(still)
-    if wave is None:
+    if wave_height is None:
         return res
 
     th = np.radians(angles)
