@@ -427,7 +427,7 @@ def along_hull_terms(hull, restoring: Restoring, tables) -> dict:
 
     c_psi = _sum(cs, psi)
     reasons = []
-    if ratio > limits.CANONICAL_HARMONICS.high:
+    if ratio > limits.CANONICAL_HARMONICS.high_end:
         reasons.append(
             f"the variation of GM in waves is not one harmonic: its higher harmonics are "
             f"{ratio:.3g} of the first, beyond {limits.CANONICAL_HARMONICS.high:g} "
@@ -531,7 +531,7 @@ def canonical_parameters(
         # the forcing frequency is the encounter frequency (the wave's at zero speed);
         # the amplitudes A_h, A_v stay those of the earth-frame wave
         wf = float(wave.omega_e[0])
-        if not wf * limits.ENCOUNTER_PERIOD.high > 2 * math.pi:
+        if not wf * limits.ENCOUNTER_PERIOD.high_end > 2 * math.pi:
             raise HullsimError(
                 f"the encounter frequency omega_e = {wf:.4g} rad/s is not positive, or its "
                 f"period above {limits.ENCOUNTER_PERIOD.high:g} s (a ship riding with or "
