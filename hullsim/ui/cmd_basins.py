@@ -325,7 +325,7 @@ def _check_hull_basin_args(args: argparse.Namespace) -> None:
 def _cmd_hull_basin(args: argparse.Namespace) -> int:
     """``hullsim basin HULL``: the hull's reduced (or coupled, or fk) model in a regular wave."""
     _check_hull_basin_args(args)
-    from hullsim.dynamics.basin_study import hull_basin
+    from hullsim.dynamics.basin_study import CoupledBasinStudy, hull_basin
 
     coupled = MODELS[args.model].heave_sway  # the 3-DOF models: coupled, fk
     if args.grid is None:
@@ -344,24 +344,26 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    basin = res.reduced.basin if coupled else res.forced.basin
-    if not coupled:
+    if isinstance(res, CoupledBasinStudy):  # the reduced basin beside the 3-DOF model's starts
+        basin, window = res.reduced.basin, res.reduced.window_deg
+        safe, name = res.safe, f"{res.hull_name} ({args.model})"
+    else:
+        basin, window = res.forced.basin, res.forced.window_deg
+        safe, name = basin.safe, res.hull_name
         args.rrd_images = {"safe_basin": basin.safe}
 
     def plot(path: str) -> None:
         from viz.basin_plots import basin_portrait
 
-        extra = {} if coupled else {"attractors": res.attractors_deg}
-        name = f"{res.hull_name} ({args.model})" if coupled else res.hull_name
         basin_portrait(
-            res.safe if coupled else basin.safe,
-            (res.reduced if coupled else res.forced).window_deg,
+            safe,
+            window,
             path,
             title=f"{name}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
             f"{basin.cycles} waves",
+            attractors=() if isinstance(res, CoupledBasinStudy) else res.attractors_deg,
             xlabel="roll angle at start, deg",
             vlabel="roll rate at start, deg/s",
-            **extra,
         )
 
     return finish(args, res, plot=plot)
