@@ -240,8 +240,8 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
 
 def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """The loading overrides given on the command line."""
-    keys = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations", "axes")
-    keys += ("scale", "baseline_z", "waterline_z")
+    keys: tuple[str, ...] = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations")
+    keys += ("axes", "scale", "baseline_z", "waterline_z")
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 
