@@ -211,7 +211,7 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
     target = Path(path)
     with atomic_path(target, suffix=".rrd") as tmp:
         rec.save(tmp, default_blueprint=blueprint)
-        props = {
+        props: dict[str, Mapping] = {
             "hull": {
                 "name": hull.name,
                 "source": hull.source,
@@ -292,7 +292,8 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
             tf = [rr.TimeColumn("time", duration=tr.t[frames])]
             ones = np.ones(len(frames), dtype=int)
             g_pts = np.column_stack([tr.sway[frames], tr.heave[frames]])
-            hull_strips, water, b_pts, buoy, gevec, levers = [], [], [], [], [], []
+            hull_strips: list[np.ndarray] = []
+            water, b_list, buoy, gevec, levers = [], [], [], [], []
             curved = name == "fk"  # the surface it cuts the sections by, and its pressure
             p_org, p_vec, p_n = [], [], []
             for j, i in enumerate(frames):
@@ -307,7 +308,7 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
                 v = float(np.dot(g_pt - surf, n_e))
                 p = pose(hull, float(tr.roll_rel[i]), v, float(tr.ge[i]))
                 b_pt = g_pt + rot @ (np.array(p.centre_of_buoyancy) - [hull.tcg, hull.kg])
-                b_pts.append(b_pt)
+                b_list.append(b_pt)
                 if curved:
                     water.append(_curved_surface(wave, x_mid, tr.sway[i], beam, float(tr.t[i])))
                     o, vec = _pressure_arrows(wave, x_mid, outlines[0] @ rot.T + g_pt, tr.t[i])
@@ -315,11 +316,11 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
                     p_vec.append(vec)
                     p_n.append(len(o))
                 else:
-                    water.append([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e])
+                    water.append(np.array([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e]))
                 buoy.append(n_e * beam * p.buoyancy / mg)
                 gevec.append(-n_e * beam * tr.ge[i] / hull.g)
                 levers.append([g_pt, g_pt + float(np.dot(b_pt - g_pt, t_e)) * t_e])
-            b_pts = np.asarray(b_pts)
+            b_pts = np.asarray(b_list)
             static = {
                 "hull": rr.LineStrips2D.from_fields(colors=[colour], radii=0.04),
                 "waterline": rr.LineStrips2D.from_fields(colors=[(90, 160, 255)], radii=0.02),
@@ -512,7 +513,7 @@ def record_simulation(
         Open a viewer on the finished file where a display exists.
     """
     s = sim.setup
-    props = {
+    props: dict[str, Mapping] = {
         "run": {
             "dt_s": sim.dt,
             "duration_s": sim.duration,
@@ -589,7 +590,7 @@ def record_study(
             entities.append(ent)
         for name, png in figures.items():
             ent = f"/{study}/figure/{name}"
-            rec.log(ent, rr.EncodedImage(path=png, media_type="image/png"), static=True)
+            rec.log(ent, rr.EncodedImage(path=Path(png), media_type="image/png"), static=True)
             entities.append(ent)
         rec.flush()
         rec.disconnect()
