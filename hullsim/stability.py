@@ -95,9 +95,12 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from hullsim import limits
 from hullsim.core import clip
@@ -123,6 +126,10 @@ from hullsim.core.stability import (  # noqa: F401 (the result vector's entries)
 )
 from hullsim.errors import HullsimError
 from hullsim.hull import G_STANDARD, Hull
+
+if TYPE_CHECKING:
+    from hullsim.hydrostatics import GZSummary
+    from hullsim.waves import Wave
 
 #: The trim conditions of the static curves.
 TRIM_MODES = ("free", "fixed")
@@ -203,7 +210,7 @@ def _centre_depths(hull: Hull) -> np.ndarray:
     return np.maximum(hull.draught - zc, 0.0)
 
 
-def wave_water(hull: Hull, wave, phases: np.ndarray, pressure: str = "hydrostatic") -> Water:
+def wave_water(hull: Hull, wave: Wave, phases: np.ndarray, pressure: str = "hydrostatic") -> Water:
     """The water of a regular wave at each phase, station by station.
 
     Parameters
@@ -340,7 +347,9 @@ def check_trim(trim: str, what: str = "trim") -> str:
     return trim
 
 
-def balance(hull: Hull, thetas, water: Water | None = None, trim: str = "free") -> StaticCurves:
+def balance(
+    hull: Hull, thetas: ArrayLike, water: Water | None = None, trim: str = "free"
+) -> StaticCurves:
     """Static balance at every heel in every water: heave, trim and the GZ lever.
 
     Parameters
@@ -443,7 +452,7 @@ def z_up_balance(hull: Hull) -> float:
     return float(static_balance(hull, 0.0))
 
 
-def static_gz(hull: Hull, thetas, trim: str = "free") -> np.ndarray:
+def static_gz(hull: Hull, thetas: ArrayLike, trim: str = "free") -> np.ndarray:
     """Still-water GZ at the heels ``thetas`` (rad), at free or fixed trim, m.
 
     Fixed trim is :func:`hullsim.hydrostatics.gz_curve` itself (eq. 12).
@@ -469,7 +478,7 @@ def gm_of(curves: StaticCurves) -> np.ndarray:
 
 
 def curves_with_gm(
-    hull: Hull, thetas, water: Water | None = None, trim: str = "free"
+    hull: Hull, thetas: ArrayLike, water: Water | None = None, trim: str = "free"
 ) -> tuple[StaticCurves, np.ndarray]:
     """:func:`balance` at ``thetas`` and GM (the initial slope, :func:`gm_of`) of each water.
 
@@ -565,7 +574,7 @@ def regular_wave(
     heading_deg: float = 180.0,
     depth: float | None = None,
     names: dict[str, str] | None = None,
-):
+) -> Wave:
     """The regular wave of GZ in waves, from its length or its period (or both, agreeing).
 
     Parameters
@@ -607,14 +616,16 @@ def regular_wave(
     return dataclasses.replace(wave, params=params)
 
 
-def apparent_length(wave) -> float:
+def apparent_length(wave: Wave) -> float:
     """Length of the wave along the hull, lambda / |cos mu|, m (inf in beam seas)."""
     c = abs(math.cos(float(wave.heading[0])))
     lam = 2.0 * math.pi / float(wave.k[0])
     return lam / c if c > 1e-12 else math.inf
 
 
-def crest_phase(hull: Hull, wave, crest_at: float, names: dict[str, str] | None = None) -> float:
+def crest_phase(
+    hull: Hull, wave: Wave, crest_at: float, names: dict[str, str] | None = None
+) -> float:
     """The phase psi that puts a crest at ``crest_at`` m forward of midship (on the hull).
 
     Raises
@@ -645,7 +656,7 @@ def crest_phase(hull: Hull, wave, crest_at: float, names: dict[str, str] | None 
     return -float(wave.k[0]) * crest_at * c
 
 
-def crest_positions(wave, phases: np.ndarray) -> list[float | None]:
+def crest_positions(wave: Wave, phases: np.ndarray) -> list[float | None]:
     """The crest nearest midship for each phase, m forward of it (None in beam seas)."""
     lam = apparent_length(wave) if not wave.is_calm else math.inf
     if not math.isfinite(lam):
@@ -655,7 +666,7 @@ def crest_positions(wave, phases: np.ndarray) -> list[float | None]:
     return [float(v) for v in (x + 0.5 * lam) % lam - 0.5 * lam]
 
 
-def _check_sampling(hull: Hull, wave) -> None:
+def _check_sampling(hull: Hull, wave: Wave) -> None:
     """Warn where the stations sample the wave along the hull too coarsely."""
     if wave.is_calm:
         return
@@ -674,7 +685,7 @@ def _check_sampling(hull: Hull, wave) -> None:
 # ----------------------------------------------------------------------------- reports
 
 
-def _summary_dict(summary) -> dict:
+def _summary_dict(summary: GZSummary) -> dict:
     deg = math.degrees
     avs = summary.angle_of_vanishing_stability
     return {
@@ -687,7 +698,7 @@ def _summary_dict(summary) -> dict:
     }
 
 
-def still_water_curve(hull: Hull, angles_deg, trim: str = "free") -> dict:
+def still_water_curve(hull: Hull, angles_deg: ArrayLike, trim: str = "free") -> dict:
     """The still-water GZ curve at free or fixed trim with its figures, JSON-ready.
 
     Fixed trim is :func:`hullsim.hydrostatics.gz_curve` and its summary, unchanged.
@@ -721,7 +732,7 @@ def still_water_curve(hull: Hull, angles_deg, trim: str = "free") -> dict:
 
 def gz_report(
     hull: Hull,
-    angles_deg,
+    angles_deg: Iterable[float],
     trim: str = "free",
     wave_height: float | None = None,
     wave_length: float | None = None,
@@ -811,7 +822,7 @@ def gz_report(
     peaks = [peak_at(th, g) if len(th) else (math.nan, math.nan) for g in wc.gz]
     family = phases is not None
 
-    def one(a):
+    def one(a: np.ndarray) -> list:
         return a.tolist() if family else a[0].tolist()
 
     res.update(
@@ -869,7 +880,7 @@ def _check_wave_options(
     return phases
 
 
-def _wave_json(wave, height: float, heading_deg: float, depth: float | None) -> dict:
+def _wave_json(wave: Wave, height: float, heading_deg: float, depth: float | None) -> dict:
     """The ``wave`` block of :func:`gz_report`."""
     p = wave.params
     return {
