@@ -40,11 +40,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
+    from hullsim.models.reduced import Table
+    from hullsim.models.reduction import WaveTables
+    from hullsim.waves import Wave
 
 
 @dataclass(frozen=True)
@@ -83,7 +91,7 @@ class Restoring:
     theta_vanish_other: float = math.nan
 
 
-def wave_point(hull) -> tuple[float, float]:
+def wave_point(hull: Hull) -> tuple[float, float]:
     """Where every model takes the wave: midship on the centreline (x0, 0), m.
 
     x0 = (min + max) / 2 of the stations' x, the point of
@@ -132,7 +140,7 @@ def _first_root(
     return math.nan
 
 
-def restoring_fit(hull, gz_table=None) -> Restoring:
+def restoring_fit(hull: Hull, gz_table: Table | None = None) -> Restoring:
     """Equilibrium, stiffness, vanishing angle and quadratic fit of the biased GZ (eq. 32).
 
     Parameters
@@ -149,9 +157,8 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
     from hullsim.models.reduced import gz_tables
 
     exact = gz_table is None
-    if exact:
-        gz_table = gz_tables(hull)[0]
-    f = _moment_fn(hull, gz_table)
+    table = gz_tables(hull)[0] if gz_table is None else gz_table
+    f = _moment_fn(hull, table)
     if exact:
         # scan the table, then polish the roots on the exact static balance (eq. 12)
         from hullsim.hydrostatics import gz_curve
@@ -164,7 +171,7 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
             return val if val.size > 1 else float(val[0])
     else:
         f_exact = f
-    scale = hull.mass * hull.g * max(abs(float(gz_table(math.radians(30)))), 1e-6 * hull.beam)
+    scale = hull.mass * hull.g * max(abs(float(table(math.radians(30)))), 1e-6 * hull.beam)
     m0 = float(f(0.0))
     if abs(m0) <= 1e-10 * scale:
         side, th_e, form = 1.0, 0.0, "symmetric"
@@ -185,7 +192,7 @@ def restoring_fit(hull, gz_table=None) -> Restoring:
         dh = 1e-5
         c = (f_exact(th_e + dh) - f_exact(th_e - dh)) / (2 * dh)
     else:
-        c = hull.mass * hull.g * gz_table.derivative(th_e)
+        c = hull.mass * hull.g * table.derivative(th_e)
     if hull.wind.lever != 0.0 and not exact:
         c -= hull.mass * hull.g * float(hull.wind.derivative(th_e))
     err = math.nan
@@ -247,7 +254,7 @@ class Linear:
         return 2 * math.pi / self.omega_heave
 
 
-def check_hydro(hull) -> None:
+def check_hydro(hull: Hull) -> None:
     """Refuse hydrodynamic coefficients the models cannot use (``[hydrodynamics]``).
 
     Every coefficient finite, every added mass fraction above -1 (mass plus added mass
@@ -278,7 +285,9 @@ def check_hydro(hull) -> None:
             )
 
 
-def linear_coefficients(hull, restoring: Restoring | None = None, gz_table=None) -> Linear:
+def linear_coefficients(
+    hull: Hull, restoring: Restoring | None = None, gz_table: Table | None = None
+) -> Linear:
     """Natural frequencies and b22, b33, b44 from the hull's fractions of critical damping."""
     from hullsim.hydrostatics import pose, static_balance
 
@@ -384,16 +393,16 @@ class Canonical:
         d["t0_s"] = self.t0 / self.omega_n
         return d
 
-    def x_of_theta(self, theta):
+    def x_of_theta(self, theta: ArrayLike) -> np.ndarray:
         """Canonical x of a relative roll theta (rad)."""
         return self.side * (np.asarray(theta) - self.theta_e) / self.theta_v
 
-    def theta_of_x(self, x):
+    def theta_of_x(self, x: ArrayLike) -> np.ndarray:
         """Relative roll (rad) of a canonical x."""
         return self.theta_e + self.side * self.theta_v * np.asarray(x)
 
 
-def along_hull_terms(hull, restoring: Restoring, tables) -> dict:
+def along_hull_terms(hull: Hull, restoring: Restoring, tables: WaveTables) -> dict:
     """The canonical terms of the wave along the hull: mean stiffness, G and F with phases.
 
     The restoring moment's stiffness about theta_e over a wave period,
@@ -470,12 +479,12 @@ def along_hull_terms(hull, restoring: Restoring, tables) -> dict:
 
 
 def canonical_parameters(
-    hull,
-    wave,
+    hull: Hull,
+    wave: Wave,
     restoring: Restoring | None = None,
     lin: Linear | None = None,
     *,
-    tables=None,
+    tables: WaveTables | None = None,
     reduction: str = "along-hull",
     warn: bool = True,
 ) -> Canonical:
@@ -601,7 +610,13 @@ def canonical_parameters(
 
 
 def _along_hull(
-    can: Canonical, hull, wave, restoring: Restoring, lin: Linear, tables, warn: bool = True
+    can: Canonical,
+    hull: Hull,
+    wave: Wave,
+    restoring: Restoring,
+    lin: Linear,
+    tables: WaveTables | None,
+    warn: bool = True,
 ) -> Canonical:
     """``can`` with omega_n, beta, omega, F, G, psi and the phase of the wave along the hull.
 
