@@ -6,10 +6,16 @@ import argparse
 import math
 import sys
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+
+if TYPE_CHECKING:
+    from hullsim.hull import Hull
+
+#: A command: the parsed command line in, the exit status out.
+Command = Callable[[argparse.Namespace], int]
 
 
 def flags(*keys: str, **special: str) -> dict[str, str]:
@@ -40,13 +46,13 @@ SPEED_HELP = (
 )
 
 
-def add_speed_arg(group) -> None:
+def add_speed_arg(group: argparse._ActionsContainer) -> None:
     """``--speed U`` (m/s, default 0), checked by :data:`hullsim.limits.SPEED` where used."""
     group.add_argument("--speed", type=float, default=0.0, metavar="U", help=SPEED_HELP)
 
 
 def add_wave_args(
-    g,
+    g: argparse._ActionsContainer,
     *,
     heading: float = 90.0,
     height: bool = True,
@@ -245,7 +251,7 @@ def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 
-def load_hull_from_args(args: argparse.Namespace):
+def load_hull_from_args(args: argparse.Namespace) -> Hull:
     """Load the hull named by ``args.hull`` with the command line's overrides."""
     from hullsim.hull import load_hull
 
@@ -307,7 +313,7 @@ def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
         p.add_argument("--png", metavar="FILE", help="write a plot to FILE")
 
 
-def provenance(args: argparse.Namespace, hull=None, **extra: Any) -> dict[str, Any]:
+def provenance(args: argparse.Namespace, hull: Hull | None = None, **extra: Any) -> dict[str, Any]:
     """The provenance block every JSON output carries: version and the inputs used.
 
     Parameters
@@ -367,7 +373,7 @@ def finish(
     return 0
 
 
-def add_study_outputs(p: argparse.ArgumentParser, func) -> None:
+def add_study_outputs(p: argparse.ArgumentParser, func: Command) -> None:
     """A study command's outputs and function: ``--json``, ``--png FILE`` and ``--rrd FILE``
     (its figure, and a basin's array, logged into a rerun recording), with ``func`` run
     through :func:`study_command`."""
@@ -380,7 +386,7 @@ def add_study_outputs(p: argparse.ArgumentParser, func) -> None:
     p.set_defaults(func=study_command(func))
 
 
-def study_command(func):
+def study_command(func: Command) -> Command:
     """Wrap a study command so that ``--rrd FILE`` logs its picture into a recording.
 
     The command draws its figure for ``--png`` (a temporary one when only ``--rrd`` is
