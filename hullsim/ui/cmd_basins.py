@@ -57,7 +57,13 @@ def _window_arg(text: str) -> tuple[float, float, float, float]:
     return w  # type: ignore[return-value]
 
 
-def _add_starts(g, grid: int | None, grid_help: str, steps_help: str, phase_help: str) -> None:
+def _add_starts(
+    g: argparse._ActionsContainer,
+    grid: int | None,
+    grid_help: str,
+    steps_help: str,
+    phase_help: str,
+) -> None:
     """``--grid``, ``--steps`` and ``--phase``: the starts of a basin and their integration."""
     g.add_argument("--grid", type=count_arg(limits.GRID), default=grid, help=grid_help)
     g.add_argument("--steps", type=count_arg(limits.BASIN_STEPS), help=steps_help)
@@ -117,14 +123,14 @@ def _resolve(args: argparse.Namespace) -> None:
         args.grid = 201
 
 
-def register(sub) -> None:
+def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``basin``, ``integrity`` and ``capsize-diagram`` commands."""
     _register_basin(sub)
     _register_integrity(sub)
     _register_capsize_diagram(sub)
 
 
-def _register_basin(sub) -> None:
+def _register_basin(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "basin",
         help="safe basin of non-capsizing starts (Fig. 5)",
@@ -154,7 +160,7 @@ def _register_basin(sub) -> None:
     add_study_outputs(p, cmd_basin)
 
 
-def _register_integrity(sub) -> None:
+def _register_integrity(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "integrity",
         help="integrity diagram along a ray G = alpha F (Fig. 6)",
@@ -180,7 +186,7 @@ def _register_integrity(sub) -> None:
     add_study_outputs(p, cmd_integrity)
 
 
-def _register_capsize_diagram(sub) -> None:
+def _register_capsize_diagram(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "capsize-diagram",
         help="transient capsize diagram and index of capsizability of a hull",
