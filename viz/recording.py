@@ -33,10 +33,18 @@ import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hullsim.io import atomic_path
+
+if TYPE_CHECKING:
+    from shapely.geometry import MultiPolygon, Polygon
+
+    from hullsim.hull import Hull
+    from hullsim.models.simulate import Simulation
+    from hullsim.waves import Wave
 
 #: Colours of the models of :data:`hullsim.models.MODELS` (RGB); another model is grey.
 COLOURS = {
@@ -104,7 +112,7 @@ def frame_indices(t: np.ndarray, fps: float) -> np.ndarray:
     return np.arange(0, len(t), frame_step(float(t[1] - t[0]), fps))
 
 
-def _outline_stations(hull) -> list[int]:
+def _outline_stations(hull: Hull) -> list[int]:
     """Midship station, plus the end stations where the sections vary."""
     s = hull.sections
     mid = int(np.argmin(np.abs(s.x - 0.5 * (s.x.min() + s.x.max()))))
@@ -114,13 +122,15 @@ def _outline_stations(hull) -> list[int]:
     return [mid, int(np.argmax(s.x)), 0]
 
 
-def _curved_surface(wave, x: float, y0: float, beam: float, t: float) -> np.ndarray:
+def _curved_surface(wave: Wave, x: float, y0: float, beam: float, t: float) -> np.ndarray:
     """The wave surface across a section at x, around y0: the fk model's waterline."""
     ys = np.linspace(y0 - 1.2 * beam, y0 + 1.2 * beam, 33)
     return np.column_stack([ys, wave.elevation(np.full_like(ys, x), ys, t)])
 
 
-def _pressure_arrows(wave, x: float, ring: np.ndarray, t: float):
+def _pressure_arrows(
+    wave: Wave, x: float, ring: np.ndarray, t: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Arrows of the incident wave's pressure on the wetted edges of one section ring
     (earth frame, closed): from each wetted edge's midpoint along its inward normal,
     0.1 m long for each metre of head (:func:`hullsim.models.fk.pressure_head`)."""
@@ -137,15 +147,15 @@ def _pressure_arrows(wave, x: float, ring: np.ndarray, t: float):
     return mid[wet], vec
 
 
-def _rings(poly) -> list[np.ndarray]:
+def _rings(poly: Polygon | MultiPolygon) -> list[np.ndarray]:
     parts = list(poly.geoms) if hasattr(poly, "geoms") else [poly]
     return [np.asarray(p.exterior.coords) for p in parts]
 
 
 def write_recording(  # noqa: C901, PLR0915 (to be split)
     path: str | os.PathLike[str],
-    hull,
-    wave,
+    hull: Hull,
+    wave: Wave,
     tracks: Mapping[str, Track],
     *,
     fps: float = 60.0,
@@ -424,7 +434,7 @@ def read_series(path: str | os.PathLike[str], entity: str) -> tuple[np.ndarray, 
     return t[order], v[order]
 
 
-def tracks_from_simulation(sim) -> dict[str, Track]:
+def tracks_from_simulation(sim: Simulation) -> dict[str, Track]:
     """Build one :class:`Track` per model of a :class:`hullsim.models.simulate.Simulation`.
 
     Each model is drawn from its registry entry (:data:`hullsim.models.MODELS`): the
@@ -491,7 +501,7 @@ def tracks_from_simulation(sim) -> dict[str, Track]:
 
 def record_simulation(
     path: str | os.PathLike[str],
-    sim,
+    sim: Simulation,
     *,
     fps: float = 60.0,
     properties: Mapping[str, Mapping] | None = None,
