@@ -113,6 +113,30 @@ SMALL_STEP = 0.05
 ANCHOR_POINTS = 16
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def polynomial_head(poly, sc, yy, zz):
+    """The polynomial terms ``poly`` (bits of :data:`FIRST` ... :data:`OBLIQUE`) of the head
+    and its dq/dz at the earth point (yy, zz); ``sc`` of :func:`station_coefficients`."""
+    gr, sp, cp, y0, e0, cr, cb, co = sc
+    y = yy - y0
+    z = zz - e0
+    pq = 0.0
+    pd = 0.0
+    if poly & FIRST:
+        pq += gr * (sp * y - cp * z)
+        pd -= gr * cp
+    if poly & ROCKING:
+        pq += cr * y * z
+        pd += cr * y
+    if poly & BENDING:
+        pq += cb * (y * y - z * z)
+        pd -= 2.0 * cb * z
+    if poly & OBLIQUE:
+        pq += co * (y * y + z * z)
+        pd += 2.0 * co * z
+    return pq, pd
+
+
 @nb.njit(cache=True, nogil=True)
 def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, eta):
     """Head q = p / (rho g) of the chosen terms at the earth points (x, ys[i], zs[i]),
@@ -120,14 +144,13 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
 
     With ``REST`` in ``mask`` the exact head less the polynomial terms left out, else the
     sum of the polynomial terms chosen; ``sc`` the station's coefficients of
-    :func:`station_coefficients`.  ``cw`` is scratch (Nc, 5).  One call per batch of
-    points: the loop over the points and the components is the hot one.  Consecutive
-    points are close (along a contour): cos, sin chi_j and e^{k_j z'} are carried from
-    one point to the next by the increment's Taylor series (to rounding, see
+    :func:`station_coefficients`.  ``cw`` is scratch (Nc + 2, :data:`ANCHOR_POINTS`).  One
+    call per batch of points: the loop over the points and the components is the hot one.
+    Consecutive points are close (along a contour): cos, sin chi_j and e^{k_j z'} are
+    carried from one point to the next by the increment's Taylor series (to rounding, see
     :data:`SMALL_STEP`), cos(chi + d) = cos chi cos d - sin chi sin d and e^{k z'} e^{k dz'},
     instead of the transcendental functions at every point.
     """
-    gr, sp, cp, y0, e0, cr, cb, co = sc
     poly = mask & (FIRST | ROCKING | BENDING | OBLIQUE)
     sign = 1.0
     if mask & REST:
@@ -135,103 +158,98 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
         sign = -1.0
     nc = comp.shape[0]
     finite = math.isfinite(depth)
-    run = 0  # points since cos, sin and exp were last evaluated afresh
-    zprev = 0.0
-    for i in range(n):
-        yy = ys[i]
-        zz = zs[i]
-        qi = 0.0
-        dqi = 0.0
-        ei = 0.0
+    zpc = cw[nc]  # z' of the points of a chunk
+    stc = cw[nc + 1]  # the stretching's dz'/dz there
+    for i0 in range(0, n, ANCHOR_POINTS):
+        # a chunk of points: each component carried along it from its first point, where
+        # cos, sin and exp are evaluated afresh (the loop over the components outside,
+        # so that what is carried stays in registers)
+        i1 = min(i0 + ANCHOR_POINTS, n)
+        for i in range(i0, i1):
+            q[i] = 0.0
+            dq[i] = 0.0
+            eta[i] = 0.0
         if mask & REST:
-            fresh = run == 0
             for j in range(nc):
                 a = comp[j, 0]
                 if a == 0.0:
-                    cw[j, 0] = 0.0
                     continue
-                c = chi(comp, j, x, yy, t)
-                d = c - cw[j, 1]
-                if fresh or abs(d) > SMALL_STEP:
-                    cc = math.cos(c)
-                    ss = math.sin(c)
+                cp = 0.0
+                cc = 1.0
+                ss = 0.0
+                for i in range(i0, i1):
+                    c = chi(comp, j, x, ys[i], t)
+                    d = c - cp
+                    if i == i0 or abs(d) > SMALL_STEP:
+                        cc = math.cos(c)
+                        ss = math.sin(c)
+                    else:
+                        d2 = d * d
+                        cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
+                        sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
+                        cn = cc * cd - ss * sd
+                        ss = ss * cd + cc * sd
+                        cc = cn
+                    cp = c
+                    ae = a
+                    if pulse[0] > 0.0:
+                        ae *= pulse_envelope(
+                            -(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1]
+                        )[0]
+                    w = ae * cc
+                    cw[j, i - i0] = w
+                    eta[i] += w
+            for i in range(i0, i1):
+                zz = zs[i]
+                ei = eta[i]
+                st = 1.0
+                if ext == LINEAR:
+                    zp = zz
+                elif finite:
+                    st = depth / (depth + ei)
+                    zp = (zz - ei) * st
                 else:
-                    d2 = d * d
-                    cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
-                    sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
-                    cc = cw[j, 2] * cd - cw[j, 3] * sd
-                    ss = cw[j, 3] * cd + cw[j, 2] * sd
-                cw[j, 1] = c
-                cw[j, 2] = cc
-                cw[j, 3] = ss
-                if pulse[0] > 0.0:
-                    a *= pulse_envelope(-(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1])[0]
-                cw[j, 0] = a * cc
-                ei += cw[j, 0]
-            st = 1.0
-            if ext == LINEAR:
-                zp = zz
-            elif finite:
-                st = depth / (depth + ei)
-                zp = (zz - ei) * st
-            else:
-                zp = zz - ei
-            qi = -zz
-            dqi = -1.0
+                    zp = zz - ei
+                zpc[i - i0] = zp
+                stc[i - i0] = st
+                q[i] = -zz
+                dq[i] = -1.0
             for j in range(nc):
                 if comp[j, 0] == 0.0:
                     continue
                 k = fkc[j, FK_K]
                 th = fkc[j, FK_TANH]
-                if k != 0.0:  # e^{k z'}, carried like cos chi
-                    dd = k * (zp - zprev)
-                    if fresh or abs(dd) > SMALL_STEP:
-                        cw[j, 4] = math.exp(k * zp)
-                    else:
-                        e7 = F4 + dd * (F5 + dd * (F6 + dd * F7))
-                        cw[j, 4] *= 1.0 + dd * (1.0 + dd * (0.5 + dd * (F3 + dd * e7)))
-                w = cw[j, 0]
-                if w == 0.0:
-                    continue
-                if k == 0.0 or (ext == LINEAR and zp > 0.0):
-                    f = 1.0 + fkc[j, FK_F1] * zp
-                    fp = fkc[j, FK_F1]
-                elif th == 1.0:
-                    f = cw[j, 4]
-                    fp = k * f
-                else:  # cosh(k z') + tanh(k d) sinh(k z')
-                    ep = cw[j, 4]
-                    em = 1.0 / ep
-                    f = 0.5 * ((1.0 + th) * ep + (1.0 - th) * em)
-                    fp = 0.5 * k * ((1.0 + th) * ep - (1.0 - th) * em)
-                qi += w * f
-                dqi += w * fp * st
-            zprev = zp
-            run = 1 if fresh else run + 1
-            if run == ANCHOR_POINTS:
-                run = 0
+                f1 = fkc[j, FK_F1]
+                e = 1.0
+                for i in range(i0, i1):
+                    zp = zpc[i - i0]
+                    if k != 0.0:  # e^{k z'}, carried like cos chi
+                        dd = k * (zp - zpc[i - i0 - 1]) if i > i0 else 0.0
+                        if i == i0 or abs(dd) > SMALL_STEP:
+                            e = math.exp(k * zp)
+                        else:
+                            e7 = F4 + dd * (F5 + dd * (F6 + dd * F7))
+                            e *= 1.0 + dd * (1.0 + dd * (0.5 + dd * (F3 + dd * e7)))
+                    w = cw[j, i - i0]
+                    if w == 0.0:
+                        continue
+                    if k == 0.0 or (ext == LINEAR and zp > 0.0):
+                        f = 1.0 + f1 * zp
+                        fp = f1
+                    elif th == 1.0:
+                        f = e
+                        fp = k * f
+                    else:  # cosh(k z') + tanh(k d) sinh(k z')
+                        em = 1.0 / e
+                        f = 0.5 * ((1.0 + th) * e + (1.0 - th) * em)
+                        fp = 0.5 * k * ((1.0 + th) * e - (1.0 - th) * em)
+                    q[i] += w * f
+                    dq[i] += w * fp * stc[i - i0]
         if poly:
-            y = yy - y0
-            z = zz - e0
-            pq = 0.0
-            pd = 0.0
-            if poly & FIRST:
-                pq += gr * (sp * y - cp * z)
-                pd -= gr * cp
-            if poly & ROCKING:
-                pq += cr * y * z
-                pd += cr * y
-            if poly & BENDING:
-                pq += cb * (y * y - z * z)
-                pd -= 2.0 * cb * z
-            if poly & OBLIQUE:
-                pq += co * (y * y + z * z)
-                pd += 2.0 * co * z
-            qi += sign * pq
-            dqi += sign * pd
-        q[i] = qi
-        dq[i] = dqi
-        eta[i] = ei
+            for i in range(i0, i1):
+                pq, pd = polynomial_head(poly, sc, ys[i], zs[i])
+                q[i] += sign * pq
+                dq[i] += sign * pd
 
 
 @nb.njit(cache=True, nogil=True)
@@ -274,6 +292,39 @@ def station_coefficients(comp, fkc, pulse, t, g, ge, phs, y0, e0, lx, ly):
     return (ge / g, math.sin(phs), math.cos(phs), y0, e0, cr, cb, co)
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _piece(pbits, sc, gauss, ya, za, dyy, dzz, wa, wb, yG, zG, acc, buf, npt):
+    """The Gauss-Legendre points of one wetted piece u in [wa, wb] of the edge (ya, za) +
+    u (dyy, dzz).  With ``pbits`` (a pressure of polynomial terms alone, bits of
+    :data:`FIRST` ... :data:`OBLIQUE`) the force and moment (per rho g) are summed into
+    ``acc`` at once; else (the exact pressure) the points and their weights are appended
+    to ``buf`` from column npt, for one batch of :func:`heads`.  Returns the new npt."""
+    du = wb - wa
+    ng = gauss.shape[0]
+    if pbits:
+        for k in range(ng):
+            u = wa + du * gauss[k, 0]
+            y = ya + u * dyy
+            z = za + u * dzz
+            w = du * gauss[k, 1]
+            q = polynomial_head(pbits, sc, y, z)[0]
+            py = q * (-w * dzz)  # -n ds = -(dz, -dy) du
+            pz = q * (w * dyy)
+            acc[0] += py
+            acc[1] += pz
+            acc[2] += (y - yG) * pz - (z - zG) * py
+    if pbits == 0 and npt + ng <= buf.shape[1]:
+        for k in range(ng):
+            u = wa + du * gauss[k, 0]
+            w = du * gauss[k, 1]
+            buf[0, npt] = ya + u * dyy
+            buf[1, npt] = za + u * dzz
+            buf[2, npt] = -w * dzz
+            buf[3, npt] = w * dyy
+            npt += 1
+    return npt
+
+
 @nb.njit(cache=True, nogil=True)
 def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     """Force (F_y, F_z) and moment about G of the pressure on every station's wetted contour.
@@ -305,7 +356,7 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         Earth-frame force on the hull and moment about G (right-handed about x), N, N m.
     """
     verts, ring_ptr, ring_station, weight, xs = geo
-    mask, ext, npl_max, fkc, depth, gauss, ev, buf, cw, _sta = fk
+    mask, ext, npl_max, fkc, depth, gauss, ev, buf, cw, _sta, acc = fk
     ys = buf[0]
     zs = buf[1]
     wy = buf[2]
@@ -314,7 +365,6 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     dqb = buf[5]
     eb = buf[6]
     poly = buf[7]
-    nbuf = buf.shape[1]
     yG = st[0]
     zG = st[1]
     th = st[2]
@@ -325,9 +375,16 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         dz = verts[i, 1] - gz
         ev[i, 0] = yG + c * dy - s * dz
         ev[i, 1] = zG + s * dy + c * dz
-    ng = gauss.shape[0]
     nring = ring_ptr.shape[0] - 1
     npl = 2 if mask == FIRST else npl_max
+    # a polynomial pressure is summed as its points are made; the exact one in a batch
+    pbits = mask & (FIRST | ROCKING | BENDING | OBLIQUE)
+    if mask & REST:
+        pbits = 0
+    # the station coefficients depend on the station only through its row of sta (one
+    # row for all in a wave that does not vary along x): formed again when it changes
+    key = np.full(5, np.nan)
+    sc = (0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     fy = 0.0
     fz = 0.0
     mom = 0.0
@@ -348,9 +405,15 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         if not hy > 0.0:
             r0 = r1
             continue
-        sc = station_coefficients(
-            wv, fkc, pulse, t, g, sta[ss, 0], sta[ss, 1], yG, sta[ss, 2], sta[ss, 3], sta[ss, 4]
-        )
+        same = True
+        for k in range(5):
+            if sta[ss, k] != key[k]:
+                same = False
+            key[k] = sta[ss, k]
+        if not same:
+            sc = station_coefficients(
+                wv, fkc, pulse, t, g, sta[ss, 0], sta[ss, 1], yG, sta[ss, 2], sta[ss, 3], sta[ss, 4]
+            )
         # the surface polyline: where the chosen pressure vanishes, from the first
         # approximation's straight surface (exact for it) by Newton's method
         tn = sc[1] / sc[2] if sc[2] != 0.0 else 0.0
@@ -378,6 +441,9 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
             smax = max(smax, zs[i])
         # the quadrature points on the wetted pieces of every edge
         npt = 0
+        acc[0] = 0.0
+        acc[1] = 0.0
+        acc[2] = 0.0
         for r in range(r0, r1):
             i0 = ring_ptr[r]
             i1 = ring_ptr[r + 1]
@@ -391,14 +457,10 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
                     continue  # dry
                 # the pieces of the edge between the polyline's vertices (Y strictly
                 # inside the edge's span), on each of which the depth below it is linear
-                if max(za, za + dzz) < smin and npt + ng <= nbuf:  # wholly wet
-                    for k in range(ng):
-                        u = gauss[k, 0]
-                        ys[npt] = ya + u * dyy
-                        zs[npt] = za + u * dzz
-                        wy[npt] = -gauss[k, 1] * dzz
-                        wz[npt] = gauss[k, 1] * dyy
-                        npt += 1
+                if max(za, za + dzz) < smin:  # wholly wet
+                    npt = _piece(
+                        pbits, sc, gauss, ya, za, dyy, dzz, 0.0, 1.0, yG, zG, acc, buf, npt
+                    )
                     continue
                 whole = False
                 nbk = 0
@@ -435,22 +497,17 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
                         wa = u0 + (u1 - u0) * d0 / (d0 - d1)
                     elif d0 >= 0.0:
                         wb = wa  # dry
-                    if wb > wa and npt + ng <= nbuf:
-                        du = wb - wa
-                        for k in range(ng):
-                            u = wa + du * gauss[k, 0]
-                            ys[npt] = ya + u * dyy
-                            zs[npt] = za + u * dzz
-                            w = du * gauss[k, 1]
-                            wy[npt] = -w * dzz  # -n ds = -(dz, -dy) du
-                            wz[npt] = w * dyy
-                            npt += 1
+                    if wb > wa:
+                        npt = _piece(
+                            pbits, sc, gauss, ya, za, dyy, dzz, wa, wb, yG, zG, acc, buf, npt
+                        )
                     u0 = u1
                     d0 = d1
-        heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npt, cw, qb, dqb, eb)
-        sfy = 0.0
-        sfz = 0.0
-        smo = 0.0
+        if npt:
+            heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npt, cw, qb, dqb, eb)
+        sfy = acc[0]
+        sfz = acc[1]
+        smo = acc[2]
         for i in range(npt):
             py = qb[i] * wy[i]
             pz = qb[i] * wz[i]
@@ -484,13 +541,14 @@ def fk_args(
 ) -> tuple:
     """The ``fk`` tuple of :func:`fk_forces` and :func:`hullsim.core.coupled.coupled_rk4`.
 
-    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta): the terms (bits of
+    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta, acc): the terms (bits of
     :data:`FIRST` ...; 0 is the coupled model's clip, and the rest is then not read),
     the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
     :func:`component_factors`, the depth, :func:`gauss_nodes`, and scratch: the earth
     position of every vertex (Nv, 2), the points of one station (8, n) (an edge has at
-    most ``npl`` + 1 pieces, each with ``ng`` points), (Nc, 5), and the per-station wave
-    quantities (Ns, 5).
+    most ``npl`` + 1 pieces, each with ``ng`` points), that of :func:`heads` (Nc + 2,
+    :data:`ANCHOR_POINTS`), the per-station wave quantities (Ns, 5) and a station's sums
+    (3).
     """
     ring_ptr = np.asarray(ring_ptr)
     nv = int(ring_ptr[-1]) if len(ring_ptr) else 0
@@ -507,6 +565,7 @@ def fk_args(
         gauss_nodes(ng),
         np.empty((max(nv, 1), 2)),
         np.empty((8, npt)),
-        np.empty((max(comp.shape[0], 1), 5)),
+        np.empty((comp.shape[0] + 2, ANCHOR_POINTS)),
         np.empty((ns, 5)),
+        np.zeros(3),
     )

@@ -282,7 +282,7 @@ def pressure_head(wave, x: float, y, z, t: float, extension: str = "wheeler"):
         ys,
         zs,
         n,
-        np.empty((max(comp.shape[0], 1), 5)),
+        np.empty((comp.shape[0] + 2, core_fk.ANCHOR_POINTS)),
         q,
         dq,
         eta,
