@@ -162,7 +162,9 @@ def test_killed_run_leaves_no_rrd(tmp_path, sig):
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert not target.exists()
+    err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
+    seen = (proc.returncode, err[-2000:])  # why, should it fail on a busy machine
+    assert not target.exists(), seen
     if sig == signal.SIGTERM:  # unwound: the temporary is removed too
-        assert not list(tmp_path.glob(".run.rrd.*"))
-        assert proc.returncode == 130
+        assert not list(tmp_path.glob(".run.rrd.*")), seen
+        assert proc.returncode == 130, seen
