@@ -239,7 +239,8 @@ def test_one_rk4_step_per_model(found):
         "hullsim.core.canonical.rk4_step",
         "hullsim.core.canonical.rk4_step_variational",
         "hullsim.core.coupled.coupled_rk4",
-        "hullsim.core.reduced.reduced_rk4",
+        # one loop, inlined into reduced_rk4 once per acceleration (midship, along the hull)
+        "hullsim.core.reduced._rk4_loop",
     ]
 
 

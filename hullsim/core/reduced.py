@@ -114,11 +114,15 @@ def _series(a, cs):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr):
-    """The midship acceleration (:func:`_reduced_acc`) or the along-hull one."""
-    if along:
-        return _along_acc(t, th, om, coef, wt, scr)
+def _midship_acc(t, th, om, coef, gzt, wave, buf, wt, scr):
+    """:func:`_reduced_acc` in the form of :func:`_rk4_loop`'s ``acc``."""
     return _reduced_acc(t, th, om, coef, gzt, wave, buf)
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _wave_acc(t, th, om, coef, gzt, wave, buf, wt, scr):
+    """:func:`_along_acc` in the form of :func:`_rk4_loop`'s ``acc``."""
+    return _along_acc(t, th, om, coef, wt, scr)
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
@@ -145,8 +149,9 @@ def _reduced_acc(t, th, om, coef, gzt, wave, buf):
     return mom / Ia, phi, ge, gzv
 
 
-@nb.njit(cache=True, nogil=True)
-def reduced_rk4(
+@nb.njit(cache=True, nogil=True, inline="always")
+def _rk4_loop(
+    acc,
     state,
     t0,
     dt,
@@ -203,7 +208,7 @@ def reduced_rk4(
     om = state[1]
     sw = state[2]
     t = t0
-    a1, _, _, _ = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
+    a1, _, _, _ = acc(t, th, om, coef, gzt, wave, buf, wt, scr)
     u1 = kin[0, UY]
     s_prev = _series(wt[11], cs) if along else 0.0
     for n in range(nsteps):
@@ -217,7 +222,7 @@ def reduced_rk4(
             c = 0.5 if j < 3 else 1.0
             thj = th + c * dt * kth
             omj = om + c * dt * kom
-            aj, _, _, _ = _acc(t + c * dt, thj, omj, coef, gzt, wave, buf, along, wt, scr)
+            aj, _, _, _ = acc(t + c * dt, thj, omj, coef, gzt, wave, buf, wt, scr)
             kth = omj
             kom = aj
             w = 2.0 if j < 3 else 1.0
@@ -228,7 +233,7 @@ def reduced_rk4(
         th = th + dt / 6.0 * sth
         om = om + dt / 6.0 * som
         t = t0 + (n + 1) * dt
-        a1, phi, ge, gzv = _acc(t, th, om, coef, gzt, wave, buf, along, wt, scr)
+        a1, phi, ge, gzv = acc(t, th, om, coef, gzt, wave, buf, wt, scr)
         u1 = kin[0, UY]
         eta = kin[0, 0]
         if along:  # phi-bar, |g_e|, G_z = M / |g_e|, eta and the sway at the phase of t
@@ -262,3 +267,104 @@ def reduced_rk4(
         if th > th_hi or th < th_lo:
             return n + 1, CAPSIZED
     return nsteps, OK
+
+
+@nb.njit(cache=True, nogil=True)
+def reduced_rk4(
+    state,
+    t0,
+    dt,
+    nsteps,
+    out,
+    i0,
+    m,
+    I,
+    Ia,
+    b44,
+    quad,
+    lw,
+    nw,
+    g,
+    x0,
+    y0,
+    gzc,
+    gz0,
+    gzh,
+    vsc,
+    vs0,
+    vsh,
+    wv,
+    pulse,
+    lin,
+    th_lo,
+    th_hi,
+    along,
+    wt,
+):
+    """Integrate eq. (30a) with classical RK4 (:func:`_rk4_loop`): the midship
+    acceleration, or with ``along`` the wave tables' (each path compiled on its own)."""
+    if along:
+        return _rk4_loop(
+            _wave_acc,
+            state,
+            t0,
+            dt,
+            nsteps,
+            out,
+            i0,
+            m,
+            I,
+            Ia,
+            b44,
+            quad,
+            lw,
+            nw,
+            g,
+            x0,
+            y0,
+            gzc,
+            gz0,
+            gzh,
+            vsc,
+            vs0,
+            vsh,
+            wv,
+            pulse,
+            lin,
+            th_lo,
+            th_hi,
+            along,
+            wt,
+        )
+    return _rk4_loop(
+        _midship_acc,
+        state,
+        t0,
+        dt,
+        nsteps,
+        out,
+        i0,
+        m,
+        I,
+        Ia,
+        b44,
+        quad,
+        lw,
+        nw,
+        g,
+        x0,
+        y0,
+        gzc,
+        gz0,
+        gzh,
+        vsc,
+        vs0,
+        vsh,
+        wv,
+        pulse,
+        lin,
+        th_lo,
+        th_hi,
+        along,
+        wt,
+    )
