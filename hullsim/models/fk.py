@@ -40,7 +40,6 @@ import numpy as np
 from hullsim import limits
 from hullsim.core import fk as core_fk
 from hullsim.errors import HullsimError
-from hullsim.models.base import described
 from hullsim.models.coupled import Coupled, CoupledModel, CoupledParams
 
 #: Term name -> bit of :mod:`hullsim.core.fk`, in the order of :mod:`hullsim.excitation`'s
@@ -169,25 +168,9 @@ class FKModel(CoupledModel):
         "exact Froude-Krylov: the incident wave's pressure on the contour under the curved "
         "surface, eqs (25)-(28) and Appendix A1-A6"
     )
-    columns = described(
-        "t_s",
-        "roll_deg",
-        "abs_roll_deg",
-        "heave_m",
-        "sway_m",
-        "roll_rate_deg_s",
-        "abs_roll_rate_deg_s",
-        "heave_rate_m_s",
-        "sway_rate_m_s",
-        "gz_m",
-        "ge_m_s2",
-        "phi_deg",
-        "eta_m",
-        "v_m",
-    )
-    #: ``basin HULL --model fk``: one integration per start, as the coupled model's
-    #: (:func:`hullsim.dynamics.capsize_diagram.coupled_basin`), on small grids.
-    basin = True
+    # inherited from the coupled model: its columns (the same state and diagnostics), and
+    # its HULL basin (``basin HULL --model fk``: one integration per start on a small grid,
+    # :func:`hullsim.dynamics.capsize_diagram.coupled_basin`)
     #: Its station-steps limit (:func:`hullsim.models.simulate.check_work`).
     work_limit = limits.FK_WORK
 
