@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim.ui.cli import main
 
@@ -13,15 +14,6 @@ RUN = [
     "simulate", "box-2to1", "--stations", "2", "--wave-height", "1", "--wave-period", "8",
     "--heading", "60", "--duration", "16", "--dt", "0.1",
 ]  # fmt: skip
-
-
-def assert_one_line(code, err, *needles):
-    assert code == 2
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
 
 
 @pytest.mark.parametrize(

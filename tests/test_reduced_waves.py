@@ -17,6 +17,7 @@ import re
 
 import numpy as np
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim import limits, waves
 from hullsim.hull import list_hulls, load_hull
@@ -24,15 +25,6 @@ from hullsim.models import MODELS, mapping, reduced, reduction
 from hullsim.models.base import Start
 from hullsim.models.simulate import prepare, simulate
 from hullsim.ui.cli import main
-
-
-def assert_one_line(code, err, *needles):
-    assert code == 2
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
 
 
 @pytest.fixture(scope="module")

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim import waves
 from hullsim.core.waves import (
@@ -41,15 +42,6 @@ def omega_e_formula(period: float, heading_deg: float, speed: float, depth=None)
     w = 2 * math.pi / period
     k = w * w / G if depth is None else waves.wavenumber(w, depth)
     return w - k * speed * math.cos(math.radians(heading_deg))
-
-
-def assert_one_line(code, err, *needles):
-    assert code == 2
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
 
 
 # ----------------------------------------------------------------- the encounter frequency
