@@ -324,11 +324,6 @@ def check_reduction(reduction: object) -> str:
     return reduction
 
 
-#: Longest encounter period the tables over the wave phase are used for, s
-#: (:data:`hullsim.limits.ENCOUNTER_PERIOD`).
-ENCOUNTER_PERIOD_MAX = 1000.0
-
-
 def plan(wave, reduction: str = "along-hull") -> tuple[bool, str | None]:
     """Whether the reduced model takes the wave along the hull, and the note that says why not.
 
@@ -351,10 +346,11 @@ def plan(wave, reduction: str = "along-hull") -> tuple[bool, str | None]:
     if not wave.varies_along_x:
         return False, None  # uniform along the hull: the along-hull model is (30a) itself
     te = wave.encounter_period
-    if te is not None and not te <= ENCOUNTER_PERIOD_MAX:
+    te_max = limits.ENCOUNTER_PERIOD.high_end  # beyond it a study has no cycles to count
+    if te is not None and not te <= te_max:
         return False, (
             f"reduction along-hull: the encounter period {te:.4g} s is beyond "
-            f"{ENCOUNTER_PERIOD_MAX:g} s (the ship rides with the waves), so the pattern "
+            f"{te_max:g} s (the ship rides with the waves), so the pattern "
             "along the hull hardly moves and the midship reduction is used"
         )
     if wave.kind != "regular" or len(wave.amp) != 1:
