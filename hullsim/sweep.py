@@ -137,6 +137,11 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
     return Client(cluster), cluster
 
 
+#: How :func:`run_sweep` names its inputs in its errors and warnings (the command line
+#: passes its options, :data:`hullsim.ui.common.SWEEP_OPTIONS`).
+SWEEP_NAMES = {"out_dir": "out_dir", "workers": "workers", "scheduler": "scheduler"}
+
+
 def run_sweep(
     points: list[Point],
     out_dir: str | os.PathLike[str] | None = None,
@@ -146,6 +151,7 @@ def run_sweep(
     progress: bool = True,
     label: str = "sweep",
     connect_timeout: float = 20.0,
+    names: dict[str, str] | None = None,
 ) -> tuple[dict[str, dict[str, Any]], SweepStats]:
     """Run the points of a sweep on Dask, keeping each finished one in ``out_dir``.
 
@@ -170,6 +176,9 @@ def run_sweep(
         Progress bar label.
     connect_timeout
         Seconds to wait for the scheduler at ``scheduler``.
+    names
+        How to name the inputs in the errors and warnings (keys of :data:`SWEEP_NAMES`;
+        other keys are ignored); the command line passes its options.
 
     Returns
     -------
@@ -179,22 +188,24 @@ def run_sweep(
         Which points were computed now and which were reused.
     """
     description = description or {}
+    n = {**SWEEP_NAMES, **{k: v for k, v in (names or {}).items() if k in SWEEP_NAMES}}
     limits.SWEEP_POINTS.check(len(points), "sweep points")
     if out_dir is not None and not str(out_dir).strip():
-        raise HullsimError("--out is empty: give the directory to keep the points in")
+        raise HullsimError(f"{n['out_dir']} is empty: give the directory to keep the points in")
     if workers is not None:
         import warnings
 
-        limits.WORKERS.check(workers, "workers")
+        limits.WORKERS.check(workers, n["workers"])
         cpus = os.cpu_count() or 1
         if scheduler:
             warnings.warn(
-                "--workers applies to a local cluster, not to the workers of --scheduler: ignored",
+                f"{n['workers']} applies to a local cluster, not to the workers of "
+                f"{n['scheduler']}: ignored",
                 stacklevel=2,
             )
         elif workers > cpus:
             warnings.warn(
-                f"--workers {workers} is more worker processes than this machine's {cpus} "
+                f"{n['workers']} {workers} is more worker processes than this machine's {cpus} "
                 "CPUs: they will share them",
                 stacklevel=2,
             )
@@ -212,17 +223,17 @@ def run_sweep(
     else:
         out = Path(out_dir)
         if out.exists() and not out.is_dir():
-            raise HullsimError(f"--out {out} exists and is not a directory")
+            raise HullsimError(f"{n['out_dir']} {out} exists and is not a directory")
     try:
         return _run(
-            points, out, description, fp, scheduler, workers, progress, label, connect_timeout
+            points, out, description, fp, scheduler, workers, progress, label, connect_timeout, n
         )
     finally:
         if tmp is not None:
             tmp.cleanup()
 
 
-def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout):
+def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout, n):
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -235,7 +246,7 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
             old = None
         if old != fp:
             raise HullsimError(
-                f"{out} holds the points of a different sweep; use another --out directory"
+                f"{out} holds the points of a different sweep; use another {n['out_dir']} directory"
             )
     else:
         write_json(

@@ -649,6 +649,7 @@ def capsize_diagram(
         workers=workers,
         progress=progress,
         label="capsize-diagram",
+        names=n,
     )
     key = "safe_fraction" if measure == "GIM" else "IF"
     integ, crit, steep, index = _critical_heights(res, key, periods, heights, lams)

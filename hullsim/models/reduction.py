@@ -315,12 +315,13 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
     )
 
 
-def check_reduction(reduction: object) -> str:
-    """``reduction`` if it names one of :data:`REDUCTIONS`, else a :class:`HullsimError`."""
+def check_reduction(reduction: object, what: str = "reduction") -> str:
+    """``reduction`` if it names one of :data:`REDUCTIONS`, else a :class:`HullsimError`
+    that names the input as ``what``."""
     from hullsim.errors import HullsimError
 
     if not isinstance(reduction, str) or reduction not in REDUCTIONS:
-        raise HullsimError(f"--reduction must be one of {', '.join(REDUCTIONS)}, got {reduction!r}")
+        raise HullsimError(f"{what} must be one of {', '.join(REDUCTIONS)}, got {reduction!r}")
     return reduction
 
 

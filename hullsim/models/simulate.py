@@ -56,6 +56,9 @@ RUN_NAMES = {
     "initial_heave": "initial heave",
     "capsize_angle": "capsize angle",
     "height": "wave height",
+    "heading": "heading",
+    "speed": "speed",
+    "reduction": "reduction",
 }
 
 
@@ -202,6 +205,45 @@ def check_work(stations: int, nsteps: int, models, names: Mapping[str, str] | No
         own = getattr(MODELS[m], "work_limit", None)
         if own is not None:
             own.check(nsteps * stations, what)
+
+
+def check_run(
+    duration: float,
+    dt: float,
+    *,
+    heading_deg: float = 90.0,
+    speed: float = 0.0,
+    initial_roll_deg: float | None = None,
+    initial_heave: float = 0.0,
+    capsize_angle_deg: float | None = None,
+    stations: int | None = None,
+    models: Sequence[str] = DEFAULT,
+    names: Mapping[str, str] | None = None,
+) -> int:
+    """Check the inputs of a run that need no hull, before anything is loaded or kept.
+
+    The step count (:func:`run_steps`), with ``stations`` (a count within
+    :data:`hullsim.limits.STATIONS`; else left to the hull) the work (:func:`check_work`),
+    and the ranges of the heading, speed, start and capsize angle (:mod:`hullsim.limits`;
+    angles in degrees).  :func:`prepare_run` checks them again with the hull.
+
+    Returns
+    -------
+    int
+        The number of steps.
+    """
+    n = _names(names)
+    steps = run_steps(duration, dt, n)
+    if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
+        check_work(stations, steps, models, n)  # before the hull is sliced
+    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    limits.SPEED.check(speed, n["speed"])
+    if initial_roll_deg is not None:
+        limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])
+    if capsize_angle_deg is not None:
+        limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
+    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
+    return steps
 
 
 def keel_draught(hull) -> float:
@@ -584,10 +626,10 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
-    from hullsim.models.reduction import plan
+    from hullsim.models.reduction import check_reduction
 
     n = _names(names)
-    plan(wave, reduction)  # a bad --reduction before any work
+    check_reduction(reduction, n["reduction"])  # before any work
     nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0

@@ -598,6 +598,10 @@ class Validation:
             out["levels"] = levels(sim)
         return out
 
+    def csv_text(self, comment: str) -> str:
+        """The simulation's time series as CSV (:meth:`Simulation.csv_text`)."""
+        return self.sim.csv_text(comment)
+
     def scalars(self) -> dict[str, Any]:
         """The metrics that are numbers or flags (a recording's properties)."""
         return {k: v for k, v in self.metrics.items() if isinstance(v, (int, float, bool))}
@@ -1239,7 +1243,7 @@ def validate_sweep(
     }
     from hullsim.models.reduction import check_reduction
 
-    check_reduction(reduction)
+    check_reduction(reduction, n.get("reduction", "reduction"))
     check_sweep(h, heights, periods, {**sea_options, "names": sea_names}, **run, names=n)
     if checked is not None:
         checked()
@@ -1251,7 +1255,7 @@ def validate_sweep(
         for j, T in enumerate(periods)
     ]
     res, stats = run_sweep(
-        points, out_dir, {"kind": "validate"}, scheduler=scheduler, label="validate sweep"
+        points, out_dir, {"kind": "validate"}, scheduler=scheduler, label="validate sweep", names=n
     )
     rows = [res[p.key] for p in points]
     return ValidationSweep(rows, h, linear_coefficients(h), stats, float(speed))

@@ -14,9 +14,11 @@ from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import MODELS
 from hullsim.ui.common import (
+    SWEEP_OPTIONS,
     add_equation_args,
     add_hull_args,
     add_study_outputs,
+    add_sweep_args,
     add_wave_args,
     count_arg,
     equation_args,
@@ -106,23 +108,6 @@ def _add_npz(p: argparse.ArgumentParser) -> None:
     p.add_argument("--npz", metavar="FILE", help="write the arrays to FILE (.npz)")
 
 
-def _resolve(args: argparse.Namespace) -> None:
-    """Fill the canonical basin's options left at None with the library's defaults (so
-    that the provenance records them)."""
-    from hullsim.dynamics import basins as b
-
-    if args.cycles is None:
-        args.cycles = b.DEFAULT_CYCLES
-    if args.steps is None:
-        args.steps = b.DEFAULT_STEPS
-    if args.escape is None:
-        args.escape = b.DEFAULT_ESCAPE
-    if args.window is None:
-        args.window = b.DEFAULT_WINDOW
-    if args.grid is None:
-        args.grid = 201
-
-
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``basin``, ``integrity`` and ``capsize-diagram`` commands."""
     _register_basin(sub)
@@ -177,7 +162,7 @@ def _register_integrity(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--F", required=True, metavar="START:STOP:STEP", help="F values")
     add_equation_args(p)
     _add_basin_args(p)
-    _add_sweep_args(p)
+    add_sweep_args(p)
     p.add_argument(
         "--no-attractors",
         action="store_true",
@@ -227,39 +212,46 @@ def _register_capsize_diagram(sub: argparse._SubParsersAction) -> None:
         "wave phase at the start, deg (default 0: crest at the hull)",
     )
     _add_wave_args(p, single=False)
-    _add_sweep_args(p)
+    add_sweep_args(p)
     _add_npz(p)
     add_study_outputs(p, cmd_capsize_diagram)
 
 
 def _add_wave_args(p: argparse.ArgumentParser, single: bool = True) -> None:
     g = p.add_argument_group("wave (with HULL)")
-    period = "wave period T, s" if single else None
-    add_wave_args(g, height=single, period=period, depth=False, speed=True, angle=True)
-
-
-def _add_sweep_args(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("sweep (Dask)")
-    g.add_argument(
-        "--scheduler",
-        metavar="ADDR",
-        help="address of an existing Dask scheduler (default: a local cluster)",
-    )
-    g.add_argument(
-        "--workers",
-        type=count_arg(limits.WORKERS),
-        help="local cluster worker processes (default: one in-process worker)",
-    )
-    g.add_argument(
-        "--out",
-        metavar="DIR",
-        help="keep finished points in DIR; a rerun with the same DIR resumes",
-    )
+    height, period = ("wave height H, m", "wave period T, s") if single else (None, None)
+    add_wave_args(g, height=height, period=period, depth=None, speed=True, angle=True)
 
 
 def _sweep_options(args: argparse.Namespace) -> dict:
     """The sweep options as keywords of the studies."""
     return {"out_dir": args.out, "scheduler": args.scheduler, "workers": args.workers}
+
+
+def _starts(args: argparse.Namespace) -> dict:
+    """The canonical basin's starts and their integration as keywords of the studies (the
+    options left at None filled with the library's defaults, so that the provenance
+    records them)."""
+    from hullsim.dynamics import basins as b
+
+    defaults = {
+        "cycles": b.DEFAULT_CYCLES,
+        "steps": b.DEFAULT_STEPS,
+        "escape": b.DEFAULT_ESCAPE,
+        "window": b.DEFAULT_WINDOW,
+        "grid": 201,
+    }
+    for k, v in defaults.items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
+    return {
+        "x_escape": args.escape,
+        "grid": args.grid,
+        "cycles": args.cycles,
+        "steps_per_cycle": args.steps,
+        "phase_deg": args.phase,
+        "window": args.window,
+    }
 
 
 # --------------------------------------------------------------------------------------
@@ -279,23 +271,9 @@ def cmd_basin(args: argparse.Namespace) -> int:
     from hullsim.dynamics.basin_study import safe_basin
 
     beta, omega, psi = equation_args(args)
-    _resolve(args)
     F = 0.0 if args.F is None else args.F
     G = 0.0 if args.G is None else args.G
-    res = safe_basin(
-        F,
-        G,
-        beta,
-        omega,
-        psi,
-        x_escape=args.escape,
-        grid=args.grid,
-        cycles=args.cycles,
-        steps_per_cycle=args.steps,
-        phase_deg=args.phase,
-        window=args.window,
-        names=BASIN_OPTIONS,
-    )
+    res = safe_basin(F, G, beta, omega, psi, **_starts(args), names=BASIN_OPTIONS)
     args.rrd_images = {"safe_basin": res.basin.safe}
 
     def plot(path: str) -> None:
@@ -381,21 +359,15 @@ def cmd_integrity(args: argparse.Namespace) -> int:
 
     Fs = parse_range(args.F, "--F")
     beta, omega, psi = equation_args(args)
-    _resolve(args)
     res = integrity_diagram(
         args.ray,
         Fs,
         beta=beta,
         omega=omega,
         psi=psi,
-        grid=args.grid,
-        cycles=args.cycles,
-        steps_per_cycle=args.steps,
-        phase_deg=args.phase,
-        x_escape=args.escape,
-        window=args.window,
+        **_starts(args),
         attractors=not args.no_attractors,
-        names={**BASIN_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
+        names={**BASIN_OPTIONS, **SWEEP_OPTIONS, "alpha": "--ray", "G": "G = --ray x --F"},
         **_sweep_options(args),
     )
 
@@ -416,7 +388,7 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     periods = None if args.periods is None else parse_range(args.periods, "--periods")
     heights = None if args.heights is None else parse_range(args.heights, "--heights")
     load_hull_from_args(args)  # a bad hull or loading fails here, in one line
-    names = {**HULL_OPTIONS, "window": "window", "cycles": "--pulse-cycles"}
+    names = {**HULL_OPTIONS, **SWEEP_OPTIONS, "window": "window", "cycles": "--pulse-cycles"}
     res = capsize_diagram(
         args.hull,
         hull_overrides(args),

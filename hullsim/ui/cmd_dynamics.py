@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
-import sys
 from typing import Any
 
 from hullsim import limits
@@ -22,13 +21,12 @@ from hullsim.ui.common import (
     add_study_outputs,
     add_wave_args,
     count_arg,
-    emit,
     equation_args,
     finish,
     flags,
     load_hull_from_args,
     parse_range,
-    provenance,
+    progress_bar,
     range_arg,
 )
 
@@ -103,7 +101,7 @@ def _register_bifurcation(sub) -> None:
         help="a HULL's restoring: tabulated (its reduced roll model, as basin HULL; default) "
         "or quadratic (the fit (32): eq. 36)",
     )
-    add_wave_args(p, height=False, period="wave period for a HULL, s", angle=True)
+    add_wave_args(p, height=None, period="wave period for a HULL, s", angle=True)
     _ray_arg(p)
     add_equation_args(p)
     g = _numerics(
@@ -256,10 +254,9 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
 
 @contextlib.contextmanager
 def _stages(desc: str):
-    """A tqdm bar on stderr (silent when stderr is not a terminal); yields ``say(stage)``."""
-    from tqdm import tqdm
-
-    bar = tqdm(desc=desc, file=sys.stderr, disable=not sys.stderr.isatty(), leave=False)
+    """A progress bar on stderr (:func:`hullsim.ui.common.progress_bar`); yields
+    ``say(stage)``."""
+    bar = progress_bar(desc, leave=False)
 
     def say(stage: str) -> None:
         bar.set_postfix_str(stage)
@@ -363,23 +360,18 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
         f"{args.hull}, T = {args.wave_period:g} s, {args.restoring} restoring: "
         f"G = {res.alpha:.3g} F, beta = {can.beta:.3g}, omega = {can.omega:.3g}"
     )
-    if args.png:
-        _branch_plot(res, title)(args.png)
-    canonical = ("eq", "psi", "beta", "omega")
-    used = argparse.Namespace(**{k: v for k, v in vars(args).items() if k not in canonical})
-    result = res.to_json() | provenance(used, hull, mapped=res.mapped)
-    emit(result, args, res.text(args.hull))
-    return 0
+    for k in ("eq", "psi", "beta", "omega"):  # a HULL's are the mapping's, not inputs
+        setattr(args, k, None)
+    plot = _branch_plot(res, title)
+    return finish(args, res, hull, plot, res.text(args.hull), mapped=res.mapped)
 
 
 def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
     """``hullsim bifurcation-diagram``: the (F, G) diagram of Fig. 3 / Fig. 7."""
-    from tqdm import tqdm
-
     from hullsim.dynamics.bifurcation import bifurcation_diagram
 
     beta, omega, psi = equation_args(args)
-    bar = tqdm(total=args.rays, desc="rays", file=sys.stderr, disable=not sys.stderr.isatty())
+    bar = progress_bar("rays", args.rays)
     try:
         res = bifurcation_diagram(
             beta,

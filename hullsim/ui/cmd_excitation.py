@@ -10,10 +10,9 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     add_wave_args,
-    emit,
+    finish,
     load_hull_from_args,
     parse_range,
-    provenance,
 )
 
 
@@ -78,9 +77,10 @@ def cmd_excitation(args: argparse.Namespace) -> int:
         scales=scales,
         names=dict(WAVE_OPTIONS, period=period, scale="--sweep-scale"),
     )
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.excitation_plot import plot_excitation
 
-        plot_excitation(rep.rows, args.png, hull.name, rep.sweep.swept)
-    emit(rep.to_json() | provenance(args, hull), args, rep.text())
-    return 0
+        plot_excitation(rep.rows, path, hull.name, rep.sweep.swept)
+
+    return finish(args, rep, hull, plot)

@@ -11,6 +11,7 @@ from hullsim.ui.common import (
     add_wave_args,
     count_arg,
     emit,
+    finish,
     finite_float,
     flags,
     load_hull_from_args,
@@ -61,7 +62,7 @@ def _add_wave_args(p: argparse.ArgumentParser) -> None:
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the hydrostatics commands to the ``hullsim`` parser."""
     p = sub.add_parser("hulls", help="list the bundled hulls")
-    add_output_args(p, png=False)
+    add_output_args(p, png=None)
     p.set_defaults(func=cmd_hulls)
 
     p = sub.add_parser("hydrostatics", help="upright particulars and the balance at a heel")
@@ -74,7 +75,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="heel angle for the balance, degrees (default 0)",
     )
     _add_trim_arg(p)
-    add_output_args(p, png=False)
+    add_output_args(p, png=None)
     p.set_defaults(func=cmd_hydrostatics)
 
     p = sub.add_parser("gz", help="static-balance GZ curve (eq. 12) with the slave heave")
@@ -112,9 +113,7 @@ def cmd_hydrostatics(args: argparse.Namespace) -> int:
     from hullsim.results import hydrostatics_report
 
     hull = load_hull_from_args(args)
-    rep = hydrostatics_report(hull, args.heel, args.trim, "--heel")
-    emit(rep.to_json() | provenance(args, hull), args, rep.text())
-    return 0
+    return finish(args, hydrostatics_report(hull, args.heel, args.trim, "--heel"), hull)
 
 
 def cmd_gz(args: argparse.Namespace) -> int:
@@ -136,10 +135,10 @@ def cmd_gz(args: argparse.Namespace) -> int:
         pressure=args.wave_pressure,
         names=GZ_OPTIONS,
     )
-    res = rep.to_json() | provenance(args, hull)
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.gz_plot import plot_gz
 
-        plot_gz(res, args.png)
-    emit(res, args, rep.text())
-    return 0
+        plot_gz(rep.to_json() | provenance(args, hull), path)
+
+    return finish(args, rep, hull, plot)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import contextlib
 import math
 import sys
 import warnings
@@ -14,9 +13,13 @@ from hullsim.models import DEFAULT, MODELS
 from hullsim.ui.common import (
     RUN_OPTIONS,
     add_hull_args,
-    add_speed_arg,
+    add_output_args,
+    add_wave_args,
+    emit,
     load_hull_from_args,
+    progress_bar,
     provenance,
+    warnings_after_checks,
 )
 
 
@@ -54,7 +57,7 @@ def register(sub) -> None:
         "default) or linear (extrapolation)",
     )
     p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
-    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    add_output_args(p, png=None)
     add_recording_args(p)
     p.set_defaults(func=run)
 
@@ -62,29 +65,15 @@ def register(sub) -> None:
 def add_sea_args(p: argparse.ArgumentParser) -> None:
     """The sea options shared by ``simulate`` and ``validate``."""
     w = p.add_argument_group("sea")
-    w.add_argument(
-        "--wave-height",
-        type=float,
+    add_wave_args(
+        w,
+        height="crest-to-trough height H = 2A, m (Hs for a spectrum; 0 = calm water)",
+        period="wave period, s (Tp for a spectrum); required unless --wave-height 0",
+        depth="water depth, m (default deep)",
+        speed=True,
         required=True,
-        metavar="H",
-        help="crest-to-trough height H = 2A, m (Hs for a spectrum; 0 = calm water)",
+        number=float,  # nan and inf named by the library's checks
     )
-    w.add_argument(
-        "--wave-period",
-        type=float,
-        metavar="T",
-        help="wave period, s (Tp for a spectrum); required unless --wave-height 0",
-    )
-    w.add_argument(
-        "--heading",
-        type=float,
-        default=90.0,
-        metavar="DEG",
-        help="direction of travel: 90 = beam sea towards port (+y), 270 towards "
-        "starboard; others oblique (default 90)",
-    )
-    w.add_argument("--depth", type=float, metavar="D", help="water depth, m (default deep)")
-    add_speed_arg(w)
     w.add_argument(
         "--spectrum",
         choices=["jonswap", "pm"],
@@ -161,7 +150,6 @@ def add_recording_args(p: argparse.ArgumentParser) -> None:
 
 def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = None) -> dict:
     """Write the recording asked for by ``--rrd`` (viz is imported here only)."""
-    limits.RECORDING_FPS.check(args.fps, "--fps")
     from hullsim.io import dumps
     from viz.recording import record_simulation
 
@@ -170,6 +158,41 @@ def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = No
     }
     props.update(extra or {})
     return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
+
+
+def report(
+    args: argparse.Namespace,
+    res,
+    prov: dict,
+    sim=None,
+    plot=None,
+    csv: str = "time series",
+    rrd: dict | None = None,
+    **extra,
+) -> int:
+    """Print a run's result ``res`` (``to_json()`` with the provenance ``prov`` and
+    ``extra``, or ``text()``) and write what the options ask for: ``--csv`` the
+    ``csv_text`` of ``res`` (its ``csv``: "time series" or "table"), ``--png`` by
+    ``plot(path)``, ``--rrd`` the recording of the simulation ``sim`` (with the
+    properties ``rrd``)."""
+    from hullsim.io import dumps, write_text
+
+    result = res.to_json() | prov | extra
+    lines = [res.text()]
+    if args.csv:
+        write_text(args.csv, res.csv_text(f"hullsim {args.command}: " + dumps(prov)))
+        lines.append(f"{csv} written to {args.csv}")
+    if plot is not None and args.png:
+        plot(args.png)
+        lines.append(f"plot written to {args.png}")
+    if getattr(args, "rrd", None):
+        result["recording"] = rec = write_rrd(args, sim, prov, rrd)
+        lines.append(
+            f"rerun recording written to {args.rrd} ({rec['frames']} frames): open it with "
+            f"`rerun {args.rrd}`"
+        )
+    emit(result, args, "\n".join(lines))
+    return 0
 
 
 def make_wave(args: argparse.Namespace, g: float):
@@ -192,70 +215,27 @@ def make_wave(args: argparse.Namespace, g: float):
     )
 
 
-@contextlib.contextmanager
-def warnings_after_checks():
-    """Hold the warnings given while a command checks its inputs; yield ``release``.
-
-    ``release()`` gives the warnings held so far, each text once (call it when the
-    checks are done and the work starts); the rest are given when the block ends.  If
-    the block raises (a refused input), the held warnings are dropped, so that the
-    refusal is the one line on stderr.
-    """
-    show = warnings.showwarning
-    seen: set[str] = set()
-    with warnings.catch_warnings(record=True) as held:
-
-        def release() -> None:
-            for w in held:
-                text = str(w.message)
-                if text not in seen:
-                    seen.add(text)
-                    show(w.message, w.category, w.filename, w.lineno)
-            held.clear()
-
-        yield release
-        release()
-
-
-def _progress(total: int, enabled: bool, release=None):
-    if release is not None:  # the checks are done: the run starts
-        release()
-    from tqdm import tqdm
-
-    return tqdm(
-        total=total,
-        unit="step",
-        unit_scale=True,
-        desc="simulate",
-        leave=False,
-        disable=not enabled,
-        file=sys.stderr,
-        mininterval=0.5,
-    )
-
-
 def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None]:
     """Check the run, heading and recording options before anything is loaded or kept.
 
-    The step count (:func:`hullsim.models.simulate.run_steps`), the ranges of
-    :mod:`hullsim.limits` and, with ``--rrd``, the frame rate and the number of frames
-    (:data:`hullsim.limits.RECORDING_FRAMES`).  Returns (initial roll, capsize angle) in
-    rad.
+    The run's inputs (:func:`hullsim.models.simulate.check_run`) and, with ``--rrd``, the
+    frame rate and the number of frames (:data:`hullsim.limits.RECORDING_FRAMES`).
+    Returns (initial roll, capsize angle) in rad.
     """
-    from hullsim.models.simulate import check_work, run_steps
+    from hullsim.models.simulate import check_run
 
-    steps = run_steps(args.duration, args.dt, RUN_OPTIONS)
-    stations = getattr(args, "stations", None)
-    if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
-        # the work of a run, before the hull is sliced (again after, for its own)
-        check_work(stations, steps, _models(args), RUN_OPTIONS)
-    limits.WAVE_HEADING.check(args.heading, "--heading")
-    limits.SPEED.check(args.speed, "--speed")
-    if args.initial_roll is not None:
-        limits.INITIAL_ROLL.check(args.initial_roll, "--initial-roll")
-    if args.capsize_angle is not None:
-        limits.CAPSIZE_ANGLE.check(args.capsize_angle, "--capsize-angle")
-    limits.INITIAL_HEAVE.check(args.initial_heave, "--initial-heave")
+    steps = check_run(
+        args.duration,
+        args.dt,
+        heading_deg=args.heading,
+        speed=args.speed,
+        initial_roll_deg=args.initial_roll,
+        initial_heave=args.initial_heave,
+        capsize_angle_deg=args.capsize_angle,
+        stations=getattr(args, "stations", None),
+        models=_models(args),
+        names=RUN_OPTIONS,
+    )
     if args.spawn and not args.rrd:
         raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
     fps = limits.RECORDING_FPS.check(args.fps, "--fps")
@@ -286,14 +266,20 @@ def run(args: argparse.Namespace) -> int:
         return _run(args, release)
 
 
-def progress_bar(args: argparse.Namespace, hull, models: list[str], release):
+def progress(args: argparse.Namespace, hull, models: list[str], release):
     """The progress factory of a run: a bar on a terminal for runs longer than a few
     seconds (the coupled model makes ~5e6 station-clips/s); ``release`` is called first."""
     steps = int(round(args.duration / args.dt))
     per_station = any(MODELS[m].per_station for m in models)
     work = steps * (hull.sections.n_stations if per_station else 1)
     enabled = work > 5_000_000 and sys.stderr.isatty()
-    return lambda n: _progress(n, enabled, release)
+
+    def bar(total: int):
+        release()  # the checks are done: the run starts
+        kw = {"unit": "step", "unit_scale": True, "leave": False, "mininterval": 0.5}
+        return progress_bar("simulate", total, enabled, **kw)
+
+    return bar
 
 
 def load_sea(args: argparse.Namespace):
@@ -320,7 +306,6 @@ def fk_model(args: argparse.Namespace) -> dict:
 
 
 def _run(args: argparse.Namespace, release) -> int:
-    from hullsim.io import dumps, write_text
     from hullsim.models.simulate import simulate
 
     theta0, cap = check_run_args(args)
@@ -332,23 +317,10 @@ def _run(args: argparse.Namespace, release) -> int:
             "--fk-terms and --fk-extension apply to the fk model only (--model fk or all)",
             stacklevel=2,
         )
-    bar = progress_bar(args, hull, models, release)
+    bar = progress(args, hull, models, release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     sim = simulate(
         hull, wave, models, *run, bar, RUN_OPTIONS, reduction=args.reduction, configured=configured
     )
     prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
-    result = sim.to_json() | prov
-    result["seed"] = args.seed
-    lines = [sim.text()]
-    if args.csv:
-        write_text(args.csv, sim.csv_text("hullsim simulate: " + dumps(prov).replace("\n", " ")))
-        lines.append(f"time series written to {args.csv}")
-    if args.rrd:
-        result["recording"] = write_rrd(args, sim, prov)
-        lines.append(
-            f"rerun recording written to {args.rrd} ({result['recording']['frames']} "
-            "frames): open it with `rerun " + str(args.rrd) + "`"
-        )
-    sys.stdout.write((dumps(result) if args.json else "\n".join(lines)) + "\n")
-    return 0
+    return report(args, sim, prov, sim, seed=args.seed)

@@ -3,12 +3,30 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from hullsim.errors import HullsimError
 from hullsim.models import DEFAULT
-from hullsim.ui.cmd_motion import add_recording_args, add_run_args, add_sea_args, check_run_args
-from hullsim.ui.common import RUN_OPTIONS, add_hull_args, parse_range, provenance
+from hullsim.ui.cmd_motion import (
+    add_recording_args,
+    add_run_args,
+    add_sea_args,
+    check_run_args,
+    load_sea,
+    progress,
+    report,
+)
+from hullsim.ui.common import (
+    RUN_OPTIONS,
+    SWEEP_OPTIONS,
+    WAVE_OPTIONS,
+    add_hull_args,
+    add_output_args,
+    add_sweep_args,
+    hull_overrides,
+    parse_range,
+    provenance,
+    warnings_after_checks,
+)
 
 
 def register(sub) -> None:
@@ -48,22 +66,13 @@ def register(sub) -> None:
         metavar="START:STOP:STEP",
         help="wave heights to sweep, m (STOP included); replaces --wave-height",
     )
-    s.add_argument(
-        "--out",
-        metavar="DIR",
-        help="keep each finished sweep point in DIR; a rerun with the same DIR resumes",
-    )
-    s.add_argument(
-        "--scheduler", metavar="ADDR", help="run the sweep on an existing Dask scheduler"
-    )
     p.add_argument(
         "--csv", metavar="FILE", help="write the sweep table (or one run's time series) to FILE"
     )
-    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
-    p.add_argument(
-        "--png",
-        metavar="FILE",
-        help="plot: discrepancy against encounter frequency / wave height (sweep), or the "
+    add_sweep_args(p, workers=False)
+    add_output_args(
+        p,
+        png="plot: discrepancy against encounter frequency / wave height (sweep), or the "
         "roll and heave histories (one run)",
     )
     add_recording_args(p)
@@ -72,8 +81,6 @@ def register(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Execute ``hullsim validate`` (warnings given once the inputs passed every check)."""
-    from hullsim.ui.cmd_motion import warnings_after_checks
-
     sweeping = args.sweep_period is not None or args.sweep_height is not None
     if sweeping and args.with_fk:
         raise HullsimError("--with-fk compares one run: leave out --sweep-period/--sweep-height")
@@ -89,31 +96,21 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
-    from hullsim.io import dumps, write_text
     from hullsim.models.validate import validate
-    from hullsim.ui.cmd_motion import load_sea, progress_bar, write_rrd
 
     hull, wave = load_sea(args)
-    bar = progress_bar(args, hull, ["coupled"], release)
+    bar = progress(args, hull, ["coupled"], release)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     models = [*DEFAULT, "fk"] if args.with_fk else None
     v = validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
-    prov = provenance(args, hull, seed=args.seed, dt=args.dt)
-    result = v.to_json() | prov
-    lines = [v.text()]
-    if args.csv:
-        write_text(args.csv, v.sim.csv_text("hullsim validate: " + dumps(prov).replace("\n", " ")))
-        lines.append(f"time series written to {args.csv}")
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.validate_plots import plot_histories
 
-        plot_histories(v.sim, v.metrics, args.png, title=f"{hull.name}: coupled vs reduced")
-        lines.append(f"plot written to {args.png}")
-    if args.rrd:
-        result["recording"] = write_rrd(args, v.sim, prov, {"validate": v.scalars()})
-        lines.append(f"rerun recording written to {args.rrd}")
-    sys.stdout.write((dumps(result) if args.json else "\n".join(lines)) + "\n")
-    return 0
+        plot_histories(v.sim, v.metrics, path, title=f"{hull.name}: coupled vs reduced")
+
+    prov = provenance(args, hull, seed=args.seed, dt=args.dt)
+    return report(args, v, prov, v.sim, plot, rrd={"validate": v.scalars()})
 
 
 def _sweep_values(text: str | None, single: float | None, option: str, single_option: str):
@@ -125,15 +122,14 @@ def _sweep_values(text: str | None, single: float | None, option: str, single_op
 
 
 def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
-    from hullsim.io import dumps, write_text
     from hullsim.models.validate import validate_sweep
-    from hullsim.ui.common import WAVE_OPTIONS, hull_overrides
 
     periods = _sweep_values(args.sweep_period, args.wave_period, "--sweep-period", "--wave-period")
     heights = _sweep_values(args.sweep_height, args.wave_height, "--sweep-height", "--wave-height")
     names = {
         **WAVE_OPTIONS,
         **RUN_OPTIONS,
+        **SWEEP_OPTIONS,
         "heights": "--sweep-height" if args.sweep_height else "--wave-height",
         "periods": "--sweep-period" if args.sweep_period else "--wave-period",
         "points": "--sweep-height x --sweep-period",
@@ -161,19 +157,14 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         checked=release,
         names=names,
     )
-    prov = provenance(args, res.hull, seed=args.seed, dt=args.dt)
-    lines = [res.text()]
-    if args.csv:
-        write_text(args.csv, res.csv_text("hullsim validate: " + dumps(prov)))
-        lines.append(f"table written to {args.csv}")
-    if args.png:
+
+    def plot(path: str) -> None:
         from viz.validate_plots import plot_sweep
 
         lin = res.linear
         ratio = lin.omega_heave / lin.omega_roll
         title = f"{res.hull.name}: coupled vs reduced (heave/roll {ratio:.2f})"
-        plot_sweep(res.rows, lin.omega_roll, lin.omega_heave, args.png, title=title)
-        lines.append(f"plot written to {args.png}")
-    out = dumps(res.to_json() | prov) if args.json else "\n".join(lines)
-    sys.stdout.write(out + "\n")
-    return 0
+        plot_sweep(res.rows, lin.omega_roll, lin.omega_heave, path, title=title)
+
+    prov = provenance(args, res.hull, seed=args.seed, dt=args.dt)
+    return report(args, res, prov, plot=plot, csv="table")

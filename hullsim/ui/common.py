@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import sys
-from collections.abc import Callable
+import warnings
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from hullsim import limits
@@ -34,8 +36,11 @@ WAVE_OPTIONS = flags(
 #: the command line.
 RUN_OPTIONS = flags(
     "duration", "dt", "stations", "depth", "pulse_cycles", "initial_roll", "initial_heave",
-    "capsize_angle", "speed", height="--wave-height",
+    "capsize_angle", "speed", "heading", "reduction", height="--wave-height",
 )  # fmt: skip
+
+#: How :func:`hullsim.sweep.run_sweep` names its inputs on the command line.
+SWEEP_OPTIONS = flags("workers", "scheduler", out_dir="--out")
 
 #: The help of ``--speed`` (every command with a sea: :func:`add_speed_arg`).
 SPEED_HELP = (
@@ -55,32 +60,34 @@ def add_wave_args(
     g: argparse._ActionsContainer,
     *,
     heading: float = 90.0,
-    height: bool = True,
+    height: str | None = "wave height H, m",
     period: str | None = "wave period T, s",
-    depth: bool = True,
+    depth: str | None = "water depth, m (deep)",
     speed: bool = False,
     angle: bool = False,
     required: bool = False,
+    number: Callable[[str], float] | None = None,
 ) -> None:
-    """The options of a regular wave, one help each: ``--wave-height H`` (``required``),
-    ``--wave-period T`` (with the help ``period``; None: none), ``--heading DEG`` (default
-    ``heading``; ``angle``: within :data:`hullsim.limits.ANGLE` as it is parsed, else any
-    finite number, checked by the library), ``--depth D`` and ``--speed U``."""
+    """The options of a regular wave, each with its help (None: no such option):
+    ``--wave-height H`` (``required``), ``--wave-period T``, ``--heading DEG`` (default
+    ``heading``; ``angle``: within :data:`hullsim.limits.ANGLE` as it is parsed), ``--depth
+    D`` and ``--speed U``.  The numbers are of the type ``number`` (default
+    :func:`finite_float`; ``float``: any number, nan and inf refused by the library)."""
+    number = number or finite_float
     if height:
-        h = "wave height H, m"
-        g.add_argument("--wave-height", type=finite_float, required=required, metavar="H", help=h)
+        g.add_argument("--wave-height", type=number, required=required, metavar="H", help=height)
     if period:
-        g.add_argument("--wave-period", type=finite_float, metavar="T", help=period)
+        g.add_argument("--wave-period", type=number, metavar="T", help=period)
     g.add_argument(
         "--heading",
-        type=range_arg(limits.ANGLE) if angle else finite_float,
+        type=range_arg(limits.ANGLE) if angle else number,
         default=heading,
         metavar="DEG",
         help=f"direction of travel, deg (default {heading:g}): 90 beam sea towards port, "
         "270 towards starboard, 180 head seas, 0 following",
     )
     if depth:
-        g.add_argument("--depth", type=finite_float, metavar="D", help="water depth, m (deep)")
+        g.add_argument("--depth", type=number, metavar="D", help=depth)
     if speed:
         add_speed_arg(g)
 
@@ -306,11 +313,11 @@ def write_npz(path: str, arrays: dict) -> None:
             np.savez_compressed(fh, **arrays)
 
 
-def add_output_args(p: argparse.ArgumentParser, png: bool = True) -> None:
-    """Add ``--json`` (and ``--png FILE``)."""
+def add_output_args(p: argparse.ArgumentParser, png: str | None = "write a plot to FILE") -> None:
+    """Add ``--json`` (and ``--png FILE``, with the help ``png``)."""
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     if png:
-        p.add_argument("--png", metavar="FILE", help="write a plot to FILE")
+        p.add_argument("--png", metavar="FILE", help=png)
 
 
 def provenance(args: argparse.Namespace, hull: Hull | None = None, **extra: Any) -> dict[str, Any]:
@@ -360,17 +367,47 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
 
 
 def finish(
-    args: argparse.Namespace, res: Any, hull: Any = None, plot: Any = None, **extra: Any
+    args: argparse.Namespace,
+    res: Any,
+    hull: Any = None,
+    plot: Any = None,
+    text: str | None = None,
+    **extra: Any,
 ) -> int:
     """A command's outputs of its result ``res`` (``to_json()``, ``text()``): ``--npz``
     its ``arrays()`` (where the command has the option), ``--png`` by ``plot(path)``, and
-    the JSON (with :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text."""
+    the JSON (with :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text
+    (``text``, default ``res.text()``)."""
     if getattr(args, "npz", None):
         write_npz(args.npz, res.arrays())
     if plot is not None and getattr(args, "png", None):
         plot(args.png)
-    emit(res.to_json() | provenance(args, hull, **extra), args, res.text())
+    emit(
+        res.to_json() | provenance(args, hull, **extra), args, res.text() if text is None else text
+    )
     return 0
+
+
+def add_sweep_args(p: argparse.ArgumentParser, workers: bool = True) -> None:
+    """The options of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`):
+    ``--scheduler ADDR``, ``--workers N`` (with ``workers``) and ``--out DIR``."""
+    g = p.add_argument_group("sweep (Dask)")
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        help="address of an existing Dask scheduler (default: a local cluster)",
+    )
+    if workers:
+        g.add_argument(
+            "--workers",
+            type=count_arg(limits.WORKERS),
+            help="local cluster worker processes (default: one in-process worker)",
+        )
+    g.add_argument(
+        "--out",
+        metavar="DIR",
+        help="keep finished points in DIR; a rerun with the same DIR resumes",
+    )
 
 
 def add_study_outputs(p: argparse.ArgumentParser, func: Command) -> None:
@@ -429,3 +466,36 @@ def study_command(func: Command) -> Command:
                 args.png = None
 
     return run
+
+
+def progress_bar(desc: str, total: int | None = None, enabled: bool | None = None, **kw: Any):
+    """A tqdm bar on stderr, shown where stderr is a terminal (or where ``enabled``)."""
+    from tqdm import tqdm
+
+    on = sys.stderr.isatty() if enabled is None else enabled
+    return tqdm(total=total, desc=desc, file=sys.stderr, disable=not on, **kw)
+
+
+@contextlib.contextmanager
+def warnings_after_checks() -> Iterator[Callable[[], None]]:
+    """Hold the warnings given while a command checks its inputs; yield ``release``.
+
+    ``release()`` gives the warnings held so far, each text once (call it when the
+    checks are done and the work starts); the rest are given when the block ends.  If
+    the block raises (a refused input), the held warnings are dropped, so that the
+    refusal is the one line on stderr.
+    """
+    show = warnings.showwarning
+    seen: set[str] = set()
+    with warnings.catch_warnings(record=True) as held:
+
+        def release() -> None:
+            for w in held:
+                text = str(w.message)
+                if text not in seen:
+                    seen.add(text)
+                    show(w.message, w.category, w.filename, w.lineno)
+            held.clear()
+
+        yield release
+        release()
