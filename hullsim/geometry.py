@@ -422,7 +422,12 @@ def mesh_vertices(path: Path, axes: str, where: str) -> tuple[np.ndarray, np.nda
 
 
 def load_mesh(
-    path: Path, axes: str, scale: float, where: str, baseline_z: float = 0.0
+    path: Path,
+    axes: str,
+    scale: float,
+    where: str,
+    baseline_z: float = 0.0,
+    scale_name: str = "scale",
 ) -> trimesh.Trimesh:
     """Load a closed triangle mesh in hull axes and metres, refusing what cannot be a hull.
 
@@ -439,6 +444,8 @@ def load_mesh(
     baseline_z
         The mesh's z (after ``axes``, in mesh units) of the baseline: hull
         ``z = scale * (mesh z - baseline_z)``.
+    scale_name
+        How to name the scale in messages (the command line's ``--scale``).
 
     Returns
     -------
@@ -478,9 +485,11 @@ def load_mesh(
             "(a surface, not a closed hull)",
             where,
         )
-    limits.MESH_SIZE.check(size, "mesh size (largest extent after --scale)", where)
+    limits.MESH_SIZE.check(size, f"mesh size (largest extent after {scale_name})", where)
     far = float(used.flat[np.abs(used).argmax()])
-    limits.MESH_COORDINATE.check(far, "mesh coordinate (after --scale and the baseline)", where)
+    limits.MESH_COORDINATE.check(
+        far, f"mesh coordinate (after {scale_name} and the baseline)", where
+    )
     mesh = trimesh.Trimesh(v, faces, process=True)
     # triangles that merging left with a repeated vertex are edges, not surface
     f = mesh.faces
@@ -496,7 +505,7 @@ def load_mesh(
     if size > limits.MESH_SIZE_SUSPECT:
         warnings.warn(
             f"{where}: the mesh is {size:g} m across, larger than any ship: if it is in "
-            "millimetres, give --scale 0.001",
+            f"millimetres, give {scale_name} 0.001",
             stacklevel=2,
         )
     return mesh

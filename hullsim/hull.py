@@ -43,7 +43,8 @@ or the mesh's own origin); the waterline of draught T is the plane z = T.
 Every count and number of a hull file, and every override of :func:`load_hull`, is
 checked at input against :mod:`hullsim.limits` (counts before anything is allocated):
 a bad one is a :class:`HullsimError` naming the file and the field (``loading.kg``) or
-the option (``--kg``); a suspect loading, or too few stations for the hull, a warning.
+the override (``kg``, or as ``names`` calls it: the command line's ``--kg``); a suspect
+loading, or too few stations for the hull, a warning.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ import numbers
 import stat
 import tomllib
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import resources
@@ -326,6 +327,7 @@ def load_hull(
     scale: float | None = None,
     baseline_z: float | None = None,
     waterline_z: float | None = None,
+    names: Mapping[str, str] | None = None,
 ) -> Hull:
     """Load a hull by bundled name, hull-file path or mesh path, with overrides.
 
@@ -360,6 +362,9 @@ def load_hull(
         waterline (0 for a capytaine, WAMIT or Nemoh mesh): it gives the draught
         ``scale * (waterline_z - baseline_z)``, so ``draught`` and ``mass`` must not be
         given.
+    names
+        How to name the overrides in the errors (keys of :data:`OVERRIDE_NAMES`: by
+        default each by its keyword); the command line passes its options.
 
     Returns
     -------
@@ -382,6 +387,7 @@ def load_hull(
         too few stations for the hull (:meth:`hullsim.geometry.Sections.volume_error`
         above :data:`hullsim.limits.STATION_VOLUME_ERROR`).
     """
+    opt = {**OVERRIDE_NAMES, **{k: v for k, v in (names or {}).items() if k in OVERRIDE_NAMES}}
     overrides = {
         k: v
         for k, v in dict(
@@ -419,16 +425,25 @@ def load_hull(
             "(or give a .toml or mesh path)"
         )
     _mesh_placement(
-        data, where, base, overrides, axes, scale=scale, baseline_z=baseline_z,
+        data, where, base, overrides, axes, opt, scale=scale, baseline_z=baseline_z,
         waterline_z=waterline_z,
     )  # fmt: skip
-    return _build(data, where, base, overrides, stations, axes)
+    return _build(data, where, base, overrides, stations, axes, opt)
 
+
+#: How :func:`load_hull` names its overrides in its errors: by their keywords (the
+#: command line passes its options instead).
+OVERRIDE_NAMES = {
+    k: k
+    for k in ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations", "axes")
+    + ("scale", "baseline_z", "waterline_z")
+}
 
 #: The fields of a mesh geometry, besides its type.
 _MESH_KEYS = ("file", "axes", "scale", "stations", "baseline_z", "waterline_z")
 
-_MESH_OPTIONS = {"scale": "--scale", "baseline_z": "--baseline-z", "waterline_z": "--waterline-z"}
+#: The overrides of a mesh's placement.
+_MESH_OPTIONS = ("scale", "baseline_z", "waterline_z")
 
 
 def _mesh_placement(
@@ -437,12 +452,14 @@ def _mesh_placement(
     base: Path | None,
     overrides: dict[str, Any],
     axes: str | None,
+    opt: dict[str, str],
     **options: float | None,
 ) -> None:
-    """Put ``--scale``, ``--baseline-z`` and ``--waterline-z`` into the mesh geometry.
+    """Put the overrides ``scale``, ``baseline_z`` and ``waterline_z`` into the mesh geometry
+    (named as ``opt`` says).
 
-    A waterline gives the draught (an override): ``scale * (waterline - baseline)``,
-    the baseline defaulting to the mesh's lowest point.
+        A waterline gives the draught (an override): ``scale * (waterline - baseline)``,
+        the baseline defaulting to the mesh's lowest point.
     """
     given = {k: v for k, v in options.items() if v is not None}
     geo = data.get("geometry")
@@ -450,7 +467,7 @@ def _mesh_placement(
     if given and not is_mesh:
         kind = geo.get("type") if isinstance(geo, dict) else None
         raise HullsimError(
-            f"{_MESH_OPTIONS[next(iter(given))]} applies to a mesh only, and this hull's "
+            f"{opt[next(iter(given))]} applies to a mesh only, and this hull's "
             f"geometry is {kind!r} (change its size or baseline in its hull file)",
             where,
         )
@@ -460,8 +477,8 @@ def _mesh_placement(
     labels = {k: f"geometry.{k}" for k in _MESH_OPTIONS}
     for k, v in given.items():
         check = limits.MESH_SCALE if k == "scale" else limits.MESH_LEVEL
-        geo[k] = check.check(v, _MESH_OPTIONS[k])
-        labels[k] = _MESH_OPTIONS[k]
+        geo[k] = check.check(v, opt[k])
+        labels[k] = opt[k]
     if "waterline_z" not in geo:
         return
     w = limits.MESH_LEVEL.check(geo["waterline_z"], labels["waterline_z"], where)
@@ -469,7 +486,8 @@ def _mesh_placement(
     for key in ("draught", "mass"):
         if key in overrides:
             raise HullsimError(
-                f"{labels['waterline_z']} gives the draught: do not give --{key} as well", where
+                f"{labels['waterline_z']} gives the draught: do not give {opt[key]} as well",
+                where,
             )
         if isinstance(loading, dict) and key in loading:
             raise HullsimError(
@@ -787,6 +805,7 @@ def _build(
     overrides: dict,
     stations: int | None,
     axes: str | None,
+    opt: dict[str, str],
 ) -> Hull:
     _check_keys(data, set(_TOP_FIELDS), where, "top level")
     _check_types(data, _TOP_FIELDS, where, "")
@@ -795,23 +814,24 @@ def _build(
             raise HullsimError(f"missing table [{req}]", where)
     geo = dict(data["geometry"])
     if stations is not None:
-        stations = limits.STATIONS.check(stations, "--stations", where)
+        stations = limits.STATIONS.check(stations, opt["stations"], where)
         if geo.get("type") == "offsets":
             raise HullsimError(
-                "--stations does not apply to an offsets table (its stations are the table's)",
+                f"{opt['stations']} does not apply to an offsets table (its stations are the "
+                "table's)",
                 where,
             )
         geo["stations"] = stations
     if axes is not None:
         if geo.get("type") != "mesh":
-            raise HullsimError("--axes applies to a mesh only", where)
+            raise HullsimError(f"{opt['axes']} applies to a mesh only", where)
         geo["axes"] = axes
     # the cheap tables first: a typing error there is found before a mesh is sliced
     hydro = _table(data.get("hydrodynamics", {}), HydroCoefficients, where, "hydrodynamics")
     wind = _table(data.get("wind", {}), WindLever, where, "wind")
     _check_keys(data["loading"], set(_LOADING_KEYS), where, "loading")
-    sections = _geometry(geo, where, base)
-    load = _loading(data["loading"], overrides, sections, where, base)
+    sections = _geometry(geo, where, base, opt["scale"])
+    load = _loading(data["loading"], overrides, sections, where, base, opt)
     beam = load["beam"]
     lever = limits.WIND_LEVER_BEAMS
     if not lever.low_end * beam <= wind.lever <= lever.high_end * beam:
@@ -829,8 +849,8 @@ def _build(
             + (
                 "from every other station); the table needs more stations"
                 if table
-                else "against the exact volume of its geometry); use more (--stations or "
-                "geometry.stations)"
+                else "against the exact volume of its geometry); use more "
+                f"({opt['stations']} or geometry.stations)"
             ),
             stacklevel=3,
         )
@@ -858,16 +878,17 @@ def _loading(
     sections: geometry.Sections,
     where: str,
     base: Path | None,
+    opt: dict[str, str],
 ) -> dict[str, Any]:
     """The checked loading condition of [loading] with the overrides of :func:`load_hull`.
 
     Returns mass, draught, kg, tcg, lcg (None: the upright LCB), gyradius and rho, with
     the hull's beam and the
     stations' submerged areas at the draught (for the stations' volume error).
-    Impossible values are refused, naming ``loading.<key>`` or ``--<key>``; suspect ones
+    Impossible values are refused, naming ``loading.<key>`` or the override (``opt``); suspect ones
     are warned of (see the ranges of :mod:`hullsim.limits`).
     """
-    values, labels = _loading_values(table, overrides, where, base)
+    values, labels = _loading_values(table, overrides, where, base, opt)
     rho = limits.RHO.check(values.get("rho", 1025.0), labels.get("rho", "loading.rho"), where)
     ymin, zmin, ymax, zmax = sections.bounds
     beam, height = ymax - ymin, zmax - zmin
@@ -888,7 +909,7 @@ def _loading(
         )
     kg = _check_kg(values["kg"], labels["kg"], sections, where)
     tcg = values.get("tcg", 0.0)
-    _check_tcg(tcg, labels.get("tcg", "TCG (by default 0: give --tcg)"), sections, where)
+    _check_tcg(tcg, labels.get("tcg", f"TCG (by default 0: give {opt['tcg']})"), sections, where)
     lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
     gyradius = values.get("gyradius", 0.4 * beam)
     label = labels.get("gyradius", "loading.gyradius")
@@ -907,31 +928,38 @@ def _loading(
 
 
 def _loading_values(
-    table: dict[str, Any], overrides: dict[str, Any], where: str, base: Path | None
+    table: dict[str, Any],
+    overrides: dict[str, Any],
+    where: str,
+    base: Path | None,
+    opt: dict[str, str],
 ) -> tuple[dict[str, float], dict[str, str]]:
     """The numbers of [loading] with the overrides in their place, and the label of each
-    (``loading.<key>`` or ``--<key>``); a draught or a mass, and KG, must be among them."""
+    (``loading.<key>`` or the override's name in ``opt``); a draught or a mass, and KG,
+    must be among them."""
     values = {k: _number(table, k, where, "loading") for k in table}
     labels = {k: f"loading.{k}" for k in values}
     if ("mass" in overrides) and ("draught" in overrides):
-        raise HullsimError("give --mass or --draught, not both")
+        raise HullsimError(f"give {opt['mass']} or {opt['draught']}, not both")
     if "mass" in overrides or "draught" in overrides:
         values.pop("mass", None)
         values.pop("draught", None)
     for k, v in overrides.items():
         if not _is_number(v):
-            raise HullsimError(f"--{k} must be a number, got {v!r}", where)
+            raise HullsimError(f"{opt[k]} must be a number, got {v!r}", where)
         if not math.isfinite(v):
-            raise HullsimError(f"--{k} must be finite, got {v}")
+            raise HullsimError(f"{opt[k]} must be finite, got {v}")
         values[k] = float(v)
-        labels[k] = f"--{k}"
+        labels[k] = opt[k]
     src = "the loading condition" if base is not None or where in list_hulls() else "options"
     if "mass" in values and "draught" in values:
         raise HullsimError("[loading] gives both mass and draught; give one", where)
     if "mass" not in values and "draught" not in values:
-        raise HullsimError(f"{src} needs a draught or a mass (--draught or --mass)", where)
+        raise HullsimError(
+            f"{src} needs a draught or a mass ({opt['draught']} or {opt['mass']})", where
+        )
     if "kg" not in values:
-        raise HullsimError(f"{src} needs KG (--kg)", where)
+        raise HullsimError(f"{src} needs KG ({opt['kg']})", where)
     return values, labels
 
 
@@ -1113,8 +1141,11 @@ def _table(table: dict[str, Any], cls: type[_T], where: str, name: str) -> _T:
     return cls(**vals)
 
 
-def _geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
-    """The stations of [geometry], of its type (section, offsets, mesh or wigley)."""
+def _geometry(
+    geo: dict[str, Any], where: str, base: Path | None, scale_name: str = "scale"
+) -> geometry.Sections:
+    """The stations of [geometry], of its type (section, offsets, mesh or wigley); a mesh's
+    scale named ``scale_name`` in messages."""
     if not isinstance(geo, dict):
         raise HullsimError(f"[geometry] must be a table, got {_describe(geo)}", where)
     _check_types(geo, _GEOMETRY_FIELDS, where, "geometry")
@@ -1128,7 +1159,7 @@ def _geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Se
     if kind == "offsets":
         return _offsets_geometry(geo, where)
     if kind == "mesh":
-        return _mesh_geometry(geo, where, base)
+        return _mesh_geometry(geo, where, base, scale_name)
     if kind == "wigley":
         return _wigley_geometry(geo, where)
     raise HullsimError(
@@ -1202,14 +1233,16 @@ def _half_breadths_ring(val: object, where: str, what: str) -> np.ndarray:
     return np.vstack([pts, pts[:1]])
 
 
-def _mesh_geometry(geo: dict[str, Any], where: str, base: Path | None) -> geometry.Sections:
+def _mesh_geometry(
+    geo: dict[str, Any], where: str, base: Path | None, scale_name: str = "scale"
+) -> geometry.Sections:
     """A closed triangle mesh sliced into stations."""
     _check_keys(geo, {"type", *_MESH_KEYS}, where, "geometry")
     path, axes, mesh_where = _mesh_file(geo, where, base)
     scale = limits.MESH_SCALE.check(geo.get("scale", 1.0), "geometry.scale", where)
     baseline = limits.MESH_LEVEL.check(geo.get("baseline_z", 0.0), "geometry.baseline_z", where)
     n = _int(geo, "stations", where, "geometry", 100)
-    mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline)
+    mesh = geometry.load_mesh(path, axes, scale, mesh_where, baseline, scale_name)
     sections = geometry.mesh_sections(mesh, n, mesh_where)
     placement = geometry.MeshPlacement(str(path), axes, scale, baseline, geo.get("waterline_z"))
     return dataclasses.replace(sections, mesh=placement)

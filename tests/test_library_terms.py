@@ -19,7 +19,10 @@ from hullsim.errors import HullsimError
 from hullsim.excitation import excitation_study, scaled_hull
 from hullsim.hull import load_hull
 from hullsim.models.canonical import psi_for
+from hullsim.models.reduction import check_reduction
+from hullsim.models.simulate import check_run
 from hullsim.results import gz_report, hydrostatics_report
+from hullsim.sweep import Point, run_sweep
 from hullsim.ui.cli import main
 
 FLAG = re.compile(r"(^|[\s(])--[a-zA-Z]")
@@ -117,6 +120,62 @@ CASES = {
         ("wave period",),
         ["excitation", "box-2to1", "--wave-height", "1", "--sweep-period", "8:1e9:5e8"],
         ("--sweep-period", "outside"),
+    ),
+    "mass and draught": (
+        lambda box: load_hull("box-2to1", mass=1e6, draught=2.0),
+        ("give mass or draught, not both",),
+        ["hydrostatics", "box-2to1", "--mass", "1e6", "--draught", "2"],
+        ("give --mass or --draught, not both",),
+    ),
+    "an override not finite": (
+        lambda box: load_hull("box-2to1", kg=math.inf),
+        ("kg must be finite",),
+        ["hydrostatics", "box-2to1", "--kg", "inf"],
+        ("--kg must be finite",),
+    ),
+    "stations beyond the limit": (
+        lambda box: load_hull("box-2to1", stations=10**9),
+        ("stations = 1,000,000,000 is above the limit",),
+        ["gz", "box-2to1", "--stations", "1000000000"],
+        ("--stations = 1,000,000,000 is above the limit",),
+    ),
+    "axes of a hull file": (
+        lambda box: load_hull("box-2to1", axes="y,x,z"),
+        ("axes applies to a mesh only",),
+        ["hydrostatics", "box-2to1", "--axes", "y,x,z"],
+        ("--axes applies to a mesh only",),
+    ),
+    "scale of a hull file": (
+        lambda box: load_hull("box-2to1", scale=2.0),
+        ("scale applies to a mesh only",),
+        ["hydrostatics", "box-2to1", "--scale", "2"],
+        ("--scale applies to a mesh only",),
+    ),
+    "unknown reduction": (
+        lambda box: check_reduction("uniform"),
+        ("reduction must be one of along-hull, midship",),
+        ["simulate", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--reduction",
+         "uniform"],
+        ("--reduction must be one of along-hull, midship",),
+    ),
+    "a run's heading": (
+        lambda box: check_run(10.0, 0.02, heading_deg=math.nan),
+        ("heading", "finite"),
+        ["simulate", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--heading", "nan"],
+        ("--heading", "finite"),
+    ),
+    "a run's capsize angle": (
+        lambda box: check_run(10.0, 0.02, capsize_angle_deg=0.0),
+        ("capsize angle", "outside"),
+        ["simulate", "box-2to1", "--wave-height", "1", "--wave-period", "8", "--capsize-angle",
+         "0"],
+        ("--capsize-angle", "outside"),
+    ),
+    "an empty sweep directory": (
+        lambda box: run_sweep([Point("a", dict, {})], out_dir=" "),
+        ("out_dir is empty",),
+        ["integrity", "--ray", "5", "--F", "0.05", "--grid", "11", "--out", " "],
+        ("--out is empty",),
     ),
 }  # fmt: skip
 

@@ -1222,7 +1222,7 @@ def validate_sweep(
     if not heights or not periods:
         raise HullsimError(f"a sweep needs {n['heights']} and {n['periods']}")
     overrides = dict(overrides or {})
-    h = load_hull(hull, **overrides)
+    h = load_hull(hull, **overrides, names=n)
     sea_names = {k: v for k, v in n.items() if k in SEA_NAMES}
     sea_options = {
         "heading_deg": heading_deg,

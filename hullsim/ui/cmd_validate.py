@@ -16,6 +16,7 @@ from hullsim.ui.cmd_motion import (
     report,
 )
 from hullsim.ui.common import (
+    LOADING_OPTIONS,
     RUN_OPTIONS,
     SWEEP_OPTIONS,
     WAVE_OPTIONS,
@@ -130,6 +131,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         **WAVE_OPTIONS,
         **RUN_OPTIONS,
         **SWEEP_OPTIONS,
+        **LOADING_OPTIONS,
         "heights": "--sweep-height" if args.sweep_height else "--wave-height",
         "periods": "--sweep-period" if args.sweep_period else "--wave-period",
         "points": "--sweep-height x --sweep-period",

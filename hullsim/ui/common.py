@@ -251,18 +251,23 @@ def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     )
 
 
+#: How :func:`hullsim.hull.load_hull` names its overrides on the command line.
+LOADING_OPTIONS = flags(
+    "mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations", "axes", "scale",
+    "baseline_z", "waterline_z",
+)  # fmt: skip
+
+
 def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """The loading overrides given on the command line."""
-    keys: tuple[str, ...] = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho", "stations")
-    keys += ("axes", "scale", "baseline_z", "waterline_z")
-    return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+    return {k: getattr(args, k) for k in LOADING_OPTIONS if getattr(args, k, None) is not None}
 
 
 def load_hull_from_args(args: argparse.Namespace) -> Hull:
     """Load the hull named by ``args.hull`` with the command line's overrides."""
     from hullsim.hull import load_hull
 
-    return load_hull(args.hull, **hull_overrides(args))
+    return load_hull(args.hull, **hull_overrides(args), names=LOADING_OPTIONS)
 
 
 def add_equation_args(p: argparse.ArgumentParser) -> None:
