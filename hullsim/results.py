@@ -239,6 +239,39 @@ def loading_json(hull: Any) -> dict:
     return out
 
 
+def provenance(inputs: dict[str, Any], hull: Any = None, **extra: Any) -> dict[str, Any]:
+    """The provenance block of a result's JSON: the version and the inputs used.
+
+    Parameters
+    ----------
+    inputs
+        The inputs by name (those at None are left out; an infinite number, such as a ray
+        ``alpha = inf``, is recorded as the string ``"inf"``).
+    hull
+        The hull the result is of: its resolved loading condition is added as ``loading``
+        (:func:`loading_json`, so that defaults and values derived from a draught are
+        recorded too).
+    **extra
+        Further inputs, such as a time step chosen by the program.
+
+    Returns
+    -------
+    dict
+        ``hullsim_version`` and ``inputs``.
+    """
+    from hullsim import __version__
+
+    used = {
+        k: str(v) if isinstance(v, float) and not math.isfinite(v) else v
+        for k, v in inputs.items()
+        if v is not None
+    }
+    if hull is not None:
+        used["loading"] = loading_json(hull)
+    used.update(extra)
+    return {"hullsim_version": __version__, "inputs": used}
+
+
 def _opt(value: float | None, fmt: str, unit: str = "") -> str:
     """A number for a text output, or "n/a" where it is undefined."""
     return "n/a" if value is None else f"{value:{fmt}}{unit}"

@@ -28,6 +28,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import math
 import os
 import re
 import tempfile
@@ -306,3 +307,54 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
             raise HullsimError(f"point {p.key} of the sweep in {out} went missing")
         results[p.key] = r
     return results, stats
+
+
+def parse_range(text: str, what: str = "range") -> list[float]:
+    """Parse ``START:STOP:STEP`` (STOP included when it falls on the step) or one number.
+
+    Parameters
+    ----------
+    text
+        ``"0:40:5"`` gives nine values 0, 5, ..., 40; ``"7.5"`` gives ``[7.5]``.
+    what
+        How to name the range in the errors (the command line passes its option).
+
+    Returns
+    -------
+    list of float
+
+    Raises
+    ------
+    HullsimError
+        If the text is not numbers, the step is not positive, STOP < START, or the
+        range holds more than :data:`hullsim.limits.RANGE_VALUES` values (checked
+        before any is made).
+    """
+    parts = text.split(":")
+    try:
+        nums = [float(p) for p in parts]
+    except ValueError:
+        raise HullsimError(f"{what} must be numbers START:STOP:STEP, got {text!r}") from None
+    if not all(math.isfinite(v) for v in nums):
+        raise HullsimError(f"{what} must be finite numbers, got {text!r}")
+    if len(nums) == 1:
+        return nums
+    if len(nums) != 3:
+        raise HullsimError(f"{what} must be START:STOP:STEP, got {text!r}")
+    start, stop, step = nums
+    if step <= 0:
+        raise HullsimError(f"{what}: STEP must be positive, got {text!r}")
+    if stop < start:
+        raise HullsimError(f"{what}: STOP is below START in {text!r}")
+    q = (stop - start) / step  # may overflow to inf (1e308 wide, or a step of 1e-300)
+    if not q + 1 <= limits.RANGE_VALUES.maximum:
+        count = f"{math.floor(q + 1e-9) + 1:,}" if q < 1e15 else f"{q + 1:.3g}"
+        raise HullsimError(
+            f"{what}: {text!r} is {count} values, more than the limit of "
+            f"{limits.RANGE_VALUES.maximum:,} ({limits.RANGE_VALUES.why})"
+        )
+    n = int(math.floor(q + 1e-9))
+    values = [start + i * step for i in range(n + 1)]
+    if len(values) > 1 and values[1] == values[0]:
+        raise HullsimError(f"{what}: STEP {step:g} is below the resolution of START {start:g}")
+    return values

@@ -28,6 +28,7 @@ from hullsim.ui.common import (
     load_hull_from_args,
     parse_range,
     range_arg,
+    refuse_equation_args,
 )
 
 #: The options of the canonical basin, as the library's checks name their inputs
@@ -291,11 +292,7 @@ def _check_hull_basin_args(args: argparse.Namespace) -> None:
     for opt in ("F", "G", "psi", "escape"):
         if getattr(args, opt) is not None:
             raise HullsimError(f"--{opt} applies to the canonical equation, not to a HULL")
-    if args.eq != "36" or args.beta != 0.1 or args.omega != 0.85:
-        raise HullsimError(
-            "--eq, --beta and --omega apply to the canonical equation; a HULL "
-            "takes its own from the mapping (33)-(35)"
-        )
+    refuse_equation_args(args, psi=False)
     if args.wave_height is None or args.wave_period is None:
         raise HullsimError("a HULL basin needs --wave-height H and --wave-period T")
     args.model = args.model or "reduced"

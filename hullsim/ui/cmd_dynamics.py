@@ -28,6 +28,7 @@ from hullsim.ui.common import (
     parse_range,
     progress_bar,
     range_arg,
+    refuse_equation_args,
 )
 
 #: The options of the orbit analyses, as the library's checks name their inputs
@@ -329,11 +330,7 @@ def _check_hull_ray_args(args: argparse.Namespace) -> None:
             "--ray applies to the canonical equation; a HULL's ray is set by "
             "the wave (G/F at the given --wave-period)"
         )
-    if args.eq != "36" or args.psi is not None or args.beta != 0.1 or args.omega != 0.85:
-        raise HullsimError(
-            "--eq, --psi, --beta and --omega apply to the canonical equation; a "
-            "HULL takes its own from the mapping (33)-(35)"
-        )
+    refuse_equation_args(args)
 
 
 def _bifurcation_hull(args: argparse.Namespace) -> int:

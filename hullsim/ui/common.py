@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.sweep import parse_range  # noqa: F401  (the commands' START:STOP:STEP)
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -141,57 +142,6 @@ def count_arg(limit: limits.Count) -> Callable[[str], int]:
     return parse
 
 
-def parse_range(text: str, option: str = "range") -> list[float]:
-    """Parse ``START:STOP:STEP`` (STOP included when it falls on the step) or one number.
-
-    Parameters
-    ----------
-    text
-        ``"0:40:5"`` gives nine values 0, 5, ..., 40; ``"7.5"`` gives ``[7.5]``.
-    option
-        Option name, for the error message.
-
-    Returns
-    -------
-    list of float
-
-    Raises
-    ------
-    HullsimError
-        If the text is not numbers, the step is not positive, STOP < START, or the
-        range holds more than :data:`hullsim.limits.RANGE_VALUES` values (checked
-        before any is made).
-    """
-    parts = text.split(":")
-    try:
-        nums = [float(p) for p in parts]
-    except ValueError:
-        raise HullsimError(f"{option} must be numbers START:STOP:STEP, got {text!r}") from None
-    if not all(math.isfinite(v) for v in nums):
-        raise HullsimError(f"{option} must be finite numbers, got {text!r}")
-    if len(nums) == 1:
-        return nums
-    if len(nums) != 3:
-        raise HullsimError(f"{option} must be START:STOP:STEP, got {text!r}")
-    start, stop, step = nums
-    if step <= 0:
-        raise HullsimError(f"{option}: STEP must be positive, got {text!r}")
-    if stop < start:
-        raise HullsimError(f"{option}: STOP is below START in {text!r}")
-    q = (stop - start) / step  # may overflow to inf (1e308 wide, or a step of 1e-300)
-    if not q + 1 <= limits.RANGE_VALUES.maximum:
-        count = f"{math.floor(q + 1e-9) + 1:,}" if q < 1e15 else f"{q + 1:.3g}"
-        raise HullsimError(
-            f"{option}: {text!r} is {count} values, more than the limit of "
-            f"{limits.RANGE_VALUES.maximum:,} ({limits.RANGE_VALUES.why})"
-        )
-    n = int(math.floor(q + 1e-9))
-    values = [start + i * step for i in range(n + 1)]
-    if len(values) > 1 and values[1] == values[0]:
-        raise HullsimError(f"{option}: STEP {step:g} is below the resolution of START {start:g}")
-    return values
-
-
 def add_hull_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     """Add the HULL argument and the loading-condition overrides.
 
@@ -277,7 +227,7 @@ def add_equation_args(p: argparse.ArgumentParser) -> None:
     g.add_argument(
         "--eq",
         choices=["36", "46", "45"],
-        default="36",
+        default=EQUATION_DEFAULTS["eq"],
         help="36: cos/sin (psi 0), 46: sin/sin (psi 270), 45: general phase --psi",
     )
     g.add_argument(
@@ -289,15 +239,30 @@ def add_equation_args(p: argparse.ArgumentParser) -> None:
     g.add_argument(
         "--beta",
         type=range_arg(limits.BETA),
-        default=0.1,
+        default=EQUATION_DEFAULTS["beta"],
         help="damping coefficient (default 0.1)",
     )
     g.add_argument(
         "--omega",
         type=range_arg(limits.OMEGA),
-        default=0.85,
+        default=EQUATION_DEFAULTS["omega"],
         help="frequency ratio (default 0.85)",
     )
+
+
+#: The canonical equation's options at their defaults (:func:`add_equation_args`).
+EQUATION_DEFAULTS = {"eq": "36", "psi": None, "beta": 0.1, "omega": 0.85}
+
+
+def refuse_equation_args(args: argparse.Namespace, psi: bool = True) -> None:
+    """Refuse the canonical equation's options (``--psi`` too where ``psi``) given with a
+    HULL, which takes its own from the mapping (33)-(35)."""
+    keys = [k for k in EQUATION_DEFAULTS if psi or k != "psi"]
+    if any(getattr(args, k) != EQUATION_DEFAULTS[k] for k in keys):
+        raise HullsimError(
+            f"{', '.join('--' + k for k in keys[:-1])} and --{keys[-1]} apply to the canonical "
+            "equation; a HULL takes its own from the mapping (33)-(35)"
+        )
 
 
 def equation_args(args: argparse.Namespace) -> tuple[float, float, float]:
@@ -326,33 +291,13 @@ def add_output_args(p: argparse.ArgumentParser, png: str | None = "write a plot 
 
 
 def provenance(args: argparse.Namespace, hull: Hull | None = None, **extra: Any) -> dict[str, Any]:
-    """The provenance block every JSON output carries: version and the inputs used.
+    """The provenance block every JSON output carries (:func:`hullsim.results.provenance`)
+    of the parsed command line ``args``, the ``hull`` and the ``extra`` inputs."""
+    from hullsim import results
 
-    Parameters
-    ----------
-    args
-        The parsed command line (options left at None are omitted; an infinite value,
-        such as ``--ray inf``, is recorded as the string ``"inf"``).
-    hull
-        The hull the command ran on: its resolved loading condition is added
-        (so that defaults and values derived from a draught are recorded too).
-    **extra
-        Further inputs, such as a time step chosen by the program.
-    """
-    from hullsim import __version__
-
-    inputs = {
-        # an infinite option (melnikov --ray inf, the G axis) is recorded as written
-        k: str(v) if isinstance(v, float) and not math.isfinite(v) else v
-        for k, v in vars(args).items()
-        if k not in ("func", "json", "rrd_images") and v is not None
-    }
-    if hull is not None:
-        from hullsim.results import loading_json
-
-        inputs["loading"] = loading_json(hull)
-    inputs.update(extra)
-    return {"hullsim_version": __version__, "inputs": inputs}
+    skip = ("func", "json", "rrd_images")
+    inputs = {k: v for k, v in vars(args).items() if k not in skip}
+    return results.provenance(inputs, hull, **extra)
 
 
 def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
