@@ -390,24 +390,24 @@ MESH_VERTICES = Count(
     minimum=0,
 )
 
-#: The largest extent of a mesh's bounding box, in metres after --scale.
+#: The largest extent of a mesh's bounding box, in metres after its scale.
 MESH_SIZE = Range(
-    "mesh size (largest extent after --scale)",
+    "mesh size (largest extent after the scale)",
     0.01,
     1e5,
     "m",
     "trimesh merges vertices closer than 1e-8 m (trimesh.tol.merge, an absolute "
     "tolerance) when it joins the triangles and slices the hull: a hull of at least "
     "10^6 times that keeps its triangles' edges far above it; above 100 km no floating "
-    "hull exists (a mesh in millimetres needs --scale 0.001)",
+    "hull exists (a mesh in millimetres needs a scale of 0.001)",
 )
 
 #: Above this size (m) a mesh is larger than any ship: a warning suggests millimetres.
 MESH_SIZE_SUSPECT = 2000.0
 
-#: How far from the hull's origin a mesh's vertices may lie, in metres after --scale.
+#: How far from the hull's origin a mesh's vertices may lie, in metres after its scale.
 MESH_COORDINATE = Range(
-    "mesh coordinate (after --scale and the baseline)",
+    "mesh coordinate (after the scale and the baseline)",
     -1e6,
     1e6,
     "m",
@@ -553,7 +553,7 @@ SWEEP_POINTS = Count(
     "points of a sweep",
     10_000,
     "each point is a basin or a whole coupled and reduced run (seconds to minutes), a Dask "
-    "task and a file in --out",
+    "task and a file in the sweep's directory",
 )
 #: Local Dask worker processes (``--workers``).
 WORKERS = Count(
@@ -715,7 +715,7 @@ FREE_TRIM = Range(
     45.0,
     "deg",
     "a hull trimmed past 45 degrees stands on an end: no stability curve of a ship (use "
-    "--trim fixed, or an LCG nearer the LCB)",
+    "fixed trim, or an LCG nearer the LCB)",
 )
 
 #: Wave phases (crest positions) of a GZ family in waves (``gz --wave-phases``).
@@ -744,10 +744,11 @@ WAVE_LENGTH = Range(
     "tension below, tides above",
 )
 
-#: Relative difference between ``--wave-length`` and the length that the dispersion
-#: relation gives for ``--wave-period`` (both given).
+#: Relative difference between the wave length and the length that the dispersion
+#: relation gives for the wave period (both given: ``gz --wave-length --wave-period``).
 DISPERSION_AGREEMENT = Range(
-    "relative difference of --wave-length from the dispersion relation's length for --wave-period",
+    "relative difference of the wave length from the dispersion relation's length for the "
+    "wave period",
     0.0,
     0.01,
     "",
@@ -762,7 +763,7 @@ CREST_AT = Range(
     1.0,
     "",
     "the crest is placed on the hull, from the aft end (-1) to the fore end (1); "
-    "--wave-phases covers every position of a longer wave",
+    "a family of wave phases covers every position of a longer wave",
 )
 
 #: Stations per wave length along the hull (lambda / |cos heading| over the station
@@ -784,7 +785,7 @@ RUN_STEPS = Count(
     "time steps",
     1_000_000,
     "every step of every model is kept in memory, about 0.4 kB a step for the three models "
-    "and 1.5 kB with --csv: some 1.5 GB at this limit",
+    "and 1.5 kB with a CSV time series: some 1.5 GB at this limit",
 )
 
 #: Time steps times stations of one coupled-model run.
@@ -1008,7 +1009,7 @@ EXCITATION_SCALES = Count(
     "scales of an excitation sweep",
     2000,
     "each scale rebuilds the hull's stations and is one quadrature of every station, as a "
-    "period of --sweep-period is: the same bound",
+    "swept period is: the same bound",
 )
 
 #: Quadrature points of all the rows of an excitation sweep together (periods or scales).
