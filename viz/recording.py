@@ -40,6 +40,8 @@ import numpy as np
 from hullsim.io import atomic_path
 
 if TYPE_CHECKING:
+    from rerun import RecordingStream
+    from rerun.blueprint import Blueprint
     from shapely.geometry import MultiPolygon, Polygon
 
     from hullsim.hull import Hull
@@ -152,7 +154,262 @@ def _rings(poly: Polygon | MultiPolygon) -> list[np.ndarray]:
     return [np.asarray(p.exterior.coords) for p in parts]
 
 
-def write_recording(  # noqa: C901, PLR0915 (to be split)
+def _blueprint() -> Blueprint:
+    """The stored blueprint: the cross-section and events beside the time series."""
+    import rerun.blueprint as rrb
+
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.Spatial2DView(origin="/section", name="cross-section in the wave"),
+                rrb.TextLogView(origin="/events", name="events"),
+                row_shares=[5, 1],
+            ),
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="/series/roll_deg", name="relative roll, deg"),
+                rrb.TimeSeriesView(origin="/series/heave_m", name="heave of G, m"),
+                rrb.TimeSeriesView(origin="/series/sway_m", name="sway of G, m"),
+                rrb.TimeSeriesView(origin="/series/gz_m", name="GZ, m"),
+                rrb.Grid(
+                    rrb.TimeSeriesView(origin="/series/ge_over_g", name="g_e / g"),
+                    rrb.TimeSeriesView(origin="/series/r_over_mg", name="R / (m g)"),
+                    rrb.TimeSeriesView(origin="/series/abs_roll_deg", name="absolute roll, deg"),
+                    rrb.TimeSeriesView(origin="/series/wave_elevation_m", name="wave, m"),
+                ),
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
+
+
+def _send_properties(rec: RecordingStream, props: Mapping[str, Mapping]) -> None:
+    """Send each recording property (name -> flat mapping), its None values left out."""
+    import rerun as rr
+
+    for name, values in props.items():
+        vals = {k: v for k, v in values.items() if v is not None}
+        if vals:
+            rec.send_property(name, rr.AnyValues(**vals))
+
+
+def _run_properties(
+    hull: Hull, wave: Wave, names: list[str], properties: Mapping[str, Mapping] | None
+) -> dict[str, Mapping]:
+    """The ``hull``, ``wave`` and ``models`` properties, updated by ``properties``."""
+    props: dict[str, Mapping] = {
+        "hull": {
+            "name": hull.name,
+            "source": hull.source,
+            "mass_kg": hull.mass,
+            "kg_m": hull.kg,
+            "tcg_m": hull.tcg,
+            "draught_m": hull.draught,
+            "gyradius_m": hull.gyradius,
+            "stations": hull.sections.n_stations,
+        },
+        "wave": {
+            k: (float(v) if isinstance(v, (int, float, np.floating)) else str(v))
+            for k, v in getattr(wave, "params", {}).items()
+        },
+        "models": {"names": ",".join(names)},
+    }
+    props.update(properties or {})
+    return props
+
+
+def _log_series(
+    rec: RecordingStream, hull: Hull, name: str, tr: Track, colour: tuple, with_wave: bool
+) -> set[str]:
+    """Log one model's full-resolution time series (``/series/<quantity>/<name>``), and
+    with ``with_wave`` the wave elevation at the hull; return the entities written."""
+    import rerun as rr
+
+    series = {
+        "roll_deg": np.degrees(tr.roll_rel),
+        "abs_roll_deg": np.degrees(tr.roll_abs),
+        "heave_m": tr.heave,
+        "sway_m": tr.sway,
+        "gz_m": tr.gz,
+        "ge_over_g": tr.ge / hull.g,
+    }
+    r_over_mg = tr.extra.get("r_over_mg")
+    if r_over_mg is not None:
+        series["r_over_mg"] = r_over_mg
+    series.update(tr.extra.get("series", {}))  # a run's own columns, as they are
+    idx = [rr.TimeColumn("time", duration=tr.t)]
+    entities = set()
+    for q, vals in series.items():
+        ent = f"/series/{q}/{name}"
+        rec.log(ent, rr.SeriesLines(colors=[colour], names=[name]), static=True)
+        rec.send_columns(
+            ent, indexes=idx, columns=rr.Scalars.columns(scalars=np.asarray(vals, float))
+        )
+        entities.add(ent)
+    eta = tr.extra.get("eta")
+    if with_wave and eta is not None:
+        ent = "/series/wave_elevation_m"
+        rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=eta))
+        entities.add(ent)
+    return entities
+
+
+def _log_capsize(rec: RecordingStream, name: str, tr: Track) -> set[str]:
+    """Log a model's capsize instant on ``/events`` (nothing where it did not capsize)."""
+    import rerun as rr
+
+    if tr.capsize_time is None:
+        return set()
+    rec.set_time("time", duration=float(tr.capsize_time))
+    rec.log(
+        "/events",
+        rr.TextLog(
+            f"{name} model capsized at t = "
+            f"{tr.capsize_time:.2f} s (relative roll "
+            f"{math.degrees(tr.roll_rel[-1]):.1f}°)",
+            level="WARN",
+        ),
+    )
+    return {"/events"}
+
+
+@dataclass
+class _SectionFrames:
+    """The cross-section of one model at its frames (earth frame, one row per frame)."""
+
+    g_pts: np.ndarray
+    b_pts: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    hull_strips: list[np.ndarray] = field(default_factory=list)
+    water: list[np.ndarray] = field(default_factory=list)
+    buoy: list[np.ndarray] = field(default_factory=list)
+    gevec: list[np.ndarray] = field(default_factory=list)
+    levers: list[list[np.ndarray]] = field(default_factory=list)
+    p_org: list[np.ndarray] = field(default_factory=list)
+    p_vec: list[np.ndarray] = field(default_factory=list)
+    p_n: list[int] = field(default_factory=list)
+
+
+def _section_frames(
+    hull: Hull,
+    wave: Wave,
+    tr: Track,
+    frames: np.ndarray,
+    outlines: list[np.ndarray],
+    x_mid: float,
+    curved: bool,
+) -> _SectionFrames:
+    """Hull outlines, waterline, B, forces and lever of one model at its frames.
+
+    The hull is drawn rotated by the absolute roll about G; B is the clipped hull's
+    centre of buoyancy at the model's relative roll and the height of G above the local
+    surface (normal to g_e); the buoyancy arrow is 1 hull-beam for R = m g, the g_e
+    arrow 1 hull-beam for |g_e| = g.  ``curved`` (the fk model) draws the wave surface
+    across the midship section and the incident pressure on it instead of a straight
+    waterline.
+    """
+    from hullsim.hydrostatics import pose
+
+    mg = hull.mass * hull.g
+    beam = hull.beam
+    eta = tr.extra.get("eta")
+    out = _SectionFrames(g_pts=np.column_stack([tr.sway[frames], tr.heave[frames]]))
+    b_list = []
+    for j, i in enumerate(frames):
+        c, s = math.cos(tr.roll_abs[i]), math.sin(tr.roll_abs[i])
+        rot = np.array([[c, -s], [s, c]])
+        g_pt = out.g_pts[j]
+        out.hull_strips.extend(r @ rot.T + g_pt for r in outlines)
+        ph = tr.phi[i]
+        n_e = np.array([-math.sin(ph), math.cos(ph)])
+        t_e = np.array([n_e[1], -n_e[0]])
+        surf = np.array([tr.sway[i], float(eta[i]) if eta is not None else 0.0])
+        v = float(np.dot(g_pt - surf, n_e))
+        p = pose(hull, float(tr.roll_rel[i]), v, float(tr.ge[i]))
+        b_pt = g_pt + rot @ (np.array(p.centre_of_buoyancy) - [hull.tcg, hull.kg])
+        b_list.append(b_pt)
+        if curved:
+            out.water.append(_curved_surface(wave, x_mid, tr.sway[i], beam, float(tr.t[i])))
+            o, vec = _pressure_arrows(wave, x_mid, outlines[0] @ rot.T + g_pt, tr.t[i])
+            out.p_org.append(o)
+            out.p_vec.append(vec)
+            out.p_n.append(len(o))
+        else:
+            out.water.append(np.array([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e]))
+        out.buoy.append(n_e * beam * p.buoyancy / mg)
+        out.gevec.append(-n_e * beam * tr.ge[i] / hull.g)
+        out.levers.append([g_pt, g_pt + float(np.dot(b_pt - g_pt, t_e)) * t_e])
+    out.b_pts = np.asarray(b_list)
+    return out
+
+
+def _log_section(
+    rec: RecordingStream, base: str, colour: tuple, tf: list, sf: _SectionFrames, n_rings: int
+) -> set[str]:
+    """Log the animated cross-section of one model under ``base`` (one column per
+    entity, one row per frame; the fk model's pressure arrows where ``sf`` has them)."""
+    import rerun as rr
+
+    ones = np.ones(len(sf.g_pts), dtype=int)
+    static = {
+        "hull": rr.LineStrips2D.from_fields(colors=[colour], radii=0.04),
+        "waterline": rr.LineStrips2D.from_fields(colors=[(90, 160, 255)], radii=0.02),
+        "G": rr.Points2D.from_fields(colors=[colour], radii=0.15, labels=["G"]),
+        "B": rr.Points2D.from_fields(colors=[(0, 90, 200)], radii=0.15, labels=["B"]),
+        "buoyancy": rr.Arrows2D.from_fields(colors=[(0, 90, 200)]),
+        "g_e": rr.Arrows2D.from_fields(colors=[(200, 40, 40)]),
+        "gz": rr.LineStrips2D.from_fields(colors=[(0, 0, 0)], radii=0.05),
+    }
+    for ent, arch in static.items():
+        rec.log(f"{base}/{ent}", arch, static=True)
+    cols = {
+        "hull": rr.LineStrips2D.columns(strips=sf.hull_strips).partition(ones * n_rings),
+        "waterline": rr.LineStrips2D.columns(strips=sf.water).partition(ones),
+        "G": rr.Points2D.columns(positions=sf.g_pts).partition(ones),
+        "B": rr.Points2D.columns(positions=sf.b_pts).partition(ones),
+        "buoyancy": rr.Arrows2D.columns(origins=sf.b_pts, vectors=sf.buoy).partition(ones),
+        "g_e": rr.Arrows2D.columns(origins=sf.g_pts, vectors=sf.gevec).partition(ones),
+        "gz": rr.LineStrips2D.columns(strips=sf.levers).partition(ones),
+    }
+    entities = {f"{base}/{e}" for e in static}
+    if sf.p_n:
+        rec.log(
+            f"{base}/pressure",
+            rr.Arrows2D.from_fields(colors=[(120, 20, 110)], radii=0.02),
+            static=True,
+        )
+        cols["pressure"] = rr.Arrows2D.columns(
+            origins=np.concatenate(sf.p_org), vectors=np.concatenate(sf.p_vec)
+        ).partition(np.asarray(sf.p_n, dtype=int))
+        entities.add(f"{base}/pressure")
+    for ent, col in cols.items():
+        rec.send_columns(f"{base}/{ent}", indexes=tf, columns=col)
+    return entities
+
+
+def _log_wave_profiles(
+    rec: RecordingStream, wave: Wave, tr: Track, frames: np.ndarray, beam: float, tf: list
+) -> None:
+    """Log ``/section/wave``: the wave across the ship (x = 0), 2 beams each side of G."""
+    import rerun as rr
+
+    profiles = []
+    for i in frames:
+        ys = np.linspace(tr.sway[i] - 2.0 * beam, tr.sway[i] + 2.0 * beam, 81)
+        zs = wave.elevation(np.zeros_like(ys), ys, float(tr.t[i]))
+        profiles.append(np.column_stack([ys, zs]))
+    rec.log(
+        "/section/wave",
+        rr.LineStrips2D.from_fields(colors=[(30, 110, 220)], radii=0.03),
+        static=True,
+    )
+    rec.send_columns(
+        "/section/wave",
+        indexes=tf,
+        columns=rr.LineStrips2D.columns(strips=profiles).partition(np.ones(len(frames), dtype=int)),
+    )
+
+
+def write_recording(
     path: str | os.PathLike[str],
     hull: Hull,
     wave: Wave,
@@ -188,64 +445,14 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
         ``frames`` (section frames written), ``entities`` (entity paths), ``path``.
     """
     import rerun as rr
-    import rerun.blueprint as rrb
-
-    from hullsim.hydrostatics import pose
 
     rec = rr.RecordingStream(application_id, send_properties=True)
     names = list(tracks)
-    blueprint = rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Vertical(
-                rrb.Spatial2DView(origin="/section", name="cross-section in the wave"),
-                rrb.TextLogView(origin="/events", name="events"),
-                row_shares=[5, 1],
-            ),
-            rrb.Vertical(
-                rrb.TimeSeriesView(origin="/series/roll_deg", name="relative roll, deg"),
-                rrb.TimeSeriesView(origin="/series/heave_m", name="heave of G, m"),
-                rrb.TimeSeriesView(origin="/series/sway_m", name="sway of G, m"),
-                rrb.TimeSeriesView(origin="/series/gz_m", name="GZ, m"),
-                rrb.Grid(
-                    rrb.TimeSeriesView(origin="/series/ge_over_g", name="g_e / g"),
-                    rrb.TimeSeriesView(origin="/series/r_over_mg", name="R / (m g)"),
-                    rrb.TimeSeriesView(origin="/series/abs_roll_deg", name="absolute roll, deg"),
-                    rrb.TimeSeriesView(origin="/series/wave_elevation_m", name="wave, m"),
-                ),
-            ),
-            column_shares=[3, 2],
-        ),
-        collapse_panels=True,
-    )
     entities: set[str] = set()
     target = Path(path)
     with atomic_path(target, suffix=".rrd") as tmp:
-        rec.save(tmp, default_blueprint=blueprint)
-        props: dict[str, Mapping] = {
-            "hull": {
-                "name": hull.name,
-                "source": hull.source,
-                "mass_kg": hull.mass,
-                "kg_m": hull.kg,
-                "tcg_m": hull.tcg,
-                "draught_m": hull.draught,
-                "gyradius_m": hull.gyradius,
-                "stations": hull.sections.n_stations,
-            },
-            "wave": {
-                k: (float(v) if isinstance(v, (int, float, np.floating)) else str(v))
-                for k, v in getattr(wave, "params", {}).items()
-            },
-            "models": {"names": ",".join(names)},
-        }
-        props.update(properties or {})
-        for name, values in props.items():
-            vals = {k: v for k, v in values.items() if v is not None}
-            if vals:
-                rec.send_property(name, rr.AnyValues(**vals))
-
-        mg = hull.mass * hull.g
-        beam = hull.beam
+        rec.save(tmp, default_blueprint=_blueprint())
+        _send_properties(rec, _run_properties(hull, wave, names, properties))
         stations = _outline_stations(hull)
         x_mid = float(hull.sections.x[stations[0]])
         outlines = [
@@ -256,132 +463,16 @@ def write_recording(  # noqa: C901, PLR0915 (to be split)
         n_frames = 0
         for name, tr in tracks.items():
             colour = COLOURS.get(name, (200, 200, 200))
-            # full-resolution time series, one column each
-            eta = tr.extra.get("eta")
-            r_over_mg = tr.extra.get("r_over_mg")
-            series = {
-                "roll_deg": np.degrees(tr.roll_rel),
-                "abs_roll_deg": np.degrees(tr.roll_abs),
-                "heave_m": tr.heave,
-                "sway_m": tr.sway,
-                "gz_m": tr.gz,
-                "ge_over_g": tr.ge / hull.g,
-            }
-            if r_over_mg is not None:
-                series["r_over_mg"] = r_over_mg
-            series.update(tr.extra.get("series", {}))  # a run's own columns, as they are
-            idx = [rr.TimeColumn("time", duration=tr.t)]
-            for q, vals in series.items():
-                ent = f"/series/{q}/{name}"
-                rec.log(ent, rr.SeriesLines(colors=[colour], names=[name]), static=True)
-                rec.send_columns(
-                    ent, indexes=idx, columns=rr.Scalars.columns(scalars=np.asarray(vals, float))
-                )
-                entities.add(ent)
-            if name == names[0] and eta is not None:
-                ent = "/series/wave_elevation_m"
-                rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=eta))
-                entities.add(ent)
-            if tr.capsize_time is not None:
-                rec.set_time("time", duration=float(tr.capsize_time))
-                rec.log(
-                    "/events",
-                    rr.TextLog(
-                        f"{name} model capsized at t = "
-                        f"{tr.capsize_time:.2f} s (relative roll "
-                        f"{math.degrees(tr.roll_rel[-1]):.1f}°)",
-                        level="WARN",
-                    ),
-                )
-                entities.add("/events")
-
-            # animated cross-section: one column per entity, one row per frame
+            entities |= _log_series(rec, hull, name, tr, colour, with_wave=name == names[0])
+            entities |= _log_capsize(rec, name, tr)
             frames = frame_indices(tr.t, fps)
             n_frames = max(n_frames, len(frames))
-            base = f"/section/{name}"
             tf = [rr.TimeColumn("time", duration=tr.t[frames])]
-            ones = np.ones(len(frames), dtype=int)
-            g_pts = np.column_stack([tr.sway[frames], tr.heave[frames]])
-            hull_strips: list[np.ndarray] = []
-            water, b_list, buoy, gevec, levers = [], [], [], [], []
-            curved = name == "fk"  # the surface it cuts the sections by, and its pressure
-            p_org, p_vec, p_n = [], [], []
-            for j, i in enumerate(frames):
-                c, s = math.cos(tr.roll_abs[i]), math.sin(tr.roll_abs[i])
-                rot = np.array([[c, -s], [s, c]])
-                g_pt = g_pts[j]
-                hull_strips.extend(r @ rot.T + g_pt for r in outlines)
-                ph = tr.phi[i]
-                n_e = np.array([-math.sin(ph), math.cos(ph)])
-                t_e = np.array([n_e[1], -n_e[0]])
-                surf = np.array([tr.sway[i], float(eta[i]) if eta is not None else 0.0])
-                v = float(np.dot(g_pt - surf, n_e))
-                p = pose(hull, float(tr.roll_rel[i]), v, float(tr.ge[i]))
-                b_pt = g_pt + rot @ (np.array(p.centre_of_buoyancy) - [hull.tcg, hull.kg])
-                b_list.append(b_pt)
-                if curved:
-                    water.append(_curved_surface(wave, x_mid, tr.sway[i], beam, float(tr.t[i])))
-                    o, vec = _pressure_arrows(wave, x_mid, outlines[0] @ rot.T + g_pt, tr.t[i])
-                    p_org.append(o)
-                    p_vec.append(vec)
-                    p_n.append(len(o))
-                else:
-                    water.append(np.array([surf - 1.2 * beam * t_e, surf + 1.2 * beam * t_e]))
-                buoy.append(n_e * beam * p.buoyancy / mg)
-                gevec.append(-n_e * beam * tr.ge[i] / hull.g)
-                levers.append([g_pt, g_pt + float(np.dot(b_pt - g_pt, t_e)) * t_e])
-            b_pts = np.asarray(b_list)
-            static = {
-                "hull": rr.LineStrips2D.from_fields(colors=[colour], radii=0.04),
-                "waterline": rr.LineStrips2D.from_fields(colors=[(90, 160, 255)], radii=0.02),
-                "G": rr.Points2D.from_fields(colors=[colour], radii=0.15, labels=["G"]),
-                "B": rr.Points2D.from_fields(colors=[(0, 90, 200)], radii=0.15, labels=["B"]),
-                "buoyancy": rr.Arrows2D.from_fields(colors=[(0, 90, 200)]),
-                "g_e": rr.Arrows2D.from_fields(colors=[(200, 40, 40)]),
-                "gz": rr.LineStrips2D.from_fields(colors=[(0, 0, 0)], radii=0.05),
-            }
-            for ent, arch in static.items():
-                rec.log(f"{base}/{ent}", arch, static=True)
-            cols = {
-                "hull": rr.LineStrips2D.columns(strips=hull_strips).partition(ones * len(outlines)),
-                "waterline": rr.LineStrips2D.columns(strips=water).partition(ones),
-                "G": rr.Points2D.columns(positions=g_pts).partition(ones),
-                "B": rr.Points2D.columns(positions=b_pts).partition(ones),
-                "buoyancy": rr.Arrows2D.columns(origins=b_pts, vectors=buoy).partition(ones),
-                "g_e": rr.Arrows2D.columns(origins=g_pts, vectors=gevec).partition(ones),
-                "gz": rr.LineStrips2D.columns(strips=levers).partition(ones),
-            }
-            if curved:
-                rec.log(
-                    f"{base}/pressure",
-                    rr.Arrows2D.from_fields(colors=[(120, 20, 110)], radii=0.02),
-                    static=True,
-                )
-                cols["pressure"] = rr.Arrows2D.columns(
-                    origins=np.concatenate(p_org), vectors=np.concatenate(p_vec)
-                ).partition(np.asarray(p_n, dtype=int))
-                entities.add(f"{base}/pressure")
-            for ent, col in cols.items():
-                rec.send_columns(f"{base}/{ent}", indexes=tf, columns=col)
+            # the fk model: the surface it cuts the sections by, and its pressure
+            sf = _section_frames(hull, wave, tr, frames, outlines, x_mid, curved=name == "fk")
+            entities |= _log_section(rec, f"/section/{name}", colour, tf, sf, len(outlines))
             if name == names[0]:
-                profiles = []
-                for i in frames:
-                    ys = np.linspace(tr.sway[i] - 2.0 * beam, tr.sway[i] + 2.0 * beam, 81)
-                    zs = wave.elevation(np.zeros_like(ys), ys, float(tr.t[i]))
-                    profiles.append(np.column_stack([ys, zs]))
-                rec.log(
-                    "/section/wave",
-                    rr.LineStrips2D.from_fields(colors=[(30, 110, 220)], radii=0.03),
-                    static=True,
-                )
-                rec.send_columns(
-                    "/section/wave",
-                    indexes=tf,
-                    columns=rr.LineStrips2D.columns(strips=profiles).partition(ones),
-                )
-            entities.update(
-                f"{base}/{e}" for e in ("hull", "waterline", "G", "B", "buoyancy", "g_e", "gz")
-            )
+                _log_wave_profiles(rec, wave, tr, frames, hull.beam, tf)
         entities.add("/section/wave")
         rec.flush()
         rec.disconnect()
