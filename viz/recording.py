@@ -91,8 +91,17 @@ class Track:
     extra: dict = field(default_factory=dict)
 
 
+#: The largest step between frames: past it every run draws its first sample only (a
+#: frame rate so low that 1 / (fps dt) overflows an integer, or fps dt underflows to 0).
+MAX_FRAME_STEP = 2**53
+
+
 def frame_step(dt: float, fps: float) -> int:
-    """Samples between frames, k = ceil(1 / (fps dt)) (at least 1), for a step dt."""
+    """Samples between frames, k = ceil(1 / (fps dt)) (at least 1, at most
+    :data:`MAX_FRAME_STEP`), for a step dt."""
+    q = fps * dt * MAX_FRAME_STEP
+    if not q > 1.0:  # 1 / (fps dt) beyond the largest step (or fps dt underflowed)
+        return MAX_FRAME_STEP
     return max(1, math.ceil(1.0 / (fps * dt) - 1e-9))
 
 
