@@ -1106,5 +1106,30 @@ FK_SURFACE_POINTS = Count(
 )
 
 
+# ------------------------------------------------------------------ robustness (s4)
+
+#: |heading| of a sea (on top of WAVE_HEADING: any direction, taken modulo 360°).
+HEADING_MAGNITUDE = Range(
+    "magnitude of a wave heading",
+    -1.0e6,
+    1.0e6,
+    "deg",
+    "a heading is taken modulo 360°, which a float does exactly only while its step is "
+    "small: at 1e6 degrees (2,778 turns) it is 1e-10 degree, at 1e17 some 16 degrees, and "
+    "at 1e300 the direction is lost to rounding",
+)
+
+#: Gravity of a sea (``g`` of :func:`hullsim.waves.sea` and the other waves, API only).
+GRAVITY = Range(
+    "gravity",
+    0.0,
+    100.0,
+    "m/s^2",
+    "a wave needs a positive, finite gravity (the dispersion relation omega^2 = g k tanh kd "
+    "divides by it); 100 m/s^2 is four times Jupiter's, past any sea a ship floats on",
+    open_low=True,
+)
+
+
 if __name__ == "__main__":
     print(markdown_table(), end="")

@@ -604,7 +604,7 @@ def regular_wave(
 
     n = _gz_names(names)
     limits.WAVE_HEIGHT.check(height, n["wave_height"])
-    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    waves.check_heading(heading_deg, n["heading"])
     if depth is not None:
         limits.WATER_DEPTH.check(depth, n["depth"])
     lam, per = wave_length_period(length, period, depth, hull.g, n)
@@ -666,8 +666,19 @@ def crest_positions(wave: Wave, phases: np.ndarray) -> list[float | None]:
     return [float(v) for v in (x + 0.5 * lam) % lam - 0.5 * lam]
 
 
-def _check_sampling(hull: Hull, wave: Wave) -> None:
-    """Warn where the stations sample the wave along the hull too coarsely."""
+def check_sampling(hull: Hull, wave: Wave, stacklevel: int = 3) -> None:
+    """Warn where the stations sample the wave along the hull too coarsely.
+
+    Parameters
+    ----------
+    hull
+        The hull: its stations are a spacing L / n apart.
+    wave
+        The wave: its length along the hull (:func:`apparent_length`, infinite in beam
+        seas) over the spacing is warned of below :data:`hullsim.limits.WAVE_STATIONS`.
+    stacklevel
+        Of the warning (the caller's caller by default).
+    """
     if wave.is_calm:
         return
     lam = apparent_length(wave)
@@ -678,7 +689,7 @@ def _check_sampling(hull: Hull, wave: Wave) -> None:
         warnings.warn(
             f"the wave along the hull ({lam:.4g} m) spans only {per:.3g} station spacings "
             f"({spacing:.3g} m): {limits.WAVE_STATIONS.why}; use more stations",
-            stacklevel=3,
+            stacklevel=stacklevel,
         )
 
 
@@ -797,7 +808,7 @@ def gz_report(
             if phases is not None
             else np.array([crest_phase(hull, wave, 0.0 if crest_at is None else crest_at, n)])
         )
-        _check_sampling(hull, wave)
+        check_sampling(hull, wave)
 
     upright = particulars(hull)
     res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}

@@ -469,6 +469,18 @@ def _warn_shallow(height: float, k: float, depth: float, names: dict | None = No
         )
 
 
+def check_heading(heading_deg: float, what: str = "heading") -> float:
+    """A heading in degrees: finite (:data:`hullsim.limits.WAVE_HEADING`, taken modulo 360°)
+    and within :data:`hullsim.limits.HEADING_MAGNITUDE`, where the modulo is exact."""
+    limits.WAVE_HEADING.check(heading_deg, what)
+    return limits.HEADING_MAGNITUDE.check(heading_deg, what)
+
+
+def _check_g(g: float) -> float:
+    """Gravity within :data:`hullsim.limits.GRAVITY` (positive and finite)."""
+    return limits.GRAVITY.check(g, "g")
+
+
 def _check_speed(speed: float, what: str = "speed") -> float:
     """The forward speed within :data:`hullsim.limits.SPEED` (finite, not negative)."""
     return limits.SPEED.check(speed, what)
@@ -493,6 +505,7 @@ def _with_speed(w: Wave) -> Wave:
 def calm(g: float = G_STANDARD, speed: float = 0.0) -> Wave:
     """Calm water: no components (a forward speed is recorded; it meets no wave)."""
     z = np.zeros(0)
+    g = _check_g(g)
     U = _check_speed(speed, "speed")
     return _with_speed(Wave("calm", z, z, z, z, z, g=g, params={"kind": "calm"}, speed=U))
 
@@ -518,7 +531,8 @@ def regular(
     period
         Period T = 2 pi / omega_f, s (eq. 17).
     heading_deg
-        Direction of travel: 90 beam sea towards +y (port), 270 towards -y; others oblique.
+        Direction of travel, deg: 90 beam sea towards +y (port), 270 towards -y; others
+        oblique; within :data:`hullsim.limits.HEADING_MAGNITUDE`.
     depth
         Water depth, m; None for deep water.
     phase
@@ -539,8 +553,9 @@ def regular(
     """
     n = _names(names)
     _check_hT(height, period, n)
-    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    check_heading(heading_deg, n["heading"])
     limits.WAVE_PHASE.check(phase, n["phase"])
+    g = _check_g(g)
     U = _check_speed(speed, n["speed"])
     d = _check_depth(depth, n)
     if height == 0:
@@ -616,6 +631,7 @@ def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
     g_e is vertical and varies in magnitude only.
     """
     _check_hT(height, period)
+    g = _check_g(g)
     w = 2.0 * math.pi / period
     return Wave(
         "container",
@@ -690,7 +706,8 @@ def irregular(
     n = _names(names)
     _check_hT(hs, tp, n)
     kind = _spectrum_kind(kind, n["spectrum"])
-    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    check_heading(heading_deg, n["heading"])
+    g = _check_g(g)
     U = _check_speed(speed, n["speed"])
     d = _check_depth(depth, n)
     n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
@@ -779,7 +796,8 @@ def sea(
     period
         Wave period T, s (the peak period Tp of a spectrum); required unless calm.
     heading_deg
-        Direction of travel, deg: 90 beam sea towards port (+y), 270 towards starboard.
+        Direction of travel, deg: 90 beam sea towards port (+y), 270 towards starboard;
+        within :data:`hullsim.limits.HEADING_MAGNITUDE`.
     depth
         Water depth, m (None: deep water).
     spectrum
@@ -808,10 +826,11 @@ def sea(
     """
     n = _names(names)
     U = _check_speed(speed, n["speed"])
+    g = _check_g(g)
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
         limits.WAVE_PERIOD.check(period, n["period"])
-    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    check_heading(heading_deg, n["heading"])
     if depth is not None:
         limits.WATER_DEPTH.check(depth, n["depth"])
     if H == 0:
