@@ -306,6 +306,12 @@ def point_loads(hull: Hull, contour: WettedContour, wave: Wave, pressures) -> di
     return out
 
 
+def _check_regular(wave: Wave) -> None:
+    """Refuse a wave that is not one regular component (calm water, a pulse, a spectrum)."""
+    if len(wave.amp) != 1 or wave.kind != "regular":
+        raise HullsimError("the excitation needs a regular wave (one height and one period)")
+
+
 def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> Excitation:
     """Linear Froude-Krylov sway force, heave force and roll moment on the restrained hull.
 
@@ -325,8 +331,7 @@ def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> 
     """
     from hullsim.models.mapping import wave_point
 
-    if len(wave.amp) != 1 or wave.kind != "regular":
-        raise HullsimError("the excitation needs a regular wave (one height and one period)")
+    _check_regular(wave)
     if contour is None:
         contour = wetted_contour(hull)
     kx, ky, f, f1, f2 = wave_terms(wave)
@@ -596,18 +601,31 @@ def excitation_sweep(
     -------
     ExcitationSweep
 
+    Warns
+    -----
+    UserWarning
+        Where the stations sample the shortest wave along the hull (on the largest hull)
+        too coarsely (:func:`hullsim.stability.check_sampling`).
+
     Raises
     ------
     HullsimError
-        On a scale outside its range, too many scales, several waves with scales, a
-        scaled keel at or below the sea bed, or a quadrature over
+        On no wave (or more than :data:`hullsim.limits.EXCITATION_PERIODS`), a wave that
+        is not regular (calm water, a pulse, a spectrum), a scale outside its range, too
+        many scales, several waves with scales, a scaled keel at or below the sea bed, or
+        a quadrature over
         :data:`hullsim.limits.EXCITATION_POINTS` in a row or
         :data:`hullsim.limits.EXCITATION_SWEEP_POINTS` in all (checked for every row before
         any is computed).
     """
+    from hullsim.stability import check_sampling
+
     n = {**EXCITATION_NAMES, **(names or {})}
     what = what or n["period"]
     sc = n["scale"]
+    limits.EXCITATION_PERIODS.check(len(seas), f"{n['period']}'s number of waves")
+    for wave in seas:
+        _check_regular(wave)
     base = wetted_contour(hull)
     if scales is None:
         total = sum(check_points(base, float(s.k[0]), what) for s in seas)
@@ -631,6 +649,9 @@ def excitation_sweep(
             check_keel(h, d, {"depth": f"{n['depth']} (x{s:g})"})
         contours = [wetted_contour(h) for h in hulls]
         seas, swept = list(seas) * len(scales), "scale"
+    # the stations along the hull sample the shortest wave (the largest hull) too coarsely?
+    worst = max(range(len(seas)), key=lambda i: float(seas[i].k[0]) * scales[i])
+    check_sampling(hulls[worst], seas[worst], stacklevel=4)
     results = [excitation(h, s, c) for h, s, c in zip(hulls, seas, contours)]
     return ExcitationSweep(
         hull=hull.name,
