@@ -32,8 +32,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.excitation import point_loads, scaled_hull, wave_terms, wetted_contour
+from hullsim.excitation import (
+    check_regular,
+    point_loads,
+    scaled_hull,
+    wave_terms,
+    wetted_contour,
+)
 from hullsim.waves import Wave
 
 if TYPE_CHECKING:
@@ -199,6 +206,7 @@ def table1_terms(hull: Hull, wave: Wave) -> Table1Terms:
     from hullsim.excitation import excitation
     from hullsim.hydrostatics import upright
 
+    check_regular(wave)
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
         raise HullsimError("heading: Table 1 is of beam seas (heading 90 or 270 deg)")
     L, B, T, m, g = hull.length, hull.beam, hull.draught, hull.mass, hull.g
@@ -303,9 +311,12 @@ def fit_table1(hull: Hull, wave: Wave, scales: Sequence[float]) -> Table1Fit:
     -------
     Table1Fit
     """
-    scales = [float(s) for s in scales]
-    if len(scales) < 2:
-        raise HullsimError("a fit of Table 1's powers needs at least two scales")
+    if isinstance(scales, (str, bytes)) or not hasattr(scales, "__len__"):
+        raise HullsimError(f"scales must be a list of numbers, got {scales!r}")
+    limits.EXCITATION_SCALES.check(len(scales), "number of scales")
+    scales = [limits.HULL_SCALE.check(s, "scale factor") for s in scales]
+    if len(set(scales)) < 2:
+        raise HullsimError("a fit of Table 1's powers needs at least two different scales")
     rows = [table1_terms(scaled_hull(hull, s), wave) for s in scales]
     logb = np.log([r.beam for r in rows])
     powers = {
@@ -570,6 +581,7 @@ def a5_row(hull: Hull, wave: Wave) -> A5Row:
     """
     from hullsim.excitation import excitation
 
+    check_regular(wave)
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
         raise HullsimError("heading: A5 compares the roll terms in beam seas")
     e = excitation(hull, wave)
@@ -618,6 +630,10 @@ def a5_table(hulls: Sequence[Hull], kB: float | None = None, height: float = 0.2
     from hullsim import waves
     from hullsim.models.mapping import linear_coefficients
 
+    if kB is not None:
+        kB = limits.APPENDIX_KB.check(kB, "kB")
+    if height == 0:
+        raise HullsimError("height 0 is calm water: A5 needs a wave")
     rows = []
     for h in hulls:
         if kB is None:

@@ -257,13 +257,33 @@ def _complex_at_centre(wave: Wave, x0: float, fn) -> complex:
     return complex(q1, -q2)
 
 
+def check_regular(wave: Wave) -> None:
+    """Refuse a wave that is not one regular component (calm water, a pulse, a spectrum).
+
+    Raises
+    ------
+    HullsimError
+        For anything but a :func:`hullsim.waves.regular` wave of a height above 0.
+    """
+    if not isinstance(wave, Wave):
+        raise HullsimError(f"the excitation needs a regular wave, got {type(wave).__name__}")
+    if len(wave.amp) != 1 or wave.kind != "regular":
+        raise HullsimError("the excitation needs a regular wave (one height and one period)")
+
+
 def wave_terms(wave: Wave):
     """The regular wave's k_x, k_y and depth factor f with f'(0), f''(0) (:func:`depth_factor`).
 
     Returns
     -------
     (float, float, callable, float, float)
+
+    Raises
+    ------
+    HullsimError
+        For a wave that is not regular (:func:`check_regular`).
     """
+    check_regular(wave)
     k, mu = float(wave.k[0]), float(wave.heading[0])
     f, f1, f2 = depth_factor(k, float(wave.depth))
     return k * math.cos(mu), k * math.sin(mu), f, f1, f2
@@ -306,12 +326,6 @@ def point_loads(hull: Hull, contour: WettedContour, wave: Wave, pressures) -> di
     return out
 
 
-def _check_regular(wave: Wave) -> None:
-    """Refuse a wave that is not one regular component (calm water, a pulse, a spectrum)."""
-    if len(wave.amp) != 1 or wave.kind != "regular":
-        raise HullsimError("the excitation needs a regular wave (one height and one period)")
-
-
 def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> Excitation:
     """Linear Froude-Krylov sway force, heave force and roll moment on the restrained hull.
 
@@ -331,7 +345,7 @@ def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> 
     """
     from hullsim.models.mapping import wave_point
 
-    _check_regular(wave)
+    check_regular(wave)
     if contour is None:
         contour = wetted_contour(hull)
     kx, ky, f, f1, f2 = wave_terms(wave)
@@ -571,6 +585,14 @@ EXCITATION_NAMES = {
 }
 
 
+def _values(val: object, what: str) -> list:
+    """``val`` as a list (of values each checked later), or a :class:`HullsimError`
+    naming ``what`` where it is not a sequence (a number, a string, None)."""
+    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
+        raise HullsimError(f"{what} must be a list of numbers, got {val!r}")
+    return list(val)  # type: ignore[call-overload]
+
+
 def excitation_sweep(
     hull: Hull,
     seas: list[Wave],
@@ -623,9 +645,10 @@ def excitation_sweep(
     n = {**EXCITATION_NAMES, **(names or {})}
     what = what or n["period"]
     sc = n["scale"]
+    seas = _values(seas, "seas")
     limits.EXCITATION_PERIODS.check(len(seas), f"{n['period']}'s number of waves")
     for wave in seas:
-        _check_regular(wave)
+        check_regular(wave)
     base = wetted_contour(hull)
     if scales is None:
         total = sum(check_points(base, float(s.k[0]), what) for s in seas)
@@ -635,6 +658,7 @@ def excitation_sweep(
     else:
         from hullsim.models.simulate import check_keel
 
+        scales = _values(scales, sc)
         limits.EXCITATION_SCALES.check(len(scales), f"{sc}'s number of scales")
         if len(seas) != 1:
             raise HullsimError(f"{sc} scales the hull in one wave: give one {n['period']}")
@@ -825,8 +849,8 @@ def excitation_study(
     from hullsim.models.simulate import check_keel
 
     n = {**EXCITATION_NAMES, **(names or {})}
-    single = isinstance(periods, (int, float))
-    ts: list[float] = [float(periods)] if isinstance(periods, (int, float)) else list(periods)
+    single = isinstance(periods, (int, float)) and not isinstance(periods, bool)
+    ts: list = [periods] if single else _values(periods, n["period"])
     limits.EXCITATION_PERIODS.check(len(ts), f"{n['period']}'s number of periods")
     check_keel(hull, depth, {"depth": n["depth"]})
     if height == 0:

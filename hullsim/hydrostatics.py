@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.core import clip
 from hullsim.errors import HullsimError
 from hullsim.hull import G_STANDARD, Hull
@@ -97,7 +98,15 @@ def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
     Returns
     -------
     Pose
+
+    Raises
+    ------
+    HullsimError
+        For a non-finite theta or v, or a g_e that is negative or not finite.
     """
+    theta = limits.POSE_ROLL.check(theta, "theta")
+    v = limits.POSE_HEIGHT.check(v, "v")
+    ge = limits.EFFECTIVE_GRAVITY.check(ge, "ge")
     verts, ptr, rs, w = _arrays(hull)
     out = np.empty((len(w), clip.NOUT))
     W, My, Mz, Awp, L1, Ix = clip.uniform_clip(verts, ptr, rs, w, hull.tcg, hull.kg, theta, v, out)
@@ -122,6 +131,35 @@ def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
     )
 
 
+def angles(theta: object, what: str = "angles") -> np.ndarray:
+    """Roll or heel angles (rad) as a float array: real, finite numbers, at most
+    :data:`hullsim.limits.GZ_CURVE_ANGLES` of them.
+
+    Parameters
+    ----------
+    theta
+        A number or an array-like of numbers (strings, None, complex refused).
+    what
+        How the error names them.
+
+    Returns
+    -------
+    ndarray
+        Of the shape of ``theta``.
+    """
+    try:
+        a = np.asarray(theta)
+    except ValueError:  # a ragged list
+        a = np.asarray(None)
+    if a.dtype.kind not in "iuf":
+        raise HullsimError(f"{what} must be finite numbers (rad), got {theta!r:.60}")
+    limits.GZ_CURVE_ANGLES.check(a.size, f"number of {what}")
+    a = a.astype(float)
+    if not np.all(np.isfinite(a)):
+        raise HullsimError(f"{what} must be finite numbers (rad), got {theta!r:.60}")
+    return a
+
+
 @overload
 def static_balance(hull: Hull, theta: float) -> float: ...
 @overload
@@ -142,8 +180,14 @@ def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
     -------
     float or ndarray
         Height of G above the surface along its normal, m.
+
+    Raises
+    ------
+    HullsimError
+        For an angle that is not a finite number, or more than
+        :data:`hullsim.limits.GZ_CURVE_ANGLES` of them.
     """
-    th = np.atleast_1d(np.asarray(theta, dtype=float))
+    th = np.atleast_1d(angles(theta, "theta"))
     _, vs, _ = _curve(hull, th)
     return float(vs[0]) if np.ndim(theta) == 0 else vs
 
@@ -312,8 +356,8 @@ def gz_curve(hull: Hull, thetas: np.ndarray | list[float]) -> GZCurve:
     -------
     GZCurve
     """
-    th = np.asarray(thetas, dtype=float)
-    if th.ndim != 1 or not np.all(np.isfinite(th)):
+    th = angles(thetas, "heel angles")
+    if th.ndim != 1:
         raise HullsimError("heel angles must be a 1-D list of finite numbers")
     gz, vs, _ = _curve(hull, th)
     return GZCurve(hull=hull, thetas=th, gz=gz, vs=vs)

@@ -1119,6 +1119,47 @@ HEADING_MAGNITUDE = Range(
     "at 1e300 the direction is lost to rounding",
 )
 
+#: Relative roll of :func:`hullsim.pose` (API; the command line has its own ranges).
+POSE_ROLL = Range("roll of a pose", None, None, "rad", "any finite angle, periodic in 2 pi")
+
+#: Height v of G above the surface of :func:`hullsim.pose` (API).
+POSE_HEIGHT = Range(
+    "height of G above the surface",
+    None,
+    None,
+    "m",
+    "any finite height: beyond the hull's size the hull is wholly dry or wholly submerged",
+)
+
+#: |g_e| of :func:`hullsim.pose` and :func:`hullsim.particulars` (API).
+EFFECTIVE_GRAVITY = Range(
+    "effective gravity |g_e|",
+    0.0,
+    None,
+    "m/s^2",
+    "a magnitude, so not negative: the buoyancy and its moment scale with it",
+)
+
+#: Heel angles of one :func:`hullsim.gz_curve` or :func:`hullsim.static_balance` call (API).
+GZ_CURVE_ANGLES = Count(
+    "heel angles of a GZ curve",
+    1_000_000,
+    "each angle is a static balance (a few clips of the hull, 10 to 100 microseconds): a "
+    "million is minutes of work, ten times what the command line's --angles takes",
+    minimum=0,
+)
+
+#: Wavenumber times beam of the waves of ``hullsim.appendix.a5_table`` (API only).
+APPENDIX_KB = Range(
+    "wavenumber times beam of an A5 wave",
+    0.0,
+    None,
+    "",
+    "a wave has a positive wavenumber; the period it gives each hull must lie within the "
+    "wave period range as well",
+    open_low=True,
+)
+
 #: Gravity of a sea (``g`` of :func:`hullsim.waves.sea` and the other waves, API only).
 GRAVITY = Range(
     "gravity",
