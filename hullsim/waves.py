@@ -609,12 +609,17 @@ def pulse(
     The taper travels with the phase: at the origin it starts at t = 0, rises over the
     first cycle (half the pulse if cycles < 2), holds, and falls over the last cycle.
     The taper is an approximation (a modulated linear wave, moving at the phase speed).
-    With a forward ``speed`` the cycles are counted as they are met (encounter cycles).
+    With a forward ``speed`` the cycles are counted as they are met (encounter cycles):
+    the encounter frequency must be positive, with an encounter period within
+    :data:`hullsim.limits.ENCOUNTER_PERIOD` (a ship riding with or overtaking the waves
+    would never meet the pulse, and run in calm water).
     """
-    limits.PULSE_CYCLES.check(cycles, _names(names)["pulse_cycles"])
+    n = _names(names)
+    limits.PULSE_CYCLES.check(cycles, n["pulse_cycles"])
     w = regular(height, period, heading_deg, depth, 0.0, g, linear, speed, names=names)
     if w.kind == "calm":
         return w
+    _check_pulse_encounter(w, n)
     import dataclasses
 
     ramp = min(1.0, cycles / 2.0)
@@ -622,6 +627,24 @@ def pulse(
     return dataclasses.replace(
         w, kind="pulse", pulse_cycles=float(cycles), ramp_cycles=ramp, params=params
     )
+
+
+def _check_pulse_encounter(w: Wave, n: dict[str, str]) -> None:
+    """Refuse a pulse that a ship under way never meets (omega_e <= 0) or meets so slowly
+    that its cycles take longer than :data:`hullsim.limits.ENCOUNTER_PERIOD` each."""
+    we = w.encounter_omega
+    if w.speed == 0.0 or we is None:
+        return
+    if not we > 0.0:
+        raise HullsimError(
+            f"{n['pulse_cycles']} counts the encounter cycles a ship meets, and at "
+            f"{n['speed']} {w.speed:g} m/s, {n['heading']} {math.degrees(w.heading[0]):g}° "
+            f"and {n['period']} {2 * math.pi / w.omega[0]:g} s the encounter frequency omega_e "
+            f"= {we:.4g} rad/s is not positive: the ship rides with or overtakes the waves "
+            "and never meets the pulse"
+        )
+    what = f"{n['pulse_cycles']} at {n['speed']} {w.speed:g} m/s: encounter period"
+    limits.ENCOUNTER_PERIOD.check(encounter_period(we), what)
 
 
 def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
