@@ -199,3 +199,21 @@ def test_appendix_entry_points_check_their_inputs(box):
         appendix.fit_table1(box, sea, [1.0, 1.0])  # a slope of one point
     with pytest.raises(HullsimError, match="^scale factor must be a number"):
         appendix.fit_table1(box, sea, [1.0, None])  # type: ignore[list-item]
+
+
+# ----------------------------------------------------------------- figure files
+
+
+@pytest.mark.parametrize("name, says", [("e.pdf", "extension .pdf"), ("e", "no extension")])
+def test_a_png_under_another_name_is_warned_of(capsys, tmp_path, name, says):
+    """--png plot.pdf writes a PNG (not a PDF): said once the file is written."""
+    out = tmp_path / name
+    argv = ["excitation", *BOX, "--wave-height", "1", "--wave-period", "8", "--png", str(out)]
+    code, err = _run(capsys, argv)
+    assert code == 0
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("hullsim: warning:"), err
+    assert str(out) in lines[0] and "PNG" in lines[0] and says in lines[0]
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    code, err = _run(capsys, [*argv[:-1], str(tmp_path / "E.PNG")])
+    assert code == 0 and err == ""

@@ -23,14 +23,10 @@ def _figure(figsize: tuple[float, float]):
 
 
 def _save(fig, path: str | os.PathLike[str]) -> None:
-    import matplotlib.pyplot as plt
-
-    from hullsim.io import atomic_path
+    from viz import save_png
 
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=150, format="png")
-    plt.close(fig)
+    save_png(fig, path, dpi=150)
 
 
 def basin_portrait(

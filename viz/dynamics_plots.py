@@ -19,11 +19,9 @@ def _figure(figsize=(6.4, 4.8)):
 
 
 def _save(plt, fig, path) -> None:
-    from hullsim.io import atomic_path
+    from viz import save_png
 
-    with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png")
-    plt.close(fig)
+    save_png(fig, path, dpi=130, bbox_inches="tight")
 
 
 def plot_melnikov(path, curve: np.ndarray, point: tuple[float, float], title: str = "") -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hullsim.io import atomic_path
+from viz import save_png
 
 _SHOWN = ("first_approximation", "rocking_mode", "bending_mode", "exact")
 _COMPONENTS = (
@@ -68,6 +68,4 @@ def plot_excitation(rows: list[dict], path: str, title: str, swept: str = "perio
     axes[2].legend(fontsize=7)
     fig.suptitle(f"{title}: linear Froude-Krylov excitation, restrained upright")
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    save_png(fig, path)

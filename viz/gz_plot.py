@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from hullsim.io import atomic_path
+from viz import save_png
 
 
 def plot_gz(res: dict, path: str) -> None:
@@ -74,6 +74,4 @@ def plot_gz(res: dict, path: str) -> None:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    save_png(fig, path)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hullsim.io import atomic_path
+from viz import save_png
 
 
 def _mark_frequencies(ax, omega_roll: float, omega_heave: float) -> None:
@@ -112,9 +112,7 @@ def plot_sweep(
         ax.text(0.5, 0.5, "one point: no sweep", ha="center", transform=ax.transAxes)
     fig.suptitle(title or "coupled vs reduced")
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
@@ -164,6 +162,4 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     a2.legend(fontsize=8)
     a2.grid(alpha=0.3)
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    save_png(fig, path)
