@@ -585,11 +585,11 @@ EXCITATION_NAMES = {
 }
 
 
-def _values(val: object, what: str) -> list:
+def _values(val: object, what: str, of: str = "numbers") -> list:
     """``val`` as a list (of values each checked later), or a :class:`HullsimError`
     naming ``what`` where it is not a sequence (a number, a string, None)."""
     if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
-        raise HullsimError(f"{what} must be a list of numbers, got {val!r}")
+        raise HullsimError(f"{what} must be a list of {of}, got {val!r:.80}")
     return list(val)  # type: ignore[call-overload]
 
 
@@ -645,7 +645,7 @@ def excitation_sweep(
     n = {**EXCITATION_NAMES, **(names or {})}
     what = what or n["period"]
     sc = n["scale"]
-    seas = _values(seas, "seas")
+    seas = _values(seas, "seas", "waves")
     limits.EXCITATION_PERIODS.check(len(seas), f"{n['period']}'s number of waves")
     for wave in seas:
         check_regular(wave)
