@@ -1133,7 +1133,7 @@ POSE_HEIGHT = Range(
 
 #: |g_e| of :func:`hullsim.pose` and :func:`hullsim.particulars` (API).
 EFFECTIVE_GRAVITY = Range(
-    "effective gravity |g_e|",
+    "magnitude of the effective gravity g_e",
     0.0,
     None,
     "m/s^2",
