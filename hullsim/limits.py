@@ -1078,11 +1078,31 @@ CANONICAL_HARMONICS = Range(
 FK_EDGE_POINTS = Count(
     "Gauss points per wetted edge piece",
     16,
-    "at least 2, so that the first approximation's linear pressure, and its moment (a "
-    "quadratic along the edge), are integrated exactly (fk then reproduces coupled); every "
-    "point is one pressure evaluation per station and step, and 16 already integrate the "
-    "exponential decay over an edge a wavelength long to rounding",
+    "at least 2, so that the polynomial terms of the pressure (of second degree) and their "
+    "moment (a cubic along the edge) are integrated exactly (fk then reproduces coupled); "
+    "16 integrate the rest's interpolant of any degree allowed exactly",
     minimum=2,
+)
+
+#: The rest's nodes per panel (the ``fk`` model, :func:`hullsim.core.fk.fk_forces`).
+FK_REST_POINTS = Count(
+    "rest nodes per panel",
+    12,
+    "the exact pressure is evaluated at these nodes of every panel, and the rest is the "
+    "polynomial of one degree less through them; 12 already interpolate a panel a "
+    "hundredth of a wavelength long to rounding, and more make the Vandermonde matrix of "
+    "the interpolation ill-conditioned",
+)
+
+#: Panels per wavelength of the rest (the ``fk`` model, :func:`hullsim.core.fk.panel_length`).
+FK_PANELS_PER_WAVELENGTH = Range(
+    "panels per wavelength",
+    1.0,
+    5000.0,
+    "",
+    "the rest is interpolated on panels at most a wavelength over this long; each panel "
+    "is rest-nodes pressure evaluations per station and evaluation, and 5000 panels a "
+    "wavelength already resolve the rest to rounding",
 )
 
 #: Station-steps of one fk run (steps x stations), as COUPLED_WORK for the coupled model.

@@ -177,13 +177,17 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
                 cp = 0.0
                 cc = 1.0
                 ss = 0.0
+                fresh = True  # ss not yet formed (sin only where a step is carried)
                 for i in range(i0, i1):
                     c = chi(comp, j, x, ys[i], t)
                     d = c - cp
                     if i == i0 or abs(d) > SMALL_STEP:
                         cc = math.cos(c)
-                        ss = math.sin(c)
+                        fresh = True
                     else:
+                        if fresh:
+                            ss = math.sin(cp)
+                            fresh = False
                         d2 = d * d
                         cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
                         sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
@@ -253,20 +257,32 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
 
 
 @nb.njit(cache=True, nogil=True)
-def elevations(comp, pulse, x, t, ys, n, out):
-    """The elevation eta(x, ys[i], t), i < n, into ``out`` (the surface of the exact
-    Wheeler pressure, on which it vanishes: the eta of :func:`heads`)."""
+def elevations(comp, pulse, x, t, y0, hy, n, out):
+    """The elevation eta(x, y0 + i hy, t), i < n, into ``out`` (the surface of the exact
+    Wheeler pressure, on which it vanishes: the eta of :func:`heads`).  The points are
+    evenly spaced: cos chi_j is stepped from one to the next by the rotation through
+    k_y hy (cos and sin of it once per component), to rounding."""
     for i in range(n):
-        e = 0.0
-        for j in range(comp.shape[0]):
-            a = comp[j, 0]
-            if a == 0.0:
-                continue
-            c = chi(comp, j, x, ys[i], t)
+        out[i] = 0.0
+    for j in range(comp.shape[0]):
+        a = comp[j, 0]
+        if a == 0.0:
+            continue
+        c0 = chi(comp, j, x, y0, t)
+        dc = chi(comp, j, x, y0 + hy, t) - c0
+        cd = math.cos(dc)
+        sd = math.sin(dc)
+        cc = math.cos(c0)
+        ss = math.sin(c0)
+        for i in range(n):
+            ae = a
             if pulse[0] > 0.0:
-                a *= pulse_envelope(-(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1])[0]
-            e += a * math.cos(c)
-        out[i] = e
+                c = c0 + i * dc
+                ae *= pulse_envelope(-(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1])[0]
+            out[i] += ae * cc
+            cn = cc * cd - ss * sd
+            ss = ss * cd + cc * sd
+            cc = cn
 
 
 @nb.njit(cache=True, nogil=True)
@@ -293,41 +309,251 @@ def station_coefficients(comp, fkc, pulse, t, g, ge, phs, y0, e0, lx, ly):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _piece(pbits, sc, gauss, ya, za, dyy, dzz, wa, wb, yG, zG, acc, buf, npt):
-    """The Gauss-Legendre points of one wetted piece u in [wa, wb] of the edge (ya, za) +
-    u (dyy, dzz).  With ``pbits`` (a pressure of polynomial terms alone, bits of
-    :data:`FIRST` ... :data:`OBLIQUE`) the force and moment (per rho g) are summed into
-    ``acc`` at once; else (the exact pressure) the points and their weights are appended
-    to ``buf`` from column npt, for one batch of :func:`heads`.  Returns the new npt."""
+def polynomial_coefficients(poly, sc):
+    """The head of the polynomial terms ``poly`` as q = c1 y + c2 z + c11 y^2 + c12 y z +
+    c22 z^2 in y = Y - y_G, z = Z - eta_s (those of :func:`polynomial_head`)."""
+    gr, sp, cp, y0, e0, cr, cb, co = sc
+    c1 = 0.0
+    c2 = 0.0
+    c11 = 0.0
+    c12 = 0.0
+    c22 = 0.0
+    if poly & FIRST:
+        c1 += gr * sp
+        c2 -= gr * cp
+    if poly & ROCKING:
+        c12 += cr
+    if poly & BENDING:
+        c11 += cb
+        c22 -= cb
+    if poly & OBLIQUE:
+        c11 += co
+        c22 += co
+    return c1, c2, c11, c12, c22
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _piece(pc, sc, gauss, coef, p, ya, za, dyy, dzz, ta, dta, wa, wb, yG, zG):
+    """Force and moment (per rho g) of the head on the wetted piece u in [wa, wb] of the
+    edge (ya, za) + u (dyy, dzz): the polynomial terms (coefficients ``pc`` of
+    :func:`polynomial_coefficients`, about the point ``sc[3:5]``) plus, with ``coef``
+    rows, the rest's interpolant on panel p (monomials in its arclength tau = ta + u dta),
+    by the Gauss-Legendre points ``gauss`` of the piece."""
+    c1, c2, c11, c12, c22 = pc
+    y0 = sc[3]
+    e0 = sc[4]
+    m = coef.shape[1]
+    rest = coef.shape[0] > 0
     du = wb - wa
-    ng = gauss.shape[0]
-    if pbits:
-        for k in range(ng):
-            u = wa + du * gauss[k, 0]
-            y = ya + u * dyy
-            z = za + u * dzz
-            w = du * gauss[k, 1]
-            q = polynomial_head(pbits, sc, y, z)[0]
-            py = q * (-w * dzz)  # -n ds = -(dz, -dy) du
-            pz = q * (w * dyy)
-            acc[0] += py
-            acc[1] += pz
-            acc[2] += (y - yG) * pz - (z - zG) * py
-    if pbits == 0 and npt + ng <= buf.shape[1]:
-        for k in range(ng):
-            u = wa + du * gauss[k, 0]
-            w = du * gauss[k, 1]
-            buf[0, npt] = ya + u * dyy
-            buf[1, npt] = za + u * dzz
-            buf[2, npt] = -w * dzz
-            buf[3, npt] = w * dyy
-            npt += 1
+    fy = 0.0
+    fz = 0.0
+    mo = 0.0
+    for k in range(gauss.shape[0]):
+        u = wa + du * gauss[k, 0]
+        w = du * gauss[k, 1]
+        y = ya + u * dyy
+        z = za + u * dzz
+        yl = y - y0
+        zl = z - e0
+        q = yl * (c1 + c11 * yl + c12 * zl) + zl * (c2 + c22 * zl)
+        if rest:
+            tau = ta + u * dta
+            c = coef[p, m - 1]
+            for e in range(m - 2, -1, -1):
+                c = c * tau + coef[p, e]
+            q += c
+        py = q * (-w * dzz)  # -n ds = -(dz, -dy) du
+        pz = q * (w * dyy)
+        fy += py
+        fz += pz
+        mo += (y - yG) * pz - (z - zG) * py
+    return fy, fz, mo
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _body_coefficients(pco, sc, yG, zG, gy, gz, c, s):
+    """The polynomial head of :func:`polynomial_coefficients` as a quadratic in the body
+    coordinates (u, v) of the hull (the monomials 1, u, v, u^2, u v, v^2 of
+    :func:`edge_weights`), the hull at (y_G, z_G, theta) with cos, sin theta = c, s."""
+    c1, c2, c11, c12, c22 = pco
+    # Y - y0 = ay + au u + av v, Z - eta_s = az + bu u + bv v
+    ay = yG - sc[3] - c * gy + s * gz
+    az = zG - sc[4] - s * gy - c * gz
+    au, av, bu, bv = c, -s, s, c
+    b0 = ay * (c1 + c11 * ay + c12 * az) + az * (c2 + c22 * az)
+    b1 = c1 * au + c2 * bu + 2.0 * c11 * ay * au + c12 * (ay * bu + az * au) + 2.0 * c22 * az * bu
+    b2 = c1 * av + c2 * bv + 2.0 * c11 * ay * av + c12 * (ay * bv + az * av) + 2.0 * c22 * az * bv
+    b11 = c11 * au * au + c12 * au * bu + c22 * bu * bu
+    b12 = 2.0 * c11 * au * av + c12 * (au * bv + av * bu) + 2.0 * c22 * bu * bv
+    b22 = c11 * av * av + c12 * av * bv + c22 * bv * bv
+    return b0, b1, b2, b11, b12, b22
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _run(wt, cum, bb, coef, p, i, j):
+    """Body-frame (F_u, F_v, M_o) of the head on the wholly wet edges i..j of panel p: the
+    weights of :func:`edge_weights` summed over them (the panel's prefix sums ``cum``),
+    times the polynomial's body coefficients ``bb`` and the rest's ``coef[p]``."""
+    out0 = 0.0
+    out1 = 0.0
+    out2 = 0.0
+    for k in range(6):
+        b = bb[k]
+        out0 += b * (cum[j, 0, k] - cum[i, 0, k] + wt[i, 0, k])
+        out1 += b * (cum[j, 1, k] - cum[i, 1, k] + wt[i, 1, k])
+        out2 += b * (cum[j, 2, k] - cum[i, 2, k] + wt[i, 2, k])
+    if coef.shape[0] > 0:
+        for e in range(coef.shape[1]):
+            b = coef[p, e]
+            k = 6 + e
+            out0 += b * (cum[j, 0, k] - cum[i, 0, k] + wt[i, 0, k])
+            out1 += b * (cum[j, 1, k] - cum[i, 1, k] + wt[i, 1, k])
+            out2 += b * (cum[j, 2, k] - cum[i, 2, k] + wt[i, 2, k])
+    return out0, out1, out2
+
+
+@nb.njit(cache=True, nogil=True)
+def _cut_edge(ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi):
+    """The wetted pieces of the edge i -> ib (earth points ``ev``) that the surface polyline
+    ``poly`` (npl heights at ylo + k hy) crosses, cut at the polyline's vertices within its
+    span (on each part the depth below the polyline is linear), into ``pcs`` (9, n) from
+    column npc: panel, start, vector, tau and its change along the edge, u range.  Widens
+    the panel's wet range (plo, phi).  Returns the new npc."""
+    ya = ev[i, 0]
+    za = ev[i, 1]
+    dyy = ev[ib, 0] - ya
+    dzz = ev[ib, 1] - za
+    p = epan[i]
+    ta = etau[i]
+    dta = edtau[i]
+    nbk = 0
+    ifirst = 0
+    istep = 1
+    if dyy > 0.0:
+        ifirst = int(math.floor((ya - ylo) / hy)) + 1
+        nbk = int(math.ceil((ya + dyy - ylo) / hy)) - ifirst
+    elif dyy < 0.0:
+        ifirst = int(math.ceil((ya - ylo) / hy)) - 1
+        nbk = ifirst - int(math.floor((ya + dyy - ylo) / hy))
+        istep = -1
+    u0 = 0.0
+    d0 = -1.0
+    for mm in range(-1, max(nbk, 0) + 1):  # mm = -1: the edge's start
+        u1 = 1.0
+        if mm == -1:
+            u1 = 0.0
+        elif mm < nbk:
+            u1 = min(max((ylo + (ifirst + mm * istep) * hy - ya) / dyy, u0), 1.0)
+        # depth below the polyline (clamped to its ends)
+        v = (ya + u1 * dyy - ylo) / hy
+        j = min(max(int(v), 0), npl - 2)
+        d1 = za + u1 * dzz - (poly[j] + (v - j) * (poly[j + 1] - poly[j]))
+        if mm == -1:
+            d0 = d1
+            continue
+        wa = u0
+        wb = u1
+        if d0 < 0.0 and d1 >= 0.0:
+            wb = u0 + (u1 - u0) * d0 / (d0 - d1)
+        elif d0 >= 0.0 and d1 < 0.0:
+            wa = u0 + (u1 - u0) * d0 / (d0 - d1)
+        elif d0 >= 0.0:
+            wb = wa  # dry
+        if wb > wa:
+            pcs[0, npc] = p
+            pcs[1, npc] = ya
+            pcs[2, npc] = za
+            pcs[3, npc] = dyy
+            pcs[4, npc] = dzz
+            pcs[5, npc] = ta
+            pcs[6, npc] = dta
+            pcs[7, npc] = wa
+            pcs[8, npc] = wb
+            npc += 1
+            plo[p] = min(plo[p], ta + wa * dta)
+            phi[p] = max(phi[p], ta + wb * dta)
+        u0 = u1
+        d0 = d1
+    return npc
+
+
+#: The rest's nodes span at least this fraction of their panel (the conditioning of the
+#: interpolant written in the panel's tau: at worst 4^(m-1)).
+NODE_SPAN = 0.25
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _node_range(lo, hi):
+    """The tau range of a panel's nodes: its wet range [lo, hi], widened about its middle
+    to at least :data:`NODE_SPAN` within [0, 1]."""
+    if hi - lo < NODE_SPAN:
+        mid = min(max(0.5 * (lo + hi), 0.5 * NODE_SPAN), 1.0 - 0.5 * NODE_SPAN)
+        lo = mid - 0.5 * NODE_SPAN
+        hi = mid + 0.5 * NODE_SPAN
+    return lo, hi
+
+
+@nb.njit(cache=True, nogil=True)
+def _place_nodes(ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs, npt):
+    """The earth points of panel p's rest nodes (``xr`` over its node range, placed on the
+    panel's edges by tau) into ys, zs from npt.  Returns the new npt."""
+    lo, hi = _node_range(plo[p], phi[p])
+    for jj in range(xr.shape[0]):
+        tau = lo + (hi - lo) * xr[jj]
+        # the panel's edge holding tau (etau ascending along the panel)
+        a = pan_v0[p]
+        b = pan_v1[p]
+        while a < b:
+            mid = (a + b + 1) // 2
+            if etau[mid] <= tau:
+                a = mid
+            else:
+                b = mid - 1
+        ib = a + 1 if a < pan_v1[p] else pan_ve[p]
+        f = (tau - etau[a]) / edtau[a] if edtau[a] > 0.0 else 0.0
+        ys[npt] = ev[a, 0] + f * (ev[ib, 0] - ev[a, 0])
+        zs[npt] = ev[a, 1] + f * (ev[ib, 1] - ev[a, 1])
+        npt += 1
     return npt
+
+
+@nb.njit(cache=True, nogil=True)
+def _interpolant(qb, k0, vinv, lo, hi, coef, p):
+    """Panel p's rest interpolant through its node heads qb[k0:k0 + m] (nodes at ``xr`` of
+    its node range), as monomial coefficients in the panel's tau, into coef[p]."""
+    m = coef.shape[1]
+    lo, hi = _node_range(lo, hi)
+    w = hi - lo
+    # coefficients in xi = (tau - lo) / w, then in tau (xi^e expanded binomially)
+    for e in range(m):
+        coef[p, e] = 0.0
+    for e in range(m):
+        v = 0.0
+        for jj in range(m):
+            v += vinv[e, jj] * qb[k0 + jj]
+        v /= w**e
+        # (tau - lo)^e = sum_l C(e, l) tau^l (-lo)^(e - l)
+        b = 1.0
+        for ll in range(e, -1, -1):
+            coef[p, ll] += v * b * (-lo) ** (e - ll)
+            b = b * ll / (e - ll + 1)
+    return 0
 
 
 @nb.njit(cache=True, nogil=True)
 def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     """Force (F_y, F_z) and moment about G of the pressure on every station's wetted contour.
+
+    The head of the polynomial terms (bits of :data:`FIRST` ... :data:`OBLIQUE` in the
+    mask) is integrated exactly, by Gauss-Legendre points on each wetted piece of each
+    edge; the :data:`REST` (the exact head less all four polynomial terms: of third
+    degree in k times the distance from the surface particle) is evaluated at ``m``
+    Gauss-Legendre nodes of each wet panel (each ring cut into panels of equal arclength,
+    at most :func:`panel_length` long, the edges split at their ends: :func:`panel_grid`),
+    interpolated by the polynomial of degree m - 1 in arclength through them, and that
+    integrated exactly on the pieces.  Refined (more nodes, shorter panels, more Gauss
+    and polyline points) it converges to the exact pressure's integral to rounding
+    (tests/test_fk_reference.py).
 
     Parameters
     ----------
@@ -335,7 +561,8 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         Time and state [y_G, z_G, theta_a, ...] (earth frame).
     geo
         (verts, ring_ptr, ring_station, weight, xs), :mod:`hullsim.core.clip`'s layout
-        (the rings of a station consecutive).
+        (the rings of a station consecutive); the rings themselves are read from the
+        panel grid of ``fk`` (the same rings, their edges split at the panels' ends).
     gy, gz
         G in hull coordinates.
     rho, g
@@ -346,21 +573,19 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         Per station (Ns, 5): |g_e,s|, phi_s, eta_s and the label (x, y) of the surface
         particle above G (those of the coupled model).
     fk
-        The tuple of :func:`fk_args`: the terms, the extension, the polyline's points,
-        :func:`component_factors`, the depth, the Gauss-Legendre nodes and weights on
-        [0, 1] (NG, 2), and scratch.
+        The tuple of :func:`fk_args`.
 
     Returns
     -------
     (F_y, F_z, M)
         Earth-frame force on the hull and moment about G (right-handed about x), N, N m.
     """
-    verts, ring_ptr, ring_station, weight, xs = geo
-    mask, ext, npl_max, fkc, depth, gauss, ev, buf, cw, _sta, acc = fk
+    _verts, _ring_ptr, ring_station, weight, xs = geo
+    mask, ext, npl_max, fkc, depth, gauss, ev, buf, cw, _sta, grid, coef, xr, vinv, scr = fk
+    plo, phi, runs, pcs = scr
+    verts, ring_ptr, epan, etau, edtau, nodes, pan_ring, pan_v0, pan_v1, pan_ve, wt, cum = grid
     ys = buf[0]
     zs = buf[1]
-    wy = buf[2]
-    wz = buf[3]
     qb = buf[4]
     dqb = buf[5]
     eb = buf[6]
@@ -377,10 +602,10 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         ev[i, 1] = zG + s * dy + c * dz
     nring = ring_ptr.shape[0] - 1
     npl = 2 if mask == FIRST else npl_max
-    # a polynomial pressure is summed as its points are made; the exact one in a batch
+    # the polynomial terms chosen, integrated exactly; the rest interpolated on panels
     pbits = mask & (FIRST | ROCKING | BENDING | OBLIQUE)
-    if mask & REST:
-        pbits = 0
+    rest = (mask & REST) != 0
+    m = xr.shape[0]
     # the station coefficients depend on the station only through its row of sta (one
     # row for all in a wave that does not vary along x): formed again when it changes
     key = np.full(5, np.nan)
@@ -421,7 +646,7 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
             ys[i] = ylo + i * hy
             zs[i] = sc[4] + tn * (ys[i] - yG)
         if mask == ALL_TERMS and ext == WHEELER:  # the elevation itself
-            elevations(wv, pulse, x, t, ys, npl, zs)
+            elevations(wv, pulse, x, t, ylo, hy, npl, zs)
         elif mask != FIRST:
             for _it in range(30):
                 heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npl, cw, qb, dqb, eb)
@@ -439,85 +664,103 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
             poly[i] = zs[i]
             smin = min(smin, zs[i])
             smax = max(smax, zs[i])
-        # the quadrature points on the wetted pieces of every edge
-        npt = 0
-        acc[0] = 0.0
-        acc[1] = 0.0
-        acc[2] = 0.0
+        # the wetted contour: runs of wholly wet edges within a panel (summed from the
+        # prefix sums) and pieces of the edges the surface crosses (by Gauss points);
+        # each panel's wet range of tau, where the rest's nodes go
+        pco = polynomial_coefficients(pbits, sc)
+        p0 = pan_ring[r0]
+        p1 = pan_ring[r1]
+        for p in range(p0, p1):
+            plo[p] = math.inf
+            phi[p] = -math.inf
+        nrun = 0
+        npc = 0
         for r in range(r0, r1):
             i0 = ring_ptr[r]
             i1 = ring_ptr[r + 1]
-            for i in range(i0, i1):
+            run = -1  # the first edge of the open run of wholly wet edges
+            for i in range(i0, i1 + 1):
                 ib = i + 1 if i + 1 < i1 else i0
-                ya = ev[i, 0]
-                za = ev[i, 1]
-                dyy = ev[ib, 0] - ya
-                dzz = ev[ib, 1] - za
-                if min(za, za + dzz) >= smax:
-                    continue  # dry
-                # the pieces of the edge between the polyline's vertices (Y strictly
-                # inside the edge's span), on each of which the depth below it is linear
-                if max(za, za + dzz) < smin:  # wholly wet
-                    npt = _piece(
-                        pbits, sc, gauss, ya, za, dyy, dzz, 0.0, 1.0, yG, zG, acc, buf, npt
-                    )
+                wet = False
+                if i < i1:
+                    za = ev[i, 1]
+                    zb = ev[ib, 1]
+                    wet = max(za, zb) < smin
+                if run >= 0 and (not wet or epan[i] != epan[run]):
+                    p = epan[run]
+                    runs[0, nrun] = p
+                    runs[1, nrun] = run
+                    runs[2, nrun] = i - 1
+                    nrun += 1
+                    plo[p] = min(plo[p], etau[run])
+                    phi[p] = max(phi[p], etau[i - 1] + edtau[i - 1])
+                    run = -1
+                if i == i1:
+                    break
+                if wet:
+                    if run < 0:
+                        run = i
                     continue
-                whole = False
-                nbk = 0
-                ifirst = 0
-                istep = 1
-                if not whole and dyy > 0.0:
-                    ifirst = int(math.floor((ya - ylo) / hy)) + 1
-                    nbk = int(math.ceil((ya + dyy - ylo) / hy)) - ifirst
-                elif not whole and dyy < 0.0:
-                    ifirst = int(math.ceil((ya - ylo) / hy)) - 1
-                    nbk = ifirst - int(math.floor((ya + dyy - ylo) / hy))
-                    istep = -1
-                u0 = 0.0
-                d0 = -1.0
-                for m in range(-1, max(nbk, 0) + 1):  # m = -1: the edge's start
-                    u1 = 1.0
-                    if m == -1:
-                        u1 = 0.0
-                    elif m < nbk:
-                        u1 = min(max((ylo + (ifirst + m * istep) * hy - ya) / dyy, u0), 1.0)
-                    d1 = -1.0
-                    if not whole:  # depth below the polyline (clamped to its ends)
-                        v = (ya + u1 * dyy - ylo) / hy
-                        j = min(max(int(v), 0), npl - 2)
-                        d1 = za + u1 * dzz - (poly[j] + (v - j) * (poly[j + 1] - poly[j]))
-                    if m == -1:
-                        d0 = d1
-                        continue
-                    wa = u0
-                    wb = u1
-                    if d0 < 0.0 and d1 >= 0.0:
-                        wb = u0 + (u1 - u0) * d0 / (d0 - d1)
-                    elif d0 >= 0.0 and d1 < 0.0:
-                        wa = u0 + (u1 - u0) * d0 / (d0 - d1)
-                    elif d0 >= 0.0:
-                        wb = wa  # dry
-                    if wb > wa:
-                        npt = _piece(
-                            pbits, sc, gauss, ya, za, dyy, dzz, wa, wb, yG, zG, acc, buf, npt
-                        )
-                    u0 = u1
-                    d0 = d1
-        if npt:
-            heads(mask, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npt, cw, qb, dqb, eb)
-        sfy = acc[0]
-        sfz = acc[1]
-        smo = acc[2]
-        for i in range(npt):
-            py = qb[i] * wy[i]
-            pz = qb[i] * wz[i]
-            sfy += py
-            sfz += pz
-            smo += (ys[i] - yG) * pz - (zs[i] - zG) * py
+                if min(za, zb) >= smax:
+                    continue  # dry
+                npc = _cut_edge(
+                    ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi
+                )
+        # the rest at m nodes over each wet panel's wet range (at least a quarter of the
+        # panel, so that its interpolant is well conditioned), as monomials in tau
+        cf = coef[:0]
+        if rest:
+            npt = 0
+            for p in range(p0, p1):
+                if phi[p] >= plo[p]:
+                    npt = _place_nodes(
+                        ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs, npt
+                    )
+            heads(REST, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npt, cw, qb, dqb, eb)
+            npt = 0
+            for p in range(p0, p1):
+                if phi[p] >= plo[p]:
+                    _interpolant(qb, npt, vinv, plo[p], phi[p], coef, p)
+                    npt += m
+            cf = coef
+        fu = 0.0
+        fv = 0.0
+        mb = 0.0
+        if nrun:
+            bb = _body_coefficients(pco, sc, yG, zG, gy, gz, c, s)
+            for k in range(nrun):
+                a, b, e3 = _run(wt, cum, bb, cf, runs[0, k], runs[1, k], runs[2, k])
+                fu += a
+                fv += b
+                mb += e3
+        sfy = 0.0
+        sfz = 0.0
+        smo = 0.0
+        for k in range(npc):
+            a, b, e3 = _piece(
+                pco,
+                sc,
+                gauss,
+                cf,
+                int(pcs[0, k]),
+                pcs[1, k],
+                pcs[2, k],
+                pcs[3, k],
+                pcs[4, k],
+                pcs[5, k],
+                pcs[6, k],
+                pcs[7, k],
+                pcs[8, k],
+                yG,
+                zG,
+            )
+            sfy += a
+            sfz += b
+            smo += e3
         f = rho * g * weight[ss]
-        fy += f * sfy
-        fz += f * sfz
-        mom += f * smo
+        fy += f * (sfy + c * fu - s * fv)
+        fz += f * (sfz + s * fu + c * fv)
+        mom += f * (smo + mb - gy * fv + gz * fu)
         r0 = r1
     return fy, fz, mom
 
@@ -526,6 +769,175 @@ def gauss_nodes(n: int) -> np.ndarray:
     """Gauss-Legendre nodes and weights on [0, 1], (n, 2)."""
     x, w = np.polynomial.legendre.leggauss(n)
     return np.ascontiguousarray(np.column_stack([0.5 * (x + 1.0), 0.5 * w]))
+
+
+def panel_length(comp: np.ndarray, fkc: np.ndarray, per_wavelength: float) -> float:
+    """Longest panel of the rest's interpolation: 2 pi / (k_r n), n panels per wavelength.
+
+    k_r = (sum_j a_j k_j^3 / sum_j a_j)^(1/3), the wavenumber that sets the rest's third
+    derivative along the contour (the rest is of third degree in k times the distance
+    from the surface particle), so that an irregular sea's short components count by
+    their share of the rest.  Infinite in calm water or for the container oscillation
+    alone (its pressure is linear in z: no rest).
+    """
+    a = np.abs(comp[:, 0])
+    k = fkc[:, FK_K]
+    if not a.sum() > 0.0:
+        return math.inf
+    kr = float((np.sum(a * k**3) / np.sum(a)) ** (1.0 / 3.0))
+    return 2.0 * math.pi / (kr * per_wavelength) if kr > 0.0 else math.inf
+
+
+def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float, nodes: np.ndarray) -> tuple:
+    """The rings cut into panels of equal arclength at most ``h`` long (one per ring where h
+    is infinite), the edges split at the panels' ends.
+
+    Parameters
+    ----------
+    verts, ring_ptr
+        The rings, :mod:`hullsim.core.clip`'s layout (body frame).
+    h
+        The longest panel, m (:func:`panel_length`).
+    nodes
+        The rest's nodes on a panel, in [0, 1] of its arclength.
+
+    Returns
+    -------
+    tuple
+        (verts, ring_ptr, epan, etau, edtau, nodes, pan_ring, pan_v0, pan_v1, pan_ve):
+        the split rings (the same polygons), each edge's panel (global index), the
+        panel's arclength coordinate tau in [0, 1] at the edge's start and its change
+        along the edge, the nodes' body-frame points (Np * m, 2), the first panel of each
+        ring (Nr + 1), and each panel's first and last edge and the last edge's end.
+    """
+    vv = np.asarray(verts, dtype=float).reshape(-1, 2)
+    rp = np.asarray(ring_ptr, dtype=np.int64)
+    out_v: list[tuple[float, float]] = []
+    out_rp = [0]
+    epan: list[int] = []
+    etau: list[float] = []
+    edtau: list[float] = []
+    node_pts: list[tuple[float, float]] = []
+    pan_ring = [0]
+    pan_v0: list[int] = []
+    pan_v1: list[int] = []
+    pan_ve: list[int] = []
+    for r in range(len(rp) - 1):
+        ring = vv[rp[r] : rp[r + 1]]
+        # from the ring's highest vertex, so that the wetted contour of a hull afloat is
+        # one run of arclength (not cut at the ring's start)
+        ring = np.roll(ring, -int(np.argmax(ring[:, 1])) if len(ring) else 0, axis=0)
+        nv = len(ring)
+        nxt = np.roll(ring, -1, axis=0)
+        lens = np.hypot(nxt[:, 0] - ring[:, 0], nxt[:, 1] - ring[:, 1])
+        per = float(lens.sum())
+        npan = 1 if not (math.isfinite(h) and per > h) else int(math.ceil(per / h))
+        hp = per / npan if per > 0.0 else 1.0
+        base = pan_ring[-1]
+        first_new = len(out_v)
+        s = 0.0
+        for i in range(nv):
+            a, ln = ring[i], float(lens[i])
+            d = nxt[i] - a
+            # the panel ends strictly inside this edge
+            cuts = [0.0]
+            j = int(math.floor(s / hp)) + 1
+            while j < npan and j * hp < s + ln - 1e-12 * per:
+                if j * hp > s + 1e-12 * per:
+                    cuts.append((j * hp - s) / ln)
+                j += 1
+            cuts.append(1.0)
+            for u0, u1 in zip(cuts[:-1], cuts[1:]):
+                sa = s + u0 * ln
+                p = min(int(math.floor((s + 0.5 * (u0 + u1) * ln) / hp)), npan - 1)
+                out_v.append((float(a[0] + u0 * d[0]), float(a[1] + u0 * d[1])))
+                epan.append(base + p)
+                etau.append(sa / hp - p)
+                edtau.append((u1 - u0) * ln / hp)
+            s += ln
+        out_rp.append(len(out_v))
+        idx = np.arange(first_new, len(out_v))
+        pe = np.asarray(epan[first_new:]) - base
+        for p in range(npan):
+            mine = idx[pe == p]
+            if len(mine) == 0:  # a panel within one edge's rounding: take its edge
+                mine = idx[np.searchsorted(pe, p, side="right") - 1 : None][:1]
+            pan_v0.append(int(mine[0]))
+            pan_v1.append(int(mine[-1]))
+            pan_ve.append(int(mine[-1] + 1) if mine[-1] + 1 < len(out_v) else first_new)
+            # the nodes, on the ring
+            for x in nodes:
+                sn = (p + float(x)) * hp
+                cum = np.concatenate([[0.0], np.cumsum(lens)])
+                i = int(np.clip(np.searchsorted(cum, sn, side="right") - 1, 0, nv - 1))
+                f = (sn - cum[i]) / lens[i] if lens[i] > 0.0 else 0.0
+                node_pts.append(
+                    (
+                        float(ring[i, 0] + f * (nxt[i, 0] - ring[i, 0])),
+                        float(ring[i, 1] + f * (nxt[i, 1] - ring[i, 1])),
+                    )
+                )
+        pan_ring.append(base + npan)
+    return (
+        np.array(out_v, dtype=float).reshape(-1, 2),
+        np.array(out_rp, dtype=np.int64),
+        np.array(epan, dtype=np.int64),
+        np.array(etau, dtype=float),
+        np.array(edtau, dtype=float),
+        np.array(node_pts, dtype=float).reshape(-1, 2),
+        np.array(pan_ring, dtype=np.int64),
+        np.array(pan_v0, dtype=np.int64),
+        np.array(pan_v1, dtype=np.int64),
+        np.array(pan_ve, dtype=np.int64),
+    )
+
+
+def edge_weights(grid: tuple, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """The integrals over each edge of the panel grid, body frame, against which the head
+    is summed on runs of wholly wet edges, and their prefix sums along each panel.
+
+    For the monomials 1, u, v, u^2, u v, v^2 of the body coordinates and tau^0 ...
+    tau^(m-1) of the panel's arclength coordinate (K = 6 + m weights), the three
+    components of the integral over the edge of the monomial times (-dv, du, u du + v dv)
+    (the force -oint p n ds in body axes and its moment about the body origin, per unit
+    head): exact, by 8 Gauss-Legendre points (the integrands are of degree 3, and m at
+    most 12).
+
+    Returns
+    -------
+    (wt, cum)
+        (Ne, 3, K) each: an edge's own weights, and their sum over the edges of its panel
+        up to and including it (the rings' order), so that a run i..j of one panel sums to
+        cum[j] - cum[i] + wt[i].
+    """
+    gv, grp, epan, etau, edtau = grid[:5]
+    ne = len(gv)
+    wt = np.zeros((max(ne, 1), 3, 6 + m))
+    cum = np.zeros_like(wt)
+    if ne == 0:
+        return wt, cum
+    gl = gauss_nodes(8)
+    nxt = np.arange(1, ne + 1)
+    for r in range(len(grp) - 1):
+        nxt[grp[r + 1] - 1] = grp[r]
+    a = gv
+    d = gv[nxt] - gv
+    t = gl[:, 0][None, :]
+    u = a[:, 0:1] + t * d[:, 0:1]  # (Ne, 8)
+    v = a[:, 1:2] + t * d[:, 1:2]
+    tau = etau[:, None] + t * edtau[:, None]
+    mono = [np.ones_like(u), u, v, u * u, u * v, v * v] + [tau**e for e in range(m)]
+    dens = [-d[:, 1:2] + 0.0 * u, d[:, 0:1] + 0.0 * u, u * d[:, 0:1] + v * d[:, 1:2]]
+    for c in range(3):
+        for k, mk in enumerate(mono):
+            wt[:, c, k] = (mk * dens[c]) @ gl[:, 1]
+    run = np.zeros((3, 6 + m))
+    for i in range(ne):
+        if i == 0 or epan[i] != epan[i - 1] or i in grp:
+            run = np.zeros((3, 6 + m))
+        run = run + wt[i]
+        cum[i] = run
+    return wt, cum
 
 
 def fk_args(
@@ -538,34 +950,57 @@ def fk_args(
     ng: int,
     ring_ptr: np.ndarray | list[int],
     ring_station: np.ndarray | list[int],
+    verts: np.ndarray | None = None,
+    rest_points: int = 3,
+    panels_per_wavelength: float = 8.0,
 ) -> tuple:
     """The ``fk`` tuple of :func:`fk_forces` and :func:`hullsim.core.coupled.coupled_rk4`.
 
-    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta, acc): the terms (bits of
-    :data:`FIRST` ...; 0 is the coupled model's clip, and the rest is then not read),
-    the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
-    :func:`component_factors`, the depth, :func:`gauss_nodes`, and scratch: the earth
-    position of every vertex (Nv, 2), the points of one station (8, n) (an edge has at
-    most ``npl`` + 1 pieces, each with ``ng`` points), that of :func:`heads` (Nc + 2,
-    :data:`ANCHOR_POINTS`), the per-station wave quantities (Ns, 5) and a station's sums
-    (3).
+    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta, grid, coef, xr, vinv): the terms
+    (bits of :data:`FIRST` ...; 0 is the coupled model's clip, and the rest is then not
+    read), the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
+    :func:`component_factors`, the depth, :func:`gauss_nodes` (at least (rest_points +
+    1) / 2 of them, so that the rest's interpolant times the moment arm is integrated
+    exactly), scratch (the earth position of every vertex of the grid, the points of one
+    station (8, n), that of :func:`heads` (Nc + 2, :data:`ANCHOR_POINTS`)), the
+    per-station wave quantities (Ns, 5), :func:`panel_grid` of the rings ``verts`` (body
+    frame), the interpolants' coefficients (one row per panel), and the rest's nodes on
+    a panel (Gauss-Legendre on [0, 1]) with the inverse of their Vandermonde matrix.
     """
-    ring_ptr = np.asarray(ring_ptr)
-    nv = int(ring_ptr[-1]) if len(ring_ptr) else 0
-    ns = int(np.max(ring_station)) + 1 if len(ring_station) else 1
-    per = np.zeros(ns, dtype=np.int64)
-    np.add.at(per, np.asarray(ring_station, dtype=np.int64), np.diff(ring_ptr))
-    npt = max(int(per.max(initial=0)) * (npl + 1) * ng, npl, 2)
+    ring_st = np.asarray(ring_station, dtype=np.int64)
+    ns = int(np.max(ring_st)) + 1 if len(ring_st) else 1
+    fkc = component_factors(comp, depth, g)
+    m = int(rest_points)
+    ng = max(int(ng), (m + 2) // 2)
+    xr = gauss_nodes(m)[:, 0].copy()
+    vv = np.zeros((0, 2)) if verts is None else np.asarray(verts, dtype=float)
+    grid = panel_grid(vv, np.asarray(ring_ptr), panel_length(comp, fkc, panels_per_wavelength), xr)
+    grid = grid + edge_weights(grid, m)
+    gv, pan_ring = grid[0], grid[6]
+    # the most nodes of a station, and the polyline
+    per_st = np.zeros(ns, dtype=np.int64)
+    np.add.at(per_st, ring_st, np.diff(pan_ring)[: len(ring_st)])
+    npt = max(int(per_st.max(initial=0)) * m, npl, 2)
+    vinv = np.linalg.inv(np.vander(xr, m, increasing=True))
     return (
         int(mask),
         int(ext),
         int(npl),
-        component_factors(comp, depth, g),
+        fkc,
         float(depth),
         gauss_nodes(ng),
-        np.empty((max(nv, 1), 2)),
+        np.empty((max(len(gv), 1), 2)),
         np.empty((8, npt)),
         np.empty((comp.shape[0] + 2, ANCHOR_POINTS)),
         np.empty((ns, 5)),
-        np.zeros(3),
+        grid,
+        np.zeros((max(int(pan_ring[-1]), 1), m)),
+        xr,
+        np.ascontiguousarray(vinv),
+        (
+            np.empty(max(int(pan_ring[-1]), 1)),
+            np.empty(max(int(pan_ring[-1]), 1)),
+            np.empty((3, max(len(gv), 1)), dtype=np.int64),
+            np.empty((9, max(len(gv), 1) * (npl + 1))),
+        ),
     )

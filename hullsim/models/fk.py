@@ -62,9 +62,12 @@ EXTENSION_TEXT = {
     "linear": "linear extrapolation of the depth factor, f = 1 + f'(0) z",
 }
 
-#: Defaults: Gauss points per wetted edge piece, surface polyline points per section.
+#: Defaults: Gauss points per wetted edge piece, surface polyline points per section, the
+#: rest's nodes per panel and panels per wavelength (:func:`hullsim.core.fk.fk_forces`).
 EDGE_POINTS = 2
 SURFACE_POINTS = 9
+REST_POINTS = 3
+PANELS_PER_WAVELENGTH = 8.0
 
 
 def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[str, ...]:
@@ -113,6 +116,8 @@ def fk_station_force(
     extension: str = "wheeler",
     edge_points: int = EDGE_POINTS,
     surface_points: int = SURFACE_POINTS,
+    rest_points: int = REST_POINTS,
+    panels_per_wavelength: float = PANELS_PER_WAVELENGTH,
 ) -> tuple:
     """The station force of the ``fk`` model for :class:`hullsim.models.coupled.Coupled`.
 
@@ -129,6 +134,10 @@ def fk_station_force(
     edge_points, surface_points
         Gauss points per wetted edge piece and polyline points per section, within
         :data:`hullsim.limits.FK_EDGE_POINTS` / ``FK_SURFACE_POINTS``.
+    rest_points, panels_per_wavelength
+        The rest's nodes per panel and panels per wavelength of the rest
+        (:func:`hullsim.core.fk.panel_length`), within :data:`hullsim.limits.FK_REST_POINTS`
+        / ``FK_PANELS_PER_WAVELENGTH``.
 
     Returns
     -------
@@ -139,6 +148,8 @@ def fk_station_force(
     ext = parse_extension(extension)
     ng = limits.FK_EDGE_POINTS.check(edge_points, "edge_points")
     npl = limits.FK_SURFACE_POINTS.check(surface_points, "surface_points")
+    nr = limits.FK_REST_POINTS.check(rest_points, "rest_points")
+    ppw = limits.FK_PANELS_PER_WAVELENGTH.check(panels_per_wavelength, "panels_per_wavelength")
     mask = sum(TERMS[n] for n in names)
     comp, _ = wave.arrays
     return core_fk.fk_args(
@@ -151,6 +162,9 @@ def fk_station_force(
         ng,
         params.ring_ptr,
         params.ring_station,
+        params.verts,
+        nr,
+        ppw,
     )
 
 
@@ -159,7 +173,7 @@ class FKModel(CoupledModel):
 
     Parameters
     ----------
-    terms, extension, edge_points, surface_points
+    terms, extension, edge_points, surface_points, rest_points, panels_per_wavelength
         As for :func:`fk_station_force` (checked here, at the point of input).
     """
 
@@ -180,11 +194,17 @@ class FKModel(CoupledModel):
         extension: str = "wheeler",
         edge_points: int = EDGE_POINTS,
         surface_points: int = SURFACE_POINTS,
+        rest_points: int = REST_POINTS,
+        panels_per_wavelength: float = PANELS_PER_WAVELENGTH,
     ) -> None:
         self.terms = parse_terms(terms)
         self.extension = parse_extension(extension)
         self.edge_points = limits.FK_EDGE_POINTS.check(edge_points, "edge_points")
         self.surface_points = limits.FK_SURFACE_POINTS.check(surface_points, "surface_points")
+        self.rest_points = limits.FK_REST_POINTS.check(rest_points, "rest_points")
+        self.panels_per_wavelength = limits.FK_PANELS_PER_WAVELENGTH.check(
+            panels_per_wavelength, "panels_per_wavelength"
+        )
 
     @property
     def options(self) -> dict:
@@ -194,6 +214,8 @@ class FKModel(CoupledModel):
             "pressure_extension": self.extension,
             "gauss_points_per_edge": self.edge_points,
             "surface_points_per_section": self.surface_points,
+            "rest_nodes_per_panel": self.rest_points,
+            "rest_panels_per_wavelength": self.panels_per_wavelength,
         }
 
     @property
@@ -204,8 +226,10 @@ class FKModel(CoupledModel):
             "fk: the linear incident wave's pressure integrated over each station's wetted "
             "contour under the wave surface (no diffraction or radiation beyond the empirical "
             f"coefficients); the pressure above the mean level by {ext}; pressure terms "
-            f"{', '.join(self.terms)}; {self.edge_points} Gauss points per wetted edge piece, "
-            f"{self.surface_points} surface points per section",
+            f"{', '.join(self.terms)}; the polynomial terms integrated exactly "
+            f"({self.edge_points} Gauss points per wetted edge piece), the rest through "
+            f"{self.rest_points} nodes on panels of 1/{self.panels_per_wavelength:g} "
+            f"wavelength; {self.surface_points} surface points per section",
         )
 
     def kernel(self, params: CoupledParams, wave) -> Coupled:
@@ -214,7 +238,14 @@ class FKModel(CoupledModel):
             params,
             wave,
             fk_station_force(
-                params, wave, self.terms, self.extension, self.edge_points, self.surface_points
+                params,
+                wave,
+                self.terms,
+                self.extension,
+                self.edge_points,
+                self.surface_points,
+                self.rest_points,
+                self.panels_per_wavelength,
             ),
         )
 
