@@ -104,15 +104,6 @@ def component_factors(comp: np.ndarray, depth: float, g: float) -> np.ndarray:
     return out
 
 
-#: 1/n!, the Taylor coefficients of the small rotations and stretchings in :func:`heads`.
-F2, F3, F4, F5, F6, F7, F8, F9 = (1.0 / math.factorial(n) for n in range(2, 10))
-#: :func:`heads` steps cos, sin chi_j and e^{k_j z'} from one point to the next by the
-#: Taylor series of the increment (to 1e-16 for increments up to SMALL_STEP), and
-#: evaluates them afresh for a larger one and every ANCHOR_POINTS points.
-SMALL_STEP = 0.05
-ANCHOR_POINTS = 16
-
-
 @nb.njit(cache=True, nogil=True, inline="always")
 def polynomial_head(poly, sc, yy, zz):
     """The polynomial terms ``poly`` (bits of :data:`FIRST` ... :data:`OBLIQUE`) of the head
@@ -144,12 +135,8 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
 
     With ``REST`` in ``mask`` the exact head less the polynomial terms left out, else the
     sum of the polynomial terms chosen; ``sc`` the station's coefficients of
-    :func:`station_coefficients`.  ``cw`` is scratch (Nc + 2, :data:`ANCHOR_POINTS`).  One
-    call per batch of points: the loop over the points and the components is the hot one.
-    Consecutive points are close (along a contour): cos, sin chi_j and e^{k_j z'} are
-    carried from one point to the next by the increment's Taylor series (to rounding, see
-    :data:`SMALL_STEP`), cos(chi + d) = cos chi cos d - sin chi sin d and e^{k z'} e^{k dz'},
-    instead of the transcendental functions at every point.
+    :func:`station_coefficients`.  ``cw`` is scratch (Nc,): a_j E_j cos chi_j at a point.
+    The points it is given are few (the rest's nodes, the surface polyline's points).
     """
     poly = mask & (FIRST | ROCKING | BENDING | OBLIQUE)
     sign = 1.0
@@ -158,102 +145,57 @@ def heads(mask, sc, comp, fkc, pulse, depth, ext, x, t, ys, zs, n, cw, q, dq, et
         sign = -1.0
     nc = comp.shape[0]
     finite = math.isfinite(depth)
-    zpc = cw[nc]  # z' of the points of a chunk
-    stc = cw[nc + 1]  # the stretching's dz'/dz there
-    for i0 in range(0, n, ANCHOR_POINTS):
-        # a chunk of points: each component carried along it from its first point, where
-        # cos, sin and exp are evaluated afresh (the loop over the components outside,
-        # so that what is carried stays in registers)
-        i1 = min(i0 + ANCHOR_POINTS, n)
-        for i in range(i0, i1):
-            q[i] = 0.0
-            dq[i] = 0.0
-            eta[i] = 0.0
+    for i in range(n):
+        zz = zs[i]
+        qi = 0.0
+        di = 0.0
+        ei = 0.0
         if mask & REST:
             for j in range(nc):
                 a = comp[j, 0]
-                if a == 0.0:
-                    continue
-                cp = 0.0
-                cc = 1.0
-                ss = 0.0
-                fresh = True  # ss not yet formed (sin only where a step is carried)
-                for i in range(i0, i1):
+                w = 0.0
+                if a != 0.0:
                     c = chi(comp, j, x, ys[i], t)
-                    d = c - cp
-                    if i == i0 or abs(d) > SMALL_STEP:
-                        cc = math.cos(c)
-                        fresh = True
-                    else:
-                        if fresh:
-                            ss = math.sin(cp)
-                            fresh = False
-                        d2 = d * d
-                        cd = 1.0 - d2 * (0.5 - d2 * (F4 - d2 * (F6 - d2 * F8)))
-                        sd = d * (1.0 - d2 * (F3 - d2 * (F5 - d2 * (F7 - d2 * F9))))
-                        cn = cc * cd - ss * sd
-                        ss = ss * cd + cc * sd
-                        cc = cn
-                    cp = c
-                    ae = a
-                    if pulse[0] > 0.0:
-                        ae *= pulse_envelope(
-                            -(c - comp[j, 5]) / (2.0 * math.pi), pulse[0], pulse[1]
-                        )[0]
-                    w = ae * cc
-                    cw[j, i - i0] = w
-                    eta[i] += w
-            for i in range(i0, i1):
-                zz = zs[i]
-                ei = eta[i]
-                st = 1.0
-                if ext == LINEAR:
-                    zp = zz
-                elif finite:
-                    st = depth / (depth + ei)
-                    zp = (zz - ei) * st
-                else:
-                    zp = zz - ei
-                zpc[i - i0] = zp
-                stc[i - i0] = st
-                q[i] = -zz
-                dq[i] = -1.0
+                    w = a * _taper(comp, pulse, j, c) * math.cos(c)
+                cw[j] = w
+                ei += w
+            st = 1.0
+            if ext == LINEAR:
+                zp = zz
+            elif finite:
+                st = depth / (depth + ei)
+                zp = (zz - ei) * st
+            else:
+                zp = zz - ei
+            qi = -zz
+            di = -1.0
             for j in range(nc):
-                if comp[j, 0] == 0.0:
+                w = cw[j]
+                if w == 0.0:
                     continue
                 k = fkc[j, FK_K]
                 th = fkc[j, FK_TANH]
                 f1 = fkc[j, FK_F1]
-                e = 1.0
-                for i in range(i0, i1):
-                    zp = zpc[i - i0]
-                    if k != 0.0:  # e^{k z'}, carried like cos chi
-                        dd = k * (zp - zpc[i - i0 - 1]) if i > i0 else 0.0
-                        if i == i0 or abs(dd) > SMALL_STEP:
-                            e = math.exp(k * zp)
-                        else:
-                            e7 = F4 + dd * (F5 + dd * (F6 + dd * F7))
-                            e *= 1.0 + dd * (1.0 + dd * (0.5 + dd * (F3 + dd * e7)))
-                    w = cw[j, i - i0]
-                    if w == 0.0:
-                        continue
-                    if k == 0.0 or (ext == LINEAR and zp > 0.0):
-                        f = 1.0 + f1 * zp
-                        fp = f1
-                    elif th == 1.0:
-                        f = e
-                        fp = k * f
-                    else:  # cosh(k z') + tanh(k d) sinh(k z')
-                        em = 1.0 / e
-                        f = 0.5 * ((1.0 + th) * e + (1.0 - th) * em)
-                        fp = 0.5 * k * ((1.0 + th) * e - (1.0 - th) * em)
-                    q[i] += w * f
-                    dq[i] += w * fp * stc[i - i0]
+                if k == 0.0 or (ext == LINEAR and zp > 0.0):
+                    f = 1.0 + f1 * zp
+                    fp = f1
+                elif th == 1.0:
+                    f = math.exp(k * zp)
+                    fp = k * f
+                else:  # cosh(k z') + tanh(k d) sinh(k z')
+                    e = math.exp(k * zp)
+                    em = 1.0 / e
+                    f = 0.5 * ((1.0 + th) * e + (1.0 - th) * em)
+                    fp = 0.5 * k * ((1.0 + th) * e - (1.0 - th) * em)
+                qi += w * f
+                di += w * fp * st
         if poly:
-            for i in range(i0, i1):
-                pq, pd = polynomial_head(poly, sc, ys[i], zs[i])
-                q[i] += sign * pq
-                dq[i] += sign * pd
+            pq, pd = polynomial_head(poly, sc, ys[i], zz)
+            qi += sign * pq
+            di += sign * pd
+        q[i] = qi
+        dq[i] = di
+        eta[i] = ei
 
 
 @nb.njit(cache=True, nogil=True)
@@ -412,6 +354,28 @@ def _run(wt, cum, bb, coef, p, i, j):
     return out0, out1, out2
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _store_piece(ev, i, ib, epan, etau, edtau, wa, wb, pcs, npc, plo, phi):
+    """Append the wetted piece u in [wa, wb] of the edge i -> ib to ``pcs`` (9, n) at
+    column npc (panel, start, vector, tau and its change along the edge, u range), and
+    widen its panel's wet range (plo, phi).  Returns the new npc."""
+    p = epan[i]
+    ta = etau[i]
+    dta = edtau[i]
+    pcs[0, npc] = p
+    pcs[1, npc] = ev[i, 0]
+    pcs[2, npc] = ev[i, 1]
+    pcs[3, npc] = ev[ib, 0] - ev[i, 0]
+    pcs[4, npc] = ev[ib, 1] - ev[i, 1]
+    pcs[5, npc] = ta
+    pcs[6, npc] = dta
+    pcs[7, npc] = wa
+    pcs[8, npc] = wb
+    plo[p] = min(plo[p], ta + wa * dta)
+    phi[p] = max(phi[p], ta + wb * dta)
+    return npc + 1
+
+
 @nb.njit(cache=True, nogil=True)
 def _cut_edge(ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi):
     """The wetted pieces of the edge i -> ib (earth points ``ev``) that the surface polyline
@@ -423,9 +387,6 @@ def _cut_edge(ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, p
     za = ev[i, 1]
     dyy = ev[ib, 0] - ya
     dzz = ev[ib, 1] - za
-    p = epan[i]
-    ta = etau[i]
-    dta = edtau[i]
     nbk = 0
     ifirst = 0
     istep = 1
@@ -460,18 +421,7 @@ def _cut_edge(ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, p
         elif d0 >= 0.0:
             wb = wa  # dry
         if wb > wa:
-            pcs[0, npc] = p
-            pcs[1, npc] = ya
-            pcs[2, npc] = za
-            pcs[3, npc] = dyy
-            pcs[4, npc] = dzz
-            pcs[5, npc] = ta
-            pcs[6, npc] = dta
-            pcs[7, npc] = wa
-            pcs[8, npc] = wb
-            npc += 1
-            plo[p] = min(plo[p], ta + wa * dta)
-            phi[p] = max(phi[p], ta + wb * dta)
+            npc = _store_piece(ev, i, ib, epan, etau, edtau, wa, wb, pcs, npc, plo, phi)
         u0 = u1
         d0 = d1
     return npc
@@ -527,16 +477,21 @@ def _interpolant(qb, k0, vinv, lo, hi, coef, p):
     # coefficients in xi = (tau - lo) / w, then in tau (xi^e expanded binomially)
     for e in range(m):
         coef[p, e] = 0.0
+    iw = 1.0 / w
+    sw = 1.0
     for e in range(m):
         v = 0.0
         for jj in range(m):
             v += vinv[e, jj] * qb[k0 + jj]
-        v /= w**e
-        # (tau - lo)^e = sum_l C(e, l) tau^l (-lo)^(e - l)
+        v *= sw  # / w^e
+        sw *= iw
+        # (tau - lo)^e = sum_l C(e, l) tau^l (-lo)^(e - l), from l = e down
         b = 1.0
+        pw = 1.0
         for ll in range(e, -1, -1):
-            coef[p, ll] += v * b * (-lo) ** (e - ll)
+            coef[p, ll] += v * b * pw
             b = b * ll / (e - ll + 1)
+            pw *= -lo
     return 0
 
 
@@ -583,7 +538,7 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     _verts, _ring_ptr, ring_station, weight, xs = geo
     mask, ext, npl_max, fkc, depth, gauss, ev, buf, cw, _sta, grid, coef, xr, vinv, scr = fk
     plo, phi, runs, pcs = scr
-    verts, ring_ptr, epan, etau, edtau, nodes, pan_ring, pan_v0, pan_v1, pan_ve, wt, cum = grid
+    verts, ring_ptr, epan, etau, edtau, pan_ring, pan_v0, pan_v1, pan_ve, wt, cum = grid
     ys = buf[0]
     zs = buf[1]
     qb = buf[4]
@@ -630,6 +585,7 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         if not hy > 0.0:
             r0 = r1
             continue
+        ihy = 1.0 / hy
         same = True
         for k in range(5):
             if sta[ss, k] != key[k]:
@@ -682,10 +638,35 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
             for i in range(i0, i1 + 1):
                 ib = i + 1 if i + 1 < i1 else i0
                 wet = False
+                cut = False
                 if i < i1:
                     za = ev[i, 1]
                     zb = ev[ib, 1]
                     wet = max(za, zb) < smin
+                    if not wet and min(za, zb) < smax:
+                        # within the surface's band: the depths below the polyline at
+                        # the ends, linear along the edge where it spans one segment
+                        va = (ev[i, 0] - ylo) * ihy
+                        vb = (ev[ib, 0] - ylo) * ihy
+                        ja = min(max(int(va), 0), npl - 2)
+                        jb = min(max(int(vb), 0), npl - 2)
+                        cut = True
+                        if ja == jb:
+                            sl = poly[ja + 1] - poly[ja]
+                            da = za - (poly[ja] + (va - ja) * sl)
+                            db = zb - (poly[ja] + (vb - ja) * sl)
+                            if da < 0.0 and db < 0.0:
+                                wet = True
+                                cut = False
+                            elif da >= 0.0 and db >= 0.0:
+                                cut = False
+                            else:
+                                wa = 0.0 if da < 0.0 else da / (da - db)
+                                wb = da / (da - db) if da < 0.0 else 1.0
+                                npc = _store_piece(
+                                    ev, i, ib, epan, etau, edtau, wa, wb, pcs, npc, plo, phi
+                                )
+                                cut = False
                 if run >= 0 and (not wet or epan[i] != epan[run]):
                     p = epan[run]
                     runs[0, nrun] = p
@@ -700,12 +681,10 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
                 if wet:
                     if run < 0:
                         run = i
-                    continue
-                if min(za, zb) >= smax:
-                    continue  # dry
-                npc = _cut_edge(
-                    ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi
-                )
+                elif cut:  # the polyline's vertices within its span: the general cut
+                    npc = _cut_edge(
+                        ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi
+                    )
         # the rest at m nodes over each wet panel's wet range (at least a quarter of the
         # panel, so that its interpolant is well conditioned), as monomials in tau
         cf = coef[:0]
@@ -788,9 +767,41 @@ def panel_length(comp: np.ndarray, fkc: np.ndarray, per_wavelength: float) -> fl
     return 2.0 * math.pi / (kr * per_wavelength) if kr > 0.0 else math.inf
 
 
-def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float, nodes: np.ndarray) -> tuple:
-    """The rings cut into panels of equal arclength at most ``h`` long (one per ring where h
-    is infinite), the edges split at the panels' ends.
+#: A ring's vertex where the contour turns by more than this (degrees) is a corner: the
+#: rest's panels end there (the rest along the contour is smooth between corners).
+CORNER_DEG = 75.0
+
+
+def _ring_breaks(ring: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """A ring started at its highest corner (or highest vertex, if it has none), and the
+    arclengths of its panels' ends: each run between corners cut into equal panels at
+    most ``h`` long.  Returns (ring, breaks) with breaks[0] = 0, breaks[-1] the girth."""
+    nxt = np.roll(ring, -1, axis=0)
+    d = nxt - ring
+    ang = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.abs((ang - np.roll(ang, 1) + np.pi) % (2.0 * np.pi) - np.pi)  # at vertex i
+    corner = np.degrees(turn) > CORNER_DEG
+    cand = np.flatnonzero(corner) if corner.any() else np.arange(len(ring))
+    start = int(cand[np.argmax(ring[cand, 1])])
+    ring = np.roll(ring, -start, axis=0)
+    corner = np.roll(corner, -start)
+    lens = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
+    sig = np.concatenate([[0.0], np.cumsum(lens)])
+    ends = [0.0] + [float(sig[i]) for i in np.flatnonzero(corner) if i > 0] + [float(sig[-1])]
+    breaks = [0.0]
+    for a, b in zip(ends[:-1], ends[1:]):
+        if b <= a:
+            continue
+        n = 1 if not (math.isfinite(h) and b - a > h) else int(math.ceil((b - a) / h))
+        breaks += [a + (b - a) * (j + 1) / n for j in range(n)]
+    if len(breaks) == 1:
+        breaks.append(max(float(sig[-1]), 1.0))
+    return ring, np.asarray(breaks)
+
+
+def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float) -> tuple:
+    """The rings cut into the rest's panels (:func:`_ring_breaks`), the edges split at the
+    panels' ends.
 
     Parameters
     ----------
@@ -798,17 +809,15 @@ def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float, nodes: np.ndar
         The rings, :mod:`hullsim.core.clip`'s layout (body frame).
     h
         The longest panel, m (:func:`panel_length`).
-    nodes
-        The rest's nodes on a panel, in [0, 1] of its arclength.
 
     Returns
     -------
     tuple
-        (verts, ring_ptr, epan, etau, edtau, nodes, pan_ring, pan_v0, pan_v1, pan_ve):
-        the split rings (the same polygons), each edge's panel (global index), the
-        panel's arclength coordinate tau in [0, 1] at the edge's start and its change
-        along the edge, the nodes' body-frame points (Np * m, 2), the first panel of each
-        ring (Nr + 1), and each panel's first and last edge and the last edge's end.
+        (verts, ring_ptr, epan, etau, edtau, pan_ring, pan_v0, pan_v1, pan_ve): the
+        split rings (the same polygons, each from its highest corner), each edge's panel
+        (global index), the panel's arclength coordinate tau in [0, 1] at the edge's start
+        and its change along the edge, the first panel of each ring (Nr + 1), and each
+        panel's first and last edge and the last edge's end.
     """
     vv = np.asarray(verts, dtype=float).reshape(-1, 2)
     rp = np.asarray(ring_ptr, dtype=np.int64)
@@ -817,66 +826,43 @@ def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float, nodes: np.ndar
     epan: list[int] = []
     etau: list[float] = []
     edtau: list[float] = []
-    node_pts: list[tuple[float, float]] = []
     pan_ring = [0]
     pan_v0: list[int] = []
     pan_v1: list[int] = []
     pan_ve: list[int] = []
     for r in range(len(rp) - 1):
-        ring = vv[rp[r] : rp[r + 1]]
-        # from the ring's highest vertex, so that the wetted contour of a hull afloat is
-        # one run of arclength (not cut at the ring's start)
-        ring = np.roll(ring, -int(np.argmax(ring[:, 1])) if len(ring) else 0, axis=0)
-        nv = len(ring)
+        ring, brk = _ring_breaks(vv[rp[r] : rp[r + 1]], h)
+        npan = len(brk) - 1
         nxt = np.roll(ring, -1, axis=0)
-        lens = np.hypot(nxt[:, 0] - ring[:, 0], nxt[:, 1] - ring[:, 1])
+        lens = np.hypot(*(nxt - ring).T)
         per = float(lens.sum())
-        npan = 1 if not (math.isfinite(h) and per > h) else int(math.ceil(per / h))
-        hp = per / npan if per > 0.0 else 1.0
         base = pan_ring[-1]
         first_new = len(out_v)
         s = 0.0
-        for i in range(nv):
+        for i in range(len(ring)):
             a, ln = ring[i], float(lens[i])
             d = nxt[i] - a
             # the panel ends strictly inside this edge
-            cuts = [0.0]
-            j = int(math.floor(s / hp)) + 1
-            while j < npan and j * hp < s + ln - 1e-12 * per:
-                if j * hp > s + 1e-12 * per:
-                    cuts.append((j * hp - s) / ln)
-                j += 1
-            cuts.append(1.0)
+            inner = brk[(brk > s + 1e-12 * per) & (brk < s + ln - 1e-12 * per)]
+            cuts = [0.0] + [float((b - s) / ln) for b in inner] + [1.0]
             for u0, u1 in zip(cuts[:-1], cuts[1:]):
                 sa = s + u0 * ln
-                p = min(int(math.floor((s + 0.5 * (u0 + u1) * ln) / hp)), npan - 1)
+                p = int(np.clip(np.searchsorted(brk, s + 0.5 * (u0 + u1) * ln) - 1, 0, npan - 1))
+                hp = brk[p + 1] - brk[p]
                 out_v.append((float(a[0] + u0 * d[0]), float(a[1] + u0 * d[1])))
                 epan.append(base + p)
-                etau.append(sa / hp - p)
+                etau.append((sa - brk[p]) / hp)
                 edtau.append((u1 - u0) * ln / hp)
             s += ln
         out_rp.append(len(out_v))
-        idx = np.arange(first_new, len(out_v))
         pe = np.asarray(epan[first_new:]) - base
         for p in range(npan):
-            mine = idx[pe == p]
-            if len(mine) == 0:  # a panel within one edge's rounding: take its edge
-                mine = idx[np.searchsorted(pe, p, side="right") - 1 : None][:1]
+            mine = np.flatnonzero(pe == p) + first_new
+            if len(mine) == 0:  # a panel within one edge's rounding: that edge's
+                mine = np.asarray([first_new + max(int(np.searchsorted(pe, p)) - 1, 0)])
             pan_v0.append(int(mine[0]))
             pan_v1.append(int(mine[-1]))
             pan_ve.append(int(mine[-1] + 1) if mine[-1] + 1 < len(out_v) else first_new)
-            # the nodes, on the ring
-            for x in nodes:
-                sn = (p + float(x)) * hp
-                cum = np.concatenate([[0.0], np.cumsum(lens)])
-                i = int(np.clip(np.searchsorted(cum, sn, side="right") - 1, 0, nv - 1))
-                f = (sn - cum[i]) / lens[i] if lens[i] > 0.0 else 0.0
-                node_pts.append(
-                    (
-                        float(ring[i, 0] + f * (nxt[i, 0] - ring[i, 0])),
-                        float(ring[i, 1] + f * (nxt[i, 1] - ring[i, 1])),
-                    )
-                )
         pan_ring.append(base + npan)
     return (
         np.array(out_v, dtype=float).reshape(-1, 2),
@@ -884,7 +870,6 @@ def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float, nodes: np.ndar
         np.array(epan, dtype=np.int64),
         np.array(etau, dtype=float),
         np.array(edtau, dtype=float),
-        np.array(node_pts, dtype=float).reshape(-1, 2),
         np.array(pan_ring, dtype=np.int64),
         np.array(pan_v0, dtype=np.int64),
         np.array(pan_v1, dtype=np.int64),
@@ -952,7 +937,7 @@ def fk_args(
     ring_station: np.ndarray | list[int],
     verts: np.ndarray | None = None,
     rest_points: int = 3,
-    panels_per_wavelength: float = 8.0,
+    panels_per_wavelength: float = 4.0,
 ) -> tuple:
     """The ``fk`` tuple of :func:`fk_forces` and :func:`hullsim.core.coupled.coupled_rk4`.
 
@@ -962,7 +947,7 @@ def fk_args(
     :func:`component_factors`, the depth, :func:`gauss_nodes` (at least (rest_points +
     1) / 2 of them, so that the rest's interpolant times the moment arm is integrated
     exactly), scratch (the earth position of every vertex of the grid, the points of one
-    station (8, n), that of :func:`heads` (Nc + 2, :data:`ANCHOR_POINTS`)), the
+    station (8, n), that of :func:`heads` (Nc,)), the
     per-station wave quantities (Ns, 5), :func:`panel_grid` of the rings ``verts`` (body
     frame), the interpolants' coefficients (one row per panel), and the rest's nodes on
     a panel (Gauss-Legendre on [0, 1]) with the inverse of their Vandermonde matrix.
@@ -974,9 +959,9 @@ def fk_args(
     ng = max(int(ng), (m + 2) // 2)
     xr = gauss_nodes(m)[:, 0].copy()
     vv = np.zeros((0, 2)) if verts is None else np.asarray(verts, dtype=float)
-    grid = panel_grid(vv, np.asarray(ring_ptr), panel_length(comp, fkc, panels_per_wavelength), xr)
+    grid = panel_grid(vv, np.asarray(ring_ptr), panel_length(comp, fkc, panels_per_wavelength))
     grid = grid + edge_weights(grid, m)
-    gv, pan_ring = grid[0], grid[6]
+    gv, pan_ring = grid[0], grid[5]
     # the most nodes of a station, and the polyline
     per_st = np.zeros(ns, dtype=np.int64)
     np.add.at(per_st, ring_st, np.diff(pan_ring)[: len(ring_st)])
@@ -991,7 +976,7 @@ def fk_args(
         gauss_nodes(ng),
         np.empty((max(len(gv), 1), 2)),
         np.empty((8, npt)),
-        np.empty((comp.shape[0] + 2, ANCHOR_POINTS)),
+        np.empty(max(comp.shape[0], 1)),
         np.empty((ns, 5)),
         grid,
         np.zeros((max(int(pan_ring[-1]), 1), m)),

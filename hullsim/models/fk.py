@@ -67,7 +67,7 @@ EXTENSION_TEXT = {
 EDGE_POINTS = 2
 SURFACE_POINTS = 9
 REST_POINTS = 3
-PANELS_PER_WAVELENGTH = 8.0
+PANELS_PER_WAVELENGTH = 4.0
 
 
 def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[str, ...]:
@@ -296,7 +296,7 @@ def pressure_head(wave, x: float, y, z, t: float, extension: str = "wheeler"):
         ys,
         zs,
         n,
-        np.empty((comp.shape[0] + 2, core_fk.ANCHOR_POINTS)),
+        np.empty(max(comp.shape[0], 1)),
         q,
         dq,
         eta,
