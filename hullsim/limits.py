@@ -1105,6 +1105,16 @@ FK_PANELS_PER_WAVELENGTH = Range(
     "wavelength already resolve the rest to rounding",
 )
 
+#: The turn of a section's contour above which the rest's panels end at a vertex (``fk``).
+FK_CORNER = Range(
+    "corner angle",
+    0.0,
+    180.0,
+    "deg",
+    "the turn of the contour at a vertex, between 0 (every vertex ends a panel) and 180 "
+    "(a reversal)",
+)
+
 #: Station-steps of one fk run (steps x stations), as COUPLED_WORK for the coupled model.
 FK_WORK = Count(
     "fk-model station-steps",

@@ -2,8 +2,9 @@
 the coupled model, on the 60-station Wigley hull in beam seas, measured in one run.
 
 Run with ``python -m pytest tests/bench_fk.py -m benchmark -s``.  Target (issue 12): fk
-at least 1/4 of coupled's RK4 steps per second.  Prints the figures (CPU time, the best
-of three, so that other work on the machine counts less); asserts nothing about speed.
+at least 1/4 of coupled's RK4 steps per second.  Prints the figures (CPU time, the models
+in turn, the best of five rounds, so that other work on the machine counts less); asserts
+nothing about speed.
 """
 
 from __future__ import annotations
@@ -44,12 +45,20 @@ def test_bench_fk_vs_coupled():
         "fk": FKModel().kernel(p, wave),
         "fk (first term only)": FKModel("first").kernel(p, wave),
     }
-    rate = {}
+    n = {name: 20000 if name == "coupled" else 4000 for name in kernels}
+    starts = {}
     for name, model in kernels.items():
-        s0 = model.initial_state(th0, z0)
-        model.integrate(s0, 1.0, dt)  # compile / load the cache
-        n = 20000 if name == "coupled" else 2000
-        rate[name] = n / _best(lambda m=model, s=s0, k=n: m.integrate(s, k * dt, dt))
+        starts[name] = model.initial_state(th0, z0)
+        model.integrate(starts[name], 1.0, dt)  # compile / load the cache
+    # the models in turn, five rounds, the best of each: other work on the machine
+    # slows every model alike within a round and counts less in the best
+    best = dict.fromkeys(kernels, math.inf)
+    for _ in range(5):
+        for name, model in kernels.items():
+            k = n[name]
+            t = _best(lambda m=model, s=starts[name], k=k: m.integrate(s, k * dt, dt), repeat=1)
+            best[name] = min(best[name], t)
+    rate = {name: n[name] / best[name] for name in kernels}
     for name, r in rate.items():
         print(f"{name}: {r:,.0f} steps/s ({r / rate['coupled']:.3f} of coupled)")
     print(f"fk / coupled steps per second: {rate['fk'] / rate['coupled']:.3f} (target >= 0.25)")

@@ -358,9 +358,11 @@ def test_fk_kernel_converges_to_the_reference_at_finite_amplitude(case):
     against this independent reference at H/lambda = 1/20, upright, heeled 20 deg, heaved
     T/4 and swayed B/4 at four times of the encounter period (beam, oblique in 20 m of
     water, bow seas under way): the difference falls with the kernel's quadrature (Gauss
-    points per wetted piece, points of the surface polyline) to rounding.  Measured:
-    2.9e-4, 4.7e-8, 9.1e-12, 5.8e-13 of rho g V (V B for the moment) on the box, whose
-    wave is shortest (kB 1.3); the default (2, 9) is the model's, its error is stated."""
+    points per wetted piece, points of the surface polyline, the rest's nodes per panel
+    and panels per wavelength, panels ending at every vertex) to rounding.  Measured, of
+    rho g V (V B for the moment): box 3.4e-5, 4.9e-10, 9.1e-12, 5.8e-13; trawler oblique
+    in shallow water 3.7e-5, 1.2e-9, 5.5e-12, 2.0e-13; under way 7.4e-6, 1.3e-10, 4.3e-13,
+    2.5e-14.  The default (the first level) is the model's; its error is stated."""
     from hullsim.models.fk import fk_station_force
 
     name, sea = FK_SEAS[case][0], dict(FK_SEAS[case][1])
@@ -369,10 +371,18 @@ def test_fk_kernel_converges_to_the_reference_at_finite_amplitude(case):
     zero = SimpleNamespace(a22=0.0, a33=0.0, a44=0.0, b22=0.0, b33=0.0, b44=0.0)
     params = coupled.params_for(hull, zero)
     errors = []
-    for ng, npl in ((2, 9), (4, 33), (8, 129), (16, 257)):
-        model = coupled.Coupled(
-            params, wave, fk_station_force(params, wave, edge_points=ng, surface_points=npl)
+    levels = ((2, 9, 2, 6.0, 10.0), (4, 33, 4, 24.0, 0.0), (8, 129, 6, 96.0, 0.0))
+    for ng, npl, nr, ppw, corner in levels + ((16, 257, 8, 384.0, 0.0),):
+        fk = fk_station_force(
+            params,
+            wave,
+            edge_points=ng,
+            surface_points=npl,
+            rest_points=nr,
+            panels_per_wavelength=ppw,
+            corner_deg=corner,
         )
+        model = coupled.Coupled(params, wave, fk)
 
         def loads(t, y_g, z_g, theta, model=model):
             return model.rhs(t, np.array([y_g, z_g, theta, 0.0, 0.0, 0.0]))[2]

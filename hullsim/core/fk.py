@@ -6,9 +6,27 @@ the hull's pose (G at (y_G, z_G), absolute roll theta_a, earth frame), and cut b
 water surface across it: a polyline of ``npl`` points spread evenly over the section's
 earth-frame breadth at the station's x, each point at the height where the modelled
 pressure vanishes.  The wetted contour is the hull boundary below that polyline; the
-incident wave's pressure is integrated over it by Gauss-Legendre quadrature on each
-wetted piece of each edge (the edge split where it crosses the polyline's vertices), and
-the force -oint p n ds and its moment about G are summed with the station weights.
+incident wave's pressure is integrated over it, and the force -oint p n ds and its
+moment about G are summed with the station weights.
+
+The integration (:func:`fk_forces`) splits the pressure into its polynomial terms (of
+second degree, below) and the rest, and each is integrated exactly on its own form:
+
+* the polynomial terms on every wetted edge: on the runs of wholly wet edges from
+  prefix sums of the edges' moments, precomputed in the body frame
+  (:func:`edge_weights`), and on the edges the surface crosses by Gauss-Legendre points
+  on each wetted piece (the edge cut where it crosses the polyline and at its vertices);
+* the rest (of third degree in k times the distance from the surface particle, small and
+  smooth): each ring is cut into panels that end at its corners and are at most a
+  fraction of the wavelength long (:func:`panel_grid`); on each wet panel the exact
+  pressure is evaluated at a few nodes over its wetted part and interpolated by a
+  polynomial in arclength, which is integrated exactly against the same moments.
+
+The exact pressure is thus evaluated at a few points a station (the polyline's and the
+rest's nodes) instead of at every quadrature point of every edge; refined (more nodes,
+shorter panels, panels ending at every vertex, more polyline points) the result converges
+to the exact pressure's integral to rounding (tests/test_fk_reference.py), and at the
+defaults it is within 5e-5 of rho g V of it at H/lambda = 1/20 and kB up to 2.
 
 Pressure, in metres of water head q = p / (rho g), of the wave potential of
 :mod:`hullsim.waves` (component j: amplitude a_j, taper E_j, phase chi_j, wavenumber k_j,
@@ -450,16 +468,16 @@ def _place_nodes(ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, z
     lo, hi = _node_range(plo[p], phi[p])
     for jj in range(xr.shape[0]):
         tau = lo + (hi - lo) * xr[jj]
-        # the panel's edge holding tau (etau ascending along the panel)
-        a = pan_v0[p]
-        b = pan_v1[p]
-        while a < b:
-            mid = (a + b + 1) // 2
-            if etau[mid] <= tau:
-                a = mid
-            else:
-                b = mid - 1
-        ib = a + 1 if a < pan_v1[p] else pan_ve[p]
+        # the panel's edge holding tau (etau ascending along the panel), from where it
+        # would be were the panel's edges of one length
+        v0 = pan_v0[p]
+        v1 = pan_v1[p]
+        a = min(max(v0 + int(tau * (v1 - v0 + 1)), v0), v1)
+        while a > v0 and etau[a] > tau:
+            a -= 1
+        while a < v1 and etau[a + 1] <= tau:
+            a += 1
+        ib = a + 1 if a < v1 else pan_ve[p]
         f = (tau - etau[a]) / edtau[a] if edtau[a] > 0.0 else 0.0
         ys[npt] = ev[a, 0] + f * (ev[ib, 0] - ev[a, 0])
         zs[npt] = ev[a, 1] + f * (ev[ib, 1] - ev[a, 1])
@@ -550,11 +568,6 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     th = st[2]
     c = math.cos(th)
     s = math.sin(th)
-    for i in range(verts.shape[0]):
-        dy = verts[i, 0] - gy
-        dz = verts[i, 1] - gz
-        ev[i, 0] = yG + c * dy - s * dz
-        ev[i, 1] = zG + s * dy + c * dz
     nring = ring_ptr.shape[0] - 1
     npl = 2 if mask == FIRST else npl_max
     # the polynomial terms chosen, integrated exactly; the rest interpolated on panels
@@ -576,11 +589,17 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         while r1 < nring and ring_station[r1] == ss:
             r1 += 1
         x = xs[ss]
+        # the station's vertices in the earth frame, and its breadth there
         ylo = math.inf
         yhi = -math.inf
         for i in range(ring_ptr[r0], ring_ptr[r1]):
-            ylo = min(ylo, ev[i, 0])
-            yhi = max(yhi, ev[i, 0])
+            dy = verts[i, 0] - gy
+            dz = verts[i, 1] - gz
+            ye = yG + c * dy - s * dz
+            ev[i, 0] = ye
+            ev[i, 1] = zG + s * dy + c * dz
+            ylo = min(ylo, ye)
+            yhi = max(yhi, ye)
         hy = (yhi - ylo) / (npl - 1)
         if not hy > 0.0:
             r0 = r1
@@ -634,57 +653,54 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         for r in range(r0, r1):
             i0 = ring_ptr[r]
             i1 = ring_ptr[r + 1]
-            run = -1  # the first edge of the open run of wholly wet edges
-            for i in range(i0, i1 + 1):
+            i = i0
+            while i < i1:
                 ib = i + 1 if i + 1 < i1 else i0
-                wet = False
-                cut = False
-                if i < i1:
-                    za = ev[i, 1]
-                    zb = ev[ib, 1]
-                    wet = max(za, zb) < smin
-                    if not wet and min(za, zb) < smax:
-                        # within the surface's band: the depths below the polyline at
-                        # the ends, linear along the edge where it spans one segment
-                        va = (ev[i, 0] - ylo) * ihy
-                        vb = (ev[ib, 0] - ylo) * ihy
-                        ja = min(max(int(va), 0), npl - 2)
-                        jb = min(max(int(vb), 0), npl - 2)
-                        cut = True
-                        if ja == jb:
-                            sl = poly[ja + 1] - poly[ja]
-                            da = za - (poly[ja] + (va - ja) * sl)
-                            db = zb - (poly[ja] + (vb - ja) * sl)
-                            if da < 0.0 and db < 0.0:
-                                wet = True
-                                cut = False
-                            elif da >= 0.0 and db >= 0.0:
-                                cut = False
-                            else:
-                                wa = 0.0 if da < 0.0 else da / (da - db)
-                                wb = da / (da - db) if da < 0.0 else 1.0
-                                npc = _store_piece(
-                                    ev, i, ib, epan, etau, edtau, wa, wb, pcs, npc, plo, phi
-                                )
-                                cut = False
-                if run >= 0 and (not wet or epan[i] != epan[run]):
-                    p = epan[run]
+                za = ev[i, 1]
+                zb = ev[ib, 1]
+                j = -1  # the last edge of a run of wholly wet edges from i
+                if max(za, zb) < smin:
+                    # wholly wet: the run goes on while the next edge's end is below
+                    # the surface's lowest point, within the panel
+                    j = i
+                    p = epan[i]
+                    while j + 1 < i1 and epan[j + 1] == p:
+                        jb = j + 2 if j + 2 < i1 else i0
+                        if not ev[jb, 1] < smin:
+                            break
+                        j += 1
+                elif min(za, zb) < smax:
+                    # within the surface's band: the depths below the polyline at the
+                    # ends, linear along the edge where it spans one of its segments
+                    va = (ev[i, 0] - ylo) * ihy
+                    vb = (ev[ib, 0] - ylo) * ihy
+                    ja = min(max(int(va), 0), npl - 2)
+                    if ja != min(max(int(vb), 0), npl - 2):  # the general cut
+                        npc = _cut_edge(
+                            ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi
+                        )
+                    else:
+                        sl = poly[ja + 1] - poly[ja]
+                        da = za - (poly[ja] + (va - ja) * sl)
+                        db = zb - (poly[ja] + (vb - ja) * sl)
+                        if da < 0.0 and db < 0.0:
+                            j = i
+                        elif da < 0.0 or db < 0.0:
+                            wa = 0.0 if da < 0.0 else da / (da - db)
+                            wb = da / (da - db) if da < 0.0 else 1.0
+                            npc = _store_piece(
+                                ev, i, ib, epan, etau, edtau, wa, wb, pcs, npc, plo, phi
+                            )
+                if j >= 0:
+                    p = epan[i]
                     runs[0, nrun] = p
-                    runs[1, nrun] = run
-                    runs[2, nrun] = i - 1
+                    runs[1, nrun] = i
+                    runs[2, nrun] = j
                     nrun += 1
-                    plo[p] = min(plo[p], etau[run])
-                    phi[p] = max(phi[p], etau[i - 1] + edtau[i - 1])
-                    run = -1
-                if i == i1:
-                    break
-                if wet:
-                    if run < 0:
-                        run = i
-                elif cut:  # the polyline's vertices within its span: the general cut
-                    npc = _cut_edge(
-                        ev, i, ib, epan, etau, edtau, ylo, hy, npl, poly, pcs, npc, plo, phi
-                    )
+                    plo[p] = min(plo[p], etau[i])
+                    phi[p] = max(phi[p], etau[j] + edtau[j])
+                    i = j
+                i += 1
         # the rest at m nodes over each wet panel's wet range (at least a quarter of the
         # panel, so that its interpolant is well conditioned), as monomials in tau
         cf = coef[:0]
@@ -768,19 +784,22 @@ def panel_length(comp: np.ndarray, fkc: np.ndarray, per_wavelength: float) -> fl
 
 
 #: A ring's vertex where the contour turns by more than this (degrees) is a corner: the
-#: rest's panels end there (the rest along the contour is smooth between corners).
-CORNER_DEG = 75.0
+#: rest's panels end there (the rest along the contour is smooth between corners).  The
+#: bundled hulls' real corners (chines, keels, deck edges) turn by 15 degrees or more,
+#: the polygons of their curved sections by under 4.
+CORNER_DEG = 10.0
 
 
-def _ring_breaks(ring: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+def _ring_breaks(ring: np.ndarray, h: float, corner_deg: float) -> tuple[np.ndarray, np.ndarray]:
     """A ring started at its highest corner (or highest vertex, if it has none), and the
-    arclengths of its panels' ends: each run between corners cut into equal panels at
-    most ``h`` long.  Returns (ring, breaks) with breaks[0] = 0, breaks[-1] the girth."""
+    arclengths of its panels' ends: each run between corners (vertices where the ring
+    turns by more than ``corner_deg``) cut into equal panels at most ``h`` long.  Returns
+    (ring, breaks) with breaks[0] = 0, breaks[-1] the girth."""
     nxt = np.roll(ring, -1, axis=0)
     d = nxt - ring
     ang = np.arctan2(d[:, 1], d[:, 0])
     turn = np.abs((ang - np.roll(ang, 1) + np.pi) % (2.0 * np.pi) - np.pi)  # at vertex i
-    corner = np.degrees(turn) > CORNER_DEG
+    corner = np.degrees(turn) > corner_deg
     cand = np.flatnonzero(corner) if corner.any() else np.arange(len(ring))
     start = int(cand[np.argmax(ring[cand, 1])])
     ring = np.roll(ring, -start, axis=0)
@@ -799,7 +818,9 @@ def _ring_breaks(ring: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
     return ring, np.asarray(breaks)
 
 
-def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float) -> tuple:
+def panel_grid(
+    verts: np.ndarray, ring_ptr: np.ndarray, h: float, corner_deg: float = CORNER_DEG
+) -> tuple:
     """The rings cut into the rest's panels (:func:`_ring_breaks`), the edges split at the
     panels' ends.
 
@@ -809,6 +830,10 @@ def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float) -> tuple:
         The rings, :mod:`hullsim.core.clip`'s layout (body frame).
     h
         The longest panel, m (:func:`panel_length`).
+    corner_deg
+        The turn of the contour at a vertex, degrees, above which a panel ends there (0:
+        at every vertex, so that the rest is interpolated on straight pieces only and
+        converges with the panels to rounding; the default :data:`CORNER_DEG`).
 
     Returns
     -------
@@ -831,7 +856,7 @@ def panel_grid(verts: np.ndarray, ring_ptr: np.ndarray, h: float) -> tuple:
     pan_v1: list[int] = []
     pan_ve: list[int] = []
     for r in range(len(rp) - 1):
-        ring, brk = _ring_breaks(vv[rp[r] : rp[r + 1]], h)
+        ring, brk = _ring_breaks(vv[rp[r] : rp[r + 1]], h, corner_deg)
         npan = len(brk) - 1
         nxt = np.roll(ring, -1, axis=0)
         lens = np.hypot(*(nxt - ring).T)
@@ -936,8 +961,9 @@ def fk_args(
     ring_ptr: np.ndarray | list[int],
     ring_station: np.ndarray | list[int],
     verts: np.ndarray | None = None,
-    rest_points: int = 3,
-    panels_per_wavelength: float = 4.0,
+    rest_points: int = 2,
+    panels_per_wavelength: float = 6.0,
+    corner_deg: float = CORNER_DEG,
 ) -> tuple:
     """The ``fk`` tuple of :func:`fk_forces` and :func:`hullsim.core.coupled.coupled_rk4`.
 
@@ -959,7 +985,8 @@ def fk_args(
     ng = max(int(ng), (m + 2) // 2)
     xr = gauss_nodes(m)[:, 0].copy()
     vv = np.zeros((0, 2)) if verts is None else np.asarray(verts, dtype=float)
-    grid = panel_grid(vv, np.asarray(ring_ptr), panel_length(comp, fkc, panels_per_wavelength))
+    h = panel_length(comp, fkc, panels_per_wavelength)
+    grid = panel_grid(vv, np.asarray(ring_ptr), h, corner_deg)
     grid = grid + edge_weights(grid, m)
     gv, pan_ring = grid[0], grid[5]
     # the most nodes of a station, and the polyline

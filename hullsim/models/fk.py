@@ -9,7 +9,8 @@ surface through the surface particle above G, normal to g_e, and takes the press
 rho |g_e| times the depth below it (the uniform gradient of the main text, §2.4), ``fk``
 cuts each station by the wave surface itself (a polyline of the elevation across the
 section, earth frame) and integrates the incident wave's pressure over the wetted contour
-(Gauss quadrature on every wetted edge, :mod:`hullsim.core.fk`):
+(the polynomial terms exactly on every wetted edge, the rest interpolated on panels
+between the contour's corners, :mod:`hullsim.core.fk`):
 
     p = rho g (sum_j a_j f_j(z') cos chi_j - z),   f_j = cosh(k (z' + d)) / cosh(k d),
 
@@ -66,8 +67,9 @@ EXTENSION_TEXT = {
 #: rest's nodes per panel and panels per wavelength (:func:`hullsim.core.fk.fk_forces`).
 EDGE_POINTS = 2
 SURFACE_POINTS = 9
-REST_POINTS = 3
-PANELS_PER_WAVELENGTH = 4.0
+REST_POINTS = 2
+PANELS_PER_WAVELENGTH = 6.0
+CORNER_DEG = core_fk.CORNER_DEG
 
 
 def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[str, ...]:
@@ -118,6 +120,7 @@ def fk_station_force(
     surface_points: int = SURFACE_POINTS,
     rest_points: int = REST_POINTS,
     panels_per_wavelength: float = PANELS_PER_WAVELENGTH,
+    corner_deg: float = CORNER_DEG,
 ) -> tuple:
     """The station force of the ``fk`` model for :class:`hullsim.models.coupled.Coupled`.
 
@@ -138,6 +141,9 @@ def fk_station_force(
         The rest's nodes per panel and panels per wavelength of the rest
         (:func:`hullsim.core.fk.panel_length`), within :data:`hullsim.limits.FK_REST_POINTS`
         / ``FK_PANELS_PER_WAVELENGTH``.
+    corner_deg
+        The turn of a section's contour, degrees, above which the rest's panels end at a
+        vertex (:func:`hullsim.core.fk.panel_grid`), within :data:`hullsim.limits.FK_CORNER`.
 
     Returns
     -------
@@ -150,6 +156,7 @@ def fk_station_force(
     npl = limits.FK_SURFACE_POINTS.check(surface_points, "surface_points")
     nr = limits.FK_REST_POINTS.check(rest_points, "rest_points")
     ppw = limits.FK_PANELS_PER_WAVELENGTH.check(panels_per_wavelength, "panels_per_wavelength")
+    corner = limits.FK_CORNER.check(corner_deg, "corner_deg")
     mask = sum(TERMS[n] for n in names)
     comp, _ = wave.arrays
     return core_fk.fk_args(
@@ -165,6 +172,7 @@ def fk_station_force(
         params.verts,
         nr,
         ppw,
+        corner,
     )
 
 
@@ -173,7 +181,7 @@ class FKModel(CoupledModel):
 
     Parameters
     ----------
-    terms, extension, edge_points, surface_points, rest_points, panels_per_wavelength
+    terms, extension, edge_points, surface_points, rest_points, panels_per_wavelength, corner_deg
         As for :func:`fk_station_force` (checked here, at the point of input).
     """
 
@@ -196,6 +204,7 @@ class FKModel(CoupledModel):
         surface_points: int = SURFACE_POINTS,
         rest_points: int = REST_POINTS,
         panels_per_wavelength: float = PANELS_PER_WAVELENGTH,
+        corner_deg: float = CORNER_DEG,
     ) -> None:
         self.terms = parse_terms(terms)
         self.extension = parse_extension(extension)
@@ -205,6 +214,7 @@ class FKModel(CoupledModel):
         self.panels_per_wavelength = limits.FK_PANELS_PER_WAVELENGTH.check(
             panels_per_wavelength, "panels_per_wavelength"
         )
+        self.corner_deg = limits.FK_CORNER.check(corner_deg, "corner_deg")
 
     @property
     def options(self) -> dict:
@@ -216,6 +226,7 @@ class FKModel(CoupledModel):
             "surface_points_per_section": self.surface_points,
             "rest_nodes_per_panel": self.rest_points,
             "rest_panels_per_wavelength": self.panels_per_wavelength,
+            "rest_panel_corner_deg": self.corner_deg,
         }
 
     @property
@@ -246,6 +257,7 @@ class FKModel(CoupledModel):
                 self.surface_points,
                 self.rest_points,
                 self.panels_per_wavelength,
+                self.corner_deg,
             ),
         )
 
