@@ -175,7 +175,7 @@ CASES = {
         lambda box: run_sweep([Point("a", dict, {})], out_dir=" "),
         ("out_dir is empty",),
         ["integrity", "--ray", "5", "--F", "0.05", "--grid", "11", "--out", " "],
-        ("--out is empty",),
+        ("--out", "an empty file name"),
     ),
 }  # fmt: skip
 

@@ -217,3 +217,76 @@ def test_a_png_under_another_name_is_warned_of(capsys, tmp_path, name, says):
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     code, err = _run(capsys, [*argv[:-1], str(tmp_path / "E.PNG")])
     assert code == 0 and err == ""
+
+
+# ------------------------------------------- found by the corpus, fixed by the lead
+
+
+@pytest.mark.parametrize(
+    "spec",
+    ["first,,rocking", "first,", ",first", "first, ,rest"],
+    ids=["double", "end", "start", "blank"],
+)
+def test_an_empty_fk_term_is_refused(capsys, spec):
+    """An empty item in --fk-terms was dropped silently (first,,rocking ran first,rocking)."""
+    argv = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "6", *RUN[:4]]
+    code, err = _run(capsys, [*argv, "--model", "fk", "--fk-terms", spec])
+    assert_one_line(code, err, "--fk-terms", "an empty term")
+
+
+SIM = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "6", *RUN]
+
+
+@pytest.mark.parametrize(
+    "argv, opt",
+    [(SIM, "--csv"), (SIM, "--rrd"), (["gz", *BOX], "--png"), (["basin", "--grid", "8"], "--npz")],
+)
+def test_an_empty_output_name_is_refused(capsys, argv, opt):
+    """``--png ""`` wrote nothing and said nothing (exit 0); a blank name likewise."""
+    for name in ("", "   "):
+        code, err = _run(capsys, [*argv, opt, name])
+        assert_one_line(code, err, opt, "empty file name")
+
+
+def test_two_outputs_naming_one_file_are_refused(capsys, tmp_path):
+    """``--csv X --rrd X`` wrote the CSV and then the recording over it."""
+    out = tmp_path / "run.out"
+    argv = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "6", *RUN]
+    code, err = _run(capsys, [*argv, "--csv", str(out), "--rrd", str(tmp_path / "." / "run.out")])
+    assert_one_line(code, err, "--csv and --rrd", "the same file")
+    assert not out.exists()
+
+
+def test_basin_hull_names_the_wave_option(capsys):
+    """basin HULL said "wave height = 1e+300 m" (the library's term) where the user gave
+    --wave-height."""
+    code, err = _run(
+        capsys, ["basin", "trawler", "--wave-height", "1e300", "--wave-period", "5", "--grid", "5"]
+    )
+    assert_one_line(code, err, "--wave-height", "outside [0, 100] m")
+
+
+@pytest.mark.parametrize(
+    "kw, needle",
+    [
+        (dict(models=[]), "no model"),
+        (dict(models=3), "a name or a list of names"),
+        (dict(models=None), "a name or a list of names"),
+        (dict(models=["reduced", 2]), "unknown model 2"),
+        (dict(initial_roll="5"), "initial"),
+        (dict(capsize_angle="1"), "capsize"),
+    ],
+)
+def test_simulate_api_refuses_malformed_arguments(box, kw, needle):
+    """hullsim.simulate raised TypeError for these (or returned nothing for no model)."""
+    sea = hullsim.sea(height=1.0, period=6.0)
+    with pytest.raises(HullsimError, match=needle):
+        hullsim.simulate(box, sea, duration=2.0, dt=0.05, **kw)
+
+
+def test_simulate_api_refuses_a_hull_or_sea_of_the_wrong_kind(box):
+    sea = hullsim.sea(height=1.0, period=6.0)
+    with pytest.raises(HullsimError, match="hull must be a Hull"):
+        hullsim.simulate("box-2to1", sea, duration=2.0, dt=0.05)
+    with pytest.raises(HullsimError, match="sea must be a Wave"):
+        hullsim.simulate(box, {"height": 1.0}, duration=2.0, dt=0.05)

@@ -125,7 +125,7 @@ def hull_model(
     limits.OMEGA.check(
         omega, f"{n['period']}: frequency ratio omega (wave / natural roll frequency) {wave_of}"
     )
-    sea = hull_wave(hull, height, period, heading_deg, speed=speed)
+    sea = hull_wave(hull, height, period, heading_deg, speed=speed, names=n)
     model, can = hull_equation(hull, sea, omega=omega)
     _check_model(
         model,
@@ -144,18 +144,26 @@ def hull_wave(
     linear: bool = True,
     phase_deg: float | None = None,
     speed: float = 0.0,
+    names: dict[str, str] | None = None,
 ) -> Any:
     """The deep-water regular wave of the hull basins and diagrams (the one place they
     build their sea): linearised for the reduced model (the paper's g_e), full for the
     coupled one, of phase ``-phase_deg`` at t = 0 (the start phase omega t0; None: the
     wave's phase 0, the reduced model's start phase entering through its forcing tables),
-    met at forward speed ``speed`` (m/s).
+    met at forward speed ``speed`` (m/s); ``names`` those of :func:`hullsim.waves.regular`.
     """
     from hullsim.waves import regular
 
     phase = 0.0 if phase_deg is None else -math.radians(phase_deg)
     return regular(
-        height, period, heading_deg=heading_deg, linear=linear, phase=phase, g=hull.g, speed=speed
+        height,
+        period,
+        heading_deg=heading_deg,
+        linear=linear,
+        phase=phase,
+        g=hull.g,
+        speed=speed,
+        names=names,
     )
 
 

@@ -82,10 +82,11 @@ def parse_terms(spec: str | Iterable[str], what: str = "--fk-terms") -> tuple[st
     """
     names = spec.split(",") if isinstance(spec, str) else list(spec)
     names = [str(n).strip().lower() for n in names]
-    names = [n for n in names if n]
     choose = f"choose from {', '.join(TERMS)} (comma-separated) or all"
-    if not names:
+    if not any(names):
         raise HullsimError(f"{what}: no term named: {choose}")
+    if not all(names):
+        raise HullsimError(f"{what}: an empty term in {spec!r}: {choose}")
     if names == ["all"]:
         return tuple(TERMS)
     bad = [n for n in names if n not in TERMS]

@@ -150,7 +150,9 @@ def prepare(
     except HullsimError as exc:
         can, note = None, str(exc)
     if capsize_angle is not None:
-        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), _names(names)["capsize_angle"])
+        what = _names(names)["capsize_angle"]
+        limits.POSE_ROLL.check(capsize_angle, what)  # a real number, before its degrees
+        limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), what)
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
     else:
@@ -601,6 +603,23 @@ class Simulation:
         return buf.getvalue()
 
 
+def model_names(models: str | Sequence[str]) -> list[str]:
+    """The models a run names: one name of :data:`hullsim.models.MODELS`, ``"all"``, or a
+    list of names (repeats dropped), else a :class:`HullsimError`."""
+    choose = f"choose {', '.join(MODELS)} or all"
+    if isinstance(models, str):  # one name, or "all"
+        models = list(MODELS) if models == "all" else [models]
+    elif not isinstance(models, Sequence | set | frozenset):
+        raise HullsimError(f"models must be a name or a list of names: {choose}")
+    names = list(dict.fromkeys(models))
+    if not names:
+        raise HullsimError(f"no model named: {choose}")
+    for m in names:
+        if not isinstance(m, str) or m not in MODELS:
+            raise HullsimError(f"unknown model {m!r}: {choose}")
+    return names
+
+
 def prepare_run(
     hull,
     wave,
@@ -626,9 +645,16 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
+    from hullsim.hull import Hull
     from hullsim.models.reduction import check_reduction
+    from hullsim.stability import check_sampling
+    from hullsim.waves import Wave
 
     n = _names(names)
+    if not isinstance(hull, Hull):
+        raise HullsimError(f"hull must be a Hull (hullsim.load_hull), got {type(hull).__name__}")
+    if not isinstance(wave, Wave):
+        raise HullsimError(f"sea must be a Wave (hullsim.sea), got {type(wave).__name__}")
     check_reduction(reduction, n["reduction"])  # before any work
     nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
@@ -640,15 +666,12 @@ def prepare_run(
             f"{hull.vmax:.4g} m from static balance it starts wholly dry or wholly submerged"
         )
     if initial_roll is not None:
+        limits.POSE_ROLL.check(initial_roll, n["initial_roll"])  # a real number first
         limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
-    if isinstance(models, str):  # one name, or "all"
-        models = list(MODELS) if models == "all" else [models]
-    models = list(dict.fromkeys(models))
-    for m in models:
-        if m not in MODELS:
-            raise HullsimError(f"unknown model {m!r}: choose {', '.join(MODELS)} or all")
+    models = model_names(models)
     check_work(hull.sections.n_stations, nsteps, models, n)
     check_depth(hull, wave, n)
+    check_sampling(hull, wave)
     s = prepare(hull, wave, capsize_angle, n, reduction)
     s.fastest = fastest_motion(hull, s.lin, wave, models, n)
     check_dt(dt, *s.fastest, duration, n)

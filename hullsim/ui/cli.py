@@ -118,6 +118,9 @@ def main(argv: list[str] | None = None) -> int:
     # a terminated run unwinds like an interrupted one: files being written are removed
     signal.signal(signal.SIGTERM, _terminate)
     try:
+        from hullsim.ui.common import check_output_paths
+
+        check_output_paths(args)
         return int(args.func(args) or 0)
     except HullsimError as exc:
         sys.stderr.write(f"hullsim {args.command}: error: {exc}\n")

@@ -180,7 +180,10 @@ def report(
     result = res.to_json() | prov | extra
     lines = [res.text()]
     if args.csv:
-        write_text(args.csv, res.csv_text(f"hullsim {args.command}: " + dumps(prov)))
+        comment = f"hullsim {args.command}: " + dumps(prov)
+        if csv == "time series":  # one comment line above the header, as it always was
+            comment = comment.replace("\n", " ")
+        write_text(args.csv, res.csv_text(comment))
         lines.append(f"{csv} written to {args.csv}")
     if plot is not None and args.png:
         plot(args.png)

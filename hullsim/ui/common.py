@@ -283,6 +283,34 @@ def write_npz(path: str, arrays: dict) -> None:
             np.savez_compressed(fh, **arrays)
 
 
+#: The options that name a file or directory written, by their dest.
+OUTPUT_OPTIONS = ("csv", "png", "rrd", "npz", "out")
+
+
+def check_output_paths(args: argparse.Namespace) -> None:
+    """Refuse an empty output name (it wrote nothing, silently) and two outputs of one
+    command that name the same file (the second overwrote the first).
+
+    Raises
+    ------
+    HullsimError
+        Naming the option(s).
+    """
+    import os
+
+    seen: dict[str, str] = {}
+    for dest in OUTPUT_OPTIONS:
+        value = getattr(args, dest, None)
+        if value is None:
+            continue
+        if not str(value).strip():
+            raise HullsimError(f"--{dest}: an empty file name")
+        key = os.path.realpath(os.path.expanduser(str(value)))
+        if key in seen:
+            raise HullsimError(f"--{seen[key]} and --{dest} name the same file {value!r}")
+        seen[key] = dest
+
+
 def add_output_args(p: argparse.ArgumentParser, png: str | None = "write a plot to FILE") -> None:
     """Add ``--json`` (and ``--png FILE``, with the help ``png``)."""
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
