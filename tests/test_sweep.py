@@ -173,10 +173,10 @@ def test_cli_integrity_png_npz_text(tmp_path, capsys):
     assert main(argv) == 0
     text = capsys.readouterr().out
     assert "Melnikov F_M" in text and len(text.splitlines()) == 1 + 3 + 1
-    d = np.load(npz)
-    np.testing.assert_allclose(d["F"], [0.05, 0.07, 0.09])
-    np.testing.assert_allclose(d["G"], -5 * d["F"])
-    assert d["GIM"][0] > d["GIM"][-1]
+    with np.load(npz) as d:
+        np.testing.assert_allclose(d["F"], [0.05, 0.07, 0.09])
+        np.testing.assert_allclose(d["G"], -5 * d["F"])
+        assert d["GIM"][0] > d["GIM"][-1]
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
