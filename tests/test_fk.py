@@ -294,9 +294,11 @@ def test_term_and_extension_names_are_checked():
         with pytest.raises(HullsimError) as e:
             parse_terms(bad)
         msg = str(e.value)
-        assert "\n" not in msg and "--fk-terms" in msg
-    with pytest.raises(HullsimError, match="--fk-extension 'cubic'"):
+        assert "\n" not in msg and msg.startswith("pressure terms") and "--" not in msg
+    with pytest.raises(HullsimError, match="pressure extension 'cubic'"):
         parse_extension("cubic")
+    with pytest.raises(HullsimError, match="--fk-terms: 'foo'"):
+        FKModel("first,foo", names={"terms": "--fk-terms"})
     with pytest.raises(HullsimError, match="surface_points"):
         FKModel(surface_points=2)
     with pytest.raises(HullsimError, match="edge_points"):

@@ -304,7 +304,11 @@ def fk_model(args: argparse.Namespace) -> dict:
     from hullsim.models.fk import FKModel
 
     return {
-        "fk": FKModel(terms if terms is not None else "all", ext if ext is not None else "wheeler")
+        "fk": FKModel(
+            terms if terms is not None else "all",
+            ext if ext is not None else "wheeler",
+            names={"terms": "--fk-terms", "extension": "--fk-extension"},
+        )
     }
 
 
