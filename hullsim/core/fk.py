@@ -491,25 +491,25 @@ def _interpolant(qb, k0, vinv, lo, hi, coef, p):
     its node range), as monomial coefficients in the panel's tau, into coef[p]."""
     m = coef.shape[1]
     lo, hi = _node_range(lo, hi)
-    w = hi - lo
-    # coefficients in xi = (tau - lo) / w, then in tau (xi^e expanded binomially)
-    for e in range(m):
-        coef[p, e] = 0.0
-    iw = 1.0 / w
-    sw = 1.0
-    for e in range(m):
+    # P(xi) = sum_e v_e xi^e with xi = (tau - lo) / w = a tau + b: P in tau by Horner's
+    # rule in (a tau + b), v_e from the highest degree down
+    a = 1.0 / (hi - lo)
+    b = -lo * a
+    for e in range(m - 1, -1, -1):
         v = 0.0
         for jj in range(m):
             v += vinv[e, jj] * qb[k0 + jj]
-        v *= sw  # / w^e
-        sw *= iw
-        # (tau - lo)^e = sum_l C(e, l) tau^l (-lo)^(e - l), from l = e down
-        b = 1.0
-        pw = 1.0
-        for ll in range(e, -1, -1):
-            coef[p, ll] += v * b * pw
-            b = b * ll / (e - ll + 1)
-            pw *= -lo
+        if e == m - 1:
+            coef[p, 0] = v
+            for ll in range(1, m):
+                coef[p, ll] = 0.0
+            continue
+        # coef := coef * (a tau + b) + v, its degree m - 2 - e before
+        deg = m - 2 - e
+        coef[p, deg + 1] = coef[p, deg] * a
+        for ll in range(deg, 0, -1):
+            coef[p, ll] = coef[p, ll] * b + coef[p, ll - 1] * a
+        coef[p, 0] = coef[p, 0] * b + v
     return 0
 
 
