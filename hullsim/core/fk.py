@@ -967,16 +967,18 @@ def fk_args(
 ) -> tuple:
     """The ``fk`` tuple of :func:`fk_forces` and :func:`hullsim.core.coupled.coupled_rk4`.
 
-    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta, grid, coef, xr, vinv): the terms
-    (bits of :data:`FIRST` ...; 0 is the coupled model's clip, and the rest is then not
-    read), the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
+    (mask, ext, npl, fkc, depth, gauss, ev, buf, cw, sta, grid, coef, xr, vinv, scr): the
+    terms (bits of :data:`FIRST` ...; 0 is the coupled model's clip, and the rest is then
+    not read), the extension (:data:`WHEELER` or :data:`LINEAR`), the polyline's points,
     :func:`component_factors`, the depth, :func:`gauss_nodes` (at least (rest_points +
     1) / 2 of them, so that the rest's interpolant times the moment arm is integrated
-    exactly), scratch (the earth position of every vertex of the grid, the points of one
-    station (8, n), that of :func:`heads` (Nc,)), the
-    per-station wave quantities (Ns, 5), :func:`panel_grid` of the rings ``verts`` (body
-    frame), the interpolants' coefficients (one row per panel), and the rest's nodes on
-    a panel (Gauss-Legendre on [0, 1]) with the inverse of their Vandermonde matrix.
+    exactly), scratch (the earth position of every vertex of the grid; the polyline's or
+    the rest nodes' points, heads and the polyline's heights of one station (8, n); that of
+    :func:`heads` (Nc,)), the per-station wave quantities (Ns, 5), :func:`panel_grid` of
+    the rings ``verts`` (body frame) with :func:`edge_weights`, the interpolants'
+    coefficients (one row per panel), the rest's nodes on a panel (Gauss-Legendre on [0,
+    1]) with the inverse of their Vandermonde matrix, and the scratch of a station's walk
+    (each panel's wet range of tau, the runs, the pieces).
     """
     ring_st = np.asarray(ring_station, dtype=np.int64)
     ns = int(np.max(ring_st)) + 1 if len(ring_st) else 1
