@@ -518,15 +518,16 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     """Force (F_y, F_z) and moment about G of the pressure on every station's wetted contour.
 
     The head of the polynomial terms (bits of :data:`FIRST` ... :data:`OBLIQUE` in the
-    mask) is integrated exactly, by Gauss-Legendre points on each wetted piece of each
-    edge; the :data:`REST` (the exact head less all four polynomial terms: of third
-    degree in k times the distance from the surface particle) is evaluated at ``m``
-    Gauss-Legendre nodes of each wet panel (each ring cut into panels of equal arclength,
-    at most :func:`panel_length` long, the edges split at their ends: :func:`panel_grid`),
+    mask) is integrated exactly: on runs of wholly wet edges from the prefix sums of
+    :func:`edge_weights`, on the edges the surface crosses by Gauss-Legendre points on
+    each wetted piece.  The :data:`REST` (the exact head less all four polynomial terms:
+    of third degree in k times the distance from the surface particle) is evaluated at
+    ``m`` Gauss-Legendre nodes over the wetted part of each wet panel (the rings cut at
+    their corners into panels at most :func:`panel_length` long: :func:`panel_grid`),
     interpolated by the polynomial of degree m - 1 in arclength through them, and that
-    integrated exactly on the pieces.  Refined (more nodes, shorter panels, more Gauss
-    and polyline points) it converges to the exact pressure's integral to rounding
-    (tests/test_fk_reference.py).
+    integrated exactly against the same weights.  Refined (more nodes, shorter panels,
+    panels ending at every vertex, more Gauss and polyline points) it converges to the
+    exact pressure's integral to rounding (tests/test_fk_reference.py).
 
     Parameters
     ----------
