@@ -462,10 +462,10 @@ def _node_range(lo, hi):
 
 
 @nb.njit(cache=True, nogil=True)
-def _place_nodes(ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs, npt):
-    """The earth points of panel p's rest nodes (``xr`` over its node range, placed on the
-    panel's edges by tau) into ys, zs from npt.  Returns the new npt."""
-    lo, hi = _node_range(plo[p], phi[p])
+def _place_nodes(ev, p, lo, hi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs, npt):
+    """The earth points of panel p's rest nodes (``xr`` over its node range [lo, hi] of
+    :func:`_node_range`, placed on the panel's edges by tau) into ys, zs from npt.
+    Returns the new npt."""
     for jj in range(xr.shape[0]):
         tau = lo + (hi - lo) * xr[jj]
         # the panel's edge holding tau (etau ascending along the panel), from where it
@@ -488,9 +488,8 @@ def _place_nodes(ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, z
 @nb.njit(cache=True, nogil=True)
 def _interpolant(qb, k0, vinv, lo, hi, coef, p):
     """Panel p's rest interpolant through its node heads qb[k0:k0 + m] (nodes at ``xr`` of
-    its node range), as monomial coefficients in the panel's tau, into coef[p]."""
+    its node range [lo, hi]), as monomial coefficients in the panel's tau, into coef[p]."""
     m = coef.shape[1]
-    lo, hi = _node_range(lo, hi)
     # P(xi) = sum_e v_e xi^e with xi = (tau - lo) / w = a tau + b: P in tau by Horner's
     # rule in (a tau + b), v_e from the highest degree down
     a = 1.0 / (hi - lo)
@@ -560,10 +559,10 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
     verts, ring_ptr, epan, etau, edtau, pan_ring, pan_v0, pan_v1, pan_ve, wt, cum = grid
     ys = buf[0]
     zs = buf[1]
-    qb = buf[4]
-    dqb = buf[5]
-    eb = buf[6]
-    poly = buf[7]
+    qb = buf[2]
+    dqb = buf[3]
+    eb = buf[4]
+    poly = buf[5]
     yG = st[0]
     zG = st[1]
     th = st[2]
@@ -708,10 +707,12 @@ def fk_forces(t, st, geo, gy, gz, rho, g, wv, pulse, sta, fk):
         if rest:
             npt = 0
             for p in range(p0, p1):
-                if phi[p] >= plo[p]:
+                if phi[p] >= plo[p]:  # wet: its nodes' range from here on
+                    plo[p], phi[p] = _node_range(plo[p], phi[p])
                     npt = _place_nodes(
-                        ev, p, plo, phi, pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs, npt
-                    )
+                        ev, p, plo[p], phi[p], pan_v0, pan_v1, pan_ve, etau, edtau, xr, ys, zs,
+                        npt,
+                    )  # fmt: skip
             heads(REST, sc, wv, fkc, pulse, depth, ext, x, t, ys, zs, npt, cw, qb, dqb, eb)
             npt = 0
             for p in range(p0, p1):
@@ -974,7 +975,7 @@ def fk_args(
     :func:`component_factors`, the depth, :func:`gauss_nodes` (at least (rest_points +
     1) / 2 of them, so that the rest's interpolant times the moment arm is integrated
     exactly), scratch (the earth position of every vertex of the grid; the polyline's or
-    the rest nodes' points, heads and the polyline's heights of one station (8, n); that of
+    the rest nodes' points, heads and the polyline's heights of one station (6, n); that of
     :func:`heads` (Nc,)), the per-station wave quantities (Ns, 5), :func:`panel_grid` of
     the rings ``verts`` (body frame) with :func:`edge_weights`, the interpolants'
     coefficients (one row per panel), the rest's nodes on a panel (Gauss-Legendre on [0,
@@ -1005,7 +1006,7 @@ def fk_args(
         float(depth),
         gauss_nodes(ng),
         np.empty((max(len(gv), 1), 2)),
-        np.empty((8, npt)),
+        np.empty((6, npt)),
         np.empty(max(comp.shape[0], 1)),
         np.empty((ns, 5)),
         grid,
