@@ -234,11 +234,13 @@ def check_run(
     int
         The number of steps.
     """
+    from hullsim.waves import check_heading
+
     n = _names(names)
     steps = run_steps(duration, dt, n)
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
         check_work(stations, steps, models, n)  # before the hull is sliced
-    limits.WAVE_HEADING.check(heading_deg, n["heading"])
+    check_heading(heading_deg, n["heading"])
     limits.SPEED.check(speed, n["speed"])
     if initial_roll_deg is not None:
         limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])

@@ -257,10 +257,10 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
 def _models(args: argparse.Namespace) -> list[str]:
     """The models ``--model`` names (all of :data:`hullsim.models.MODELS` for ``all``,
     :data:`hullsim.models.DEFAULT` without it)."""
+    from hullsim.models.simulate import model_names
+
     name = getattr(args, "model", None)  # validate runs the default ones
-    if name is None:
-        return list(DEFAULT)
-    return list(MODELS) if name == "all" else [name]
+    return list(DEFAULT) if name is None else model_names(name)
 
 
 def run(args: argparse.Namespace) -> int:
