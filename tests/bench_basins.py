@@ -10,6 +10,7 @@ import time
 
 import numpy as np
 import pytest
+from benchtools import best_time
 
 from hullsim.dynamics.basins import (
     DEFAULT_ESCAPE,
@@ -32,12 +33,7 @@ CASES = [
 
 def _best_of(fn, n=3):
     fn()  # compile / warm up
-    times = []
-    for _ in range(n):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
+    return best_time(fn, n, clock=time.perf_counter)
 
 
 def test_bench_256_basin_time():

@@ -10,24 +10,15 @@ nothing about speed.
 from __future__ import annotations
 
 import math
-import time
 
 import pytest
+from benchtools import best_time
 
 import hullsim.hydrostatics as hs
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import coupled, simulate
 from hullsim.models.fk import FKModel
-
-
-def _best(fn, repeat=3):
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        best = min(best, time.process_time() - t0)
-    return best
 
 
 @pytest.mark.benchmark
@@ -56,7 +47,7 @@ def test_bench_fk_vs_coupled():
     for _ in range(5):
         for name, model in kernels.items():
             k = n[name]
-            t = _best(lambda m=model, s=starts[name], k=k: m.integrate(s, k * dt, dt), repeat=1)
+            t = best_time(lambda m=model, s=starts[name], k=k: m.integrate(s, k * dt, dt), repeat=1)
             best[name] = min(best[name], t)
     rate = {name: n[name] / best[name] for name in kernels}
     for name, r in rate.items():

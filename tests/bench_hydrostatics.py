@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import math
 import time
+from functools import partial
 
 import numpy as np
 import pytest
 import shapely
+from benchtools import best_time
 from shapely.geometry import Polygon
 
 import hullsim
@@ -24,14 +26,7 @@ from hullsim.hydrostatics import gz_curve
 pytestmark = pytest.mark.benchmark
 
 
-def _best(fn, repeat=7, number=50):
-    best = math.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            fn()
-        best = min(best, (time.perf_counter() - t) / number)
-    return best
+_best = partial(best_time, repeat=7, number=50, clock=time.perf_counter)
 
 
 def test_kernel_against_shapely():

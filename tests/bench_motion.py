@@ -10,22 +10,17 @@ from __future__ import annotations
 
 import math
 import time
+from functools import partial
 
 import pytest
+from benchtools import best_time
 
 import hullsim.hydrostatics as hs
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import coupled, mapping, reduced, simulate
 
-
-def _best(fn, repeat=3):
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+_best = partial(best_time, clock=time.perf_counter)
 
 
 @pytest.mark.benchmark

@@ -15,22 +15,12 @@ import math
 import time
 
 import pytest
+from benchtools import best_time
 
 import hullsim.hydrostatics as hs
 from hullsim import waves
 from hullsim.hull import load_hull
 from hullsim.models import coupled, reduced, reduction, simulate
-
-
-def _best(fn, repeat=3):
-    """Best CPU time of ``repeat`` calls, s (CPU, not wall, time: on a shared machine the
-    other processes' share would otherwise enter both models' figures unequally)."""
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        best = min(best, time.process_time() - t0)
-    return best
 
 
 @pytest.mark.benchmark
@@ -47,7 +37,7 @@ def test_bench_reduced_waves_vs_coupled(heading):
     dt, duration = 0.02, 600.0
     n = int(round(duration / dt))
     model.integrate(s0, 1.0, dt)  # compile / load the cache
-    t_c = _best(lambda: model.integrate(s0, duration, dt), repeat=2)
+    t_c = best_time(lambda: model.integrate(s0, duration, dt), repeat=2)
     t0 = time.perf_counter()
     tables = reduction.wave_tables(hull, wave)
     t_tab = time.perf_counter() - t0
@@ -58,7 +48,7 @@ def test_bench_reduced_waves_vs_coupled(heading):
         waves=tables,
     )
     reduced.integrate(p, wave, th0, 1.0, dt)
-    t_r = _best(lambda: reduced.integrate(p, wave, th0, duration, dt), repeat=5)
+    t_r = best_time(lambda: reduced.integrate(p, wave, th0, duration, dt), repeat=5)
     print(
         f"\nheading {heading:g}°, wigley 60 stations: coupled {n / t_c:,.0f} RK4 steps/s, "
         f"reduced along the hull ({tables.harmonics} harmonics) {n / t_r:,.0f} steps/s: "

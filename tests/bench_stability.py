@@ -10,11 +10,12 @@ trim; and the family alone (16 x 21 static balances with GM).
 
 from __future__ import annotations
 
-import math
 import time
+from functools import partial
 
 import numpy as np
 import pytest
+from benchtools import best_time
 
 import hullsim
 from hullsim import stability as st
@@ -22,13 +23,7 @@ from hullsim import stability as st
 pytestmark = pytest.mark.benchmark
 
 
-def _best(fn, repeat=5):
-    best = math.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
+_best = partial(best_time, repeat=5, clock=time.perf_counter)
 
 
 def test_gz_wave_phases_16_dtmb(dtmb_path):
