@@ -945,7 +945,7 @@ def edge_weights(grid: tuple, m: int) -> tuple[np.ndarray, np.ndarray]:
             wt[:, c, k] = (mk * dens[c]) @ gl[:, 1]
     run = np.zeros((3, 6 + m))
     for i in range(ne):
-        if i == 0 or epan[i] != epan[i - 1] or i in grp:
+        if i == 0 or epan[i] != epan[i - 1]:  # a new panel (a ring's first is one too)
             run = np.zeros((3, 6 + m))
         run = run + wt[i]
         cum[i] = run
