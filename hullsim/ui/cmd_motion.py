@@ -15,10 +15,9 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     add_wave_args,
-    emit,
+    finish,
     load_hull_from_args,
     progress_bar,
-    provenance,
     warnings_after_checks,
 )
 
@@ -146,56 +145,6 @@ def add_recording_args(p: argparse.ArgumentParser) -> None:
         metavar="N",
         help="section frames per simulated second in the recording, at most (60)",
     )
-
-
-def write_rrd(args: argparse.Namespace, sim, prov: dict, extra: dict | None = None) -> dict:
-    """Write the recording asked for by ``--rrd`` (viz is imported here only)."""
-    from hullsim.io import dumps
-    from viz.recording import record_simulation
-
-    props = {
-        "provenance": {"hullsim_version": prov["hullsim_version"], "inputs": dumps(prov["inputs"])}
-    }
-    props.update(extra or {})
-    return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
-
-
-def report(
-    args: argparse.Namespace,
-    res,
-    prov: dict,
-    sim=None,
-    plot=None,
-    csv: str = "time series",
-    rrd: dict | None = None,
-    **extra,
-) -> int:
-    """Print a run's result ``res`` (``to_json()`` with the provenance ``prov`` and
-    ``extra``, or ``text()``) and write what the options ask for: ``--csv`` the
-    ``csv_text`` of ``res`` (its ``csv``: "time series" or "table"), ``--png`` by
-    ``plot(path)``, ``--rrd`` the recording of the simulation ``sim`` (with the
-    properties ``rrd``)."""
-    from hullsim.io import dumps, write_text
-
-    result = res.to_json() | prov | extra
-    lines = [res.text()]
-    if args.csv:
-        comment = f"hullsim {args.command}: " + dumps(prov)
-        if csv == "time series":  # one comment line above the header, as it always was
-            comment = comment.replace("\n", " ")
-        write_text(args.csv, res.csv_text(comment))
-        lines.append(f"{csv} written to {args.csv}")
-    if plot is not None and args.png:
-        plot(args.png)
-        lines.append(f"plot written to {args.png}")
-    if getattr(args, "rrd", None):
-        result["recording"] = rec = write_rrd(args, sim, prov, rrd)
-        lines.append(
-            f"rerun recording written to {args.rrd} ({rec['frames']} frames): open it with "
-            f"`rerun {args.rrd}`"
-        )
-    emit(result, args, "\n".join(lines))
-    return 0
 
 
 def make_wave(args: argparse.Namespace, g: float):
@@ -329,5 +278,5 @@ def _run(args: argparse.Namespace, release) -> int:
     sim = simulate(
         hull, wave, models, *run, bar, RUN_OPTIONS, reduction=args.reduction, configured=configured
     )
-    prov = provenance(args, hull_resolved=hull.source, seed=args.seed, dt=args.dt)
-    return report(args, sim, prov, sim, seed=args.seed)
+    extra = {"hull_resolved": hull.source, "seed": args.seed, "dt": args.dt}
+    return finish(args, sim, sim=sim, keys={"seed": args.seed}, **extra)

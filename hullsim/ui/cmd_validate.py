@@ -13,7 +13,6 @@ from hullsim.ui.cmd_motion import (
     check_run_args,
     load_sea,
     progress,
-    report,
 )
 from hullsim.ui.common import (
     LOADING_OPTIONS,
@@ -23,9 +22,9 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     add_sweep_args,
+    finish,
     hull_overrides,
     parse_range,
-    provenance,
     warnings_after_checks,
 )
 
@@ -110,8 +109,8 @@ def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
 
         plot_histories(v.sim, v.metrics, path, title=f"{hull.name}: coupled vs reduced")
 
-    prov = provenance(args, hull, seed=args.seed, dt=args.dt)
-    return report(args, v, prov, v.sim, plot, rrd={"validate": v.scalars()})
+    extra = {"seed": args.seed, "dt": args.dt}
+    return finish(args, v, hull, plot, sim=v.sim, rrd={"validate": v.scalars()}, **extra)
 
 
 def _sweep_values(text: str | None, single: float | None, option: str, single_option: str):
@@ -168,5 +167,4 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         title = f"{res.hull.name}: coupled vs reduced (heave/roll {ratio:.2f})"
         plot_sweep(res.rows, lin.omega_roll, lin.omega_heave, path, title=title)
 
-    prov = provenance(args, res.hull, seed=args.seed, dt=args.dt)
-    return report(args, res, prov, plot=plot, csv="table")
+    return finish(args, res, res.hull, plot, csv="table", seed=args.seed, dt=args.dt)

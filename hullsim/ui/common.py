@@ -350,20 +350,55 @@ def finish(
     hull: Any = None,
     plot: Any = None,
     text: str | None = None,
+    *,
+    csv: str = "time series",
+    sim: Any = None,
+    rrd: dict | None = None,
+    keys: dict | None = None,
     **extra: Any,
 ) -> int:
-    """A command's outputs of its result ``res`` (``to_json()``, ``text()``): ``--npz``
-    its ``arrays()`` (where the command has the option), ``--png`` by ``plot(path)``, and
-    the JSON (with :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text
-    (``text``, default ``res.text()``)."""
+    """A command's outputs of its result ``res`` (``to_json()``, ``text()``): ``--npz`` its
+    ``arrays()``, ``--csv`` its ``csv_text()`` (``csv``: "time series" or "table"; the
+    provenance on one comment line above the header), ``--png`` by ``plot(path)``,
+    ``--rrd`` the recording of the simulation ``sim`` (with the properties ``rrd``), each
+    where the command has the option and it was given; then the JSON (with the further
+    ``keys`` and :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text
+    (``text``, default ``res.text()``, and a line per file written)."""
+    from hullsim.io import dumps, write_text
+
+    prov = provenance(args, hull, **extra)
+    result = res.to_json() | prov | (keys or {})
+    lines = [res.text() if text is None else text]
     if getattr(args, "npz", None):
         write_npz(args.npz, res.arrays())
+    if getattr(args, "csv", None):
+        comment = f"hullsim {args.command}: " + dumps(prov).replace("\n", " ")
+        write_text(args.csv, res.csv_text(comment))
+        lines.append(f"{csv} written to {args.csv}")
     if plot is not None and getattr(args, "png", None):
         plot(args.png)
-    emit(
-        res.to_json() | provenance(args, hull, **extra), args, res.text() if text is None else text
-    )
+        lines.append(f"plot written to {args.png}")
+    if sim is not None and getattr(args, "rrd", None):
+        result["recording"] = rec = write_rrd(args, sim, prov, rrd)
+        lines.append(
+            f"rerun recording written to {args.rrd} ({rec['frames']} frames): open it with "
+            f"`rerun {args.rrd}`"
+        )
+    emit(result, args, "\n".join(lines))
     return 0
+
+
+def write_rrd(args: argparse.Namespace, sim: Any, prov: dict, extra: dict | None = None) -> dict:
+    """Write the recording of the simulation ``sim`` asked for by ``--rrd`` (viz is
+    imported here only)."""
+    from hullsim.io import dumps
+    from viz.recording import record_simulation
+
+    props = {
+        "provenance": {"hullsim_version": prov["hullsim_version"], "inputs": dumps(prov["inputs"])}
+    }
+    props.update(extra or {})
+    return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
 
 
 def add_sweep_args(p: argparse.ArgumentParser, workers: bool = True) -> None:
