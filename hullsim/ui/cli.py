@@ -7,7 +7,10 @@ stderr and exit status 2; anything else is a bug and keeps its traceback.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import errno
 import importlib
+import os
 import re
 import signal
 import sys
@@ -104,7 +107,44 @@ def _terminate(signum, frame) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status: 0 done, 2 a user error (one line on
+    stderr), 130 interrupted, 141 the reader of stdout went away (``| head``: the rest of
+    the output is dropped without a word, as a process killed by SIGPIPE would)."""
+    if sys.stdout is None:  # started with stdout closed (``>&-``): nowhere to report
+        sys.stderr.write("hullsim: error: the standard output is closed\n")
+        return 2
+    try:
+        try:
+            return _run(argv)
+        finally:
+            sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
+    except KeyboardInterrupt:
+        sys.stderr.write("hullsim: interrupted\n")
+        return 130
+    except BrokenPipeError:
+        # the interpreter's last flush at exit would fail again: stdout to /dev/null
+        with contextlib.suppress(OSError, ValueError, AttributeError):  # (no file: pytest)
+            fd = sys.stdout.fileno()
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, fd)
+            os.close(null)
+        return 141
+    except OSError as exc:
+        if exc.errno not in _WRITE_ERRORS:
+            raise
+        sys.stderr.write(f"hullsim: error: {exc.filename or 'an output'}: {exc.strerror}\n")
+        return 2
+
+
+#: The errors of a file's place, not of hullsim: a full disk, a quota, a file too large,
+#: a read-only or failing place, no permission (the outputs hullsim writes name their
+#: option: :func:`hullsim.ui.common.writing`; these are the rest).
+_WRITE_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS, errno.EIO, errno.EACCES,
+                 errno.EPERM}  # fmt: skip
+
+
+def _run(argv: list[str] | None) -> int:
+    """:func:`main` without its handling of interrupts and closed or full outputs."""
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -125,9 +165,6 @@ def main(argv: list[str] | None = None) -> int:
     except HullsimError as exc:
         sys.stderr.write(f"hullsim {args.command}: error: {exc}\n")
         return 2
-    except KeyboardInterrupt:
-        sys.stderr.write("hullsim: interrupted\n")
-        return 130
 
 
 if __name__ == "__main__":

@@ -288,8 +288,13 @@ OUTPUT_OPTIONS = ("csv", "png", "rrd", "npz", "out")
 
 
 def check_output_paths(args: argparse.Namespace) -> None:
-    """Refuse an empty output name (it wrote nothing, silently) and two outputs of one
-    command that name the same file (the second overwrote the first).
+    """Refuse, before any work, an output that would write nothing or destroy something:
+    an empty name (it wrote nothing, silently), two outputs of one command naming the same
+    file (the second overwrote the first), an output that is one of the command's input
+    files (:func:`input_files`, under any spelling or link: it would be overwritten), and
+    one that exists but is not a regular file or directory, a device such as
+    ``/dev/full`` or a pipe (files are written beside their target and renamed over it,
+    which would replace the device itself).
 
     Raises
     ------
@@ -297,18 +302,63 @@ def check_output_paths(args: argparse.Namespace) -> None:
         Naming the option(s).
     """
     import os
+    import stat
 
     seen: dict[str, str] = {}
+    inputs = input_files(args)
     for dest in OUTPUT_OPTIONS:
         value = getattr(args, dest, None)
         if value is None:
             continue
         if not str(value).strip():
             raise HullsimError(f"--{dest}: an empty file name")
-        key = os.path.realpath(os.path.expanduser(str(value)))
+        path = os.path.expanduser(str(value))
+        key = os.path.realpath(path)
         if key in seen:
             raise HullsimError(f"--{seen[key]} and --{dest} name the same file {value!r}")
         seen[key] = dest
+        try:
+            st = os.stat(path)
+        except OSError:  # not there (yet): the writer names a missing directory
+            continue
+        if (st.st_dev, st.st_ino) in inputs:
+            which = inputs[(st.st_dev, st.st_ino)]
+            raise HullsimError(f"--{dest} {value!r} is the input {which}: it would be overwritten")
+        if not (stat.S_ISREG(st.st_mode) or stat.S_ISDIR(st.st_mode)):
+            raise HullsimError(
+                f"--{dest} {value!r} is not a regular file (a device or a pipe): hullsim writes "
+                "a file beside it and renames it into place; give a file name"
+            )
+
+
+def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
+    """The files a command reads, by (device, inode), each with a description: HULL (a
+    path, or a bundled hull's file) and the mesh file a hull file names (best effort: a
+    hull file that cannot be read is left to :func:`hullsim.hull.load_hull`)."""
+    import os
+    import tomllib
+
+    hull = getattr(args, "hull", None)
+    if not isinstance(hull, str) or not hull.strip():
+        return {}
+    path = os.path.expanduser(hull)
+    if not os.path.exists(path):
+        from hullsim.hull import bundled_dir
+
+        path = str(bundled_dir() / f"{hull}.toml")
+    files = {path: f"HULL {hull!r}"}
+    if path.lower().endswith(".toml") and os.path.isfile(path):
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            with open(path, "rb") as fh:
+                mesh = tomllib.load(fh).get("geometry", {}).get("file")
+            if isinstance(mesh, str):
+                files[os.path.join(os.path.dirname(path), mesh)] = f"mesh {mesh!r} of {hull!r}"
+    found = {}
+    for name, what in files.items():
+        with contextlib.suppress(OSError):
+            st = os.stat(name)
+            found[(st.st_dev, st.st_ino)] = what
+    return found
 
 
 def add_output_args(p: argparse.ArgumentParser, png: str | None = "write a plot to FILE") -> None:
@@ -338,10 +388,24 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
 
     if "provenance" in result:
         result = {k: v for k, v in result.items() if k != "provenance"} | result["provenance"]
-    if getattr(args, "json", False):
-        sys.stdout.write(dumps(result) + "\n")
-    else:
-        sys.stdout.write(text.rstrip("\n") + "\n")
+    out = dumps(result) if getattr(args, "json", False) else text.rstrip("\n")
+    with writing("the standard output"):
+        sys.stdout.write(out + "\n")
+        sys.stdout.flush()  # a full disk shows here, named, not at exit
+
+
+@contextlib.contextmanager
+def writing(what: str) -> Iterator[None]:
+    """Turn an :class:`OSError` of writing ``what`` (a full disk, a read-only place, a
+    quota) into a :class:`HullsimError` naming it; the writers of :mod:`hullsim.io` have
+    removed the partial file.  A closed pipe (:class:`BrokenPipeError`) is left to the
+    command line (``| head``: the rest of the output is not wanted)."""
+    try:
+        yield
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise HullsimError(f"cannot write {what}: {exc.strerror or exc}") from None
 
 
 def finish(
@@ -370,16 +434,20 @@ def finish(
     result = res.to_json() | prov | (keys or {})
     lines = [res.text() if text is None else text]
     if getattr(args, "npz", None):
-        write_npz(args.npz, res.arrays())
+        with writing(f"--npz {args.npz}"):
+            write_npz(args.npz, res.arrays())
     if getattr(args, "csv", None):
         comment = f"hullsim {args.command}: " + dumps(prov).replace("\n", " ")
-        write_text(args.csv, res.csv_text(comment))
+        with writing(f"--csv {args.csv}"):
+            write_text(args.csv, res.csv_text(comment))
         lines.append(f"{csv} written to {args.csv}")
     if plot is not None and getattr(args, "png", None):
-        plot(args.png)
+        with writing(f"--png {args.png}"):
+            plot(args.png)
         lines.append(f"plot written to {args.png}")
     if sim is not None and getattr(args, "rrd", None):
-        result["recording"] = rec = write_rrd(args, sim, prov, rrd)
+        with writing(f"--rrd {args.rrd}"):
+            result["recording"] = rec = write_rrd(args, sim, prov, rrd)
         lines.append(
             f"rerun recording written to {args.rrd} ({rec['frames']} frames): open it with "
             f"`rerun {args.rrd}`"
@@ -465,13 +533,14 @@ def study_command(func: Command) -> Command:
                 from viz.recording import record_study
 
                 prov = {"hullsim_version": __version__, "inputs": dumps(provenance(args)["inputs"])}
-                record_study(
-                    rrd,
-                    args.command,
-                    images=getattr(args, "rrd_images", None),
-                    figures={"figure": args.png},
-                    properties={"provenance": prov},
-                )
+                with writing(f"--rrd {rrd}"):
+                    record_study(
+                        rrd,
+                        args.command,
+                        images=getattr(args, "rrd_images", None),
+                        figures={"figure": args.png},
+                        properties={"provenance": prov},
+                    )
             return code
         finally:
             if own_png:
