@@ -202,3 +202,61 @@ def test_an_interrupt_while_parsing_is_one_line(capsys, monkeypatch):
     code = main(["hulls"])
     err = capsys.readouterr().err
     assert code == 130 and err == "hullsim: interrupted\n"
+
+
+# ------------------------------------------------------ values that look like numbers
+
+
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (["hydrostatics", *BOX, "--heel", "\u22125"], "U+2212, not the minus sign"),
+        (["hydrostatics", *BOX, "--heel=\u20135"], "U+2013, not the minus sign"),
+        (["simulate", *BOX, *SIM, "--initial-roll", "\u22125"], "U+2212"),
+        (["hydrostatics", *BOX, "--heel", "1,5"], "the decimal point is '.'"),
+        (["simulate", *BOX, *SIM, "--dt", "0,05"], "the decimal point is '.'"),
+        (["hydrostatics", "box-2to1", "--stations", "1,000"], "no thousands separator"),
+        (["hydrostatics", "box-2to1", "--stations", "0x10"], "decimal only"),
+    ],
+)
+def test_a_number_in_another_notation_says_which(capsys, argv, says):
+    """A Unicode minus (pasted from a document), a decimal comma, hexadecimal: argparse's
+    "invalid float value" with the reason, on the one line."""
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    opt = next(a.split("=")[0] for a in reversed(argv) if a.startswith("--"))
+    assert_one_line(exc.value.code, capsys.readouterr().err, f"argument {opt}", says)
+
+
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (["gz", "box-2to1", "box-wide"], "'box-wide' is a second HULL"),
+        (["hydrostatics", "box-2to1", "--wave-height", "1"], "--wave-height is not an option"),
+        (["hulls", "box-2to1"], "hullsim hulls takes no argument 'box-2to1'"),
+    ],
+)
+def test_an_argument_no_option_takes_is_named_with_its_command(capsys, argv, says):
+    """Was ``hullsim: error: unrecognized arguments: box-wide``: without the command (the
+    top parser's name) or the reason."""
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    err = capsys.readouterr().err
+    assert_one_line(exc.value.code, err, f"hullsim {argv[0]}: error: unrecognized", says)
+
+
+def test_a_trailing_double_dash_ends_nothing(capsys):
+    """``gz box-2to1 --`` was "unrecognized arguments: --" (argparse 3.11)."""
+    code, err, out = run(capsys, ["gz", *BOX, *GZ, "--"])
+    assert code == 0 and err == "" and "GM 0.5667 m" in out  # 5/2 + 10^2/(12*5) - 3.6
+
+
+def test_fps_without_a_recording_is_warned_ignored(capsys):
+    """--fps without --rrd changed nothing, silently (the frame rate of no recording)."""
+    code, err, out = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--fps", "30"])
+    assert (
+        code == 0
+        and err == "hullsim: warning: --fps applies to a recording (--rrd FILE): ignored\n"
+    )
+    code, err, out = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--json"])
+    assert code == 0 and err == "" and '"fps": 60.0' in out  # the default, as before

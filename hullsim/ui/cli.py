@@ -45,6 +45,24 @@ class _OptionError(HullsimError):
 _NUMBER_LIKE = re.compile(r"^-(\.?\d|inf$|infinity$|nan$)", re.IGNORECASE)
 
 
+#: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
+_DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
+
+
+def number_hint(text: str) -> str | None:
+    """Why ``text``, refused as a number, is probably meant as one: a Unicode dash for
+    the minus sign (``\u22125``), a decimal comma (``1,5``), hexadecimal (``0x10``); None
+    if none of them."""
+    dash = next((c for c in text if c in _DASHES), None)
+    if dash:
+        return f"{dash!r} is U+{ord(dash):04X}, not the minus sign: type the ASCII '-'"
+    if re.fullmatch(r"\s*[+-]?[\d,]*,\d+\s*", text):
+        return "a comma: the decimal point is '.', and numbers have no thousands separator"
+    if re.fullmatch(r"\s*[+-]?0[xob][0-9a-f_]+\s*", text, re.IGNORECASE):
+        return "numbers are read in decimal only"
+    return None
+
+
 class _Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line and exit status 2, and which reads a
     value that starts with a minus sign and a digit (or ``.``) as a value, not an option.
@@ -68,6 +86,33 @@ class _Parser(argparse.ArgumentParser):
         except HullsimError as exc:
             name = "/".join(action.option_strings) or action.metavar or action.dest
             raise _OptionError(self.prog, f"argument {name}: {exc}") from None
+        except argparse.ArgumentError as exc:
+            hint = number_hint(arg_string)
+            if not hint:
+                raise
+            raise argparse.ArgumentError(action, f"{exc.message} ({hint})") from None
+
+    def parse_args(self, args=None, namespace=None):  # type: ignore[override]
+        """argparse's, with a trailing ``--`` (nothing after it) taken as nothing, and
+        arguments no option takes named with the command and why (a second HULL, an
+        option of another command)."""
+        argv = list(sys.argv[1:] if args is None else args)
+        while argv and argv[-1] == "--":
+            argv.pop()
+        ns, extras = self.parse_known_args(argv, namespace)
+        if extras:
+            cmd = getattr(ns, "command", None)
+            where = f"{self.prog} {cmd}" if cmd else self.prog
+            first = extras[0]
+            if first.startswith("-") and first != "-":
+                why = f"{first} is not an option of {where} (see {where} --help)"
+            elif hasattr(ns, "hull"):
+                why = f"{first!r} is a second HULL or a value no option takes: give one HULL"
+            else:
+                why = f"{where} takes no argument {first!r}"
+            sys.stderr.write(f"{where}: error: unrecognized arguments: {' '.join(extras)}: {why}\n")
+            raise SystemExit(2)
+        return ns
 
     def error(self, message: str) -> None:  # type: ignore[override]
         sys.stderr.write(f"{self.prog}: error: {message}\n")

@@ -141,9 +141,8 @@ def add_recording_args(p: argparse.ArgumentParser) -> None:
     g.add_argument(
         "--fps",
         type=float,
-        default=60.0,
         metavar="N",
-        help="section frames per simulated second in the recording, at most (60)",
+        help="section frames per simulated second in the recording, at most (default 60)",
     )
 
 
@@ -190,7 +189,10 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     )
     if args.spawn and not args.rrd:
         raise HullsimError("--spawn needs --rrd FILE (the recording to open)")
-    fps = limits.RECORDING_FPS.check(args.fps, "--fps")
+    fps = limits.RECORDING_FPS.check(60.0 if args.fps is None else args.fps, "--fps")
+    if args.fps is not None and not args.rrd:
+        warnings.warn("--fps applies to a recording (--rrd FILE): ignored", stacklevel=2)
+    args.fps = fps  # the rate used, 60 by default, as the provenance records it
     if args.rrd:
         from viz.recording import frame_count
 
