@@ -260,3 +260,26 @@ def test_fps_without_a_recording_is_warned_ignored(capsys):
     )
     code, err, out = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--json"])
     assert code == 0 and err == "" and '"fps": 60.0' in out  # the default, as before
+
+
+# ------------------------------------------------------------ one line, always
+
+
+def test_a_newline_or_an_escape_in_a_name_stays_one_line(capsys, tmp_path):
+    """A file name with a newline split the error in two lines (and an escape sequence
+    reached the terminal): written as their escapes."""
+    code, err, _ = run(capsys, ["gz", *BOX, *GZ, "--png", str(tmp_path / "bad\ndir" / "x.png")])
+    assert_one_line(code, err, "cannot write", "bad\\ndir")
+    code, err, _ = run(capsys, ["gz", *BOX, *GZ, "--png", str(tmp_path / "x\x1b[31m.txt")])
+    assert code == 0 and err.count("\n") == 1 and "\x1b" not in err and "x\\x1b[31m" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["hydrostatics", "box-2to1", "x\ny"])
+    assert_one_line(exc.value.code, capsys.readouterr().err, "'x\\ny' is a second HULL")
+
+
+def test_an_output_ending_in_a_slash_is_refused(capsys, tmp_path):
+    """``--png out/`` (a directory meant) wrote the file ``out``."""
+    for target in (f"{tmp_path}/new/", f"{tmp_path}/"):
+        code, err, _ = run(capsys, ["gz", *BOX, *GZ, "--png", target])
+        assert_one_line(code, err, "--png", "ends with '/'")
+    assert list(tmp_path.iterdir()) == []

@@ -45,6 +45,14 @@ class _OptionError(HullsimError):
 _NUMBER_LIKE = re.compile(r"^-(\.?\d|inf$|infinity$|nan$)", re.IGNORECASE)
 
 
+def say(line: str) -> None:
+    """Write ``line`` to stderr as one line: a character that is not printable (a newline
+    or a terminal escape in a file name or a value) is written as its escape (``\\n``,
+    ``\\x1b``), so that a message stays one line and cannot drive the terminal."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in line)
+    sys.stderr.write(text + "\n")
+
+
 #: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
 _DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
 
@@ -110,12 +118,12 @@ class _Parser(argparse.ArgumentParser):
                 why = f"{first!r} is a second HULL or a value no option takes: give one HULL"
             else:
                 why = f"{where} takes no argument {first!r}"
-            sys.stderr.write(f"{where}: error: unrecognized arguments: {' '.join(extras)}: {why}\n")
+            say(f"{where}: error: unrecognized arguments: {' '.join(extras)}: {why}")
             raise SystemExit(2)
         return ns
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        say(f"{self.prog}: error: {message}")
         raise SystemExit(2)
 
 
@@ -141,7 +149,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _warning_line(message, category, filename, lineno, file=None, line=None) -> None:
-    sys.stderr.write(f"hullsim: warning: {message}\n")
+    say(f"hullsim: warning: {message}")
 
 
 def _terminate(signum, frame) -> None:
@@ -177,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:
         if exc.errno not in _WRITE_ERRORS:
             raise
-        sys.stderr.write(f"hullsim: error: {exc.filename or 'an output'}: {exc.strerror}\n")
+        say(f"hullsim: error: {exc.filename or 'an output'}: {exc.strerror}")
         return 2
 
 
@@ -194,7 +202,7 @@ def _run(argv: list[str] | None) -> int:
     try:
         args = parser.parse_args(argv)
     except _OptionError as exc:  # a value outside its limits: a user error like the others
-        sys.stderr.write(f"{exc.prog}: error: {exc}\n")
+        say(f"{exc.prog}: error: {exc}")
         return 2
     if not getattr(args, "func", None):
         parser.print_help()
@@ -208,7 +216,7 @@ def _run(argv: list[str] | None) -> int:
         check_output_paths(args)
         return int(args.func(args) or 0)
     except HullsimError as exc:
-        sys.stderr.write(f"hullsim {args.command}: error: {exc}\n")
+        say(f"hullsim {args.command}: error: {exc}")
         return 2
 
 

@@ -289,7 +289,8 @@ OUTPUT_OPTIONS = ("csv", "png", "rrd", "npz", "out")
 
 def check_output_paths(args: argparse.Namespace) -> None:
     """Refuse, before any work, an output that would write nothing or destroy something:
-    an empty name (it wrote nothing, silently), two outputs of one command naming the same
+    an empty name (it wrote nothing, silently), a file name ending in ``/`` (it wrote
+    the file without the slash), two outputs of one command naming the same
     file (the second overwrote the first), an output that is one of the command's input
     files (:func:`input_files`, under any spelling or link: it would be overwritten), and
     one that exists but is not a regular file or directory, a device such as
@@ -312,6 +313,8 @@ def check_output_paths(args: argparse.Namespace) -> None:
             continue
         if not str(value).strip():
             raise HullsimError(f"--{dest}: an empty file name")
+        if dest != "out" and str(value).endswith(("/", os.sep)):  # was written as 'x'
+            raise HullsimError(f"--{dest} {value!r} ends with '/', a directory: give a file name")
         path = os.path.expanduser(str(value))
         key = os.path.realpath(path)
         if key in seen:
