@@ -283,3 +283,13 @@ def test_an_output_ending_in_a_slash_is_refused(capsys, tmp_path):
         code, err, _ = run(capsys, ["gz", *BOX, *GZ, "--png", target])
         assert_one_line(code, err, "--png", "ends with '/'")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_two_outputs_that_are_links_of_one_file_are_refused(capsys, tmp_path):
+    """Two names of one file (a hard link): the second output overwrote the first."""
+    (tmp_path / "a.csv").write_text("old")
+    os.link(tmp_path / "a.csv", tmp_path / "b.rrd")
+    argv = ["simulate", *BOX, *SIM, "--csv", str(tmp_path / "a.csv")]
+    code, err, _ = run(capsys, [*argv, "--rrd", str(tmp_path / "b.rrd")])
+    assert_one_line(code, err, "--csv and --rrd name the same file")
+    assert (tmp_path / "a.csv").read_text() == "old"

@@ -305,7 +305,7 @@ def check_output_paths(args: argparse.Namespace) -> None:
     import os
     import stat
 
-    seen: dict[str, str] = {}
+    seen: dict[str | tuple[int, int], str] = {}  # by real path and by inode
     inputs = input_files(args)
     for dest in OUTPUT_OPTIONS:
         value = getattr(args, dest, None)
@@ -324,9 +324,13 @@ def check_output_paths(args: argparse.Namespace) -> None:
             st = os.stat(path)
         except OSError:  # not there (yet): the writer names a missing directory
             continue
-        if (st.st_dev, st.st_ino) in inputs:
-            which = inputs[(st.st_dev, st.st_ino)]
+        inode = (st.st_dev, st.st_ino)
+        if inode in inputs:
+            which = inputs[inode]
             raise HullsimError(f"--{dest} {value!r} is the input {which}: it would be overwritten")
+        if inode in seen:  # two hard links of one file
+            raise HullsimError(f"--{seen[inode]} and --{dest} name the same file {value!r}")
+        seen[inode] = dest
         if not (stat.S_ISREG(st.st_mode) or stat.S_ISDIR(st.st_mode)):
             raise HullsimError(
                 f"--{dest} {value!r} is not a regular file (a device or a pipe): hullsim writes "
