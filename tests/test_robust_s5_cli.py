@@ -234,6 +234,7 @@ def test_a_number_in_another_notation_says_which(capsys, argv, says):
         (["gz", "box-2to1", "box-wide"], "'box-wide' is a second HULL"),
         (["hydrostatics", "box-2to1", "--wave-height", "1"], "--wave-height is not an option"),
         (["hulls", "box-2to1"], "hullsim hulls takes no argument 'box-2to1'"),
+        (["gz", "box-2to1", "--json", "gz.json"], "--json takes no file"),
     ],
 )
 def test_an_argument_no_option_takes_is_named_with_its_command(capsys, argv, says):

@@ -112,8 +112,11 @@ class _Parser(argparse.ArgumentParser):
             cmd = getattr(ns, "command", None)
             where = f"{self.prog} {cmd}" if cmd else self.prog
             first = extras[0]
+            after = argv[argv.index(first) - 1] if argv.index(first) else None
             if first.startswith("-") and first != "-":
                 why = f"{first} is not an option of {where} (see {where} --help)"
+            elif after == "--json":
+                why = f"--json takes no file: it prints JSON on stdout (> {first} writes it)"
             elif hasattr(ns, "hull"):
                 why = f"{first!r} is a second HULL or a value no option takes: give one HULL"
             else:
