@@ -339,22 +339,23 @@ def check_output_paths(args: argparse.Namespace) -> None:
 
 
 def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
-    """The files a command reads, by (device, inode), each with a description: HULL (a
-    path, or a bundled hull's file) and the mesh file a hull file names (best effort: a
-    hull file that cannot be read is left to :func:`hullsim.hull.load_hull`)."""
+    """The files a command may read, by (device, inode), each with a description: HULL
+    (a path, and a bundled hull's file of that name) and the mesh file a hull file names
+    (best effort: a hull file that cannot be read is left to
+    :func:`hullsim.hull.load_hull`)."""
     import os
     import tomllib
 
     hull = getattr(args, "hull", None)
     if not isinstance(hull, str) or not hull.strip():
         return {}
-    path = os.path.expanduser(hull)
-    if not os.path.exists(path):
-        from hullsim.hull import bundled_dir
+    from hullsim.hull import bundled_dir
 
-        path = str(bundled_dir() / f"{hull}.toml")
-    files = {path: f"HULL {hull!r}"}
-    if path.lower().endswith(".toml") and os.path.isfile(path):
+    files: dict[str, str] = {}
+    for path in (os.path.expanduser(hull), str(bundled_dir() / f"{hull}.toml")):
+        files[path] = f"HULL {hull!r}"
+        if not (path.lower().endswith(".toml") and os.path.isfile(path)):
+            continue
         with contextlib.suppress(OSError, ValueError, AttributeError):
             with open(path, "rb") as fh:
                 mesh = tomllib.load(fh).get("geometry", {}).get("file")
