@@ -333,13 +333,13 @@ def check_output_paths(args: argparse.Namespace) -> None:
         seen[inode] = dest
         if not (stat.S_ISREG(st.st_mode) or stat.S_ISDIR(st.st_mode)):
             raise HullsimError(
-                f"--{dest} {value!r} is not a regular {_KIND.get(dest, 'file')} (a device or a "
+                f"--{dest} {value!r} is not {_KIND.get(dest, 'a regular file')} (a device or a "
                 "pipe): hullsim writes a file beside its target and renames it into place"
             )
 
 
 #: What an output option names where it is not a file.
-_KIND = {"out": "directory"}
+_KIND = {"out": "a directory"}
 
 
 def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
