@@ -7,7 +7,10 @@ stderr and exit status 2; anything else is a bug and keeps its traceback.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import errno
 import importlib
+import os
 import re
 import signal
 import sys
@@ -42,6 +45,32 @@ class _OptionError(HullsimError):
 _NUMBER_LIKE = re.compile(r"^-(\.?\d|inf$|infinity$|nan$)", re.IGNORECASE)
 
 
+def say(line: str) -> None:
+    """Write ``line`` to stderr as one line: a character that is not printable (a newline
+    or a terminal escape in a file name or a value) is written as its escape (``\\n``,
+    ``\\x1b``), so that a message stays one line and cannot drive the terminal."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in line)
+    sys.stderr.write(text + "\n")
+
+
+#: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
+_DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
+
+
+def number_hint(text: str) -> str | None:
+    """Why ``text``, refused as a number, is probably meant as one: a Unicode dash for
+    the minus sign (``\u22125``), a decimal comma (``1,5``), hexadecimal (``0x10``); None
+    if none of them."""
+    dash = next((c for c in text if c in _DASHES), None)
+    if dash:
+        return f"{dash!r} is U+{ord(dash):04X}, not the minus sign: type the ASCII '-'"
+    if re.fullmatch(r"\s*[+-]?[\d,]*,\d+\s*", text):
+        return "a comma: the decimal point is '.', and numbers have no thousands separator"
+    if re.fullmatch(r"\s*[+-]?0[xob][0-9a-f_]+\s*", text, re.IGNORECASE):
+        return "numbers are read in decimal only"
+    return None
+
+
 class _Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line and exit status 2, and which reads a
     value that starts with a minus sign and a digit (or ``.``) as a value, not an option.
@@ -65,9 +94,39 @@ class _Parser(argparse.ArgumentParser):
         except HullsimError as exc:
             name = "/".join(action.option_strings) or action.metavar or action.dest
             raise _OptionError(self.prog, f"argument {name}: {exc}") from None
+        except argparse.ArgumentError as exc:
+            hint = number_hint(arg_string)
+            if not hint:
+                raise
+            raise argparse.ArgumentError(action, f"{exc.message} ({hint})") from None
+
+    def parse_args(self, args=None, namespace=None):  # type: ignore[override]
+        """argparse's, with a trailing ``--`` (nothing after it) taken as nothing, and
+        arguments no option takes named with the command and why (a second HULL, an
+        option of another command)."""
+        argv = list(sys.argv[1:] if args is None else args)
+        while argv and argv[-1] == "--":
+            argv.pop()
+        ns, extras = self.parse_known_args(argv, namespace)
+        if extras:
+            cmd = getattr(ns, "command", None)
+            where = f"{self.prog} {cmd}" if cmd else self.prog
+            first = extras[0]
+            after = argv[argv.index(first) - 1] if argv.index(first) else None
+            if first.startswith("-") and first != "-":
+                why = f"{first} is not an option of {where} (see {where} --help)"
+            elif after == "--json":
+                why = f"--json takes no file: it prints JSON on stdout (> {first} writes it)"
+            elif hasattr(ns, "hull"):
+                why = f"{first!r} is a second HULL or a value no option takes: give one HULL"
+            else:
+                why = f"{where} takes no argument {first!r}"
+            say(f"{where}: error: unrecognized arguments: {' '.join(extras)}: {why}")
+            raise SystemExit(2)
+        return ns
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        say(f"{self.prog}: error: {message}")
         raise SystemExit(2)
 
 
@@ -93,7 +152,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _warning_line(message, category, filename, lineno, file=None, line=None) -> None:
-    sys.stderr.write(f"hullsim: warning: {message}\n")
+    say(f"hullsim: warning: {message}")
 
 
 def _terminate(signum, frame) -> None:
@@ -104,12 +163,49 @@ def _terminate(signum, frame) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status: 0 done, 2 a user error (one line on
+    stderr), 130 interrupted, 141 the reader of stdout went away (``| head``: the rest of
+    the output is dropped without a word, as a process killed by SIGPIPE would)."""
+    if sys.stdout is None:  # started with stdout closed (``>&-``): nowhere to report
+        sys.stderr.write("hullsim: error: the standard output is closed\n")
+        return 2
+    try:
+        try:
+            return _run(argv)
+        finally:
+            sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
+    except KeyboardInterrupt:
+        sys.stderr.write("hullsim: interrupted\n")
+        return 130
+    except BrokenPipeError:
+        # the interpreter's last flush at exit would fail again: stdout to /dev/null
+        with contextlib.suppress(OSError, ValueError, AttributeError):  # (no file: pytest)
+            fd = sys.stdout.fileno()
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, fd)
+            os.close(null)
+        return 141
+    except OSError as exc:
+        if exc.errno not in _WRITE_ERRORS:
+            raise
+        say(f"hullsim: error: {exc.filename or 'an output'}: {exc.strerror}")
+        return 2
+
+
+#: The errors of a file's place, not of hullsim: a full disk, a quota, a file too large,
+#: a read-only or failing place, no permission (the outputs hullsim writes name their
+#: option: :func:`hullsim.ui.common.writing`; these are the rest).
+_WRITE_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS, errno.EIO, errno.EACCES,
+                 errno.EPERM}  # fmt: skip
+
+
+def _run(argv: list[str] | None) -> int:
+    """:func:`main` without its handling of interrupts and closed or full outputs."""
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
     except _OptionError as exc:  # a value outside its limits: a user error like the others
-        sys.stderr.write(f"{exc.prog}: error: {exc}\n")
+        say(f"{exc.prog}: error: {exc}")
         return 2
     if not getattr(args, "func", None):
         parser.print_help()
@@ -123,11 +219,8 @@ def main(argv: list[str] | None = None) -> int:
         check_output_paths(args)
         return int(args.func(args) or 0)
     except HullsimError as exc:
-        sys.stderr.write(f"hullsim {args.command}: error: {exc}\n")
+        say(f"hullsim {args.command}: error: {exc}")
         return 2
-    except KeyboardInterrupt:
-        sys.stderr.write("hullsim: interrupted\n")
-        return 130
 
 
 if __name__ == "__main__":
