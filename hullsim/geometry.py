@@ -502,6 +502,12 @@ def load_mesh(
         raise HullsimError(
             "the mesh encloses no volume (a double-sided surface, not a solid hull)", where
         )
+    if size > limits.DIMENSION.high_end:  # refused here, not after a warning and a slicing
+        raise HullsimError(
+            f"the mesh is {size:g} m across, beyond any hull ({limits.DIMENSION.describe()}): "
+            f"if it is in millimetres, give {scale_name} 0.001",
+            where,
+        )
     if size > limits.MESH_SIZE_SUSPECT:
         warnings.warn(
             f"{where}: the mesh is {size:g} m across, larger than any ship: if it is in "
@@ -585,9 +591,38 @@ def mesh_sections(mesh: trimesh.Trimesh, n_stations: int, where: str) -> Section
         raise HullsimError(
             f"slicing the mesh into {n_stations} stations gave no closed sections", where
         )
-    return build_sections(
-        keep_x, np.full(len(keep_x), dx), keep_p, where, reference_volume=float(mesh.volume)
-    )
+    bodies = mesh.split(only_watertight=False) if mesh.body_count > 1 else [mesh]
+    _check_nested(bodies, keep_p, where)
+    # each body's own volume, whatever its winding (inverted normals give a negative one)
+    volume = float(sum(abs(b.volume) for b in bodies))
+    return build_sections(keep_x, np.full(len(keep_x), dx), keep_p, where, reference_volume=volume)
+
+
+def _check_nested(bodies: list, parts: list, where: str) -> None:
+    """Refuse a mesh with a body inside another (an inner shell: a tank, an inner hull).
+
+    Slicing makes such a body a hole in the sections, which the hydrostatics would count
+    as water inside the hull: a displacement silently short by the inner body's volume.
+    A single body's hole (a tunnel through the hull) is the hull's own and is kept.
+    """
+    if len(bodies) < 2 or not any(
+        getattr(p, "interiors", None) or any(g.interiors for g in getattr(p, "geoms", []))
+        for p in parts
+    ):
+        return
+    lo = np.array([b.bounds[0] for b in bodies])
+    hi = np.array([b.bounds[1] for b in bodies])
+    for i in range(len(bodies)):
+        inside = np.flatnonzero(np.all(lo <= lo[i], axis=1) & np.all(hi >= hi[i], axis=1))
+        outer = [j for j in inside if j != i]
+        if outer:
+            raise HullsimError(
+                f"the mesh has a body inside another (body {i + 1} of {len(bodies)}, "
+                f"{abs(bodies[i].volume):.4g} m^3, within body {outer[0] + 1}): an inner "
+                "shell (a tank, an inner hull) would count as water in the hull; a hull mesh "
+                "is its outer surface alone",
+                where,
+            )
 
 
 def _to_yz(poly: Polygon, to_3d: np.ndarray) -> Polygon:

@@ -286,12 +286,60 @@ class Hull:
         d = self.sections.verts - np.array([self.tcg, self.kg])
         return float(np.sqrt((d**2).sum(axis=1)).max()) * 1.001 + 1e-9
 
+    @cached_property
+    def digest(self) -> str:
+        """SHA-256 of what the hull is: its stations and every number of its loading,
+        hydrodynamics and wind (not its name, source or description).
+
+        A resumable sweep keeps it in its description (:func:`hullsim.sweep.run_sweep`),
+        so that a hull file edited under the same name is a different sweep, not one
+        whose finished points are reused.
+        """
+        import hashlib
+
+        h = hashlib.sha256()
+        sec = self.sections
+        for arr in (sec.x, sec.weight, sec.verts, sec.ring_ptr, sec.ring_station):
+            h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+        numbers_ = (self.mass, self.draught, self.kg, self.tcg, self.gyradius, self.rho, self.g)
+        h.update(repr((numbers_, self.lcg, self.hydro, self.wind)).encode())
+        return h.hexdigest()
+
     def with_loading(self, **changes: Any) -> Hull:
         """A copy with a changed loading condition (mass, kg, tcg, gyradius, rho...)."""
         return dataclasses.replace(self, **changes)
 
 
 # ----------------------------------------------------------------------------- loading
+
+
+def check_hull(hull: object, what: str = "hull") -> None:
+    """Refuse an argument ``what`` that is not a :class:`Hull` (a name, a path, None...).
+
+    Raises
+    ------
+    HullsimError
+        Naming the type given and how a Hull is made.
+    """
+    if not isinstance(hull, Hull):
+        raise HullsimError(f"{what} must be a Hull (hullsim.load_hull), got {type(hull).__name__}")
+
+
+def check_overrides(overrides: object, what: str = "overrides") -> dict[str, Any]:
+    """``overrides`` of :func:`load_hull` as a dict (None: none), its keys among
+    :data:`OVERRIDE_NAMES`; anything else is a :class:`HullsimError` naming ``what``."""
+    if overrides is None:
+        return {}
+    if not isinstance(overrides, Mapping):
+        raise HullsimError(
+            f"{what} must be a mapping of load_hull's overrides, got {type(overrides).__name__}"
+        )
+    unknown = sorted(str(k) for k in overrides if k not in OVERRIDE_NAMES)
+    if unknown:
+        raise HullsimError(
+            f"unknown {what} {', '.join(unknown)}; allowed: {', '.join(sorted(OVERRIDE_NAMES))}"
+        )
+    return dict(overrides)
 
 
 def bundled_dir() -> Traversable:
@@ -387,6 +435,8 @@ def load_hull(
         too few stations for the hull (:meth:`hullsim.geometry.Sections.volume_error`
         above :data:`hullsim.limits.STATION_VOLUME_ERROR`).
     """
+    if names is not None and not isinstance(names, Mapping):
+        raise HullsimError(f"names must be a mapping of names, got {type(names).__name__}")
     opt = {**OVERRIDE_NAMES, **{k: v for k, v in (names or {}).items() if k in OVERRIDE_NAMES}}
     overrides = {
         k: v
@@ -909,11 +959,20 @@ def _loading(
         )
     kg = _check_kg(values["kg"], labels["kg"], sections, where)
     tcg = values.get("tcg", 0.0)
-    _check_tcg(tcg, labels.get("tcg", f"TCG (by default 0: give {opt['tcg']})"), sections, where)
+    tcg_label = labels.get("tcg", f"TCG (by default 0: give {opt['tcg']})")
+    _check_tcg(tcg, tcg_label, sections, where, opt["axes"])
     lcg = _check_lcg(values.get("lcg"), labels.get("lcg"), sections, areas, where)
     gyradius = values.get("gyradius", 0.4 * beam)
     label = labels.get("gyradius", "loading.gyradius")
     _check_gyradius(gyradius, label, sections, tcg, kg, where)
+    if zmin < -limits.KEEL_BELOW_BASELINE.high_end * height:
+        warnings.warn(
+            f"{where}: the hull's lowest point is at z = {zmin:g} m, "
+            f"{100 * -zmin / height:.3g} % of its height below the baseline z = 0: the "
+            f"draught {draught:g} m and KG {kg:g} m are heights above z = 0, not above the "
+            "keel (a hull drawn about another datum, its waterline say, needs its z shifted)",
+            stacklevel=4,
+        )
     return dict(
         mass=float(mass),
         draught=float(draught),
@@ -1047,16 +1106,25 @@ def _check_kg(kg: float, label: str, sections: geometry.Sections, where: str) ->
     return kg
 
 
-def _check_tcg(tcg: float, label: str, sections: geometry.Sections, where: str) -> None:
+def _check_tcg(
+    tcg: float, label: str, sections: geometry.Sections, where: str, axes: str = "axes"
+) -> None:
     """TCG inside the hull's side (:data:`hullsim.limits.TCG_HALF_BEAM`), warned of beyond
     :data:`hullsim.limits.TCG_USUAL` of the beam."""
     ymin, _, ymax, _ = sections.bounds
     beam = ymax - ymin
     side, edge = ("port", ymax) if tcg > 0 else ("starboard", ymin)
     if not abs(tcg) < limits.TCG_HALF_BEAM.high_end * (edge if tcg > 0 else -edge):
+        hint = ""
+        if ymin >= 0.0 or ymax <= 0.0:  # the whole hull on one side of the centreline
+            hint = (
+                f"; the hull lies wholly to one side of the centreline (y = {ymin:g} to "
+                f"{ymax:g} m): " + (f"are the mesh's axes right ({axes})?" if sections.mesh
+                else "y is measured from the centreline")
+            )  # fmt: skip
         raise HullsimError(
             f"{label} = {tcg:g} m puts G at or beyond the hull's {side} side "
-            f"(y = {edge:g} m): {limits.TCG_HALF_BEAM.why}",
+            f"(y = {edge:g} m): {limits.TCG_HALF_BEAM.why}{hint}",
             where,
         )
     usual_tcg = limits.TCG_USUAL.high_end

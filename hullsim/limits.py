@@ -1203,5 +1203,22 @@ GRAVITY = Range(
 )
 
 
+# ------------------------------------------------------------------ robustness (s5)
+
+#: How far below the baseline z = 0 a hull's lowest point may lie unwarned, as a fraction
+#: of its height (a hull drawn with z = 0 at the waterline gives draught and KG other
+#: meanings).
+KEEL_BELOW_BASELINE = Range(
+    "keel below the baseline, fraction of the hull's height",
+    0.0,
+    0.25,
+    "",
+    "draught and KG are heights above the baseline z = 0: appendages below it are common "
+    "(DTMB 5415's sonar dome reaches 16 % of its height below), but a keel a quarter of the "
+    "height down is a hull drawn about another datum (its waterline, say), whose draught "
+    "and KG mean other heights",
+)
+
+
 if __name__ == "__main__":
     print(markdown_table(), end="")

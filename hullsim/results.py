@@ -14,6 +14,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+from hullsim.errors import HullsimError
+
 
 def json_number(value: float | None) -> float | None:
     """``value`` as a JSON number, or ``None`` (JSON null) where it is not finite.
@@ -195,9 +197,37 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     -------
     GZReport
     """
+    import inspect
+
     from hullsim.stability import gz_report as report
 
-    return GZReport(report(hull, angles_deg, **options))
+    allowed = set(inspect.signature(report).parameters) - {"hull", "angles_deg"}
+    unknown = sorted(set(options) - allowed)
+    if unknown:
+        raise HullsimError(
+            f"unknown option{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} of the GZ "
+            f"curve; allowed: {', '.join(sorted(allowed))}"
+        )
+    res = report(hull, angles_deg, **options)
+    warn_unstable(hull, res)
+    return GZReport(res)
+
+
+def warn_unstable(hull: Any, res: dict) -> None:
+    """Warn where the upright metacentric height ``res["gm_m"]`` is not positive: G at or
+    above the metacentre, the upright unstable (the static curves still are what they are;
+    the dynamic models refuse such a hull).  Not for a KG above the deck: the loading
+    warned of that already, one warning for the one mistake."""
+    import warnings
+
+    gm = res["gm_m"]
+    if gm <= 0.0 and res["kg_m"] <= hull.deck_height:
+        warnings.warn(
+            f"{hull.source}: GM = {gm:.4g} m <= 0: the upright is unstable (G, KG = "
+            f"{res['kg_m']:g} m, at or above the metacentre, KM = {res['km_m']:.4g} m); the "
+            "hull lolls over, and simulate, basin and the other dynamic commands refuse it",
+            stacklevel=3,
+        )
 
 
 def loading_json(hull: Any) -> dict:
@@ -360,4 +390,6 @@ def hydrostatics_report(
     from hullsim.stability import particulars
 
     heel = HEEL.check(heel_deg, what)
-    return HydrostaticsReport(particulars(hull, heel, trim), hull.name, hull.description)
+    res = particulars(hull, heel, trim)
+    warn_unstable(hull, res)
+    return HydrostaticsReport(res, hull.name, hull.description)

@@ -299,8 +299,12 @@ def linear_coefficients(
     a22, a33, a44 = hy.added_mass_sway * m, hy.added_mass_heave * m, hy.added_inertia_roll * inertia
     c = restoring.c
     if not c > 0:
+        gm = c / (hull.mass * hull.g)
+        at = f" at {math.degrees(restoring.theta_e):.3g} deg heel" if restoring.theta_e else ""
         raise HullsimError(
-            "the equilibrium is unstable (G_z' <= 0): no roll natural frequency", hull.source
+            f"the equilibrium{at} is unstable: G_z' = {gm:.4g} m <= 0 (G, KG = {hull.kg:g} m, "
+            "at or above the metacentre; lower KG): no roll natural frequency",
+            hull.source,
         )
     w44 = math.sqrt(c / (inertia + a44))
     th = restoring.theta_e
@@ -522,13 +526,13 @@ def canonical_parameters(
         raise HullsimError("an irregular sea has no canonical parameters")
     if restoring is None:
         restoring = restoring_fit(hull)
+    if lin is None:  # an unstable upright first: it has no vanishing angle either
+        lin = linear_coefficients(hull, restoring)
     if not math.isfinite(restoring.theta_v):
         raise HullsimError(
             "the hull has no angle of vanishing stability below 180°: the "
             "quadratic fit (32) and the canonical form do not apply"
         )
-    if lin is None:
-        lin = linear_coefficients(hull, restoring)
     inertia = hull.inertia
     ia = inertia + lin.a44
     wn = lin.omega_roll

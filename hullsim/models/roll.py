@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -227,6 +228,23 @@ class RollScale:
         return self.side * np.asarray(rate) / (self.theta_v * self.omega_n)
 
 
+def real_number(value: object, what: str) -> float:
+    """``value`` as a float: a real number (a Python or numpy scalar, a 0-d array), not a
+    string, a boolean, a sequence or None, which are a :class:`HullsimError` naming
+    ``what`` (its range is checked where it is used)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "fiu":
+        return float(value)
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise HullsimError(f"{what} must be a number, got {value!r:.60}")
+    return float(value)
+
+
+def check_roll(roll: object, what: str = "roll") -> None:
+    """Refuse a ``roll`` argument that is not a :class:`RollEquation` (or None)."""
+    if roll is not None and not isinstance(roll, RollEquation):
+        raise HullsimError(f"{what} must be a RollEquation, got {type(roll).__name__}")
+
+
 @dataclass(frozen=True)
 class RollEquation:
     """One roll equation of the family (45) with its escape thresholds.
@@ -271,7 +289,11 @@ class RollEquation:
         if self.restoring is None:
             object.__setattr__(self, "restoring", QUADRATIC_RESTORING)
         for name in ("F", "G", "beta", "omega", "psi", "beta2", "x_escape", "x_escape_lo"):
-            object.__setattr__(self, name, float(getattr(self, name)))
+            object.__setattr__(self, name, real_number(getattr(self, name), name))
+        if not isinstance(self.restoring, RestoringCurve):
+            raise HullsimError(
+                f"restoring must be a RestoringCurve, got {type(self.restoring).__name__}"
+            )
 
     @property
     def period(self) -> float:
@@ -427,6 +449,9 @@ def hull_restoring(
     HullsimError
         For a hull with no angle of vanishing stability below 180° (it cannot capsize).
     """
+    from hullsim.hull import check_hull
+
+    check_hull(hull)
     step = float(step_deg)
     return hull.derived(("roll_restoring", step), lambda: _hull_restoring(hull, step))
 
@@ -434,13 +459,15 @@ def hull_restoring(
 def _hull_restoring(hull: Any, step_deg: float) -> tuple[RestoringCurve, float, float]:
     gz = hull.gz_tables(step_deg)[0]
     rest = hull.restoring_fit(step_deg)
+    # its checks (hydrodynamics, stable equilibrium) first: an unstable upright has no
+    # vanishing angle either, and that is not "it cannot capsize"
+    hull.linear_coefficients(step_deg)
     if not math.isfinite(rest.theta_v):
         raise HullsimError(
             "the hull has no angle of vanishing stability below 180°: it cannot "
             "capsize in the reduced model",
             hull.source,
         )
-    hull.linear_coefficients(step_deg)  # its checks (hydrodynamics, stable equilibrium)
     n = int(round(360.0 / step_deg))
     th = np.linspace(-math.pi, math.pi, n + 1)
     moment = hull.mass * hull.g * (gz(th) - hull.wind(th))
