@@ -640,6 +640,9 @@ def excitation_sweep(
         :data:`hullsim.limits.EXCITATION_SWEEP_POINTS` in all (checked for every row before
         any is computed).
     """
+    from hullsim.hull import check_hull
+
+    check_hull(hull)
     from hullsim.stability import check_sampling
 
     n = {**EXCITATION_NAMES, **(names or {})}
@@ -845,6 +848,9 @@ def excitation_study(
     -------
     ExcitationReport
     """
+    from hullsim.hull import check_hull
+
+    check_hull(hull)
     from hullsim import waves
     from hullsim.models.simulate import check_keel
 

@@ -25,7 +25,7 @@ import numpy as np
 from hullsim import limits
 from hullsim.core import clip
 from hullsim.errors import HullsimError
-from hullsim.hull import G_STANDARD, Hull
+from hullsim.hull import G_STANDARD, Hull, check_hull
 
 if TYPE_CHECKING:
     from shapely.geometry import MultiPolygon, Polygon
@@ -104,6 +104,7 @@ def pose(hull: Hull, theta: float, v: float, ge: float = G_STANDARD) -> Pose:
     HullsimError
         For a non-finite theta or v, or a g_e that is negative or not finite.
     """
+    check_hull(hull)
     theta = limits.POSE_ROLL.check(theta, "theta")
     v = limits.POSE_HEIGHT.check(v, "v")
     ge = limits.EFFECTIVE_GRAVITY.check(ge, "ge")
@@ -187,6 +188,7 @@ def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
         For an angle that is not a finite number, or more than
         :data:`hullsim.limits.GZ_CURVE_ANGLES` of them.
     """
+    check_hull(hull)
     th = np.atleast_1d(angles(theta, "theta"))
     _, vs, _ = _curve(hull, th)
     return float(vs[0]) if np.ndim(theta) == 0 else vs
@@ -276,6 +278,7 @@ def upright(hull: Hull) -> Upright:
     edge at the water) is that of the waterplane just off upright (BM = 0 awash,
     so GM = KB - KG).
     """
+    check_hull(hull)
     c = _on_centreline(hull)
     v = static_balance(c, 0.0)
     p = pose(c, 0.0, v)
@@ -356,6 +359,7 @@ def gz_curve(hull: Hull, thetas: np.ndarray | list[float]) -> GZCurve:
     -------
     GZCurve
     """
+    check_hull(hull)
     th = angles(thetas, "heel angles")
     if th.ndim != 1:
         raise HullsimError("heel angles must be a 1-D list of finite numbers")
@@ -830,6 +834,7 @@ def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> di
     from the hull's aft end and from midship, the middle of its x extent, positive
     forward; an undefined coefficient is None) and the balance at the heel.
     """
+    check_hull(hull)
     from hullsim.limits import HEEL
 
     heel_deg = HEEL.check(heel_deg, "heel_deg")

@@ -125,7 +125,7 @@ from hullsim.core.stability import (  # noqa: F401 (the result vector's entries)
     balance_family,
 )
 from hullsim.errors import HullsimError
-from hullsim.hull import G_STANDARD, Hull
+from hullsim.hull import G_STANDARD, Hull, check_hull
 
 if TYPE_CHECKING:
     from hullsim.hydrostatics import GZSummary
@@ -794,6 +794,7 @@ def gz_report(
         and, for a family, ``envelope_min_gz_m`` and ``envelope_max_gz_m``.  The summary
         keys (``max_gz_m``...) stay those of the still-water curve.
     """
+    check_hull(hull)
     from hullsim.hydrostatics import particulars, peak_at
 
     n = _gz_names(names)
@@ -918,6 +919,7 @@ def particulars(hull: Hull, heel_deg: float = 0.0, trim: str = "free") -> dict:
     the heel (``at_heel``) is the free-trim one, with its trim (positive bow down) and the
     x of B, and ``trim``, ``lcg_m`` are added.
     """
+    check_hull(hull)
     from hullsim.hydrostatics import particulars as level
 
     check_trim(trim)

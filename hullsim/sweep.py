@@ -191,6 +191,10 @@ def run_sweep(
     description = description or {}
     n = {**SWEEP_NAMES, **{k: v for k, v in (names or {}).items() if k in SWEEP_NAMES}}
     limits.SWEEP_POINTS.check(len(points), "sweep points")
+    if out_dir is not None and not isinstance(out_dir, str | os.PathLike):
+        raise HullsimError(
+            f"{n['out_dir']} must be a directory's path, got {type(out_dir).__name__}"
+        )
     if out_dir is not None and not str(out_dir).strip():
         raise HullsimError(f"{n['out_dir']} is empty: give the directory to keep the points in")
     if workers is not None:
@@ -242,12 +246,14 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
     manifest = out / "sweep.json"
     if manifest.exists():
         try:
-            old = json.loads(manifest.read_text()).get("sweep")
-        except json.JSONDecodeError:
-            old = None
-        if old != fp:
+            held = json.loads(manifest.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            held = None
+        if not isinstance(held, dict) or held.get("sweep") != fp:
+            why = _difference(held, description, points)
             raise HullsimError(
-                f"{out} holds the points of a different sweep; use another {n['out_dir']} directory"
+                f"{out} holds the points of a different sweep{why}; use another "
+                f"{n['out_dir']} directory"
             )
     else:
         write_json(
@@ -307,6 +313,28 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
             raise HullsimError(f"point {p.key} of the sweep in {out} went missing")
         results[p.key] = r
     return results, stats
+
+
+def _difference(held: Any, description: dict[str, Any], points: list[Point]) -> str:
+    """What differs between the sweep in a directory's manifest and this one, in words
+    (`` (grid, hull_digest differ)``), or ``""`` where the manifest does not say."""
+    if not isinstance(held, dict):
+        return " (its sweep.json is unreadable)"
+    old_desc, old_points = held.get("description"), held.get("points")
+    if not isinstance(old_desc, dict) or not isinstance(old_points, dict):
+        return ""
+    new_desc = json.loads(dumps(description))
+    keys = {k for k in old_desc.keys() | new_desc.keys() if old_desc.get(k) != new_desc.get(k)}
+    new_points = {p.key: json.loads(dumps(p.params)) for p in points}
+    if old_points.keys() != new_points.keys():
+        keys.add("points")
+    for k, params in new_points.items():
+        old = old_points.get(k)
+        if isinstance(old, dict):
+            keys |= {q for q in old.keys() | params.keys() if old.get(q) != params.get(q)}
+    if not keys:
+        return " (another hullsim version)"
+    return f" ({', '.join(sorted(keys))} differ{'s' if len(keys) == 1 else ''})"
 
 
 def parse_range(text: str, what: str = "range") -> list[float]:

@@ -28,7 +28,7 @@ from hullsim.dynamics import capsize_diagram as cd
 from hullsim.dynamics.basins import DEFAULT_CYCLES, DEFAULT_ESCAPE, DEFAULT_STEPS, DEFAULT_WINDOW
 from hullsim.dynamics.integrity import Integrity, Reference, integrity_factor, measure, reference
 from hullsim.errors import HullsimError
-from hullsim.models.roll import RollEquation, RollScale
+from hullsim.models.roll import RollEquation, RollScale, check_roll
 
 
 @dataclass
@@ -129,6 +129,7 @@ def safe_basin(
     -------
     BasinStudy
     """
+    check_roll(roll)
     model = basins.canonical_model(F, G, beta, omega, psi, x_escape) if roll is None else roll
     run = (grid, cycles, steps_per_cycle, phase_deg, window)
     basins.check_basin_args(model, *run, names=names)
@@ -159,9 +160,15 @@ def canonical_window(
 
     ``None`` gives :data:`hullsim.dynamics.basins.DEFAULT_WINDOW` (in canonical units).
     """
+    from hullsim.excitation import _values
+    from hullsim.models.roll import real_number
+
     if window_deg is None:
         return DEFAULT_WINDOW
-    t0, t1, r0, r1 = window_deg
+    corners = _values(window_deg, "window", "four numbers (deg, deg, deg/s, deg/s)")
+    if len(corners) != 4:
+        raise HullsimError(f"window must be four numbers, got {len(corners)}")
+    t0, t1, r0, r1 = (real_number(v, "window") for v in corners)
     xa = sorted(float(v) for v in scale.x_of_theta([math.radians(t0), math.radians(t1)]))
     va = sorted(float(v) for v in scale.v_of_rate([math.radians(r0), math.radians(r1)]))
     return (xa[0], xa[1], va[0], va[1])

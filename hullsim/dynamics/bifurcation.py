@@ -271,7 +271,9 @@ def analyse_ray(
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.dynamics.orbits import System
+    from hullsim.models.roll import check_roll
 
+    check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
@@ -488,13 +490,13 @@ def hull_bifurcation(
     HullBifurcation
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.models.roll import hull_restoring
+    from hullsim.models.roll import hull_restoring, real_number
 
     if restoring not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
     n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
     for key, value in (("period", wave_period), ("depth", depth)):
-        if value is not None and not (math.isfinite(value) and value > 0):
+        if value is not None and not (math.isfinite(real_number(value, n[key])) and value > 0):
             raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
     _, x_hi, x_lo = hull_restoring(hull)  # refuses a hull that cannot capsize
     can, in_wave = _hull_canonical(hull, wave_period, heading_deg, depth, n)
@@ -615,7 +617,9 @@ def bifurcation_diagram(
     """
     from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
     from hullsim.dynamics.orbits import System
+    from hullsim.models.roll import check_roll
 
+    check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
     check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)

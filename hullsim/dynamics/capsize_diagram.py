@@ -37,6 +37,8 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
+import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -57,6 +59,7 @@ from hullsim.models.roll import (
     RollEquation,
     hull_equation,
     hull_restoring,
+    real_number,
 )
 from hullsim.results import SweepResult
 
@@ -115,6 +118,7 @@ def hull_model(
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
     limits.ANGLE.check(heading_deg, n["heading"])
+    height, period = real_number(height, n["height"]), real_number(period, n["period"])
     if not (math.isfinite(height) and height >= 0):
         raise HullsimError(f"{n['height']} must be a non-negative number, got {height}")
     if not (math.isfinite(period) and period > 0):
@@ -403,9 +407,19 @@ def coupled_basin(
 # --------------------------------------------------------------------------- diagram
 
 
-@functools.lru_cache(maxsize=8)
 def _hull_for(spec: str, overrides: tuple) -> Any:
-    """The hull of a spec, loaded once per worker (its tables then cached on it)."""
+    """The hull of a spec, loaded once per worker (its tables then cached on it) and
+    again when its file changes (its size or modification time)."""
+    try:
+        st = os.stat(spec)
+        stamp: tuple = (st.st_mtime_ns, st.st_size)
+    except (OSError, ValueError):  # a bundled name (or no such file: load_hull says so)
+        stamp = ()
+    return _load_hull_cached(spec, overrides, stamp)
+
+
+@functools.lru_cache(maxsize=8)
+def _load_hull_cached(spec: str, overrides: tuple, stamp: tuple) -> Any:
     from hullsim.hull import load_hull
 
     return load_hull(spec, **dict(overrides))
@@ -600,6 +614,8 @@ def capsize_diagram(
         its period) and the canonical scales; ``stats`` the points computed and reused.
         ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
+    from hullsim.excitation import _values
+    from hullsim.hull import check_overrides
     from hullsim.sweep import Point, run_sweep
 
     n = {
@@ -619,13 +635,30 @@ def capsize_diagram(
             f"{n['periods']} x ({n['heights']} + 1) sweep points",
         )
 
+    # each value checked before anything is tabulated
+    if periods is not None:  # their range is the frequency ratio's (_check_diagram)
+        periods = _values(periods, n["periods"])
+        limits.SWEEP_POINTS.check(len(periods), f"{n['periods']} sweep points")
+        if not all(isinstance(p, numbers.Real) and not isinstance(p, bool) for p in periods):
+            raise HullsimError(f"{n['periods']} must be numbers, got {periods!r:.80}")
+        periods = [float(p) for p in periods]
+    if heights is not None:
+        heights = _values(heights, n["heights"])
+        limits.SWEEP_POINTS.check(len(heights), f"{n['heights']} sweep points")
+        heights = [limits.WAVE_HEIGHT.check(h, n["heights"]) for h in heights]
     if periods is not None and heights is not None:
         check_points(periods, heights)  # before the hull is tabulated
-    ov = sorted((overrides or {}).items())
+    if isinstance(hull_spec, os.PathLike):
+        hull_spec = os.fspath(hull_spec)
+    if not isinstance(hull_spec, str):
+        raise HullsimError(
+            f"hull_spec must be a hull's name or path, got {type(hull_spec).__name__}"
+        )
+    ov = sorted(check_overrides(overrides).items())
     hull = _hull_for(hull_spec, tuple(ov))
     hull_restoring(hull)  # a hull that cannot capsize is refused before the defaults
-    periods = default_periods(hull) if periods is None else [float(p) for p in periods]
-    heights = default_heights(hull) if heights is None else [float(h) for h in heights]
+    periods = default_periods(hull) if periods is None else periods
+    heights = default_heights(hull) if heights is None else heights
     check_points(periods, heights)
     basin = (grid, pulse_cycles, steps_per_cycle, phase_deg, window)
     lams, h_break = _check_diagram(hull, periods, heights, heading_deg, n, basin, speed)
@@ -652,7 +685,8 @@ def capsize_diagram(
     res, stats = run_sweep(
         pts,
         out_dir,
-        {"kind": "capsize-diagram", "measure": measure},
+        # the hull's digest: a hull file edited under the same name is another sweep
+        {"kind": "capsize-diagram", "measure": measure, "hull_digest": hull.digest},
         scheduler=scheduler,
         workers=workers,
         progress=progress,
@@ -712,12 +746,22 @@ def _check_diagram(
         or any(b <= a for a, b in zip(heights, heights[1:]))
     ):
         raise HullsimError(f"{n['heights']}: wave heights must be positive and increasing")
+    for T in periods:  # calm water first: each period's frequency ratio within its range
+        model, _ = hull_model(hull, 0.0, T, heading_deg, n, speed)
+        check_basin_args(model, *basin, n, escape="capsize angles")
     lams = [2 * math.pi / wavenumber(2 * math.pi / T, None, hull.g) for T in periods]
     h_break = [BREAKING_STEEPNESS * lam for lam in lams]
+    if heights[0] > max(h_break):
+        raise HullsimError(
+            f"{n['heights']}: every height (the lowest {heights[0]:g} m) is above breaking "
+            f"at every period (H/lambda > {BREAKING_STEEPNESS:g}, at most "
+            f"{max(h_break):.4g} m at {periods[h_break.index(max(h_break))]:g} s): no wave "
+            "of the diagram could be run"
+        )
     for T, hb in zip(periods, h_break):
         top = max([h for h in heights if h <= hb], default=0.0)
-        for H in {0.0, top}:
-            model, _ = hull_model(hull, H, T, heading_deg, n, speed)
+        if top > 0.0:
+            model, _ = hull_model(hull, top, T, heading_deg, n, speed)
             check_basin_args(model, *basin, n, escape="capsize angles")
     return lams, h_break
 

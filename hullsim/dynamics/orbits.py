@@ -30,6 +30,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -76,7 +77,11 @@ class System:
         cls, beta: float = 0.1, omega: float = 0.85, psi: float = 0.0, nsteps: int = 200
     ) -> System:
         """Eq. (45) with the quadratic restoring of (32) at ``nsteps`` steps a period."""
-        return cls(RollEquation(beta=beta, omega=omega, psi=psi), int(nsteps))
+        # a whole float (200.0) as its int; anything else as given, for check_system to name
+        steps: Any = nsteps
+        if isinstance(steps, float) and steps.is_integer():
+            steps = int(steps)
+        return cls(RollEquation(beta=beta, omega=omega, psi=psi), steps)
 
     @property
     def beta(self) -> float:

@@ -647,14 +647,13 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
-    from hullsim.hull import Hull
+    from hullsim.hull import check_hull
     from hullsim.models.reduction import check_reduction
     from hullsim.stability import check_sampling
     from hullsim.waves import Wave
 
     n = _names(names)
-    if not isinstance(hull, Hull):
-        raise HullsimError(f"hull must be a Hull (hullsim.load_hull), got {type(hull).__name__}")
+    check_hull(hull)
     if not isinstance(wave, Wave):
         raise HullsimError(f"sea must be a Wave (hullsim.sea), got {type(wave).__name__}")
     check_reduction(reduction, n["reduction"])  # before any work

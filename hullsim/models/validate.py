@@ -37,6 +37,7 @@ surface elevation at a moving point.
 from __future__ import annotations
 
 import math
+import os
 import warnings
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
@@ -1208,20 +1209,28 @@ def validate_sweep(
         The table; ``to_json()`` is ``hullsim validate --sweep-* --json`` less the
         provenance block.
     """
-    from hullsim.hull import load_hull
+    from hullsim.excitation import _values
+    from hullsim.hull import check_overrides, load_hull
     from hullsim.models.mapping import linear_coefficients
+    from hullsim.models.roll import real_number
     from hullsim.sweep import Point, run_sweep
     from hullsim.waves import SEA_NAMES
 
     n = {**SWEEP_NAMES, **(names or {})}
-    heights, periods = [float(h) for h in heights], [float(t) for t in periods]
+    if not isinstance(hull, str | os.PathLike):
+        raise HullsimError(
+            "hull must be a hull's name or path (each point of the sweep loads it), got "
+            f"{type(hull).__name__}"
+        )
+    heights = [real_number(h, n["heights"]) for h in _values(heights, n["heights"])]
+    periods = [real_number(t, n["periods"]) for t in _values(periods, n["periods"])]
     limits.SWEEP_POINTS.check(
         len(heights) * len(periods),
         f"{n['points']} ({len(heights):,} x {len(periods):,} points)",
     )
     if not heights or not periods:
         raise HullsimError(f"a sweep needs {n['heights']} and {n['periods']}")
-    overrides = dict(overrides or {})
+    overrides = check_overrides(overrides)
     h = load_hull(hull, **overrides, names=n)
     sea_names = {k: v for k, v in n.items() if k in SEA_NAMES}
     sea_options = {
@@ -1255,7 +1264,13 @@ def validate_sweep(
         for j, T in enumerate(periods)
     ]
     res, stats = run_sweep(
-        points, out_dir, {"kind": "validate"}, scheduler=scheduler, label="validate sweep", names=n
+        points,
+        out_dir,
+        # the hull's digest: a hull file edited under the same name is another sweep
+        {"kind": "validate", "hull_digest": h.digest},
+        scheduler=scheduler,
+        label="validate sweep",
+        names=n,
     )
     rows = [res[p.key] for p in points]
     return ValidationSweep(rows, h, linear_coefficients(h), stats, float(speed))
