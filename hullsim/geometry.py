@@ -528,14 +528,30 @@ def _not_closed(mesh: trimesh.Trimesh, size: float) -> str:
     if (shared > 2).any():
         n = int((shared > 2).sum())
         parts.append(f"{n:,} edge{'s are' if n > 1 else ' is'} shared by more than two triangles")
+        repeated = len(mesh.faces) - len(np.unique(np.sort(mesh.faces, axis=1), axis=0))
+        if repeated:
+            parts.append(
+                f"{repeated:,} triangle{'s are' if repeated > 1 else ' is'} repeated (the same "
+                "three vertices twice)"
+            )
     if not parts:
         parts.append("its triangles do not join edge to edge")
     msg = "the mesh is not watertight (it must be a closed surface): " + "; ".join(parts)
-    z = mesh.vertices[open_edges.ravel(), 2]
-    if len(z) and np.ptp(z) <= 1e-9 * size:
+    ends = mesh.vertices[open_edges.ravel()]
+    if not len(ends):
+        return msg
+    y, z = ends[:, 1], ends[:, 2]
+    if np.ptp(z) <= 1e-9 * size:
+        top = z[0] >= mesh.bounds[1, 2] - 1e-9 * size
         msg += (
             f"; they all lie at hull z = {z[0]:.6g} m, as in a mesh of the wetted surface "
             "alone (capytaine, WAMIT, Nemoh): close it with the hull above the waterline"
+            + (" (or a hull open at its deck: close it with the deck)" if top else "")
+        )
+    elif np.abs(y).max() <= 1e-9 * size and mesh.bounds[0, 1] >= -1e-9 * size:
+        msg += (
+            "; they all lie on the centreline plane y = 0, as in a half-hull mesh (one side "
+            "only): mirror it about y = 0 and join the halves"
         )
     return msg
 
@@ -591,6 +607,9 @@ def mesh_sections(mesh: trimesh.Trimesh, n_stations: int, where: str) -> Section
         raise HullsimError(
             f"slicing the mesh into {n_stations} stations gave no closed sections", where
         )
+    if not mesh.is_winding_consistent:  # a flipped triangle changes the signed volume
+        mesh = mesh.copy()
+        mesh.fix_normals(multibody=True)
     bodies = mesh.split(only_watertight=False) if mesh.body_count > 1 else [mesh]
     _check_nested(bodies, keep_p, where)
     # each body's own volume, whatever its winding (inverted normals give a negative one)

@@ -54,6 +54,7 @@ import math
 import numbers
 import stat
 import tomllib
+import unicodedata
 import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -904,7 +905,14 @@ def _build(
             ),
             stacklevel=3,
         )
-    name = data.get("name", Path(where).stem)
+    name = data.get("name", "").strip() or Path(where).stem  # blank: the file's name
+    if any(unicodedata.category(c).startswith("C") for c in name):
+        # the name is quoted in messages, which are one line each
+        raise HullsimError(
+            f"name {name[:40]!r} holds a control character (a line break, a tab...): a "
+            "hull's name is one line of text",
+            where,
+        )
     return Hull(
         name=str(name),
         source=where,

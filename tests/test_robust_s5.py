@@ -135,6 +135,51 @@ def test_a_mesh_wholly_to_one_side_asks_for_its_axes(tmp_path, capsys):
     assert_one_line(code, err, "yup.stl", "wholly to one side", "--axes")
 
 
+def _faces(mesh: trimesh.Trimesh, keep: np.ndarray) -> trimesh.Trimesh:
+    return trimesh.Trimesh(mesh.vertices.copy(), mesh.faces[keep], process=False)
+
+
+def test_a_half_hull_mesh_is_named_as_such(tmp_path, capsys):
+    """One side of a box (y >= 0), open on the centreline plane: "a hole" alone before."""
+    b = _box_mesh().subdivide()
+    y = b.triangles[:, :, 1]
+    _faces(b, (y >= 0).all(axis=1) & ~(y == 0).all(axis=1)).export(tmp_path / "half.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "half.stl"), "--draught", "1"])
+    assert_one_line(code, err, "half.stl", "not watertight", "half-hull mesh", "mirror it")
+
+
+def test_repeated_triangles_are_named(tmp_path, capsys):
+    b = _box_mesh()
+    dup = trimesh.Trimesh(b.vertices, np.vstack([b.faces, b.faces[:3]]), process=False)
+    dup.export(tmp_path / "dup.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "dup.stl"), "--draught", "1"])
+    assert_one_line(code, err, "dup.stl", "3 triangles are repeated")
+
+
+def test_one_flipped_triangle_is_the_same_hull_without_a_warning(tmp_path, recwarn):
+    """One triangle wound the other way made trimesh's volume 3 % off, and a warning."""
+    b = _box_mesh().subdivide()
+    f = b.faces.copy()
+    f[0] = f[0][::-1]
+    trimesh.Trimesh(b.vertices, f, process=False).export(tmp_path / "flip.stl")
+    hull = hullsim.load_hull(str(tmp_path / "flip.stl"), draught=1.0, kg=1.0)
+    assert not recwarn.list
+    assert hull.volume == pytest.approx(20.0 * 4.0 * 1.0, rel=1e-9)
+
+
+def test_a_hull_name_of_more_than_one_line_is_refused(tmp_path, capsys):
+    """The name is quoted in messages (``... of NAME in a 1 m wave``): one line each."""
+    p = tmp_path / "n.toml"
+    p.write_text(
+        'name = "a\\nb"\n[geometry]\ntype = "section"\nlength = 10.0\n'
+        "polygon = [[-1.0, 0.0], [1.0, 0.0], [1.0, 2.0], [-1.0, 2.0], [-1.0, 0.0]]\n"
+        "[loading]\ndraught = 1.0\nkg = 0.5\n"
+    )
+    assert_one_line(*_run(capsys, ["hydrostatics", str(p)]), "n.toml", "control character")
+    p.write_text(p.read_text().replace('"a\\nb"', '"  "'))
+    assert hullsim.load_hull(str(p)).name == "n"  # a blank name is the file's
+
+
 # ------------------------------------------------------------- capsize-diagram ranges
 
 
