@@ -1219,6 +1219,16 @@ KEEL_BELOW_BASELINE = Range(
     "and KG mean other heights",
 )
 
+#: RK4 start-steps of a whole sweep of basins (integrity, capsize-diagram): points x
+#: starts x cycles x steps per cycle, each point within BASIN_WORK.
+SWEEP_WORK = Count(
+    "RK4 start-steps of a sweep of basins (points x starts x cycles x steps per cycle)",
+    10**13,
+    "time: the basin kernel does ~1e8 start-steps a second a core, so 1e13 is about 14 "
+    "hours on two cores (10,000 points of the largest basin each would be two months); "
+    "the default capsize diagram is 2.7e9",
+)
+
 
 if __name__ == "__main__":
     print(markdown_table(), end="")

@@ -200,6 +200,34 @@ def test_capsize_diagram_periods_and_heights_are_checked(capsys, periods, height
     assert_one_line(*_run(capsys, argv), *needles)
 
 
+@pytest.mark.parametrize(
+    "argv, basins",
+    [
+        (
+            ["integrity", "--ray", "0", "--F", "0:0.1:0.0001", "--grid", "1000", "--cycles", "100"],
+            1002,
+        ),
+        (
+            ["capsize-diagram", *BOX, "--grid", "1000", "--pulse-cycles", "100", "--steps", "1000"]
+            + ["--periods", "8:9:0.1", "--heights", "1:5:0.5"],
+            110,  # 11 periods x (9 heights + calm), all below breaking (14.2 m at 8 s)
+        ),
+    ],
+    ids=["integrity", "capsize-diagram"],
+)
+def test_a_sweep_of_many_large_basins_is_refused_before_it_runs(capsys, monkeypatch, argv, basins):
+    """Each basin within BASIN_WORK (1e11), the sweep 1e13 start-steps and more: days."""
+    import hullsim.sweep
+
+    def never(*a, **k):
+        raise AssertionError("the sweep ran")
+
+    monkeypatch.setattr(hullsim.sweep, "run_sweep", never)
+    code, err = _run(capsys, argv)
+    assert_one_line(code, err, f"RK4 start-steps of the sweep ({basins:,} basins", "--grid^2")
+    assert "above the limit of 10,000,000,000,000" in err
+
+
 # ------------------------------------------------------------- resumable sweeps
 
 

@@ -245,6 +245,19 @@ def check_basin_args(
     )
 
 
+def check_sweep_work(
+    basins: int, grid: int, cycles: int, steps_per_cycle: int, names: dict[str, str] | None = None
+) -> None:
+    """Refuse a sweep of ``basins`` basins whose RK4 start-steps together pass
+    :data:`hullsim.limits.SWEEP_WORK` (each within ``BASIN_WORK``, checked before)."""
+    n = _names(names)
+    limits.SWEEP_WORK.check(
+        basins * grid * grid * cycles * steps_per_cycle,
+        f"RK4 start-steps of the sweep ({basins:,} basins x {n['grid']}^2 x {n['cycles']} x "
+        f"{n['steps']})",
+    )
+
+
 def forcing_tables(
     model: RollEquation, steps_per_cycle: int, phase_deg: float
 ) -> tuple[np.ndarray, np.ndarray, float]:

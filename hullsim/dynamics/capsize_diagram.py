@@ -50,6 +50,7 @@ from hullsim.dynamics.basins import (
     DEFAULT_WINDOW,
     Basin,
     check_basin_args,
+    check_sweep_work,
     check_window,
 )
 from hullsim.errors import HullsimError
@@ -682,6 +683,7 @@ def capsize_diagram(
             for j, H in enumerate(heights)
             if H <= h_break[i]
         ]
+    check_sweep_work(len(pts), grid, pulse_cycles, steps_per_cycle, n)
     res, stats = run_sweep(
         pts,
         out_dir,

@@ -539,7 +539,7 @@ def integrity_diagram(
         above 0.85 to below 0.15); ``stats`` which points were computed by this call and
         which were reused from ``out_dir``.  ``to_json()`` is ``hullsim integrity --json``.
     """
-    from hullsim.dynamics.basins import canonical_model, check_basin_args
+    from hullsim.dynamics.basins import canonical_model, check_basin_args, check_sweep_work
     from hullsim.excitation import _values
     from hullsim.models.roll import check_roll
     from hullsim.sweep import Point, run_sweep
@@ -568,6 +568,7 @@ def integrity_diagram(
         "window": [float(w) for w in window],
         "attractors": bool(attractors),
     }
+    check_sweep_work(len(Fs) + 1, grid, cycles, steps_per_cycle, n)
     pts = [Point("ref", canonical_point, {"roll": roll.unforced().to_json(), **common})]
     pts += [
         Point(f"F{i:04d}", canonical_point, {"roll": roll.forced(F, alpha * F).to_json(), **common})
