@@ -180,6 +180,21 @@ def test_a_hull_name_of_more_than_one_line_is_refused(tmp_path, capsys):
     assert hullsim.load_hull(str(p)).name == "n"  # a blank name is the file's
 
 
+# ------------------------------------------------------------- bifurcation HULL
+
+
+@pytest.mark.parametrize(
+    "depth, needles",
+    [
+        ("4", ["--depth 4 m over the keel's draught 5 m", "outside (1, inf)"]),  # was run
+        ("1e300", ["--depth = 1e+300 m is outside"]),  # was named "depth"
+    ],
+)
+def test_bifurcation_of_a_hull_checks_the_depth_as_simulate_does(capsys, depth, needles):
+    argv = ["bifurcation", *BOX, "--tcg", "0.3", "--wave-period", "8", "--depth", depth]
+    assert_one_line(*_run(capsys, argv), *needles)
+
+
 # ------------------------------------------------------------- capsize-diagram ranges
 
 

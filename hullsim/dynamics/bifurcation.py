@@ -428,7 +428,8 @@ def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float |
         (2 * math.pi / period) / lin.omega_roll,
         f"{n['period']}: the frequency ratio omega (wave / natural roll frequency) {in_wave}",
     )
-    wave = waves.regular(1.0, period, heading_deg, depth, g=hull.g)
+    sea_names = {k: n[k] for k in ("period", "depth", "heading") if k in n}
+    wave = waves.regular(1.0, period, heading_deg, depth, g=hull.g, names=sea_names)
     rest = hull.restoring_fit(DEFAULT_STEP_DEG)
     can = canonical_parameters(hull, wave, rest, lin, reduction="midship")  # as the basins'
     if can.form != "biased":
@@ -491,6 +492,7 @@ def hull_bifurcation(
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.models.roll import hull_restoring, real_number
+    from hullsim.models.simulate import check_keel
 
     if restoring not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
@@ -499,6 +501,7 @@ def hull_bifurcation(
         if value is not None and not (math.isfinite(real_number(value, n[key])) and value > 0):
             raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
     _, x_hi, x_lo = hull_restoring(hull)  # refuses a hull that cannot capsize
+    check_keel(hull, depth, {"depth": n["depth"]})  # a seabed at or above the keel
     can, in_wave = _hull_canonical(hull, wave_period, heading_deg, depth, n)
     system, beta2 = _hull_system(hull, can, restoring, steps)
     alpha = can.G / can.F
