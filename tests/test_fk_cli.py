@@ -53,8 +53,13 @@ def test_fk_runs_through_the_registry(capsys):
 
 def test_fk_options_without_fk_warn(capsys):
     assert main([*RUN, "--model", "coupled", "--fk-terms", "first"]) == 0
-    err = capsys.readouterr().err
-    assert "apply to the fk model only" in err and len(err.strip().splitlines()) == 1
+    lines = capsys.readouterr().err.strip().splitlines()
+    # once, one line (beside the short run's warning that its amplitudes are not steady)
+    assert [ln for ln in lines if "apply to the fk model only" in ln] == [
+        "hullsim: warning: --fk-terms and --fk-extension apply to the fk model only "
+        "(--model fk or all)"
+    ]
+    assert all(ln.startswith("hullsim: warning: ") for ln in lines)
 
 
 VALIDATE = [

@@ -667,6 +667,7 @@ def prepare_run(
             f"{n['initial_heave']} {initial_heave:g} m is outside the hull: beyond "
             f"{hull.vmax:.4g} m from static balance it starts wholly dry or wholly submerged"
         )
+    _warn_initial_heave(hull, initial_heave, n["initial_heave"])
     if initial_roll is not None:
         limits.POSE_ROLL.check(initial_roll, n["initial_roll"])  # a real number first
         limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
@@ -681,6 +682,15 @@ def prepare_run(
     if not (s.theta_lo < theta0 < s.theta_hi):
         raise HullsimError(
             f"{n['initial_roll']} {math.degrees(theta0):g}° is past the capsize angle"
+        )
+    avs = [abs(a) for a in (s.restoring.theta_vanish, s.restoring.theta_vanish_other)]
+    avs = [a for a in avs if math.isfinite(a)]
+    if capsize_angle is not None and avs and capsize_angle > min(avs):
+        warnings.warn(
+            f"{n['capsize_angle']} {math.degrees(capsize_angle):g}° is beyond the angle of "
+            f"vanishing stability ({math.degrees(min(avs)):.4g}°): past that the righting "
+            "moment capsizes the hull before the rule says so",
+            stacklevel=3,
         )
     gm = None if s.canonical is None else s.canonical.gm_in_waves
     if "canonical" in models and gm and not gm["representable"]:
@@ -697,6 +707,25 @@ def prepare_run(
             skipped[m] = why
             models.remove(m)
     return s, nsteps, theta0, initial_heave, models, skipped
+
+
+def _warn_initial_heave(hull: Hull, rise: float, what: str) -> None:
+    """Warn of an initial rise of G that starts the upright hull clear of the water (a
+    rise beyond its draught) or with its deck under (a fall beyond its freeboard)."""
+    keel = float(hull.sections.bounds[1])
+    if rise > hull.draught - keel:
+        warnings.warn(
+            f"{what} {rise:g} m lifts the keel {rise - (hull.draught - keel):.3g} m clear of "
+            f"the water (draught {hull.draught - keel:.3g} m): the hull starts in the air",
+            stacklevel=4,
+        )
+    elif -rise > hull.deck_height - hull.draught:
+        warnings.warn(
+            f"{what} {rise:g} m puts the deck under (freeboard "
+            f"{hull.deck_height - hull.draught:.3g} m): the hull starts submerged to above "
+            "its deck",
+            stacklevel=4,
+        )
 
 
 def simulate(
@@ -792,28 +821,35 @@ def steady_window(s: Setup, duration: float) -> tuple[float | None, str | None]:
     periods under way; roll periods in calm water), at most the run; with the reason,
     ``(None, why)``, where a steady amplitude cannot be defined.
 
-    Under way (a forward speed), the encounter period must be finite (omega_e = 0: the
-    ship rides with the wave, nothing oscillates) and the run at least one encounter
-    period long; at zero speed the window is that of before speed existed.
+    The run must be at least one period long (under way one encounter period, which
+    must be finite: omega_e = 0, the ship rides with the wave, nothing oscillates).  A run
+    shorter than three periods is warned of: its amplitudes are over the whole run, the
+    start's transient included.
     """
     wave = s.wave
-    if wave.is_calm or wave.kind == "container":
-        per = s.lin.roll_period
+    calm = wave.is_calm or wave.kind == "container"
+    if calm:
+        per, what = s.lin.roll_period, "roll period"
     elif wave.kind == "irregular":
-        per = 2 * math.pi / float(wave.omega[np.argmax(wave.amp)])
+        per, what = 2 * math.pi / float(wave.omega[np.argmax(wave.amp)]), "peak wave period"
     else:
-        per = 2 * math.pi / float(wave.omega[0])
-    if wave.speed != 0.0 and not (wave.is_calm or wave.kind == "container"):
-        te = wave.encounter_period
-        if not math.isfinite(te):
+        per, what = 2 * math.pi / float(wave.omega[0]), "wave period"
+    if wave.speed != 0.0 and not calm:
+        per, what = wave.encounter_period, "encounter period"
+        if not math.isfinite(per):
             return None, (
                 "encounter frequency omega_e = 0 (the ship rides with the wave in a following "
                 "sea): no encounter period, no steady amplitude"
             )
-        if te > duration:
-            return None, (
-                f"encounter period {te:.4g} s is longer than the run ({duration:g} s): no "
-                "steady amplitude over whole encounter periods"
-            )
-        per = te
+    if per > duration:
+        return None, (
+            f"{what} {per:.4g} s is longer than the run ({duration:g} s): no steady amplitude "
+            f"over whole {what}s"
+        )
+    if 3 * per > duration:
+        warnings.warn(
+            f"the run ({duration:g} s) is shorter than three {what}s ({3 * per:.4g} s): the "
+            "steady amplitudes are over the whole run, the start's transient included",
+            stacklevel=3,
+        )
     return min(3 * per, duration), None
