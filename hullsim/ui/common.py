@@ -313,6 +313,8 @@ def check_output_paths(args: argparse.Namespace) -> None:
             continue
         if not str(value).strip():
             raise HullsimError(f"--{dest}: an empty file name")
+        if "\0" in str(value):
+            raise HullsimError(f"--{dest}: a file name with a NUL character")
         if dest != "out" and str(value).endswith(("/", os.sep)):  # was written as 'x'
             raise HullsimError(f"--{dest} {value!r} ends with '/', a directory: give a file name")
         path = os.path.expanduser(str(value))
@@ -360,14 +362,15 @@ def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
         files[path] = f"HULL {hull!r}"
         if not (path.lower().endswith(".toml") and os.path.isfile(path)):
             continue
-        with contextlib.suppress(OSError, ValueError, AttributeError):
+        # (an unreadable, undecodable or too deeply nested file: load_hull's to name)
+        with contextlib.suppress(OSError, ValueError, AttributeError, RecursionError):
             with open(path, "rb") as fh:
                 mesh = tomllib.load(fh).get("geometry", {}).get("file")
             if isinstance(mesh, str):
                 files[os.path.join(os.path.dirname(path), mesh)] = f"mesh {mesh!r} of {hull!r}"
     found = {}
     for name, what in files.items():
-        with contextlib.suppress(OSError):
+        with contextlib.suppress(OSError, ValueError):  # (a NUL in a mesh's name)
             st = os.stat(name)
             found[(st.st_dev, st.st_ino)] = what
     return found
