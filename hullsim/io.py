@@ -47,7 +47,8 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     ------
     HullsimError
         When the target's directory does not exist (it is not created: a mistyped
-        path is an error) or cannot be written.
+        path is an error), the target is a directory, a device or a pipe, or the file
+        cannot be written (a full disk, a quota, a read-only place).
     """
     target = Path(path)
     if not target.parent.exists():
@@ -56,6 +57,11 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
         raise HullsimError(f"cannot write {target}: {target.parent} is not a directory")
     if target.is_dir():
         raise HullsimError(f"cannot write {target}: it is a directory")
+    if target.exists() and not target.is_file():
+        raise HullsimError(
+            f"cannot write {target}: it is not a regular file (a device or a pipe), and a "
+            "file is written beside its target and renamed into place, which would replace it"
+        )
     try:
         fd, tmp = tempfile.mkstemp(
             prefix=f".{target.name}.",
@@ -77,9 +83,12 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
             os.replace(tmp_path, target)
         except OSError as exc:
             raise HullsimError(f"cannot write {target}: {exc.strerror}") from None
-    except BaseException:
+    except BaseException as exc:
         with contextlib.suppress(FileNotFoundError):
             tmp_path.unlink()
+        if isinstance(exc, OSError) and not isinstance(exc, BrokenPipeError):
+            # a full disk, a quota, a failing device while writing: the target is untouched
+            raise HullsimError(f"cannot write {target}: {exc.strerror or exc}") from None
         raise
 
 

@@ -141,7 +141,7 @@ def test_a_full_disk_is_one_line_naming_the_output_and_leaves_no_file(
     monkeypatch.setattr(pathlib.Path, "write_text", _disk_full)
     out = tmp_path / "run.csv"
     code, err, _ = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--csv", str(out)])
-    assert_one_line(code, err, f"cannot write --csv {out}", "No space left on device")
+    assert_one_line(code, err, f"cannot write {out}", "No space left on device")
     assert list(tmp_path.iterdir()) == []  # neither the file nor its temporary
 
 

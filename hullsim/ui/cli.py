@@ -193,8 +193,9 @@ def main(argv: list[str] | None = None) -> int:
 
 
 #: The errors of a file's place, not of hullsim: a full disk, a quota, a file too large,
-#: a read-only or failing place, no permission (the outputs hullsim writes name their
-#: option: :func:`hullsim.ui.common.writing`; these are the rest).
+#: a read-only or failing place, no permission (the files hullsim writes are named by
+#: :func:`hullsim.io.atomic_path`, the standard output by :func:`hullsim.ui.common.emit`;
+#: these are the rest).
 _WRITE_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS, errno.EIO, errno.EACCES,
                  errno.EPERM}  # fmt: skip
 

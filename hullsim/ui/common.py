@@ -404,23 +404,13 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
     if "provenance" in result:
         result = {k: v for k, v in result.items() if k != "provenance"} | result["provenance"]
     out = dumps(result) if getattr(args, "json", False) else text.rstrip("\n")
-    with writing("the standard output"):
+    try:
         sys.stdout.write(out + "\n")
         sys.stdout.flush()  # a full disk shows here, named, not at exit
-
-
-@contextlib.contextmanager
-def writing(what: str) -> Iterator[None]:
-    """Turn an :class:`OSError` of writing ``what`` (a full disk, a read-only place, a
-    quota) into a :class:`HullsimError` naming it; the writers of :mod:`hullsim.io` have
-    removed the partial file.  A closed pipe (:class:`BrokenPipeError`) is left to the
-    command line (``| head``: the rest of the output is not wanted)."""
-    try:
-        yield
-    except BrokenPipeError:
+    except BrokenPipeError:  # (``| head``: the rest is not wanted; the command line's)
         raise
-    except OSError as exc:
-        raise HullsimError(f"cannot write {what}: {exc.strerror or exc}") from None
+    except OSError as exc:  # the files are hullsim.io's to name (atomic_path)
+        raise HullsimError(f"cannot write the standard output: {exc.strerror or exc}") from None
 
 
 def finish(
@@ -449,20 +439,16 @@ def finish(
     result = res.to_json() | prov | (keys or {})
     lines = [res.text() if text is None else text]
     if getattr(args, "npz", None):
-        with writing(f"--npz {args.npz}"):
-            write_npz(args.npz, res.arrays())
+        write_npz(args.npz, res.arrays())
     if getattr(args, "csv", None):
         comment = f"hullsim {args.command}: " + dumps(prov).replace("\n", " ")
-        with writing(f"--csv {args.csv}"):
-            write_text(args.csv, res.csv_text(comment))
+        write_text(args.csv, res.csv_text(comment))
         lines.append(f"{csv} written to {args.csv}")
     if plot is not None and getattr(args, "png", None):
-        with writing(f"--png {args.png}"):
-            plot(args.png)
+        plot(args.png)
         lines.append(f"plot written to {args.png}")
     if sim is not None and getattr(args, "rrd", None):
-        with writing(f"--rrd {args.rrd}"):
-            result["recording"] = rec = write_rrd(args, sim, prov, rrd)
+        result["recording"] = rec = write_rrd(args, sim, prov, rrd)
         lines.append(
             f"rerun recording written to {args.rrd} ({rec['frames']} frames): open it with "
             f"`rerun {args.rrd}`"
@@ -548,14 +534,13 @@ def study_command(func: Command) -> Command:
                 from viz.recording import record_study
 
                 prov = {"hullsim_version": __version__, "inputs": dumps(provenance(args)["inputs"])}
-                with writing(f"--rrd {rrd}"):
-                    record_study(
-                        rrd,
-                        args.command,
-                        images=getattr(args, "rrd_images", None),
-                        figures={"figure": args.png},
-                        properties={"provenance": prov},
-                    )
+                record_study(
+                    rrd,
+                    args.command,
+                    images=getattr(args, "rrd_images", None),
+                    figures={"figure": args.png},
+                    properties={"provenance": prov},
+                )
             return code
         finally:
             if own_png:
