@@ -294,3 +294,29 @@ def test_two_outputs_that_are_links_of_one_file_are_refused(capsys, tmp_path):
     code, err, _ = run(capsys, [*argv, "--rrd", str(tmp_path / "b.rrd")])
     assert_one_line(code, err, "--csv and --rrd name the same file")
     assert (tmp_path / "a.csv").read_text() == "old"
+
+
+# ------------------------------------------------- the library's writer, for API callers
+
+
+def test_atomic_path_refuses_a_pipe_and_leaves_it_a_pipe(tmp_path):
+    """hullsim.io writes beside the target and renames: a pipe (or a device) as target
+    would be replaced by a regular file; it is refused, naming the file."""
+    from hullsim.errors import HullsimError
+    from hullsim.io import write_text
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(HullsimError, match="not a regular file"):
+        write_text(fifo, "x")
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode) and os.listdir(tmp_path) == ["pipe"]
+
+
+def test_atomic_path_names_the_file_on_a_full_disk_and_leaves_nothing(tmp_path, monkeypatch):
+    from hullsim.errors import HullsimError
+    from hullsim.io import write_text
+
+    monkeypatch.setattr(pathlib.Path, "write_text", _disk_full)
+    with pytest.raises(HullsimError, match=r"cannot write .*a\.csv: No space left on device"):
+        write_text(tmp_path / "a.csv", "x")
+    assert os.listdir(tmp_path) == []
