@@ -320,3 +320,31 @@ def test_atomic_path_names_the_file_on_a_full_disk_and_leaves_nothing(tmp_path, 
     with pytest.raises(HullsimError, match=r"cannot write .*a\.csv: No space left on device"):
         write_text(tmp_path / "a.csv", "x")
     assert os.listdir(tmp_path) == []
+
+
+# ------------------------------------------- warnings before a refusal, in every command
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        # the KG-above-the-deck warning came before the refusal (basin) ...
+        (["basin", "box-2to1", "--kg", "7.5", "--wave-height", "1", "--wave-period", "8"],
+         "unstable"),
+        # ... and the TCG warning twice (hull loaded by the command line and the library)
+        (["capsize-diagram", "box-2to1", "--tcg", "1.5", "--periods", "1e6:1e6:1"],
+         "no tilted equilibrium"),
+    ],
+)  # fmt: skip
+def test_a_refusal_is_one_line_without_the_warnings_before_it(capsys, argv, needle):
+    code = main(argv)
+    assert_one_line(code, capsys.readouterr().err, needle)
+
+
+def test_warnings_of_a_command_that_succeeds_are_given_once(capsys):
+    """The hull's freeboard warning, given by the command line's load and by the
+    library's, is one line; the result is printed."""
+    assert main(["gz", "box-2to1", "--draught", "6.99", "--angles", "0:10:10"]) == 0
+    out, err = capsys.readouterr()
+    assert "GZ" in out
+    assert [ln for ln in err.splitlines() if "freeboard" in ln] == [err.strip()]

@@ -214,11 +214,12 @@ def _run(argv: list[str] | None) -> int:
     warnings.showwarning = _warning_line
     # a terminated run unwinds like an interrupted one: files being written are removed
     signal.signal(signal.SIGTERM, _terminate)
-    try:
-        from hullsim.ui.common import check_output_paths
+    from hullsim.ui.common import check_output_paths, warnings_after_checks
 
-        check_output_paths(args)
-        return int(args.func(args) or 0)
+    try:
+        with warnings_after_checks():  # a refusal is one line, without the warnings before it
+            check_output_paths(args)
+            return int(args.func(args) or 0)
     except HullsimError as exc:
         say(f"hullsim {args.command}: error: {exc}")
         return 2

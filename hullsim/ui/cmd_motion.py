@@ -15,10 +15,10 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     add_wave_args,
+    checks_done,
     finish,
     load_hull_from_args,
     progress_bar,
-    warnings_after_checks,
 )
 
 
@@ -214,22 +214,17 @@ def _models(args: argparse.Namespace) -> list[str]:
     return list(DEFAULT) if name is None else model_names(name)
 
 
-def run(args: argparse.Namespace) -> int:
-    """Execute ``hullsim simulate`` (warnings given once the inputs passed every check)."""
-    with warnings_after_checks() as release:
-        return _run(args, release)
-
-
-def progress(args: argparse.Namespace, hull, models: list[str], release):
+def progress(args: argparse.Namespace, hull, models: list[str]):
     """The progress factory of a run: a bar on a terminal for runs longer than a few
-    seconds (the coupled model makes ~5e6 station-clips/s); ``release`` is called first."""
+    seconds (the coupled model makes ~5e6 station-clips/s); the warnings held while the
+    inputs were checked are given first (:func:`hullsim.ui.common.checks_done`)."""
     steps = int(round(args.duration / args.dt))
     per_station = any(MODELS[m].per_station for m in models)
     work = steps * (hull.sections.n_stations if per_station else 1)
     enabled = work > 5_000_000 and sys.stderr.isatty()
 
     def bar(total: int):
-        release()  # the checks are done: the run starts
+        checks_done()  # the checks are done: the run starts
         kw = {"unit": "step", "unit_scale": True, "leave": False, "mininterval": 0.5}
         return progress_bar("simulate", total, enabled, **kw)
 
@@ -263,7 +258,8 @@ def fk_model(args: argparse.Namespace) -> dict:
     }
 
 
-def _run(args: argparse.Namespace, release) -> int:
+def run(args: argparse.Namespace) -> int:
+    """Execute ``hullsim simulate`` (warnings given once the inputs passed every check)."""
     from hullsim.models.simulate import simulate
 
     theta0, cap = check_run_args(args)
@@ -275,7 +271,7 @@ def _run(args: argparse.Namespace, release) -> int:
             "--fk-terms and --fk-extension apply to the fk model only (--model fk or all)",
             stacklevel=2,
         )
-    bar = progress(args, hull, models, release)
+    bar = progress(args, hull, models)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     sim = simulate(
         hull, wave, models, *run, bar, RUN_OPTIONS, reduction=args.reduction, configured=configured

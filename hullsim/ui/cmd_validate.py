@@ -22,10 +22,10 @@ from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
     add_sweep_args,
+    checks_done,
     finish,
     hull_overrides,
     parse_range,
-    warnings_after_checks,
 )
 
 
@@ -88,18 +88,17 @@ def run(args: argparse.Namespace) -> int:
         raise HullsimError("--rrd records one run: leave out --sweep-period/--sweep-height")
     if not sweeping and (args.out or args.scheduler):
         raise HullsimError("--out and --scheduler apply to a sweep (--sweep-period/--sweep-height)")
-    with warnings_after_checks() as release:
-        theta0, cap = check_run_args(args)
-        if sweeping:
-            return _run_sweep(args, theta0, cap, release)
-        return _run_one(args, theta0, cap, release)
+    theta0, cap = check_run_args(args)
+    if sweeping:
+        return _run_sweep(args, theta0, cap)
+    return _run_one(args, theta0, cap)
 
 
-def _run_one(args: argparse.Namespace, theta0, cap, release) -> int:
+def _run_one(args: argparse.Namespace, theta0, cap) -> int:
     from hullsim.models.validate import validate
 
     hull, wave = load_sea(args)
-    bar = progress(args, hull, ["coupled"], release)
+    bar = progress(args, hull, ["coupled"])
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     models = [*DEFAULT, "fk"] if args.with_fk else None
     v = validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
@@ -121,7 +120,7 @@ def _sweep_values(text: str | None, single: float | None, option: str, single_op
     return values
 
 
-def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
+def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
     from hullsim.models.validate import validate_sweep
 
     periods = _sweep_values(args.sweep_period, args.wave_period, "--sweep-period", "--wave-period")
@@ -155,7 +154,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap, release) -> int:
         capsize_angle=cap,
         out_dir=args.out,
         scheduler=args.scheduler,
-        checked=release,
+        checked=checks_done,
         names=names,
     )
 

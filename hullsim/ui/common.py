@@ -554,15 +554,21 @@ def progress_bar(desc: str, total: int | None = None, enabled: bool | None = Non
     """A tqdm bar on stderr, shown where stderr is a terminal (or where ``enabled``)."""
     from tqdm import tqdm
 
+    checks_done()  # a bar: the work starts
     on = sys.stderr.isatty() if enabled is None else enabled
     return tqdm(total=total, desc=desc, file=sys.stderr, disable=not on, **kw)
+
+
+#: The ``release`` of each :func:`warnings_after_checks` block open (innermost last).
+_RELEASES: list[Callable[[], None]] = []
 
 
 @contextlib.contextmanager
 def warnings_after_checks() -> Iterator[Callable[[], None]]:
     """Hold the warnings given while a command checks its inputs; yield ``release``.
 
-    ``release()`` gives the warnings held so far, each text once (call it when the
+    The command line runs every command in one such block.  ``release()`` (or
+    :func:`checks_done`) gives the warnings held so far, each text once (call it when the
     checks are done and the work starts); the rest are given when the block ends.  If
     the block raises (a refused input), the held warnings are dropped, so that the
     refusal is the one line on stderr.
@@ -579,5 +585,16 @@ def warnings_after_checks() -> Iterator[Callable[[], None]]:
                     show(w.message, w.category, w.filename, w.lineno)
             held.clear()
 
-        yield release
+        _RELEASES.append(release)
+        try:
+            yield release
+        finally:
+            _RELEASES.remove(release)
+        release()
+
+
+def checks_done() -> None:
+    """The command's inputs passed their checks and its work starts: give the warnings
+    held so far (:func:`warnings_after_checks`; nothing outside such a block)."""
+    for release in _RELEASES[-1:]:
         release()
