@@ -348,3 +348,15 @@ def test_warnings_of_a_command_that_succeeds_are_given_once(capsys):
     out, err = capsys.readouterr()
     assert "GZ" in out
     assert [ln for ln in err.splitlines() if "freeboard" in ln] == [err.strip()]
+
+
+def test_mathieu_chart_ranges_are_checked_without_png(capsys):
+    """--chart-omega/--chart-G were parsed only with --png: a bad range passed, exit 0."""
+    code = main(["mathieu", "--chart-omega", "1:0:0.1"])
+    assert_one_line(code, capsys.readouterr().err, "--chart-omega", "STOP is below START")
+
+
+def test_mathieu_chart_ranges_without_png_are_warned_ignored(capsys):
+    assert main(["mathieu", "--chart-G", "0:1:0.1"]) == 0
+    err = capsys.readouterr().err.strip()
+    assert err == "hullsim: warning: --chart-omega and --chart-G apply to the chart (--png FILE)"

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
+import warnings
 from typing import Any
 
 from hullsim import limits
@@ -39,6 +40,8 @@ RAY_OPTIONS = flags(
 )  # fmt: skip
 #: ... and of ``bifurcation HULL`` (its beta, omega, psi and ray come from the wave).
 HULL_RAY_OPTIONS = RAY_OPTIONS | flags("depth", "tcg", period="--wave-period")
+#: ``mathieu``'s ``--chart-omega`` and ``--chart-G`` by default.
+CHART_DEFAULTS = ("0.2:2.6:0.01", "0:2.5:0.01")
 #: The options of ``mathieu``'s chart.
 CHART_OPTIONS = flags("steps", "chart_omega", "chart_G")
 
@@ -185,9 +188,8 @@ def _register_mathieu(sub) -> None:
         help="largest |G| searched for G_critical (default 5)",
     )
     _steps_arg(p, 400)
-    for opt, default, what in (
-        ("--chart-omega", "0.2:2.6:0.01", "frequencies"),
-        ("--chart-G", "0:2.5:0.01", "parametric magnitudes"),
+    for opt, default, what in zip(
+        ("--chart-omega", "--chart-G"), CHART_DEFAULTS, ("frequencies", "parametric magnitudes")
     ):
         p.add_argument(
             opt,
@@ -227,10 +229,12 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
     from hullsim.dynamics.mathieu import mathieu
 
     beta, omega, psi = equation_args(args)
-    chart: dict[str, Any] = {}
-    if args.png:
-        chart["chart_omegas"] = parse_range(args.chart_omega, "--chart-omega")
-        chart["chart_Gs"] = parse_range(args.chart_G, "--chart-G")
+    # the chart's ranges checked whether drawn or not (a bad range is refused, not ignored)
+    omegas = parse_range(args.chart_omega, "--chart-omega")
+    Gs = parse_range(args.chart_G, "--chart-G")
+    chart: dict[str, Any] = {"chart_omegas": omegas, "chart_Gs": Gs} if args.png else {}
+    if not args.png and (args.chart_omega, args.chart_G) != CHART_DEFAULTS:
+        warnings.warn("--chart-omega and --chart-G apply to the chart (--png FILE)", stacklevel=2)
     res = mathieu(
         beta,
         omega,
