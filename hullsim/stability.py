@@ -800,7 +800,8 @@ def gz_report(
     n = _gz_names(names)
     check_trim(trim, n["trim"])
     angles = [limits.HEEL.check(a, n["angles"]) for a in angles_deg]
-    given = wave_length is not None or wave_period is not None or crest_at is not None
+    given = any(v is not None for v in (wave_length, wave_period, crest_at, depth))
+    given = given or heading_deg != 180.0
     phases = _check_wave_options(n, len(angles), wave_height, given, crest_at, phases, pressure)
     if wave_height is not None:
         wave = regular_wave(hull, wave_height, wave_length, wave_period, heading_deg, depth, n)
@@ -879,8 +880,9 @@ def _check_wave_options(
     phases and an unknown pressure model; the number of phases, checked (or None)."""
     if wave_height is None and (given or phases is not None or pressure != "hydrostatic"):
         raise HullsimError(
-            f"{n['wave_length']}, {n['wave_period']}, {n['crest_at']}, {n['phases']} and "
-            f"{n['pressure']} describe a wave: give {n['wave_height']} with them"
+            f"{n['wave_length']}, {n['wave_period']}, {n['heading']}, {n['depth']}, "
+            f"{n['crest_at']}, {n['phases']} and {n['pressure']} describe a wave: give "
+            f"{n['wave_height']} with them"
         )
     if crest_at is not None and phases is not None:
         raise HullsimError(f"give {n['crest_at']} or {n['phases']}, not both")

@@ -789,6 +789,7 @@ SEA_NAMES = {
     "pulse_cycles": "pulse cycles",
     "speed": "speed",
     "phase": "phase",
+    "linear": "linear g_e",
 }
 
 
@@ -861,6 +862,15 @@ def sea(
             raise HullsimError(
                 f"{n['height']} 0 is calm water: no {n['spectrum']}, {n['seed']} or "
                 f"{n['pulse_cycles']}"
+            )
+        given = [n[k] for k, v in (("period", period), ("depth", depth)) if v is not None]
+        given += [n["heading"]] if heading_deg != 90.0 else []
+        given += [n["linear"]] if linear else []
+        if given:
+            warnings.warn(
+                f"{n['height']} 0 is calm water: {' and '.join(given)} "
+                f"{'describes' if len(given) == 1 else 'describe'} no wave (ignored)",
+                stacklevel=2,
             )
         return calm(g, U)
     if period is None:

@@ -360,3 +360,25 @@ def test_mathieu_chart_ranges_without_png_are_warned_ignored(capsys):
     assert main(["mathieu", "--chart-G", "0:1:0.1"]) == 0
     err = capsys.readouterr().err.strip()
     assert err == "hullsim: warning: --chart-omega and --chart-G apply to the chart (--png FILE)"
+
+
+# ------------------------------------------------- options that describe no wave
+
+
+@pytest.mark.parametrize("extra", [["--heading", "90"], ["--depth", "30"]])
+def test_gz_wave_options_without_a_wave_height_are_refused(capsys, extra):
+    """gz's --heading and --depth were silently ignored without --wave-height, as its
+    --wave-period, --wave-length and --crest-at are not."""
+    code = main(["gz", "wigley", "--angles", "0:10:10", *extra])
+    assert_one_line(code, capsys.readouterr().err, extra[0], "give --wave-height")
+
+
+def test_calm_water_says_which_wave_options_it_ignores(capsys):
+    argv = ["simulate", "box-2to1", "--stations", "4", "--wave-height", "0", "--wave-period",
+            "8", "--heading", "45", "--duration", "40", "--dt", "0.05"]  # fmt: skip
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert (
+        "hullsim: warning: --wave-height 0 is calm water: --wave-period and --heading "
+        "describe no wave (ignored)"
+    ) in err.splitlines()

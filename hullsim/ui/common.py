@@ -30,7 +30,7 @@ def flags(*keys: str, **special: str) -> dict[str, str]:
 #: How :func:`hullsim.waves.sea` names its inputs on the command line.
 WAVE_OPTIONS = flags(
     "heading", "depth", "spectrum", "seed", "pulse_cycles", "speed",
-    height="--wave-height", period="--wave-period",
+    height="--wave-height", period="--wave-period", linear="--linear-ge",
 )  # fmt: skip
 
 #: How the checks of a run (:data:`hullsim.models.simulate.RUN_NAMES`) name its inputs on
