@@ -14,9 +14,27 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from dataclasses import dataclass
 
 from hullsim.errors import HullsimError
+
+#: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
+_DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
+
+
+def number_hint(text: str) -> str | None:
+    """Why ``text``, refused as a number, is probably meant as one: a Unicode dash for
+    the minus sign (``\u22125``), a decimal comma (``1,5``), hexadecimal (``0x10``); None
+    if none of them."""
+    dash = next((c for c in text if c in _DASHES), None)
+    if dash:
+        return f"{dash!r} is U+{ord(dash):04X}, not the minus sign: type the ASCII '-'"
+    if re.fullmatch(r"\s*[+-]?[\d,]*,\d+\s*", text):
+        return "a comma: the decimal point is '.', and numbers have no thousands separator"
+    if re.fullmatch(r"\s*[+-]?0[xob][0-9a-f_]+\s*", text, re.IGNORECASE):
+        return "numbers are read in decimal only"
+    return None
 
 
 @dataclass(frozen=True)

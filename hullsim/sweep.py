@@ -362,7 +362,10 @@ def parse_range(text: str, what: str = "range") -> list[float]:
     try:
         nums = [float(p) for p in parts]
     except ValueError:
-        raise HullsimError(f"{what} must be numbers START:STOP:STEP, got {text!r}") from None
+        hint = limits.number_hint(text)
+        raise HullsimError(
+            f"{what} must be numbers START:STOP:STEP, got {text!r}" + (f" ({hint})" if hint else "")
+        ) from None
     if not all(math.isfinite(v) for v in nums):
         raise HullsimError(f"{what} must be finite numbers, got {text!r}")
     if len(nums) == 1:

@@ -382,3 +382,8 @@ def test_calm_water_says_which_wave_options_it_ignores(capsys):
         "hullsim: warning: --wave-height 0 is calm water: --wave-period and --heading "
         "describe no wave (ignored)"
     ) in err.splitlines()
+
+
+def test_a_range_with_a_unicode_minus_says_so(capsys):
+    code = main(["gz", "wigley", "--angles", "\u221230:30:10"])
+    assert_one_line(code, capsys.readouterr().err, "--angles", "U+2212, not the minus sign")

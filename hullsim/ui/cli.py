@@ -16,6 +16,7 @@ import signal
 import sys
 import warnings
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 #: Command modules, each with ``register(subparsers)``.
@@ -53,24 +54,6 @@ def say(line: str) -> None:
     sys.stderr.write(text + "\n")
 
 
-#: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
-_DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
-
-
-def number_hint(text: str) -> str | None:
-    """Why ``text``, refused as a number, is probably meant as one: a Unicode dash for
-    the minus sign (``\u22125``), a decimal comma (``1,5``), hexadecimal (``0x10``); None
-    if none of them."""
-    dash = next((c for c in text if c in _DASHES), None)
-    if dash:
-        return f"{dash!r} is U+{ord(dash):04X}, not the minus sign: type the ASCII '-'"
-    if re.fullmatch(r"\s*[+-]?[\d,]*,\d+\s*", text):
-        return "a comma: the decimal point is '.', and numbers have no thousands separator"
-    if re.fullmatch(r"\s*[+-]?0[xob][0-9a-f_]+\s*", text, re.IGNORECASE):
-        return "numbers are read in decimal only"
-    return None
-
-
 class _Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line and exit status 2, and which reads a
     value that starts with a minus sign and a digit (or ``.``) as a value, not an option.
@@ -95,7 +78,7 @@ class _Parser(argparse.ArgumentParser):
             name = "/".join(action.option_strings) or action.metavar or action.dest
             raise _OptionError(self.prog, f"argument {name}: {exc}") from None
         except argparse.ArgumentError as exc:
-            hint = number_hint(arg_string)
+            hint = limits.number_hint(arg_string)
             if not hint:
                 raise
             raise argparse.ArgumentError(action, f"{exc.message} ({hint})") from None
