@@ -627,7 +627,9 @@ def _read_hull_file(path: Path, where: str) -> bytes:
     try:
         st = path.stat()
     except FileNotFoundError:
-        raise HullsimError("hull file not found", where) from None
+        bundled = path.suffix == ".toml" and (bundled_dir() / path.name).is_file()
+        hint = f" (the bundled hull is named {path.stem!r}, without .toml)" if bundled else ""
+        raise HullsimError(f"hull file not found{hint}", where) from None
     except NotADirectoryError:
         raise HullsimError(
             "hull file not found (a part of its path is a file, not a directory)", where

@@ -387,3 +387,16 @@ def test_calm_water_says_which_wave_options_it_ignores(capsys):
 def test_a_range_with_a_unicode_minus_says_so(capsys):
     code = main(["gz", "wigley", "--angles", "\u221230:30:10"])
     assert_one_line(code, capsys.readouterr().err, "--angles", "U+2212, not the minus sign")
+
+
+def test_a_bundled_hull_named_as_a_file_gets_its_name(capsys):
+    code = main(["gz", "box-2to1.toml"])
+    assert_one_line(code, capsys.readouterr().err, "not found", "bundled hull is named 'box-2to1'")
+
+
+def test_melnikov_on_the_g_axis_says_so_in_its_json(capsys):
+    import json
+
+    assert main(["melnikov", "--ray", "inf", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["ray_alpha"] is None and out["ray_on_G_axis"] is True and out["G_M"] > 0

@@ -343,7 +343,8 @@ class MelnikovResult:
         )
 
     def to_json(self) -> dict:
-        """The equation, ``ray_alpha`` (None on the G axis), ``F_M`` and ``G_M`` (None with
+        """The equation, ``ray_alpha`` (None on the G axis, alpha = inf, which
+        ``ray_on_G_axis`` says), ``F_M`` and ``G_M`` (None with
         no tangency), the closed form of direct forcing alone, and the integrals beside
         their closed forms."""
         from hullsim.results import equation_json
@@ -353,7 +354,8 @@ class MelnikovResult:
         F_M, G_M = self.point
         return {
             **equation_json(self.beta, w, self.psi, self.equation),
-            "ray_alpha": None if self.on_g_axis else self.alpha,
+            "ray_alpha": None if self.on_g_axis else self.alpha,  # inf: JSON has none
+            "ray_on_G_axis": self.on_g_axis,
             "F_M": F_M if self.tangency else None,
             "G_M": G_M if self.tangency else None,
             "F_M_direct_only_closed_form": self.beta
