@@ -124,10 +124,15 @@ class GZReport:
         """The report as ``hullsim gz`` prints it: the figures, then the table."""
         res = self.data
         avs = res["angle_of_vanishing_stability_deg"]
+        if avs is not None:
+            avs_text = f"{avs:.2f} deg"
+        elif res["max_gz_m"] <= 0.0:  # G too high: no stable equilibrium at all
+            avs_text = "none (no positive GZ below 180 deg)"
+        else:
+            avs_text = "none below 180 deg"
         lines = [
             f"{res['hull']}: GM {res['gm_m']:.4f} m, max GZ {res['max_gz_m']:.4f} m at "
-            f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at "
-            + ("none below 180 deg" if avs is None else f"{avs:.2f} deg")
+            f"{res['angle_of_max_gz_deg']:.2f} deg, vanishing stability at {avs_text}"
             + f" (still water, {res['trim']} trim, LCG {res['lcg_m']:.4f} m)",
             f"areas: 0-30 deg {res['area_0_30_mrad']:.4f} m rad, "
             f"0-40 deg {res['area_0_40_mrad']:.4f} m rad",
