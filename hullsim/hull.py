@@ -566,6 +566,33 @@ def _mesh_placement(
     overrides["draught"] = scale * (w - b)
 
 
+def hull_files(spec: str | Path) -> list[Path]:
+    """The files :func:`load_hull` reads for ``spec``: a mesh; or a hull file (a bundled
+    hull's too) and the mesh its ``geometry.file`` names.  Best effort, never raising: a
+    spec that :func:`load_hull` would refuse gives the files found so far (it is
+    load_hull's to name what is wrong).  For a writer that must not overwrite its input.
+    """
+    import contextlib
+
+    text = str(spec)
+    files: list[Path] = []
+    with contextlib.suppress(OSError, ValueError, RecursionError, HullsimError):
+        path = _check_spec(text)
+        if meshio.mesh_suffix(path) is not None:
+            return [path]
+        if path.suffix.lower() == ".toml":
+            base: Path | None = path.parent
+        elif text in list_hulls():
+            path, base = Path(str(bundled_dir() / f"{text}.toml")), None
+        else:
+            return []
+        files.append(path)
+        geo = tomllib.loads(path.read_text()).get("geometry")
+        if isinstance(geo, dict) and isinstance(geo.get("file"), str):
+            files.append(_mesh_file(geo, text, base)[0])
+    return files
+
+
 def _mesh_file(
     geo: dict, where: str, base: Path | None, axes: str | None = None
 ) -> tuple[Path, str, str]:

@@ -400,3 +400,17 @@ def test_melnikov_on_the_g_axis_says_so_in_its_json(capsys):
     assert main(["melnikov", "--ray", "inf", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["ray_alpha"] is None and out["ray_on_G_axis"] is True and out["G_M"] > 0
+
+
+def test_hull_files_are_those_load_hull_reads(tmp_path):
+    from hullsim.hull import bundled_dir, hull_files
+
+    assert [p.name for p in hull_files("wigley")] == ["wigley.toml"]
+    assert str(hull_files("wigley")[0]) == str(bundled_dir() / "wigley.toml")
+    toml = tmp_path / "h.toml"
+    toml.write_text('name = "h"\n[geometry]\ntype = "mesh"\nfile = "m.stl"\n')
+    assert hull_files(toml) == [toml, tmp_path / "m.stl"]
+    assert hull_files(tmp_path / "m.stl") == [tmp_path / "m.stl"]
+    (tmp_path / "bad.toml").write_text("[" * 5000)  # nested too deeply: load_hull's to name
+    assert hull_files(tmp_path / "bad.toml") == [tmp_path / "bad.toml"]
+    assert hull_files("no such hull") == [] and hull_files("") == []

@@ -345,34 +345,20 @@ _KIND = {"out": "a directory"}
 
 
 def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
-    """The files a command may read, by (device, inode), each with a description: HULL
-    (a path, and a bundled hull's file of that name) and the mesh file a hull file names
-    (best effort: a hull file that cannot be read is left to
-    :func:`hullsim.hull.load_hull`)."""
+    """The files a command reads (:func:`hullsim.hull.hull_files` of HULL) by (device,
+    inode), each with a description for the error."""
     import os
-    import tomllib
+
+    from hullsim.hull import hull_files
 
     hull = getattr(args, "hull", None)
-    if not isinstance(hull, str) or not hull.strip():
-        return {}
-    from hullsim.hull import bundled_dir
-
-    files: dict[str, str] = {}
-    for path in (os.path.expanduser(hull), str(bundled_dir() / f"{hull}.toml")):
-        files[path] = f"HULL {hull!r}"
-        if not (path.lower().endswith(".toml") and os.path.isfile(path)):
-            continue
-        # (an unreadable, undecodable or too deeply nested file: load_hull's to name)
-        with contextlib.suppress(OSError, ValueError, AttributeError, RecursionError):
-            with open(path, "rb") as fh:
-                mesh = tomllib.load(fh).get("geometry", {}).get("file")
-            if isinstance(mesh, str):
-                files[os.path.join(os.path.dirname(path), mesh)] = f"mesh {mesh!r} of {hull!r}"
-    found = {}
-    for name, what in files.items():
-        with contextlib.suppress(OSError, ValueError):  # (a NUL in a mesh's name)
-            st = os.stat(name)
-            found[(st.st_dev, st.st_ino)] = what
+    found: dict[tuple[int, int], str] = {}
+    for i, path in enumerate(hull_files(hull) if isinstance(hull, str) else []):
+        with contextlib.suppress(OSError, ValueError):
+            st = os.stat(path)
+            found[(st.st_dev, st.st_ino)] = (
+                f"HULL {hull!r}" if i == 0 else (f"mesh {path.name!r} of {hull!r}")
+            )
     return found
 
 
