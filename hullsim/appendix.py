@@ -634,10 +634,9 @@ def a5_table(hulls: Sequence[Hull], kB: float | None = None, height: float = 0.2
         kB = limits.APPENDIX_KB.check(kB, "kB")
     if height == 0:
         raise HullsimError("height 0 is calm water: A5 needs a wave")
-    from hullsim.excitation import _values
     from hullsim.hull import check_hull
 
-    hulls = _values(hulls, "hulls", "Hulls")
+    hulls = limits.as_list(hulls, "hulls", "Hulls")
     for i, h in enumerate(hulls):
         check_hull(h, f"hulls[{i}]")
     rows = []

@@ -585,14 +585,6 @@ EXCITATION_NAMES = {
 }
 
 
-def _values(val: object, what: str, of: str = "numbers") -> list:
-    """``val`` as a list (of values each checked later), or a :class:`HullsimError`
-    naming ``what`` where it is not a sequence (a number, a string, None)."""
-    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
-        raise HullsimError(f"{what} must be a list of {of}, got {val!r:.80}")
-    return list(val)  # type: ignore[call-overload]
-
-
 def excitation_sweep(
     hull: Hull,
     seas: list[Wave],
@@ -648,7 +640,7 @@ def excitation_sweep(
     n = {**EXCITATION_NAMES, **(names or {})}
     what = what or n["period"]
     sc = n["scale"]
-    seas = _values(seas, "seas", "waves")
+    seas = limits.as_list(seas, "seas", "waves")
     limits.EXCITATION_PERIODS.check(len(seas), f"{n['period']}'s number of waves")
     for wave in seas:
         check_regular(wave)
@@ -661,7 +653,7 @@ def excitation_sweep(
     else:
         from hullsim.models.simulate import check_keel
 
-        scales = _values(scales, sc)
+        scales = limits.as_list(scales, sc)
         limits.EXCITATION_SCALES.check(len(scales), f"{sc}'s number of scales")
         if len(seas) != 1:
             raise HullsimError(f"{sc} scales the hull in one wave: give one {n['period']}")
@@ -856,7 +848,7 @@ def excitation_study(
 
     n = {**EXCITATION_NAMES, **(names or {})}
     single = isinstance(periods, (int, float)) and not isinstance(periods, bool)
-    ts: list = [periods] if single else _values(periods, n["period"])
+    ts: list = [periods] if single else limits.as_list(periods, n["period"])
     limits.EXCITATION_PERIODS.check(len(ts), f"{n['period']}'s number of periods")
     check_keel(hull, depth, {"depth": n["depth"]})
     if height == 0:

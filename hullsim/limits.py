@@ -37,6 +37,27 @@ def number_hint(text: str) -> str | None:
     return None
 
 
+def real_number(value: object, what: str) -> float:
+    """``value`` as a float: a real number (a Python or numpy scalar, a 0-d array), not a
+    string, a boolean, a sequence or None, which are a :class:`HullsimError` naming
+    ``what`` (its range is checked where it is used)."""
+    kind = getattr(getattr(value, "dtype", None), "kind", None)
+    if getattr(value, "ndim", None) == 0 and kind in ("f", "i", "u"):  # a 0-d array
+        return float(value)  # type: ignore[arg-type]
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):  # (numpy's bool too)
+        raise HullsimError(f"{what} must be a number, got {value!r:.60}")
+    return float(value)
+
+
+def as_list(val: object, what: str, of: str = "numbers") -> list:
+    """``val`` (a sequence of inputs, each checked where it is used) as a list, or a
+    :class:`HullsimError` naming ``what`` where it is not a sequence (a number, a string,
+    None)."""
+    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
+        raise HullsimError(f"{what} must be a list of {of}, got {val!r:.80}")
+    return list(val)  # type: ignore[call-overload]
+
+
 @dataclass(frozen=True)
 class Count:
     """An integer input with a lower and an upper limit.

@@ -160,15 +160,13 @@ def canonical_window(
 
     ``None`` gives :data:`hullsim.dynamics.basins.DEFAULT_WINDOW` (in canonical units).
     """
-    from hullsim.excitation import _values
-    from hullsim.models.roll import real_number
 
     if window_deg is None:
         return DEFAULT_WINDOW
-    corners = _values(window_deg, "window", "four numbers (deg, deg, deg/s, deg/s)")
+    corners = limits.as_list(window_deg, "window", "four numbers (deg, deg, deg/s, deg/s)")
     if len(corners) != 4:
         raise HullsimError(f"window must be four numbers, got {len(corners)}")
-    t0, t1, r0, r1 = (real_number(v, "window") for v in corners)
+    t0, t1, r0, r1 = (limits.real_number(v, "window") for v in corners)
     xa = sorted(float(v) for v in scale.x_of_theta([math.radians(t0), math.radians(t1)]))
     va = sorted(float(v) for v in scale.v_of_rate([math.radians(r0), math.radians(r1)]))
     return (xa[0], xa[1], va[0], va[1])

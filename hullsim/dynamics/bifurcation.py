@@ -491,14 +491,16 @@ def hull_bifurcation(
     HullBifurcation
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.models.roll import hull_restoring, real_number
+    from hullsim.models.roll import hull_restoring
     from hullsim.models.simulate import check_keel
 
     if restoring not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
     n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
     for key, value in (("period", wave_period), ("depth", depth)):
-        if value is not None and not (math.isfinite(real_number(value, n[key])) and value > 0):
+        if value is not None and not (
+            math.isfinite(limits.real_number(value, n[key])) and value > 0
+        ):
             raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
     _, x_hi, x_lo = hull_restoring(hull)  # refuses a hull that cannot capsize
     check_keel(hull, depth, {"depth": n["depth"]})  # a seabed at or above the keel

@@ -60,7 +60,6 @@ from hullsim.models.roll import (
     RollEquation,
     hull_equation,
     hull_restoring,
-    real_number,
 )
 from hullsim.results import SweepResult
 
@@ -119,7 +118,10 @@ def hull_model(
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
     limits.ANGLE.check(heading_deg, n["heading"])
-    height, period = real_number(height, n["height"]), real_number(period, n["period"])
+    height, period = (
+        limits.real_number(height, n["height"]),
+        limits.real_number(period, n["period"]),
+    )
     if not (math.isfinite(height) and height >= 0):
         raise HullsimError(f"{n['height']} must be a non-negative number, got {height}")
     if not (math.isfinite(period) and period > 0):
@@ -615,7 +617,6 @@ def capsize_diagram(
         its period) and the canonical scales; ``stats`` the points computed and reused.
         ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
-    from hullsim.excitation import _values
     from hullsim.hull import check_overrides
     from hullsim.sweep import Point, run_sweep
 
@@ -638,13 +639,13 @@ def capsize_diagram(
 
     # each value checked before anything is tabulated
     if periods is not None:  # their range is the frequency ratio's (_check_diagram)
-        periods = _values(periods, n["periods"])
+        periods = limits.as_list(periods, n["periods"])
         limits.SWEEP_POINTS.check(len(periods), f"{n['periods']} sweep points")
         if not all(isinstance(p, numbers.Real) and not isinstance(p, bool) for p in periods):
             raise HullsimError(f"{n['periods']} must be numbers, got {periods!r:.80}")
         periods = [float(p) for p in periods]
     if heights is not None:
-        heights = _values(heights, n["heights"])
+        heights = limits.as_list(heights, n["heights"])
         limits.SWEEP_POINTS.check(len(heights), f"{n['heights']} sweep points")
         heights = [limits.WAVE_HEIGHT.check(h, n["heights"]) for h in heights]
     if periods is not None and heights is not None:

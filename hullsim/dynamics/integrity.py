@@ -540,7 +540,6 @@ def integrity_diagram(
         which were reused from ``out_dir``.  ``to_json()`` is ``hullsim integrity --json``.
     """
     from hullsim.dynamics.basins import canonical_model, check_basin_args, check_sweep_work
-    from hullsim.excitation import _values
     from hullsim.models.roll import check_roll
     from hullsim.sweep import Point, run_sweep
 
@@ -549,7 +548,7 @@ def integrity_diagram(
         roll = canonical_model(0.0, 0.0, beta, omega, psi, x_escape)
 
     n = {"F": "F", "alpha": "alpha", "G": "G = alpha F", "escape": "x_escape", **(names or {})}
-    Fs = _values(Fs, n["F"])
+    Fs = limits.as_list(Fs, n["F"])
     limits.SWEEP_POINTS.check(len(Fs) + 1, f"{n['F']} values + 1 sweep points")
     Fs = [limits.FORCING_F.check(f, n["F"]) for f in Fs]
     if not Fs or any(b <= a for a, b in zip(Fs, Fs[1:])):

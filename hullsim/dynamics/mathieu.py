@@ -29,7 +29,7 @@ from hullsim.core.mathieu import multiplier_chart
 from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.basins import check_resolution
 from hullsim.errors import HullsimError
-from hullsim.models.roll import RollEquation, check_roll, real_number
+from hullsim.models.roll import RollEquation, check_roll
 
 
 def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.ndarray:
@@ -132,9 +132,9 @@ def critical_G(
     limits.G_MAX.check(G_max, "G_max")
     limits.ORBIT_STEPS.check(nsteps, "nsteps")
     check_resolution(nsteps, omega, G_max, "nsteps")
-    if not (math.isfinite(real_number(dG, "dG")) and dG > 0):
+    if not (math.isfinite(limits.real_number(dG, "dG")) and dG > 0):
         raise HullsimError(f"the scan step dG must be finite and positive, got {dG}")
-    if not (math.isfinite(real_number(tol, "tol")) and tol > 0):
+    if not (math.isfinite(limits.real_number(tol, "tol")) and tol > 0):
         raise HullsimError(f"Brent's tolerance tol must be finite and positive, got {tol}")
     n = limits.RANGE_VALUES.check(int(math.ceil(G_max / dG)), "scan steps G_max / dG")
     g0, f0 = 0.0, _margin(0.0, beta, omega, nsteps)
@@ -405,7 +405,6 @@ def mathieu(
     -------
     MathieuResult
     """
-    from hullsim.excitation import _values
 
     check_roll(roll)
     if roll is not None:
@@ -419,7 +418,7 @@ def mathieu(
     # each number and its type before any arithmetic on it
     limits.BETA.check(beta, "beta")
     limits.OMEGA.check(omega, "omega")
-    limits.ANGLE.check(math.degrees(real_number(psi, "psi")), "psi (deg)")
+    limits.ANGLE.check(math.degrees(limits.real_number(psi, "psi")), "psi (deg)")
     limits.G_MAX.check(G_max, "G_max")
     limits.ORBIT_STEPS.check(steps, n["steps"])
     check_resolution(steps, omega, G_max, n["steps"])
@@ -428,8 +427,8 @@ def mathieu(
         if chart_omegas is None or chart_Gs is None:
             raise HullsimError("an Ince-Strutt chart needs both its omegas and its Gs")
         wn, gn = n.get("chart_omega", "chart omegas"), n.get("chart_G", "chart Gs")
-        omegas = np.array([real_number(w, wn) for w in _values(chart_omegas, wn)])
-        Gs = np.array([real_number(g, gn) for g in _values(chart_Gs, gn)])
+        omegas = np.array([limits.real_number(w, wn) for w in limits.as_list(chart_omegas, wn)])
+        Gs = np.array([limits.real_number(g, gn) for g in limits.as_list(chart_Gs, gn)])
         nsteps = chart_steps(steps, omegas, Gs, names)
     crit = critical_G(beta, omega, G_max=G_max, nsteps=steps)
     if not chart:

@@ -40,7 +40,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models.roll import RollEquation, check_roll, real_number
+from hullsim.models.roll import RollEquation, check_roll
 
 #: Half-length of the quadrature interval; sech^2(L/2) ~ 4e-35.
 _HALF_SPAN = 80.0
@@ -241,8 +241,8 @@ def melnikov_threshold(
         of the ray; ``inf`` where the forcing terms cancel in ``M`` (no tangency).
     """
     limits.BETA.check(beta, "beta")
-    limits.ANGLE.check(math.degrees(real_number(psi, "psi")), "psi (deg)")
-    if math.isnan(real_number(alpha, "the ray slope alpha")):
+    limits.ANGLE.check(math.degrees(limits.real_number(psi, "psi")), "psi (deg)")
+    if math.isnan(limits.real_number(alpha, "the ray slope alpha")):
         raise HullsimError("the ray slope alpha must not be nan")
     I = integrals if integrals is not None else melnikov_integrals(omega)
     if math.isinf(alpha):

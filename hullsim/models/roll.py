@@ -39,12 +39,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from hullsim import limits
 from hullsim.errors import HullsimError
 
 #: Default escape threshold on x (the hilltop of eq. 32 is at x = 1).
@@ -228,17 +228,6 @@ class RollScale:
         return self.side * np.asarray(rate) / (self.theta_v * self.omega_n)
 
 
-def real_number(value: object, what: str) -> float:
-    """``value`` as a float: a real number (a Python or numpy scalar, a 0-d array), not a
-    string, a boolean, a sequence or None, which are a :class:`HullsimError` naming
-    ``what`` (its range is checked where it is used)."""
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "fiu":
-        return float(value)
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise HullsimError(f"{what} must be a number, got {value!r:.60}")
-    return float(value)
-
-
 def check_roll(roll: object, what: str = "roll") -> None:
     """Refuse a ``roll`` argument that is not a :class:`RollEquation` (or None)."""
     if roll is not None and not isinstance(roll, RollEquation):
@@ -289,7 +278,7 @@ class RollEquation:
         if self.restoring is None:
             object.__setattr__(self, "restoring", QUADRATIC_RESTORING)
         for name in ("F", "G", "beta", "omega", "psi", "beta2", "x_escape", "x_escape_lo"):
-            object.__setattr__(self, name, real_number(getattr(self, name), name))
+            object.__setattr__(self, name, limits.real_number(getattr(self, name), name))
         if not isinstance(self.restoring, RestoringCurve):
             raise HullsimError(
                 f"restoring must be a RestoringCurve, got {type(self.restoring).__name__}"

@@ -1209,10 +1209,8 @@ def validate_sweep(
         The table; ``to_json()`` is ``hullsim validate --sweep-* --json`` less the
         provenance block.
     """
-    from hullsim.excitation import _values
     from hullsim.hull import check_overrides, load_hull
     from hullsim.models.mapping import linear_coefficients
-    from hullsim.models.roll import real_number
     from hullsim.sweep import Point, run_sweep
     from hullsim.waves import SEA_NAMES
 
@@ -1222,8 +1220,8 @@ def validate_sweep(
             "hull must be a hull's name or path (each point of the sweep loads it), got "
             f"{type(hull).__name__}"
         )
-    heights = [real_number(h, n["heights"]) for h in _values(heights, n["heights"])]
-    periods = [real_number(t, n["periods"]) for t in _values(periods, n["periods"])]
+    heights = [limits.real_number(h, n["heights"]) for h in limits.as_list(heights, n["heights"])]
+    periods = [limits.real_number(t, n["periods"]) for t in limits.as_list(periods, n["periods"])]
     limits.SWEEP_POINTS.check(
         len(heights) * len(periods),
         f"{n['points']} ({len(heights):,} x {len(periods):,} points)",
