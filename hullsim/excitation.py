@@ -633,9 +633,9 @@ def excitation_sweep(
         any is computed).
     """
     from hullsim.hull import check_hull
+    from hullsim.stability import check_sampling
 
     check_hull(hull)
-    from hullsim.stability import check_sampling
 
     n = {**EXCITATION_NAMES, **(names or {})}
     what = what or n["period"]
@@ -840,11 +840,11 @@ def excitation_study(
     -------
     ExcitationReport
     """
+    from hullsim import waves
     from hullsim.hull import check_hull
+    from hullsim.models.simulate import check_keel
 
     check_hull(hull)
-    from hullsim import waves
-    from hullsim.models.simulate import check_keel
 
     n = {**EXCITATION_NAMES, **(names or {})}
     single = isinstance(periods, (int, float)) and not isinstance(periods, bool)

@@ -405,7 +405,6 @@ def mathieu(
     -------
     MathieuResult
     """
-
     check_roll(roll)
     if roll is not None:
         if roll.restoring.tabulated:
