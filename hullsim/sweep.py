@@ -32,6 +32,7 @@ import math
 import os
 import re
 import tempfile
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -90,14 +91,39 @@ def _fingerprint(description: dict[str, Any], points: list[Point]) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
-def _read_point(path: Path, fingerprint: str) -> dict[str, Any] | None:
+def _digest(fingerprint: str, result: Any) -> str:
+    """The check sum a point file keeps of its result (and of the sweep it belongs to)."""
+    return hashlib.sha256(f"{fingerprint}\n{dumps(result)}".encode()).hexdigest()
+
+
+def _no_constant(name: str) -> Any:
+    raise ValueError(f"{name} is not JSON")
+
+
+def _read_point(path: Path, fingerprint: str) -> tuple[dict[str, Any] | None, str | None]:
+    """The result kept in the point file ``path``, or ``None`` and why it is not usable
+    (``None`` where there is no file): a file that is damaged (truncated, not JSON, of
+    another shape, a NaN, a result edited since it was written, which its check sum
+    shows) or of another sweep is recomputed, never read as a result."""
     try:
-        data = json.loads(path.read_text())
-    except (FileNotFoundError, json.JSONDecodeError):
-        return None
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return None, None
+    except UnicodeDecodeError:
+        return None, "is not a text file"
+    except OSError as exc:
+        return None, f"is unreadable ({exc.strerror or exc})"
+    try:
+        data = json.loads(text, parse_constant=_no_constant)
+    except ValueError:  # a JSONDecodeError (truncated, empty), a NaN or an infinity
+        return None, "is not a complete JSON file of a point"
+    if not isinstance(data, dict) or not isinstance(data.get("result"), dict):
+        return None, "is not a point of a sweep"
     if data.get("sweep") != fingerprint:
-        return None
-    return data["result"]
+        return None, "is a point of another sweep"
+    if data.get("digest") != _digest(fingerprint, data["result"]):
+        return None, "does not match its check sum (edited or damaged)"
+    return data["result"], None
 
 
 #: The scheduler's HTTP server (its metrics, whatever the dashboard option) on a free
@@ -106,35 +132,122 @@ def _read_point(path: Path, fingerprint: str) -> dict[str, Any] | None:
 _NO_DASHBOARD = {"dashboard": False, "dashboard_address": "127.0.0.1:0"}
 
 
+#: The schemes of a Dask scheduler's address that a sweep connects to across processes
+#: (``inproc://`` names a scheduler inside this same process: a program's own
+#: LocalCluster, never the command line's).
+SCHEDULER_SCHEMES = ("tcp", "tls", "ws", "wss", "ucx")
+
+
+def check_scheduler(address: Any, name: str = "scheduler", inproc: bool = True) -> str:
+    """Check the syntax of a Dask scheduler's address, before anything connects.
+
+    Parameters
+    ----------
+    address
+        ``tcp://HOST:PORT`` (or ``HOST:PORT``; another scheme of
+        :data:`SCHEDULER_SCHEMES`); blanks around it are dropped.
+    name
+        How to name the address in the errors (the command line's option).
+    inproc
+        Whether an ``inproc://`` address (a scheduler in this process) is taken as is.
+
+    Returns
+    -------
+    str
+        The address, without the blanks around it.
+
+    Raises
+    ------
+    HullsimError
+        If it is empty, of an unknown scheme, without a host, or without a port in
+        1..65535.
+    """
+    from urllib.parse import urlsplit
+
+    if not isinstance(address, str) or not address.strip():
+        raise HullsimError(
+            f"{name} is empty: give tcp://HOST:PORT (without {name}, a local cluster is started)"
+        )
+    text = address.strip()
+    scheme, sep, rest = text.partition("://")
+    if not sep:
+        scheme, rest = "tcp", text
+    if inproc and scheme.lower() == "inproc":
+        return text
+    if scheme.lower() not in SCHEDULER_SCHEMES:
+        raise HullsimError(
+            f"{name} {text!r}: unknown scheme {scheme + '://'!r} (a scheduler's address is "
+            f"tcp://HOST:PORT, or {', '.join(s + '://' for s in SCHEDULER_SCHEMES[1:])})"
+        )
+    try:
+        parts = urlsplit(f"//{rest}")
+        host, port = parts.hostname, parts.port
+    except ValueError as exc:  # a port out of range or not a number, a bad [ipv6]
+        raise HullsimError(f"{name} {text!r}: {exc} (give tcp://HOST:PORT)") from None
+    if parts.path or parts.query or parts.fragment or parts.username:
+        raise HullsimError(f"{name} {text!r}: an address is tcp://HOST:PORT, nothing more")
+    if not host:
+        raise HullsimError(f"{name} {text!r} has no host: give tcp://HOST:PORT")
+    if not port:
+        raise HullsimError(f"{name} {text!r} has no port (1 to 65535): give tcp://HOST:PORT")
+    return text
+
+
+def _probe(address: str, timeout: float) -> None:
+    """Raise a one-line :class:`HullsimError` at once where nothing listens at the host
+    and port of ``address`` (a refused connection, an unknown host, no answer in
+    ``timeout`` seconds), rather than after Dask's retries."""
+    import socket
+    from urllib.parse import urlsplit
+
+    parts = urlsplit("//" + address.split("://", 1)[-1])
+    where = f"cannot reach the Dask scheduler at {address}"
+    try:
+        socket.create_connection((parts.hostname, parts.port), timeout=timeout).close()
+    except socket.gaierror as exc:
+        raise HullsimError(f"{where}: unknown host {parts.hostname} ({exc.strerror})") from None
+    except TimeoutError:
+        raise HullsimError(f"{where}: no answer in {timeout:g} s") from None
+    except OSError as exc:
+        raise HullsimError(f"{where}: {exc.strerror or exc}") from None
+
+
+#: Seconds to wait for the TCP connection to a scheduler (a handshake takes milliseconds
+#: even across continents); the whole connection may then take ``connect_timeout``.
+PROBE_SECONDS = 5.0
+
+
 def _start_client(scheduler: str | None, workers: int | None, connect_timeout: float):
     from distributed import Client, LocalCluster
 
     if scheduler:
+        if not scheduler.lower().startswith(("ucx://", "inproc://")):
+            _probe(scheduler, min(PROBE_SECONDS, connect_timeout))
         try:
             return Client(scheduler, timeout=f"{connect_timeout}s"), None
-        except Exception as exc:  # any failure to connect to the address given is the user's
+        except (OSError, TimeoutError) as exc:
             raise HullsimError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
+        except Exception as exc:  # something answers there, not as a Dask scheduler
+            raise HullsimError(
+                f"cannot reach the Dask scheduler at {scheduler}: what answers there is not a "
+                f"Dask scheduler, or needs a configuration ({type(exc).__name__}: {exc})"
+            ) from None
+    kwargs: dict[str, Any] = {
+        "threads_per_worker": 1,
+        "dashboard_address": None,
+        "scheduler_kwargs": _NO_DASHBOARD,
+        "silence_logs": logging.ERROR,
+    }
     if workers is None:
         # one in-process worker running one point at a time: each point is itself
         # a threaded numba kernel using all the cores
-        cluster = LocalCluster(
-            n_workers=1,
-            threads_per_worker=1,
-            processes=False,
-            dashboard_address=None,
-            scheduler_kwargs=_NO_DASHBOARD,
-            silence_logs=logging.ERROR,
-        )
+        kwargs.update(n_workers=1, processes=False)
     else:
-        cluster = LocalCluster(
-            n_workers=workers,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            scheduler_kwargs=_NO_DASHBOARD,
-            silence_logs=logging.ERROR,
-            local_directory=tempfile.gettempdir(),
-        )
+        kwargs.update(n_workers=workers, processes=True, local_directory=tempfile.gettempdir())
+    try:
+        cluster = LocalCluster(**kwargs)
+    except (OSError, TimeoutError) as exc:  # no port, no room for the workers' files
+        raise HullsimError(f"cannot start a local Dask cluster: {exc}") from None
     return Client(cluster), cluster
 
 
@@ -197,9 +310,9 @@ def run_sweep(
         )
     if out_dir is not None and not str(out_dir).strip():
         raise HullsimError(f"{n['out_dir']} is empty: give the directory to keep the points in")
+    if scheduler is not None:
+        scheduler = check_scheduler(scheduler, n["scheduler"])
     if workers is not None:
-        import warnings
-
         limits.WORKERS.check(workers, n["workers"])
         cpus = os.cpu_count() or 1
         if scheduler:
@@ -238,35 +351,61 @@ def run_sweep(
             tmp.cleanup()
 
 
-def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout, n):
+def _open_dir(out: Path, fp: str, description: dict[str, Any], points: list[Point], n) -> None:
+    """Make the sweep directory ``out``, or check that it holds this sweep (its
+    ``sweep.json``); write ``sweep.json`` in a new one."""
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise HullsimError(f"cannot make the sweep directory {out}: {exc.strerror}") from None
     manifest = out / "sweep.json"
-    if manifest.exists():
-        try:
-            held = json.loads(manifest.read_text())
-        except (json.JSONDecodeError, UnicodeDecodeError):
-            held = None
-        if not isinstance(held, dict) or held.get("sweep") != fp:
-            why = _difference(held, description, points)
-            raise HullsimError(
-                f"{out} holds the points of a different sweep{why}; use another "
-                f"{n['out_dir']} directory"
-            )
-    else:
+    if not manifest.exists():
         write_json(
             manifest,
             {"sweep": fp, "description": description, "points": {p.key: p.params for p in points}},
         )
-    stats = SweepStats()
+        return
+    try:
+        held = json.loads(manifest.read_text(encoding="utf-8"))
+    except (ValueError, UnicodeDecodeError):  # not JSON (a JSONDecodeError)
+        held = None
+    except OSError as exc:  # a directory, no permission
+        raise HullsimError(
+            f"cannot read {manifest}, the description of the sweep in {out}: {exc.strerror or exc}"
+        ) from None
+    if not isinstance(held, dict) or held.get("sweep") != fp:
+        why = _difference(held, description, points)
+        raise HullsimError(
+            f"{out} holds the points of a different sweep{why}; use another "
+            f"{n['out_dir']} directory"
+        )
+
+
+def _todo(points: list[Point], out: Path, fp: str, n, stats: SweepStats) -> list[Point]:
+    """The points without a usable file in ``out`` (a damaged one is warned of), the others
+    noted in ``stats.reused``; a point's place taken by a directory is refused."""
     todo = []
     for p in points:
-        if _read_point(out / f"{p.key}.json", fp) is not None:
+        path = out / f"{p.key}.json"
+        if path.exists() and not path.is_file():
+            raise HullsimError(
+                f"{path} is not a regular file (a directory?): the sweep in {out} keeps "
+                f"point {p.key} there; remove it or use another {n['out_dir']} directory"
+            )
+        result, why = _read_point(path, fp)
+        if result is not None:
             stats.reused.append(p.key)
         else:
+            if why:
+                warnings.warn(f"point file {path} {why}: recomputing it", stacklevel=4)
             todo.append(p)
+    return todo
+
+
+def _run(points, out, description, fp, scheduler, workers, progress, label, connect_timeout, n):
+    _open_dir(out, fp, description, points, n)
+    stats = SweepStats()
+    todo = _todo(points, out, fp, n, stats)
     if todo:
         from tqdm import tqdm
 
@@ -296,7 +435,13 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
                         raise HullsimError(result.message, result.source)
                     write_json(
                         out / f"{p.key}.json",
-                        {"sweep": fp, "key": p.key, "params": p.params, "result": result},
+                        {
+                            "sweep": fp,
+                            "key": p.key,
+                            "params": p.params,
+                            "result": result,
+                            "digest": _digest(fp, result),
+                        },
                     )
                     stats.computed.append(p.key)
                     bar.update(1)
@@ -308,7 +453,7 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
                 cluster.close()
     results = {}
     for p in points:
-        r = _read_point(out / f"{p.key}.json", fp)
+        r, _ = _read_point(out / f"{p.key}.json", fp)
         if r is None:  # pragma: no cover - a point file removed under our feet
             raise HullsimError(f"point {p.key} of the sweep in {out} went missing")
         results[p.key] = r

@@ -456,6 +456,13 @@ def write_rrd(args: argparse.Namespace, sim: Any, prov: dict, extra: dict | None
     return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
 
 
+def _scheduler_arg(text: str) -> str:
+    """``--scheduler``'s value, its syntax checked (:func:`hullsim.sweep.check_scheduler`)."""
+    from hullsim.sweep import check_scheduler
+
+    return check_scheduler(text, "the address", inproc=False)
+
+
 def add_sweep_args(p: argparse.ArgumentParser, workers: bool = True) -> None:
     """The options of a resumable Dask sweep (:func:`hullsim.sweep.run_sweep`):
     ``--scheduler ADDR``, ``--workers N`` (with ``workers``) and ``--out DIR``."""
@@ -463,6 +470,7 @@ def add_sweep_args(p: argparse.ArgumentParser, workers: bool = True) -> None:
     g.add_argument(
         "--scheduler",
         metavar="ADDR",
+        type=_scheduler_arg,
         help="address of an existing Dask scheduler (default: a local cluster)",
     )
     if workers:
