@@ -95,7 +95,7 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
 def write_text(path: str | os.PathLike[str], text: str) -> None:
     """Write ``text`` to ``path`` atomically."""
     with atomic_path(path) as tmp:
-        tmp.write_text(text)
+        tmp.write_text(text, encoding="utf-8")
 
 
 def write_json(path: str | os.PathLike[str], obj: Any) -> None:

@@ -246,7 +246,7 @@ def _start_client(scheduler: str | None, workers: int | None, connect_timeout: f
         kwargs.update(n_workers=workers, processes=True, local_directory=tempfile.gettempdir())
     try:
         cluster = LocalCluster(**kwargs)
-    except (OSError, TimeoutError) as exc:  # no port, no room for the workers' files
+    except (OSError, TimeoutError, RuntimeError) as exc:  # no port, no room, no processes
         raise HullsimError(f"cannot start a local Dask cluster: {exc}") from None
     return Client(cluster), cluster
 

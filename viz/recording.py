@@ -28,12 +28,13 @@ Written with rerun-sdk 0.41; ``rerun rrd migrate`` updates a file for a later vi
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -89,6 +90,47 @@ class Track:
     gz: np.ndarray
     capsize_time: float | None = None
     extra: dict = field(default_factory=dict)
+
+
+@contextlib.contextmanager
+def rrd_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Where the rerun SDK writes the recording ``path``: the temporary file of
+    :func:`hullsim.io.atomic_path` beside it, renamed over ``path`` when complete.
+
+    The SDK takes only file names it can encode as UTF-8: a name that is not (bytes of
+    another encoding, read under a C or Latin-1 locale) is written under a UTF-8 name
+    (beside it where its directory's name allows, else in the temporary directory) and
+    moved into place.
+    """
+    import shutil
+    import tempfile
+
+    with atomic_path(path, suffix=".rrd") as tmp:
+        try:
+            str(tmp).encode("utf-8")
+        except UnicodeEncodeError:
+            pass
+        else:
+            yield tmp
+            return
+        try:
+            str(tmp.parent).encode("utf-8")
+            where: str | None = str(tmp.parent)
+        except UnicodeEncodeError:
+            where = None
+        try:
+            fd, own = tempfile.mkstemp(prefix=".hullsim-", suffix=".rrd", dir=where)
+        except OSError as exc:
+            from hullsim.errors import HullsimError
+
+            raise HullsimError(f"cannot write {path}: {exc.strerror or exc}") from None
+        os.close(fd)
+        try:
+            yield Path(own)
+            shutil.copyfile(own, tmp)  # into the temporary file of atomic_path, its mode
+        finally:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(own)
 
 
 #: The largest step between frames: past it every run draws its first sample only (a
@@ -197,9 +239,18 @@ def _send_properties(rec: RecordingStream, props: Mapping[str, Mapping]) -> None
     import rerun as rr
 
     for name, values in props.items():
-        vals = {k: v for k, v in values.items() if v is not None}
+        vals = {k: _utf8(v) for k, v in values.items() if v is not None}
         if vals:
             rec.send_property(name, rr.AnyValues(**vals))
+
+
+def _utf8(value: Any) -> Any:
+    """A text as rerun can store it (UTF-8): a file name read under a locale that is not
+    UTF-8 holds its bytes as surrogates, decoded here as UTF-8 where they are (a name
+    written by a UTF-8 system), else replaced by U+FFFD; other values as they are."""
+    if not isinstance(value, str):
+        return value
+    return value.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
 
 
 def _run_properties(
@@ -459,7 +510,7 @@ def write_recording(
     names = list(tracks)
     entities: set[str] = set()
     target = Path(path)
-    with atomic_path(target, suffix=".rrd") as tmp:
+    with rrd_path(target) as tmp:
         rec.save(tmp, default_blueprint=_blueprint())
         _send_properties(rec, _run_properties(hull, wave, names, properties))
         stations = _outline_stations(hull)
@@ -685,10 +736,10 @@ def record_study(
     views += [rrb.Spatial2DView(origin=f"/{study}/figure/{n}", name=n) for n in figures]
     rec = rr.RecordingStream(application_id, send_properties=True)
     entities = []
-    with atomic_path(path, suffix=".rrd") as tmp:
+    with rrd_path(path) as tmp:
         rec.save(tmp, default_blueprint=rrb.Blueprint(rrb.Grid(*views), collapse_panels=True))
         for name, values in (properties or {}).items():
-            vals = {k: v for k, v in values.items() if v is not None}
+            vals = {k: _utf8(v) for k, v in values.items() if v is not None}
             if vals:
                 rec.send_property(name, rr.AnyValues(**vals))
         for name, img in images.items():

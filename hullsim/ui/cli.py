@@ -152,6 +152,11 @@ def main(argv: list[str] | None = None) -> int:
     if sys.stdout is None:  # started with stdout closed (``>&-``): nowhere to report
         sys.stderr.write("hullsim: error: the standard output is closed\n")
         return 2
+    if (getattr(sys.stdout, "encoding", None) or "").lower().replace("-", "") != "utf8":
+        # a locale that cannot write the text's degree signs (LC_ALL=C without UTF-8):
+        # written as escapes (\xb0), not a UnicodeEncodeError
+        with contextlib.suppress(AttributeError, ValueError):
+            sys.stdout.reconfigure(errors="backslashreplace")  # type: ignore[union-attr]
     try:
         try:
             return _run(argv)

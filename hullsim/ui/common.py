@@ -517,7 +517,13 @@ def study_command(func: Command) -> Command:
         rrd = getattr(args, "rrd", None)
         own_png = None
         if rrd and not getattr(args, "png", None):
-            fd, own_png = tempfile.mkstemp(suffix=".png", prefix="hullsim-figure-")
+            # beside the recording (whose place must be writable), not in TMPDIR
+            try:
+                fd, own_png = tempfile.mkstemp(
+                    suffix=".png", prefix=".hullsim-figure-", dir=os.path.dirname(rrd) or "."
+                )
+            except OSError as exc:
+                raise HullsimError(f"cannot write {rrd}: {exc.strerror or exc}") from None
             os.close(fd)
             args.png = own_png
         try:
