@@ -373,7 +373,14 @@ def _open_dir(out: Path, fp: str, description: dict[str, Any], points: list[Poin
         raise HullsimError(
             f"cannot read {manifest}, the description of the sweep in {out}: {exc.strerror or exc}"
         ) from None
-    if not isinstance(held, dict) or held.get("sweep") != fp:
+    if not isinstance(held, dict) or not isinstance(held.get("sweep"), str):
+        raise HullsimError(
+            f"{manifest} is not the description of a sweep (truncated, edited or another "
+            f"file): {out} may hold another sweep's points; remove {manifest.name} to resume "
+            f"this sweep there (a point file of another sweep is then recomputed), or use "
+            f"another {n['out_dir']} directory"
+        )
+    if held["sweep"] != fp:
         why = _difference(held, description, points)
         raise HullsimError(
             f"{out} holds the points of a different sweep{why}; use another "

@@ -93,6 +93,15 @@ def test_a_directory_in_a_points_place_is_one_line_before_any_work(tmp_path):
         run_sweep(pts, tmp_path, progress=False, scheduler="tcp://127.0.0.1:1")
 
 
+@pytest.mark.parametrize("text", ["", '{"sweep": "ab', "[]", '{"points": {}}', "\xff"])
+def test_a_damaged_manifest_is_named_and_how_to_resume(capsys, tmp_path, text):
+    out = tmp_path / "sw"
+    out.mkdir()
+    (out / "sweep.json").write_text(text, errors="surrogateescape")
+    code = main([*INTEGRITY, "--out", str(out)])
+    assert_one_line(code, capsys.readouterr().err, "sweep.json is not the description", "--out")
+
+
 def test_a_manifest_that_is_a_directory_is_named(capsys, tmp_path):
     out = tmp_path / "sw"
     (out / "sweep.json").mkdir(parents=True)
