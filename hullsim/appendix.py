@@ -632,7 +632,7 @@ def a5_table(hulls: Sequence[Hull], kB: float | None = None, height: float = 0.2
 
     if kB is not None:
         kB = limits.APPENDIX_KB.check(kB, "kB")
-    if height == 0:
+    if limits.real_number(height, "height") == 0:
         raise HullsimError("height 0 is calm water: A5 needs a wave")
     from hullsim.hull import check_hull
 

@@ -638,7 +638,7 @@ def excitation_sweep(
     check_hull(hull)
 
     n = {**EXCITATION_NAMES, **(names or {})}
-    what = what or n["period"]
+    what = limits.text(what, "what") or n["period"]
     sc = n["scale"]
     seas = limits.as_list(seas, "seas", "waves")
     limits.EXCITATION_PERIODS.check(len(seas), f"{n['period']}'s number of waves")
@@ -647,7 +647,9 @@ def excitation_sweep(
     base = wetted_contour(hull)
     if scales is None:
         total = sum(check_points(base, float(s.k[0]), what) for s in seas)
-        limits.EXCITATION_SWEEP_POINTS.check(total, f"{what}: the sweep's quadrature points")
+        total = limits.EXCITATION_SWEEP_POINTS.check(
+            total, f"{what}: the sweep's quadrature points"
+        )
         hulls, contours, swept = [hull] * len(seas), [base] * len(seas), "period"
         scales = [1.0] * len(seas)
     else:
@@ -660,7 +662,7 @@ def excitation_sweep(
         k = float(seas[0].k[0])
         scales = [limits.HULL_SCALE.check(s, sc) for s in scales]
         total = sum(check_points(base, k, sc, s) for s in scales)
-        limits.EXCITATION_SWEEP_POINTS.check(total, f"{sc}: the sweep's quadrature points")
+        total = limits.EXCITATION_SWEEP_POINTS.check(total, f"{sc}: the sweep's quadrature points")
         hulls = [scaled_hull(hull, s, sc) for s in scales]
         depth = float(seas[0].depth)
         for s, h in zip(scales, hulls):  # the scaled keel above the sea bed

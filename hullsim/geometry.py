@@ -236,7 +236,7 @@ def _check_extent(sections: Sections, where: str) -> None:
         ("beam", ymax - ymin),
         ("height", zmax - zmin),
     ):
-        limits.DIMENSION.check(size, f"the sections' overall {what}", where)
+        size = limits.DIMENSION.check(size, f"the sections' overall {what}", where)
 
 
 def check_polygon(poly: Polygon | MultiPolygon, where: str, what: str) -> None:
@@ -485,7 +485,7 @@ def load_mesh(
             "(a surface, not a closed hull)",
             where,
         )
-    limits.MESH_SIZE.check(size, f"mesh size (largest extent after {scale_name})", where)
+    size = limits.MESH_SIZE.check(size, f"mesh size (largest extent after {scale_name})", where)
     far = float(used.flat[np.abs(used).argmax()])
     limits.MESH_COORDINATE.check(
         far, f"mesh coordinate (after {scale_name} and the baseline)", where

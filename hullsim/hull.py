@@ -1043,9 +1043,10 @@ def _loading_values(
     for k, v in overrides.items():
         if not _is_number(v):
             raise HullsimError(f"{opt[k]} must be a number, got {v!r}", where)
-        if not math.isfinite(v):
-            raise HullsimError(f"{opt[k]} must be finite, got {v}")
-        values[k] = float(v)
+        x = limits.real_number(v, opt[k])  # (an integer beyond a float's range too)
+        if not math.isfinite(x):
+            raise HullsimError(f"{opt[k]} must be finite, got {x}")
+        values[k] = x
         labels[k] = opt[k]
     src = "the loading condition" if base is not None or where in list_hulls() else "options"
     if "mass" in values and "draught" in values:

@@ -46,14 +46,26 @@ def real_number(value: object, what: str) -> float:
         return float(value)  # type: ignore[arg-type]
     if isinstance(value, bool) or not isinstance(value, numbers.Real):  # (numpy's bool too)
         raise HullsimError(f"{what} must be a number, got {value!r:.60}")
-    return float(value)
+    return _float(value, what)
+
+
+def _float(value: numbers.Real, what: str, where: str | None = None) -> float:
+    """``float(value)``, or a :class:`HullsimError` naming ``what`` for an integer too
+    large for a float (``10**400``: Python's OverflowError)."""
+    try:
+        return float(value)
+    except OverflowError:
+        raise HullsimError(
+            f"{what} must be finite, got an integer beyond a float's range (1.8e308)",
+            where,
+        ) from None
 
 
 def as_list(val: object, what: str, of: str = "numbers") -> list:
     """``val`` (a sequence of inputs, each checked where it is used) as a list, or a
     :class:`HullsimError` naming ``what`` where it is not a sequence (a number, a string,
     None)."""
-    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
+    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__") or getattr(val, "ndim", 1) == 0:
         raise HullsimError(f"{what} must be a list of {of}, got {val!r:.80}")
     return list(val)  # type: ignore[call-overload]
 
@@ -134,8 +146,8 @@ class Range:
         """Return ``value`` as a float, or raise :class:`HullsimError` naming it."""
         label = what or self.name
         if isinstance(value, bool) or not isinstance(value, numbers.Real):
-            raise HullsimError(f"{label} must be a number, got {value!r}", where)
-        x = float(value)
+            raise HullsimError(f"{label} must be a number, got {value!r:.60}", where)
+        x = _float(value, label, where)
         if not math.isfinite(x):
             raise HullsimError(f"{label} must be finite, got {x}", where)
         below = self.low is not None and (x <= self.low if self.open_low else x < self.low)
@@ -1267,6 +1279,28 @@ SWEEP_WORK = Count(
     "hours on two cores (10,000 points of the largest basin each would be two months); "
     "the default capsize diagram is 2.7e9",
 )
+
+
+# ------------------------------------------------------------------ robustness (s6)
+
+
+def text(value: object, what: str) -> str | None:
+    """``value``, a string or None (the name of a choice: a spectrum, an equation, a
+    restoring), or a :class:`HullsimError` naming ``what`` (a number, a list, an array);
+    whether the string is one of the choices is checked where it is used."""
+    if value is not None and not isinstance(value, str):
+        raise HullsimError(f"{what} must be a name (a string), got {value!r:.60}")
+    return value
+
+
+def flag(value: object, what: str) -> bool:
+    """``value`` as a bool: True or False (numpy's too), not a string, a number or None,
+    which are a :class:`HullsimError` naming ``what`` (``linear="no"`` would read as
+    true)."""
+    numpy_bool = getattr(getattr(value, "dtype", None), "kind", None) == "b"
+    if not (isinstance(value, bool) or (numpy_bool and getattr(value, "ndim", 1) == 0)):
+        raise HullsimError(f"{what} must be True or False, got {value!r:.60}")
+    return bool(value)
 
 
 if __name__ == "__main__":

@@ -98,7 +98,7 @@ def read_mesh(path: Path, where: str) -> tuple[np.ndarray, np.ndarray]:
         raise HullsimError(f"unsupported mesh format {''.join(path.suffixes)!r}: {ACCEPTED}", where)
     fmt, comp = kind
     size = check_file(path, "mesh file", where)
-    limits.MESH_BYTES.check(size, "mesh file size (bytes)", where)
+    size = limits.MESH_BYTES.check(size, "mesh file size (bytes)", where)
     try:
         data = path.read_bytes()
     except OSError as exc:
@@ -231,7 +231,7 @@ def _read_stl(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
     n = len(data)
     count = int.from_bytes(data[80:84], "little") if n >= 84 else None
     if count is not None and n == 84 + _STL_BINARY.itemsize * count:
-        limits.MESH_TRIANGLES.check(count, "the binary STL's triangle count", where)
+        count = limits.MESH_TRIANGLES.check(count, "the binary STL's triangle count", where)
         tri = np.frombuffer(data, _STL_BINARY, count, 84)["vertices"].astype(np.float64)
         return tri.reshape(-1, 3), np.arange(3 * count, dtype=np.int64).reshape(-1, 3)
     if data.startswith(_BOM):
@@ -510,8 +510,8 @@ def _read_off(data: bytes, where: str) -> tuple[np.ndarray, np.ndarray]:
             f"got {_show(b' '.join(head))}",
             where,
         ) from None
-    limits.MESH_VERTICES.check(nv, "the OFF header's vertex count", where)
-    limits.MESH_TRIANGLES.check(nf, "the OFF header's face count", where)
+    nv = limits.MESH_VERTICES.check(nv, "the OFF header's vertex count", where)
+    nf = limits.MESH_TRIANGLES.check(nf, "the OFF header's face count", where)
     body = lines[rest:]
     if len(body) < nv + nf:
         what = f"vertex {len(body) + 1:,}" if len(body) < nv else f"face {len(body) - nv + 1:,}"

@@ -542,13 +542,13 @@ def wave_length_period(
 
     n = _gz_names(names)
     if period is not None:
-        limits.WAVE_PERIOD.check(period, n["wave_period"])
+        period = limits.WAVE_PERIOD.check(period, n["wave_period"])
         lam = 2.0 * math.pi / waves.wavenumber(2.0 * math.pi / period, depth, g)
         if length is None:
             return lam, float(period)
     if length is None:
         raise HullsimError(f"a wave needs {n['wave_length']} or {n['wave_period']}")
-    limits.WAVE_LENGTH.check(length, n["wave_length"])
+    length = limits.WAVE_LENGTH.check(length, n["wave_length"])
     if period is not None:
         gap = abs(length - lam) / lam
         if gap > limits.DISPERSION_AGREEMENT.high_end:
@@ -562,7 +562,7 @@ def wave_length_period(
     k = 2.0 * math.pi / length
     th = 1.0 if depth is None or k * depth > 20.0 else math.tanh(k * depth)
     from_length = 2.0 * math.pi / math.sqrt(g * k * th)
-    limits.WAVE_PERIOD.check(from_length, f"the period of {n['wave_length']}")
+    from_length = limits.WAVE_PERIOD.check(from_length, f"the period of {n['wave_length']}")
     return float(length), from_length
 
 
@@ -603,10 +603,10 @@ def regular_wave(
     from hullsim.models.simulate import check_keel
 
     n = _gz_names(names)
-    limits.WAVE_HEIGHT.check(height, n["wave_height"])
+    height = limits.WAVE_HEIGHT.check(height, n["wave_height"])
     waves.check_heading(heading_deg, n["heading"])
     if depth is not None:
-        limits.WATER_DEPTH.check(depth, n["depth"])
+        depth = limits.WATER_DEPTH.check(depth, n["depth"])
     lam, per = wave_length_period(length, period, depth, hull.g, n)
     check_keel(hull, depth, {"depth": n["depth"]})
     sea_names = {"height": n["wave_height"], "period": n["wave_period"]}
@@ -799,7 +799,7 @@ def gz_report(
 
     n = _gz_names(names)
     check_trim(trim, n["trim"])
-    angles = [limits.HEEL.check(a, n["angles"]) for a in angles_deg]
+    angles = [limits.HEEL.check(a, n["angles"]) for a in limits.as_list(angles_deg, n["angles"])]
     given = any(v is not None for v in (wave_length, wave_period, crest_at, depth))
     given = given or heading_deg != 180.0
     phases = _check_wave_options(n, len(angles), wave_height, given, crest_at, phases, pressure)

@@ -439,8 +439,8 @@ def _check_steepness(
 def _check_hT(height: float, period: float, names: dict | None = None) -> None:
     """Height and period within :data:`hullsim.limits.WAVE_HEIGHT` and ``WAVE_PERIOD``."""
     n = _names(names)
-    limits.WAVE_HEIGHT.check(height, n["height"])
-    limits.WAVE_PERIOD.check(period, n["period"])
+    height = limits.WAVE_HEIGHT.check(height, n["height"])
+    period = limits.WAVE_PERIOD.check(period, n["period"])
 
 
 def _check_depth(depth: float | None, names: dict | None = None) -> float:
@@ -472,7 +472,7 @@ def _warn_shallow(height: float, k: float, depth: float, names: dict | None = No
 def check_heading(heading_deg: float, what: str = "heading") -> float:
     """A heading in degrees: finite (:data:`hullsim.limits.WAVE_HEADING`, taken modulo 360°)
     and within :data:`hullsim.limits.HEADING_MAGNITUDE`, where the modulo is exact."""
-    limits.WAVE_HEADING.check(heading_deg, what)
+    heading_deg = limits.WAVE_HEADING.check(heading_deg, what)
     return limits.HEADING_MAGNITUDE.check(heading_deg, what)
 
 
@@ -554,7 +554,7 @@ def regular(
     n = _names(names)
     _check_hT(height, period, n)
     check_heading(heading_deg, n["heading"])
-    limits.WAVE_PHASE.check(phase, n["phase"])
+    phase = limits.WAVE_PHASE.check(phase, n["phase"])
     g = _check_g(g)
     U = _check_speed(speed, n["speed"])
     d = _check_depth(depth, n)
@@ -615,7 +615,7 @@ def pulse(
     would never meet the pulse, and run in calm water).
     """
     n = _names(names)
-    limits.PULSE_CYCLES.check(cycles, n["pulse_cycles"])
+    cycles = limits.PULSE_CYCLES.check(cycles, n["pulse_cycles"])
     w = regular(height, period, heading_deg, depth, 0.0, g, linear, speed, names=names)
     if w.kind == "calm":
         return w
@@ -853,10 +853,12 @@ def sea(
     g = _check_g(g)
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
-        limits.WAVE_PERIOD.check(period, n["period"])
+        period = limits.WAVE_PERIOD.check(period, n["period"])
     check_heading(heading_deg, n["heading"])
     if depth is not None:
-        limits.WATER_DEPTH.check(depth, n["depth"])
+        depth = limits.WATER_DEPTH.check(depth, n["depth"])
+    spectrum = limits.text(spectrum, n["spectrum"])  # its name is checked by irregular
+    linear = limits.flag(linear, n["linear"])
     if H == 0:
         if spectrum or pulse_cycles is not None or seed is not None:
             raise HullsimError(

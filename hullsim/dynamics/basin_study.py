@@ -376,7 +376,7 @@ def hull_basin(
         grid = 21 if free else 201
     n = {"grid": "grid", **(names or {})}
     if free:  # before the hull is tabulated
-        limits.COUPLED_GRID.check(grid, n["grid"])
+        grid = limits.COUPLED_GRID.check(grid, n["grid"])
     # every input checked before the first start is integrated
     rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names, speed)
     if rm.scale is None:  # hull_model gives a hull's equation, which has its scale

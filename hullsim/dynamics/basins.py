@@ -114,8 +114,8 @@ def _names(names: dict[str, str] | None) -> dict[str, str]:
 
 def _check_run(cycles: int, steps_per_cycle: int, names: dict[str, str] | None = None) -> None:
     n = _names(names)
-    limits.CYCLES.check(cycles, n["cycles"])
-    limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
+    cycles = limits.CYCLES.check(cycles, n["cycles"])
+    steps_per_cycle = limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
 
 
 def _check_model(model: RollEquation, names: dict[str, str] | None = None) -> None:
@@ -195,12 +195,11 @@ def grid_sides(grid: int | tuple[int, int], what: str = "grid") -> tuple[int, in
     what
         How to name the grid in an error.
     """
-    if isinstance(grid, (tuple, list, np.ndarray)):
-        if len(grid) != 2:
-            raise HullsimError(f"{what} must be one count or two (nx, nv), got {len(grid)}")
-        nx, nv = grid
-    else:
-        nx = nv = grid
+    if not isinstance(grid, (tuple, list, np.ndarray)) or np.ndim(grid) == 0:  # one count
+        return limits.GRID.check(grid, what), limits.GRID.check(grid, what)
+    if len(grid) != 2:
+        raise HullsimError(f"{what} must be one count or two (nx, nv), got {len(grid)}")
+    nx, nv = grid
     return limits.GRID.check(nx, what), limits.GRID.check(nv, what)
 
 
@@ -234,7 +233,7 @@ def check_basin_args(
     _check_model(model, names)
     nx, nv = grid_sides(grid, n["grid"])
     _check_run(cycles, steps_per_cycle, names)
-    limits.ANGLE.check(phase_deg, n["phase"])
+    phase_deg = limits.ANGLE.check(phase_deg, n["phase"])
     xmin, xmax, _, _ = check_window(window, n["window"])
     dx = (xmax - xmin) / nx
     if xmin + dx * (nx - 0.5) >= model.x_escape or xmin + 0.5 * dx <= model.x_escape_lo:
@@ -321,7 +320,7 @@ def integrate_starts(
     """
     _check_model(model)
     _check_run(cycles, steps_per_cycle)
-    limits.ANGLE.check(phase_deg, "phase")
+    phase_deg = limits.ANGLE.check(phase_deg, "phase")
     check_resolution(steps_per_cycle, model.omega, model.G, "steps per cycle")
     if not 0 <= record <= cycles:
         raise HullsimError(f"record must be between 0 and cycles, got {record}")

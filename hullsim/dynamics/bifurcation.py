@@ -270,12 +270,18 @@ def analyse_ray(
     RayBifurcation
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.dynamics.orbits import System
+    from hullsim.dynamics.orbits import NAMES, System
     from hullsim.models.roll import check_roll
 
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
+    n = {**NAMES, **(names or {})}  # each a float before it is kept in the result (its JSON)
+    alpha = limits.real_number(alpha, n["alpha"])
+    F_max = limits.real_number(F_max, n["lam_max"])
+    if ramp_rate is not None:
+        ramp_rate = limits.real_number(ramp_rate, n["ramp"])
+    equation = limits.text(equation, "equation")
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]
     run.values["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, alpha))
@@ -494,7 +500,7 @@ def hull_bifurcation(
     from hullsim.models.roll import hull_restoring
     from hullsim.models.simulate import check_keel
 
-    if restoring not in HULL_RESTORINGS:
+    if limits.text(restoring, "restoring") not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
     n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
     for key, value in (("period", wave_period), ("depth", depth)):
@@ -627,6 +633,7 @@ def bifurcation_diagram(
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
+    equation = limits.text(equation, "equation")
     check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)
     diag = fg_diagram(
         system, n_rays=rays, r_max=F_max, crisis_cycles=crisis_cycles, progress=progress

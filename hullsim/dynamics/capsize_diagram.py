@@ -117,7 +117,7 @@ def hull_model(
 
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
-    limits.ANGLE.check(heading_deg, n["heading"])
+    heading_deg = limits.ANGLE.check(heading_deg, n["heading"])
     height, period = (
         limits.real_number(height, n["height"]),
         limits.real_number(period, n["period"]),
@@ -361,7 +361,7 @@ def coupled_basin(
     from hullsim.hydrostatics import static_balance
     from hullsim.models import coupled as C
 
-    limits.COUPLED_GRID.check(grid, "grid")
+    grid = limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
         hull,
         height,

@@ -553,7 +553,7 @@ def integrity_diagram(
     Fs = [limits.FORCING_F.check(f, n["F"]) for f in Fs]
     if not Fs or any(b <= a for a, b in zip(Fs, Fs[1:])):
         raise HullsimError(f"the {n['F']} values of an integrity diagram must be increasing")
-    limits.RAY_SLOPE.check(alpha, n["alpha"])
+    alpha = limits.RAY_SLOPE.check(alpha, n["alpha"])
     # every input checked here, not in a worker: the basins at both ends of the ray
     for F in {Fs[0], Fs[-1]}:
         check_basin_args(

@@ -127,16 +127,22 @@ def critical_G(
     """
     from scipy.optimize import brentq
 
-    limits.BETA.check(beta, "beta")
-    limits.OMEGA.check(omega, "omega")
-    limits.G_MAX.check(G_max, "G_max")
-    limits.ORBIT_STEPS.check(nsteps, "nsteps")
+    beta = limits.BETA.check(beta, "beta")
+    omega = limits.OMEGA.check(omega, "omega")
+    G_max = limits.G_MAX.check(G_max, "G_max")
+    nsteps = limits.ORBIT_STEPS.check(nsteps, "nsteps")
     check_resolution(nsteps, omega, G_max, "nsteps")
     if not (math.isfinite(limits.real_number(dG, "dG")) and dG > 0):
         raise HullsimError(f"the scan step dG must be finite and positive, got {dG}")
     if not (math.isfinite(limits.real_number(tol, "tol")) and tol > 0):
         raise HullsimError(f"Brent's tolerance tol must be finite and positive, got {tol}")
-    n = limits.RANGE_VALUES.check(int(math.ceil(G_max / dG)), "scan steps G_max / dG")
+    scan = G_max / dG  # inf for a dG of 1e-320
+    if not scan <= limits.RANGE_VALUES.maximum:
+        raise HullsimError(
+            f"scan steps G_max / dG = {scan:.3g} is above the limit of "
+            f"{limits.RANGE_VALUES.maximum:,} ({limits.RANGE_VALUES.why}): increase dG"
+        )
+    n = limits.RANGE_VALUES.check(int(math.ceil(scan)), "scan steps G_max / dG")
     g0, f0 = 0.0, _margin(0.0, beta, omega, nsteps)
     for i in range(1, n + 1):
         g1 = i * dG
@@ -211,8 +217,8 @@ def ince_strutt_chart(
         limits.OMEGA.check(float(w), "chart omega")
     for g in (Gs.min(), Gs.max()):
         limits.FORCING_G.check(float(g), "chart G")
-    limits.BETA.check(beta, "beta")
-    limits.ORBIT_STEPS.check(nsteps, "nsteps")
+    beta = limits.BETA.check(beta, "beta")
+    nsteps = limits.ORBIT_STEPS.check(nsteps, "nsteps")
     check_resolution(nsteps, float(omegas.min()), float(np.abs(Gs).max()), "nsteps")
     return multiplier_chart(
         np.asarray(omegas, float), np.asarray(Gs, float), float(beta), int(nsteps)
@@ -289,9 +295,9 @@ def chart_steps(
         raise HullsimError(f"{n['chart_omega']} and {n['chart_G']} need two values or more each")
     limits.CHART_CELLS.check(len(omegas) * len(Gs), f"{n['chart_omega']} x {n['chart_G']} cells")
     for w in (omegas[0], omegas[-1]):
-        limits.OMEGA.check(w, n["chart_omega"])
+        w = limits.OMEGA.check(w, n["chart_omega"])
     for g in (Gs[0], Gs[-1]):
-        limits.FORCING_G.check(g, n["chart_G"])
+        g = limits.FORCING_G.check(g, n["chart_G"])
     g_top = max(abs(Gs[0]), abs(Gs[-1]))
     out = min(steps, CHART_STEPS)
     if out * omegas[0] / math.sqrt(1.0 + g_top) < limits.STEPS_PER_NATURAL_PERIOD.low:
@@ -415,11 +421,13 @@ def mathieu(
         beta, omega, psi = roll.beta, roll.omega, roll.psi
     n = {"steps": "steps", **(names or {})}
     # each number and its type before any arithmetic on it
-    limits.BETA.check(beta, "beta")
-    limits.OMEGA.check(omega, "omega")
-    limits.ANGLE.check(math.degrees(limits.real_number(psi, "psi")), "psi (deg)")
-    limits.G_MAX.check(G_max, "G_max")
-    limits.ORBIT_STEPS.check(steps, n["steps"])
+    beta = limits.BETA.check(beta, "beta")
+    omega = limits.OMEGA.check(omega, "omega")
+    psi = limits.real_number(psi, "psi")
+    limits.ANGLE.check(math.degrees(psi), "psi (deg)")
+    equation = limits.text(equation, "equation")
+    G_max = limits.G_MAX.check(G_max, "G_max")
+    steps = limits.ORBIT_STEPS.check(steps, n["steps"])
     check_resolution(steps, omega, G_max, n["steps"])
     chart = chart_omegas is not None or chart_Gs is not None
     if chart:  # checked before anything is computed

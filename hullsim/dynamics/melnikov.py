@@ -121,7 +121,7 @@ def melnikov_integrals(omega: float) -> MelnikovIntegrals:
     """
     from scipy.integrate import quad
 
-    limits.OMEGA.check(omega, "omega")
+    omega = limits.OMEGA.check(omega, "omega")
 
     def v0(t: float) -> float:
         s2 = 1.0 / math.cosh(0.5 * t) ** 2
@@ -156,7 +156,7 @@ def closed_form_integrals(omega: float) -> MelnikovIntegrals:
     ``int v0 x0(1-x0) sin wt = (3/5) pi w^2 (1 - w^4) / sinh(pi w)`` (from
     ``v0 x0(1-x0) = dV/dt`` and ``V - 1/6 = -v0^2/2`` along the orbit).
     """
-    limits.OMEGA.check(omega, "omega")  # sinh(pi omega) overflows past omega ~ 226
+    omega = limits.OMEGA.check(omega, "omega")  # sinh(pi omega) overflows past omega ~ 226
     sh = math.sinh(math.pi * omega)
     return MelnikovIntegrals(
         omega=omega,
@@ -240,7 +240,7 @@ def melnikov_threshold(
         ``|F|`` (``|G|`` for the G axis) at homoclinic tangency; the same on both halves
         of the ray; ``inf`` where the forcing terms cancel in ``M`` (no tangency).
     """
-    limits.BETA.check(beta, "beta")
+    beta = limits.BETA.check(beta, "beta")
     limits.ANGLE.check(math.degrees(limits.real_number(psi, "psi")), "psi (deg)")
     if math.isnan(limits.real_number(alpha, "the ray slope alpha")):
         raise HullsimError("the ray slope alpha must not be nan")
@@ -409,6 +409,12 @@ def melnikov(
                 f"linear damping, not a {roll.restoring.kind} restoring with beta2 = {roll.beta2:g}"
             )
         beta, omega, psi = roll.beta, roll.omega, roll.psi
+    # each a float before it is kept in the result (a Fraction, a numpy integer: its JSON)
+    beta = limits.BETA.check(beta, "beta")
+    omega = limits.OMEGA.check(omega, "omega")
+    psi = limits.real_number(psi, "psi")
+    alpha = limits.real_number(alpha, "the ray slope alpha")
+    equation = limits.text(equation, "equation")
     I = melnikov_integrals(omega)
     thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
     return MelnikovResult(beta, omega, psi, alpha, thr, I, equation)

@@ -1149,16 +1149,18 @@ def check_ray_args(
         passes its options.
     """
     n = check_system(sys, names)
-    limits.RAY_SLOPE.check(alpha, n["alpha"])
-    limits.F_MAX.check(lam_max, n["lam_max"])
+    alpha = limits.RAY_SLOPE.check(alpha, n["alpha"])
+    lam_max = limits.F_MAX.check(lam_max, n["lam_max"])
     limits.FORCING_G.check(
         abs(alpha) * lam_max, f"the largest |G| on the ray (|{n['alpha']}| x {n['lam_max']})"
     )
-    limits.CASCADE.check(cascade_levels, n["cascade"])
-    limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
+    cascade_levels = limits.CASCADE.check(cascade_levels, n["cascade"])
+    crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
     limits.CRISIS_WORK.check(crisis_cycles * sys.nsteps, f"{n['crisis']} x {n['steps']}")
+    if ramp_rate is not None:
+        ramp_rate = limits.real_number(ramp_rate, n["ramp"])
     if ramp_rate:
-        limits.RAMP_RATE.check(ramp_rate, n["ramp"])
+        ramp_rate = limits.RAMP_RATE.check(ramp_rate, n["ramp"])
         limits.RAMP_PERIODS.check(
             max(1, math.ceil(lam_max / ramp_rate)), f"{n['lam_max']} / {n['ramp']}"
         )

@@ -278,7 +278,13 @@ class RollEquation:
         if self.restoring is None:
             object.__setattr__(self, "restoring", QUADRATIC_RESTORING)
         for name in ("F", "G", "beta", "omega", "psi", "beta2", "x_escape", "x_escape_lo"):
-            object.__setattr__(self, name, limits.real_number(getattr(self, name), name))
+            x = limits.real_number(getattr(self, name), name)
+            if not (math.isfinite(x) or (name == "x_escape_lo" and x == -math.inf)):
+                never = " (-inf: never)" if name == "x_escape_lo" else ""
+                raise HullsimError(f"{name} must be finite{never}, got {x}")
+            object.__setattr__(self, name, x)
+        if self.scale is not None and not isinstance(self.scale, RollScale):
+            raise HullsimError(f"scale must be a RollScale or None, got {self.scale!r:.60}")
         if not isinstance(self.restoring, RestoringCurve):
             raise HullsimError(
                 f"restoring must be a RestoringCurve, got {type(self.restoring).__name__}"

@@ -151,7 +151,9 @@ def prepare(
         can, note = None, str(exc)
     if capsize_angle is not None:
         what = _names(names)["capsize_angle"]
-        limits.POSE_ROLL.check(capsize_angle, what)  # a real number, before its degrees
+        capsize_angle = limits.POSE_ROLL.check(
+            capsize_angle, what
+        )  # a real number, before its degrees
         limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), what)
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
@@ -180,8 +182,8 @@ def run_steps(duration: float, dt: float, names: Mapping[str, str] | None = None
         step longer than the run, or more steps than :data:`hullsim.limits.RUN_STEPS`.
     """
     n = _names(names)
-    limits.DURATION.check(duration, n["duration"])
-    limits.TIME_STEP.check(dt, n["dt"])
+    duration = limits.DURATION.check(duration, n["duration"])
+    dt = limits.TIME_STEP.check(dt, n["dt"])
     if dt > duration:
         raise HullsimError(f"{n['dt']} {dt:g} s is longer than {n['duration']} {duration:g} s")
     ratio = duration / dt
@@ -241,12 +243,12 @@ def check_run(
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
         check_work(stations, steps, models, n)  # before the hull is sliced
     check_heading(heading_deg, n["heading"])
-    limits.SPEED.check(speed, n["speed"])
+    speed = limits.SPEED.check(speed, n["speed"])
     if initial_roll_deg is not None:
-        limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])
+        initial_roll_deg = limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])
     if capsize_angle_deg is not None:
-        limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
-    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
+        capsize_angle_deg = limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
+    initial_heave = limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     return steps
 
 
@@ -265,7 +267,7 @@ def check_keel(hull, depth: float | None, names: Mapping[str, str] | None = None
     if depth is None or depth == math.inf:
         return
     n = _names(names)
-    limits.WATER_DEPTH.check(depth, n["depth"])
+    depth = limits.WATER_DEPTH.check(depth, n["depth"])
     keel = keel_draught(hull)
     if keel > 0:
         limits.DEPTH_OVER_DRAUGHT.check(
@@ -660,7 +662,7 @@ def prepare_run(
     nsteps = run_steps(duration, dt, n)
     if initial_heave is None:
         initial_heave = 0.0
-    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
+    initial_heave = limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     if abs(initial_heave) >= hull.vmax:
         raise HullsimError(
             f"{n['initial_heave']} {initial_heave:g} m is outside the hull: beyond "
@@ -668,7 +670,9 @@ def prepare_run(
         )
     _warn_initial_heave(hull, initial_heave, n["initial_heave"])
     if initial_roll is not None:
-        limits.POSE_ROLL.check(initial_roll, n["initial_roll"])  # a real number first
+        initial_roll = limits.POSE_ROLL.check(
+            initial_roll, n["initial_roll"]
+        )  # a real number first
         limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
     models = model_names(models)
     check_work(hull.sections.n_stations, nsteps, models, n)
@@ -793,6 +797,9 @@ def simulate(
         less the provenance block, ``csv_text()`` its time series, ``text()`` its report.
     """
     wave = sea
+    n = _names(names)  # each a float before it is kept in the result (its JSON, its text)
+    duration = limits.real_number(duration, n["duration"])
+    dt = limits.real_number(dt, n["dt"])
     s, nsteps, theta0, initial_heave, models, skipped = prepare_run(
         hull, wave, models, duration, dt, initial_roll, initial_heave, capsize_angle, names,
         reduction,

@@ -740,7 +740,11 @@ def validate(
     """
     from hullsim.models.simulate import simulate
 
-    run_models = [REFERENCE, REDUCTION, *(DEFAULT if models is None else models)]
+    if models is None or isinstance(models, str):  # one name, as for simulate
+        given = DEFAULT if models is None else [models]
+    else:
+        given = limits.as_list(models, "models", "model names")
+    run_models = [REFERENCE, REDUCTION, *given]
     sim = simulate(
         hull,
         sea,
@@ -988,11 +992,11 @@ def check_sweep(
 
     check_keel(hull, sea_options.get("depth"), names)
     for H in heights:
-        limits.WAVE_HEIGHT.check(H, names["heights"])
+        H = limits.WAVE_HEIGHT.check(H, names["heights"])
         if H == 0:
             raise HullsimError("a sweep needs positive wave heights (no calm water)")
     for T in periods:
-        limits.WAVE_PERIOD.check(T, names["periods"])
+        T = limits.WAVE_PERIOD.check(T, names["periods"])
     shortest: tuple[float, Wave] | None = None
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
