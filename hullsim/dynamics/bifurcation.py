@@ -281,6 +281,8 @@ def analyse_ray(
     F_max = limits.real_number(F_max, n["lam_max"])
     if ramp_rate is not None:
         ramp_rate = limits.real_number(ramp_rate, n["ramp"])
+    cascade = limits.CASCADE.check(cascade, n["cascade"])
+    crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
     equation = limits.text(equation, "equation")
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]

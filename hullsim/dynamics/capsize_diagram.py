@@ -628,7 +628,8 @@ def capsize_diagram(
         **(names or {}),
     }
     n["period"], n["height"] = n["periods"], n["heights"]
-    if measure not in ("GIM", "IF"):
+    progress = limits.flag(progress, "progress")
+    if limits.text(measure, "measure") not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
 
     def check_points(periods: list[float], heights: list[float]) -> None:

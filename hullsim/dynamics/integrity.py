@@ -554,6 +554,8 @@ def integrity_diagram(
     if not Fs or any(b <= a for a, b in zip(Fs, Fs[1:])):
         raise HullsimError(f"the {n['F']} values of an integrity diagram must be increasing")
     alpha = limits.RAY_SLOPE.check(alpha, n["alpha"])
+    attractors = limits.flag(attractors, "attractors")
+    progress = limits.flag(progress, "progress")
     # every input checked here, not in a worker: the basins at both ends of the ray
     for F in {Fs[0], Fs[-1]}:
         check_basin_args(

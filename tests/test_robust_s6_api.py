@@ -1,0 +1,113 @@
+"""Malformed input to the Python API found by the s6 corpus (helper "api6"), one test per
+class of defect.
+
+Each public function of ``hullsim.__all__`` was called with every argument replaced by a
+string, None, a list, a dict, a bool, a complex, numpy arrays of shape (), (1,), (2,) and
+(0,), numpy scalars, a Fraction, a Decimal, 10**400, nan, +-inf, -0.0, 1e-320 and 1e300;
+a result had to give strict JSON (``allow_nan=False``) and a text.  A refusal is one
+:class:`HullsimError` naming the argument; what is accepted gives the same numbers as
+the plain float.  Hulls are box-2to1 on 4 stations; the runs are a few seconds of sea.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import hullsim
+from hullsim.errors import HullsimError
+
+
+@pytest.fixture(scope="module")
+def box():
+    return hullsim.load_hull("box-2to1", kg=1.2, stations=4)
+
+
+def test_integer_beyond_a_float_is_refused_by_name(box):
+    """10**400 raised Python's OverflowError from float() inside Range.check, real_number
+    and the loading overrides; it is a number too large to be finite."""
+    with pytest.raises(HullsimError, match=r"wave height must be finite.*beyond a float"):
+        hullsim.sea(10**400, 8.0)
+    with pytest.raises(HullsimError, match=r"beta must be finite.*beyond a float"):
+        hullsim.safe_basin(beta=10**400)
+    with pytest.raises(HullsimError, match=r"kg.*must be finite.*beyond a float"):
+        hullsim.load_hull("box-2to1", kg=10**400)
+    with pytest.raises(HullsimError, match=r"must be finite.*beyond a float"):
+        hullsim.particulars(box, heel_deg=-(10**400))
+
+
+def test_exact_and_numpy_numbers_are_kept_as_floats(box):
+    """A Fraction or a numpy integer passed the range checks but was kept as given: the
+    result's JSON raised TypeError (int64, Fraction not serializable), its text
+    ``unsupported format string`` and numba a TypingError.  They are floats now, with
+    the numbers of the plain float."""
+    plain = hullsim.melnikov(beta=0.1, omega=1.0, alpha=0.5)
+    exact = hullsim.melnikov(beta=Fraction(1, 10), omega=np.int64(1), alpha=Fraction(1, 2))
+    assert json.loads(json.dumps(exact.to_json(), allow_nan=False)) == plain.to_json()
+    assert exact.text() == plain.text()
+    sea = hullsim.sea(2.0, 8.0)
+    a = hullsim.simulate(box, sea, models="reduced", duration=np.int64(4), initial_heave=0)
+    b = hullsim.simulate(box, sea, models="reduced", duration=4.0, dt=Fraction(1, 50))
+    ja, jb = (json.dumps(r.to_json(), allow_nan=False) for r in (a, b))
+    assert ja == jb  # dt 1/50 is the default 0.02 exactly as a float
+    assert a.text()
+
+
+def test_names_of_choices_must_be_strings(box):
+    """An array or a list given for a spectrum, a restoring, an equation's name or a
+    column raised ValueError (the truth value of an array) or TypeError (unhashable);
+    a number given for the equation's name broke the result's JSON."""
+    with pytest.raises(HullsimError, match="spectrum must be a name"):
+        hullsim.sea(2.0, 8.0, spectrum=np.array([1.0, 2.0]))
+    with pytest.raises(HullsimError, match="restoring must be a name"):
+        hullsim.hull_bifurcation(box, 8.0, restoring=["tabulated"])
+    with pytest.raises(HullsimError, match="equation must be a name"):
+        hullsim.melnikov(equation=float("nan"))
+    with pytest.raises(HullsimError, match="what must be a name"):
+        hullsim.excitation_sweep(box, [hullsim.sea(1.0, 8.0)], what=np.array([]))
+
+
+def test_flags_must_be_booleans():
+    """``linear="no"`` read as true; an array for ``attractors`` raised ValueError."""
+    with pytest.raises(HullsimError, match="linear g_e must be True or False"):
+        hullsim.sea(2.0, 8.0, linear="no")
+    with pytest.raises(HullsimError, match="attractors must be True or False"):
+        hullsim.integrity_diagram(0.0, [0.05], grid=3, attractors=np.array([1, 0]))
+    assert hullsim.sea(2.0, 8.0, linear=np.bool_(True)).linear is True
+
+
+def test_a_number_where_a_list_is_due_is_refused(box):
+    """A scalar (or a 0-d array) for a list raised TypeError (``'float' object is not
+    iterable``, ``iteration over a 0-d array``, ``len() of unsized object``)."""
+    with pytest.raises(HullsimError, match="must be a list of numbers, got 10.0"):
+        hullsim.gz_report(box, 10.0)
+    with pytest.raises(HullsimError, match="F must be a list of numbers"):
+        hullsim.integrity_diagram(0.0, np.array(0.05))
+    with pytest.raises(HullsimError, match="models must be a list of model names"):
+        hullsim.validate(box, hullsim.sea(2.0, 8.0), duration=4.0, models=3)
+    with pytest.raises(HullsimError, match="grid must be an integer"):
+        hullsim.safe_basin(grid=np.array(0.5))
+
+
+def test_roll_equation_refuses_non_finite_numbers():
+    """RollEquation(F=nan) was built, and its to_json() was not JSON (NaN); a scale of any
+    type broke to_json() (``asdict() should be called on dataclass instances``)."""
+    for name in ("F", "G", "beta", "omega", "psi", "beta2", "x_escape"):
+        with pytest.raises(HullsimError, match=f"^{name} must be finite, got nan"):
+            hullsim.RollEquation(**{name: math.nan})
+    with pytest.raises(HullsimError, match=r"x_escape_lo must be finite \(-inf: never\)"):
+        hullsim.RollEquation(x_escape_lo=math.inf)
+    with pytest.raises(HullsimError, match="scale must be a RollScale"):
+        hullsim.RollEquation(scale={"theta_v": 1.0})
+    eq = hullsim.RollEquation(F=np.int64(0), G=Fraction(1, 4))
+    assert json.dumps(eq.to_json(), allow_nan=False) and eq.G == 0.25
+
+
+def test_critical_G_scan_of_a_tiny_step_is_refused():
+    """dG = 1e-320 made G_max / dG infinite: ``int(ceil(inf))`` raised OverflowError."""
+    with pytest.raises(HullsimError, match=r"scan steps G_max / dG = inf is above the limit"):
+        hullsim.critical_G(0.1, 0.85, dG=1e-320)
