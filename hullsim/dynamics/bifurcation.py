@@ -109,6 +109,13 @@ def _run_ray(
     """Check the inputs, analyse the ray, label the cascade."""
     from hullsim.dynamics import orbits
 
+    n = {**orbits.NAMES, **(names or {})}  # each as a float or an int (the result's JSON)
+    alpha = limits.real_number(alpha, n["alpha"])
+    F_max = limits.real_number(F_max, n["lam_max"])
+    cascade = limits.CASCADE.check(cascade, n["cascade"])
+    crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
+    if ramp_rate is not None:
+        ramp_rate = limits.real_number(ramp_rate, n["ramp"])
     orbits.check_ray_args(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, names)
     res = orbits.analyse_ray(
         system,
@@ -276,13 +283,7 @@ def analyse_ray(
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
-    n = {**NAMES, **(names or {})}  # each a float before it is kept in the result (its JSON)
-    alpha = limits.real_number(alpha, n["alpha"])
-    F_max = limits.real_number(F_max, n["lam_max"])
-    if ramp_rate is not None:
-        ramp_rate = limits.real_number(ramp_rate, n["ramp"])
-    cascade = limits.CASCADE.check(cascade, n["cascade"])
-    crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
+    alpha = limits.real_number(alpha, {**NAMES, **(names or {})}["alpha"])  # kept: a float
     equation = limits.text(equation, "equation")
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]
@@ -505,10 +506,11 @@ def hull_bifurcation(
     if limits.text(restoring, "restoring") not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
     n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
+    wave_period = limits.real_number(wave_period, n["period"])  # kept: a float
+    if depth is not None:
+        depth = limits.real_number(depth, n["depth"])
     for key, value in (("period", wave_period), ("depth", depth)):
-        if value is not None and not (
-            math.isfinite(limits.real_number(value, n[key])) and value > 0
-        ):
+        if value is not None and not (math.isfinite(value) and value > 0):
             raise HullsimError(f"{n[key]} must be a finite number > 0, got {value}")
     _, x_hi, x_lo = hull_restoring(hull)  # refuses a hull that cannot capsize
     check_keel(hull, depth, {"depth": n["depth"]})  # a seabed at or above the keel
@@ -629,13 +631,17 @@ def bifurcation_diagram(
     BifurcationDiagram
     """
     from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
-    from hullsim.dynamics.orbits import System
+    from hullsim.dynamics.orbits import NAMES, System
     from hullsim.models.roll import check_roll
 
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
     equation = limits.text(equation, "equation")
+    n = {**NAMES, "rays": "n_rays", "r_max": "r_max", **(names or {})}  # kept: int, float
+    rays = limits.RAYS.check(rays, n["rays"])
+    F_max = limits.real_number(F_max, n["r_max"])
+    crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
     check_fg_args(system, rays, F_max, crisis_cycles=crisis_cycles, names=names)
     diag = fg_diagram(
         system, n_rays=rays, r_max=F_max, crisis_cycles=crisis_cycles, progress=progress

@@ -1243,8 +1243,8 @@ def validate_sweep(
         "pulse_cycles": pulse_cycles,
         "linear": linear,
     }
-    if speed != 0.0:  # a sweep at rest keeps the points (and the resumable keys) of before
-        sea_options["speed"] = speed
+    if limits.real_number(speed, n.get("speed", "speed")) != 0.0:  # a sweep at rest keeps
+        sea_options["speed"] = speed  # the points (and the resumable keys) of before
     run: dict[str, Any] = {
         "duration": duration,
         "dt": dt,
@@ -1252,6 +1252,10 @@ def validate_sweep(
         "initial_heave": initial_heave,
         "capsize_angle": capsize_angle,
     }
+    real = {k: v for k, v in {**sea_options, **run}.items() if k not in ("spectrum", "seed")}
+    for k, v in real.items():  # a Fraction, a numpy number: a float, for the points' keys
+        if v is not None and k != "linear" and type(v) not in (int, float):  # (ints stay)
+            (run if k in run else sea_options)[k] = limits.real_number(v, n.get(k, k))
     from hullsim.models.reduction import check_reduction
 
     check_reduction(reduction, n.get("reduction", "reduction"))
