@@ -189,9 +189,9 @@ def static_balance(hull: Hull, theta: float | np.ndarray) -> float | np.ndarray:
         :data:`hullsim.limits.GZ_CURVE_ANGLES` of them.
     """
     check_hull(hull)
-    th = np.atleast_1d(angles(theta, "theta"))
-    _, vs, _ = _curve(hull, th)
-    return float(vs[0]) if np.ndim(theta) == 0 else vs
+    th = angles(theta, "theta")
+    _, vs, _ = _curve(hull, th.ravel())  # (the kernel takes a 1-d array: [[0.1]] too)
+    return float(vs[0]) if th.ndim == 0 else vs.reshape(th.shape)
 
 
 def _curve(hull: Hull, thetas: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

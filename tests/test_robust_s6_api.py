@@ -38,6 +38,8 @@ def test_integer_beyond_a_float_is_refused_by_name(box):
         hullsim.load_hull("box-2to1", kg=10**400)
     with pytest.raises(HullsimError, match=r"must be finite.*beyond a float"):
         hullsim.particulars(box, heel_deg=-(10**400))
+    with pytest.raises(HullsimError, match="window must be four numbers"):
+        hullsim.safe_basin(window=[10**400, 1.0, -1.0, 1.0])
 
 
 def test_exact_and_numpy_numbers_are_kept_as_floats(box):
@@ -69,6 +71,9 @@ def test_names_of_choices_must_be_strings(box):
         hullsim.melnikov(equation=float("nan"))
     with pytest.raises(HullsimError, match="what must be a name"):
         hullsim.excitation_sweep(box, [hullsim.sea(1.0, 8.0)], what=np.array([]))
+    for run in (hullsim.simulate, hullsim.validate):  # TypeError: unhashable type: 'list'
+        with pytest.raises(HullsimError, match="models must be a name or a list of names"):
+            run(box, hullsim.sea(2.0, 8.0), models=[["reduced"]], duration=4.0)
 
 
 def test_flags_must_be_booleans():
@@ -91,6 +96,16 @@ def test_a_number_where_a_list_is_due_is_refused(box):
         hullsim.validate(box, hullsim.sea(2.0, 8.0), duration=4.0, models=3)
     with pytest.raises(HullsimError, match="grid must be an integer"):
         hullsim.safe_basin(grid=np.array(0.5))
+
+
+def test_static_balance_of_a_2d_array_keeps_its_shape(box):
+    """``static_balance(hull, [[0.1, 0.2]])`` raised numba's TypingError (the kernel takes
+    a 1-d array); it is the balance of each angle, in the shape given, as documented."""
+    flat = hullsim.static_balance(box, [0.1, 0.2])
+    grid = hullsim.static_balance(box, [[0.1, 0.2]])
+    assert grid.shape == (1, 2)
+    np.testing.assert_array_equal(grid[0], flat)
+    assert hullsim.static_balance(box, 0.1) == flat[0]
 
 
 def test_roll_equation_refuses_non_finite_numbers():

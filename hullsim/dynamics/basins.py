@@ -171,7 +171,7 @@ def check_window(
     :data:`hullsim.limits.WINDOW_WIDTH` wide."""
     try:
         w = tuple(float(v) for v in window)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):  # (OverflowError: an int of 400 digits)
         raise HullsimError(f"{what} must be four numbers xmin, xmax, vmin, vmax") from None
     if len(w) != 4:
         raise HullsimError(f"{what} must be four numbers xmin, xmax, vmin, vmax, got {len(w)}")

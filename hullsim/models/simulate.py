@@ -615,6 +615,8 @@ def model_names(models: str | Sequence[str]) -> list[str]:
         models = list(MODELS) if models == "all" else [models]
     elif not isinstance(models, Sequence | set | frozenset):
         raise HullsimError(f"models must be a name or a list of names: {choose}")
+    if any(not isinstance(m, str) for m in models):  # (a list is unhashable below)
+        raise HullsimError(f"models must be a name or a list of names: {choose}")
     names = list(dict.fromkeys(models))
     if not names:
         raise HullsimError(f"no model named: {choose}")

@@ -738,12 +738,14 @@ def validate(
         The simulation and the metrics; ``to_json()`` is ``hullsim validate --json``
         less the provenance block.
     """
-    from hullsim.models.simulate import simulate
+    from hullsim.models.simulate import model_names, simulate
 
     if models is None or isinstance(models, str):  # one name, as for simulate
         given = DEFAULT if models is None else [models]
     else:
         given = limits.as_list(models, "models", "model names")
+        if given:  # each a name before the list is deduplicated (a list is unhashable)
+            model_names(given)
     run_models = [REFERENCE, REDUCTION, *given]
     sim = simulate(
         hull,
