@@ -585,6 +585,7 @@ EXCITATION_NAMES = {
 }
 
 
+@limits.hooks()
 def excitation_sweep(
     hull: Hull,
     seas: list[Wave],

@@ -361,6 +361,7 @@ def list_hulls() -> dict[str, str]:
 _LOADING_KEYS = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho")
 
 
+@limits.hooks()
 def load_hull(
     spec: str | Path,
     *,

@@ -12,12 +12,18 @@ the input, the limit and why the limit is there.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
 import re
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 from hullsim.errors import HullsimError
+
+_Func = TypeVar("_Func", bound=Callable[..., Any])
 
 #: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
 _DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
@@ -1301,6 +1307,31 @@ def flag(value: object, what: str) -> bool:
     if not (isinstance(value, bool) or (numpy_bool and getattr(value, "ndim", 1) == 0)):
         raise HullsimError(f"{what} must be True or False, got {value!r:.60}")
     return bool(value)
+
+
+def hooks(*callbacks: str) -> Callable[[_Func], _Func]:
+    """A decorator of a public function: its keywords ``names`` and ``configured`` must be
+    mappings (or None), ``progress_factory``, ``checked`` and the keywords ``callbacks``
+    callables (or None), else a :class:`HullsimError` naming the keyword (a string for
+    ``names`` was Python's ``TypeError: 'str' object is not a mapping`` inside)."""
+
+    def decorate(func: _Func) -> _Func:
+        signature = inspect.signature(func)
+
+        @functools.wraps(func)
+        def checked(*args: Any, **kwargs: Any) -> Any:
+            bound = signature.bind_partial(*args, **kwargs).arguments
+            for key in ("names", "configured"):
+                if bound.get(key) is not None and not isinstance(bound[key], Mapping):
+                    raise HullsimError(f"{key} must be a mapping (a dict), got {bound[key]!r:.60}")
+            for key in ("progress_factory", "checked", *callbacks):
+                if bound.get(key) is not None and not callable(bound[key]):
+                    raise HullsimError(f"{key} must be a callable, got {bound[key]!r:.60}")
+            return func(*args, **kwargs)
+
+        return checked  # type: ignore[return-value]
+
+    return decorate
 
 
 if __name__ == "__main__":

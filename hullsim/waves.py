@@ -793,6 +793,7 @@ SEA_NAMES = {
 }
 
 
+@limits.hooks()
 def sea(
     height: float,
     period: float | None = None,

@@ -72,7 +72,7 @@ def test_names_of_choices_must_be_strings(box):
     with pytest.raises(HullsimError, match="what must be a name"):
         hullsim.excitation_sweep(box, [hullsim.sea(1.0, 8.0)], what=np.array([]))
     for run in (hullsim.simulate, hullsim.validate):  # TypeError: unhashable type: 'list'
-        with pytest.raises(HullsimError, match="models must be a name or a list of names"):
+        with pytest.raises(HullsimError, match=r"unknown model \['reduced'\]"):
             run(box, hullsim.sea(2.0, 8.0), models=[["reduced"]], duration=4.0)
 
 
@@ -126,3 +126,19 @@ def test_critical_G_scan_of_a_tiny_step_is_refused():
     """dG = 1e-320 made G_max / dG infinite: ``int(ceil(inf))`` raised OverflowError."""
     with pytest.raises(HullsimError, match=r"scan steps G_max / dG = inf is above the limit"):
         hullsim.critical_G(0.1, 0.85, dG=1e-320)
+
+
+def test_hooks_of_the_command_line_are_checked(box):
+    """``names``, ``configured`` (mappings) and the progress callbacks given as strings,
+    lists or numbers raised Python's TypeError/AttributeError from inside (``'str' object
+    is not a mapping``, ``'int' object is not callable``)."""
+    with pytest.raises(HullsimError, match="names must be a mapping"):
+        hullsim.sea(2.0, 8.0, names="wave")
+    with pytest.raises(HullsimError, match="names must be a mapping"):
+        hullsim.safe_basin(names=["grid"])
+    with pytest.raises(HullsimError, match="configured must be a mapping"):
+        hullsim.simulate(box, hullsim.sea(2.0, 8.0), configured="fk", duration=4.0)
+    with pytest.raises(HullsimError, match="progress_factory must be a callable"):
+        hullsim.simulate(box, hullsim.sea(2.0, 8.0), progress_factory=5, duration=4.0)
+    with pytest.raises(HullsimError, match="progress must be a callable"):
+        hullsim.analyse_ray(5.0, progress="yes")

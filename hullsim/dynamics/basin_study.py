@@ -84,6 +84,7 @@ class BasinStudy:
         }
 
 
+@limits.hooks()
 def safe_basin(
     F: float = 0.0,
     G: float = 0.0,
@@ -313,6 +314,7 @@ class CoupledBasinStudy:
         }
 
 
+@limits.hooks()
 def hull_basin(
     hull: Any,
     wave_height: float,

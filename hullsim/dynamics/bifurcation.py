@@ -220,6 +220,7 @@ class RayBifurcation:
         }
 
 
+@limits.hooks("progress")
 def analyse_ray(
     alpha: float,
     beta: float = 0.1,
@@ -454,6 +455,7 @@ def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float |
     return can, in_wave
 
 
+@limits.hooks("progress")
 def hull_bifurcation(
     hull: Any,
     wave_period: float,
@@ -589,6 +591,7 @@ class BifurcationDiagram:
         }
 
 
+@limits.hooks("progress")
 def bifurcation_diagram(
     beta: float = 0.1,
     omega: float = 0.85,

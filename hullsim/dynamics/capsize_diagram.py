@@ -555,6 +555,7 @@ class CapsizeDiagram(SweepResult):
         }
 
 
+@limits.hooks()
 def capsize_diagram(
     hull_spec: str,
     overrides: dict | None = None,

@@ -482,6 +482,7 @@ class IntegrityDiagram(SweepResult):
         }
 
 
+@limits.hooks()
 def integrity_diagram(
     alpha: float,
     Fs: list[float],

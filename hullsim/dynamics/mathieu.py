@@ -371,6 +371,7 @@ class MathieuResult:
         }
 
 
+@limits.hooks()
 def mathieu(
     beta: float = 0.1,
     omega: float = 0.85,

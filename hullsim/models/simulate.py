@@ -615,14 +615,12 @@ def model_names(models: str | Sequence[str]) -> list[str]:
         models = list(MODELS) if models == "all" else [models]
     elif not isinstance(models, Sequence | set | frozenset):
         raise HullsimError(f"models must be a name or a list of names: {choose}")
-    if any(not isinstance(m, str) for m in models):  # (a list is unhashable below)
-        raise HullsimError(f"models must be a name or a list of names: {choose}")
+    for m in models:  # each before the repeats are dropped (a list is unhashable)
+        if not isinstance(m, str) or m not in MODELS:
+            raise HullsimError(f"unknown model {m!r}: {choose}")
     names = list(dict.fromkeys(models))
     if not names:
         raise HullsimError(f"no model named: {choose}")
-    for m in names:
-        if not isinstance(m, str) or m not in MODELS:
-            raise HullsimError(f"unknown model {m!r}: {choose}")
     return names
 
 
@@ -733,6 +731,7 @@ def _warn_initial_heave(hull: Hull, rise: float, what: str) -> None:
         )
 
 
+@limits.hooks()
 def simulate(
     hull: Hull,
     sea: Wave,

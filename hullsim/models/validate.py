@@ -691,6 +691,7 @@ class Validation:
         return "\n".join(lines)
 
 
+@limits.hooks()
 def validate(
     hull: Hull,
     sea: Wave,
@@ -1156,6 +1157,7 @@ class ValidationSweep:
         return "\n".join(lines)
 
 
+@limits.hooks()
 def validate_sweep(
     hull: str,
     overrides: Mapping[str, Any] | None,
