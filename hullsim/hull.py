@@ -340,7 +340,13 @@ def check_overrides(overrides: object, what: str = "overrides") -> dict[str, Any
         raise HullsimError(
             f"unknown {what} {', '.join(unknown)}; allowed: {', '.join(sorted(OVERRIDE_NAMES))}"
         )
-    return dict(overrides)
+    out = dict(overrides)
+    for k, v in out.items():  # a numpy number, a Fraction: an int or a float (a sweep's JSON)
+        if isinstance(v, numbers.Integral) and not isinstance(v, (int, bool)):
+            out[k] = int(v)
+        elif isinstance(v, numbers.Real) and not isinstance(v, (int, float)):
+            out[k] = limits.real_number(v, k)
+    return out
 
 
 def bundled_dir() -> Traversable:

@@ -57,6 +57,11 @@ def test_exact_and_numpy_numbers_are_kept_as_floats(box):
     ja, jb = (json.dumps(r.to_json(), allow_nan=False) for r in (a, b))
     assert ja == jb  # dt 1/50 is the default 0.02 exactly as a float
     assert a.text()
+    from hullsim.hull import check_overrides  # a sweep's overrides go into its JSON keys
+
+    given = check_overrides({"kg": Fraction(6, 5), "stations": np.int64(4)})
+    assert given == {"kg": 1.2, "stations": 4}
+    assert type(given["kg"]) is float and type(given["stations"]) is int
 
 
 def test_names_of_choices_must_be_strings(box):
