@@ -340,7 +340,13 @@ def check_overrides(overrides: object, what: str = "overrides") -> dict[str, Any
         raise HullsimError(
             f"unknown {what} {', '.join(unknown)}; allowed: {', '.join(sorted(OVERRIDE_NAMES))}"
         )
-    return dict(overrides)
+    out = dict(overrides)
+    for k, v in out.items():  # a numpy number, a Fraction: an int or a float (a sweep's JSON)
+        if isinstance(v, numbers.Integral) and not isinstance(v, (int, bool)):
+            out[k] = int(v)
+        elif isinstance(v, numbers.Real) and not isinstance(v, (int, float)):
+            out[k] = limits.real_number(v, k)
+    return out
 
 
 def bundled_dir() -> Traversable:
@@ -361,6 +367,7 @@ def list_hulls() -> dict[str, str]:
 _LOADING_KEYS = ("mass", "draught", "kg", "tcg", "lcg", "gyradius", "rho")
 
 
+@limits.hooks()
 def load_hull(
     spec: str | Path,
     *,
@@ -1043,9 +1050,10 @@ def _loading_values(
     for k, v in overrides.items():
         if not _is_number(v):
             raise HullsimError(f"{opt[k]} must be a number, got {v!r}", where)
-        if not math.isfinite(v):
-            raise HullsimError(f"{opt[k]} must be finite, got {v}")
-        values[k] = float(v)
+        x = limits.real_number(v, opt[k])  # (an integer beyond a float's range too)
+        if not math.isfinite(x):
+            raise HullsimError(f"{opt[k]} must be finite, got {x}")
+        values[k] = x
         labels[k] = opt[k]
     src = "the loading condition" if base is not None or where in list_hulls() else "options"
     if "mass" in values and "draught" in values:

@@ -12,12 +12,18 @@ the input, the limit and why the limit is there.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
 import re
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 from hullsim.errors import HullsimError
+
+_Func = TypeVar("_Func", bound=Callable[..., Any])
 
 #: Dashes that are not the ASCII minus sign (what a word processor or a PDF gives).
 _DASHES = "\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe63\uff0d"
@@ -46,14 +52,26 @@ def real_number(value: object, what: str) -> float:
         return float(value)  # type: ignore[arg-type]
     if isinstance(value, bool) or not isinstance(value, numbers.Real):  # (numpy's bool too)
         raise HullsimError(f"{what} must be a number, got {value!r:.60}")
-    return float(value)
+    return _float(value, what)
+
+
+def _float(value: numbers.Real, what: str, where: str | None = None) -> float:
+    """``float(value)``, or a :class:`HullsimError` naming ``what`` for an integer too
+    large for a float (``10**400``: Python's OverflowError)."""
+    try:
+        return float(value)
+    except OverflowError:
+        raise HullsimError(
+            f"{what} must be finite, got an integer beyond a float's range (1.8e308)",
+            where,
+        ) from None
 
 
 def as_list(val: object, what: str, of: str = "numbers") -> list:
     """``val`` (a sequence of inputs, each checked where it is used) as a list, or a
     :class:`HullsimError` naming ``what`` where it is not a sequence (a number, a string,
     None)."""
-    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__"):
+    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__") or getattr(val, "ndim", 1) == 0:
         raise HullsimError(f"{what} must be a list of {of}, got {val!r:.80}")
     return list(val)  # type: ignore[call-overload]
 
@@ -134,8 +152,8 @@ class Range:
         """Return ``value`` as a float, or raise :class:`HullsimError` naming it."""
         label = what or self.name
         if isinstance(value, bool) or not isinstance(value, numbers.Real):
-            raise HullsimError(f"{label} must be a number, got {value!r}", where)
-        x = float(value)
+            raise HullsimError(f"{label} must be a number, got {value!r:.60}", where)
+        x = _float(value, label, where)
         if not math.isfinite(x):
             raise HullsimError(f"{label} must be finite, got {x}", where)
         below = self.low is not None and (x <= self.low if self.open_low else x < self.low)
@@ -1267,6 +1285,53 @@ SWEEP_WORK = Count(
     "hours on two cores (10,000 points of the largest basin each would be two months); "
     "the default capsize diagram is 2.7e9",
 )
+
+
+# ------------------------------------------------------------------ robustness (s6)
+
+
+def text(value: object, what: str) -> str | None:
+    """``value``, a string or None (the name of a choice: a spectrum, an equation, a
+    restoring), or a :class:`HullsimError` naming ``what`` (a number, a list, an array);
+    whether the string is one of the choices is checked where it is used."""
+    if value is not None and not isinstance(value, str):
+        raise HullsimError(f"{what} must be a name (a string), got {value!r:.60}")
+    return value
+
+
+def flag(value: object, what: str) -> bool:
+    """``value`` as a bool: True or False (numpy's too), not a string, a number or None,
+    which are a :class:`HullsimError` naming ``what`` (``linear="no"`` would read as
+    true)."""
+    numpy_bool = getattr(getattr(value, "dtype", None), "kind", None) == "b"
+    if not (isinstance(value, bool) or (numpy_bool and getattr(value, "ndim", 1) == 0)):
+        raise HullsimError(f"{what} must be True or False, got {value!r:.60}")
+    return bool(value)
+
+
+def hooks(*callbacks: str) -> Callable[[_Func], _Func]:
+    """A decorator of a public function: its keywords ``names`` and ``configured`` must be
+    mappings (or None), ``progress_factory``, ``checked`` and the keywords ``callbacks``
+    callables (or None), else a :class:`HullsimError` naming the keyword (a string for
+    ``names`` was Python's ``TypeError: 'str' object is not a mapping`` inside)."""
+
+    def decorate(func: _Func) -> _Func:
+        signature = inspect.signature(func)
+
+        @functools.wraps(func)
+        def checked(*args: Any, **kwargs: Any) -> Any:
+            bound = signature.bind_partial(*args, **kwargs).arguments
+            for key in ("names", "configured"):
+                if bound.get(key) is not None and not isinstance(bound[key], Mapping):
+                    raise HullsimError(f"{key} must be a mapping (a dict), got {bound[key]!r:.60}")
+            for key in ("progress_factory", "checked", *callbacks):
+                if bound.get(key) is not None and not callable(bound[key]):
+                    raise HullsimError(f"{key} must be a callable, got {bound[key]!r:.60}")
+            return func(*args, **kwargs)
+
+        return checked  # type: ignore[return-value]
+
+    return decorate
 
 
 if __name__ == "__main__":

@@ -84,6 +84,7 @@ class BasinStudy:
         }
 
 
+@limits.hooks()
 def safe_basin(
     F: float = 0.0,
     G: float = 0.0,
@@ -313,6 +314,7 @@ class CoupledBasinStudy:
         }
 
 
+@limits.hooks()
 def hull_basin(
     hull: Any,
     wave_height: float,
@@ -376,7 +378,7 @@ def hull_basin(
         grid = 21 if free else 201
     n = {"grid": "grid", **(names or {})}
     if free:  # before the hull is tabulated
-        limits.COUPLED_GRID.check(grid, n["grid"])
+        grid = limits.COUPLED_GRID.check(grid, n["grid"])
     # every input checked before the first start is integrated
     rm, _ = cd.hull_model(hull, wave_height, wave_period, heading_deg, names, speed)
     if rm.scale is None:  # hull_model gives a hull's equation, which has its scale

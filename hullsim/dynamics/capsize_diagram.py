@@ -117,7 +117,7 @@ def hull_model(
 
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
-    limits.ANGLE.check(heading_deg, n["heading"])
+    heading_deg = limits.ANGLE.check(heading_deg, n["heading"])
     height, period = (
         limits.real_number(height, n["height"]),
         limits.real_number(period, n["period"]),
@@ -361,7 +361,7 @@ def coupled_basin(
     from hullsim.hydrostatics import static_balance
     from hullsim.models import coupled as C
 
-    limits.COUPLED_GRID.check(grid, "grid")
+    grid = limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
         hull,
         height,
@@ -555,6 +555,7 @@ class CapsizeDiagram(SweepResult):
         }
 
 
+@limits.hooks()
 def capsize_diagram(
     hull_spec: str,
     overrides: dict | None = None,
@@ -628,7 +629,8 @@ def capsize_diagram(
         **(names or {}),
     }
     n["period"], n["height"] = n["periods"], n["heights"]
-    if measure not in ("GIM", "IF"):
+    progress = limits.flag(progress, "progress")
+    if limits.text(measure, "measure") not in ("GIM", "IF"):
         raise HullsimError(f"measure must be GIM or IF, got {measure!r}")
 
     def check_points(periods: list[float], heights: list[float]) -> None:

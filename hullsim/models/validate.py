@@ -691,6 +691,7 @@ class Validation:
         return "\n".join(lines)
 
 
+@limits.hooks()
 def validate(
     hull: Hull,
     sea: Wave,
@@ -738,9 +739,15 @@ def validate(
         The simulation and the metrics; ``to_json()`` is ``hullsim validate --json``
         less the provenance block.
     """
-    from hullsim.models.simulate import simulate
+    from hullsim.models.simulate import model_names, simulate
 
-    run_models = [REFERENCE, REDUCTION, *(DEFAULT if models is None else models)]
+    if models is None or isinstance(models, str):  # one name, as for simulate
+        given = DEFAULT if models is None else [models]
+    else:
+        given = limits.as_list(models, "models", "model names")
+        if given:  # each a name before the list is deduplicated (a list is unhashable)
+            model_names(given)
+    run_models = [REFERENCE, REDUCTION, *given]
     sim = simulate(
         hull,
         sea,
@@ -988,11 +995,11 @@ def check_sweep(
 
     check_keel(hull, sea_options.get("depth"), names)
     for H in heights:
-        limits.WAVE_HEIGHT.check(H, names["heights"])
+        H = limits.WAVE_HEIGHT.check(H, names["heights"])
         if H == 0:
             raise HullsimError("a sweep needs positive wave heights (no calm water)")
     for T in periods:
-        limits.WAVE_PERIOD.check(T, names["periods"])
+        T = limits.WAVE_PERIOD.check(T, names["periods"])
     shortest: tuple[float, Wave] | None = None
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -1150,6 +1157,7 @@ class ValidationSweep:
         return "\n".join(lines)
 
 
+@limits.hooks()
 def validate_sweep(
     hull: str,
     overrides: Mapping[str, Any] | None,
@@ -1239,8 +1247,8 @@ def validate_sweep(
         "pulse_cycles": pulse_cycles,
         "linear": linear,
     }
-    if speed != 0.0:  # a sweep at rest keeps the points (and the resumable keys) of before
-        sea_options["speed"] = speed
+    if limits.real_number(speed, n.get("speed", "speed")) != 0.0:  # a sweep at rest keeps
+        sea_options["speed"] = speed  # the points (and the resumable keys) of before
     run: dict[str, Any] = {
         "duration": duration,
         "dt": dt,
@@ -1248,6 +1256,10 @@ def validate_sweep(
         "initial_heave": initial_heave,
         "capsize_angle": capsize_angle,
     }
+    real = {k: v for k, v in {**sea_options, **run}.items() if k not in ("spectrum", "seed")}
+    for k, v in real.items():  # a Fraction, a numpy number: a float, for the points' keys
+        if v is not None and k != "linear" and type(v) not in (int, float):  # (ints stay)
+            (run if k in run else sea_options)[k] = limits.real_number(v, n.get(k, k))
     from hullsim.models.reduction import check_reduction
 
     check_reduction(reduction, n.get("reduction", "reduction"))
