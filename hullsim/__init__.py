@@ -50,7 +50,8 @@ def _numba_cache_dir() -> str | None:
     uninstall, and the leftover folder then shadows a later ``pip install -e .`` as a
     namespace package.  The user cache directory (platformdirs: ``~/.cache/hullsim/numba``
     on Linux) is used, or one under the temporary directory where that cannot be
-    written (a read-only home).  A ``NUMBA_CACHE_DIR`` the user set is kept.
+    written (a read-only home).  A ``NUMBA_CACHE_DIR`` the user set is kept where it can
+    be written (else it is warned of, in one line, and replaced).
 
     The directory has a subdirectory per version of the compiled kernels
     (:func:`_kernel_fingerprint`): numba checks a cached function against its own source
@@ -63,10 +64,30 @@ def _numba_cache_dir() -> str | None:
     str or None
         The directory chosen, or None where the user's own setting is kept.
     """
-    if _os.environ.get("NUMBA_CACHE_DIR"):
-        return None
     import tempfile
 
+    def writable(base: str) -> bool:
+        try:
+            _os.makedirs(base, exist_ok=True)
+            tempfile.TemporaryFile(dir=base).close()  # numba's own writability test
+        except (OSError, ValueError):
+            return False
+        return True
+
+    own = _os.environ.get("NUMBA_CACHE_DIR")
+    if own:
+        if writable(own):
+            return None
+        import warnings
+
+        # (numba would fail at its first cached kernel: "no locator available")
+        warnings.warn_explicit(
+            f"NUMBA_CACHE_DIR={own!r} cannot be written: hullsim's own cache directory is "
+            "used instead",
+            UserWarning,
+            "hullsim",
+            0,
+        )
     import platformdirs
 
     uid = getattr(_os, "getuid", lambda: "user")()
@@ -75,12 +96,8 @@ def _numba_cache_dir() -> str | None:
         _os.path.join(platformdirs.user_cache_dir("hullsim"), "numba", kernels),
         _os.path.join(tempfile.gettempdir(), f"hullsim-numba-{uid}", kernels),
     ):
-        try:
-            _os.makedirs(base, exist_ok=True)
-            tempfile.TemporaryFile(dir=base).close()  # numba's own writability test
-        except OSError:
-            continue
-        return base
+        if writable(base):
+            return base
     return None
 
 

@@ -359,7 +359,7 @@ def list_hulls() -> dict[str, str]:
     out = {}
     for entry in sorted(bundled_dir().iterdir(), key=lambda p: p.name):
         if entry.name.endswith(".toml"):
-            data = tomllib.loads(entry.read_text())
+            data = tomllib.loads(entry.read_text(encoding="utf-8"))
             out[entry.name[:-5]] = data.get("description", "")
     return out
 
@@ -594,7 +594,7 @@ def hull_files(spec: str | Path) -> list[Path]:
         else:
             return []
         files.append(path)
-        geo = tomllib.loads(path.read_text()).get("geometry")
+        geo = tomllib.loads(path.read_text(encoding="utf-8")).get("geometry")
         if isinstance(geo, dict) and isinstance(geo.get("file"), str):
             files.append(_mesh_file(geo, text, base)[0])
     return files

@@ -236,3 +236,25 @@ def test_an_unwritable_matplotlib_config_dir_is_silent(tmp_path):
     )
     assert p.returncode == 0 and not p.stderr.strip(), p.stderr.decode()
     assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_bundled_hull_reads_under_an_ascii_locale():
+    """The bundled hull files hold non-ASCII text (degree signs): read as UTF-8 whatever
+    the locale (they were read in the locale's encoding: a UnicodeDecodeError)."""
+    r = _hullsim(
+        ["gz", "box-2to1", "--angles", "0:10:10"],
+        LC_ALL="C", LANG="C", PYTHONUTF8="0", PYTHONCOERCECLOCALE="0",
+    )  # fmt: skip
+    out, err = r.stdout.decode("ascii", "replace"), r.stderr.decode("ascii", "replace")
+    assert r.returncode == 0 and "box-2to1: GM" in out and "Traceback" not in err
+
+
+def test_an_unwritable_numba_cache_dir_is_warned_and_replaced(tmp_path):
+    """A NUMBA_CACHE_DIR that cannot be written (here a file) made numba fail at its first
+    cached kernel ("no locator available"); hullsim's own cache is used, with one line."""
+    blocker = tmp_path / "not-a-dir"
+    blocker.write_text("x")
+    r = _hullsim(["hydrostatics", "box-2to1"], NUMBA_CACHE_DIR=str(blocker))
+    err = r.stderr.decode()
+    assert r.returncode == 0 and b"mass" in r.stdout
+    assert len(err.strip().splitlines()) == 1 and "cannot be written" in err
