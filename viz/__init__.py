@@ -66,7 +66,20 @@ def _configure_matplotlib() -> None:
             os.environ["MPLBACKEND"] = "agg"
 
 
-_configure_matplotlib()
+def pyplot() -> Any:
+    """``matplotlib.pyplot`` with the Agg backend (hullsim writes image files; it opens no
+    window), matplotlib configured first by :func:`_configure_matplotlib` (once, on the
+    first figure: a command that draws nothing does not import matplotlib)."""
+    import sys
+
+    if "matplotlib.pyplot" not in sys.modules:
+        _configure_matplotlib()
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 
 def save_png(fig: Any, path: str | os.PathLike[str], **savefig: Any) -> None:
@@ -88,9 +101,9 @@ def save_png(fig: Any, path: str | os.PathLike[str], **savefig: Any) -> None:
     import warnings
     from pathlib import Path
 
-    import matplotlib.pyplot as plt
-
     from hullsim.io import atomic_path
+
+    plt = pyplot()
 
     try:
         with atomic_path(path, suffix=".png") as tmp:

@@ -14,10 +14,9 @@ import numpy as np
 
 
 def _figure(figsize: tuple[float, float]):
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     return plt.figure(figsize=figsize)
 

@@ -9,10 +9,9 @@ import numpy as np
 
 
 def _figure(figsize=(6.4, 4.8)):
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=figsize)
     return plt, fig, ax

@@ -31,10 +31,9 @@ def plot_excitation(rows: list[dict], path: str, title: str, swept: str = "perio
     swept
         ``"period"`` or ``"scale"`` (the rows' ``beam_m`` on the x axis).
     """
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=110)
     by_scale = swept == "scale"

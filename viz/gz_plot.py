@@ -23,10 +23,9 @@ def plot_gz(res: dict, path: str) -> None:
     path
         PNG file to write (atomically).
     """
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     deg = np.asarray(res["angles_deg"], dtype=float)
     wave = res.get("wave")

@@ -41,10 +41,9 @@ def plot_sweep(
     title
         Figure title.
     """
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     heights = sorted({r["wave_height_m"] for r in rows})
     periods = sorted({r["wave_period_s"] for r in rows})
@@ -129,10 +128,9 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     title
         Figure title.
     """
-    import matplotlib
+    from viz import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), dpi=110, sharex=True)
     for name, r in sim.runs.items():
