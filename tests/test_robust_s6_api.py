@@ -147,3 +147,17 @@ def test_hooks_of_the_command_line_are_checked(box):
         hullsim.simulate(box, hullsim.sea(2.0, 8.0), progress_factory=5, duration=4.0)
     with pytest.raises(HullsimError, match="progress must be a callable"):
         hullsim.analyse_ray(5.0, progress="yes")
+
+
+@pytest.mark.parametrize(
+    "equation, psi, match",
+    [("x", 0.0, "must be 36, 46 or 45"), ("36", 1.0, "name a general phase 45"),
+     ("46", 0.0, "has psi = 270"), (46, 4.71238898038469, "must be a name")],
+)  # fmt: skip
+def test_the_equation_named_in_a_result_is_one_of_its_forms(equation, psi, match):
+    """``equation=`` went into the JSON as given: any string, or "36" with psi of (45)."""
+    from hullsim.dynamics.melnikov import melnikov
+
+    with pytest.raises(HullsimError, match=match):
+        melnikov(0.1, 0.85, psi, 0.0, equation)
+    assert melnikov(0.1, 0.85, 1.5 * math.pi, 0.0, "46").to_json()["equation"] == "46"

@@ -279,13 +279,14 @@ def analyse_ray(
     """
     from hullsim.dynamics.melnikov import melnikov_threshold
     from hullsim.dynamics.orbits import NAMES, System
+    from hullsim.models.canonical import check_equation
     from hullsim.models.roll import check_roll
 
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
     alpha = limits.real_number(alpha, {**NAMES, **(names or {})}["alpha"])  # kept: a float
-    equation = limits.text(equation, "equation")
+    equation = check_equation(equation, psi)
     run = _run_ray(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, progress, names)
     run.values["branch_stop_reason"] = run.branch["stop_reason"]
     run.values["melnikov_F"] = json_number(melnikov_threshold(beta, omega, psi, alpha))
@@ -635,12 +636,13 @@ def bifurcation_diagram(
     """
     from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
     from hullsim.dynamics.orbits import NAMES, System
+    from hullsim.models.canonical import check_equation
     from hullsim.models.roll import check_roll
 
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
-    equation = limits.text(equation, "equation")
+    equation = check_equation(equation, psi)
     n = {**NAMES, "rays": "n_rays", "r_max": "r_max", **(names or {})}  # kept: int, float
     rays = limits.RAYS.check(rays, n["rays"])
     F_max = limits.real_number(F_max, n["r_max"])

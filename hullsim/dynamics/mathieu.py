@@ -29,6 +29,7 @@ from hullsim.core.mathieu import multiplier_chart
 from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.basins import check_resolution
 from hullsim.errors import HullsimError
+from hullsim.models.canonical import check_equation
 from hullsim.models.roll import RollEquation, check_roll
 
 
@@ -426,7 +427,7 @@ def mathieu(
     omega = limits.OMEGA.check(omega, "omega")
     psi = limits.real_number(psi, "psi")
     limits.ANGLE.check(math.degrees(psi), "psi (deg)")
-    equation = limits.text(equation, "equation")
+    equation = check_equation(equation, psi)
     G_max = limits.G_MAX.check(G_max, "G_max")
     steps = limits.ORBIT_STEPS.check(steps, n["steps"])
     check_resolution(steps, omega, G_max, n["steps"])

@@ -40,6 +40,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.models.canonical import check_equation
 from hullsim.models.roll import RollEquation, check_roll
 
 #: Half-length of the quadrature interval; sech^2(L/2) ~ 4e-35.
@@ -414,7 +415,7 @@ def melnikov(
     omega = limits.OMEGA.check(omega, "omega")
     psi = limits.real_number(psi, "psi")
     alpha = limits.real_number(alpha, "the ray slope alpha")
-    equation = limits.text(equation, "equation")
+    equation = check_equation(equation, psi)
     I = melnikov_integrals(omega)
     thr = melnikov_threshold(beta, omega, psi, alpha, integrals=I)
     return MelnikovResult(beta, omega, psi, alpha, thr, I, equation)

@@ -62,6 +62,28 @@ def psi_for(eq: str, psi_deg: float | None = None, names: dict[str, str] | None 
     return EQ_PSI[eq]
 
 
+def check_equation(equation: object, psi: float, what: str = "equation") -> str | None:
+    """``equation``, the name a study's result labels eq. (45) with: None (named from psi
+    by :func:`hullsim.results.equation_json`), ``"45"``, or ``"36"`` / ``"46"`` where psi
+    is theirs (0, 270°); anything else is a :class:`HullsimError` naming ``what`` (it was
+    written into the JSON as given).
+    """
+    from hullsim import limits
+    from hullsim.errors import HullsimError
+
+    equation = limits.text(equation, what)
+    if equation is None or equation == "45":
+        return equation
+    if equation not in EQ_PSI:
+        raise HullsimError(f"{what} must be 36, 46 or 45, got {equation!r}")
+    if abs(math.remainder(psi - EQ_PSI[equation], 2 * math.pi)) > 1e-9:
+        raise HullsimError(
+            f"{what} {equation} has psi = {math.degrees(EQ_PSI[equation]):g}°, not "
+            f"{math.degrees(psi):g}°: name a general phase 45"
+        )
+    return equation
+
+
 def rhs(
     t: float, y: np.ndarray, beta: float, omega: float, F: float, G: float, psi: float
 ) -> np.ndarray:
