@@ -594,7 +594,8 @@ def hull_files(spec: str | Path) -> list[Path]:
         else:
             return []
         files.append(path)
-        geo = tomllib.loads(path.read_text(encoding="utf-8")).get("geometry")
+        # within the size limit (a larger file is load_hull's to refuse, not parsed here)
+        geo = tomllib.loads(_read_hull_file(path, text).decode("utf-8")).get("geometry")
         if isinstance(geo, dict) and isinstance(geo.get("file"), str):
             files.append(_mesh_file(geo, text, base)[0])
     return files

@@ -414,3 +414,21 @@ def test_hull_files_are_those_load_hull_reads(tmp_path):
     (tmp_path / "bad.toml").write_text("[" * 5000)  # nested too deeply: load_hull's to name
     assert hull_files(tmp_path / "bad.toml") == [tmp_path / "bad.toml"]
     assert hull_files("no such hull") == [] and hull_files("") == []
+
+
+def test_a_pipe_or_an_oversized_file_as_hull_is_refused_without_being_read(tmp_path):
+    """The output check's look at the hull file (hull_files) read it whole: a named pipe
+    hung there and a 16 MB file was parsed before load_hull refused it."""
+    fifo = tmp_path / "p.toml"
+    os.mkfifo(fifo)
+    r = subprocess.run(
+        [sys.executable, "-m", "hullsim", "gz", str(fifo), "--png", str(tmp_path / "g.png")],
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert_one_line(r.returncode, r.stderr, "p.toml", "not a regular file")
+    from hullsim import limits
+    from hullsim.hull import hull_files
+
+    big = tmp_path / "big.toml"
+    big.write_bytes(b"#" * (limits.HULL_FILE_BYTES.maximum + 1))
+    assert hull_files(big) == [big]
