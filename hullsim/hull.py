@@ -679,7 +679,11 @@ def _read_hull_file(path: Path, where: str) -> bytes:
     size.check(st.st_size, where=where)
     try:
         with path.open("rb") as f:
-            raw = f.read(size.maximum + 1)
+            # its size as stated (a read of the limit would hold a buffer of the limit, 16 MB),
+            # then up to the limit where it grew since
+            raw = f.read(st.st_size + 1)
+            if len(raw) > st.st_size:
+                raw += f.read(size.maximum + 1 - len(raw))
     except OSError as exc:
         raise HullsimError(f"cannot read the hull file: {exc.strerror or exc}", where) from None
     size.check(len(raw), where=where)  # it grew after the stat
