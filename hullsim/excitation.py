@@ -663,7 +663,7 @@ def excitation_sweep(
         k = float(seas[0].k[0])
         scales = [limits.HULL_SCALE.check(s, sc) for s in scales]
         total = sum(check_points(base, k, sc, s) for s in scales)
-        total = limits.EXCITATION_SWEEP_POINTS.check(total, f"{sc}: the sweep's quadrature points")
+        limits.EXCITATION_SWEEP_POINTS.check(total, f"{sc}: the sweep's quadrature points")
         hulls = [scaled_hull(hull, s, sc) for s in scales]
         depth = float(seas[0].depth)
         for s, h in zip(scales, hulls):  # the scaled keel above the sea bed

@@ -236,7 +236,7 @@ def _check_extent(sections: Sections, where: str) -> None:
         ("beam", ymax - ymin),
         ("height", zmax - zmin),
     ):
-        size = limits.DIMENSION.check(size, f"the sections' overall {what}", where)
+        limits.DIMENSION.check(size, f"the sections' overall {what}", where)
 
 
 def check_polygon(poly: Polygon | MultiPolygon, where: str, what: str) -> None:

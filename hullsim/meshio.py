@@ -98,7 +98,7 @@ def read_mesh(path: Path, where: str) -> tuple[np.ndarray, np.ndarray]:
         raise HullsimError(f"unsupported mesh format {''.join(path.suffixes)!r}: {ACCEPTED}", where)
     fmt, comp = kind
     size = check_file(path, "mesh file", where)
-    size = limits.MESH_BYTES.check(size, "mesh file size (bytes)", where)
+    limits.MESH_BYTES.check(size, "mesh file size (bytes)", where)
     try:
         data = path.read_bytes()
     except OSError as exc:

@@ -439,8 +439,8 @@ def _check_steepness(
 def _check_hT(height: float, period: float, names: dict | None = None) -> None:
     """Height and period within :data:`hullsim.limits.WAVE_HEIGHT` and ``WAVE_PERIOD``."""
     n = _names(names)
-    height = limits.WAVE_HEIGHT.check(height, n["height"])
-    period = limits.WAVE_PERIOD.check(period, n["period"])
+    limits.WAVE_HEIGHT.check(height, n["height"])
+    limits.WAVE_PERIOD.check(period, n["period"])
 
 
 def _check_depth(depth: float | None, names: dict | None = None) -> float:

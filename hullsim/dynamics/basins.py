@@ -114,8 +114,8 @@ def _names(names: dict[str, str] | None) -> dict[str, str]:
 
 def _check_run(cycles: int, steps_per_cycle: int, names: dict[str, str] | None = None) -> None:
     n = _names(names)
-    cycles = limits.CYCLES.check(cycles, n["cycles"])
-    steps_per_cycle = limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
+    limits.CYCLES.check(cycles, n["cycles"])
+    limits.BASIN_STEPS.check(steps_per_cycle, n["steps"])
 
 
 def _check_model(model: RollEquation, names: dict[str, str] | None = None) -> None:
@@ -233,7 +233,7 @@ def check_basin_args(
     _check_model(model, names)
     nx, nv = grid_sides(grid, n["grid"])
     _check_run(cycles, steps_per_cycle, names)
-    phase_deg = limits.ANGLE.check(phase_deg, n["phase"])
+    limits.ANGLE.check(phase_deg, n["phase"])
     xmin, xmax, _, _ = check_window(window, n["window"])
     dx = (xmax - xmin) / nx
     if xmin + dx * (nx - 0.5) >= model.x_escape or xmin + 0.5 * dx <= model.x_escape_lo:

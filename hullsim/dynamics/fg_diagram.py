@@ -134,7 +134,7 @@ def check_fg_args(
         its options.
     """
     n = check_system(sys, {"rays": "n_rays", "r_max": "r_max", **(names or {})})
-    n_rays = limits.RAYS.check(n_rays, n["rays"])
+    limits.RAYS.check(n_rays, n["rays"])
     r_max = limits.F_MAX.check(r_max, n["r_max"])
     if not (math.isfinite(scale) and scale > 0):
         raise HullsimError(f"the G scale of the rays must be finite and positive, got {scale}")

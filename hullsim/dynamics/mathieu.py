@@ -296,9 +296,9 @@ def chart_steps(
         raise HullsimError(f"{n['chart_omega']} and {n['chart_G']} need two values or more each")
     limits.CHART_CELLS.check(len(omegas) * len(Gs), f"{n['chart_omega']} x {n['chart_G']} cells")
     for w in (omegas[0], omegas[-1]):
-        w = limits.OMEGA.check(w, n["chart_omega"])
+        limits.OMEGA.check(w, n["chart_omega"])
     for g in (Gs[0], Gs[-1]):
-        g = limits.FORCING_G.check(g, n["chart_G"])
+        limits.FORCING_G.check(g, n["chart_G"])
     g_top = max(abs(Gs[0]), abs(Gs[-1]))
     out = min(steps, CHART_STEPS)
     if out * omegas[0] / math.sqrt(1.0 + g_top) < limits.STEPS_PER_NATURAL_PERIOD.low:

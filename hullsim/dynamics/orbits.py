@@ -1154,7 +1154,7 @@ def check_ray_args(
     limits.FORCING_G.check(
         abs(alpha) * lam_max, f"the largest |G| on the ray (|{n['alpha']}| x {n['lam_max']})"
     )
-    cascade_levels = limits.CASCADE.check(cascade_levels, n["cascade"])
+    limits.CASCADE.check(cascade_levels, n["cascade"])
     crisis_cycles = limits.CRISIS_CYCLES.check(crisis_cycles, n["crisis"])
     limits.CRISIS_WORK.check(crisis_cycles * sys.nsteps, f"{n['crisis']} x {n['steps']}")
     if ramp_rate is not None:

@@ -151,9 +151,8 @@ def prepare(
         can, note = None, str(exc)
     if capsize_angle is not None:
         what = _names(names)["capsize_angle"]
-        capsize_angle = limits.POSE_ROLL.check(
-            capsize_angle, what
-        )  # a real number, before its degrees
+        # a real number, before its degrees
+        capsize_angle = limits.POSE_ROLL.check(capsize_angle, what)
         limits.CAPSIZE_ANGLE.check(math.degrees(capsize_angle), what)
         lo, hi = -capsize_angle, capsize_angle
         rule = f"relative roll past ±{math.degrees(capsize_angle):g}°"
@@ -243,12 +242,12 @@ def check_run(
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
         check_work(stations, steps, models, n)  # before the hull is sliced
     check_heading(heading_deg, n["heading"])
-    speed = limits.SPEED.check(speed, n["speed"])
+    limits.SPEED.check(speed, n["speed"])
     if initial_roll_deg is not None:
-        initial_roll_deg = limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])
+        limits.INITIAL_ROLL.check(initial_roll_deg, n["initial_roll"])
     if capsize_angle_deg is not None:
-        capsize_angle_deg = limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
-    initial_heave = limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
+        limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
+    limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     return steps
 
 
@@ -670,9 +669,8 @@ def prepare_run(
         )
     _warn_initial_heave(hull, initial_heave, n["initial_heave"])
     if initial_roll is not None:
-        initial_roll = limits.POSE_ROLL.check(
-            initial_roll, n["initial_roll"]
-        )  # a real number first
+        # a real number first
+        initial_roll = limits.POSE_ROLL.check(initial_roll, n["initial_roll"])
         limits.INITIAL_ROLL.check(math.degrees(initial_roll), n["initial_roll"])
     models = model_names(models)
     check_work(hull.sections.n_stations, nsteps, models, n)
