@@ -162,8 +162,6 @@ def check_scheduler(address: Any, name: str = "scheduler", inproc: bool = True) 
         If it is empty, of an unknown scheme, without a host, or without a port in
         1..65535.
     """
-    from urllib.parse import urlsplit
-
     if not isinstance(address, str) or not address.strip():
         raise HullsimError(
             f"{name} is empty: give tcp://HOST:PORT (without {name}, a local cluster is started)"
@@ -180,7 +178,7 @@ def check_scheduler(address: Any, name: str = "scheduler", inproc: bool = True) 
             f"tcp://HOST:PORT, or {', '.join(s + '://' for s in SCHEDULER_SCHEMES[1:])})"
         )
     try:
-        parts = urlsplit(f"//{rest}")
+        parts = _netloc(rest)
         host, port = parts.hostname, parts.port
     except ValueError as exc:  # a port out of range or not a number, a bad [ipv6]
         raise HullsimError(f"{name} {text!r}: {exc} (give tcp://HOST:PORT)") from None
@@ -193,14 +191,21 @@ def check_scheduler(address: Any, name: str = "scheduler", inproc: bool = True) 
     return text
 
 
+def _netloc(rest: str) -> Any:
+    """The parts (``hostname``, ``port``, ...) of an address's ``HOST:PORT``, after its
+    scheme (:func:`urllib.parse.urlsplit`; ``port`` raises ValueError out of range)."""
+    from urllib.parse import urlsplit
+
+    return urlsplit(f"//{rest}")
+
+
 def _probe(address: str, timeout: float) -> None:
     """Raise a one-line :class:`HullsimError` at once where nothing listens at the host
     and port of ``address`` (a refused connection, an unknown host, no answer in
     ``timeout`` seconds), rather than after Dask's retries."""
     import socket
-    from urllib.parse import urlsplit
 
-    parts = urlsplit("//" + address.split("://", 1)[-1])
+    parts = _netloc(address.split("://", 1)[-1])
     where = f"cannot reach the Dask scheduler at {address}"
     try:
         socket.create_connection((parts.hostname, parts.port), timeout=timeout).close()
@@ -467,11 +472,9 @@ def _run(points, out, description, fp, scheduler, workers, progress, label, conn
     return results, stats
 
 
-def _difference(held: Any, description: dict[str, Any], points: list[Point]) -> str:
-    """What differs between the sweep in a directory's manifest and this one, in words
-    (`` (grid, hull_digest differ)``), or ``""`` where the manifest does not say."""
-    if not isinstance(held, dict):
-        return " (its sweep.json is unreadable)"
+def _difference(held: dict[str, Any], description: dict[str, Any], points: list[Point]) -> str:
+    """What differs between the sweep in a directory's manifest ``held`` and this one, in
+    words (`` (grid, hull_digest differ)``), or ``""`` where the manifest does not say."""
     old_desc, old_points = held.get("description"), held.get("points")
     if not isinstance(old_desc, dict) or not isinstance(old_points, dict):
         return ""
