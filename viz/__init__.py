@@ -70,10 +70,7 @@ def pyplot() -> Any:
     """``matplotlib.pyplot`` with the Agg backend (hullsim writes image files; it opens no
     window), matplotlib configured first by :func:`_configure_matplotlib` (once, on the
     first figure: a command that draws nothing does not import matplotlib)."""
-    import sys
-
-    if "matplotlib.pyplot" not in sys.modules:
-        _configure_matplotlib()
+    _configure_matplotlib()  # (nothing once matplotlib is imported)
     import matplotlib
 
     matplotlib.use("Agg")
