@@ -314,7 +314,7 @@ def point_loads(hull: Hull, contour: WettedContour, wave: Wave, pressures) -> di
 
     k, kx = float(wave.k[0]), wave_terms(wave)[0]
     s, y, z, wny, wnz = _quadrature(contour, k)
-    xs = np.asarray(hull.sections.x, float)
+    xs = np.asarray(hull.sections.cell_centres, float)  # where every model samples the wave
     x0 = wave_point(hull)[0]
     A = float(wave.amp[0])
     ph = hull.rho * hull.g * A * np.asarray(hull.sections.weight) * np.exp(-1j * kx * (xs - x0))

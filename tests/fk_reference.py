@@ -400,7 +400,9 @@ def hull_loads(
     n_surface: int = 4001,
 ) -> FKLoads:
     """Exact Froude-Krylov loads on the whole hull: :func:`section_loads` of every station
-    at its x, summed with ``hull.sections.weight`` (N, N, N m; see the module)."""
+    at the x where every model samples its wave (the centre of its integration cell,
+    ``hull.sections.cell_centres``: the station itself but for an offsets table's two
+    end stations), summed with ``hull.sections.weight`` (N, N, N m; see the module)."""
     w = wave if isinstance(wave, WaveArrays) else wave_arrays(wave)
     about = (float(pose[0]), float(pose[1])) if about is None else about
     sec = hull.sections
@@ -420,7 +422,7 @@ def hull_loads(
                 about=about,
                 n_surface=n_surface,
             )
-            for poly, x in zip(sec.polygons, sec.x)
+            for poly, x in zip(sec.polygons, sec.cell_centres)
         ]
     ).reshape(-1, 3)
     tot = np.asarray(sec.weight, float) @ per

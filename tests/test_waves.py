@@ -223,12 +223,14 @@ def test_bad_inputs():
     ids=["deep beam", "shallow oblique", "irregular"],
 )
 def test_labels_invert_the_particle_orbit(wave):
-    """labels(a + xi(a, t), t) = a: the particle now at p is found to rounding, and its
-    horizontal velocity is the time derivative of its displacement."""
+    """labels((a_x, a_y + xi_y(a, t)), t) = a: across the hull the particle now at p is
+    found to rounding, along it the label is p's own x (a station does not surge), and
+    the particle's horizontal velocity is the time derivative of its displacement."""
     rng = np.random.default_rng(5)
     a = rng.uniform(-30, 30, (50, 2))
     for t in (0.0, 3.3, 17.1):
-        p = a + wave.displacement(a[:, 0], a[:, 1], t)
+        p = a.copy()
+        p[:, 1] += wave.displacement(a[:, 0], a[:, 1], t)[:, 1]
         np.testing.assert_allclose(wave.labels(p[:, 0], p[:, 1], t), a, rtol=0, atol=1e-10)
         h = 1e-4
         dxi = (

@@ -17,19 +17,21 @@ import math
 import numba as nb
 import numpy as np
 
-from hullsim.core.clip import NOUT, clip_sections
+from hullsim.core.clip import L0, NOUT, clip_sections
 from hullsim.core.fk import fk_forces
 from hullsim.core.waves import (
     AY,
     AZ,
     ETA,
     GE,
+    GEZ,
     NKIN,
     PHI,
     PHI1,
     PHI2,
     UY,
     UZ,
+    _displacement_at,
     kinematics,
     labels,
     roll_field,
@@ -74,7 +76,7 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     scratch of :func:`_work`.
     """
     verts, ring_ptr, ring_station, weight, xs = geo
-    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab = wk
+    px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab, zsl = wk
     gy = ph[0]
     gzc = ph[1]
     m = ph[2]
@@ -90,17 +92,20 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     quad = ph[12]
     lw = ph[13]
     nw = ph[14]
+    slaved = ph[18] != 0.0
     yG = st[0]
     zG = st[1]
     th = st[2]
+    if slaved:  # sway on the particle of label (midship, 0), as the reduced model rides
+        yG = _displacement_at(wv, pulse, ph[15], 0.0, t)[1]
     vy = st[3]
     vz = st[4]
     om = st[5]
     ns = weight.shape[0]
-    # the wave at midship, where G is now: the quantities of the surface particle that
-    # is there now, evaluated at its label (mean position), see hullsim.waves.labels
-    # (lab holds the previous evaluation's labels, a close start for Newton's method;
-    # row ns is midship's)
+    # the wave at midship, where G is now: at midship's x, and across the hull the
+    # quantities of the surface particle that is there now, at its transverse label
+    # (see hullsim.core.waves.labels; lab holds the previous evaluation's labels, a
+    # close start for Newton's method; row ns is midship's)
     warm = not math.isnan(lab[ns, 0])
     pm[0, 1] = yG
     labels(wv, pulse, pm[:, 0], pm[:, 1], t, lab[ns:], warm)
@@ -145,6 +150,9 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
         uz = kinm[0, UZ]
         ay = kinm[0, AY]
         az = kinm[0, AZ]
+    if slaved:
+        zG = _slave_heave(verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
+                          kin, rf, kinm, rfm, ny, nz, hh, clip_out, zG, zsl)  # fmt: skip
     if fk[0] != 0:
         sta = fk[9]
         for s in range(ns):
@@ -184,6 +192,9 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     rel_rate = om - phi1
     acc[0] = (fy + a22 * ay - b22 * (vy - uy)) / (m + a22)
     acc[1] = (fz - m * g + a33 * az - b33 * (vz - uz)) / (m + a33)
+    if slaved:  # heave and sway are not integrated: their state stays where it started
+        acc[0] = 0.0
+        acc[1] = 0.0
     ia = inertia + a44
     mw = 0.0
     if lw != 0.0:
@@ -204,6 +215,60 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
 
 
 @nb.njit(cache=True, nogil=True)
+def _slave_heave(
+    verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
+    kin, rf, kinm, rfm, ny, nz, hh, clip_out, z0, zsl,
+):  # fmt: skip
+    """Height of G at which the stations' vertical force is m times the stations' mean
+    vertical g_e (the static balance of :func:`hullsim.stability.balance` with
+    ``pressure="ge"``, the reduced model's heave), at the current roll and wave (``ny``,
+    ``nz``, ``hh`` of the state's z0 filled); Newton's method with dF_z/dz_G from the
+    chords, from the previous evaluation's height (``zsl[0]``).  Leaves ``hh`` at it."""
+    ns = weight.shape[0]
+    target = 0.0
+    wsum = 0.0
+    for s in range(ns):
+        wsum += weight[s]
+        target += weight[s] * (rf[s, GEZ] if spatial else rfm[0, GEZ])
+    target *= m / wsum
+    z = zsl[0] if not math.isnan(zsl[0]) else z0
+    for _it in range(40):
+        fz = 0.0
+        dfz = 0.0
+        for s in range(ns):
+            if spatial:
+                phs = rf[s, PHI]
+                hh[s] = math.cos(phs) * (kin[s, ETA] - z)
+            else:
+                phs = rfm[0, PHI]
+                hh[s] = math.cos(phs) * (kinm[0, ETA] - z)
+        clip_sections(verts, ring_ptr, ring_station, gy, gzc, ny, nz, hh, clip_out)
+        for s in range(ns):
+            if spatial:
+                ges = rf[s, GE]
+                phs = rf[s, PHI]
+            else:
+                ges = rfm[0, GE]
+                phs = rfm[0, PHI]
+            f = rho * ges * weight[s] * math.cos(phs)
+            fz += f * clip_out[s, 0]
+            dfz += f * math.cos(phs) * clip_out[s, L0]
+        if not dfz > 0.0:  # dry or drowned: no balance; the state's height is kept
+            break
+        dz = (fz - target) / dfz
+        z += dz
+        if abs(dz) <= 1e-13 * (1.0 + abs(z)):
+            break
+    for s in range(ns):
+        if spatial:
+            hh[s] = math.cos(rf[s, PHI]) * (kin[s, ETA] - z)
+        else:
+            hh[s] = math.cos(rfm[0, PHI]) * (kinm[0, ETA] - z)
+    zsl[0] = z
+    return z
+
+
+@nb.njit(cache=True, nogil=True)
 def _work(ns):
     px = np.empty(ns)
     py = np.empty(ns)
@@ -217,7 +282,8 @@ def _work(ns):
     hh = np.empty(ns)
     clip_out = np.empty((ns, NOUT))
     lab = np.full((ns + 1, 2), np.nan)  # Lagrangian labels of the stations and midship
-    return px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab
+    zsl = np.full(1, np.nan)  # the last slaved height of G (a start for Newton's method)
+    return px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab, zsl
 
 
 @nb.njit(cache=True, nogil=True)

@@ -206,47 +206,46 @@ def displacement(comp, pulse, x, y, t, out):
 
 @nb.njit(cache=True, nogil=True)  # not inline="always": numba's IR inlining of it was wrong
 def labels(comp, pulse, x, y, t, out, warm):
-    """Labels (mean positions) of the surface particles now at (x[i], y[i]); fills out (Np, 2).
+    """Labels of the water at the hull points (x[i], y[i]): (x[i], a_y) into out (Np, 2).
 
-    Solves a + xi(a, t) = p by Newton's method to rounding (the map is invertible for
-    k A coth(k d) < 1, below breaking).  The wave quantities of the particle that is at
-    p now are those of :func:`kinematics` at its label: its height is then the surface
-    height at p, consistent with its orbit, with no O(k A^2) offset between the two
-    (which would drive a spurious heave at twice the wave frequency and a drift).
+    One sea for every model: along the hull a station does not surge, so the water at a
+    station is the water at its own x (Eulerian in x: the label's x is the point's x);
+    across the hull the hull follows the particle (the paper's frame in beam seas), so
+    the transverse label a_y is that of the surface particle now at y across the
+    station's x, the root of a_y + xi_y(x, a_y, t) = y (:func:`displacement`).  Newton's
+    method to rounding; the map is invertible for k A coth(k d) sin^2(mu) < 1, below
+    breaking.  The wave quantities of :func:`kinematics` at (x, a_y) are then, at a fixed
+    station, the Eulerian wave in head and following seas (mean level the still water)
+    and, across, those of the particle the hull rides: its height is the surface height
+    at y, consistent with its orbit, with no O(k A^2) offset between the two (which
+    would drive a spurious heave at twice the wave frequency and a drift).  Evaluated at
+    a full 2-D label (x surging with the particle) the surface at a fixed station would
+    be a Gerstner trochoid, its mean -k A^2 / 2 below the still water.
     Where Newton's method does not converge (crossing orbits) the label is NaN.
     With ``warm`` the iteration starts from the labels already in ``out`` (those of a
-    nearby time, in a time-stepping loop), else from p.
+    nearby time, in a time-stepping loop), else from the point itself.
     """
     for i in range(x.shape[0]):
         px = x[i]
         py = y[i]
-        ax = out[i, 0] if warm else px
         ay = out[i, 1] if warm else py
         # Newton's method converges quadratically (the error after a step of size s is
         # about k s^2): a step below 1e-7 m leaves an error near 1e-15 m
         scale = 1.0 + abs(px) + abs(py)
         ok = False
         for _it in range(12):
-            dx, dy, jxx, jxy, jyy = _displacement_at(comp, pulse, ax, ay, t)
-            rx = ax + dx - px
-            ry = ay + dy - py
-            # Newton step with J = I + d xi / d a (2 x 2, symmetric)
-            a11 = 1.0 + jxx
-            a22 = 1.0 + jyy
-            det = a11 * a22 - jxy * jxy
-            sx = (a22 * rx - jxy * ry) / det
-            sy = (a11 * ry - jxy * rx) / det
-            ax -= sx
+            _dx, dy, _jxx, _jxy, jyy = _displacement_at(comp, pulse, px, ay, t)
+            sy = (ay + dy - py) / (1.0 + jyy)
             ay -= sy
-            if abs(sx) + abs(sy) < 1e-7 * scale:
+            if abs(sy) < 1e-7 * scale:
                 ok = True
                 break
         # no small step in 12 (or a non-finite one): orbits that cross, a breaking sea;
         # no label, and the model stops on the NaN
-        if not ok:
-            ax = math.nan
+        if not ok or not math.isfinite(ay):
+            px = math.nan
             ay = math.nan
-        out[i, 0] = ax
+        out[i, 0] = px
         out[i, 1] = ay
 
 

@@ -187,7 +187,7 @@ def _orbits_cross(s: Setup, y: float, t0: float, t1: float) -> bool:
         return False
     from hullsim.models.mapping import wave_point
 
-    xs = np.append(np.asarray(s.hull.sections.x, float), wave_point(s.hull)[0])
+    xs = np.append(np.asarray(s.hull.sections.cell_centres, float), wave_point(s.hull)[0])
     for t in (t0, 0.5 * (t0 + t1), t1):
         if not np.all(np.isfinite(w.labels(xs, np.full_like(xs, y), t))):
             return True

@@ -21,10 +21,13 @@ particle these are (25)-(27) exactly: m (y'' - a_p) = (R - m) g_e n.  The empiri
 added masses and damping (the paper leaves them to be added) act on the motion
 relative to the local water particle (station-length average of its velocity and
 acceleration), so that sway relative to the water stays bounded.  The wave quantities
-are those of the surface particle that is at the hull now, at its Lagrangian label
-(:func:`hullsim.waves.labels`); the time derivatives of phi are those following that
-particle (at a fixed label), as in the reduced model, which rides one particle: the
-change of label as the hull sways relative to the water is left out of phi'.
+are those of the water at the hull now (:func:`hullsim.waves.labels`): at each station's
+own x (a station does not surge; its wave is sampled at the centre of its integration
+cell, :attr:`hullsim.geometry.Sections.cell_centres`, the x of every model), and across
+the hull those of the surface particle that is at G, at its transverse label; the time
+derivatives of phi are those at a fixed label, as in the reduced model, which rides one
+particle: the change of label as the hull sways relative to the water is left out of
+phi'.
 
 Classical RK4 in a compiled loop (numba, :mod:`hullsim.core.coupled`); the clip is
 :func:`hullsim.core.clip.clip_sections`.
@@ -97,6 +100,7 @@ class CoupledParams:
     xm: float
     theta_lo: float
     theta_hi: float
+    slaved: bool = False
 
     @property
     def phys(self) -> np.ndarray:
@@ -121,6 +125,7 @@ class CoupledParams:
                 self.xm,
                 self.theta_lo,
                 self.theta_hi,
+                1.0 if self.slaved else 0.0,
             ]
         )
 
@@ -148,8 +153,10 @@ def params_for(
         Switch the empirical terms off (for tests against the bare eqs 25-28).
     """
     s = hull.sections
-    xs = np.ascontiguousarray(s.x, dtype=float)
-    xm = 0.5 * (float(xs.min()) + float(xs.max()))
+    # where each station's wave is sampled: its cell's centre (the station itself for
+    # midpoint stations), the x of the reduced model's tables and of GZ in waves
+    xs = np.ascontiguousarray(s.cell_centres, dtype=float)
+    xm = 0.5 * (float(np.min(s.x)) + float(np.max(s.x)))  # midship, as wave_point
     am = 1.0 if added_mass else 0.0
     dm = 1.0 if damping else 0.0
     return CoupledParams(

@@ -27,9 +27,10 @@ frequency):
   which (13) leaves out even when heave is infinitely stiff: it adds
   ``(m + a33) v_s'(theta)^2`` to the roll inertia.
 
-Both models see the same wave: the coupled hull takes the wave quantities of the surface
-particle that is where it is now (at that particle's label, :func:`hullsim.waves.labels`),
-the reduced one those of the particle it rides, so that the heave the coupled hull makes
+Both models see the same wave: at each station's own x (no surge) and, across the hull,
+the coupled hull takes the wave quantities of the surface particle that is where it is
+now (at that particle's transverse label, :func:`hullsim.waves.labels`), the reduced one
+those of the particle it rides, so that the heave the coupled hull makes
 at 2 omega_e is the roll's, not an artefact of mixing the particle orbit with the
 surface elevation at a moving point.
 """
