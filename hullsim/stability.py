@@ -93,6 +93,7 @@ their reduction (30a) uses the fixed-trim curve.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from collections.abc import Iterable
@@ -244,7 +245,16 @@ def wave_water(hull: Hull, wave: Wave, phases: np.ndarray, pressure: str = "hydr
         return Water(zero, zero.copy(), grad, np.full(npw, g), np.full(npw, g))
     if len(wave.amp) != 1:
         raise HullsimError("GZ in waves needs a regular wave")
-    x = sec.cell_centres - midship(hull)
+    x = sec.cell_centres - midship(hull)  # where every model samples a station's wave
+    # the wave along the hull at phase psi is frozen: its pattern does not depend on the
+    # speed, only the rate at which the hull meets it (psi = psi0 - omega_e t,
+    # hullsim.models.reduction.phase_law).  The earth-frame wave (speed 0, its phase
+    # k x cos mu - omega t + eps) at t = -psi / omega is that pattern; under way the
+    # kinematics' phase goes with omega_e and t = -psi / omega would sample psi omega_e /
+    # omega.  The quantities used here (eta, slope, particle accelerations, g_e) are those
+    # of the earth-frame field, whatever the speed.
+    if wave.speed != 0.0:
+        wave = dataclasses.replace(wave, speed=0.0)
     omega, k = float(wave.omega[0]), float(wave.k[0])
     eta = np.empty((npw, ns))
     phi = np.empty((npw, ns))

@@ -624,7 +624,7 @@ def _along_hull(
 ) -> Canonical:
     """``can`` with omega_n, beta, omega, F, G, psi and the phase of the wave along the hull.
 
-    With psi = psi0 - omega_f tau the phase of :func:`hullsim.models.reduction.phase_law`,
+    With psi = psi0 - omega_e tau the phase of :func:`hullsim.models.reduction.phase_law`,
     the stiffness c_mean [1 + G cos(psi - delta)] is c_mean [1 + G cos(omega t - chi0 +
     psi_G)] with psi_G = chi0 - psi0 + delta, and the direct moment I omega_f^2 P
     cos(psi - delta_phi) is I omega_f^2 P sin(omega t - chi0) with chi0 = psi0 - delta_phi
@@ -640,7 +640,7 @@ def _along_hull(
     ia = hull.inertia + lin.a44
     t = along_hull_terms(hull, restoring, tables)
     wn = math.sqrt(t["c_mean"] / ia)
-    omega = float(wave.omega[0]) / wn
+    omega = float(wave.omega_e[0]) / wn  # the forcing frequency: the encounter frequency
     psi0, P = tables.psi0, t["P"]
     if P > 1e-12:
         chi0 = psi0 - t["delta_phi"] - 0.5 * math.pi

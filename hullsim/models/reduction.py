@@ -115,8 +115,9 @@ class WaveTables:
     thetas
         (n+1,) the roll grid, rad.
     eta, sway, drift
-        Fourier coefficients in psi of the elevation at midship (m) and of the integral
-        over time of the midship particle's u_y (m, its mean ``drift`` in m/s apart): the
+        Fourier coefficients in psi of the elevation at midship (m) and of the transverse
+        displacement of the particle at midship (m; the mean of its u_y, ``drift`` in m/s,
+        apart): the
         model's eta and sway columns, the particle it rides as today's model.
     """
 
@@ -282,11 +283,12 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
     psi0, rate = phase_law(hull, wave)
     kin = np.array([wave.kinematics(0.0, 0.0, p / rate)[0] for p in psi])  # psi at x = 0
     ce, cu = _fourier(kin[:, waves_mod.ETA]), _fourier(kin[:, waves_mod.UY])
-    # int u_y dt with psi = psi0 + rate t: a cos(h psi) -> a sin(h psi) / (h rate), ...
-    csw = np.zeros_like(cu)
-    for k in range(1, (len(cu) - 1) // 2 + 1):
-        csw[2 * k - 1] = -cu[2 * k] / (k * rate)
-        csw[2 * k] = cu[2 * k - 1] / (k * rate)
+    # the sway of the particle the hull rides at midship's x: its displacement xi_y (the
+    # integral of its velocity following the moving point, u_y omega_e / omega under way;
+    # the integral of u_y itself at psi's rate would be omega / omega_e too large)
+    disp = np.array([wave.displacement(0.0, 0.0, p / rate)[0, 1] for p in psi])
+    csw = _fourier(disp)
+    csw[0] = 0.0  # the displacement of a particle about its label has no mean
     cm, cz = _fourier(mom), _fourier(zg)
     cp, cg = _fourier(phibar), _fourier(water.lever_g)
     nh = _kept([cm, cz, cp, cg])
@@ -379,13 +381,13 @@ def roll_growth_rate(
     """Exponential growth rate of a small roll about the upright state in ``wave``, 1/s.
 
     ``model`` is run from the relative roll ``roll0`` (rad) at rest for ``duration``
-    (default 40 wave periods); the rate is the least-squares slope of log |theta| at
+    (default 40 encounter periods); the rate is the least-squares slope of log |theta| at
     its peaks over the second half of the run (the dominant Floquet mode by then):
     positive where the upright state is parametrically unstable.
     """
     from hullsim.models.simulate import simulate
 
-    per = 2.0 * math.pi / float(wave.omega[0])
+    per = 2.0 * math.pi / abs(float(wave.omega_e[0]))  # the period the hull meets
     duration = 40.0 * per if duration is None else duration
     sim = simulate(hull, wave, [model], duration, dt, roll0, reduction=reduction)
     run = sim.runs[model]
@@ -499,7 +501,7 @@ def mathieu_onset(
         w = waves.regular(h, period, heading_deg, g=hull.g)
         t = mapping.along_hull_terms(hull, rest, wave_tables(hull, w))
         wn = math.sqrt(t["c_mean"] / ia)
-        beta, omega = lin.b44 / (ia * wn), float(w.omega[0]) / wn
+        beta, omega = lin.b44 / (ia * wn), float(w.omega_e[0]) / wn
         crit = critical_G(beta, omega)
         gc = math.inf if crit is None else crit.G_critical
         info.update(
