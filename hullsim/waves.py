@@ -305,7 +305,12 @@ class Wave:
         return out
 
     def labels(self, x, y, t: float) -> np.ndarray:
-        """Labels (mean positions) of the surface particles now at (x, y): (Np, 2), m."""
+        """Labels of the water at the hull points (x, y): (Np, 2), m (:func:`labels`).
+
+        Column 0 is x itself (a station does not surge: the water at a station is the
+        water at its x), column 1 the transverse label of the surface particle now at y
+        across that x; :meth:`kinematics` there is the wave every model sees.
+        """
         xb, yb = self._points(x, y)
         out = np.empty((xb.size, 2))
         labels(*self.arrays, xb, yb, float(t), out, False)
