@@ -3,12 +3,22 @@
 Each case is one command line; its ``--json`` output (and, for ``simulate``, every 25th
 row of its ``--csv`` time series) was recorded once in ``tests/golden/<case>.json``, before
 the redesign of issue 11 moved any code.  A later run must give every recorded number to
-1e-12 relative (absolute 1e-12 for numbers that are zero to rounding), every string and
-flag the same, and lists of the same length.  The CSV holds 10 significant digits, so its
-rows are compared to that precision (1e-9 relative, 1e-9 absolute): a change of 1e-13 may
-flip the last printed digit.  Keys added to an output since the recording
-are allowed; keys removed are not.  The provenance (``hullsim_version``, ``inputs``) is not
-compared: it records options, not results.
+the precision the project claims for it, every string and flag the same, and lists of the
+same length.  That precision is 1e-12 relative (absolute 1e-12 for numbers that are zero
+to rounding) wherever the number comes from a fixed sequence of operations without
+chaotic amplification (hydrostatics, GZ, fixed-step runs of a few periods, Newton's
+periodic orbits, the basins' counts of starts on a grid): there another machine's rounding
+(its BLAS, libm, vector units) moves the last digits only.  Numbers that end a chaotic
+transient (the crisis E, where a quasi-static sweep escapes) carry far less, and
+:data:`TOLERANCES` names each with its precision and why: where the study reports an
+uncertainty for the number, the recorded uncertainty is the tolerance.  The CSV holds 10
+significant digits, so its rows are compared to that precision (1e-9 relative, 1e-9
+absolute): a change of 1e-13 may flip the last printed digit.  Keys added to an output
+since the recording are allowed; keys removed are not.  The provenance
+(``hullsim_version``, ``inputs``) is not compared: it records options, not results.
+
+A golden number that moves on another machine beyond its stated precision is a bug in that
+precision (in the study's uncertainty, or in this table), not a reason to re-record.
 
 A number that moves must be explained in the commit that moves it, and the recording
 refreshed there: ``HULLSIM_GOLDEN_WRITE=1 python -m pytest tests/test_golden.py``.
@@ -17,9 +27,13 @@ refreshed there: ``HULLSIM_GOLDEN_WRITE=1 python -m pytest tests/test_golden.py`
 from __future__ import annotations
 
 import csv
+import fnmatch
 import json
 import math
 import os
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -80,6 +94,87 @@ CASES: dict[str, list[str]] = {
 }  # fmt: skip
 
 
+@dataclass(frozen=True)
+class Tolerance:
+    """The precision of the numbers at the key paths matching ``keys`` (a regular
+    expression on ``/key/sub[i]`` paths) in the cases matching ``cases`` (a glob).
+
+    ``uncertainty`` names the recorded key (a path without indices) whose value, times
+    ``factor``, is the absolute tolerance (at least 1e-12): the study's own report of its
+    precision.
+    Without it, ``rel`` is a relative tolerance.  ``reason`` says why.
+    """
+
+    cases: str
+    keys: str
+    reason: str
+    uncertainty: str | None = None
+    factor: float = 1.0
+    rel: float | None = None
+
+    def tol(self, recorded: dict) -> tuple[float, float]:
+        """``(rel, abs)`` for math.isclose, from the recording."""
+        if self.uncertainty is None:
+            assert self.rel is not None
+            return self.rel, ABS
+        u: object = recorded
+        for part in self.uncertainty.split("/"):
+            assert isinstance(u, dict), self.uncertainty
+            u = u[part]
+        assert isinstance(u, float) and u >= 0, f"{self.uncertainty} = {u!r}"
+        return 0.0, max(self.factor * u, ABS)  # u = 0: G on G = 0, exactly 0
+
+
+_CRISIS = (
+    "the crisis E ends a chaotic transient (still bounded after 1000 periods?): another "
+    "machine's rounding moves one bisection by 1e-5 (the two machines' brackets of ray0 "
+    "did not overlap); the study reports its uncertainty from 16 bisections from "
+    "different points of the attractor, and the median of every emulated machine lay "
+    "within every other's"
+)
+_SPREAD = (
+    "an uncertainty from the spread of 16 members is itself known to about a factor of "
+    "two (1.1e-5 to 2.3e-5 for the crisis on G = 0 over twelve emulated machines): within "
+    "a factor of three"
+)
+_RAMP = (
+    "where a sweep escapes ends a chaotic transient past E: an ulp of the forcing moves it "
+    "by hundreds of periods (1e-3 in F on G = 0); the study reports its uncertainty from "
+    "16 members with the forcing moved by ulps"
+)
+
+#: The numbers that carry less than 1e-12, with their precision and why.
+TOLERANCES: list[Tolerance] = [
+    Tolerance("bifurcation-*", r"/(E|crisis_F)", _CRISIS, "crisis_F_uncertainty"),
+    Tolerance("bifurcation-*", r"/crisis_G", _CRISIS, "crisis_G_uncertainty"),
+    Tolerance(
+        "bifurcation-*",
+        r"/crisis_bracket_F\[\d\]",
+        "E +- its uncertainty: E moves by under the uncertainty, and the uncertainty by up "
+        "to twice itself (" + _SPREAD + ")",
+        "crisis_F_uncertainty",
+        factor=3.0,
+    ),
+    Tolerance("bifurcation-*", r"/crisis_[FG]_uncertainty", _SPREAD, rel=2.0 / 3.0),
+    Tolerance("bifurcation-*", r"/ramp/up_escape_F", _RAMP, "ramp/up_escape_F_uncertainty"),
+    Tolerance("bifurcation-*", r"/ramp/down_escape_F", _RAMP, "ramp/down_escape_F_uncertainty"),
+    Tolerance("bifurcation-*", r"/ramp/(up|down)_escape_F_uncertainty", _SPREAD, rel=2.0 / 3.0),
+]
+
+
+def _tolerance_of(case: str, recorded: dict) -> Callable[[str], tuple[float, float]]:
+    """The ``(rel, abs)`` tolerance of each key path of ``case``'s recording."""
+    rules = [t for t in TOLERANCES if fnmatch.fnmatchcase(case, t.cases)]
+
+    def tol(path: str) -> tuple[float, float]:
+        for t in rules:
+            if re.fullmatch(t.keys, path):
+                return t.tol(recorded)
+        return REL, ABS
+
+    return tol
+
+
 def _run(capsys, tmp_path: Path, argv: list[str]) -> dict:
     extra = []
     csv_path = tmp_path / "series.csv"
@@ -99,8 +194,15 @@ def _run(capsys, tmp_path: Path, argv: list[str]) -> dict:
     return {k: v for k, v in result.items() if k not in SKIP}
 
 
-def _compare(old, new, path: str = "", rel: float = REL, abs_: float = ABS) -> list[str]:
-    """Differences between the recorded value ``old`` and the new ``new``."""
+def _compare(
+    old,
+    new,
+    path: str = "",
+    tol: Callable[[str], tuple[float, float]] | None = None,
+) -> list[str]:
+    """Differences between the recorded value ``old`` and the new ``new``; ``tol`` gives
+    the ``(rel, abs)`` tolerance of a number at a key path (default 1e-12, 1e-12)."""
+    tol = tol or (lambda p: (REL, ABS))
     if isinstance(old, dict):
         if not isinstance(new, dict):
             return [f"{path}: was a mapping, now {type(new).__name__}"]
@@ -111,17 +213,15 @@ def _compare(old, new, path: str = "", rel: float = REL, abs_: float = ABS) -> l
             if k not in new:
                 diffs.append(f"{path}/{k}: missing")
             elif k.startswith("csv_"):
-                diffs += _compare(v, new[k], f"{path}/{k}", CSV_REL, CSV_ABS)
+                diffs += _compare(v, new[k], f"{path}/{k}", lambda p: (CSV_REL, CSV_ABS))
             else:
-                diffs += _compare(v, new[k], f"{path}/{k}", rel, abs_)
+                diffs += _compare(v, new[k], f"{path}/{k}", tol)
         return diffs
     if isinstance(old, list):
         if not isinstance(new, list) or len(new) != len(old):
             return [f"{path}: length {len(old)} -> {len(new) if isinstance(new, list) else new}"]
         return [
-            d
-            for i, (a, b) in enumerate(zip(old, new))
-            for d in _compare(a, b, f"{path}[{i}]", rel, abs_)
+            d for i, (a, b) in enumerate(zip(old, new)) for d in _compare(a, b, f"{path}[{i}]", tol)
         ]
     if isinstance(old, bool) or not isinstance(old, (int, float)):
         return [] if old == new else [f"{path}: {old!r} -> {new!r}"]
@@ -129,6 +229,7 @@ def _compare(old, new, path: str = "", rel: float = REL, abs_: float = ABS) -> l
         return [f"{path}: {old!r} -> {new!r}"]
     if math.isnan(old) and math.isnan(new):
         return []
+    rel, abs_ = tol(path)
     if math.isclose(old, new, rel_tol=rel, abs_tol=abs_):
         return []
     return [f"{path}: {old!r} -> {new!r} (rel {abs(new - old) / max(abs(old), 1e-300):.2e})"]
@@ -144,7 +245,8 @@ def test_golden_output(case, capsys, tmp_path):
         path.write_text(json.dumps(result, indent=1, allow_nan=True) + "\n")
         pytest.skip(f"recorded {path.name}")
     assert path.is_file(), f"no recording {path}: run with HULLSIM_GOLDEN_WRITE=1"
-    diffs = _compare(json.loads(path.read_text()), result)
+    recorded = json.loads(path.read_text())
+    diffs = _compare(recorded, result, tol=_tolerance_of(case, recorded))
     assert not diffs, f"{len(diffs)} numbers moved:\n" + "\n".join(diffs[:40])
 
 
@@ -162,3 +264,55 @@ def test_comparison_catches_what_it_should():
     series = {"csv_rows": [[1.0, 2.0]]}
     assert _compare(series, {"csv_rows": [[1.0 + 1e-10, 2.0]]}) == []  # the CSV's 10 digits
     assert len(_compare(series, {"csv_rows": [[1.0 + 1e-8, 2.0]]})) == 1
+
+
+def test_tolerances_are_the_studies_own_and_no_wider():
+    """The per-key tolerances: a crisis E within its recorded uncertainty passes and one
+    just beyond fails, the uncertainty is the recording's (not the new run's), a number
+    not in the table keeps 1e-12, and every rule names an existing key of its cases."""
+    rec = {
+        "A": 0.0687,
+        "E": 0.10903,
+        "crisis_F": 0.10903,
+        "crisis_F_uncertainty": 2e-5,
+        "crisis_bracket_F": [0.10901, 0.10905],
+        "ramp": {"up_escape_F": 0.1097, "up_escape_F_uncertainty": 8e-4},
+    }
+    tol = _tolerance_of("bifurcation-ray0", rec)
+    assert _compare(rec, rec | {"E": 0.10903 + 1.9e-5, "crisis_F": 0.10903 - 1.9e-5}, tol=tol) == []
+    assert len(_compare(rec, rec | {"E": 0.10903 + 2.1e-5}, tol=tol)) == 1
+    # a new run that claims a larger uncertainty does not widen the comparison ...
+    assert len(_compare(rec, rec | {"E": 0.10906, "crisis_F_uncertainty": 7e-5}, tol=tol)) == 2
+    # ... and one whose uncertainty moved by more than a factor of three fails
+    assert len(_compare(rec, rec | {"crisis_F_uncertainty": 7e-5}, tol=tol)) == 1
+    assert _compare(rec, rec | {"crisis_F_uncertainty": 4e-5}, tol=tol) == []
+    # the bracket's ends: E +- u, E moving by up to u and u by up to 2u
+    assert _compare(rec, rec | {"crisis_bracket_F": [0.10901 - 5e-5, 0.10905]}, tol=tol) == []
+    assert len(_compare(rec, rec | {"crisis_bracket_F": [0.10901 - 7e-5, 0.10905]}, tol=tol)) == 1
+    new = rec | {"ramp": {"up_escape_F": 0.1097 + 7e-4, "up_escape_F_uncertainty": 8e-4}}
+    assert _compare(rec, new, tol=tol) == []
+    new = rec | {"ramp": {"up_escape_F": 0.1097 + 9e-4, "up_escape_F_uncertainty": 8e-4}}
+    assert len(_compare(rec, new, tol=tol)) == 1
+    # fold A is a Newton solution: 1e-12, as in any case the table does not name
+    assert len(_compare(rec, rec | {"A": 0.0687 * (1 + 1e-10)}, tol=tol)) == 1
+    other = _tolerance_of("basin-36", rec)
+    assert len(_compare(rec, rec | {"E": 0.10903 * (1 + 1e-10)}, tol=other)) == 1
+    # a rule whose uncertainty the recording lacks is an error, not a silent 1e-12
+    with pytest.raises(KeyError):
+        _compare({"E": 0.1}, {"E": 0.1}, tol=_tolerance_of("bifurcation-ray0", {"E": 0.1}))
+    # every rule matches a key of a recording of its cases (no rule for a renamed key)
+    for t in TOLERANCES:
+        cases = [c for c in CASES if fnmatch.fnmatchcase(c, t.cases)]
+        assert cases, t.cases
+        for c in cases:
+            paths = _paths(json.loads((GOLDEN / f"{c}.json").read_text()))
+            assert any(re.fullmatch(t.keys, p) for p in paths), (c, t.keys)
+
+
+def _paths(d, path: str = "") -> list[str]:
+    """Every key path of a recording's numbers."""
+    if isinstance(d, dict):
+        return [p for k, v in d.items() for p in _paths(v, f"{path}/{k}")]
+    if isinstance(d, list):
+        return [p for i, v in enumerate(d) for p in _paths(v, f"{path}[{i}]")]
+    return [path]

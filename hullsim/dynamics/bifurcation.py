@@ -47,6 +47,27 @@ HULL_RESTORINGS = {
 #: Newton tolerance of the shooting (:func:`hullsim.dynamics.orbits.shoot`), reported.
 NEWTON_TOL = 1e-12
 
+#: What ``crisis_F_uncertainty`` is, in the JSON's ``numerics``.
+CRISIS_UNCERTAINTY = (
+    "whether a trial is still bounded after crisis_cycles periods is a chaotic transient "
+    "that a last-digit difference decides: the bisection is repeated crisis_ensemble times "
+    "from different points of the attractor, crisis_F is their median and "
+    "crisis_F_uncertainty 4 mean absolute deviations of them from it (crisis_bracket_F "
+    "= crisis_F +- it); another machine's crisis_F lies within it"
+)
+
+
+def with_uncertainty(value: float | None, u: float | None) -> str:
+    """``value`` rounded to the decade of its uncertainty ``u``, then ``± u`` rounded up
+    to one significant digit (``0.10903 ± 0.00002``); six decimals without one."""
+    if value is None:
+        return "-"
+    if u is None or not (math.isfinite(u) and u > 0):
+        return f"{value:.6f}"
+    d = max(0, -math.floor(math.log10(u)))
+    step = 10.0**-d
+    return f"{value:.{d}f} ± {math.ceil(u / step * (1 - 1e-12)) * step:.{d}f}"
+
 
 def label_feigenbaum(period_doubling: dict) -> None:
     """Say in a ``period_doubling`` block whether its ratios come from enough flips.
@@ -79,6 +100,8 @@ class RayRun:
         ``(lam_up, s_up, lam_dn, s_dn)`` of the quasi-static sweeps, or None.
     steps, crisis_cycles
         RK4 steps per period and the periods of the crisis search.
+    crisis_ensemble
+        Bisections of the crisis (:func:`hullsim.dynamics.orbits.locate_crisis`).
     """
 
     values: dict
@@ -86,13 +109,17 @@ class RayRun:
     ramp_arrays: tuple | None
     steps: int
     crisis_cycles: int
+    crisis_ensemble: int = 1
 
     def numerics(self) -> dict:
-        """The ``numerics`` block of the JSON."""
+        """The ``numerics`` block of the JSON: the integration, and how the crisis's
+        uncertainty was found."""
         return {
             "rk4_steps_per_period": self.steps,
             "newton_tol": NEWTON_TOL,
             "crisis_cycles": self.crisis_cycles,
+            "crisis_ensemble": self.crisis_ensemble,
+            "crisis_uncertainty": CRISIS_UNCERTAINTY,
         }
 
 
@@ -129,7 +156,7 @@ def _run_ray(
     arrays = res.pop("_ramp_arrays", None)
     branch = res.pop("branch")
     label_feigenbaum(res["period_doubling"])
-    return RayRun(res, branch, arrays, system.nsteps, crisis_cycles)
+    return RayRun(res, branch, arrays, system.nsteps, crisis_cycles, orbits.CRISIS_ENSEMBLE)
 
 
 def ray_text(r: dict, head: str | None = None, melnikov: str = "Melnikov F_M") -> str:
@@ -165,14 +192,16 @@ def ray_text(r: dict, head: str | None = None, melnikov: str = "Melnikov F_M") -
             f"{FEIGENBAUM_MIN_LEVELS} or more)"
         )
         lines.append("  Feigenbaum ratios: " + ", ".join(f"{v:.3f}" for v in pd["ratios"]) + tag)
-    lines.append(f"  crisis E: F = {f(r['crisis_F'])}")
+    lines.append(
+        f"  crisis E: F = {with_uncertainty(r['crisis_F'], r.get('crisis_F_uncertainty'))}"
+    )
     lines.append(f"  {melnikov} = {f(r['melnikov_F'])}")
     if "ramp" in r:
         rp = r["ramp"]
         lines.append(
             f"  sweep up from rest at dF = {rp['rate_dF_per_cycle']:g}/period: first "
             f"jump at F = {f(rp['up_first_jump_F'])}, escape at F = "
-            f"{f(rp['up_escape_F'])}"
+            f"{with_uncertainty(rp['up_escape_F'], rp.get('up_escape_F_uncertainty'))}"
         )
     return "\n".join(lines)
 
@@ -374,7 +403,8 @@ class HullBifurcation:
             for d in ds:
                 lines.append(f"  {kind} {d['label'] or '?'} at H = {d['wave_height_m']:.4g} m{of}")
         if r["crisis_wave_height_m"] is not None:
-            lines.append(f"  crisis E at H = {r['crisis_wave_height_m']:.4g} m{of}")
+            H = with_uncertainty(r["crisis_wave_height_m"], r["crisis_wave_height_uncertainty_m"])
+            lines.append(f"  crisis E at H = {H} m{of}")
         return "\n".join(lines)
 
     def to_json(self) -> dict:
@@ -535,6 +565,8 @@ def hull_bifurcation(
     for d in v["folds"] + v["flips"]:
         d["wave_height_m"] = res.height(d["F"])
     v["crisis_wave_height_m"] = res.height(v["crisis_F"])
+    u = v.get("crisis_F_uncertainty")
+    v["crisis_wave_height_uncertainty_m"] = None if u is None else res.height(u)
     v["period_doubling"]["wave_height_m"] = [res.height(F) for F in v["period_doubling"]["F"]]
     v["melnikov_F"] = json_number(melnikov_threshold(can.beta, can.omega, can.psi, alpha))
     v["melnikov_wave_height_m"] = res.height(v["melnikov_F"])

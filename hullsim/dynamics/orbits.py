@@ -28,7 +28,9 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -856,6 +858,84 @@ def ramp(
     return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
 
 
+#: Members of the ensembles of :func:`analyse_ray`: the crisis's bisection
+#: (:func:`locate_crisis`) and the end of each quasi-static sweep (:func:`ramp_escape`)
+#: are repeated from other starts, as another machine's rounding would start them, and
+#: the spread of the members is the uncertainty of the result.  A crisis member costs
+#: about a tenth of a second on G = 0 of eq. (36) (ten runs of 1000 periods).
+CRISIS_ENSEMBLE = 16
+
+#: The crisis's uncertainty in mean absolute deviations of the members from their median
+#: (about three standard deviations of a normal spread; the members' spread has a long
+#: tail above E, from transients that outlive ``ncycles``, which the largest deviation
+#: would follow from machine to machine).  On twelve emulated machines (the sweep's start
+#: moved by ulps) on G = 0 and G = -5F of eq. (36) the median of every machine lay within
+#: every other's uncertainty, and 94-98 % of all single bisections within it.
+CRISIS_SPREAD = 4.0
+
+
+#: Periods before its escape from which the members of a sweep's escape ensemble
+#: (:func:`ramp_escape`) restart, at most: far more than an ulp takes to grow in a chaotic
+#: transient (some hundred periods), and a bound on the ensemble's cost.
+RAMP_RESTART_MAX = 5000
+
+
+def ramp_escape(
+    sys: System,
+    line: Line,
+    lam: np.ndarray,
+    samples: np.ndarray,
+    ensemble: int = CRISIS_ENSEMBLE,
+) -> tuple[float, float] | None:
+    """The escape of a quasi-static sweep (:func:`ramp`) with its uncertainty.
+
+    Where a sweep escapes is the end of a chaotic transient (past the crisis E): a
+    last-digit difference in the forcing (another machine's ``sin``) moves it by some
+    hundred periods, 1e-3 in F at ``rate = 1e-5`` on G = 0 of eq. (36).  So the end of the
+    sweep is run again ``ensemble`` times, member ``k`` with the forcing of every period
+    scaled by ``1 + k 2**-52`` (member 0 is the sweep itself), from the last period before
+    the escape at which the sweep still tracked a period-1 orbit (its stroboscopic point
+    moved less than 1e-3; ulps die out on a stable orbit), at most
+    :data:`RAMP_RESTART_MAX` periods back.  A member that does not escape counts at the
+    sweep's end.
+
+    Returns
+    -------
+    (lam_escape, uncertainty) or None
+        The median of the members' escapes, and :data:`CRISIS_SPREAD` mean absolute
+        deviations of them from it (at least one period's change of ``lam``); ``None``
+        if the sweep did not escape.
+    """
+    gone = np.nonzero(~np.isfinite(samples[:, 0]))[0]
+    if gone.size == 0:
+        return None
+    kesc = int(gone[0]) - 1
+    step = np.linalg.norm(np.diff(samples[: kesc + 1], axis=0), axis=1)
+    tracking = np.nonzero(step < 1e-3)[0]
+    r = max(int(tracking[-1]) if tracking.size else 0, kesc - RAMP_RESTART_MAX, 0)
+    F = line.F0 + lam[r:] * line.dF
+    G = line.G0 + lam[r:] * line.dG
+    esc = []
+    for k in range(max(1, ensemble)):
+        f = 1.0 + k * 2.0**-52
+        _, ke = strobe_ramp(
+            float(samples[r, 0]),
+            float(samples[r, 1]),
+            F * f,
+            G * f,
+            int(sys.nsteps),
+            sys.beta,
+            sys.omega,
+            sys.psi,
+            *sys.kernel_args,
+        )
+        esc.append(float(lam[r + ke] if ke >= 0 else lam[-1]))
+    e = np.array(esc)
+    med = float(np.median(e))
+    rate = abs(float(lam[1] - lam[0])) if lam.size > 1 else 0.0
+    return med, max(CRISIS_SPREAD * float(np.mean(np.abs(e - med))), rate)
+
+
 def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.ndarray:
     """Stroboscopic points over ``n`` periods at fixed forcing (NaN after escape)."""
     s, _ = strobe_ramp(
@@ -993,13 +1073,93 @@ def lower_branch(ms: MainSequence) -> Callable[[float], np.ndarray | None]:
 
 @dataclass
 class Crisis:
-    """Boundary crisis E located by :func:`locate_crisis`."""
+    """Boundary crisis E located by :func:`locate_crisis`.
+
+    Attributes
+    ----------
+    lam, F, G
+        The estimate: the median of the members' bracket midpoints, and its (F, G).
+    bracket
+        ``(lam - uncertainty, lam + uncertainty)``.
+    ncycles
+        Periods an attractor had to survive.
+    uncertainty
+        :data:`CRISIS_SPREAD` mean absolute deviations of the members' midpoints from
+        ``lam``, at least the bisection's tolerance.
+    members
+        Each member's bisection bracket (member 0 is the unperturbed bisection).
+    """
 
     lam: float
     F: float
     G: float
     bracket: tuple[float, float]
     ncycles: int
+    uncertainty: float = 0.0
+    members: tuple[tuple[float, float], ...] = ()
+
+
+def _member_start(s: np.ndarray, k: int, stride: int) -> np.ndarray:
+    """Member ``k``'s start from a run's stroboscopic points ``s``: the point ``k stride``
+    periods before the last, moved ``k`` units in the last place of each component."""
+    y = s[max(0, s.shape[0] - 1 - k * stride)]
+    return y + k * np.spacing(y)
+
+
+def _bisect(
+    trial: Callable[[float, np.ndarray], tuple[bool, np.ndarray]],
+    lo: float,
+    y_lo: np.ndarray,
+    hi: float,
+    tol: float,
+) -> tuple[float, np.ndarray, float, bool, bool]:
+    """Bisect ``[lo, hi]`` (bounded at ``lo``, lost at ``hi``) to ``tol``, each trial from
+    the attractor at the current ``lo``; also whether ``lo`` was raised and ``hi`` lowered."""
+    raised = lowered = False
+    while abs(hi - lo) > tol:
+        mid = 0.5 * (lo + hi)
+        ok, y_end = trial(mid, y_lo)
+        if ok:
+            lo, y_lo, raised = mid, y_end, True
+        else:
+            hi, lowered = mid, True
+    return lo, y_lo, hi, raised, lowered
+
+
+def _crisis_member(
+    trial: Callable[[float, np.ndarray], tuple[bool, np.ndarray]],
+    hist: list[tuple[float, np.ndarray]],
+    hi: float,
+    start: Callable[[np.ndarray], np.ndarray],
+    tol: float,
+    dlam: float,
+    lam_max: float,
+) -> tuple[float, float]:
+    """One member of the crisis ensemble (:func:`locate_crisis`): the bisection of the
+    sweep's bracket from ``start`` of the sweep's last run.
+
+    ``hist`` holds the sweep's bounded values of ``lam`` with their runs' stroboscopic
+    points.  The sweep's bracket is the one this machine found; a member whose every
+    trial was lost (or bounded) goes on into the sweep step below (or above), where
+    another machine's sweep may have put the bracket.
+    """
+    sgn = 1.0 if hi >= hist[-1][0] else -1.0
+    i = len(hist) - 1
+    lo, y = hist[i][0], start(hist[i][1])
+    while True:
+        lo, y, hi, raised, lowered = _bisect(trial, lo, y, hi, tol)
+        if not raised and i > 0:
+            ok, _ = trial(hist[i][0], start(hist[i - 1][1]))
+            if not ok:
+                i -= 1
+                hi, lo, y = hist[i + 1][0], hist[i][0], start(hist[i][1])
+                continue
+        if not lowered and sgn * (hi - lam_max) < 0:
+            ok, y_end = trial(hi, y)
+            if ok:
+                lo, y, hi = hi, y_end, hi + sgn * dlam
+                continue
+        return (min(lo, hi), max(lo, hi))
 
 
 def locate_crisis(
@@ -1012,6 +1172,7 @@ def locate_crisis(
     dlam: float = 5e-4,
     ncycles: int = 1000,
     tol: float = 1e-6,
+    ensemble: int = 1,
     other: Callable[[float], np.ndarray | None] | None = None,
     other_tol: float = 2e-2,
     period1_tol: float | None = 1e-6,
@@ -1032,6 +1193,20 @@ def locate_crisis(
     when the trajectory settles on any period-1 orbit (past C the resonant family has
     none): a jump to another attractor within the well rather than an escape.
 
+    Whether a trial near E is still bounded after ``ncycles`` is the outcome of a chaotic
+    transient: a last-digit difference in its start (another machine's rounding: its
+    BLAS in the Newton iterations that found C, its libm) decides it, and one bisection
+    lands anywhere in a band some 1e-5 wide in F (eq. 36, 1000 periods), much wider than
+    ``tol``.  So the bisection is repeated ``ensemble`` times, each member from another
+    point of the attractor, as another machine would reach it: member ``k`` starts from
+    the sweep's stroboscopic point ``k stride`` periods before the end of its last bounded
+    run (``stride = ncycles // (2 ensemble)``, so all from its second half), moved ``k``
+    ulps (member 0 is the unperturbed bisection).  Starts only ulps apart are not enough:
+    their trials stay alike for the hundred-odd periods an ulp takes to grow, so their
+    early escapes agree, and their spread was half that between machines.  E is reported
+    as the median of the members, with an uncertainty from their spread
+    (:data:`CRISIS_SPREAD`, :class:`Crisis`).
+
     Returns
     -------
     Crisis or None
@@ -1051,37 +1226,47 @@ def locate_crisis(
                 return True
         return False
 
+    def run(lam: float, y: np.ndarray) -> tuple[bool, np.ndarray]:
+        F, G = line.at(lam)
+        s = run_cycles(sys, y, F, G, ncycles)
+        return not lost(lam, s), s
+
+    def trial(lam: float, y: np.ndarray) -> tuple[bool, np.ndarray]:
+        ok, s = run(lam, y)
+        return ok, s[-1]
+
     sgn = 1.0 if lam_max >= lam_start else -1.0
-    lam_lo = lam_start
-    y = np.asarray(y_start, float)
+    hist = [(lam_start, np.asarray(y_start, float)[None, :])]
     hi = None
     lam = lam_start
     while sgn * (lam - lam_max) < 0:
         lam = lam + sgn * dlam
-        F, G = line.at(lam)
-        s = run_cycles(sys, y, F, G, ncycles)
-        if lost(lam, s):
+        ok, s = run(lam, hist[-1][1][-1])
+        if not ok:
             hi = lam
             break
-        y = s[-1]
-        lam_lo = lam
+        hist.append((lam, s))
         if progress is not None:
             progress(lam)
     if hi is None:
         return None
-    lo = lam_lo
-    y_lo = y
-    while abs(hi - lo) > tol:
-        mid = 0.5 * (lo + hi)
-        F, G = line.at(mid)
-        s = run_cycles(sys, y_lo, F, G, ncycles)
-        if not lost(mid, s):
-            lo, y_lo = mid, s[-1]
-        else:
-            hi = mid
-    lam_e = 0.5 * (lo + hi)
+    n = max(1, ensemble)
+    stride = max(1, ncycles // (2 * n))
+
+    def member(k: int) -> tuple[float, float]:
+        start = functools.partial(_member_start, k=k, stride=stride)
+        return _crisis_member(trial, hist, hi, start, tol, dlam, lam_max)
+
+    # the members are independent and their kernels release the GIL; each member's
+    # bisection is the same whatever thread runs it, so the result does not depend on
+    # the number of threads
+    with ThreadPoolExecutor(max_workers=min(n, os.cpu_count() or 1)) as pool:
+        members = tuple(pool.map(member, range(n)))
+    mids = np.array([0.5 * (a + b) for a, b in members])
+    lam_e = float(np.median(mids))
+    u = max(CRISIS_SPREAD * float(np.mean(np.abs(mids - lam_e))), abs(tol))
     F, G = line.at(lam_e)
-    return Crisis(lam_e, F, G, (min(lo, hi), max(lo, hi)), ncycles)
+    return Crisis(lam_e, F, G, (lam_e - u, lam_e + u), ncycles, u, members)
 
 
 # --------------------------------------------------------------------------------------
@@ -1176,6 +1361,7 @@ def analyse_ray(
     crisis_cycles: int = 1000,
     crisis_step: float = 5e-4,
     crisis_tol: float = 1e-6,
+    crisis_ensemble: int = CRISIS_ENSEMBLE,
     ramp_rate: float | None = 1e-5,
     jump_starts: int = 24,
     jump_cycles: int = 1500,
@@ -1198,9 +1384,15 @@ def analyse_ray(
     crisis_cycles, crisis_step, crisis_tol
         Periods run at each F, the sweep step and the bisection tolerance for E
         (:func:`locate_crisis`); ``crisis_cycles = 0`` skips the crisis.
+    crisis_ensemble
+        Bisections of the crisis from different points of the attractor
+        (:func:`locate_crisis`): ``crisis_F`` is their median, ``crisis_F_uncertainty``
+        (``crisis_G_uncertainty``) the uncertainty from their spread and
+        ``crisis_bracket_F`` ``crisis_F`` +- it.
     ramp_rate
         Increase of F per forcing period of the quasi-static sweeps from rest and down
-        from C (``None`` skips them).
+        from C (``None`` skips them); their escapes are ensembles of ``crisis_ensemble``
+        members too (:func:`ramp_escape`).
     jump_starts, jump_cycles
         Cloud size and length of :func:`jump_outcome`.
 
@@ -1210,7 +1402,8 @@ def analyse_ray(
         ``folds`` and ``flips`` (lists of dicts with F, G, x, xdot, multipliers, label and,
         for folds, ``jump``), ``A``/``B``/``C``/``E`` (F values or None),
         ``period_doubling`` (flip F values and Feigenbaum ratios), ``crisis_F``,
-        ``crisis_G``, ``ramp`` and the ``branch`` arrays.
+        ``crisis_G``, their uncertainties and ``crisis_bracket_F``, ``ramp`` and the
+        ``branch`` arrays.
     """
     check_ray_args(sys, alpha, lam_max, cascade_levels, crisis_cycles, ramp_rate)
     say = progress or (lambda s: None)
@@ -1236,15 +1429,20 @@ def analyse_ray(
             dlam=crisis_step,
             ncycles=crisis_cycles,
             tol=crisis_tol,
+            ensemble=crisis_ensemble,
             other=lower_branch(ms),
         )
         if cr is not None:
             out["E"] = out["crisis_F"] = cr.F
             out["crisis_G"] = cr.G
-            out["crisis_bracket_F"] = list(cr.bracket)
+            out["crisis_bracket_F"] = [line.at(lam)[0] for lam in cr.bracket]
+            out["crisis_F_uncertainty"] = cr.uncertainty * abs(line.dF)
+            out["crisis_G_uncertainty"] = cr.uncertainty * abs(line.dG)
     if ramp_rate:
         say("ramps")
-        out["ramp"], out["_ramp_arrays"] = _ramps(sys, line, ms, lam_max, ramp_rate)
+        out["ramp"], out["_ramp_arrays"] = _ramps(
+            sys, line, ms, lam_max, ramp_rate, crisis_ensemble
+        )
     br = ms.branch
     F, G = br.FG()
     out["branch"] = {
@@ -1288,21 +1486,26 @@ def _cascade(sys: System, line: Line, ms: MainSequence, levels: int, say: Callab
 
 
 def _ramps(
-    sys: System, line: Line, ms: MainSequence, lam_max: float, rate: float
+    sys: System, line: Line, ms: MainSequence, lam_max: float, rate: float, ensemble: int
 ) -> tuple[dict, tuple]:
     """The quasi-static sweeps up from rest and down from C: the F of their first jump and
-    escape, and the arrays ``(lam_up, s_up, lam_dn, s_dn)``."""
-    lam_up, s_up, esc_up = ramp(sys, line, 0.0, lam_max, rate)
-    r = {
-        "rate_dF_per_cycle": rate,
-        "up_escape_F": esc_up,
-        "up_first_jump_F": _first_jump(lam_up, s_up, 0.02),
-    }
+    of their escape with its uncertainty (:func:`ramp_escape`), and the arrays
+    ``(lam_up, s_up, lam_dn, s_dn)``."""
+    lam_up, s_up, _ = ramp(sys, line, 0.0, lam_max, rate)
+    r: dict[str, float | None] = {"rate_dF_per_cycle": rate}
+    _put_escape(r, "up", ramp_escape(sys, line, lam_up, s_up, ensemble), line)
+    r["up_first_jump_F"] = _first_jump(lam_up, s_up, 0.02)
     lam_dn = s_dn = None
     if ms.C is not None:
-        lam_dn, s_dn, esc_dn = ramp(
+        lam_dn, s_dn, _ = ramp(
             sys, line, ms.C.lam * (1 - 1e-3), 0.0, rate, np.array([ms.C.x, ms.C.xdot])
         )
-        r["down_escape_F"] = esc_dn
+        _put_escape(r, "down", ramp_escape(sys, line, lam_dn, s_dn, ensemble), line)
         r["down_first_jump_F"] = _first_jump(lam_dn, s_dn, 0.02)
     return r, (lam_up, s_up, lam_dn, s_dn)
+
+
+def _put_escape(r: dict, name: str, esc: tuple[float, float] | None, line: Line) -> None:
+    """``{name}_escape_F`` and its uncertainty into the ramp's results ``r``."""
+    r[f"{name}_escape_F"] = None if esc is None else line.at(esc[0])[0]
+    r[f"{name}_escape_F_uncertainty"] = None if esc is None else esc[1] * abs(line.dF)
