@@ -87,8 +87,11 @@ def test_phase_changes_basin_and_tables_are_periodic():
     a = safe_basin(m, grid=61, phase_deg=0.0)
     b = safe_basin(m, grid=61, phase_deg=360.0)
     c = safe_basin(m, grid=61, phase_deg=180.0)
-    assert np.array_equal(a.safe, b.safe)
-    assert not np.array_equal(a.safe, c.safe)
+    # the 360-degree tables are sin(2 pi + x), an ulp or so from sin(x): a start within
+    # rounding of the fractal boundary may flip, on this machine or another (none does
+    # here); the phase that matters moves hundreds of the 3721 starts
+    assert (a.safe != b.safe).sum() <= 2
+    assert (a.safe != c.safe).sum() > 100
 
 
 def test_grid_axes_cell_centres():
