@@ -527,3 +527,59 @@ def test_located_folds_are_orbits_for_an_independent_integrator(seq):
         )
         mu = np.real(np.linalg.eigvals(Phi))
         assert np.min(np.abs(mu - target)) < 1e-5
+
+
+# ------------------------------------------------------------ precision of chaotic numbers
+
+
+def test_crisis_uncertainty_holds_another_machines_crisis(seq, monkeypatch):
+    """The crisis E on G = 0 from two emulated machines: the sweep's start moved by one
+    ulp of F (as another BLAS moves C in Newton's iterations) sends the sweep to another
+    point of the chaotic attractor.  Each machine's E lies within the other's
+    uncertainty (on twelve emulated machines the largest distance was 0.56 of it); the
+    band is real (much wider than the bisection's tolerance) and the result does not
+    depend on the number of threads.  (A single bisection is not bounded so: the band
+    has a long tail above E, transients outliving the periods, and one in a hundred
+    single bisections fell outside E +- u.)"""
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
+    ms, line = seq[0.0], o.Line.ray(0.0)
+    y = np.array([ms.C.x, ms.C.xdot])
+    kw = {"lam_max": 0.3, "ncycles": 500, "ensemble": 12, "other": o.lower_branch(ms)}
+    a = o.locate_crisis(s, line, ms.C.lam, y, **kw)
+    b = o.locate_crisis(s, line, ms.C.lam + np.spacing(ms.C.lam), y, **kw)
+    assert a.members != b.members  # the emulated machines do differ
+    for p, q in ((a, b), (b, a)):
+        assert abs(p.F - q.F) <= q.uncertainty
+        assert q.bracket == (q.lam - q.uncertainty, q.lam + q.uncertainty)
+        # one bisection's band on this ray: ~1e-5 at 500 periods, far above tol = 1e-6
+        assert 5e-6 < q.uncertainty < 2e-4
+    monkeypatch.setattr(o.os, "cpu_count", lambda: 1)
+    assert o.locate_crisis(s, line, ms.C.lam, y, **kw) == a
+
+
+def test_sweep_escape_uncertainty(seq):
+    """Where a slow sweep escapes: on G = 0 past the crisis, a chaotic transient whose end
+    an ulp of the forcing moves (an uncertainty of many periods: 85 here); on G = -5F at
+    the jump from A, where it is not chaotic and every member escapes at the sweep's own
+    period (the uncertainty is one period's change of F)."""
+    s = o.System.canonical(BETA, OMEGA, 0.0, 200)
+    rate = 1e-5
+    for alpha, chaotic in ((0.0, True), (-5.0, False)):
+        line = o.Line.ray(alpha)
+        lam, smp, esc = o.ramp(s, line, 0.0, 0.3, rate)
+        med, u = o.ramp_escape(s, line, lam, smp)
+        step = lam[1] - lam[0]
+        if chaotic:
+            assert 20 * step < u < 3e-3 and med > seq[alpha].C.F
+        else:
+            assert u == step and med == esc
+
+
+def test_text_rounds_to_the_uncertainty():
+    from hullsim.dynamics.bifurcation import with_uncertainty
+
+    assert with_uncertainty(0.10902835926451357, 1.83e-5) == "0.10903 ± 0.00002"
+    assert with_uncertainty(0.1096771935, 8.5e-4) == "0.1097 ± 0.0009"
+    assert with_uncertainty(0.340868, 1e-6) == "0.340868 ± 0.000001"
+    assert with_uncertainty(10.15876, 3e-5) == "10.15876 ± 0.00003"
+    assert with_uncertainty(0.1, None) == "0.100000" and with_uncertainty(None, 1.0) == "-"
