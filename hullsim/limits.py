@@ -571,8 +571,9 @@ CRISIS_CYCLES = Count(
 CRISIS_WORK = Count(
     "RK4 steps of one crisis test (crisis cycles x steps per period)",
     10**8,
-    "time: the crisis search repeats the test at each F it steps through (up to 20,000), "
-    "about a second each at 1e8 steps",
+    "time: the crisis search repeats the test at each F it steps through (up to 20,000) "
+    "and about ten times in each of the 16 bisections of its uncertainty, about a second "
+    "each at 1e8 steps",
     minimum=0,
 )
 #: Rays of the (F, G) diagram (``bifurcation-diagram --rays``).
