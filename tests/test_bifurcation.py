@@ -328,6 +328,9 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     assert out["ray_alpha"] == pytest.approx(out["G_per_m"] / out["F_per_m"], rel=1e-12)
     H = out["crisis_wave_height_m"]
     assert H > 0
+    # its uncertainty is the crisis F's, in wave height (H is linear in F)
+    dH = out["crisis_wave_height_uncertainty_m"]
+    assert dH == pytest.approx(out["crisis_F_uncertainty"] / abs(out["F_per_m"]), rel=1e-12)
     # the mapping at that wave height gives the crisis F and G (F, G grow linearly with H)
     hull = load_hull("box-2to1", tcg=0.2)
     can = canonical_parameters(
