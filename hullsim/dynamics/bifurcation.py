@@ -56,6 +56,14 @@ CRISIS_UNCERTAINTY = (
     "= crisis_F +- it); another machine's crisis_F lies within it"
 )
 
+#: What ``ramp.*_escape_F_uncertainty`` is, in the JSON's ``numerics``.
+ESCAPE_UNCERTAINTY = (
+    "where a sweep escapes ends a chaotic transient: the sweep's end is run again "
+    "crisis_ensemble times with the forcing moved by k ulps, *_escape_F is their median "
+    "and *_escape_F_uncertainty 4 mean absolute deviations of them from it (at least one "
+    "period's change of F)"
+)
+
 
 def with_uncertainty(value: float | None, u: float | None) -> str:
     """``value`` rounded to the decade of its uncertainty ``u``, then ``± u`` rounded up
@@ -120,6 +128,7 @@ class RayRun:
             "crisis_cycles": self.crisis_cycles,
             "crisis_ensemble": self.crisis_ensemble,
             "crisis_uncertainty": CRISIS_UNCERTAINTY,
+            "escape_uncertainty": ESCAPE_UNCERTAINTY,
         }
 
 
