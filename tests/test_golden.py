@@ -143,7 +143,14 @@ _RAMP = (
     "16 members with the forcing moved by ulps"
 )
 
-#: The numbers that carry less than 1e-12, with their precision and why.
+#: The numbers that carry less than 1e-12, with their precision and why.  Not in it, and
+#: so at 1e-12: the basins' fractions, integrity, IF, LIM, attractors and critical heights
+#: (basin-*, integrity-ray5, capsize-diagram-box): each start's verdict comes from a short
+#: fixed-step run, and with F (basin-36, integrity-ray5) or H (basin-trawler,
+#: capsize-diagram-box) moved by one ulp no number of these cases moved beyond 1e-12; the
+#: jumps' outcomes and the sweeps' first jumps (the forcing moved by up to 7 ulps for the
+#: jump from A on G = -5F, 15 for the sweeps, changed none); the bifurcations A, B, C and
+#: the cascade (Newton, Brent).
 TOLERANCES: list[Tolerance] = [
     Tolerance("bifurcation-*", r"/(E|crisis_F)", _CRISIS, "crisis_F_uncertainty"),
     Tolerance("bifurcation-*", r"/crisis_G", _CRISIS, "crisis_G_uncertainty"),
