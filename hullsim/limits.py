@@ -76,6 +76,50 @@ def as_list(val: object, what: str, of: str = "numbers") -> list:
     return list(val)  # type: ignore[call-overload]
 
 
+def text(value: object, what: str) -> str | None:
+    """``value``, a string or None (the name of a choice: a spectrum, an equation, a
+    restoring), or a :class:`HullsimError` naming ``what`` (a number, a list, an array);
+    whether the string is one of the choices is checked where it is used."""
+    if value is not None and not isinstance(value, str):
+        raise HullsimError(f"{what} must be a name (a string), got {value!r:.60}")
+    return value
+
+
+def flag(value: object, what: str) -> bool:
+    """``value`` as a bool: True or False (numpy's too), not a string, a number or None,
+    which are a :class:`HullsimError` naming ``what`` (``linear="no"`` would read as
+    true)."""
+    numpy_bool = getattr(getattr(value, "dtype", None), "kind", None) == "b"
+    if not (isinstance(value, bool) or (numpy_bool and getattr(value, "ndim", 1) == 0)):
+        raise HullsimError(f"{what} must be True or False, got {value!r:.60}")
+    return bool(value)
+
+
+def hooks(*callbacks: str) -> Callable[[_Func], _Func]:
+    """A decorator of a public function: its keywords ``names`` and ``configured`` must be
+    mappings (or None), ``progress_factory``, ``checked`` and the keywords ``callbacks``
+    callables (or None), else a :class:`HullsimError` naming the keyword (a string for
+    ``names`` was Python's ``TypeError: 'str' object is not a mapping`` inside)."""
+
+    def decorate(func: _Func) -> _Func:
+        signature = inspect.signature(func)
+
+        @functools.wraps(func)
+        def checked(*args: Any, **kwargs: Any) -> Any:
+            bound = signature.bind_partial(*args, **kwargs).arguments
+            for key in ("names", "configured"):
+                if bound.get(key) is not None and not isinstance(bound[key], Mapping):
+                    raise HullsimError(f"{key} must be a mapping (a dict), got {bound[key]!r:.60}")
+            for key in ("progress_factory", "checked", *callbacks):
+                if bound.get(key) is not None and not callable(bound[key]):
+                    raise HullsimError(f"{key} must be a callable, got {bound[key]!r:.60}")
+            return func(*args, **kwargs)
+
+        return checked  # type: ignore[return-value]
+
+    return decorate
+
+
 @dataclass(frozen=True)
 class Count:
     """An integer input with a lower and an upper limit.
@@ -275,6 +319,20 @@ DIMENSION = Range(
     1e4,
     "m",
     "from a 1 mm model (the clip's absolute tolerances are 1e-9 m) to 10 km",
+)
+
+#: How far below the baseline z = 0 a hull's lowest point may lie unwarned, as a fraction
+#: of its height (a hull drawn with z = 0 at the waterline gives draught and KG other
+#: meanings).
+KEEL_BELOW_BASELINE = Range(
+    "keel below the baseline, fraction of the hull's height",
+    0.0,
+    0.25,
+    "",
+    "draught and KG are heights above the baseline z = 0: appendages below it are common "
+    "(DTMB 5415's sonar dome reaches 16 % of its height below), but a keel a quarter of the "
+    "height down is a hull drawn about another datum (its waterline, say), whose draught "
+    "and KG mean other heights",
 )
 
 #: Water density.
@@ -492,7 +550,7 @@ MESH_LEVEL = Range(
     "mesh's own height",
 )
 
-# ------------------------------------------------------------------ command line and studies
+# ------------------------------------------------------------------ dynamics studies and sweeps
 
 #: Starts per side of a safe basin (basin, integrity, capsize-diagram ``--grid``).
 GRID = Count(
@@ -612,6 +670,16 @@ SWEEP_POINTS = Count(
     10_000,
     "each point is a basin or a whole coupled and reduced run (seconds to minutes), a Dask "
     "task and a file in the sweep's directory",
+)
+
+#: RK4 start-steps of a whole sweep of basins (integrity, capsize-diagram): points x
+#: starts x cycles x steps per cycle, each point within BASIN_WORK.
+SWEEP_WORK = Count(
+    "RK4 start-steps of a sweep of basins (points x starts x cycles x steps per cycle)",
+    10**13,
+    "time: the basin kernel does ~1e8 start-steps a second a core, so 1e13 is about 14 "
+    "hours on two cores (10,000 points of the largest basin each would be two months); "
+    "the default capsize diagram is 2.7e9",
 )
 #: Local Dask worker processes (``--workers``).
 WORKERS = Count(
@@ -743,6 +811,36 @@ HEEL = Range(
     360.0,
     "deg",
     "a heel repeats every full turn; give the equivalent angle within one",
+)
+
+#: Relative roll of :func:`hullsim.pose` (API; the command line has its own ranges).
+POSE_ROLL = Range("roll of a pose", None, None, "rad", "any finite angle, periodic in 2 pi")
+
+#: Height v of G above the surface of :func:`hullsim.pose` (API).
+POSE_HEIGHT = Range(
+    "height of G above the surface",
+    None,
+    None,
+    "m",
+    "any finite height: beyond the hull's size the hull is wholly dry or wholly submerged",
+)
+
+#: |g_e| of :func:`hullsim.pose` and :func:`hullsim.particulars` (API).
+EFFECTIVE_GRAVITY = Range(
+    "magnitude of the effective gravity g_e",
+    0.0,
+    None,
+    "m/s^2",
+    "a magnitude, so not negative: the buoyancy and its moment scale with it",
+)
+
+#: Heel angles of one :func:`hullsim.gz_curve` or :func:`hullsim.static_balance` call (API).
+GZ_CURVE_ANGLES = Count(
+    "heel angles of a GZ curve",
+    1_000_000,
+    "each angle is a static balance (a few clips of the hull, 10 to 100 microseconds): a "
+    "million is minutes of work, ten times what the command line's --angles takes",
+    minimum=0,
 )
 
 #: LCG (``loading.lcg``, ``--lcg``) as a fraction of the hull's length from its aft end (the
@@ -903,6 +1001,17 @@ WAVE_PERIOD = Range(
 #: Direction of travel of the waves.
 WAVE_HEADING = Range("wave heading", None, None, "deg", "any direction, taken modulo 360°")
 
+#: |heading| of a sea (on top of WAVE_HEADING: any direction, taken modulo 360°).
+HEADING_MAGNITUDE = Range(
+    "magnitude of a wave heading",
+    -1.0e6,
+    1.0e6,
+    "deg",
+    "a heading is taken modulo 360°, which a float does exactly only while its step is "
+    "small: at 1e6 degrees (2,778 turns) it is 1e-10 degree, at 1e17 some 16 degrees, and "
+    "at 1e300 the direction is lost to rounding",
+)
+
 #: Phase eps of a regular wave (eta = A cos(k.r - omega t + eps)).
 WAVE_PHASE = Range("wave phase", None, None, "rad", "any phase, taken modulo 2 pi")
 
@@ -932,6 +1041,17 @@ SHALLOW_DEPTH_RATIO = 1.5
 
 #: Ursell number H lambda^2 / d^3 above which a warning says linear theory is doubtful.
 URSELL_LINEAR = 26.0
+
+#: Gravity of a sea (``g`` of :func:`hullsim.waves.sea` and the other waves, API only).
+GRAVITY = Range(
+    "gravity",
+    0.0,
+    100.0,
+    "m/s^2",
+    "a wave needs a positive, finite gravity (the dispersion relation omega^2 = g k tanh kd "
+    "divides by it); 100 m/s^2 is four times Jupiter's, past any sea a ship floats on",
+    open_low=True,
+)
 
 #: Peak enhancement gamma of a JONSWAP spectrum.
 JONSWAP_GAMMA = Range(
@@ -1031,7 +1151,7 @@ RECORDING_FPS = Range(
 )
 
 
-# ------------------------------------------------------------------ excitation (issue 12)
+# ------------------------------------------------------------------ excitation
 
 #: Gauss-Legendre points on the wetted contour of all stations (``excitation``).
 EXCITATION_POINTS = Count(
@@ -1077,6 +1197,17 @@ EXCITATION_SWEEP_POINTS = Count(
     "about 1 microsecond a point: some 100 s of work; a sweep of scales up to S has rows "
     "whose points grow as S, so a wide sweep of a big hull in a short wave reaches it "
     "(2,000 periods on DTMB 5415 with 40 m waves are 62 million)",
+)
+
+#: Wavenumber times beam of the waves of ``hullsim.appendix.a5_table`` (API only).
+APPENDIX_KB = Range(
+    "wavenumber times beam of an A5 wave",
+    0.0,
+    None,
+    "",
+    "a wave has a positive wavenumber; the period it gives each hull must lie within the "
+    "wave period range as well",
+    open_low=True,
 )
 
 
@@ -1193,146 +1324,6 @@ FK_SURFACE_POINTS = Count(
     "height for a wave as short as the beam",
     minimum=3,
 )
-
-
-# ------------------------------------------------------------------ robustness (s4)
-
-#: |heading| of a sea (on top of WAVE_HEADING: any direction, taken modulo 360°).
-HEADING_MAGNITUDE = Range(
-    "magnitude of a wave heading",
-    -1.0e6,
-    1.0e6,
-    "deg",
-    "a heading is taken modulo 360°, which a float does exactly only while its step is "
-    "small: at 1e6 degrees (2,778 turns) it is 1e-10 degree, at 1e17 some 16 degrees, and "
-    "at 1e300 the direction is lost to rounding",
-)
-
-#: Relative roll of :func:`hullsim.pose` (API; the command line has its own ranges).
-POSE_ROLL = Range("roll of a pose", None, None, "rad", "any finite angle, periodic in 2 pi")
-
-#: Height v of G above the surface of :func:`hullsim.pose` (API).
-POSE_HEIGHT = Range(
-    "height of G above the surface",
-    None,
-    None,
-    "m",
-    "any finite height: beyond the hull's size the hull is wholly dry or wholly submerged",
-)
-
-#: |g_e| of :func:`hullsim.pose` and :func:`hullsim.particulars` (API).
-EFFECTIVE_GRAVITY = Range(
-    "magnitude of the effective gravity g_e",
-    0.0,
-    None,
-    "m/s^2",
-    "a magnitude, so not negative: the buoyancy and its moment scale with it",
-)
-
-#: Heel angles of one :func:`hullsim.gz_curve` or :func:`hullsim.static_balance` call (API).
-GZ_CURVE_ANGLES = Count(
-    "heel angles of a GZ curve",
-    1_000_000,
-    "each angle is a static balance (a few clips of the hull, 10 to 100 microseconds): a "
-    "million is minutes of work, ten times what the command line's --angles takes",
-    minimum=0,
-)
-
-#: Wavenumber times beam of the waves of ``hullsim.appendix.a5_table`` (API only).
-APPENDIX_KB = Range(
-    "wavenumber times beam of an A5 wave",
-    0.0,
-    None,
-    "",
-    "a wave has a positive wavenumber; the period it gives each hull must lie within the "
-    "wave period range as well",
-    open_low=True,
-)
-
-#: Gravity of a sea (``g`` of :func:`hullsim.waves.sea` and the other waves, API only).
-GRAVITY = Range(
-    "gravity",
-    0.0,
-    100.0,
-    "m/s^2",
-    "a wave needs a positive, finite gravity (the dispersion relation omega^2 = g k tanh kd "
-    "divides by it); 100 m/s^2 is four times Jupiter's, past any sea a ship floats on",
-    open_low=True,
-)
-
-
-# ------------------------------------------------------------------ robustness (s5)
-
-#: How far below the baseline z = 0 a hull's lowest point may lie unwarned, as a fraction
-#: of its height (a hull drawn with z = 0 at the waterline gives draught and KG other
-#: meanings).
-KEEL_BELOW_BASELINE = Range(
-    "keel below the baseline, fraction of the hull's height",
-    0.0,
-    0.25,
-    "",
-    "draught and KG are heights above the baseline z = 0: appendages below it are common "
-    "(DTMB 5415's sonar dome reaches 16 % of its height below), but a keel a quarter of the "
-    "height down is a hull drawn about another datum (its waterline, say), whose draught "
-    "and KG mean other heights",
-)
-
-#: RK4 start-steps of a whole sweep of basins (integrity, capsize-diagram): points x
-#: starts x cycles x steps per cycle, each point within BASIN_WORK.
-SWEEP_WORK = Count(
-    "RK4 start-steps of a sweep of basins (points x starts x cycles x steps per cycle)",
-    10**13,
-    "time: the basin kernel does ~1e8 start-steps a second a core, so 1e13 is about 14 "
-    "hours on two cores (10,000 points of the largest basin each would be two months); "
-    "the default capsize diagram is 2.7e9",
-)
-
-
-# ------------------------------------------------------------------ robustness (s6)
-
-
-def text(value: object, what: str) -> str | None:
-    """``value``, a string or None (the name of a choice: a spectrum, an equation, a
-    restoring), or a :class:`HullsimError` naming ``what`` (a number, a list, an array);
-    whether the string is one of the choices is checked where it is used."""
-    if value is not None and not isinstance(value, str):
-        raise HullsimError(f"{what} must be a name (a string), got {value!r:.60}")
-    return value
-
-
-def flag(value: object, what: str) -> bool:
-    """``value`` as a bool: True or False (numpy's too), not a string, a number or None,
-    which are a :class:`HullsimError` naming ``what`` (``linear="no"`` would read as
-    true)."""
-    numpy_bool = getattr(getattr(value, "dtype", None), "kind", None) == "b"
-    if not (isinstance(value, bool) or (numpy_bool and getattr(value, "ndim", 1) == 0)):
-        raise HullsimError(f"{what} must be True or False, got {value!r:.60}")
-    return bool(value)
-
-
-def hooks(*callbacks: str) -> Callable[[_Func], _Func]:
-    """A decorator of a public function: its keywords ``names`` and ``configured`` must be
-    mappings (or None), ``progress_factory``, ``checked`` and the keywords ``callbacks``
-    callables (or None), else a :class:`HullsimError` naming the keyword (a string for
-    ``names`` was Python's ``TypeError: 'str' object is not a mapping`` inside)."""
-
-    def decorate(func: _Func) -> _Func:
-        signature = inspect.signature(func)
-
-        @functools.wraps(func)
-        def checked(*args: Any, **kwargs: Any) -> Any:
-            bound = signature.bind_partial(*args, **kwargs).arguments
-            for key in ("names", "configured"):
-                if bound.get(key) is not None and not isinstance(bound[key], Mapping):
-                    raise HullsimError(f"{key} must be a mapping (a dict), got {bound[key]!r:.60}")
-            for key in ("progress_factory", "checked", *callbacks):
-                if bound.get(key) is not None and not callable(bound[key]):
-                    raise HullsimError(f"{key} must be a callable, got {bound[key]!r:.60}")
-            return func(*args, **kwargs)
-
-        return checked  # type: ignore[return-value]
-
-    return decorate
 
 
 if __name__ == "__main__":
