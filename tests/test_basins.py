@@ -174,3 +174,20 @@ def test_cli_bad_options_one_line_exit_2(argv, msg, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert msg in err and err.count("\n") == 1
+
+
+# ----------------------------------------------------------------------------------- grid sides
+
+
+def test_grid_sides() -> None:
+    """A basin grid is one count or two: (nx, nv) is read as given, a count for both sides,
+    and three counts is a HullsimError naming the grid (it was an unpacking ValueError)."""
+    from hullsim.dynamics.basins import grid_axes, grid_sides
+    from hullsim.errors import HullsimError
+
+    assert grid_sides(7) == (7, 7)
+    assert grid_sides((3, 5)) == (3, 5)
+    xs, vs = grid_axes((4, 2), (0.0, 1.0, -1.0, 1.0))
+    assert xs.tolist() == [0.125, 0.375, 0.625, 0.875] and vs.tolist() == [-0.5, 0.5]
+    with pytest.raises(HullsimError, match="--grid must be one count or two"):
+        grid_sides((3, 4, 5), "--grid")

@@ -586,3 +586,24 @@ def test_text_rounds_to_the_uncertainty():
     assert with_uncertainty(0.340868, 1e-6) == "0.340868 ± 0.000001"
     assert with_uncertainty(10.15876, 3e-5) == "10.15876 ± 0.00003"
     assert with_uncertainty(0.1, None) == "0.100000" and with_uncertainty(None, 1.0) == "-"
+
+
+# ----------------------------------------------------------------------------- branch switching
+
+
+def test_switch_at_flip_needs_a_flip() -> None:
+    """Branch switching starts along a flip's eigenvector: a fold, or a flip without its
+    eigenvector, is refused by name (it was a TypeError on ``None[0]``)."""
+    import numpy as np
+
+    from hullsim.dynamics import orbits as o
+    from hullsim.errors import HullsimError
+
+    sys, line = o.System.canonical(0.1, 0.85, 0.0, 100), o.Line.ray(0.0)
+    mu = np.array([-1.0, 0.5])
+    for special in (
+        o.Special(0.1, 0.1, 0.0, 0.0, 0.0, mu, kind="fold", eigvec=np.array([1.0, 0.0])),
+        o.Special(0.1, 0.1, 0.0, 0.0, 0.0, mu, kind="flip"),
+    ):
+        with pytest.raises(HullsimError, match="switch_at_flip needs a flip"):
+            o.switch_at_flip(sys, line, special)

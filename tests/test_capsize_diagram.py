@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+import hullsim
 from hullsim.dynamics.basins import integrate_starts
 from hullsim.dynamics.capsize_diagram import (
     capsize_diagram,
@@ -313,3 +314,26 @@ def test_cli_coupled_basin(tmp_path, capsys):
     assert 0.0 <= res["agreement_with_reduced"] <= 1.0
     assert main(["basin", "--model", "coupled"]) == 2
     assert "HULL" in capsys.readouterr().err
+
+
+# ---------------------------------------- the reduced model's hull basin: picture and recording
+
+
+HULL_BASIN = ["basin", "box-2to1", "--tcg", "-0.1", "--stations", "4", "--wave-height", "2"]
+HULL_BASIN += ["--wave-period", "8", "--grid", "5", "--cycles", "2"]
+
+
+def test_hull_basin_reduced_png_and_recording(tmp_path, capsys):
+    """The reduced model's basin: the PNG with its attractors, and the recording with the
+    safe basin's array beside the figure."""
+    from rerun.chunk import RrdReader
+
+    png, rrd = tmp_path / "b.png", tmp_path / "b.rrd"
+    assert main([*HULL_BASIN, "--json", "--png", str(png), "--rrd", str(rrd)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    box = hullsim.load_hull("box-2to1", tcg=-0.1, stations=4)
+    lib = hullsim.hull_basin(box, 2.0, 8.0, grid=5, cycles=2)
+    assert out["safe_fraction"] == lib.to_json()["safe_fraction"]
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    ents = {ch.entity_path for ch in RrdReader(str(rrd)).stream()}
+    assert {"/basin/image/safe_basin", "/basin/figure/figure"} <= ents

@@ -225,3 +225,57 @@ def test_unwritable_output_is_one_line(tmp_path, capsys, where):
     code, err = run(capsys, ["gz", "box-2to1", "--angles", "0:10:10", "--png", str(target)])
     assert_one_line(code, err, "cannot write", where.split("/")[-1])
     assert not (tmp_path / "missing-dir").exists()  # a mistyped directory is not created
+
+
+# ---------------------------------------------------------- one line, always, and warnings once
+
+
+BOX_ARGS = ["box-2to1", "--stations", "4"]
+
+GZ = ["--angles", "0:10:10"]
+
+
+def run_out(capsys, argv):
+    code = main(argv)
+    cap = capsys.readouterr()
+    return code, cap.err, cap.out
+
+
+def test_a_newline_or_an_escape_in_a_name_stays_one_line(capsys, tmp_path):
+    """A file name with a newline split the error in two lines (and an escape sequence
+    reached the terminal): written as their escapes."""
+    code, err, _ = run_out(
+        capsys, ["gz", *BOX_ARGS, *GZ, "--png", str(tmp_path / "bad\ndir" / "x.png")]
+    )
+    assert_one_line(code, err, "cannot write", "bad\\ndir")
+    escape = str(tmp_path / "x\x1b[31m.txt")
+    code, err, _ = run_out(capsys, ["gz", *BOX_ARGS, *GZ, "--png", escape])
+    assert code == 0 and err.count("\n") == 1 and "\x1b" not in err and "x\\x1b[31m" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["hydrostatics", "box-2to1", "x\ny"])
+    assert_one_line(exc.value.code, capsys.readouterr().err, "'x\\ny' is a second HULL")
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        # the KG-above-the-deck warning came before the refusal (basin) ...
+        (["basin", "box-2to1", "--kg", "7.5", "--wave-height", "1", "--wave-period", "8"],
+         "unstable"),
+        # ... and the TCG warning twice (hull loaded by the command line and the library)
+        (["capsize-diagram", "box-2to1", "--tcg", "1.5", "--periods", "1e6:1e6:1"],
+         "no tilted equilibrium"),
+    ],
+)  # fmt: skip
+def test_a_refusal_is_one_line_without_the_warnings_before_it(capsys, argv, needle):
+    code = main(argv)
+    assert_one_line(code, capsys.readouterr().err, needle)
+
+
+def test_warnings_of_a_command_that_succeeds_are_given_once(capsys):
+    """The hull's freeboard warning, given by the command line's load and by the
+    library's, is one line; the result is printed."""
+    assert main(["gz", "box-2to1", "--draught", "6.99", "--angles", "0:10:10"]) == 0
+    out, err = capsys.readouterr()
+    assert "GZ" in out
+    assert [ln for ln in err.splitlines() if "freeboard" in ln] == [err.strip()]

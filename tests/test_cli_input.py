@@ -16,6 +16,7 @@ import tracemalloc
 
 import numpy as np
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim import limits
 from hullsim.errors import HullsimError
@@ -398,3 +399,169 @@ def test_json_writer_refuses_non_finite_numbers_naming_where(tmp_path):
         None,
         None,
     ]
+
+
+# ------------------------------------- values that look like numbers, arguments no option takes
+
+
+BOX = ["box-2to1", "--stations", "4"]
+
+SIM = ["--wave-height", "1", "--wave-period", "12", "--duration", "2", "--dt", "0.05"]
+
+
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (["hydrostatics", *BOX, "--heel", "\u22125"], "U+2212, not the minus sign"),
+        (["hydrostatics", *BOX, "--heel=\u20135"], "U+2013, not the minus sign"),
+        (["simulate", *BOX, *SIM, "--initial-roll", "\u22125"], "U+2212"),
+        (["hydrostatics", *BOX, "--heel", "1,5"], "the decimal point is '.'"),
+        (["simulate", *BOX, *SIM, "--dt", "0,05"], "the decimal point is '.'"),
+        (["hydrostatics", "box-2to1", "--stations", "1,000"], "no thousands separator"),
+        (["hydrostatics", "box-2to1", "--stations", "0x10"], "decimal only"),
+    ],
+)
+def test_a_number_in_another_notation_says_which(capsys, argv, says):
+    """A Unicode minus (pasted from a document), a decimal comma, hexadecimal: argparse's
+    "invalid float value" with the reason, on the one line."""
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    opt = next(a.split("=")[0] for a in reversed(argv) if a.startswith("--"))
+    assert_one_line(exc.value.code, capsys.readouterr().err, f"argument {opt}", says)
+
+
+def test_a_range_with_a_unicode_minus_says_so(capsys):
+    code = main(["gz", "wigley", "--angles", "\u221230:30:10"])
+    assert_one_line(code, capsys.readouterr().err, "--angles", "U+2212, not the minus sign")
+
+
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (["gz", "box-2to1", "box-wide"], "'box-wide' is a second HULL"),
+        (["hydrostatics", "box-2to1", "--wave-height", "1"], "--wave-height is not an option"),
+        (["hulls", "box-2to1"], "hullsim hulls takes no argument 'box-2to1'"),
+        (["gz", "box-2to1", "--json", "gz.json"], "--json takes no file"),
+    ],
+)
+def test_an_argument_no_option_takes_is_named_with_its_command(capsys, argv, says):
+    """Was ``hullsim: error: unrecognized arguments: box-wide``: without the command (the
+    top parser's name) or the reason."""
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    err = capsys.readouterr().err
+    assert_one_line(exc.value.code, err, f"hullsim {argv[0]}: error: unrecognized", says)
+
+
+GZ = ["--angles", "0:10:10"]
+
+
+def run(capsys, argv):
+    code = main(argv)
+    cap = capsys.readouterr()
+    return code, cap.err, cap.out
+
+
+def test_a_trailing_double_dash_ends_nothing(capsys):
+    """``gz box-2to1 --`` was "unrecognized arguments: --" (argparse 3.11)."""
+    code, err, out = run(capsys, ["gz", *BOX, *GZ, "--"])
+    assert code == 0 and err == "" and "GM 0.5667 m" in out  # 5/2 + 10^2/(12*5) - 3.6
+
+
+# ------------------------------------------------ options that apply to something not asked for
+
+
+def test_fps_without_a_recording_is_warned_ignored(capsys):
+    """--fps without --rrd changed nothing, silently (the frame rate of no recording)."""
+    code, err, out = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--fps", "30"])
+    assert (
+        code == 0
+        and err == "hullsim: warning: --fps applies to a recording (--rrd FILE): ignored\n"
+    )
+    code, err, out = run(capsys, ["simulate", *BOX, *SIM, "--model", "reduced", "--json"])
+    assert code == 0 and err == "" and '"fps": 60.0' in out  # the default, as before
+
+
+def test_mathieu_chart_ranges_are_checked_without_png(capsys):
+    """--chart-omega/--chart-G were parsed only with --png: a bad range passed, exit 0."""
+    code = main(["mathieu", "--chart-omega", "1:0:0.1"])
+    assert_one_line(code, capsys.readouterr().err, "--chart-omega", "STOP is below START")
+
+
+def test_mathieu_chart_ranges_without_png_are_warned_ignored(capsys):
+    assert main(["mathieu", "--chart-G", "0:1:0.1"]) == 0
+    err = capsys.readouterr().err.strip()
+    assert err == "hullsim: warning: --chart-omega and --chart-G apply to the chart (--png FILE)"
+
+
+@pytest.mark.parametrize("extra", [["--heading", "90"], ["--depth", "30"]])
+def test_gz_wave_options_without_a_wave_height_are_refused(capsys, extra):
+    """gz's --heading and --depth were silently ignored without --wave-height, as its
+    --wave-period, --wave-length and --crest-at are not."""
+    code = main(["gz", "wigley", "--angles", "0:10:10", *extra])
+    assert_one_line(code, capsys.readouterr().err, extra[0], "give --wave-height")
+
+
+# ----------------------------------------------------------------- ranges of the study commands
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "depth, needles",
+    [
+        ("4", ["--depth 4 m over the keel's draught 5 m", "outside (1, inf)"]),  # was run
+        ("1e300", ["--depth = 1e+300 m is outside"]),  # was named "depth"
+    ],
+)
+def test_bifurcation_of_a_hull_checks_the_depth_as_simulate_does(capsys, depth, needles):
+    argv = ["bifurcation", *BOX, "--tcg", "0.3", "--wave-period", "8", "--depth", depth]
+    assert_one_line(*_run(capsys, argv), *needles)
+
+
+@pytest.mark.parametrize(
+    "periods, heights, needles",
+    [
+        ("1e300:1e301:1e299", "1:1:1", ["--periods", "frequency ratio", "outside"]),
+        ("8:8:1", "1e300:1e301:1e299", ["--heights", "outside [0, 100] m"]),
+        ("8:8:1", "50:60:10", ["--heights", "above breaking", "14.18 m at 8 s"]),
+    ],
+    ids=["period-huge", "height-huge", "all-breaking"],
+)
+def test_capsize_diagram_periods_and_heights_are_checked(capsys, periods, heights, needles):
+    """1e300 s was a ZeroDivisionError (its wavenumber underflows); heights all above
+    breaking (H > 0.142 g T^2 / 2 pi = 14.18 m at 8 s) gave a diagram of nothing."""
+    assert 0.142 * 9.80665 * 64 / (2 * math.pi) == pytest.approx(14.18, abs=5e-3)
+    argv = ["capsize-diagram", *BOX, "--grid", "3", "--periods", periods, "--heights", heights]
+    assert_one_line(*_run(capsys, argv), *needles)
+
+
+@pytest.mark.parametrize(
+    "argv, basins",
+    [
+        (
+            ["integrity", "--ray", "0", "--F", "0:0.1:0.0001", "--grid", "1000", "--cycles", "100"],
+            1002,
+        ),
+        (
+            ["capsize-diagram", *BOX, "--grid", "1000", "--pulse-cycles", "100", "--steps", "1000"]
+            + ["--periods", "8:9:0.1", "--heights", "1:5:0.5"],
+            110,  # 11 periods x (9 heights + calm), all below breaking (14.2 m at 8 s)
+        ),
+    ],
+    ids=["integrity", "capsize-diagram"],
+)
+def test_a_sweep_of_many_large_basins_is_refused_before_it_runs(capsys, monkeypatch, argv, basins):
+    """Each basin within BASIN_WORK (1e11), the sweep 1e13 start-steps and more: days."""
+    import hullsim.sweep
+
+    def never(*a, **k):
+        raise AssertionError("the sweep ran")
+
+    monkeypatch.setattr(hullsim.sweep, "run_sweep", never)
+    code, err = _run(capsys, argv)
+    assert_one_line(code, err, f"RK4 start-steps of the sweep ({basins:,} basins", "--grid^2")
+    assert "above the limit of 10,000,000,000,000" in err

@@ -347,3 +347,43 @@ def test_no_waterline(box2to1):
     sunk = box2to1.with_loading(draught=8.0)
     with pytest.raises(HullsimError, match="no waterline"):
         wetted_contour(sunk)
+
+
+# --------------------------------------------------------------- coarse stations and other seas
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+def test_excitation_warns_where_the_stations_sample_the_wave_too_coarsely(capsys):
+    """Head seas of 1.5 s: lambda = g T^2 / 2 pi = 3.51 m over stations 50 m / 20 = 2.5 m
+    apart is 1.4 spacings, below 6; a 8 s wave (100 m) is not warned of."""
+    lam = G * 1.5**2 / (2 * math.pi)
+    argv = ["excitation", "box-2to1", "--wave-height", "0.2", "--heading", "180"]
+    code, err = _run(capsys, [*argv, "--wave-period", "1.5"])
+    assert code == 0
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("hullsim: warning:"), err
+    assert f"({lam:.4g} m) spans only {lam / 2.5:.3g} station spacings" in lines[0]
+    code, err = _run(capsys, [*argv, "--wave-period", "8"])
+    assert code == 0 and err == ""
+
+
+@pytest.fixture(scope="module")
+def box():
+    return hullsim.load_hull("box-2to1", stations=4)
+
+
+def test_excitation_of_anything_but_a_regular_wave_is_refused(box):
+    from hullsim.excitation import excitation_study, excitation_sweep
+
+    with pytest.raises(HullsimError, match="regular wave"):
+        excitation_sweep(box, [hullsim.sea(0.0)])  # was an IndexError
+    with pytest.raises(HullsimError, match="at least 1"):
+        excitation_sweep(box, [])
+    with pytest.raises(HullsimError, match="must be a list"):
+        excitation_study(box, 1.0, None)  # type: ignore[arg-type]
+    with pytest.raises(HullsimError, match="must be a list"):
+        excitation_sweep(box, [hullsim.sea(1.0, 8.0)], scales=2.0)  # type: ignore[arg-type]

@@ -105,3 +105,28 @@ def test_fk_work_limit_one_line(capsys):
     argv = ["simulate", "wigley", "--stations", "200", "--wave-height", "1", "--wave-period"]
     code = main([*argv, "8", "--duration", "20000", "--dt", "0.02", "--model", "fk"])
     assert_one_line(code, capsys.readouterr().err, "--duration/--dt", "--stations", "fk model")
+
+
+# ------------------------------------------------------------------------------------- fk terms
+
+
+BOX = ["box-2to1", "--stations", "4"]
+
+SHORT_RUN = ["--duration", "4", "--dt", "0.05", "--model", "reduced"]
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "spec",
+    ["first,,rocking", "first,", ",first", "first, ,rest"],
+    ids=["double", "end", "start", "blank"],
+)
+def test_an_empty_fk_term_is_refused(capsys, spec):
+    """An empty item in --fk-terms was dropped silently (first,,rocking ran first,rocking)."""
+    argv = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "6", *SHORT_RUN[:4]]
+    code, err = _run(capsys, [*argv, "--model", "fk", "--fk-terms", spec])
+    assert_one_line(code, err, "--fk-terms", "an empty term")

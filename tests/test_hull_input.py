@@ -12,10 +12,13 @@ import time
 
 import numpy as np
 import pytest
+import trimesh
 from conftest import write_hull
 from test_cli_errors import assert_one_line
 
+import hullsim
 from hullsim import limits
+from hullsim.errors import HullsimError
 from hullsim.ui.cli import main
 
 SQUARE = "[[-1.0, 0.0], [1.0, 0.0], [1.0, 2.0], [-1.0, 2.0], [-1.0, 0.0]]"
@@ -48,7 +51,6 @@ def ring(n: int) -> str:
 
 
 def _box_stl(path) -> None:
-    import trimesh
 
     m = trimesh.creation.box(extents=(10.0, 4.0, 3.0))
     m.apply_translation((0, 0, 1.5))
@@ -124,7 +126,6 @@ def test_counts_at_limit_plus_one_are_refused_before_allocation(tmp_path, capsys
     from shapely.geometry import Polygon
 
     from hullsim import geometry
-    from hullsim.errors import HullsimError
 
     a = 2.0 * math.pi * np.arange(400) / 400
     small, large = (
@@ -523,3 +524,86 @@ def test_coarse_offsets_table_warns_with_the_richardson_estimate(tmp_path, capsy
     assert code == 0 and len(warned) == 1, warned
     assert "coarse.toml: 5 stations" in warned[0] and "every other station" in warned[0]
     assert f"{100 * (10 - 28 / 3) / (28 / 3):.3g} %" in warned[0]  # 7.14 %
+
+
+# --------------------------------------------------------- G above the metacentre, keels, names
+
+
+BOX = ["box-2to1", "--stations", "4"]
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+def _lines(err: str) -> list[str]:
+    return [ln for ln in err.splitlines() if ln.strip()]
+
+
+#: box-2to1 (B 10 m, T 5 m): KB = T / 2 = 2.5 m, BM = B^2 / (12 T) = 1.6667 m, KM 4.1667 m.
+KM_BOX = 5.0 / 2 + 10.0**2 / (12 * 5.0)
+
+
+def test_an_unstable_upright_is_one_warning_of_the_static_commands(capsys):
+    """KG 5 m > KM: hydrostatics and gz said nothing of GM = -0.83 m."""
+    for command in ("hydrostatics", "gz"):
+        code, err = _run(capsys, [command, *BOX, "--kg", "5"])
+        assert code == 0
+        lines = _lines(err)
+        assert len(lines) == 1 and lines[0].startswith("hullsim: warning: box-2to1:"), err
+        assert f"GM = {KM_BOX - 5.0:.4g} m <= 0" in lines[0]
+        assert "unstable" in lines[0] and f"KM = {KM_BOX:.4g} m" in lines[0]
+    code, err = _run(capsys, ["hydrostatics", *BOX, "--kg", "4"])  # GM +0.17 m
+    assert code == 0 and err == ""
+
+
+RUN = ["--wave-height", "1", "--wave-period", "8"]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", *BOX, *RUN, "--duration", "4", "--dt", "0.05", "--model", "reduced"],
+        ["basin", *BOX, *RUN, "--grid", "5"],  # said "it cannot capsize"
+        ["capsize-diagram", *BOX, "--grid", "3", "--periods", "8:8:1", "--heights", "1:1:1"],
+    ],
+    ids=["simulate", "basin", "capsize-diagram"],
+)
+def test_an_unstable_upright_is_refused_as_such_by_the_dynamic_commands(capsys, argv):
+    code, err = _run(capsys, [*argv, "--kg", "5"])
+    assert_one_line(code, err, "box-2to1", "unstable", f"G_z' = {KM_BOX - 5.0:.4g} m", "KG = 5 m")
+    assert "cannot capsize" not in err
+
+
+def test_a_keel_far_below_the_baseline_is_warned_of(tmp_path, capsys):
+    """A section drawn about its waterline (z = -1 to 2 m): the draught 1 m is a height
+    above z = 0, so the box floats 2 m deep (volume 2 x 2 x 10 = 40 m^3)."""
+    p = tmp_path / "w.toml"
+    p.write_text(
+        'name = "w"\n[geometry]\ntype = "section"\nlength = 10.0\n'
+        "polygon = [[-1.0, -1.0], [1.0, -1.0], [1.0, 2.0], [-1.0, 2.0], [-1.0, -1.0]]\n"
+        "[loading]\ndraught = 1.0\nkg = 0.5\n"
+    )
+    with pytest.warns(UserWarning, match="33.3 % of its height below the baseline") as rec:
+        hull = hullsim.load_hull(str(p))
+    assert len(rec) == 1
+    assert hull.volume == pytest.approx(2.0 * 2.0 * 10.0, rel=1e-12)
+
+
+def test_a_hull_name_of_more_than_one_line_is_refused(tmp_path, capsys):
+    """The name is quoted in messages (``... of NAME in a 1 m wave``): one line each."""
+    p = tmp_path / "n.toml"
+    p.write_text(
+        'name = "a\\nb"\n[geometry]\ntype = "section"\nlength = 10.0\n'
+        "polygon = [[-1.0, 0.0], [1.0, 0.0], [1.0, 2.0], [-1.0, 2.0], [-1.0, 0.0]]\n"
+        "[loading]\ndraught = 1.0\nkg = 0.5\n"
+    )
+    assert_one_line(*_run(capsys, ["hydrostatics", str(p)]), "n.toml", "control character")
+    p.write_text(p.read_text().replace('"a\\nb"', '"  "'))
+    assert hullsim.load_hull(str(p)).name == "n"  # a blank name is the file's
+
+
+def test_a_bundled_hull_named_as_a_file_gets_its_name(capsys):
+    code = main(["gz", "box-2to1.toml"])
+    assert_one_line(code, capsys.readouterr().err, "not found", "bundled hull is named 'box-2to1'")

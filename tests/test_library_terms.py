@@ -13,6 +13,7 @@ import math
 import re
 
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim import stability, waves
 from hullsim.errors import HullsimError
@@ -263,3 +264,20 @@ def test_the_command_prints_the_result_of_the_library(capsys, box, case):
     assert cli == json.loads(dumps(res.to_json()))
     assert main(argv) == 0
     assert capsys.readouterr().out == res.text().rstrip("\n") + "\n"
+
+
+# ---------------------------------------------------------------------- flags of the hull basin
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+def test_basin_hull_names_the_wave_option(capsys):
+    """basin HULL said "wave height = 1e+300 m" (the library's term) where the user gave
+    --wave-height."""
+    code, err = _run(
+        capsys, ["basin", "trawler", "--wave-height", "1e300", "--wave-period", "5", "--grid", "5"]
+    )
+    assert_one_line(code, err, "--wave-height", "outside [0, 100] m")

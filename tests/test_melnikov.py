@@ -127,3 +127,14 @@ def test_cli_bad_options(argv, msg, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert msg in err and len(err.strip().splitlines()) == 1
+
+
+# ------------------------------------------------------------------------ the ray on the G axis
+
+
+def test_melnikov_on_the_g_axis_says_so_in_its_json(capsys):
+    import json
+
+    assert main(["melnikov", "--ray", "inf", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["ray_alpha"] is None and out["ray_on_G_axis"] is True and out["G_M"] > 0

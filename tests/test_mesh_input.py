@@ -508,3 +508,84 @@ def test_dtmb_with_its_waterline_at_z_0(tmp_path, capsys, dtmb_path, dtmb_raw):
     for key in ("gm_m", "bm_m", "volume_m3", "waterplane_area_m2", "mass_kg"):
         assert res[key] == pytest.approx(ref[key], rel=1e-9), key
     assert -3.1 < low < -2.9 and math.isclose(ref["draught_m"], T)
+
+
+# ---------------------------------------------- normals, nested bodies, units, axes, half hulls
+
+
+def _box_mesh(extents=(20.0, 4.0, 3.0), centre=(0.0, 0.0, 1.5)) -> trimesh.Trimesh:
+    return trimesh.creation.box(
+        extents=extents, transform=trimesh.transformations.translation_matrix(centre)
+    )
+
+
+def test_a_mesh_with_inverted_normals_is_the_same_hull_without_a_warning(tmp_path, recwarn):
+    """Its (negative) volume made the stations' error 200 % and a warning to add stations."""
+    inv = _box_mesh()
+    inv.invert()
+    inv.export(tmp_path / "inv.stl")
+    hull = hullsim.load_hull(str(tmp_path / "inv.stl"), draught=1.0, kg=1.0)
+    assert not recwarn.list
+    assert hull.volume == pytest.approx(20.0 * 4.0 * 1.0, rel=1e-9)
+    assert hull.sections.volume_error() < 1e-9
+
+
+def test_a_body_inside_another_is_refused(tmp_path, capsys):
+    """The inner box was a hole of the sections: 142.4 m^3 displaced at T 1.8 m, not 144."""
+    nested = trimesh.util.concatenate([_box_mesh(), _box_mesh((2.0, 1.0, 1.0), (0, 0, 1.5))])
+    nested.export(tmp_path / "nest.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "nest.stl"), "--draught", "1.8"])
+    assert_one_line(code, err, "nest.stl", "a body inside another", "2 m^3")
+    # two bodies side by side (a catamaran) are one hull
+    side = [_box_mesh(centre=(0, y, 1.5)) for y in (-4.0, 4.0)]
+    apart = trimesh.util.concatenate(side)
+    apart.export(tmp_path / "two.stl")
+    hull = hullsim.load_hull(str(tmp_path / "two.stl"), draught=1.8, kg=1.0)
+    assert hull.volume == pytest.approx(2 * 20.0 * 4.0 * 1.8, rel=1e-9)
+
+
+def test_a_mesh_in_millimetres_beyond_any_hull_is_one_line(tmp_path, capsys):
+    """20 m in millimetres: a warning to give --scale 0.001, then the refusal (two lines)."""
+    _box_mesh((20000.0, 4000.0, 3000.0), (0, 0, 1500.0)).export(tmp_path / "mm.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "mm.stl"), "--draught", "1000"])
+    assert_one_line(code, err, "mm.stl", "20000 m across", "--scale 0.001")
+
+
+def test_a_mesh_wholly_to_one_side_asks_for_its_axes(tmp_path, capsys):
+    """A y-up mesh: the hull lies at y = 0..3 m, and G on the centreline is at its side."""
+    _box_mesh((20.0, 3.0, 4.0), (0, 1.5, 0)).export(tmp_path / "yup.stl")
+    argv = ["hydrostatics", str(tmp_path / "yup.stl"), "--draught", "1", "--kg", "1"]
+    code, err = _run(capsys, argv)
+    assert_one_line(code, err, "yup.stl", "wholly to one side", "--axes")
+
+
+def _faces(mesh: trimesh.Trimesh, keep: np.ndarray) -> trimesh.Trimesh:
+    return trimesh.Trimesh(mesh.vertices.copy(), mesh.faces[keep], process=False)
+
+
+def test_a_half_hull_mesh_is_named_as_such(tmp_path, capsys):
+    """One side of a box (y >= 0), open on the centreline plane: "a hole" alone before."""
+    b = _box_mesh().subdivide()
+    y = b.triangles[:, :, 1]
+    _faces(b, (y >= 0).all(axis=1) & ~(y == 0).all(axis=1)).export(tmp_path / "half.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "half.stl"), "--draught", "1"])
+    assert_one_line(code, err, "half.stl", "not watertight", "half-hull mesh", "mirror it")
+
+
+def test_repeated_triangles_are_named(tmp_path, capsys):
+    b = _box_mesh()
+    dup = trimesh.Trimesh(b.vertices, np.vstack([b.faces, b.faces[:3]]), process=False)
+    dup.export(tmp_path / "dup.stl")
+    code, err = _run(capsys, ["hydrostatics", str(tmp_path / "dup.stl"), "--draught", "1"])
+    assert_one_line(code, err, "dup.stl", "3 triangles are repeated")
+
+
+def test_one_flipped_triangle_is_the_same_hull_without_a_warning(tmp_path, recwarn):
+    """One triangle wound the other way made trimesh's volume 3 % off, and a warning."""
+    b = _box_mesh().subdivide()
+    f = b.faces.copy()
+    f[0] = f[0][::-1]
+    trimesh.Trimesh(b.vertices, f, process=False).export(tmp_path / "flip.stl")
+    hull = hullsim.load_hull(str(tmp_path / "flip.stl"), draught=1.0, kg=1.0)
+    assert not recwarn.list
+    assert hull.volume == pytest.approx(20.0 * 4.0 * 1.0, rel=1e-9)

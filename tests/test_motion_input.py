@@ -16,6 +16,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
+import hullsim
 from hullsim import limits, waves
 from hullsim.errors import HullsimError
 from hullsim.ui.cli import main
@@ -450,3 +451,64 @@ def test_validate_plot_of_one_run(capsys, tmp_path):
     code, err, out = run(capsys, validate("--wave-period", "8", "--png", str(png)))
     assert code == 0, err
     assert png.stat().st_size > 0
+
+
+# ------------------------------------------------------------- headings, gravity and calm water
+
+
+SHORT_RUN = ["--duration", "4", "--dt", "0.05", "--model", "reduced"]
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", *BOX, "--wave-height", "1", "--wave-period", "8", *SHORT_RUN],
+        ["excitation", *BOX, "--wave-height", "1", "--wave-period", "8"],
+        ["gz", *BOX, "--wave-height", "1", "--wave-length", "40", "--wave-phases", "4"],
+    ],
+    ids=["simulate", "excitation", "gz"],
+)
+@pytest.mark.parametrize("heading", ["1e300", "-1e17"])
+def test_a_heading_too_large_to_take_modulo_360_is_refused(capsys, argv, heading):
+    """1e300 degrees has no direction left (a float step there is many turns)."""
+    assert_one_line(*_run(capsys, [*argv, "--heading", heading]), "--heading", "outside")
+
+
+def test_a_heading_within_the_limit_is_the_direction_modulo_360():
+    """1e6 deg = 2777 turns + 280 deg: the same sea as 280 deg, to the rounding of 1e6."""
+    a, b = waves.regular(1.0, 9.0, 1.0e6), waves.regular(1.0, 9.0, 280.0)
+    x, y = np.array([3.0, -20.0]), np.array([7.0, 1.5])
+    assert np.abs(a.elevation(x, y, 1.3) - b.elevation(x, y, 1.3)).max() <= 1e-9
+
+
+@pytest.mark.parametrize("g", [0.0, -9.8, math.nan, math.inf, 1e9, "9.8", None])
+def test_gravity_of_a_sea_is_checked(g):
+    for make in (
+        lambda: hullsim.sea(1.0, 8.0, g=g),
+        lambda: hullsim.sea(1.0, 8.0, spectrum="pm", seed=1, g=g),
+        lambda: waves.pulse(1.0, 8.0, 3.0, g=g),
+        lambda: waves.container(1.0, 8.0, g=g),
+    ):
+        with pytest.raises(HullsimError, match="^g "):
+            make()
+
+
+def test_gravity_within_range_sets_the_dispersion():
+    """The Moon's 1.62 m/s^2: deep water k = omega^2 / g."""
+    assert hullsim.sea(1.0, 8.0, g=1.62).k[0] == pytest.approx((2 * math.pi / 8) ** 2 / 1.62)
+
+
+def test_calm_water_says_which_wave_options_it_ignores(capsys):
+    argv = ["simulate", "box-2to1", "--stations", "4", "--wave-height", "0", "--wave-period",
+            "8", "--heading", "45", "--duration", "40", "--dt", "0.05"]  # fmt: skip
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert (
+        "hullsim: warning: --wave-height 0 is calm water: --wave-period and --heading "
+        "describe no wave (ignored)"
+    ) in err.splitlines()

@@ -9,6 +9,8 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,6 +18,7 @@ import pytest
 import hullsim
 from hullsim import waves
 from hullsim.models.simulate import simulate
+from hullsim.ui.cli import main
 
 SECTION = ("hull", "waterline", "G", "B", "buoyancy", "g_e", "gz")
 SERIES = ("roll_deg", "abs_roll_deg", "heave_m", "sway_m", "gz_m", "ge_over_g", "r_over_mg")
@@ -168,3 +171,79 @@ def test_killed_run_leaves_no_rrd(tmp_path, sig):
     if sig == signal.SIGTERM:  # unwound: the temporary is removed too
         assert not list(tmp_path.glob(".run.rrd.*")), seen
         assert proc.returncode == 130, seen
+
+
+# --------------------------------------------- frame rates, file names, the temporary directory
+
+
+BOX = ["box-2to1", "--stations", "4"]
+
+RUN = ["--duration", "4", "--dt", "0.05", "--model", "reduced"]
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+def test_a_frame_rate_too_low_for_one_frame_draws_the_first(capsys, tmp_path):
+    """1 / (fps dt) past any integer: one frame (t = 0), not an IndexError."""
+    from viz.recording import frame_count, frame_indices
+
+    assert frame_count(1001, 0.02, 1e-300) == 1
+    assert list(frame_indices(np.arange(1001) * 0.02, 1e-300)) == [0]
+    assert frame_count(1001, 0.02, 10.0) == 201  # ceil(1001 / 5): unchanged
+    out = tmp_path / "r.rrd"
+    argv = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "8", *RUN]
+    code, err = _run(capsys, [*argv, "--rrd", str(out), "--fps", "1e-300"])
+    assert code == 0, err
+    assert out.stat().st_size > 0
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def test_a_recording_under_a_name_that_is_not_utf8(tmp_path):
+    """A file name of Latin-1 bytes (as a C locale hands it over): the recording is
+    written under it, whole, its mode a normal file's, without a warning."""
+    import hullsim
+    from hullsim import waves
+    from hullsim.models.simulate import simulate
+    from viz.recording import read_series, record_simulation
+
+    path = tmp_path / os.fsdecode(b"r\xe9sum\xe9.rrd")
+    sim = simulate(
+        hullsim.load_hull(os.fsdecode(str(ROOT / "hulls" / "box-2to1.toml").encode()), stations=4),
+        waves.regular(2.0, 9.0, 90.0),
+        duration=4.0,
+        dt=0.05,
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        info = record_simulation(path, sim, fps=10.0, properties={"x": {"source": str(path)}})
+    assert info["frames"] == 41  # 81 samples, one frame in ceil(1 / (fps dt)) = 2
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]  # no temporary left
+    assert path.stat().st_mode & 0o777 == 0o666 & ~_umask()
+    readable = tmp_path / "copy.rrd"
+    shutil.copyfile(path, readable)
+    for m, run in sim.runs.items():  # read back exactly, as any recording
+        _, roll = read_series(readable, f"/series/roll_deg/{m}")
+        assert roll.tolist() == list(run.columns["roll_deg"])
+
+
+def test_a_study_recording_does_not_need_tmpdir(capsys, tmp_path, monkeypatch):
+    """The figure a study logs into its recording is drawn beside the recording (whose
+    place must be writable anyway), not in an unusable temporary directory."""
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "no-such-dir"))
+    out = tmp_path / "m.rrd"
+    assert main(["melnikov", "--rrd", str(out)]) == 0
+    assert out.stat().st_size > 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.rrd"]  # its figure removed

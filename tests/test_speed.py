@@ -335,3 +335,49 @@ def test_excitation_direct_roll_forcing_goes_with_the_encounter_frequency(capsys
     assert d1 / d0 == pytest.approx((we / w) ** 2, rel=1e-12)
     assert res[1]["parts"] == res[0]["parts"]
     assert res[1]["wave"]["encounter_frequency_rad_s"] == pytest.approx(we, rel=1e-12)
+
+
+# ------------------------------------------------------------------------ a pulse met under way
+
+
+BOX = ["box-2to1", "--stations", "4"]
+
+
+def _run(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+def _omega_e(T: float, heading_deg: float, U: float) -> float:
+    w = 2 * math.pi / T
+    return w - w * w / G * U * math.cos(math.radians(heading_deg))  # deep water
+
+
+@pytest.mark.parametrize("command", ["simulate", "validate"])
+def test_a_pulse_the_ship_overtakes_is_refused(capsys, command):
+    """Overtaking the waves (omega_e < 0) the ship never meets a pulse counted in encounter
+    cycles: it ran in calm water (max roll 0).  omega_e = omega - k U cos(heading)."""
+    argv = [command, *BOX, "--wave-height", "1", "--wave-period", "8", "--pulse-cycles", "3"]
+    argv += ["--heading", "30", "--speed", "25", "--duration", "4", "--dt", "0.05"]
+    code, err = _run(capsys, argv)
+    we = _omega_e(8.0, 30.0, 25.0)
+    assert we < 0
+    assert_one_line(code, err, "--pulse-cycles", "--speed 25", f"{we:.4g} rad/s", "never meets")
+
+
+RUN = ["--duration", "4", "--dt", "0.05", "--model", "reduced"]
+
+
+def test_a_pulse_met_too_slowly_is_refused(capsys):
+    """Riding nearly with the wave (U cos(heading) near the phase speed g / omega) the
+    encounter period is past the 1000 s of ENCOUNTER_PERIOD."""
+    U = G / (2 * math.pi / 8.0) / math.cos(math.radians(30.0))  # omega_e = 0
+    argv = ["simulate", *BOX, "--wave-height", "1", "--wave-period", "8", "--pulse-cycles", "3"]
+    argv += ["--heading", "30", "--speed", f"{U:.4f}", *RUN]
+    assert 2 * math.pi / abs(_omega_e(8.0, 30.0, round(U, 4))) > 1000.0
+    assert_one_line(*_run(capsys, argv), "--pulse-cycles", "encounter period", "outside")
+
+
+def test_a_pulse_met_head_on_still_runs():
+    w = waves.pulse(1.0, 8.0, 3.0, 150.0, speed=5.0)
+    assert w.encounter_omega == pytest.approx(_omega_e(8.0, 150.0, 5.0), rel=1e-12)

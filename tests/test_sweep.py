@@ -5,12 +5,15 @@ from __future__ import annotations
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import pytest
+from test_cli_errors import assert_one_line
 
 from hullsim.dynamics.integrity import integrity_diagram
 from hullsim.errors import HullsimError
@@ -133,12 +136,6 @@ def test_run_sweep_refuses_a_different_sweep_in_the_same_dir(tmp_path):
         run_sweep([Point("a/b", _square, {"x": 1.0})], None, progress=False)
 
 
-def test_unreachable_scheduler_is_a_user_error(tmp_path):
-    pts = [Point("p0", _square, {"x": 1.0})]
-    with pytest.raises(HullsimError, match="cannot reach the Dask scheduler"):
-        run_sweep(pts, tmp_path, scheduler="tcp://127.0.0.1:9", progress=False, connect_timeout=1.0)
-
-
 @pytest.mark.parametrize(
     "argv,msg",
     [
@@ -187,7 +184,6 @@ def test_two_sweeps_at_once_warn_nothing():
     """Two local clusters side by side (two sweeps, or a sweep beside another Dask program)
     start without Dask's "Port 8787 is already in use" warning: the scheduler's HTTP
     server takes a free port."""
-    import warnings
 
     from hullsim import sweep
 
@@ -202,3 +198,41 @@ def test_two_sweeps_at_once_warn_nothing():
             for client, cluster in (first, second):
                 client.close()
                 cluster.close()
+
+
+# -------------------------------------------------------------------------- scheduler addresses
+
+
+INTEGRITY = ["integrity", "--ray", "5", "--F", "0.05", "--grid", "21", "--cycles", "4"]
+
+
+@pytest.mark.parametrize(
+    "address,says",
+    [
+        ("", "is empty"),
+        ("  ", "is empty"),
+        ("tcp://", "no host"),
+        ("tcp://:8786", "no host"),
+        ("localhost", "no port"),
+        ("tcp://host:99999", "out of range"),
+        ("tcp://host:-5", "integer"),
+        ("tcp://[::1", "IPv6"),
+        ("foo://x", "unknown scheme"),
+        ("unix:///nonexistent", "unknown scheme"),
+        ("inproc://x", "unknown scheme"),
+        ("tcp://host:8786/path", "nothing more"),
+    ],
+)
+def test_a_malformed_scheduler_is_refused_while_parsing(capsys, address, says):
+    code = main([*INTEGRITY, "--scheduler", address])
+    assert_one_line(code, capsys.readouterr().err, "--scheduler", says)
+
+
+def test_an_address_where_nothing_listens_fails_at_once(capsys, tmp_path):
+    with socket.socket() as s:  # a port just freed: nothing listens there
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    t0 = time.monotonic()
+    code = main([*INTEGRITY, "--scheduler", f"tcp://127.0.0.1:{port}"])
+    assert time.monotonic() - t0 < 10  # not Dask's 20 s of retries
+    assert_one_line(code, capsys.readouterr().err, "cannot reach the Dask scheduler", str(port))
