@@ -30,7 +30,7 @@ the vertical, measured in the roll sense (right-handed about x):
 The linearised forms are the paper's (22)-(24); on deep water in a beam sea
 travelling towards +y, phi = (A_h/g) sin(omega t) at y = 0.
 
-Forward speed (issue 13): the ship advances at U (m/s) along +x, and every point of the
+Forward speed: the ship advances at U (m/s) along +x, and every point of the
 hull is a point of the frame moving with it: the body point x is at the earth point
 x + U t.  The sea seen from the ship is the same earth-fixed field evaluated there, so
 its phase is chi_j = k_j (x cos mu + y sin mu) - omega_e,j t + eps_j with the encounter

@@ -1,4 +1,4 @@
-"""Benchmark of the safe-basin kernel (issue 7, item 4): prints figures, asserts targets.
+"""Benchmark of the safe-basin kernel: prints figures, asserts targets.
 
 Run with ``python -m pytest -m benchmark -s tests/bench_basins.py``.
 """

@@ -4,7 +4,7 @@ tests/bench_excitation.py`).
 Prints, after the mesh is loaded (100 stations, T = 6.15 m, KG = 7.555 m), the time of the
 restrained hull's Froude-Krylov excitation in a regular beam wave (the command's work:
 the wetted contour, the quadrature of every term, -I phi'') at wave lengths 40, 100 and
-250 m, the first call (numba's cache warm) and the best of five; target (issue 12) under
+250 m, the first call (numba's cache warm) and the best of five; target under
 1 s.  Asserts nothing about speed.
 """
 

@@ -1,4 +1,4 @@
-"""Benchmark: the full (F, G) diagrams of Figs 3 and 7 (issue 6, item 6).
+"""Benchmark: the full (F, G) diagrams of Figs 3 and 7.
 
 Prints the timing and the located loci; asserts the figure takes minutes at most.
 Run with ``python -m pytest -m benchmark -s tests/bench_fg_diagram.py``; writes

@@ -1,7 +1,7 @@
 """Speed of the fk model (exact Froude-Krylov pressure under the curved surface) against
 the coupled model, on the 60-station Wigley hull in beam seas, measured in one run.
 
-Run with ``python -m pytest tests/bench_fk.py -m benchmark -s``.  Target (issue 12): fk
+Run with ``python -m pytest tests/bench_fk.py -m benchmark -s``.  Target: fk
 at least 1/4 of coupled's RK4 steps per second.  Prints the figures (CPU time, the models
 in turn, the best of five rounds, so that other work on the machine counts less); asserts
 nothing about speed.

@@ -1,6 +1,6 @@
 """Speed of the coupled model (per-step clipping of every station) and of the reduced model.
 
-Run with ``python -m pytest tests/bench_motion.py -m benchmark -s``.  Targets (issue 3):
+Run with ``python -m pytest tests/bench_motion.py -m benchmark -s``.  Targets:
 at least 10,000 RK4 steps per second of the coupled model for a 60-station hull (600 s of
 motion at dt = 0.02 s in at most 3 s), and the reduced model at least 50x faster,
 measured in the same run.  Prints figures; asserts nothing about speed.

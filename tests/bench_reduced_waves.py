@@ -1,11 +1,11 @@
 """Speed of the generalised reduced model (the wave along the hull) against the coupled model.
 
-Run with ``python -m pytest tests/bench_reduced_waves.py -m benchmark -s``.  Target (issue 13,
-"Speed"): the reduced model in a head and an oblique sea, with its tables over roll and
-wave phase (:mod:`hullsim.models.reduction`), at least 100x the coupled model's RK4 steps
-per second, measured in the same run on the same hull and wave; the one-off cost of the
-tables is printed beside it.  Times are the best CPU time of a few runs.  Prints figures;
-asserts nothing about speed.
+Run with ``python -m pytest tests/bench_reduced_waves.py -m benchmark -s``.  Target: the
+reduced model in a head and an oblique sea, with its tables over roll and wave phase
+(:mod:`hullsim.models.reduction`), at least 100x the coupled model's RK4 steps per second,
+measured in the same run on the same hull and wave; the one-off cost of the tables is
+printed beside it.  Times are the best CPU time of a few runs.  Prints figures; asserts
+nothing about speed.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Reference exact Froude-Krylov loads, written independently of the ``fk`` kernel (issue 12).
+"""Reference exact Froude-Krylov loads, written independently of the ``fk`` kernel.
 
 Plain numpy + shapely + scipy, no numba: clarity over speed.  For one station section, or
 for a whole hull (stations summed with their weights), placed at a pose in a
@@ -458,7 +458,7 @@ class Case:
 
 
 def finite_amplitude_cases(hull, wave, n_times: int = 4) -> list[Case]:
-    """Poses the lead's comparison runs: upright at draught, heeled 20 deg, heaved by T/4,
+    """Poses of the finite-amplitude comparison: upright at draught, heeled 20 deg, heaved by T/4,
     swayed by B/4 (with a 10 deg heel), each at ``n_times`` times over the encounter
     period of the wave's main component."""
     y0, z0, _ = upright_pose(hull)

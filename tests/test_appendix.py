@@ -6,7 +6,7 @@ catamaran of §2.8 split over its demihulls, and A5's sign rule across the bundl
 Every number is of the linear FK pressure of :mod:`hullsim.excitation` (checked there
 against closed forms, capytaine and A3's box formula).  The fits are over scales or kB
 small enough that the next order (relative O(kB)) moves a fitted power by less than
-0.01 (measured); the tolerance 0.05 of the issue leaves room for that.
+0.01 (measured); the tolerance 0.05 leaves room for that.
 """
 
 from __future__ import annotations

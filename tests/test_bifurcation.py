@@ -1,4 +1,4 @@
-"""Periodic orbits, folds, flips, period doubling, crisis and jumps (issue 6, paper §3.1, §3.3)."""
+"""Periodic orbits, folds, flips, period doubling, crisis and jumps (paper §3.1, §3.3)."""
 
 from __future__ import annotations
 

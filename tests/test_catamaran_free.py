@@ -1,5 +1,5 @@
 """§2.8's catamaran, free, in the time domain: what the exact Froude-Krylov model (fk) says
-about the main text's direct forcing of relative roll -I phi'' (issue 12)."""
+about the main text's direct forcing of relative roll -I phi''."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Bad input to the command line and the study commands (issue 10, part 2).
+"""Bad input to the command line and the study commands.
 
 One test per class of input, each with several cases: negative numbers as option
 values, counts above their limits (and a memory bound: every count at its limit + 1

@@ -224,7 +224,7 @@ def test_oblique_sea_stations_see_their_own_phase():
 
 
 def test_coupled_and_reduced_part_as_amplitude_squared():
-    """Same wave field, same start, same damped quantities (design notes): the coupled and
+    """Same wave field, same start, same damped quantities: the coupled and
     reduced roll amplitudes differ only by the dynamic (non-static-balance) heave and sway,
     which for a symmetric hull is second order in the amplitude, and smaller when heave is
     faster than roll.  The heights give gaps of 1e-7 to 1e-3, well above the RK4 and

@@ -1,4 +1,4 @@
-"""The exact Froude-Krylov model ``fk`` (issue 12): consistency with ``coupled`` by
+"""The exact Froude-Krylov model ``fk``: consistency with ``coupled`` by
 construction, the small-wave limit against the linear Froude-Krylov excitation, the
 second-degree harmonics, the A6 heave resonance, and its options.
 

@@ -1,4 +1,4 @@
-"""``basin HULL --model fk``: the safe basin of the exact Froude-Krylov model (issue 12, item 4)."""
+"""``basin HULL --model fk``: the safe basin of the exact Froude-Krylov model."""
 
 from __future__ import annotations
 

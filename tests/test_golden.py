@@ -1,9 +1,9 @@
 """Golden outputs: the numbers of every command stay what they were before a refactor.
 
 Each case is one command line; its ``--json`` output (and, for ``simulate``, every 25th
-row of its ``--csv`` time series) was recorded once in ``tests/golden/<case>.json``, before
-the redesign of issue 11 moved any code.  A later run must give every recorded number to
-the precision the project claims for it, every string and flag the same, and lists of the
+row of its ``--csv`` time series) was recorded in ``tests/golden/<case>.json``.  A later
+run must give every recorded number to the precision the project claims for it, every
+string and flag the same, and lists of the
 same length.  That precision is 1e-12 relative (absolute 1e-12 for numbers that are zero
 to rounding) wherever the number comes from a fixed sequence of operations without
 chaotic amplification (hydrostatics, GZ, fixed-step runs of a few periods, Newton's
@@ -49,8 +49,8 @@ CSV_STRIDE = 25
 
 #: case name -> command line (without --json, which is added).
 CASES: dict[str, list[str]] = {
-    # gz and hydrostatics are at free trim by default since issue 13; the recordings are
-    # of the fixed-trim (level) balance, which --trim fixed keeps bit for bit
+    # gz and hydrostatics are at free trim by default; these recordings are of the
+    # fixed-trim (level) balance, which --trim fixed keeps bit for bit
     "hydrostatics-trawler-heel20": ["hydrostatics", "trawler", "--heel", "20", "--trim", "fixed"],
     "hydrostatics-box-tcg": [
         "hydrostatics", "box-2to1", "--tcg", "0.3", "--heel", "10", "--trim", "fixed",

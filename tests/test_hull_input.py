@@ -1,4 +1,4 @@
-"""Bad hull files and loadings (issue 10, part 2): one line naming the file or the option.
+"""Bad hull files and loadings: one line naming the file or the option.
 
 One test per class: counts over their limits, extreme numbers, impossible loadings,
 fields of the wrong type and unreadable files, and too few stations for the hull.

@@ -1,4 +1,4 @@
-"""Floquet (Mathieu) stability of the tilted equilibrium x = 0 (issue 6, paper §3.1, Fig. 4)."""
+"""Floquet (Mathieu) stability of the tilted equilibrium x = 0 (paper §3.1, Fig. 4)."""
 
 from __future__ import annotations
 

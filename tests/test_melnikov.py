@@ -1,4 +1,4 @@
-"""Melnikov threshold of the hilltop homoclinic tangency (issue 6, paper §3.1, §3.3)."""
+"""Melnikov threshold of the hilltop homoclinic tangency (paper §3.1, §3.3)."""
 
 from __future__ import annotations
 

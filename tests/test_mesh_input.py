@@ -1,4 +1,4 @@
-"""Mesh files that lie, mesh formats, --scale and meshes whose waterline is z = 0 (issue 10).
+"""Mesh files that lie, mesh formats, --scale and meshes whose waterline is z = 0.
 
 Every corrupt file is refused in one line on stderr, exit status 2, naming the file
 and the problem; every accepted format gives the very same hull; a model-scale mesh

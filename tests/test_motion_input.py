@@ -1,6 +1,6 @@
-"""Bad input to ``simulate`` and ``validate`` and to the wave field (issue 10, part 2).
+"""Bad input to ``simulate`` and ``validate`` and to the wave field.
 
-Each class of the issue with several cases: exit status 2, exactly one line on stderr
+Each class of bad input with several cases: exit status 2, exactly one line on stderr
 that names the option (or hull-file field) and the problem, no traceback; the counts
 refused at their limit + 1 before anything is allocated; no non-finite number in the
 JSON.  Runs are kept short (box-2to1 on 4 stations, a few seconds of simulated time).

@@ -249,7 +249,7 @@ def test_upright_particulars_do_not_depend_on_tcg(name, frac):
             assert pb[key] == pa[key], key
 
 
-def test_issue_tcg_example_gives_the_centreline_values():
+def test_a_tcg_far_off_the_hull_gives_the_centreline_values():
     """--tcg 1e6 on box-2to1 gave GM 0.180, BM 1.28: now 0.567 and 1.667 (B^2/12T)."""
     up = upright(hullsim.load_hull("box-2to1").with_loading(tcg=1e6))
     assert up.bm == pytest.approx(100 / 60, rel=1e-12)
@@ -300,7 +300,7 @@ def test_gm_is_the_initial_slope_of_the_gz_curve(name, draught, changes):
         assert up.gm == pytest.approx(up.kb - hull.kg, abs=1e-7)
 
 
-def test_awash_box_of_the_issue():
+def test_an_awash_box_has_no_waterplane_and_gm_kb_minus_kg():
     up = upright(loaded("box-2to1", 7.0))
     assert up.gm == pytest.approx(3.5 - 3.6, abs=1e-7)
     assert up.bm == pytest.approx(0.0, abs=1e-7)

@@ -1,11 +1,11 @@
-"""The reduction in waves (issue 13 item 4): the reduced model in a wave along the hull.
+"""The reduction in waves: the reduced model in a wave along the hull.
 
 The generalised reduced model takes its restoring m g_e G_z(theta, psi) from static
 balance in the instantaneous wave along the hull, tabulated over roll and wave phase, and
 its forcing from the stations' mean wave angle (:mod:`hullsim.models.reduction`).  Here:
 its identity with eq. (30a) in long beam seas, its parametric onset against the
-Ince-Strutt chart, the issue's trawler case, the canonical mapping's GM in waves, and the
-option and fall-backs.
+Ince-Strutt chart, the trawler's parametric roll in head seas, the canonical mapping's GM
+in waves, and the option and fall-backs.
 """
 
 from __future__ import annotations
@@ -150,11 +150,11 @@ def test_parametric_onset_against_mathieu(trawler):
     assert onset == pytest.approx(pred["height_m"], rel=0.05)
 
 
-# ------------------------------------------------------------------- the issue's trawler
+# ------------------------------------------------------------- the trawler in head seas
 
 
 def test_trawler_head_sea_three_models(trawler):
-    """The issue's case (1.8 m, 3.37 s, heading 180, from 5°), 120 s: the midship reduction
+    """The trawler's case (1.8 m, 3.37 s, heading 180, from 5°), 120 s: the midship reduction
     rolls parametrically (~19°), the along-hull reduction and its canonical mapping decay
     as the coupled model does (tests/test_validate_regime.py: 0.024° at 120 s)."""
     wave = waves.regular(1.8, 3.37, 180.0, g=trawler.g)

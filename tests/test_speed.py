@@ -1,4 +1,4 @@
-"""Forward speed (issue 13, item 1): the sea met by a ship under way at U along +x.
+"""Forward speed: the sea met by a ship under way at U along +x.
 
 A station at body x is at earth x + U t, so the phase advances at the encounter
 frequency omega_e = omega - k U cos(mu) (mu relative to the course: 180° head seas, 0

@@ -1,4 +1,4 @@
-"""Resumable Dask sweeps (issue 7, item 5): kill and resume, existing scheduler, refusals."""
+"""Resumable Dask sweeps: kill and resume, existing scheduler, refusals."""
 
 from __future__ import annotations
 

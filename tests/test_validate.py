@@ -1,4 +1,4 @@
-"""Where the static-balance G_z reduction holds (issue 4): coupled against reduced roll.
+"""Where the static-balance G_z reduction holds: coupled against reduced roll.
 
 Physics behind the numbers (§2.2, §2.5, §2.8, A6): for a symmetric hull the slave heave
 v_s(theta) is even in theta, so roll drives heave at twice the roll frequency; the

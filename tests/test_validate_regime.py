@@ -1,4 +1,4 @@
-"""validate when one model hardly moves (issue 13 item 5): the absolute amplitude
+"""validate when one model hardly moves: the absolute amplitude
 difference, the difference against the larger amplitude, ``motion_disagreement``, the
 sea's regime and where a sweep found the reduction to hold."""
 
@@ -21,11 +21,11 @@ from hullsim.models.validate import (
 )
 from hullsim.ui.cli import main
 
-#: The issue's trawler in head seas at omega_e = 2 omega_roll (parametric roll of the
+#: The trawler in head seas at omega_e = 2 omega_roll (parametric roll of the
 #: midship g_e): the coupled roll decays from 5°, the midship-reduced one grows to ~19.6°.
-#: 120 s show it as the issue's 300 s do (0.024° against 19.63°; 60 s are too short: 0.38°
-#: against 12.7°, still growing).  The reduction along the hull (the default since issue
-#: 13 item 4) decays with the coupled model (tests/test_reduced_waves.py): the midship
+#: 120 s show it as 300 s do (0.024° against 19.63°; 60 s are too short: 0.38°
+#: against 12.7°, still growing).  The reduction along the hull (the default)
+#: decays with the coupled model (tests/test_reduced_waves.py): the midship
 #: reduction, kept behind --reduction midship, is the case of a model that hardly moves.
 TRAWLER_HEAD = [
     "validate", "trawler", "--wave-height", "1.8", "--wave-period", "3.37",

@@ -106,8 +106,8 @@ def test_mean_surface_at_a_fixed_station_is_the_still_water(trawler, ka, heading
 def test_models_mean_level_in_a_head_sea_run(trawler):
     """The same from the models' own runs: the midship elevation of the coupled, fk and
     reduced models over whole periods of a run in a steep head sea (k A = 0.3, 3.4 s) is
-    the still water to 1e-3 A (before, the coupled model's mean was -0.15 A; the issue's
-    trawler measured -0.177 m at H = 2 m)."""
+    the still water to 1e-3 A (the coupled model sampling the wave at the wrong level gave a
+    mean of -0.15 A, -0.177 m on the trawler at H = 2 m)."""
     w = _steep(0.3, 3.4, 180.0)
     a, per, n = float(w.amp[0]), 3.4, 64
     dt = per / n

@@ -73,7 +73,7 @@ _ROW_METRICS = (
     "slave_heave_2w_m",
 )
 
-#: The metrics of :func:`compare` added to a sweep row since issue 13 (last columns).
+#: The metrics of :func:`compare` that a sweep row carries in its last columns.
 _ROW_ADDED = (
     "roll_amplitude_abs_diff_deg",
     "roll_amplitude_rel_diff_larger",
