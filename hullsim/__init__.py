@@ -156,6 +156,8 @@ _API = {
     "critical_G": "hullsim.dynamics.mathieu",
     "integrity_diagram": "hullsim.dynamics.integrity",
     "capsize_diagram": "hullsim.dynamics.capsize_diagram",
+    "onset": "hullsim.dynamics.onset",
+    "onset_sweep": "hullsim.dynamics.onset",
     "excitation_sweep": "hullsim.excitation",
     "a5_table": "hullsim.appendix",
     "RollEquation": "hullsim.models.roll",

@@ -465,6 +465,8 @@ def mathieu_onset(
     heading_deg: float = 180.0,
     bracket: tuple[float, float] = (0.05, 2.0),
     rtol: float = 1e-4,
+    speed: float = 0.0,
+    depth: float | None = None,
 ) -> dict:
     """The onset height the Ince-Strutt chart predicts for the hull (``hullsim mathieu``).
 
@@ -496,10 +498,10 @@ def mathieu_onset(
     info: dict = {}
 
     def gap(h):
-        w = waves.regular(h, period, heading_deg, g=hull.g)
+        w = waves.regular(h, period, heading_deg, depth, g=hull.g, speed=speed)
         t = mapping.along_hull_terms(hull, rest, wave_tables(hull, w))
         wn = math.sqrt(t["c_mean"] / ia)
-        beta, omega = lin.b44 / (ia * wn), float(w.omega[0]) / wn
+        beta, omega = lin.b44 / (ia * wn), abs(float(w.encounter_omega)) / wn
         crit = critical_G(beta, omega)
         gc = math.inf if crit is None else crit.G_critical
         info.update(

@@ -26,6 +26,7 @@ COMMAND_MODULES = [
     "hullsim.ui.cmd_dynamics",
     "hullsim.ui.cmd_basins",
     "hullsim.ui.cmd_validate",
+    "hullsim.ui.cmd_onset",
     "hullsim.ui.cmd_excitation",
 ]
 

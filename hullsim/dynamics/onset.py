@@ -1,0 +1,810 @@
+"""Parametric-roll onset by Floquet multipliers: ``hullsim onset`` and its susceptibility chart.
+
+In a regular sea the upright hull does not stay still: it heaves and sways with the wave,
+and (in head and following seas, a hull without bias) its roll stays zero.  That motion is
+a periodic orbit of the encounter period T_e = 2 pi / omega_e, a fixed point x* of the
+period map P (one encounter period of the model's RK4, from t = 0).  Its stability is the
+spectrum of the monodromy matrix M = dP/dx at x*, the Floquet multipliers: the orbit is
+stable while every multiplier lies inside the unit circle, and parametric roll sets in
+where the largest leaves it (through -1 in the principal resonance omega_e ~ 2 omega_roll:
+a roll of twice the encounter period).  The onset height is the root in H of
+
+    f(H) = max_i |mu_i(H)| - 1,
+
+found by :func:`scipy.optimize.brentq` after a coarse scan from a small height up to the
+breaking limit (Miche, :data:`hullsim.waves.BREAKING_STEEPNESS`); a sea with no sign
+change up to breaking has "no onset below breaking" (a result, not an error).
+
+The models (:data:`hullsim.models.MODELS`):
+
+- ``reduced``: the state (theta, theta') of eq. (30a)/(31a), along the hull in a wave
+  that varies along it (:mod:`hullsim.models.reduction`); 2 x 2 monodromy.
+- ``coupled`` (eqs 25-28) and ``fk`` (Appendix A1-A6): the state (y, z, theta_a, y', z',
+  theta_a').  The sway position y is neutral (nothing restores it: in head and following
+  seas the sea is the same at every y, so dP/dy is the unit vector and its multiplier is
+  1 exactly); the orbit is found, and its multipliers taken, over the other five with y
+  held at its start.  The orbit is first settled (:data:`SETTLE_PERIODS` periods from
+  static balance) and then closed by Newton's method on P(x) - x (the chord of the last
+  monodromy while it contracts), to :data:`CLOSURE` of each coordinate's scale.
+
+The monodromy is found by central differences of P, coordinate i stepped by
+:data:`FD_STEP` times its scale (roll 1 rad, rates the roll frequency times that, heave
+the draught): the truncation error of a central difference is O(h^2) P''' and its
+rounding error O(eps / h), both below 1e-9 of the scale at h = 1e-5 (eps^(1/3) ~ 6e-6
+is the optimum), far below what moves an onset height by 1e-8.
+
+Beside each onset the Ince-Strutt estimate of the damped Mathieu equation for the reduced
+model's mean and first harmonic of GM in waves and its linear damping
+(:func:`hullsim.models.reduction.mathieu_onset`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hullsim import limits
+from hullsim.errors import HullsimError
+
+#: The models whose onset is found, in the order reported.
+ONSET_MODELS: tuple[str, ...] = ("reduced", "coupled", "fk")
+
+#: RK4 steps per encounter period (default; :data:`hullsim.limits.ORBIT_STEPS`).
+DEFAULT_STEPS = 64
+
+#: Relative central-difference step of the monodromy (see the module docstring).
+FD_STEP = 1e-5
+
+#: The orbit is closed when |P(x) - x| is below this fraction of every coordinate's scale.
+CLOSURE = 1e-10
+
+#: Encounter periods run from static balance before the Newton iterations (the first height).
+SETTLE_PERIODS = 10
+
+#: Newton iterations at most.
+NEWTON_ITERATIONS = 30
+
+#: Heights of the coarse scan up to breaking (the root is then bracketed by the first
+#: sign change): an unstable window narrower than breaking / SCAN can be missed.
+SCAN = 6
+
+#: The lowest height of the scan, as a fraction of the breaking height.
+LOWEST = 0.02
+
+#: brentq's absolute tolerance on the onset height, m (a tenth of the 1e-6 m to which the
+#: onset is reproducible: RK4 steps and difference steps move it by ~1e-7 m).
+HEIGHT_TOL = 1e-7
+
+#: How the errors name the inputs (the command line passes its options).
+ONSET_NAMES = {
+    "period": "wave period",
+    "periods": "wave periods",
+    "heading": "heading",
+    "speed": "speed",
+    "depth": "depth",
+    "models": "models",
+    "steps": "steps per encounter period",
+    "hull": "hull",
+}
+
+
+# ------------------------------------------------------------------------- period maps
+
+
+@dataclass
+class PeriodMap:
+    """One model's period map over one encounter period (see the module docstring).
+
+    Attributes
+    ----------
+    state
+        Names of the state's coordinates (with their units).
+    active
+        Indices of the coordinates the orbit and the multipliers are taken over.
+    scale
+        Each coordinate's scale (the finite-difference step is :data:`FD_STEP` times it).
+    start
+        Where the orbit search starts (static balance, or the last orbit found).
+    run
+        ``run(x) -> (x after one period, the period's output rows)``.
+    summary
+        ``summary(x, out) -> dict``: the orbit's description for the JSON.
+    settle
+        Periods to run before the Newton iterations.
+    notes
+        What the map leaves out or how it was built.
+    """
+
+    state: list[str]
+    active: np.ndarray
+    scale: np.ndarray
+    start: np.ndarray
+    run: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+    summary: Callable[[np.ndarray, np.ndarray], dict]
+    settle: int = 0
+    notes: list[str] = field(default_factory=list)
+
+    def step(self, x: np.ndarray) -> np.ndarray:
+        """P(x), a non-finite state where the model diverged or capsized."""
+        return self.run(x)[0]
+
+
+def _reduced_map(hull: Any, wave: Any, te: float, steps: int) -> PeriodMap:
+    """The reduced model's period map in (theta, theta') (eqs 30a/31a)."""
+    import dataclasses
+
+    from hullsim.models import reduction
+    from hullsim.models.reduced import OK, R_OM, R_TH, ReducedParams, integrate
+
+    lin = hull.linear_coefficients(0.25)
+    gz, vs = hull.gz_tables(0.25)
+    p = ReducedParams.for_hull(hull, lin, gz, vs, -math.pi, math.pi)
+    along, note = reduction.plan(wave)
+    notes = [note] if note else []
+    if along:
+        p = dataclasses.replace(p, waves=reduction.wave_tables(hull, wave))
+        notes.append("reduction along-hull: " + reduction.REDUCTIONS["along-hull"])
+
+    def run(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        out, status = integrate(p, wave, float(x[0]), te, te / steps, omega0=float(x[1]))
+        end = out[-1, [R_TH, R_OM]] if status == OK else np.full(2, np.nan)
+        return end, out
+
+    def summary(x: np.ndarray, out: np.ndarray) -> dict:
+        return {
+            "roll_deg": math.degrees(x[0]),
+            "roll_rate_deg_s": math.degrees(x[1]),
+            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, R_TH]).max())),
+        }
+
+    theta_e = float(hull.restoring_fit(0.25).theta_e)
+    return PeriodMap(
+        ["roll_rad", "roll_rate_rad_s"],
+        np.arange(2),
+        np.array([1.0, lin.omega_roll]),
+        np.array([theta_e, 0.0]),
+        run,
+        summary,
+        notes=notes,
+    )
+
+
+def _coupled_map(hull: Any, wave: Any, te: float, steps: int, name: str) -> PeriodMap:
+    """The coupled or fk model's period map in (y, z, theta_a, y', z', theta_a')."""
+    from hullsim.hydrostatics import static_balance
+    from hullsim.models import MODELS
+    from hullsim.models.coupled import C_REL, C_Y, C_Z, OK, params_for
+
+    lin = hull.linear_coefficients(0.25)
+    model = MODELS[name].kernel(params_for(hull, lin), wave)  # type: ignore[attr-defined]
+    theta_e = float(hull.restoring_fit(0.25).theta_e)
+    z_eq = float(static_balance(hull, theta_e))
+    x0 = np.asarray(model.initial_state(theta_e, z_eq), float)
+
+    def run(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        out, status = model.integrate(x, te, te / steps)
+        end = out[-1, 1:7] if status == OK else np.full(6, np.nan)
+        return np.array(end), out
+
+    def summary(x: np.ndarray, out: np.ndarray) -> dict:
+        heave = out[:, C_Z] - z_eq
+        return {
+            "sway_m": float(x[0]),
+            "heave_range_m": [float(heave.min()), float(heave.max())],
+            "sway_drift_m_per_period": float(out[-1, C_Y] - out[0, C_Y]),
+            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, C_REL]).max())),
+            "abs_roll_deg": math.degrees(x[2]),
+        }
+
+    depth = max(hull.draught, 1e-3)
+    w = lin.omega_roll
+    return PeriodMap(
+        ["sway_m", "heave_m", "abs_roll_rad", "sway_rate_m_s", "heave_rate_m_s",
+         "abs_roll_rate_rad_s"],
+        np.arange(1, 6),
+        np.array([depth, depth, 1.0, depth * w, depth * w, w]),
+        x0,
+        run,
+        summary,
+        settle=SETTLE_PERIODS,
+        notes=[
+            "sway position neutral (no restoring in sway): the orbit and its multipliers "
+            "are taken over the other five coordinates with the sway held at its start"
+        ],
+    )  # fmt: skip
+
+
+def period_map(hull: Any, wave: Any, model: str, steps: int = DEFAULT_STEPS) -> PeriodMap:
+    """The period map of ``model`` (one of :data:`ONSET_MODELS`) in ``wave``.
+
+    Parameters
+    ----------
+    hull, wave
+        The hull and a regular sea met at a positive encounter frequency.
+    model
+        ``"reduced"`` (eqs 30a/31a), ``"coupled"`` (eqs 25-28) or ``"fk"`` (A1-A6).
+    steps
+        RK4 steps per encounter period.
+
+    Returns
+    -------
+    PeriodMap
+    """
+    te = float(wave.encounter_period)
+    if model == "reduced":
+        return _reduced_map(hull, wave, te, steps)
+    return _coupled_map(hull, wave, te, steps, model)
+
+
+# ------------------------------------------------------------------------ the orbit
+
+
+def monodromy(pmap: PeriodMap, x: np.ndarray) -> np.ndarray:
+    """dP/dx over the active coordinates at ``x``, by central differences (module docstring)."""
+    act = pmap.active
+    n = len(act)
+    m = np.empty((n, n))
+    for j, i in enumerate(act):
+        h = FD_STEP * pmap.scale[i]
+        xp, xm = x.copy(), x.copy()
+        xp[i] += h
+        xm[i] -= h
+        m[:, j] = (pmap.step(xp)[act] - pmap.step(xm)[act]) / (2.0 * h)
+    return m
+
+
+@dataclass
+class Orbit:
+    """A closed periodic orbit of a period map.
+
+    Attributes
+    ----------
+    x
+        Its state at t = 0 (all coordinates).
+    monodromy
+        dP/dx over the active coordinates.
+    multipliers
+        The monodromy's eigenvalues, largest modulus first.
+    closure
+        max |P(x) - x| / scale over the active coordinates.
+    out
+        The output rows of its period.
+    """
+
+    x: np.ndarray
+    monodromy: np.ndarray
+    multipliers: np.ndarray
+    closure: float
+    out: np.ndarray
+
+    @property
+    def largest(self) -> float:
+        """The largest multiplier's modulus."""
+        return float(abs(self.multipliers[0]))
+
+
+def close_orbit(
+    pmap: PeriodMap, x0: np.ndarray, settle: int = 0, guess: np.ndarray | None = None
+) -> Orbit:
+    """The periodic orbit of ``pmap`` near ``x0``: ``settle`` periods, then Newton.
+
+    Newton's method on P(x) - x = 0 over the active coordinates, with the monodromy
+    (:func:`monodromy`; to start with ``guess``, that of a nearby orbit) as Jacobian,
+    kept (a chord method) while the residual falls by half an iteration.
+
+    Raises
+    ------
+    HullsimError
+        Where the model diverges or the orbit does not close in
+        :data:`NEWTON_ITERATIONS`.
+    """
+    act, sc = pmap.active, pmap.scale[pmap.active]
+    x = np.array(x0, float)
+    for _ in range(settle):
+        x = pmap.step(x)
+    jac = None if guess is None else guess - np.eye(len(act))
+    prev = math.inf
+    for _ in range(NEWTON_ITERATIONS):
+        px, out = pmap.run(x)
+        if not np.all(np.isfinite(px)):
+            raise HullsimError("the model left the upright state within one encounter period")
+        r = (px - x)[act]
+        err = float(np.max(np.abs(r) / sc))
+        if err < CLOSURE:
+            m = monodromy(pmap, x)
+            mu = np.linalg.eigvals(m)
+            mu = mu[np.argsort(-np.abs(mu), kind="stable")]
+            return Orbit(x, m, mu, err, out)
+        if jac is None or err > 0.5 * prev:
+            jac = monodromy(pmap, x) - np.eye(len(act))
+        dx = np.linalg.lstsq(jac, -r, rcond=1e-12)[0]
+        x = x.copy()
+        x[act] += dx
+        prev = err
+    raise HullsimError(
+        f"the upright periodic orbit did not close in {NEWTON_ITERATIONS} Newton iterations "
+        f"(residual {err:.3g} of the state's scale)"
+    )
+
+
+# ------------------------------------------------------------------------ the onset
+
+
+def breaking_height(period: float, depth: float | None = None, g: float = 9.80665) -> float:
+    """Miche's breaking height 0.142 tanh(k d) lambda of a wave of ``period``, m."""
+    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
+
+    k = wavenumber(2.0 * math.pi / period, depth, g)
+    d = math.inf if depth is None else depth
+    return BREAKING_STEEPNESS * (math.tanh(k * d) if math.isfinite(d) else 1.0) * 2 * math.pi / k
+
+
+def _crossing(mu: complex) -> str:
+    """How the critical multiplier leaves the unit circle."""
+    if abs(mu.imag) <= 1e-6 * abs(mu):
+        if mu.real < 0:
+            return "-1: period doubling, roll at twice the encounter period (principal resonance)"
+        return "+1: roll at the encounter period (fundamental resonance)"
+    return "complex pair: a roll not locked to the encounter period (Neimark-Sacker)"
+
+
+def _multipliers_json(orb: Orbit) -> list[dict]:
+    return [{"re": float(m.real), "im": float(m.imag), "modulus": float(abs(m))}
+            for m in orb.multipliers]  # fmt: skip
+
+
+class _Tracker:
+    """f(H) = |mu|max - 1 of one model, each orbit warm-started from the nearest height."""
+
+    def __init__(self, hull: Any, sea: Callable[[float], Any], model: str, steps: int) -> None:
+        self.hull, self.sea, self.model, self.steps = hull, sea, model, steps
+        self.orbits: dict[float, Orbit] = {}
+        self.maps: dict[float, PeriodMap] = {}
+
+    def orbit(self, h: float) -> Orbit:
+        if h not in self.orbits:
+            pmap = period_map(self.hull, self.sea(h), self.model, self.steps)
+            if self.orbits:  # the orbit of the nearest height done: a close start
+                near = min(self.orbits, key=lambda k: abs(k - h))
+                orb = close_orbit(pmap, self.orbits[near].x, 0, self.orbits[near].monodromy)
+            else:
+                orb = close_orbit(pmap, pmap.start, pmap.settle)
+            self.orbits[h], self.maps[h] = orb, pmap
+        return self.orbits[h]
+
+    def __call__(self, h: float) -> float:
+        return self.orbit(h).largest - 1.0
+
+    def describe(self, h: float) -> dict:
+        orb, pmap = self.orbit(h), self.maps[h]
+        return {
+            "height_m": h,
+            "largest_multiplier": orb.largest,
+            "multipliers": _multipliers_json(orb),
+            "state": [pmap.state[i] for i in pmap.active],
+            "monodromy": orb.monodromy.tolist(),
+            "orbit": {
+                "start": dict(zip(pmap.state, map(float, orb.x), strict=True)),
+                "closure": orb.closure,
+                **pmap.summary(orb.x, orb.out),
+            },
+            "notes": pmap.notes,
+        }
+
+
+def model_onset(
+    hull: Any, sea: Callable[[float], Any], model: str, h_break: float, steps: int
+) -> dict:
+    """The onset height of one model (see the module docstring) as plain JSON.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    sea
+        ``sea(H)``: the regular sea of height H.
+    model
+        One of :data:`ONSET_MODELS`.
+    h_break
+        The breaking height, m (the top of the scan).
+    steps
+        RK4 steps per encounter period.
+
+    Returns
+    -------
+    dict
+        ``onset_height_m`` (None: no onset below breaking, or below ``scan_limit_m``
+        where the model has no upright orbit above it), ``verdict``, ``crossing`` and
+        the orbit at the onset (or at the highest height scanned): its multipliers,
+        monodromy and summary.
+    """
+    from scipy.optimize import brentq
+
+    f = _Tracker(hull, sea, model, steps)
+    heights = [h_break * (LOWEST + (1.0 - LOWEST) * i / (SCAN - 1)) for i in range(SCAN)]
+    heights[-1] = h_break * (1.0 - 1e-9)  # the breaking sea itself (the check is strict)
+    last, fl, stop = None, None, None
+    for h in heights:
+        try:
+            fh = f(h)
+        except HullsimError as exc:  # no upright orbit (no balance, divergence) above
+            stop = f"the {model} model has no upright orbit at H = {h:.4g} m ({exc})"
+            break
+        if last is not None and fl is not None and fl < 0.0 <= fh:
+            root = float(brentq(f, last, h, xtol=HEIGHT_TOL, rtol=4 * np.finfo(float).eps))
+            mu = f.orbit(root).multipliers[0]
+            return {
+                "onset_height_m": root,
+                "verdict": f"onset at H = {root:.6g} m",
+                "crossing": _crossing(complex(mu)),
+                "at_onset": f.describe(root),
+            }
+        if fl is None and fh >= 0.0:
+            return {
+                "onset_height_m": None,
+                "verdict": f"unstable already at the lowest height scanned, H = {h:.4g} m",
+                "crossing": None,
+                "at_onset": f.describe(h),
+            }
+        last, fl = h, fh
+    top = last if last is not None else heights[0]
+    verdict = "no onset below breaking" if stop is None else "no onset below " + stop
+    out: dict[str, Any] = {"onset_height_m": None, "verdict": verdict, "crossing": None}
+    out["highest_scanned"] = f.describe(top) if last is not None else None
+    return out
+
+
+def _mathieu(
+    hull: Any, period: float, heading_deg: float, speed: float, depth, h_break, near=None
+) -> dict:
+    """The Ince-Strutt estimate (:func:`hullsim.models.reduction.mathieu_onset`), first
+    bracketed within 2 % of ``near`` (the reduced model's onset, which it estimates)."""
+    from hullsim.models.reduction import mathieu_onset
+
+    wide = (LOWEST * h_break, h_break * (1 - 1e-9))
+    brackets = [wide]
+    if near is not None:
+        brackets.insert(0, (max(wide[0], 0.98 * near), min(wide[1], 1.02 * near)))
+    for lo, hi in brackets:
+        try:
+            est = mathieu_onset(
+                hull, period, heading_deg, bracket=(lo, hi), rtol=1e-6, speed=speed, depth=depth
+            )
+        except ValueError:  # no sign change in this bracket
+            continue
+        except HullsimError as exc:  # no balance in the sea
+            return {"height_m": None, "verdict": str(exc)}
+        return {**est, "verdict": f"onset at H = {est['height_m']:.6g} m"}
+    return {"height_m": None, "verdict": "no onset below breaking"}
+
+
+def check_models(models: object, what: str = "models") -> list[str]:
+    """The models named (a name, a comma-separated string or a list), each of
+    :data:`ONSET_MODELS`, else a :class:`HullsimError` naming ``what``."""
+    if isinstance(models, str):
+        models = [m.strip() for m in models.split(",")]
+    names = limits.as_list(models, what, "model names")
+    choose = f"choose from {', '.join(ONSET_MODELS)} (comma-separated)"
+    if not names:
+        raise HullsimError(f"{what}: no model named: {choose}")
+    for m in names:
+        if m == "canonical":
+            raise HullsimError(
+                f"{what}: the canonical model's onset is the Ince-Strutt estimate reported "
+                f"beside the others: {choose}"
+            )
+        if not isinstance(m, str) or m not in ONSET_MODELS:
+            raise HullsimError(f"{what}: {m!r} is not a model with an onset: {choose}")
+    if len(set(names)) != len(names):
+        raise HullsimError(f"{what}: a model is named twice in {','.join(names)}")
+    return [m for m in ONSET_MODELS if m in names]
+
+
+def _check_sea(hull: Any, period: object, heading_deg: object, speed: object, depth, n) -> tuple:
+    """The sea's inputs checked: (period, heading, speed, depth, omega_e)."""
+    from hullsim import waves
+
+    period = limits.WAVE_PERIOD.check(limits.real_number(period, n["period"]), n["period"])
+    heading_deg = limits.real_number(heading_deg, n["heading"])
+    speed = limits.SPEED.check(limits.real_number(speed, n["speed"]), n["speed"])
+    if depth is not None:
+        depth = limits.real_number(depth, n["depth"])
+    names = {"period": n["period"], "heading": n["heading"], "speed": n["speed"],
+             "depth": n["depth"]}  # fmt: skip
+    w = waves.regular(1e-3, period, heading_deg, depth, g=hull.g, speed=speed, names=names)
+    we = float(w.encounter_omega or 0.0)
+    if not we > 0.0:
+        kind = (
+            "zero (the ship rides with the wave)"
+            if we == 0.0
+            else (f"negative ({we:.4g} rad/s: the ship overtakes the waves)")
+        )
+        raise HullsimError(
+            f"{n['period']} {period:g} s: the encounter frequency at {n['speed']} {speed:g} m/s "
+            f"and {n['heading']} {heading_deg:g}° is {kind}; the upright orbit's period map "
+            "needs a positive encounter frequency"
+        )
+    return period, heading_deg, speed, depth, we
+
+
+@dataclass
+class Onset:
+    """The onset of parametric roll at one wave period (:func:`onset`).
+
+    Attributes
+    ----------
+    hull_name
+        The hull.
+    values
+        Plain JSON: the sea (``period_s``, ``heading_deg``, ``speed_m_s``,
+        ``encounter_period_s``, ``breaking_height_m``), ``models`` (name -> the dict of
+        :func:`model_onset`) and ``mathieu`` (the Ince-Strutt estimate).
+    """
+
+    hull_name: str
+    values: dict
+
+    def to_json(self) -> dict:
+        """``hullsim onset --json`` less the provenance block."""
+        return {"hull": self.hull_name, **self.values}
+
+    def text(self) -> str:
+        """The report of ``hullsim onset``."""
+        v = self.values
+        lines = [
+            f"{self.hull_name}: parametric roll onset at T = {v['period_s']:g} s, heading "
+            f"{v['heading_deg']:g}°, speed {v['speed_m_s']:g} m/s (T_e "
+            f"{v['encounter_period_s']:.4g} s; breaking at H = {v['breaking_height_m']:.4g} m)"
+        ]
+        for name, r in v["models"].items():
+            orb = r.get("at_onset") or r.get("highest_scanned")
+            mu = "" if orb is None else f", largest multiplier {orb['largest_multiplier']:.6f}"
+            lines.append(f"  {name:8s} {r['verdict']}{mu}")
+        m = v["mathieu"]
+        lines.append(f"  Ince-Strutt (reduced, mean and first harmonic of GM): {m['verdict']}")
+        return "\n".join(lines)
+
+
+def onset(
+    hull: Any,
+    period: float,
+    heading_deg: float = 180.0,
+    speed: float = 0.0,
+    models: str | Sequence[str] = ONSET_MODELS,
+    depth: float | None = None,
+    steps: int = DEFAULT_STEPS,
+    names: Mapping[str, str] | None = None,
+) -> Onset:
+    """The wave height at which the upright periodic orbit loses stability: ``hullsim onset``.
+
+    For each model, the root in H of the largest Floquet multiplier's modulus minus one
+    of the upright orbit's period map (module docstring; reduced eqs 30a/31a, coupled
+    eqs 25-28, fk Appendix A1-A6), between a small height and breaking; beside them the
+    Ince-Strutt estimate of the damped Mathieu equation (§3.3, Fig. 4) for the reduced
+    model's GM in waves.
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    period
+        Wave period T, s.
+    heading_deg, speed
+        Heading (180 head seas) and forward speed, m/s: the encounter frequency must be
+        positive.
+    models
+        Names of :data:`ONSET_MODELS` (a list or comma-separated).
+    depth
+        Water depth, m (None: deep water).
+    steps
+        RK4 steps per encounter period (:data:`hullsim.limits.ORBIT_STEPS`).
+    names
+        How the errors name the inputs (keys of :data:`ONSET_NAMES`).
+
+    Returns
+    -------
+    Onset
+        ``to_json()``: per model ``onset_height_m`` (None with the verdict "no onset
+        below breaking"), the multipliers, monodromy and orbit at the onset.
+    """
+    from hullsim import waves
+    from hullsim.hull import check_hull
+
+    n = {**ONSET_NAMES, **(names or {})}
+    check_hull(hull)
+    models = check_models(models, n["models"])
+    steps = limits.ORBIT_STEPS.check(steps, n["steps"])
+    period, heading_deg, speed, depth, we = _check_sea(hull, period, heading_deg, speed, depth, n)
+    h_break = breaking_height(period, depth, hull.g)
+
+    def sea(h: float):
+        return waves.regular(h, period, heading_deg, depth, g=hull.g, speed=speed)
+
+    values = {
+        "period_s": period,
+        "heading_deg": heading_deg,
+        "speed_m_s": speed,
+        "depth_m": depth,
+        "encounter_period_s": 2.0 * math.pi / we,
+        "breaking_height_m": h_break,
+        "steps_per_encounter_period": steps,
+        "models": {m: model_onset(hull, sea, m, h_break, steps) for m in models},
+    }
+    near = values["models"].get("reduced", {}).get("onset_height_m")
+    values["mathieu"] = _mathieu(hull, period, heading_deg, speed, depth, h_break, near)
+    return Onset(hull.name, values)
+
+
+# ------------------------------------------------------------------------ the chart
+
+
+def onset_point(
+    hull: str,
+    overrides: list,
+    period: float,
+    heading_deg: float,
+    speed: float,
+    depth: float | None,
+    models: list[str],
+    steps: int,
+) -> dict:
+    """One period of the susceptibility chart: a sweep point (plain JSON, :func:`onset`)."""
+    from hullsim.dynamics.capsize_diagram import _hull_for
+
+    h = _hull_for(hull, tuple(tuple(o) for o in overrides))
+    return onset(h, period, heading_deg, speed, models, depth, steps).values
+
+
+@dataclass
+class OnsetChart:
+    """The susceptibility chart (:func:`onset_sweep`): onset height against encounter period.
+
+    Attributes
+    ----------
+    hull_name
+        The hull.
+    rows
+        One :attr:`Onset.values` per period, in the order swept.
+    models
+        The models.
+    stats, out_dir
+        The sweep's :class:`hullsim.sweep.SweepStats` and folder.
+    """
+
+    hull_name: str
+    rows: list[dict]
+    models: list[str]
+    stats: Any
+    out_dir: str | None = None
+
+    def to_json(self) -> dict:
+        """``hullsim onset --wave-period START:STOP:STEP --json`` less the provenance."""
+        return {
+            "hull": self.hull_name,
+            "models": self.models,
+            "periods": self.rows,
+            "sweep": {
+                "computed": len(self.stats.computed),
+                "reused": len(self.stats.reused),
+                "out": self.out_dir,
+            },
+        }
+
+    def table(self) -> tuple[list[str], list[list[float]]]:
+        """The chart's columns and rows (NaN: no onset below breaking)."""
+        head = ["period_s", "encounter_period_s", "breaking_height_m"]
+        head += [f"{m}_onset_m" for m in self.models] + ["mathieu_onset_m"]
+        rows = []
+        for r in self.rows:
+            vals = [r["period_s"], r["encounter_period_s"], r["breaking_height_m"]]
+            vals += [r["models"][m]["onset_height_m"] for m in self.models]
+            vals.append(r["mathieu"]["height_m"])
+            rows.append([math.nan if v is None else float(v) for v in vals])
+        return head, rows
+
+    def csv_text(self, comment: str) -> str:
+        """The chart as CSV (empty cells: no onset below breaking)."""
+        head, rows = self.table()
+        lines = [f"# {comment}", ",".join(head)]
+        lines += [",".join("" if math.isnan(v) else f"{v:.10g}" for v in r) for r in rows]
+        return "\n".join(lines) + "\n"
+
+    def text(self) -> str:
+        """The chart as a table."""
+        head, rows = self.table()
+        out = [f"{self.hull_name}: parametric roll onset height, m (- : none below breaking)"]
+        out.append("  ".join(f"{h:>18s}" for h in head))
+        out += ["  ".join(f"{'-' if math.isnan(v) else f'{v:.6g}':>18s}" for v in r) for r in rows]
+        return "\n".join(out)
+
+
+def onset_sweep(
+    hull: str,
+    overrides: Mapping[str, Any] | None,
+    periods: Sequence[float],
+    heading_deg: float = 180.0,
+    speed: float = 0.0,
+    models: str | Sequence[str] = ONSET_MODELS,
+    depth: float | None = None,
+    steps: int = DEFAULT_STEPS,
+    *,
+    out_dir: str | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    checked: Callable[[], None] | None = None,
+    names: Mapping[str, str] | None = None,
+) -> OnsetChart:
+    """:func:`onset` over wave periods, the susceptibility chart: a resumable Dask sweep.
+
+    Parameters
+    ----------
+    hull, overrides
+        The hull as for :func:`hullsim.load_hull` (name or path, and loading overrides),
+        so that workers can load it.
+    periods
+        Wave periods, s; each met at a positive encounter frequency.
+    heading_deg, speed, models, depth, steps
+        As for :func:`onset`.
+    out_dir, scheduler, workers
+        Keep each finished period in ``out_dir`` (a rerun resumes); an existing Dask
+        scheduler; local worker processes (:func:`hullsim.sweep.run_sweep`).
+    checked
+        Called once every period has been checked, before the first is submitted.
+    names
+        How the errors name the inputs (keys of :data:`ONSET_NAMES` and of
+        :data:`hullsim.sweep.SWEEP_NAMES`).
+
+    Returns
+    -------
+    OnsetChart
+    """
+    from hullsim.hull import check_overrides, load_hull
+    from hullsim.sweep import Point, run_sweep
+
+    n = {**ONSET_NAMES, **(names or {})}
+    if not isinstance(hull, str | os.PathLike):
+        raise HullsimError(
+            f"{n['hull']} must be a hull's name or path (each point of the sweep loads it), "
+            f"got {type(hull).__name__}"
+        )
+    periods = [limits.real_number(t, n["periods"]) for t in limits.as_list(periods, n["periods"])]
+    if not periods:
+        raise HullsimError(f"a chart needs {n['periods']}")
+    limits.SWEEP_POINTS.check(len(periods), n["periods"])
+    overrides = check_overrides(overrides)
+    h = load_hull(str(hull), **overrides)
+    models = check_models(models, n["models"])
+    steps = limits.ORBIT_STEPS.check(steps, n["steps"])
+    checked_sea = [_check_sea(h, t, heading_deg, speed, depth, n) for t in periods]
+    heading_deg, speed, depth = checked_sea[0][1:4]
+    if checked is not None:
+        checked()
+    common = {
+        "hull": str(hull),
+        "overrides": sorted([k, v] for k, v in overrides.items()),
+        "heading_deg": heading_deg,
+        "speed": speed,
+        "depth": depth,
+        "models": models,
+        "steps": steps,
+    }
+    points = [
+        Point(f"T{j:03d}", onset_point, {"period": c[0], **common})
+        for j, c in enumerate(checked_sea)
+    ]
+    res, stats = run_sweep(
+        points,
+        out_dir,
+        {"kind": "onset", "hull_digest": h.digest},
+        scheduler=scheduler,
+        workers=workers,
+        label="onset chart",
+        names=n,
+    )
+    rows = [res[p.key] for p in points]
+    return OnsetChart(h.name, rows, models, stats, None if out_dir is None else str(out_dir))

@@ -1,0 +1,115 @@
+"""``hullsim onset``: the parametric-roll onset height by Floquet multipliers, one period or
+the susceptibility chart (:mod:`hullsim.dynamics.onset`)."""
+
+from __future__ import annotations
+
+import argparse
+
+from hullsim import limits
+from hullsim.errors import HullsimError
+from hullsim.ui.common import (
+    LOADING_OPTIONS,
+    SWEEP_OPTIONS,
+    add_hull_args,
+    add_output_args,
+    add_sweep_args,
+    add_wave_args,
+    checks_done,
+    count_arg,
+    finish,
+    flags,
+    hull_overrides,
+    load_hull_from_args,
+    parse_range,
+)
+
+#: How :func:`hullsim.dynamics.onset.onset` names its inputs on the command line.
+ONSET_OPTIONS = flags(
+    "heading", "speed", "depth", "models", "steps", period="--wave-period",
+    periods="--wave-period", hull="HULL",
+)  # fmt: skip
+
+
+def register(sub) -> None:
+    """Add the ``onset`` command to the CLI's subparsers."""
+    p = sub.add_parser(
+        "onset",
+        help="parametric roll onset height by Floquet multipliers (reduced, coupled, fk)",
+        description="The wave height at which the upright periodic orbit (heave and sway "
+        "oscillating, roll zero in head seas) loses stability: the largest Floquet multiplier "
+        "of the period map over one encounter period leaves the unit circle (reduced: 2x2 in "
+        "roll; coupled and fk: heave, roll and the rates about the heave-sway orbit), found "
+        "by brentq between a small height and breaking; beside it the Ince-Strutt estimate "
+        "from the mean and first harmonic of GM in waves. With a range START:STOP:STEP of "
+        "periods, the susceptibility chart as a resumable Dask sweep (--csv, --png).",
+    )
+    add_hull_args(p)
+    g = p.add_argument_group("sea")
+    add_wave_args(g, heading=180.0, height=None, speed=True,
+                  period="wave period T, s, or START:STOP:STEP for the chart")  # fmt: skip
+    p.set_defaults(wave_period=None)
+    for a in g._group_actions:  # the period is one number or a range: parsed below
+        if a.dest == "wave_period":
+            a.type = str
+    r = p.add_argument_group("onset")
+    r.add_argument(
+        "--models",
+        default="reduced,coupled,fk",
+        metavar="LIST",
+        help="comma-separated models (default reduced,coupled,fk)",
+    )
+    r.add_argument(
+        "--steps",
+        type=count_arg(limits.ORBIT_STEPS),
+        default=64,
+        help="RK4 steps per encounter period (default 64)",
+    )
+    p.add_argument("--csv", metavar="FILE", help="write the chart's table to FILE")
+    add_sweep_args(p)
+    add_output_args(p, png="write the susceptibility chart (a range of periods) to FILE")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Execute ``hullsim onset``."""
+    if args.wave_period is None:
+        raise HullsimError("--wave-period is required (a period, s, or START:STOP:STEP)")
+    periods = parse_range(args.wave_period, "--wave-period")
+    if len(periods) == 1 and (args.csv or args.png or args.out or args.scheduler or args.workers):
+        raise HullsimError(
+            "--csv, --png, --out, --scheduler and --workers apply to a chart: give "
+            "--wave-period as START:STOP:STEP"
+        )
+    if len(periods) == 1:
+        return _run_one(args, periods[0])
+    return _run_chart(args, periods)
+
+
+def _run_one(args: argparse.Namespace, period: float) -> int:
+    from hullsim.dynamics.onset import onset
+
+    hull = load_hull_from_args(args)
+    res = onset(
+        hull, period, args.heading, args.speed, args.models, args.depth, args.steps,
+        names=ONSET_OPTIONS,
+    )  # fmt: skip
+    return finish(args, res, hull)
+
+
+def _run_chart(args: argparse.Namespace, periods: list[float]) -> int:
+    from hullsim.dynamics.onset import onset_sweep
+
+    names = {**ONSET_OPTIONS, **SWEEP_OPTIONS, **LOADING_OPTIONS}
+    res = onset_sweep(
+        args.hull, hull_overrides(args), periods, args.heading, args.speed, args.models,
+        args.depth, args.steps, out_dir=args.out, scheduler=args.scheduler,
+        workers=args.workers, checked=checks_done, names=names,
+    )  # fmt: skip
+
+    def plot(path: str) -> None:
+        from viz.onset_plots import plot_chart
+
+        head, rows = res.table()
+        plot_chart(head, rows, res.models, path, title=f"{res.hull_name}: parametric roll onset")
+
+    return finish(args, res, None, plot, csv="table")
