@@ -132,22 +132,26 @@ def test_phase_count_is_a_limit(trawler):
 
 def test_parametric_onset_against_mathieu(trawler):
     """Head seas at omega_e = 2 omega_roll: the wave height at which the reduced model's
-    upright state starts to grow equals, to 5 %, the Ince-Strutt prediction for the same
-    hull's mean GM, GM-in-waves amplitude and linear damping.
+    upright state loses stability (its largest Floquet multiplier leaves the unit circle,
+    :mod:`hullsim.dynamics.onset`) equals, to 0.5 %, the Ince-Strutt prediction for the
+    same hull's mean GM, GM-in-waves amplitude and linear damping.
 
     The trawler with 1 % of critical roll damping and no quadratic term (the quadratic
-    term has no linear part at the upright state, so it does not move the onset; at the
-    hull's own 5 % the onset lies beyond breaking).  Measured: 1.959 m against 1.952 m
-    predicted (0.3 %), where G = 0.198 at beta = 0.019 and omega = 1.90 (the mean GM in
-    waves, 0.794 m against 0.718 m in still water, detunes the ratio from 2)."""
+    term has no linear part at the upright state, so it does not move the onset).
+    Measured: 1.9533 m against 1.9523 m predicted (0.05 %), where G = 0.198 at beta =
+    0.019 and omega = 1.90 (the mean GM in waves, 0.794 m against 0.718 m in still water,
+    detunes the ratio from 2); the prediction keeps only the first harmonic of GM."""
+    from hullsim.dynamics.onset import model_onset
+
     hy = dataclasses.replace(trawler.hydro, roll_damping_ratio=0.01, roll_damping_quadratic=0.0)
     h = dataclasses.replace(trawler, hydro=hy)
     period = mapping.linear_coefficients(h).roll_period / 2
     pred = reduction.mathieu_onset(h, period, bracket=(1.7, 2.2), rtol=1e-3)
     assert pred["G"] == pytest.approx(pred["G_critical"], rel=1e-2)  # at the H found
     assert pred["omega"] == pytest.approx(2 * math.sqrt(0.7176 / pred["gm_mean_m"]), rel=1e-3)
-    onset = reduction.onset_height(h, period, bracket=(1.7, 2.2), rtol=5e-3)
-    assert onset == pytest.approx(pred["height_m"], rel=0.05)
+    sea = lambda H: waves.regular(H, period, 180.0, g=h.g)  # noqa: E731
+    onset = model_onset(h, sea, "reduced", 2.5, 64)["onset_height_m"]
+    assert onset == pytest.approx(pred["height_m"], rel=5e-3)
 
 
 # ------------------------------------------------------------------- the issue's trawler
