@@ -76,9 +76,13 @@ SCAN = 6
 #: The lowest height of the scan, as a fraction of the breaking height.
 LOWEST = 0.02
 
-#: brentq's absolute tolerance on the onset height, m (a tenth of the 1e-6 m to which the
-#: onset is reproducible: RK4 steps and difference steps move it by ~1e-7 m).
+#: brentq's absolute tolerance on the onset height of one period, m (a tenth of the 1e-6 m
+#: to which the onset is reproducible: RK4 steps and difference steps move it by ~1e-7 m).
 HEIGHT_TOL = 1e-7
+
+#: ... and of the chart's periods, m (a millimetre is below what a chart can show, and
+#: halves the heights computed where the model is only piecewise smooth in H).
+CHART_HEIGHT_TOL = 1e-4
 
 #: How the errors name the inputs (the command line passes its options).
 ONSET_NAMES = {
@@ -397,8 +401,39 @@ class _Tracker:
         }
 
 
+def _root(f: _Tracker, lo: float, hi: float, tol: float) -> float:
+    """The onset height in [lo, hi], where f(lo) < 0 <= f(hi), by brentq.
+
+    Where the largest multiplier at ``hi`` is real, the root is that of det(M + I) (a
+    multiplier through -1) or det(M - I) (through +1): the characteristic polynomial at
+    -1 or +1 is smooth in H where max |mu| is not (the modulus of a complex pair is the
+    damping's, constant in H, until the pair meets on the real axis), so brentq takes
+    fewer heights.  Otherwise (a complex pair leaving the circle, or no sign change of
+    that determinant) the root of f itself.
+    """
+    from scipy.optimize import brentq
+
+    mu = complex(f.orbit(hi).multipliers[0])
+    g: Callable[[float], float] = f
+    if abs(mu.imag) <= 1e-6 * abs(mu):
+        side = 1.0 if mu.real < 0 else -1.0
+
+        def g(h: float) -> float:
+            m = f.orbit(h).monodromy
+            return float(np.linalg.det(m + side * np.eye(len(m))))
+
+        if not g(lo) * g(hi) < 0.0:
+            g = f
+    return float(brentq(g, lo, hi, xtol=tol, rtol=4 * np.finfo(float).eps))
+
+
 def model_onset(
-    hull: Any, sea: Callable[[float], Any], model: str, h_break: float, steps: int
+    hull: Any,
+    sea: Callable[[float], Any],
+    model: str,
+    h_break: float,
+    steps: int,
+    tol: float = HEIGHT_TOL,
 ) -> dict:
     """The onset height of one model (see the module docstring) as plain JSON.
 
@@ -414,17 +449,17 @@ def model_onset(
         The breaking height, m (the top of the scan).
     steps
         RK4 steps per encounter period.
+    tol
+        brentq's tolerance on the height, m.
 
     Returns
     -------
     dict
-        ``onset_height_m`` (None: no onset below breaking, or below ``scan_limit_m``
-        where the model has no upright orbit above it), ``verdict``, ``crossing`` and
-        the orbit at the onset (or at the highest height scanned): its multipliers,
-        monodromy and summary.
+        ``onset_height_m`` (None: no onset below breaking, or below the height where
+        the model has no upright orbit, which the verdict names), ``verdict``,
+        ``crossing`` and the orbit at the onset (``at_onset``; ``highest_scanned``
+        where there is none): its multipliers, monodromy and summary.
     """
-    from scipy.optimize import brentq
-
     f = _Tracker(hull, sea, model, steps)
     heights = [h_break * (LOWEST + (1.0 - LOWEST) * i / (SCAN - 1)) for i in range(SCAN)]
     heights[-1] = h_break * (1.0 - 1e-9)  # the breaking sea itself (the check is strict)
@@ -436,7 +471,7 @@ def model_onset(
             stop = f"the {model} model has no upright orbit at H = {h:.4g} m ({exc})"
             break
         if last is not None and fl is not None and fl < 0.0 <= fh:
-            root = float(brentq(f, last, h, xtol=HEIGHT_TOL, rtol=4 * np.finfo(float).eps))
+            root = _root(f, last, h, tol)
             mu = f.orbit(root).multipliers[0]
             return {
                 "onset_height_m": root,
@@ -460,7 +495,14 @@ def model_onset(
 
 
 def _mathieu(
-    hull: Any, period: float, heading_deg: float, speed: float, depth, h_break, near=None
+    hull: Any,
+    period: float,
+    heading_deg: float,
+    speed: float,
+    depth,
+    h_break,
+    near=None,
+    tol: float = HEIGHT_TOL,
 ) -> dict:
     """The Ince-Strutt estimate (:func:`hullsim.models.reduction.mathieu_onset`), first
     bracketed within 2 % of ``near`` (the reduced model's onset, which it estimates)."""
@@ -473,7 +515,13 @@ def _mathieu(
     for lo, hi in brackets:
         try:
             est = mathieu_onset(
-                hull, period, heading_deg, bracket=(lo, hi), rtol=1e-6, speed=speed, depth=depth
+                hull,
+                period,
+                heading_deg,
+                bracket=(lo, hi),
+                rtol=max(tol / hi, 1e-9),
+                speed=speed,
+                depth=depth,
             )
         except ValueError:  # no sign change in this bracket
             continue
@@ -579,6 +627,7 @@ def onset(
     depth: float | None = None,
     steps: int = DEFAULT_STEPS,
     names: Mapping[str, str] | None = None,
+    tolerance: float = HEIGHT_TOL,
 ) -> Onset:
     """The wave height at which the upright periodic orbit loses stability: ``hullsim onset``.
 
@@ -605,6 +654,9 @@ def onset(
         RK4 steps per encounter period (:data:`hullsim.limits.ORBIT_STEPS`).
     names
         How the errors name the inputs (keys of :data:`ONSET_NAMES`).
+    tolerance
+        The root-finder's tolerance on the heights, m (:data:`HEIGHT_TOL`; the chart's
+        :data:`CHART_HEIGHT_TOL`).
 
     Returns
     -------
@@ -620,6 +672,9 @@ def onset(
     models = check_models(models, n["models"])
     steps = limits.ORBIT_STEPS.check(steps, n["steps"])
     period, heading_deg, speed, depth, we = _check_sea(hull, period, heading_deg, speed, depth, n)
+    tol = limits.real_number(tolerance, "tolerance")
+    if not 0.0 < tol <= 0.1:
+        raise HullsimError(f"tolerance must be within (0, 0.1] m, got {tol:g}")
     h_break = breaking_height(period, depth, hull.g)
 
     def sea(h: float):
@@ -633,10 +688,11 @@ def onset(
         "encounter_period_s": 2.0 * math.pi / we,
         "breaking_height_m": h_break,
         "steps_per_encounter_period": steps,
-        "models": {m: model_onset(hull, sea, m, h_break, steps) for m in models},
+        "height_tolerance_m": tol,
+        "models": {m: model_onset(hull, sea, m, h_break, steps, tol) for m in models},
     }
     near = values["models"].get("reduced", {}).get("onset_height_m")
-    values["mathieu"] = _mathieu(hull, period, heading_deg, speed, depth, h_break, near)
+    values["mathieu"] = _mathieu(hull, period, heading_deg, speed, depth, h_break, near, tol)
     return Onset(hull.name, values)
 
 
@@ -653,11 +709,14 @@ def onset_point(
     models: list[str],
     steps: int,
 ) -> dict:
-    """One period of the susceptibility chart: a sweep point (plain JSON, :func:`onset`)."""
+    """One period of the susceptibility chart: a sweep point (plain JSON, :func:`onset` to
+    :data:`CHART_HEIGHT_TOL`)."""
     from hullsim.dynamics.capsize_diagram import _hull_for
 
     h = _hull_for(hull, tuple(tuple(o) for o in overrides))
-    return onset(h, period, heading_deg, speed, models, depth, steps).values
+    return onset(
+        h, period, heading_deg, speed, models, depth, steps, tolerance=CHART_HEIGHT_TOL
+    ).values
 
 
 @dataclass

@@ -45,12 +45,12 @@ def register(sub) -> None:
     )
     add_hull_args(p)
     g = p.add_argument_group("sea")
-    add_wave_args(g, heading=180.0, height=None, speed=True,
-                  period="wave period T, s, or START:STOP:STEP for the chart")  # fmt: skip
-    p.set_defaults(wave_period=None)
-    for a in g._group_actions:  # the period is one number or a range: parsed below
-        if a.dest == "wave_period":
-            a.type = str
+    g.add_argument(
+        "--wave-period",
+        metavar="T",
+        help="wave period T, s, or START:STOP:STEP (STOP included) for the chart",
+    )
+    add_wave_args(g, heading=180.0, height=None, period=None, speed=True)
     r = p.add_argument_group("onset")
     r.add_argument(
         "--models",
