@@ -129,6 +129,8 @@ def test_bad_input_is_one_line_naming_it(trawler):
         onset_mod.onset(trawler, 3.4, steps=3)
     with pytest.raises(HullsimError, match="wave period"):
         onset_mod.onset(trawler, -1.0)
+    with pytest.raises(HullsimError, match="at heading 135° the sea varies across the hull"):
+        onset_mod.onset(trawler, 3.4, 135.0, models="reduced,coupled")
     with pytest.raises(HullsimError, match="hull's name or path"):
         onset_mod.onset_sweep(trawler, None, [3.4])
 
@@ -138,6 +140,7 @@ def test_bad_input_is_one_line_naming_it(trawler):
     [
         (["--wave-period", "3.4", "--speed", "20", "--heading", "0"], "is negative"),
         (["--wave-period", "3.4", "--models", "canonical"], "--models"),
+        (["--wave-period", "3.4", "--heading", "90", "--models", "fk"], "--heading 90°"),
         (["--wave-period", "3.4", "--steps", "5"], "--steps"),
         (["--wave-period", "x"], "--wave-period"),
         (["--wave-period", "3.4", "--png", "a.png"], "apply to a chart"),

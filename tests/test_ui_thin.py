@@ -137,6 +137,10 @@ SAME = {
         + ["--wave-period", "8", "--duration", "32"],
         lambda: hullsim.validate(_load("box-2to1", stations=4), hullsim.sea(1.5, 8.0), 32.0),
     ),
+    "onset": (
+        ["onset", "trawler", "--wave-period", "3.4", "--models", "reduced"],
+        lambda: hullsim.onset(_load("trawler"), 3.4, models=["reduced"]),
+    ),
     "validate sweep": (
         ["validate", "box-2to1", "--stations", "4", "--wave-height", "1.5"]
         + ["--sweep-period", "8:10:2", "--duration", "30", "--dt", "0.05"],

@@ -23,7 +23,9 @@ The models (:data:`hullsim.models.MODELS`):
   theta_a').  The sway position y is neutral (nothing restores it: in head and following
   seas the sea is the same at every y, so dP/dy is the unit vector and its multiplier is
   1 exactly); the orbit is found, and its multipliers taken, over the other five with y
-  held at its start.  The orbit is first settled (:data:`SETTLE_PERIODS` periods from
+  held at its start.  In a sea that varies across the hull (sin mu != 0) that does not
+  hold, and these two models are refused there (:func:`check_heading`).  The orbit is
+  first settled (:data:`SETTLE_PERIODS` periods from
   static balance) and then closed by Newton's method on P(x) - x (the chord of the last
   monodromy while it contracts), to :data:`CLOSURE` of each coordinate's scale.
 
@@ -217,8 +219,8 @@ def _coupled_map(hull: Any, wave: Any, te: float, steps: int, name: str) -> Peri
         summary,
         settle=SETTLE_PERIODS,
         notes=[
-            "sway position neutral (no restoring in sway): the orbit and its multipliers "
-            "are taken over the other five coordinates with the sway held at its start"
+            "sway position neutral (no restoring in sway, the sea the same at every sway): "
+            "the orbit and its multipliers are taken over the other five coordinates"
         ],
     )  # fmt: skip
 
@@ -553,6 +555,25 @@ def check_models(models: object, what: str = "models") -> list[str]:
     return [m for m in ONSET_MODELS if m in names]
 
 
+def check_heading(models: Sequence[str], heading_deg: float, names: Mapping[str, str]) -> None:
+    """Refuse the coupled and fk models in a sea that varies across the hull.
+
+    Their upright orbit is found with the sway position held (module docstring): exact
+    where the sea is the same at every sway position (head and following seas, sin mu =
+    0).  Where it is not, the hull riding each particle is another orbit (and a mean
+    drift force, in bow and quartering seas, leaves no periodic orbit at all), which this
+    study does not follow.
+    """
+    across = [m for m in models if m != "reduced"]
+    if across and abs(math.sin(math.radians(heading_deg))) > 1e-9:
+        raise HullsimError(
+            f"{names['models']} {','.join(across)}: the upright orbit of the heave-sway models "
+            f"is found in a sea that is the same at every sway position (head and following "
+            f"seas, {names['heading']} 180 or 0); at {names['heading']} {heading_deg:g}° the "
+            f"sea varies across the hull: name reduced alone there"
+        )
+
+
 def _check_sea(hull: Any, period: object, heading_deg: object, speed: object, depth, n) -> tuple:
     """The sea's inputs checked: (period, heading, speed, depth, omega_e)."""
     from hullsim import waves
@@ -672,6 +693,7 @@ def onset(
     models = check_models(models, n["models"])
     steps = limits.ORBIT_STEPS.check(steps, n["steps"])
     period, heading_deg, speed, depth, we = _check_sea(hull, period, heading_deg, speed, depth, n)
+    check_heading(models, heading_deg, n)
     tol = limits.real_number(tolerance, "tolerance")
     if not 0.0 < tol <= 0.1:
         raise HullsimError(f"tolerance must be within (0, 0.1] m, got {tol:g}")
@@ -839,6 +861,7 @@ def onset_sweep(
     h = load_hull(str(hull), **overrides)
     models = check_models(models, n["models"])
     steps = limits.ORBIT_STEPS.check(steps, n["steps"])
+    check_heading(models, limits.real_number(heading_deg, n["heading"]), n)
     checked_sea = [_check_sea(h, t, heading_deg, speed, depth, n) for t in periods]
     heading_deg, speed, depth = checked_sea[0][1:4]
     if checked is not None:
