@@ -59,6 +59,10 @@ ONSET_MODELS: tuple[str, ...] = ("reduced", "coupled", "fk")
 #: RK4 steps per encounter period (default; :data:`hullsim.limits.ORBIT_STEPS`).
 DEFAULT_STEPS = 64
 
+#: The fewest RK4 steps in the period of the model's fastest motion (roll, heave, the
+#: damping's times): a long encounter period (following seas under way) takes more steps.
+MIN_STEPS_FASTEST = 40
+
 #: Relative central-difference step of the monodromy (see the module docstring).
 FD_STEP = 1e-5
 
@@ -124,6 +128,8 @@ class PeriodMap:
         Periods to run before the Newton iterations.
     notes
         What the map leaves out or how it was built.
+    steps
+        RK4 steps per encounter period.
     """
 
     state: list[str]
@@ -134,6 +140,7 @@ class PeriodMap:
     summary: Callable[[np.ndarray, np.ndarray], dict]
     settle: int = 0
     notes: list[str] = field(default_factory=list)
+    steps: int = DEFAULT_STEPS
 
     def step(self, x: np.ndarray) -> np.ndarray:
         """P(x), a non-finite state where the model diverged or capsized."""
@@ -235,16 +242,25 @@ def period_map(hull: Any, wave: Any, model: str, steps: int = DEFAULT_STEPS) -> 
     model
         ``"reduced"`` (eqs 30a/31a), ``"coupled"`` (eqs 25-28) or ``"fk"`` (A1-A6).
     steps
-        RK4 steps per encounter period.
+        RK4 steps per encounter period, raised where fewer would give less than
+        :data:`MIN_STEPS_FASTEST` steps in the model's fastest motion
+        (:func:`hullsim.models.simulate.fastest_motion`: a long encounter period under way).
 
     Returns
     -------
     PeriodMap
     """
+    from hullsim.models.simulate import fastest_motion
+
     te = float(wave.encounter_period)
+    fast, _ = fastest_motion(hull, hull.linear_coefficients(0.25), wave, [model])
+    steps = max(steps, math.ceil(MIN_STEPS_FASTEST * te / fast))
     if model == "reduced":
-        return _reduced_map(hull, wave, te, steps)
-    return _coupled_map(hull, wave, te, steps, model)
+        pm = _reduced_map(hull, wave, te, steps)
+    else:
+        pm = _coupled_map(hull, wave, te, steps, model)
+    pm.steps = steps
+    return pm
 
 
 # ------------------------------------------------------------------------ the orbit
@@ -390,6 +406,7 @@ class _Tracker:
         orb, pmap = self.orbit(h), self.maps[h]
         return {
             "height_m": h,
+            "steps_per_encounter_period": pmap.steps,
             "largest_multiplier": orb.largest,
             "multipliers": _multipliers_json(orb),
             "state": [pmap.state[i] for i in pmap.active],
