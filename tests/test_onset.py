@@ -91,7 +91,7 @@ def test_below_the_tongue_the_roll_pair_has_the_damping_modulus(trawler):
 @pytest.mark.slow
 def test_coupled_onset_against_a_direct_simulation():
     """The Wigley hull (16 stations, 1 % roll damping) in head seas at omega_e = 2
-    omega_roll: the coupled model's onset (0.41 m; its heave, at omega_heave / omega_roll
+    omega_roll: the coupled model's onset (0.42 m; its heave, at omega_heave / omega_roll
     1.85, drives the roll far below the reduced model's 5.9 m).  A direct run of
     :func:`hullsim.simulate` from 0.5° decays at 0.99 H_onset and grows at 1.01 H_onset:
     the onset is right to 1 % in H.  The growth per period, from the roll peaks over 200
