@@ -34,11 +34,12 @@ def plot_chart(head: list[str], rows: list[list[float]], models: list[str], path
     te = col["encounter_period_s"]
     fig, ax = plt.subplots(figsize=(7.5, 5.0), dpi=110)
     ax.plot(te, col["breaking_height_m"], color="k", lw=1.2, label="breaking (H/λ = 0.142)")
-    ax.plot(te, col["mathieu_onset_m"], color="0.5", ls="--", lw=1.2,
-            label="Ince-Strutt (reduced GM in waves)")  # fmt: skip
     for m in models:
         c, mk = STYLES.get(m, ("tab:purple", "x"))
         ax.plot(te, col[f"{m}_onset_m"], color=c, marker=mk, ms=4, lw=1.2, label=f"{m} (Floquet)")
+    # on top of the reduced model's curve, which it estimates (they often coincide)
+    ax.plot(te, col["mathieu_onset_m"], color="k", ls=(0, (4, 3)), lw=1.0, zorder=5,
+            label="Ince-Strutt (reduced GM in waves)")  # fmt: skip
     ax.set_xlabel("encounter period T_e, s")
     ax.set_ylabel("onset wave height H, m")
     ax.set_ylim(bottom=0.0)
