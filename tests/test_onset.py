@@ -10,6 +10,7 @@ for the reduced model, and a direct long simulation of the coupled model through
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 
 import numpy as np
@@ -145,6 +146,8 @@ def test_bad_input_is_one_line_naming_it(trawler):
         (["--wave-period", "x"], "--wave-period"),
         (["--wave-period", "3.4", "--png", "a.png"], "apply to a chart"),
         ([], "--wave-period is required"),
+        (["--wave-period", "3:4:1", "--speed", "0:1:1"], "sweeps one of --wave-period and"),
+        (["--wave-period", "3.4", "--speed", "0:40:10"], "--speed = 40 m/s"),
     ],
 )
 def test_the_command_line_refuses_in_one_line(argv, text, capsys):
@@ -161,13 +164,29 @@ def test_the_chart_is_a_resumable_sweep(tmp_path, capsys):
 
     argv = ["onset", "trawler", "--wave-period", "3.3:3.4:0.1", "--models", "reduced"]
     argv += ["--out", str(tmp_path / "s"), "--csv", str(tmp_path / "c.csv"), "--json"]
+    argv += ["--png", str(tmp_path / "c.png")]
     assert main(argv) == 0
-    import json
-
     first = json.loads(capsys.readouterr().out)
     assert first["sweep"]["computed"] == 2
     assert main(argv) == 0
     again = json.loads(capsys.readouterr().out)
     assert again["sweep"]["reused"] == 2 and again["periods"] == first["periods"]
     rows = (tmp_path / "c.csv").read_text().splitlines()
-    assert rows[1].startswith("period_s,") and len(rows) == 4
+    assert rows[1].startswith("period_s,speed_m_s,") and len(rows) == 4
+    assert (tmp_path / "c.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_chart_over_speeds_meets_the_encounter_periods(trawler):
+    """Head seas under way: each speed's row is met at omega_e = omega + k U (the
+    dispersion relation and the Doppler shift, to rounding); the onset falls with speed
+    here as the encounter period nears omega_e = 2 omega_roll (4.54 m at rest, T_e 5 s;
+    3.01 m at 3 m/s, T_e 3.61 s)."""
+    chart = onset_mod.onset_sweep("trawler", {}, [5.0], 180.0, models="reduced",
+                                  speeds=[0.0, 3.0])  # fmt: skip
+    assert chart.axis == "speed"
+    k = waves.wavenumber(2 * math.pi / 5.0)
+    for row, u in zip(chart.rows, (0.0, 3.0), strict=True):
+        we = 2 * math.pi / 5.0 + k * u
+        assert row["encounter_period_s"] == pytest.approx(2 * math.pi / we, rel=1e-12)
+    h0, h3 = (r["models"]["reduced"]["onset_height_m"] for r in chart.rows)
+    assert h3 < h0

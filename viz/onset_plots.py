@@ -11,9 +11,9 @@ STYLES = {"reduced": ("tab:blue", "o"), "coupled": ("tab:green", "s"), "fk": ("t
 
 
 def plot_chart(head: list[str], rows: list[list[float]], models: list[str], path: str,
-               title: str = "") -> None:  # fmt: skip
-    """Onset height against encounter period, one curve per model, with the breaking
-    limit and the Ince-Strutt estimate (``OnsetChart.table()``'s columns).
+               title: str = "", axis: str = "period") -> None:  # fmt: skip
+    """Onset height against encounter period (or forward speed), one curve per model, with
+    the breaking limit and the Ince-Strutt estimate (``OnsetChart.table()``'s columns).
 
     Parameters
     ----------
@@ -25,13 +25,15 @@ def plot_chart(head: list[str], rows: list[list[float]], models: list[str], path
         PNG written atomically.
     title
         Figure title.
+    axis
+        ``"period"``: against the encounter period; ``"speed"``: against the speed.
     """
     from viz import pyplot
 
     plt = pyplot()
     a = np.asarray(rows, float).reshape(len(rows), len(head))
     col = {h: a[:, i] for i, h in enumerate(head)}
-    te = col["encounter_period_s"]
+    te = col["speed_m_s"] if axis == "speed" else col["encounter_period_s"]
     fig, ax = plt.subplots(figsize=(7.5, 5.0), dpi=110)
     ax.plot(te, col["breaking_height_m"], color="k", lw=1.2, label="breaking (H/λ = 0.142)")
     for m in models:
@@ -40,7 +42,7 @@ def plot_chart(head: list[str], rows: list[list[float]], models: list[str], path
     # on top of the reduced model's curve, which it estimates (they often coincide)
     ax.plot(te, col["mathieu_onset_m"], color="k", ls=(0, (4, 3)), lw=1.0, zorder=5,
             label="Ince-Strutt (reduced GM in waves)")  # fmt: skip
-    ax.set_xlabel("encounter period T_e, s")
+    ax.set_xlabel("forward speed U, m/s" if axis == "speed" else "encounter period T_e, s")
     ax.set_ylabel("onset wave height H, m")
     ax.set_ylim(bottom=0.0)
     ax.grid(alpha=0.3)

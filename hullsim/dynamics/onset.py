@@ -96,6 +96,7 @@ ONSET_NAMES = {
     "periods": "wave periods",
     "heading": "heading",
     "speed": "speed",
+    "speeds": "speeds",
     "depth": "depth",
     "models": "models",
     "steps": "steps per encounter period",
@@ -772,6 +773,8 @@ class OnsetChart:
         The models.
     stats, out_dir
         The sweep's :class:`hullsim.sweep.SweepStats` and folder.
+    axis
+        What was swept: ``"period"`` or ``"speed"``.
     """
 
     hull_name: str
@@ -779,12 +782,14 @@ class OnsetChart:
     models: list[str]
     stats: Any
     out_dir: str | None = None
+    axis: str = "period"
 
     def to_json(self) -> dict:
         """``hullsim onset --wave-period START:STOP:STEP --json`` less the provenance."""
         return {
             "hull": self.hull_name,
             "models": self.models,
+            "swept": self.axis,
             "periods": self.rows,
             "sweep": {
                 "computed": len(self.stats.computed),
@@ -795,11 +800,11 @@ class OnsetChart:
 
     def table(self) -> tuple[list[str], list[list[float]]]:
         """The chart's columns and rows (NaN: no onset below breaking)."""
-        head = ["period_s", "encounter_period_s", "breaking_height_m"]
+        head = ["period_s", "speed_m_s", "encounter_period_s", "breaking_height_m"]
         head += [f"{m}_onset_m" for m in self.models] + ["mathieu_onset_m"]
         rows = []
         for r in self.rows:
-            vals = [r["period_s"], r["encounter_period_s"], r["breaking_height_m"]]
+            vals = [r["period_s"], r["speed_m_s"], r["encounter_period_s"], r["breaking_height_m"]]
             vals += [r["models"][m]["onset_height_m"] for m in self.models]
             vals.append(r["mathieu"]["height_m"])
             rows.append([math.nan if v is None else float(v) for v in vals])
@@ -836,8 +841,10 @@ def onset_sweep(
     workers: int | None = None,
     checked: Callable[[], None] | None = None,
     names: Mapping[str, str] | None = None,
+    speeds: Sequence[float] | None = None,
 ) -> OnsetChart:
-    """:func:`onset` over wave periods, the susceptibility chart: a resumable Dask sweep.
+    """:func:`onset` over wave periods (or forward speeds), the susceptibility chart: a
+    resumable Dask sweep.
 
     Parameters
     ----------
@@ -856,6 +863,9 @@ def onset_sweep(
     names
         How the errors name the inputs (keys of :data:`ONSET_NAMES` and of
         :data:`hullsim.sweep.SWEEP_NAMES`).
+    speeds
+        Forward speeds, m/s, to sweep at the one period of ``periods`` (instead of
+        ``speed``).
 
     Returns
     -------
@@ -873,27 +883,37 @@ def onset_sweep(
     periods = [limits.real_number(t, n["periods"]) for t in limits.as_list(periods, n["periods"])]
     if not periods:
         raise HullsimError(f"a chart needs {n['periods']}")
-    limits.SWEEP_POINTS.check(len(periods), n["periods"])
+    axis = "period"
+    if speeds is not None:
+        speeds = [limits.real_number(u, n["speeds"]) for u in limits.as_list(speeds, n["speeds"])]
+        if len(periods) != 1 or not speeds:
+            raise HullsimError(
+                f"a chart over {n['speeds']} needs one value of {n['periods']} and speeds, "
+                f"got {len(periods)} periods and {len(speeds)} speeds"
+            )
+        axis = "speed"
+    seas = [(t, speed) for t in periods] if speeds is None else [(periods[0], u) for u in speeds]
+    limits.SWEEP_POINTS.check(len(seas), n["speeds" if speeds is not None else "periods"])
     overrides = check_overrides(overrides)
     h = load_hull(str(hull), **overrides)
     models = check_models(models, n["models"])
     steps = limits.ORBIT_STEPS.check(steps, n["steps"])
     check_heading(models, limits.real_number(heading_deg, n["heading"]), n)
-    checked_sea = [_check_sea(h, t, heading_deg, speed, depth, n) for t in periods]
-    heading_deg, speed, depth = checked_sea[0][1:4]
+    sn = n if speeds is None else {**n, "speed": n["speeds"]}
+    checked_sea = [_check_sea(h, t, heading_deg, u, depth, sn) for t, u in seas]
+    heading_deg, depth = checked_sea[0][1], checked_sea[0][3]
     if checked is not None:
         checked()
     common = {
         "hull": str(hull),
         "overrides": sorted([k, v] for k, v in overrides.items()),
         "heading_deg": heading_deg,
-        "speed": speed,
         "depth": depth,
         "models": models,
         "steps": steps,
     }
     points = [
-        Point(f"T{j:03d}", onset_point, {"period": c[0], **common})
+        Point(f"{axis[0].upper()}{j:03d}", onset_point, {"period": c[0], "speed": c[2], **common})
         for j, c in enumerate(checked_sea)
     ]
     res, stats = run_sweep(
@@ -906,4 +926,5 @@ def onset_sweep(
         names=n,
     )
     rows = [res[p.key] for p in points]
-    return OnsetChart(h.name, rows, models, stats, None if out_dir is None else str(out_dir))
+    where = None if out_dir is None else str(out_dir)
+    return OnsetChart(h.name, rows, models, stats, where, axis)

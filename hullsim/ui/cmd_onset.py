@@ -26,7 +26,7 @@ from hullsim.ui.common import (
 #: How :func:`hullsim.dynamics.onset.onset` names its inputs on the command line.
 ONSET_OPTIONS = flags(
     "heading", "speed", "depth", "models", "steps", period="--wave-period",
-    periods="--wave-period", hull="HULL",
+    periods="--wave-period", speeds="--speed", hull="HULL",
 )  # fmt: skip
 
 
@@ -50,7 +50,14 @@ def register(sub) -> None:
         metavar="T",
         help="wave period T, s, or START:STOP:STEP (STOP included) for the chart",
     )
-    add_wave_args(g, heading=180.0, height=None, period=None, speed=True)
+    add_wave_args(g, heading=180.0, height=None, period=None)
+    g.add_argument(
+        "--speed",
+        default="0",
+        metavar="U",
+        help="forward speed U, m/s (default 0), or START:STOP:STEP for a chart over speeds "
+        "at one --wave-period; the encounter frequency must be positive",
+    )
     r = p.add_argument_group("onset")
     r.add_argument(
         "--models",
@@ -71,45 +78,53 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``hullsim onset``."""
+    """Execute ``hullsim onset``: one sea, or a chart over periods or speeds."""
     if args.wave_period is None:
         raise HullsimError("--wave-period is required (a period, s, or START:STOP:STEP)")
     periods = parse_range(args.wave_period, "--wave-period")
-    if len(periods) == 1 and (args.csv or args.png or args.out or args.scheduler or args.workers):
+    speeds = parse_range(args.speed, "--speed")
+    if len(periods) > 1 and len(speeds) > 1:
+        raise HullsimError(
+            "a chart sweeps one of --wave-period and --speed: give the other one value"
+        )
+    chart = len(periods) > 1 or len(speeds) > 1
+    if not chart and (args.csv or args.png or args.out or args.scheduler or args.workers):
         raise HullsimError(
             "--csv, --png, --out, --scheduler and --workers apply to a chart: give "
-            "--wave-period as START:STOP:STEP"
+            "--wave-period or --speed as START:STOP:STEP"
         )
-    if len(periods) == 1:
-        return _run_one(args, periods[0])
-    return _run_chart(args, periods)
+    if not chart:
+        return _run_one(args, periods[0], speeds[0])
+    return _run_chart(args, periods, speeds if len(speeds) > 1 else None)
 
 
-def _run_one(args: argparse.Namespace, period: float) -> int:
+def _run_one(args: argparse.Namespace, period: float, speed: float) -> int:
     from hullsim.dynamics.onset import onset
 
     hull = load_hull_from_args(args)
     res = onset(
-        hull, period, args.heading, args.speed, args.models, args.depth, args.steps,
+        hull, period, args.heading, speed, args.models, args.depth, args.steps,
         names=ONSET_OPTIONS,
     )  # fmt: skip
     return finish(args, res, hull)
 
 
-def _run_chart(args: argparse.Namespace, periods: list[float]) -> int:
+def _run_chart(args: argparse.Namespace, periods: list[float], speeds: list[float] | None) -> int:
     from hullsim.dynamics.onset import onset_sweep
 
     names = {**ONSET_OPTIONS, **SWEEP_OPTIONS, **LOADING_OPTIONS}
+    speed = float(parse_range(args.speed, "--speed")[0])
     res = onset_sweep(
-        args.hull, hull_overrides(args), periods, args.heading, args.speed, args.models,
+        args.hull, hull_overrides(args), periods, args.heading, speed, args.models,
         args.depth, args.steps, out_dir=args.out, scheduler=args.scheduler,
-        workers=args.workers, checked=checks_done, names=names,
+        workers=args.workers, checked=checks_done, names=names, speeds=speeds,
     )  # fmt: skip
 
     def plot(path: str) -> None:
         from viz.onset_plots import plot_chart
 
         head, rows = res.table()
-        plot_chart(head, rows, res.models, path, title=f"{res.hull_name}: parametric roll onset")
+        title = f"{res.hull_name}: parametric roll onset"
+        plot_chart(head, rows, res.models, path, title=title, axis=res.axis)
 
     return finish(args, res, None, plot, csv="table")
