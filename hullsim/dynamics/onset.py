@@ -13,7 +13,10 @@ a roll of twice the encounter period).  The onset height is the root in H of
 
 found by :func:`scipy.optimize.brentq` after a coarse scan from a small height up to the
 breaking limit (Miche, :data:`hullsim.waves.BREAKING_STEEPNESS`); a sea with no sign
-change up to breaking has "no onset below breaking" (a result, not an error).
+change up to breaking has "no onset below breaking" (a result, not an error).  Where the
+critical multiplier is real the root is refined on det(M + I) (or det(M - I)), smooth in
+H where f is not (:func:`_root`); each height's orbit starts from the nearest height's,
+with its monodromy as the first Newton Jacobian.
 
 The models (:data:`hullsim.models.MODELS`):
 
@@ -25,15 +28,15 @@ The models (:data:`hullsim.models.MODELS`):
   1 exactly); the orbit is found, and its multipliers taken, over the other five with y
   held at its start.  In a sea that varies across the hull (sin mu != 0) that does not
   hold, and these two models are refused there (:func:`check_heading`).  The orbit is
-  first settled (:data:`SETTLE_PERIODS` periods from
-  static balance) and then closed by Newton's method on P(x) - x (the chord of the last
-  monodromy while it contracts), to :data:`CLOSURE` of each coordinate's scale.
+  first settled (:data:`SETTLE_PERIODS` periods from static balance) and then closed by
+  Newton's method on P(x) - x (the chord of the last monodromy while it contracts), to
+  :data:`CLOSURE` of each coordinate's scale.
 
 The monodromy is found by central differences of P, coordinate i stepped by
 :data:`FD_STEP` times its scale (roll 1 rad, rates the roll frequency times that, heave
 the draught): the truncation error of a central difference is O(h^2) P''' and its
 rounding error O(eps / h), both below 1e-9 of the scale at h = 1e-5 (eps^(1/3) ~ 6e-6
-is the optimum), far below what moves an onset height by 1e-8.
+is the optimum): tripling the step moves the trawler's reduced onset by 6e-8 m.
 
 Beside each onset the Ince-Strutt estimate of the damped Mathieu equation for the reduced
 model's mean and first harmonic of GM in waves and its linear damping
@@ -86,8 +89,8 @@ LOWEST = 0.02
 #: to which the onset is reproducible: RK4 steps and difference steps move it by ~1e-7 m).
 HEIGHT_TOL = 1e-7
 
-#: ... and of the chart's periods, m (a millimetre is below what a chart can show, and
-#: halves the heights computed where the model is only piecewise smooth in H).
+#: ... and of the chart's points, m (a tenth of a millimetre, below what a chart can show;
+#: it saves a few heights per point where the model is only piecewise smooth in H).
 CHART_HEIGHT_TOL = 1e-4
 
 #: How the errors name the inputs (the command line passes its options).
