@@ -2,7 +2,7 @@
 
 Every count a user can give (stations, grid sides, rays, steps, cycles, periods,
 heights, polygon parts...) has a :class:`Count` here, checked *before* anything is
-allocated, and every physical input a :class:`Range`.  README's section on errors
+allocated, and every physical input a :class:`Range`.  docs/errors-and-limits.md
 lists them (a test checks that it lists every one defined here), so the limits a
 user meets are the limits the documentation states.
 
@@ -234,12 +234,12 @@ class Range:
 
 
 def defined() -> list[Count | Range]:
-    """Every limit defined in this module (for README's table and its test)."""
+    """Every limit defined in this module (for the documentation's table and its test)."""
     return [v for v in globals().values() if isinstance(v, (Count, Range))]
 
 
 def markdown_table() -> str:
-    """README's table of every limit and range: ``python -m hullsim.limits`` prints it.
+    """docs/errors-and-limits.md's table of every limit and range (``python -m hullsim.limits``).
 
     Returns
     -------

@@ -1,4 +1,4 @@
-"""The README's table of where the G_z reduction holds, for the bundled hulls.
+"""docs/validation.md's table of where the G_z reduction holds, for the bundled hulls.
 
 Run: ``python -m pytest -m benchmark -s tests/bench_validate_table.py`` (about a minute).
 Each hull at its default loading, in two regular beam seas of one height (wave slope

@@ -79,13 +79,13 @@ def test_negative_numbers_are_option_values(capsys):
     capsys.readouterr()
 
     # GZ of the upright symmetric box is odd in the heel: the negative half of the
-    # range given as README writes it mirrors the positive half to rounding
+    # range given as docs/hulls.md writes it mirrors the positive half to rounding
     out = run_json(capsys, ["gz", "box-2to1", "--angles", "-30:30:10"])
     assert out["angles_deg"] == pytest.approx([-30, -20, -10, 0, 10, 20, 30], abs=1e-12)
     gz = np.array(out["gz_m"])
     assert gz[-1] > 0.3  # 30 deg: the curve was computed, not zeros
     np.testing.assert_allclose(gz, -gz[::-1], atol=1e-9)
-    # README's default window written out is the default window: the same basin
+    # docs/basins.md's default window written out is the default window: the same basin
     base = ["basin", "--F", "0.05", "--grid", "21", "--cycles", "2"]
     a = run_json(capsys, base)
     b = run_json(capsys, [*base, "--window", "-0.8,1.2,-1,1"])

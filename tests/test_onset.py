@@ -36,7 +36,7 @@ def trawler():
 
 
 def test_reduced_onset_agrees_with_mathieu_and_is_reproducible(trawler):
-    """README's case: the trawler, head seas, omega_e = 2 omega_roll, 1 % roll damping.
+    """docs/dynamics.md's case: the trawler, head seas, omega_e = 2 omega_roll, 1 % roll damping.
 
     Measured: Floquet 1.953312 m, Ince-Strutt 1.952336 m (0.05 %); the Ince-Strutt
     estimate keeps only the mean and first harmonic of GM in waves, the Floquet onset all

@@ -1,4 +1,4 @@
-"""README's table of limits is the table ``hullsim.limits`` defines."""
+"""docs/errors-and-limits.md's table of limits is the table ``hullsim.limits`` defines."""
 
 from __future__ import annotations
 
@@ -7,13 +7,13 @@ from pathlib import Path
 
 from hullsim import limits
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+PAGE = Path(__file__).resolve().parents[1] / "docs" / "errors-and-limits.md"
 
 
-def test_readme_lists_every_limit_as_defined():
-    text = README.read_text()
+def test_docs_list_every_limit_as_defined():
+    text = PAGE.read_text()
     block = re.search(r"<!-- limits:begin -->\n(.*?)<!-- limits:end -->", text, re.S)
-    assert block, "README has no limits table between its markers"
+    assert block, "docs/errors-and-limits.md has no limits table between its markers"
     assert block.group(1) == limits.markdown_table(), "regenerate: python -m hullsim.limits"
     for lim in limits.defined():  # each limit once, with its values
         assert block.group(1).count(f"| {lim.name} |") == 1, lim.name
