@@ -97,14 +97,17 @@ def test_no_heading_names_an_issue():
 
 
 def command_lines(text: str) -> list[str]:
-    """``hullsim`` command lines: console blocks' ``$`` lines (continued by a trailing
-    backslash, comments cut) and the examples in a table's backquoted cells."""
+    """``hullsim`` command lines: console blocks' ``$ hullsim`` lines and bash blocks'
+    ``hullsim`` lines (continued by a trailing backslash, comments cut), and the examples
+    in a table's backquoted cells."""
     lines = []
-    for block in re.findall(r"^```console\n(.*?)^```", text, re.S | re.M):
+    for lang, block in re.findall(r"^```(console|bash)\n(.*?)^```", text, re.S | re.M):
         joined = re.sub(r"\s*\\\n\s*", " ", block)
         for ln in joined.splitlines():
-            if ln.startswith("$ hullsim "):
-                lines.append(ln[2:].split(" #", 1)[0].strip())
+            if lang == "console" and ln.startswith("$ hullsim "):
+                ln = ln[2:]
+            if ln.startswith("hullsim "):
+                lines.append(ln.split(" #", 1)[0].strip())
     for row in re.findall(r"^\|.*\|$", prose(text), re.M):
         lines += re.findall(r"`(hullsim [^`]+)`", row)
     return lines
@@ -121,11 +124,13 @@ COMMANDS = [
 def test_command_lines_are_found():
     text = (
         "```console\n$ hullsim gz a --angles 0:9:3   # x\n$ rerun a.rrd\n"
-        "$ hullsim simulate a \\\n      --json\n```\n| `hulls` | `hullsim hulls` |\n"
+        "$ hullsim simulate a \\\n      --json\n```\n```bash\nhullsim basin  # b\npip x\n```\n"
+        "| `hulls` | `hullsim hulls` |\n"
     )
     assert command_lines(text) == [
         "hullsim gz a --angles 0:9:3",
         "hullsim simulate a --json",
+        "hullsim basin",
         "hullsim hulls",
     ]
     assert len(COMMANDS) >= 40  # README's table alone has 14

@@ -1,5 +1,6 @@
-"""The documentation's Python: every ```python block of README.md and docs/*.md runs as it
-stands, and docs/python-api.md shows each function of ``hullsim.__all__``.
+"""The documentation's code: every ```python block of README.md and docs/*.md runs as it
+stands, docs/python-api.md shows each function of ``hullsim.__all__``, and the hull file
+of docs/hulls.md loads (the command lines are parsed by tests/test_docs_links.py).
 
 The blocks run in order, each in a fresh namespace (so that each is complete as a reader
 would copy it), in a temporary working directory; a block that raises fails the test with
@@ -61,3 +62,17 @@ def test_every_api_function_has_an_example():
     names = [n for n in hullsim.__all__ if n not in ("HullsimError", "__version__")]
     missing = [n for n in names if f"hullsim.{n}(" not in code]
     assert not missing, f"no example in docs/python-api.md of {missing}"
+
+
+def test_the_hull_file_example_loads_and_floats_as_its_closed_form(tmp_path):
+    """docs/hulls.md's ```toml block is a hull file: a 10 x 7 m box section at draught
+    5 m, KG 3.6 m, whose wall-sided GM is KB + BM - KG = T/2 + B^2/(12 T) - KG."""
+    (toml,) = re.findall(
+        r"^```toml\n(.*?)^```", (ROOT / "docs" / "hulls.md").read_text(), re.S | re.M
+    )
+    path = tmp_path / "example.toml"
+    path.write_text(toml)
+    hull = hullsim.load_hull(str(path))
+    exact = 5.0 / 2 + 10.0**2 / (12 * 5.0) - 3.6
+    # the clip is exact for a polygon and the balance converges to 1e-12: rounding only
+    assert hullsim.upright(hull).gm == pytest.approx(exact, abs=1e-9)
