@@ -32,15 +32,20 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, waves
 from hullsim.errors import HullsimError
 from hullsim.excitation import (
     check_regular,
+    excitation,
     point_loads,
     scaled_hull,
     wave_terms,
     wetted_contour,
 )
+from hullsim.geometry import build_sections
+from hullsim.hull import check_hull
+from hullsim.hydrostatics import upright
+from hullsim.models.mapping import linear_coefficients
 from hullsim.waves import Wave
 
 if TYPE_CHECKING:
@@ -76,8 +81,6 @@ def _posed(hull: Hull, heel: float = 0.0, sink: float = 0.0):
     (0, T) and lowered by ``sink`` (m): the same water plane z = T + sink through the
     (moved) reference point."""
     from shapely import affinity
-
-    from hullsim.geometry import build_sections
 
     T = hull.draught
     sec = hull.sections
@@ -203,9 +206,6 @@ def table1_terms(hull: Hull, wave: Wave) -> Table1Terms:
     -------
     Table1Terms
     """
-    from hullsim.excitation import excitation
-    from hullsim.hydrostatics import upright
-
     check_regular(wave)
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
         raise HullsimError("heading: Table 1 is of beam seas (heading 90 or 270 deg)")
@@ -354,8 +354,6 @@ def demihulls(hull: Hull) -> list[Hull]:
     """
     from shapely.geometry import MultiPolygon
 
-    from hullsim.geometry import build_sections
-
     sec = hull.sections
     parts = [
         sorted(p.geoms, key=lambda q: q.centroid.x) if isinstance(p, MultiPolygon) else [p]
@@ -470,8 +468,6 @@ def demihull_split(hull: Hull, wave: Wave) -> DemihullSplit:
     """
     from shapely import clip_by_rect
 
-    from hullsim.excitation import excitation
-
     kx, ky, f, _, _ = wave_terms(wave)
 
     def exact(y, z):
@@ -579,8 +575,6 @@ def a5_row(hull: Hull, wave: Wave) -> A5Row:
     -------
     A5Row
     """
-    from hullsim.excitation import excitation
-
     check_regular(wave)
     if abs(math.sin(float(wave.heading[0]))) < 1.0 - 1e-12:
         raise HullsimError("heading: A5 compares the roll terms in beam seas")
@@ -627,14 +621,10 @@ def a5_table(hulls: Sequence[Hull], kB: float | None = None, height: float = 0.2
     -------
     list of A5Row
     """
-    from hullsim import waves
-    from hullsim.models.mapping import linear_coefficients
-
     if kB is not None:
         kB = limits.APPENDIX_KB.check(kB, "kB")
     if limits.real_number(height, "height") == 0:
         raise HullsimError("height 0 is calm water: A5 needs a wave")
-    from hullsim.hull import check_hull
 
     hulls = limits.as_list(hulls, "hulls", "Hulls")
     for i, h in enumerate(hulls):

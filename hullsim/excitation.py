@@ -47,8 +47,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, waves
 from hullsim.errors import HullsimError
+from hullsim.geometry import build_sections
+from hullsim.hull import check_hull, check_keel, wave_point
+from hullsim.stability import check_sampling
 from hullsim.waves import PHI2, Wave
 
 if TYPE_CHECKING:
@@ -310,8 +313,6 @@ def point_loads(hull: Hull, contour: WettedContour, wave: Wave, pressures) -> di
         name -> (Npoints, 3) complex (F_y, F_z, M_x about each station's (0, T)), with the
         station weights; sum over axis 0 for the hull's loads.
     """
-    from hullsim.models.mapping import wave_point
-
     k, kx = float(wave.k[0]), wave_terms(wave)[0]
     s, y, z, wny, wnz = _quadrature(contour, k)
     xs = np.asarray(hull.sections.cell_centres, float)  # where every model samples the wave
@@ -343,8 +344,6 @@ def excitation(hull: Hull, wave: Wave, contour: WettedContour | None = None) -> 
     Excitation
         The parts of the pressure (:data:`PARTS`, see the module) and -I phi''.
     """
-    from hullsim.models.mapping import wave_point
-
     check_regular(wave)
     if contour is None:
         contour = wetted_contour(hull)
@@ -409,8 +408,6 @@ def scaled_hull(hull: Hull, scale: float, what: str = "scale factor") -> Hull:
         coordinates and dimensions.
     """
     from shapely import affinity
-
-    from hullsim.geometry import build_sections
 
     S = limits.HULL_SCALE.check(scale, what)
     sec = hull.sections
@@ -633,9 +630,6 @@ def excitation_sweep(
         :data:`hullsim.limits.EXCITATION_SWEEP_POINTS` in all (checked for every row before
         any is computed).
     """
-    from hullsim.hull import check_hull
-    from hullsim.stability import check_sampling
-
     check_hull(hull)
 
     n = {**EXCITATION_NAMES, **(names or {})}
@@ -654,8 +648,6 @@ def excitation_sweep(
         hulls, contours, swept = [hull] * len(seas), [base] * len(seas), "period"
         scales = [1.0] * len(seas)
     else:
-        from hullsim.models.simulate import check_keel
-
         scales = limits.as_list(scales, sc)
         limits.EXCITATION_SCALES.check(len(scales), f"{sc}'s number of scales")
         if len(seas) != 1:
@@ -738,8 +730,6 @@ class ExcitationReport:
 
     def to_json(self) -> dict:
         """The JSON of ``hullsim excitation --json`` without its provenance."""
-        from hullsim.models.mapping import wave_point
-
         hull, rows = self.hull, self.rows
         res: dict[str, Any] = {
             "hull": hull.name,
@@ -843,10 +833,6 @@ def excitation_study(
     -------
     ExcitationReport
     """
-    from hullsim import waves
-    from hullsim.hull import check_hull
-    from hullsim.models.simulate import check_keel
-
     check_hull(hull)
 
     n = {**EXCITATION_NAMES, **(names or {})}

@@ -21,7 +21,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.polygon import orient
 
-from hullsim import limits
+from hullsim import limits, meshio
 from hullsim.errors import HullsimError
 
 if TYPE_CHECKING:
@@ -414,8 +414,6 @@ def mesh_vertices(path: Path, axes: str, where: str) -> tuple[np.ndarray, np.nda
 
     See :func:`hullsim.meshio.read_mesh` for what is refused.
     """
-    from hullsim import meshio
-
     vertices, faces = meshio.read_mesh(path, where)
     m = axes_matrix(axes, where)
     return vertices @ m.T, faces
@@ -461,8 +459,6 @@ def load_mesh(
         that is not closed.
     """
     import trimesh
-
-    from hullsim import limits
 
     v, faces = mesh_vertices(path, axes, where)
     with np.errstate(all="ignore"):

@@ -208,6 +208,9 @@ class Hull:
         value keyed by its parameters (a table's step) cannot go stale.  The cached values
         are shared: treat them as read-only.
 
+        The hull does not know who fills it: the models keep their tables and fits here
+        (:func:`hullsim.models.mapping.hull_gz_tables` and its siblings), keyed by name.
+
         Parameters
         ----------
         key
@@ -218,42 +221,6 @@ class Hull:
         if key not in self._cache:
             self._cache[key] = compute()
         return self._cache[key]
-
-    def gz_tables(self, step_deg: float = 0.25) -> tuple[Any, Any]:
-        """G_z and v_s over [-180°, 180°] as tables (:func:`hullsim.models.reduced.gz_tables`),
-        cached per ``step_deg``."""
-        from hullsim.models.reduced import gz_tables
-
-        step = float(step_deg)
-        return self.derived(("gz_tables", step), lambda: gz_tables(self, step))
-
-    def restoring_fit(self, step_deg: float | None = None) -> Any:
-        """The restoring fit (32) about the equilibrium
-        (:func:`hullsim.models.mapping.restoring_fit`), cached.
-
-        ``step_deg=None``: on the exact GZ curve (roots polished on the static balance);
-        a step: on the G_z table of that step (:meth:`gz_tables`), as the reduced model
-        sees it.
-        """
-        from hullsim.models.mapping import restoring_fit
-
-        if step_deg is None:
-            return self.derived(("restoring_fit", None), lambda: restoring_fit(self))
-        step = float(step_deg)
-        return self.derived(
-            ("restoring_fit", step), lambda: restoring_fit(self, self.gz_tables(step)[0])
-        )
-
-    def linear_coefficients(self, step_deg: float | None = None) -> Any:
-        """Natural frequencies and linear damping about the equilibrium of
-        :meth:`restoring_fit` (:func:`hullsim.models.mapping.linear_coefficients`), cached."""
-        from hullsim.models.mapping import linear_coefficients
-
-        key = None if step_deg is None else float(step_deg)
-        return self.derived(
-            ("linear_coefficients", key),
-            lambda: linear_coefficients(self, self.restoring_fit(key)),
-        )
 
     @property
     def inertia(self) -> float:
@@ -324,6 +291,40 @@ def check_hull(hull: object, what: str = "hull") -> None:
     """
     if not isinstance(hull, Hull):
         raise HullsimError(f"{what} must be a Hull (hullsim.load_hull), got {type(hull).__name__}")
+
+
+def wave_point(hull: Hull) -> tuple[float, float]:
+    """Where every model takes the wave: midship on the centreline (x0, 0), m.
+
+    x0 = (min + max) / 2 of the stations' x, the point of
+    :meth:`hullsim.models.reduced.ReducedParams.for_hull` and of the coupled model's
+    ``xm`` (:func:`hullsim.models.coupled.params_for`).
+    """
+    xs = hull.sections.x
+    return 0.5 * (float(np.min(xs)) + float(np.max(xs))), 0.0
+
+
+def keel_draught(hull: Hull) -> float:
+    """Depth of the hull's lowest point below the still water, upright, m."""
+    return hull.draught - hull.sections.bounds[1]
+
+
+def check_keel(hull: Hull, depth: float | None, names: Mapping[str, str] | None = None) -> None:
+    """Refuse a seabed at or above the keel (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`).
+
+    The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
+    not): the water depth must exceed the keel's draught.  ``None`` or ``inf`` is deep
+    water.  ``names["depth"]`` names the depth in the errors (default ``depth``).
+    """
+    if depth is None or depth == math.inf:
+        return
+    what = (names or {}).get("depth", "depth")
+    depth = limits.WATER_DEPTH.check(depth, what)
+    keel = keel_draught(hull)
+    if keel > 0:
+        limits.DEPTH_OVER_DRAUGHT.check(
+            depth / keel, f"{what} {depth:g} m over the keel's draught {keel:.4g} m"
+        )
 
 
 def check_overrides(overrides: object, what: str = "overrides") -> dict[str, Any]:

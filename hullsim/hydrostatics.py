@@ -26,6 +26,7 @@ from hullsim import limits
 from hullsim.core import clip
 from hullsim.errors import HullsimError
 from hullsim.hull import G_STANDARD, Hull, check_hull
+from hullsim.limits import HEEL
 
 if TYPE_CHECKING:
     from shapely.geometry import MultiPolygon, Polygon
@@ -835,7 +836,6 @@ def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> di
     forward; an undefined coefficient is None) and the balance at the heel.
     """
     check_hull(hull)
-    from hullsim.limits import HEEL
 
     heel_deg = HEEL.check(heel_deg, "heel_deg")
     up = upright(hull)

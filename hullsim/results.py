@@ -14,7 +14,9 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+from hullsim import __version__
 from hullsim.errors import HullsimError
+from hullsim.limits import HEEL
 
 
 def json_number(value: float | None) -> float | None:
@@ -54,6 +56,8 @@ def equation_json(beta: float, omega: float, psi: float, equation: str | None = 
         ``equation``, ``psi_deg``, ``beta``, ``omega``.
     """
     if equation is None:
+        # lazy, as in the two reports below: this module's JSON helpers serve every command
+        # (provenance: `hullsim hulls` too), and the physics imports numba
         from hullsim.models.canonical import EQ_PSI
 
         equation = next((k for k, v in EQ_PSI.items() if v == psi), "45")
@@ -204,7 +208,7 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     """
     import inspect
 
-    from hullsim.stability import gz_report as report
+    from hullsim.stability import gz_report as report  # lazy: numba (see equation_json)
 
     allowed = set(inspect.signature(report).parameters) - {"hull", "angles_deg"}
     unknown = sorted(set(options) - allowed)
@@ -294,8 +298,6 @@ def provenance(inputs: dict[str, Any], hull: Any = None, **extra: Any) -> dict[s
     dict
         ``hullsim_version`` and ``inputs``.
     """
-    from hullsim import __version__
-
     used = {
         k: str(v) if isinstance(v, float) and not math.isfinite(v) else v
         for k, v in inputs.items()
@@ -391,8 +393,7 @@ def hydrostatics_report(
     -------
     HydrostaticsReport
     """
-    from hullsim.limits import HEEL
-    from hullsim.stability import particulars
+    from hullsim.stability import particulars  # lazy: numba (see equation_json)
 
     heel = HEEL.check(heel_deg, what)
     res = particulars(hull, heel, trim)

@@ -103,7 +103,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from hullsim import limits
+from hullsim import limits, waves
 from hullsim.core import clip
 from hullsim.core.stability import (  # noqa: F401 (the result vector's entries)
     NO_HEAVE,
@@ -126,7 +126,15 @@ from hullsim.core.stability import (  # noqa: F401 (the result vector's entries)
     balance_family,
 )
 from hullsim.errors import HullsimError
-from hullsim.hull import G_STANDARD, Hull, check_hull
+from hullsim.hull import G_STANDARD, Hull, check_hull, check_keel
+from hullsim.hydrostatics import (
+    _stations_at,
+    gz_curve,
+    gz_summary,
+    peak_at,
+    static_balance,
+)
+from hullsim.hydrostatics import particulars as level_particulars
 
 if TYPE_CHECKING:
     from hullsim.hydrostatics import GZSummary
@@ -203,8 +211,6 @@ def midship(hull: Hull) -> float:
 
 def _centre_depths(hull: Hull) -> np.ndarray:
     """Depth below the still water of each station's upright centre of area, m (0 if dry)."""
-    from hullsim.hydrostatics import _stations_at
-
     out = _stations_at(hull, hull.draught)
     a = out[:, clip.A]
     zc = np.divide(out[:, clip.SZ], a, out=np.full_like(a, hull.draught), where=a > 0)
@@ -231,8 +237,6 @@ def wave_water(hull: Hull, wave: Wave, phases: np.ndarray, pressure: str = "hydr
     -------
     Water
     """
-    from hullsim import waves
-
     if pressure not in PRESSURES:
         raise HullsimError(f"pressure must be one of {', '.join(PRESSURES)}, got {pressure!r}")
     sec = hull.sections
@@ -343,7 +347,6 @@ def lcg_of(hull: Hull) -> float:
     """
     if hull.lcg is not None:
         return float(hull.lcg)
-    from hullsim.hydrostatics import _stations_at
 
     a = _stations_at(hull, hull.draught)[:, clip.A]
     w = hull.sections.weight
@@ -457,8 +460,6 @@ def balance(
 
 def z_up_balance(hull: Hull) -> float:
     """Height of G above the still water, upright and level: v_s(0) of eq. (11), m."""
-    from hullsim.hydrostatics import static_balance
-
     return float(static_balance(hull, 0.0))
 
 
@@ -470,8 +471,6 @@ def static_gz(hull: Hull, thetas: ArrayLike, trim: str = "free") -> np.ndarray:
     check_trim(trim)
     th = np.atleast_1d(np.asarray(thetas, dtype=float))
     if trim == "fixed":
-        from hullsim.hydrostatics import gz_curve
-
         return gz_curve(hull, th).gz
     return balance(hull, th, trim="free").gz[0]
 
@@ -548,8 +547,6 @@ def wave_length_period(
     the other; both given, they must agree to :data:`hullsim.limits.DISPERSION_AGREEMENT`.
     ``names`` name the inputs in the errors (keys of :data:`GZ_NAMES`).
     """
-    from hullsim import waves
-
     n = _gz_names(names)
     if period is not None:
         period = limits.WAVE_PERIOD.check(period, n["wave_period"])
@@ -608,9 +605,6 @@ def regular_wave(
         Its ``params`` hold the length and period even for calm water (H = 0).
     """
     import dataclasses
-
-    from hullsim import waves
-    from hullsim.models.simulate import check_keel
 
     n = _gz_names(names)
     height = limits.WAVE_HEIGHT.check(height, n["wave_height"])
@@ -731,8 +725,6 @@ def still_water_curve(hull: Hull, angles_deg: ArrayLike, trim: str = "free") -> 
         :func:`hullsim.hydrostatics.gz_summary` (max GZ, its angle, the vanishing angle,
         areas), on the curve of the trim asked for.
     """
-    from hullsim.hydrostatics import gz_curve, gz_summary
-
     check_trim(trim)
     th = np.radians(np.asarray(angles_deg, dtype=float))
     if trim == "fixed":
@@ -805,7 +797,6 @@ def gz_report(
         keys (``max_gz_m``...) stay those of the still-water curve.
     """
     check_hull(hull)
-    from hullsim.hydrostatics import particulars, peak_at
 
     n = _gz_names(names)
     check_trim(trim, n["trim"])
@@ -822,7 +813,7 @@ def gz_report(
         )
         check_sampling(hull, wave)
 
-    upright = particulars(hull)
+    upright = level_particulars(hull)
     res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
     res["angles_deg"] = angles
     res["trim"] = trim
@@ -932,10 +923,9 @@ def particulars(hull: Hull, heel_deg: float = 0.0, trim: str = "free") -> dict:
     x of B, and ``trim``, ``lcg_m`` are added.
     """
     check_hull(hull)
-    from hullsim.hydrostatics import particulars as level
 
     check_trim(trim)
-    res = level(hull, heel_deg=heel_deg)
+    res = level_particulars(hull, heel_deg=heel_deg)
     res["trim"] = trim
     res["lcg_m"] = lcg_of(hull)
     res["lcg_from_midship_m"] = res["lcg_m"] - midship(hull)

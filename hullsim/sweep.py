@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from hullsim import limits
+from hullsim import __version__, limits
 from hullsim.errors import HullsimError
 from hullsim.io import dumps, write_json
 
@@ -79,8 +79,6 @@ def _call(fn: Callable[..., dict[str, Any]], /, **params: Any) -> dict[str, Any]
 
 
 def _fingerprint(description: dict[str, Any], points: list[Point]) -> str:
-    from hullsim import __version__
-
     blob = dumps(
         {
             "hullsim_version": __version__,

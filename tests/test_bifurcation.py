@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from hullsim.dynamics import orbits as o
+from hullsim.models import mapping
 from hullsim.models.canonical import rk4
 from hullsim.models.roll import RollEquation
 from hullsim.ui.cli import main
@@ -336,8 +337,8 @@ def test_cli_bifurcation_hull_ray_is_wave_height(capsys):
     can = canonical_parameters(
         hull,
         waves.regular(H, 8.0, 90.0, g=hull.g),
-        hull.restoring_fit(0.25),
-        hull.linear_coefficients(0.25),
+        mapping.hull_restoring_fit(hull, 0.25),
+        mapping.hull_linear_coefficients(hull, 0.25),
     )
     assert abs(can.F) == pytest.approx(out["crisis_F"], rel=1e-9)
     assert abs(can.G) == pytest.approx(abs(out["crisis_G"]), rel=1e-9)

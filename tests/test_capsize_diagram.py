@@ -16,6 +16,7 @@ from hullsim.dynamics.capsize_diagram import (
     hull_model,
 )
 from hullsim.errors import HullsimError
+from hullsim.models import mapping
 from hullsim.ui.cli import main
 
 BOX = """name = "box-{lam}"
@@ -60,7 +61,7 @@ def box_hull(tmp_path_factory):
 
 
 def _omega_n(hull) -> float:
-    return hull.linear_coefficients(0.25).omega_roll
+    return mapping.hull_linear_coefficients(hull, 0.25).omega_roll
 
 
 def test_hull_kernel_is_the_reduced_model(box_hull):
@@ -77,7 +78,7 @@ def test_hull_kernel_is_the_reduced_model(box_hull):
     gz, vs = R.gz_tables(h)
     p = R.ReducedParams.for_hull(
         h,
-        h.linear_coefficients(0.25),
+        mapping.hull_linear_coefficients(h, 0.25),
         gz,
         vs,
         float(roll.theta_of_x(model.x_escape_lo)),
@@ -112,7 +113,7 @@ def test_hull_kernel_is_the_reduced_model(box_hull):
 
 def test_hull_basin_axes_and_calm_water(box_hull):
     hb = hull_basin(box_hull, 0.0, 10.0, grid=41)
-    r = box_hull.restoring_fit(0.25)
+    r = mapping.hull_restoring_fit(box_hull, 0.25)
     assert np.all(np.diff(hb.theta_deg) > 0) and np.all(np.diff(hb.rate_deg_s) > 0)
     lo, hi, rlo, rhi = hb.window_deg
     assert lo == pytest.approx(math.degrees(r.theta_e - 0.8 * r.theta_v))
@@ -277,7 +278,9 @@ def test_coupled_basin_small_grid(box_hull):
     assert safe.shape == red.basin.safe.shape == (8, 8)
     again = hull_basin(box_hull, 6.0, T, grid=8, pulse_cycles=4, window=window)
     assert np.array_equal(again.basin.safe, red.basin.safe)
-    i = np.argmin(np.abs(red.theta_deg - math.degrees(box_hull.restoring_fit(0.25).theta_e)))
+    i = np.argmin(
+        np.abs(red.theta_deg - math.degrees(mapping.hull_restoring_fit(box_hull, 0.25).theta_e))
+    )
     j = np.argmin(np.abs(red.rate_deg_s))
     assert safe[j, i] and red.basin.safe[j, i]
     assert not safe[-1, -1] and not red.basin.safe[-1, -1]

@@ -20,6 +20,7 @@ import pytest
 from test_cli_errors import assert_one_line
 
 from hullsim import limits, waves
+from hullsim.dynamics.mathieu import mathieu_onset
 from hullsim.hull import list_hulls, load_hull
 from hullsim.models import MODELS, mapping, reduced, reduction
 from hullsim.models.base import Start
@@ -143,7 +144,7 @@ def test_parametric_onset_against_mathieu(trawler):
     hy = dataclasses.replace(trawler.hydro, roll_damping_ratio=0.01, roll_damping_quadratic=0.0)
     h = dataclasses.replace(trawler, hydro=hy)
     period = mapping.linear_coefficients(h).roll_period / 2
-    pred = reduction.mathieu_onset(h, period, bracket=(1.7, 2.2), rtol=1e-3)
+    pred = mathieu_onset(h, period, bracket=(1.7, 2.2), rtol=1e-3)
     assert pred["G"] == pytest.approx(pred["G_critical"], rel=1e-2)  # at the H found
     assert pred["omega"] == pytest.approx(2 * math.sqrt(0.7176 / pred["gm_mean_m"]), rel=1e-3)
     onset = reduction.onset_height(h, period, bracket=(1.7, 2.2), rtol=5e-3)

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from hullsim.errors import HullsimError
+from hullsim.models import mapping, reduced
 from hullsim.models.roll import (
     KINDS,
     RestoringCurve,
@@ -137,23 +138,25 @@ def test_json_round_trip_of_a_hull_equation_is_exact(trawler):
 
 
 def test_hull_cache_is_keyed_and_cannot_go_stale(trawler):
-    from hullsim.models import mapping, reduced
-
-    gz = trawler.gz_tables(0.25)
-    assert trawler.gz_tables(0.25) is gz  # computed once
-    assert trawler.gz_tables(0.5) is not gz and trawler.gz_tables(0.5)[0].h == pytest.approx(
-        math.radians(0.5)
-    )
+    """The models' tables and fits, kept in the hull's cache (:meth:`Hull.derived`): one
+    per key, equal to the uncached computation, none carried to a new loading."""
+    gz = mapping.hull_gz_tables(trawler, 0.25)
+    assert mapping.hull_gz_tables(trawler, 0.25) is gz  # computed once
+    assert mapping.hull_gz_tables(trawler, 0.5) is not gz and mapping.hull_gz_tables(trawler, 0.5)[
+        0
+    ].h == pytest.approx(math.radians(0.5))
     np.testing.assert_array_equal(gz[0].coef, reduced.gz_tables(trawler)[0].coef)
-    exact, tab = trawler.restoring_fit(), trawler.restoring_fit(0.25)
+    exact, tab = mapping.hull_restoring_fit(trawler), mapping.hull_restoring_fit(trawler, 0.25)
     assert exact == mapping.restoring_fit(trawler)
     assert tab == mapping.restoring_fit(trawler, gz[0]) and tab != exact
-    assert trawler.linear_coefficients(0.25) == mapping.linear_coefficients(trawler, tab)
+    assert mapping.hull_linear_coefficients(trawler, 0.25) == mapping.linear_coefficients(
+        trawler, tab
+    )
     assert hull_restoring(trawler) is hull_restoring(trawler)
     # a new loading is a new hull, with its own cache: nothing carried over
     other = trawler.with_loading(tcg=0.1)
     assert other._cache == {}
-    assert other.restoring_fit(0.25).theta_e != tab.theta_e
+    assert mapping.hull_restoring_fit(other, 0.25).theta_e != tab.theta_e
     assert other == trawler.with_loading(tcg=0.1)  # the cache is not compared
 
 

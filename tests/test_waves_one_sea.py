@@ -21,7 +21,7 @@ from hullsim import stability, waves
 from hullsim.core import fk as core_fk
 from hullsim.hydrostatics import static_balance
 from hullsim.models import coupled as cm
-from hullsim.models import reduction
+from hullsim.models import mapping, reduction
 from hullsim.models.simulate import simulate
 
 G = 9.80665
@@ -132,7 +132,7 @@ def test_every_model_samples_a_station_at_its_cell_centre(trawler):
     sec = trawler.sections
     xc = sec.cell_centres
     assert (xc[0], xc[-1]) == (-11.0, 10.625) and (sec.x[0], sec.x[-1]) == (-12.0, 11.5)
-    lin = trawler.linear_coefficients()
+    lin = mapping.hull_linear_coefficients(trawler)
     p = cm.params_for(trawler, lin)
     assert np.array_equal(p.xs, xc)
     w = waves.regular(1.5, 3.4, 150.0, g=trawler.g)
@@ -146,7 +146,7 @@ def test_every_model_samples_a_station_at_its_cell_centre(trawler):
     w = waves.regular(2.0, 3.4, 180.0, g=trawler.g)
     tab = reduction.wave_tables(trawler, w)
     model = cm.Coupled(dataclasses.replace(p, slaved=True), w)
-    g_gm = trawler.restoring_fit().c / trawler.mass  # g GM, the scale of M per radian
+    g_gm = mapping.hull_restoring_fit(trawler).c / trawler.mass  # g GM, the scale of M per radian
     for j in (0, 5, 17):
         t = (tab.phases[j] - tab.psi0) / tab.rate  # the time the hull meets phase psi_j
         for i in (720 + 20, 720 + 60):  # 5 and 15 degrees on the table's grid
@@ -160,7 +160,9 @@ def test_every_model_samples_a_station_at_its_cell_centre(trawler):
 
 
 def _slaved_run(hull, wave, theta0, duration, dt):
-    p = dataclasses.replace(cm.params_for(hull, hull.linear_coefficients()), slaved=True)
+    p = dataclasses.replace(
+        cm.params_for(hull, mapping.hull_linear_coefficients(hull)), slaved=True
+    )
     model = cm.Coupled(p, wave)
     out, status = model.integrate(
         model.initial_state(theta0, float(static_balance(hull, theta0))), duration, dt
@@ -218,7 +220,7 @@ def test_slaved_coupled_has_the_reduced_parametric_onset():
     tr = hullsim.load_hull("trawler")
     hy = dataclasses.replace(tr.hydro, roll_damping_ratio=0.01, roll_damping_quadratic=0.0)
     hull = dataclasses.replace(tr, hydro=hy)
-    per = hull.linear_coefficients().roll_period / 2
+    per = mapping.hull_linear_coefficients(hull).roll_period / 2
     dt, dur = per / 160, 200 * per
 
     def slaved(h):

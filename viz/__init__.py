@@ -8,6 +8,8 @@ from __future__ import annotations
 import os
 from typing import Any
 
+from hullsim.io import atomic_path
+
 
 def _writable_dir(path: str) -> bool:
     """Whether ``path`` is (or can be made) a directory this process can write in."""
@@ -97,8 +99,6 @@ def save_png(fig: Any, path: str | os.PathLike[str], **savefig: Any) -> None:
     """
     import warnings
     from pathlib import Path
-
-    from hullsim.io import atomic_path
 
     plt = pyplot()
 

@@ -12,18 +12,16 @@ from typing import Any
 
 import numpy as np
 
+from viz import pyplot, save_png
+
 
 def _figure(figsize: tuple[float, float]):
-    from viz import pyplot
-
     plt = pyplot()
 
     return plt.figure(figsize=figsize)
 
 
 def _save(fig, path: str | os.PathLike[str]) -> None:
-    from viz import save_png
-
     fig.tight_layout()
     save_png(fig, path, dpi=150)
 

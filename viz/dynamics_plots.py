@@ -7,10 +7,10 @@ from typing import Any
 
 import numpy as np
 
+from viz import pyplot, save_png
+
 
 def _figure(figsize=(6.4, 4.8)):
-    from viz import pyplot
-
     plt = pyplot()
 
     fig, ax = plt.subplots(figsize=figsize)
@@ -18,8 +18,6 @@ def _figure(figsize=(6.4, 4.8)):
 
 
 def _save(plt, fig, path) -> None:
-    from viz import save_png
-
     save_png(fig, path, dpi=130, bbox_inches="tight")
 
 

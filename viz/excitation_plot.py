@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from viz import save_png
+from viz import pyplot, save_png
 
 _SHOWN = ("first_approximation", "rocking_mode", "bending_mode", "exact")
 _COMPONENTS = (
@@ -31,8 +31,6 @@ def plot_excitation(rows: list[dict], path: str, title: str, swept: str = "perio
     swept
         ``"period"`` or ``"scale"`` (the rows' ``beam_m`` on the x axis).
     """
-    from viz import pyplot
-
     plt = pyplot()
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=110)

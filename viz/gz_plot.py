@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from viz import save_png
+from viz import pyplot, save_png
 
 
 def plot_gz(res: dict, path: str) -> None:
@@ -23,8 +23,6 @@ def plot_gz(res: dict, path: str) -> None:
     path
         PNG file to write (atomically).
     """
-    from viz import pyplot
-
     plt = pyplot()
 
     deg = np.asarray(res["angles_deg"], dtype=float)

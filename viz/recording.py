@@ -38,7 +38,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from hullsim.errors import HullsimError
+from hullsim.hydrostatics import pose, static_balance
 from hullsim.io import atomic_path
+from hullsim.models import MODELS
+from hullsim.models.fk import pressure_head
+from hullsim.waves import PHI
 
 if TYPE_CHECKING:
     from rerun import RecordingStream
@@ -121,8 +126,6 @@ def rrd_path(path: str | os.PathLike[str]) -> Iterator[Path]:
         try:
             fd, own = tempfile.mkstemp(prefix=".hullsim-", suffix=".rrd", dir=where)
         except OSError as exc:
-            from hullsim.errors import HullsimError
-
             raise HullsimError(f"cannot write {path}: {exc.strerror or exc}") from None
         os.close(fd)
         try:
@@ -187,8 +190,6 @@ def _pressure_arrows(
     """Arrows of the incident wave's pressure on the wetted edges of one section ring
     (earth frame, closed): from each wetted edge's midpoint along its inward normal,
     0.1 m long for each metre of head (:func:`hullsim.models.fk.pressure_head`)."""
-    from hullsim.models.fk import pressure_head
-
     d = np.diff(ring, axis=0)
     mid = 0.5 * (ring[:-1] + ring[1:])
     area2 = float(np.sum(ring[:-1, 0] * ring[1:, 1] - ring[1:, 0] * ring[:-1, 1]))
@@ -367,8 +368,6 @@ def _section_frames(
     across the midship section and the incident pressure on it instead of a straight
     waterline.
     """
-    from hullsim.hydrostatics import pose
-
     mg = hull.mass * hull.g
     beam = hull.beam
     eta = tr.extra.get("eta")
@@ -596,10 +595,6 @@ def tracks_from_simulation(sim: Simulation) -> dict[str, Track]:
     buoyancy R is the clipped hull's at the height ``v_m`` for a model of heave and sway
     (:attr:`hullsim.models.base.Model.heave_sway`), m g_e in static balance.
     """
-    from hullsim.hydrostatics import pose, static_balance
-    from hullsim.models import MODELS
-    from hullsim.waves import PHI
-
     s = sim.setup
     hull, wave = s.hull, s.wave
     z_eq = static_balance(hull, s.restoring.theta_e)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from viz import save_png
+from viz import pyplot, save_png
 
 
 def _mark_frequencies(ax, omega_roll: float, omega_heave: float) -> None:
@@ -41,8 +41,6 @@ def plot_sweep(
     title
         Figure title.
     """
-    from viz import pyplot
-
     plt = pyplot()
 
     heights = sorted({r["wave_height_m"] for r in rows})
@@ -128,8 +126,6 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     title
         Figure title.
     """
-    from viz import pyplot
-
     plt = pyplot()
 
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), dpi=110, sharex=True)

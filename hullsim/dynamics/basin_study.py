@@ -28,6 +28,7 @@ from hullsim.dynamics import capsize_diagram as cd
 from hullsim.dynamics.basins import DEFAULT_CYCLES, DEFAULT_ESCAPE, DEFAULT_STEPS, DEFAULT_WINDOW
 from hullsim.dynamics.integrity import Integrity, Reference, integrity_factor, measure, reference
 from hullsim.errors import HullsimError
+from hullsim.models import MODELS
 from hullsim.models.roll import RollEquation, RollScale, check_roll
 
 
@@ -368,8 +369,6 @@ def hull_basin(
     -------
     HullBasinStudy or CoupledBasinStudy
     """
-    from hullsim.models import MODELS
-
     if model not in MODELS or not MODELS[model].basin:
         offered = ", ".join(m for m in MODELS if MODELS[m].basin)
         raise HullsimError(f"model must be one of {offered} (a HULL basin), got {model!r}")

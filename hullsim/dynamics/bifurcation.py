@@ -22,27 +22,26 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from hullsim import limits
+from hullsim import limits, waves
+from hullsim.dynamics import (  # (declared there: see it)
+    FEIGENBAUM_MIN_LEVELS,
+    HULL_RESTORINGS,
+    orbits,
+)
+from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
+from hullsim.dynamics.melnikov import melnikov_threshold
+from hullsim.dynamics.orbits import NAMES, System
 from hullsim.errors import HullsimError
+from hullsim.hull import check_keel
+from hullsim.models import mapping
+from hullsim.models.canonical import check_equation
+from hullsim.models.mapping import canonical_parameters
+from hullsim.models.roll import DEFAULT_STEP_DEG, RollEquation, check_roll, hull_restoring
 from hullsim.results import equation_json, json_number, json_rows
 
 if TYPE_CHECKING:
     from hullsim.dynamics.orbits import System
     from hullsim.models.roll import RollEquation
-
-# numba-compiled modules (orbits, basins) are imported inside the functions, so that the
-# command line can read FEIGENBAUM_MIN_LEVELS and HULL_RESTORINGS for its help without them
-
-#: Fewest period-doubling flips (C included) from which the Feigenbaum ratios are
-#: reported as converged: along G = 5 F of eq. (36) the ratios of 6 flips are 6.48, 5.06,
-#: 4.674, 4.666, so the third (from 5 flips) is the first within 0.2 % of 4.6692.
-FEIGENBAUM_MIN_LEVELS = 5
-
-#: The restorings of :func:`hull_bifurcation`: what its JSON ``model`` says.
-HULL_RESTORINGS = {
-    "tabulated": "reduced roll model: tabulated biased G_z, quadratic damping (as basin HULL)",
-    "quadratic": "quadratic fit (32): eq. (36), linear damping",
-}
 
 #: Newton tolerance of the shooting (:func:`hullsim.dynamics.orbits.shoot`), reported.
 NEWTON_TOL = 1e-12
@@ -143,8 +142,6 @@ def _run_ray(
     names: dict[str, str] | None,
 ) -> RayRun:
     """Check the inputs, analyse the ray, label the cascade."""
-    from hullsim.dynamics import orbits
-
     n = {**orbits.NAMES, **(names or {})}  # each as a float or an int (the result's JSON)
     alpha = limits.real_number(alpha, n["alpha"])
     F_max = limits.real_number(F_max, n["lam_max"])
@@ -315,11 +312,6 @@ def analyse_ray(
     -------
     RayBifurcation
     """
-    from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.dynamics.orbits import NAMES, System
-    from hullsim.models.canonical import check_equation
-    from hullsim.models.roll import check_roll
-
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi
@@ -455,9 +447,6 @@ class HullBifurcation:
 
 def _hull_system(hull: Any, can: Any, restoring: str, steps: int) -> tuple[System, float]:
     """The system analysed for a hull, and its quadratic damping beta2."""
-    from hullsim.dynamics.orbits import System
-    from hullsim.models.roll import RollEquation, hull_restoring
-
     if restoring == "quadratic":
         return System.canonical(can.beta, can.omega, can.psi, steps), 0.0
     table, x_hi, x_lo = hull_restoring(hull)
@@ -468,11 +457,7 @@ def _hull_system(hull: Any, can: Any, restoring: str, steps: int) -> tuple[Syste
 
 def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float | None, n: dict):
     """The canonical parameters of the hull per metre of a regular wave, checked."""
-    from hullsim import waves
-    from hullsim.models.mapping import canonical_parameters
-    from hullsim.models.roll import DEFAULT_STEP_DEG
-
-    lin = hull.linear_coefficients(DEFAULT_STEP_DEG)
+    lin = mapping.hull_linear_coefficients(hull, DEFAULT_STEP_DEG)
     in_wave = f"of {hull.name} in a {period:g} s wave"
     limits.OMEGA.check(
         (2 * math.pi / period) / lin.omega_roll,
@@ -480,7 +465,7 @@ def _hull_canonical(hull: Any, period: float, heading_deg: float, depth: float |
     )
     sea_names = {k: n[k] for k in ("period", "depth", "heading") if k in n}
     wave = waves.regular(1.0, period, heading_deg, depth, g=hull.g, names=sea_names)
-    rest = hull.restoring_fit(DEFAULT_STEP_DEG)
+    rest = mapping.hull_restoring_fit(hull, DEFAULT_STEP_DEG)
     can = canonical_parameters(hull, wave, rest, lin, reduction="midship")  # as the basins'
     if can.form != "biased":
         raise HullsimError(
@@ -541,10 +526,6 @@ def hull_bifurcation(
     -------
     HullBifurcation
     """
-    from hullsim.dynamics.melnikov import melnikov_threshold
-    from hullsim.models.roll import hull_restoring
-    from hullsim.models.simulate import check_keel
-
     if limits.text(restoring, "restoring") not in HULL_RESTORINGS:
         raise HullsimError(f"restoring must be tabulated or quadratic, got {restoring!r}")
     n = {"period": "wave period", "depth": "depth", "tcg": "a TCG", **(names or {})}
@@ -675,11 +656,6 @@ def bifurcation_diagram(
     -------
     BifurcationDiagram
     """
-    from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
-    from hullsim.dynamics.orbits import NAMES, System
-    from hullsim.models.canonical import check_equation
-    from hullsim.models.roll import check_roll
-
     check_roll(roll)
     system = System.canonical(beta, omega, psi, steps) if roll is None else System(roll, steps)
     beta, omega, psi = system.beta, system.omega, system.psi

@@ -44,16 +44,24 @@ from typing import Any
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, sweep
 from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
+    _check_model,
+    basin_on_axes,
     check_basin_args,
     check_sweep_work,
     check_window,
+    grid_axes,
 )
+from hullsim.dynamics.integrity import integrity_factor
 from hullsim.errors import HullsimError
+from hullsim.hull import check_overrides, load_hull
+from hullsim.hydrostatics import static_balance
+from hullsim.models import MODELS, mapping
+from hullsim.models import coupled as C
 from hullsim.models.roll import (
     DEFAULT_STEP_DEG,
     ESCAPE_MARGIN,  # noqa: F401 (re-exported: the capsize margin of the module docstring)
@@ -62,6 +70,16 @@ from hullsim.models.roll import (
     hull_restoring,
 )
 from hullsim.results import SweepResult
+from hullsim.sweep import Point
+from hullsim.waves import (
+    BREAKING_STEEPNESS,
+    ENCOUNTER_CONVENTION,
+    SPEED_NOTE,
+    encounter_frequency,
+    encounter_period,
+    regular,
+    wavenumber,
+)
 
 #: Default pulse length, regular waves.
 DEFAULT_PULSE = 8
@@ -113,8 +131,6 @@ def hull_model(
         the hull outside those of the canonical equation
         (:func:`hullsim.dynamics.basins.check_basin_args`).
     """
-    from hullsim.dynamics.basins import _check_model
-
     hull_restoring(hull)  # a hull that cannot capsize is refused first
     n = {"heading": "heading", "period": "wave period", "height": "wave height", **(names or {})}
     heading_deg = limits.ANGLE.check(heading_deg, n["heading"])
@@ -159,8 +175,6 @@ def hull_wave(
     wave's phase 0, the reduced model's start phase entering through its forcing tables),
     met at forward speed ``speed`` (m/s); ``names`` those of :func:`hullsim.waves.regular`.
     """
-    from hullsim.waves import regular
-
     phase = 0.0 if phase_deg is None else -math.radians(phase_deg)
     return regular(
         height,
@@ -183,8 +197,6 @@ def encounter_omega(
     :data:`hullsim.limits.ENCOUNTER_PERIOD`: a ship riding with (omega_e = 0) or
     overtaking (omega_e < 0) a following sea is refused, naming the speed.
     """
-    from hullsim.waves import encounter_frequency, encounter_period, wavenumber
-
     what = names.get("speed", "speed")
     U = limits.SPEED.check(speed, what)
     w = 2 * math.pi / period
@@ -204,14 +216,14 @@ def encounter_omega(
 
 def _omega_n(hull: Any) -> float:
     """The roll natural frequency of the reduced model (on its G_z table), rad/s."""
-    return hull.linear_coefficients(DEFAULT_STEP_DEG).omega_roll
+    return mapping.hull_linear_coefficients(hull, DEFAULT_STEP_DEG).omega_roll
 
 
 def escape_roll(hull: Any) -> tuple[float, float]:
     """The capsize angles of the reduced model (:func:`hullsim.models.roll.hull_restoring`)
     as relative roll angles, rad, lower first."""
     _, x_hi, x_lo = hull_restoring(hull)
-    r = hull.restoring_fit(DEFAULT_STEP_DEG)
+    r = mapping.hull_restoring_fit(hull, DEFAULT_STEP_DEG)
     lo, hi = sorted(float(r.theta_e + r.side * r.theta_v * x) for x in (x_hi, x_lo))
     return lo, hi
 
@@ -292,8 +304,6 @@ def hull_basin(
     -------
     HullBasin
     """
-    from hullsim.dynamics.basins import basin_on_axes, grid_axes
-
     model, can = hull_model(hull, height, period, heading_deg, speed=speed)
     if unforced:
         model = model.unforced()
@@ -358,9 +368,6 @@ def coupled_basin(
     """
     from concurrent.futures import ThreadPoolExecutor
 
-    from hullsim.hydrostatics import static_balance
-    from hullsim.models import coupled as C
-
     grid = limits.COUPLED_GRID.check(grid, "grid")
     red = hull_basin(
         hull,
@@ -375,12 +382,11 @@ def coupled_basin(
         speed=speed,
     )
     lo, hi = escape_roll(hull)
-    params = C.params_for(hull, hull.linear_coefficients(DEFAULT_STEP_DEG), lo, hi)
+    params = C.params_for(hull, mapping.hull_linear_coefficients(hull, DEFAULT_STEP_DEG), lo, hi)
     # the wave at the start phase omega t0 is the wave of phase eps = -omega t0 at t = 0
     wave = hull_wave(
         hull, height, period, heading_deg, linear=False, phase_deg=phase_deg, speed=speed
     )
-    from hullsim.models import MODELS
 
     three_dof = MODELS[model]
     if not isinstance(three_dof, C.CoupledModel):
@@ -423,8 +429,6 @@ def _hull_for(spec: str, overrides: tuple) -> Any:
 
 @functools.lru_cache(maxsize=8)
 def _load_hull_cached(spec: str, overrides: tuple, stamp: tuple) -> Any:
-    from hullsim.hull import load_hull
-
     return load_hull(spec, **dict(overrides))
 
 
@@ -450,8 +454,6 @@ def capsize_point(
     dict
         ``safe_fraction`` and ``IF`` (raw, canonical units).
     """
-    from hullsim.dynamics.integrity import integrity_factor
-
     h = _hull_for(hull, tuple(tuple(o) for o in overrides))
     hb = hull_basin(
         h,
@@ -618,9 +620,6 @@ def capsize_diagram(
         its period) and the canonical scales; ``stats`` the points computed and reused.
         ``to_json()`` is ``hullsim capsize-diagram --json``.
     """
-    from hullsim.hull import check_overrides
-    from hullsim.sweep import Point, run_sweep
-
     n = {
         "periods": "periods",
         "heights": "heights",
@@ -687,7 +686,7 @@ def capsize_diagram(
             if H <= h_break[i]
         ]
     check_sweep_work(len(pts), grid, pulse_cycles, steps_per_cycle, n)
-    res, stats = run_sweep(
+    res, stats = sweep.run_sweep(
         pts,
         out_dir,
         # the hull's digest: a hull file edited under the same name is another sweep
@@ -700,7 +699,10 @@ def capsize_diagram(
     )
     key = "safe_fraction" if measure == "GIM" else "IF"
     integ, crit, steep, index = _critical_heights(res, key, periods, heights, lams)
-    r, lin = hull.restoring_fit(DEFAULT_STEP_DEG), hull.linear_coefficients(DEFAULT_STEP_DEG)
+    r, lin = (
+        mapping.hull_restoring_fit(hull, DEFAULT_STEP_DEG),
+        mapping.hull_linear_coefficients(hull, DEFAULT_STEP_DEG),
+    )
     values = {
         "measure": measure,
         "level": CRITICAL_LEVEL,
@@ -740,8 +742,6 @@ def _check_diagram(
     wavelengths, breaking_heights : list of float
         Deep water, m; heights above breaking (H/lambda > 0.142, Miche) are skipped.
     """
-    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
-
     if not periods or not all(math.isfinite(p) and p > 0 for p in periods):
         raise HullsimError(f"{n['periods']}: wave periods must be finite and positive")
     if (
@@ -822,8 +822,6 @@ def speed_json(
 ) -> dict[str, Any]:
     """The forward speed of a study and the encounter frequency and period of each wave
     period, with the convention and what the 3-DOF model leaves out (for the JSON)."""
-    from hullsim.waves import ENCOUNTER_CONVENTION, SPEED_NOTE
-
     we = [encounter_omega(hull, T, heading_deg, speed, names or {}) for T in periods]
     return {
         "speed_m_s": float(speed),

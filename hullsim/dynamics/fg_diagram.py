@@ -24,16 +24,23 @@ from collections.abc import Callable
 import numpy as np
 
 from hullsim import limits
+from hullsim.dynamics import orbits
 from hullsim.dynamics.basins import check_resolution
+from hullsim.dynamics.mathieu import critical_G
+from hullsim.dynamics.melnikov import melnikov_curve
 from hullsim.dynamics.orbits import (
+    ConvergenceError,
     Line,
     System,
     analyse_ray,
     check_system,
     jump_outcome,
-    main_sequence,
+    locate_crisis,
+    lower_branch,
+    period_map,
 )
 from hullsim.errors import HullsimError
+from hullsim.models.canonical import rk4
 
 
 def ray_summary(
@@ -51,7 +58,7 @@ def ray_summary(
     dF, dG = math.cos(phi), scale * math.sin(phi)
     out: dict = {"theta": phi, "dF": dF, "dG": dG}
     line = Line(0.0, 0.0, dF, dG)
-    ms = main_sequence(sys, line, r_max, hmax=0.01)
+    ms = orbits.main_sequence(sys, line, r_max, hmax=0.01)
     for key in "ABC":
         s = getattr(ms, key)
         out[key] = None if s is None else {"F": s.F, "G": s.G, "x": s.x, "xdot": s.xdot}
@@ -60,8 +67,6 @@ def ray_summary(
         out["A_jump"] = jump_outcome(sys, line, ms.A, n_starts=16, ncycles=1000).ends
     out["E"] = out["E_r"] = None
     if ms.C is not None and crisis_cycles > 0:
-        from hullsim.dynamics.orbits import locate_crisis, lower_branch
-
         cr = locate_crisis(
             sys,
             line,
@@ -93,8 +98,6 @@ def ray_summary(
 
 def _mirror(sys: System, p: dict) -> dict:
     """The point ``p`` under ``(F, G) -> (-F, -G)``: the same orbit half a period later."""
-    from hullsim.models.canonical import rk4
-
     out = {"F": -p["F"], "G": -p["G"]}
     if "x" in p:
         n = 2 * (sys.nsteps // 2)
@@ -179,9 +182,6 @@ def fg_diagram(
         continuation), ``mathieu_G``,
         ``melnikov_curve``, ``r_max``, ``scale``.
     """
-    from hullsim.dynamics.mathieu import critical_G
-    from hullsim.dynamics.melnikov import melnikov_curve
-
     check_fg_args(sys, n_rays, r_max, scale, crisis_cycles)
     phis = -0.5 * math.pi + (np.arange(n_rays) + 0.5) * math.pi / n_rays
     rays = []
@@ -233,8 +233,6 @@ __all__ = ["fg_diagram", "ray_summary", "analyse_ray"]
 
 def _locus_residual(sys: System, u: np.ndarray, kind: str, m: int) -> tuple[np.ndarray, np.ndarray]:
     """Residual and Jacobian of ``P^m(y) = y, det(Phi -+ I) = 0`` at ``u = (x, x', F, G)``."""
-    from hullsim.dynamics.orbits import period_map
-
     y, F, G = u[:2], u[2], u[3]
     sgn = -1.0 if kind == "fold" else 1.0
     Py, Phi, PF = period_map(sys, y, F, G, m, 1.0, 0.0)
@@ -310,8 +308,6 @@ def continue_locus(
     ndarray (n, 4)
         ``(x, x', F, G)`` along the locus.
     """
-    from hullsim.dynamics.orbits import ConvergenceError
-
     if kind not in ("fold", "flip"):
         raise ValueError(f"kind must be 'fold' or 'flip', not {kind!r}")
     u = np.array([x, xdot, F, G], dtype=float)
@@ -373,7 +369,7 @@ def fold_flip_loci(
         ``{"A": [[F, G], ...], "A'": ..., "B": ..., "B'": ..., "C": ..., "C'": ...}``
         (a curve is missing if its bifurcation is not found on the starting ray).
     """
-    ms = main_sequence(sys, Line.ray(alpha0), F_max, hmax=0.01)
+    ms = orbits.main_sequence(sys, Line.ray(alpha0), F_max, hmax=0.01)
     out: dict[str, list[list[float]]] = {}
     for key in "ABC":
         q = getattr(ms, key)

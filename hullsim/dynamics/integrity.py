@@ -31,19 +31,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, sweep
 from hullsim.dynamics.basins import (
     DEFAULT_CYCLES,
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     Basin,
+    canonical_model,
+    check_basin_args,
+    check_sweep_work,
     check_window,
     integrate_starts,
     safe_basin,
 )
+from hullsim.dynamics.melnikov import melnikov_threshold
 from hullsim.errors import HullsimError
-from hullsim.models.roll import RollEquation
+from hullsim.models.roll import RollEquation, check_roll
 from hullsim.results import SweepResult
+from hullsim.sweep import Point
 
 #: Cycles an attractor candidate is run on (after the basin's own cycles) to settle.
 SETTLE_CYCLES = 120
@@ -353,8 +358,6 @@ def melnikov_F(beta: float, omega: float, alpha: float = 0.0, psi: float = 0.0) 
     psi
         Parametric phase (radians).
     """
-    from hullsim.dynamics.melnikov import melnikov_threshold
-
     return float(melnikov_threshold(beta=beta, omega=omega, psi=psi, alpha=alpha))
 
 
@@ -540,10 +543,6 @@ def integrity_diagram(
         above 0.85 to below 0.15); ``stats`` which points were computed by this call and
         which were reused from ``out_dir``.  ``to_json()`` is ``hullsim integrity --json``.
     """
-    from hullsim.dynamics.basins import canonical_model, check_basin_args, check_sweep_work
-    from hullsim.models.roll import check_roll
-    from hullsim.sweep import Point, run_sweep
-
     check_roll(roll)
     if roll is None:
         roll = canonical_model(0.0, 0.0, beta, omega, psi, x_escape)
@@ -576,7 +575,7 @@ def integrity_diagram(
         Point(f"F{i:04d}", canonical_point, {"roll": roll.forced(F, alpha * F).to_json(), **common})
         for i, F in enumerate(Fs)
     ]
-    res, stats = run_sweep(
+    res, stats = sweep.run_sweep(
         pts,
         out_dir,
         {"kind": "integrity", "alpha": float(alpha)},

@@ -24,13 +24,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, waves
 from hullsim.core.mathieu import multiplier_chart
 from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.basins import check_resolution
+from hullsim.dynamics.orbits import ConvergenceError, Line, System, _residual
 from hullsim.errors import HullsimError
+from hullsim.models import mapping, reduction
 from hullsim.models.canonical import check_equation
 from hullsim.models.roll import RollEquation, check_roll
+from hullsim.results import equation_json
 
 
 def monodromy_x0(G: float, beta: float, omega: float, nsteps: int = 400) -> np.ndarray:
@@ -246,8 +249,6 @@ def transcritical_branch(
     y, G
         Stroboscopic point and the parametric magnitude.
     """
-    from hullsim.dynamics.orbits import ConvergenceError, Line, System, _residual
-
     crit = critical_G(beta, omega, nsteps=nsteps)
     if crit is None or crit.multiplier != 1:
         raise ConvergenceError("x = 0 has no multiplier +1 crossing at this beta, omega")
@@ -357,8 +358,6 @@ class MathieuResult:
     def to_json(self) -> dict:
         """The equation, ``G_critical``, the multiplier crossing the unit circle, the mode
         and both multipliers (as [re, im]); all None if x = 0 stays stable."""
-        from hullsim.results import equation_json
-
         c = self.critical
         return {
             **equation_json(self.beta, self.omega, self.psi, self.equation),
@@ -444,3 +443,56 @@ def mathieu(
         return MathieuResult(beta, omega, psi, G_max, crit, equation=equation)
     table = ince_strutt_chart(omegas, Gs, beta, nsteps=nsteps)
     return MathieuResult(beta, omega, psi, G_max, crit, omegas, Gs, table, equation)
+
+
+# ------------------------------------------------------------- the hull's onset
+
+
+def mathieu_onset(
+    hull,
+    period: float,
+    heading_deg: float = 180.0,
+    bracket: tuple[float, float] = (0.05, 2.0),
+    rtol: float = 1e-4,
+) -> dict:
+    """The onset height the Ince-Strutt chart predicts for the hull (``hullsim mathieu``).
+
+    At height H the reduced model's stiffness about the upright state is c_mean(H) [1 +
+    G(H) cos(psi - delta) + ...] (:func:`hullsim.models.mapping.along_hull_terms`): its
+    linearisation is the damped Mathieu equation xi'' + beta xi' + xi [1 + G cos(omega t)]
+    = 0 with omega_n^2 = c_mean / (I + a44), beta = b44 / ((I + a44) omega_n) and omega =
+    omega_e / omega_n.  The damping is the linear b44 of the hull: the quadratic term
+    q (I + a44) |theta'| theta' has no linear part at the upright state (its equivalent
+    linear damping, (8 / 3 pi) q (I + a44) omega theta_a, vanishes with the amplitude).
+    The prediction is the H at which G(H) equals the critical G of
+    :func:`critical_G` at that beta and omega.
+
+    Returns
+    -------
+    dict
+        ``height_m``, ``G``, ``G_critical``, ``beta``, ``omega``, ``gm_mean_m``,
+        ``gm_amplitude_m``.
+    """
+    from scipy.optimize import brentq  # (scipy.optimize: only this study needs it)
+
+    rest = mapping.hull_restoring_fit(hull)
+    lin = mapping.hull_linear_coefficients(hull)
+    ia = hull.inertia + lin.a44
+    info: dict = {}
+
+    def gap(h):
+        w = waves.regular(h, period, heading_deg, g=hull.g)
+        t = mapping.along_hull_terms(hull, rest, reduction.wave_tables(hull, w))
+        wn = math.sqrt(t["c_mean"] / ia)
+        beta, omega = lin.b44 / (ia * wn), float(w.omega_e[0]) / wn
+        crit = critical_G(beta, omega)
+        gc = math.inf if crit is None else crit.G_critical
+        info.update(
+            height_m=h, G=t["G"], G_critical=gc, beta=beta, omega=omega,
+            gm_mean_m=t["gm_in_waves"]["mean_m"], gm_amplitude_m=t["gm_in_waves"]["amplitude_m"],
+        )  # fmt: skip
+        return t["G"] - gc
+
+    h = brentq(gap, *bracket, rtol=rtol)
+    gap(h)
+    return dict(info)

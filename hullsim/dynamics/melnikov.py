@@ -42,6 +42,7 @@ from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models.canonical import check_equation
 from hullsim.models.roll import RollEquation, check_roll
+from hullsim.results import equation_json
 
 #: Half-length of the quadrature interval; sech^2(L/2) ~ 4e-35.
 _HALF_SPAN = 80.0
@@ -331,8 +332,6 @@ class MelnikovResult:
 
     def text(self) -> str:
         """``F_M`` (``G_M`` on the G axis) with the equation and the ray."""
-        from hullsim.results import equation_json
-
         eq = equation_json(self.beta, self.omega, self.psi, self.equation)["equation"]
         where = "G_M" if self.on_g_axis else "F_M"
         value = "none (the forcing terms cancel on this ray)"
@@ -348,8 +347,6 @@ class MelnikovResult:
         ``ray_on_G_axis`` says), ``F_M`` and ``G_M`` (None with
         no tangency), the closed form of direct forcing alone, and the integrals beside
         their closed forms."""
-        from hullsim.results import equation_json
-
         I, w = self.integrals, self.omega
         cf = closed_form_integrals(w)
         F_M, G_M = self.point

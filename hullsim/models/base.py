@@ -25,6 +25,7 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.hull import wave_point
 
 if TYPE_CHECKING:
     from hullsim.models.simulate import Setup
@@ -185,7 +186,6 @@ def _orbits_cross(s: Setup, y: float, t0: float, t1: float) -> bool:
     w = s.wave
     if w.is_calm or not w.horizontal:
         return False
-    from hullsim.models.mapping import wave_point
 
     xs = np.append(np.asarray(s.hull.sections.cell_centres, float), wave_point(s.hull)[0])
     for t in (t0, 0.5 * (t0 + t1), t1):

@@ -20,7 +20,11 @@ import math
 
 import numpy as np
 
+from hullsim import limits
+from hullsim.core import canonical as K
 from hullsim.core.canonical import QUADRATIC, accel, forcing, restoring, trajectory
+from hullsim.core.waves import pulse_envelope
+from hullsim.errors import HullsimError
 from hullsim.models.base import Model, ModelRun, Start, described, outcome
 
 #: Phase psi of the parametric term for each named equation.
@@ -48,8 +52,6 @@ def psi_for(eq: str, psi_deg: float | None = None, names: dict[str, str] | None 
     float
         psi in radians.
     """
-    from hullsim.errors import HullsimError
-
     n = {"eq": "equation", "psi": "psi_deg", **(names or {})}
     if eq == "45":
         if psi_deg is None:
@@ -68,9 +70,6 @@ def check_equation(equation: object, psi: float, what: str = "equation") -> str 
     is theirs (0, 270°); anything else is a :class:`HullsimError` naming ``what`` (it was
     written into the JSON as given).
     """
-    from hullsim import limits
-    from hullsim.errors import HullsimError
-
     equation = limits.text(equation, what)
     if equation is None or equation == "45":
         return equation
@@ -161,10 +160,6 @@ class CanonicalModel(Model):
         at midship), the pulse's taper is the one midship sees (it starts there at
         tau = k cos(mu) wave_x / omega_f), and phi is taken there too.
         """
-        from hullsim.core import canonical as K
-        from hullsim.core.waves import pulse_envelope
-        from hullsim.errors import HullsimError
-
         s = setup
         c = s.canonical
         if c is None:

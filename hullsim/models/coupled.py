@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hullsim.core.clip import NOUT
+from hullsim.core.clip import NOUT, uniform_clip
 from hullsim.core.coupled import (  # noqa: F401 (re-exported: the columns of integrate's output)
     C_ETA,
     C_GE,
@@ -67,6 +67,7 @@ from hullsim.core.coupled import (  # noqa: F401 (re-exported: the columns of in
 )
 from hullsim.core.fk import fk_args
 from hullsim.core.waves import ETA, PHI, PHI1, UY, UZ, displacement
+from hullsim.hydrostatics import static_balance
 from hullsim.models.base import Model, ModelRun, Start, described, outcome
 
 
@@ -283,8 +284,6 @@ class Coupled:
         U = rho g W S with S the depth of B: U = -rho g integral(z dV) over the
         displaced water (surface at z = 0).
         """
-        from hullsim.core.clip import uniform_clip
-
         p = self.p
         e = np.empty(len(out))
         buf = np.empty((len(p.weight), NOUT))
@@ -340,8 +339,6 @@ class CoupledModel(Model):
         """Integrate eqs (25)-(28) from relative roll ``start.roll`` and G ``start.heave``
         above its static balance, with the water particle's velocity (:meth:`Coupled.
         initial_state`); heave is reported from the calm-water equilibrium height."""
-        from hullsim.hydrostatics import static_balance
-
         s = setup
         p = params_for(s.hull, s.lin, s.theta_lo, s.theta_hi)
         model = self.kernel(p, s.wave)

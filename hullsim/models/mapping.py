@@ -46,7 +46,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from hullsim import limits
+from hullsim.core.waves import CEPS, CKX, CKY
 from hullsim.errors import HullsimError
+from hullsim.hull import wave_point  # (where every model takes the wave: the hull's midship)
+from hullsim.hydrostatics import gz_curve, pose, static_balance
+from hullsim.models.reduced import gz_tables
+from hullsim.models.reduction import _sum, plan, wave_tables
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -89,17 +94,6 @@ class Restoring:
     fit_error: float
     wind_moment: float
     theta_vanish_other: float = math.nan
-
-
-def wave_point(hull: Hull) -> tuple[float, float]:
-    """Where every model takes the wave: midship on the centreline (x0, 0), m.
-
-    x0 = (min + max) / 2 of the stations' x, the point of
-    :meth:`hullsim.models.reduced.ReducedParams.for_hull` and of the coupled model's
-    ``xm`` (:func:`hullsim.models.coupled.params_for`).
-    """
-    xs = hull.sections.x
-    return 0.5 * (float(np.min(xs)) + float(np.max(xs))), 0.0
 
 
 def _moment_fn(hull, gz_table):
@@ -154,14 +148,11 @@ def restoring_fit(hull: Hull, gz_table: Table | None = None) -> Restoring:
     -------
     Restoring
     """
-    from hullsim.models.reduced import gz_tables
-
     exact = gz_table is None
     table = gz_tables(hull)[0] if gz_table is None else gz_table
     f = _moment_fn(hull, table)
     if exact:
         # scan the table, then polish the roots on the exact static balance (eq. 12)
-        from hullsim.hydrostatics import gz_curve
 
         m, g, wind = hull.mass, hull.g, hull.wind
 
@@ -289,8 +280,6 @@ def linear_coefficients(
     hull: Hull, restoring: Restoring | None = None, gz_table: Table | None = None
 ) -> Linear:
     """Natural frequencies and b22, b33, b44 from the hull's fractions of critical damping."""
-    from hullsim.hydrostatics import pose, static_balance
-
     check_hydro(hull)
     if restoring is None:
         restoring = restoring_fit(hull, gz_table)
@@ -320,6 +309,76 @@ def linear_coefficients(
         a33=a33,
         a44=a44,
         waterplane_area=awp,
+    )
+
+
+# ---------------------------------------------------------------- cached on the hull
+# (the Hull offers :meth:`hullsim.hull.Hull.derived`, a cache keyed by name and step that
+# knows nothing of who fills it; the tables and fits of the models are kept there)
+
+
+def hull_gz_tables(hull: Hull, step_deg: float = 0.25) -> tuple[Table, Table]:
+    """G_z and v_s over [-180°, 180°] as tables (:func:`hullsim.models.reduced.gz_tables`),
+    computed once per hull and ``step_deg`` and cached on the hull.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    step_deg
+        The tables' step, degrees.
+
+    Returns
+    -------
+    tuple of Table
+        G_z (m) and v_s (m), shared: treat them as read-only.
+    """
+    step = float(step_deg)
+    return hull.derived(("gz_tables", step), lambda: gz_tables(hull, step))
+
+
+def hull_restoring_fit(hull: Hull, step_deg: float | None = None) -> Restoring:
+    """The restoring fit (32) about the equilibrium (:func:`restoring_fit`), cached on the hull.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    step_deg
+        None: on the exact GZ curve (roots polished on the static balance); a step: on
+        the G_z table of that step (:func:`hull_gz_tables`), as the reduced model sees it.
+
+    Returns
+    -------
+    Restoring
+    """
+    if step_deg is None:
+        return hull.derived(("restoring_fit", None), lambda: restoring_fit(hull))
+    step = float(step_deg)
+    return hull.derived(
+        ("restoring_fit", step), lambda: restoring_fit(hull, hull_gz_tables(hull, step)[0])
+    )
+
+
+def hull_linear_coefficients(hull: Hull, step_deg: float | None = None) -> Linear:
+    """Natural frequencies and linear damping about the equilibrium of
+    :func:`hull_restoring_fit` (:func:`linear_coefficients`), cached on the hull.
+
+    Parameters
+    ----------
+    hull
+        The hull.
+    step_deg
+        As for :func:`hull_restoring_fit`.
+
+    Returns
+    -------
+    Linear
+    """
+    key = None if step_deg is None else float(step_deg)
+    return hull.derived(
+        ("linear_coefficients", key),
+        lambda: linear_coefficients(hull, hull_restoring_fit(hull, key)),
     )
 
 
@@ -426,8 +485,6 @@ def along_hull_terms(hull: Hull, restoring: Restoring, tables: WaveTables) -> di
         ``gm_in_waves`` (JSON-ready: mean, amplitude, min, max GM in m, the higher
         harmonics' ratio, ``representable`` and the ``reason`` where not).
     """
-    from hullsim import limits
-
     m, g = hull.mass, hull.g
     cs = m * tables.stiffness_series(restoring.theta_e)  # N m/rad, Fourier in psi
     c_mean = float(cs[0])
@@ -436,7 +493,6 @@ def along_hull_terms(hull: Hull, restoring: Restoring, tables: WaveTables) -> di
     higher = np.hypot(cs[3::2], cs[4::2]) if len(cs) > 3 else np.zeros(0)
     ratio = float(math.sqrt(np.sum(higher**2)) / amp) if amp > 0 else 0.0
     psi = np.linspace(0.0, 2.0 * math.pi, 721)
-    from hullsim.models.reduction import _sum
 
     c_psi = _sum(cs, psi)
     reasons = []
@@ -555,7 +611,6 @@ def canonical_parameters(
         mu = float(wave.heading[0])
         # the component's phase k.r + eps at (xw, yw) from the kernel's own (Nc, 7) array
         # (columns CKX, CKY, CEPS of hullsim.core.waves), as kinematics forms it
-        from hullsim.core.waves import CEPS, CKX, CKY
 
         comp = wave.arrays[0]
         chi0 = float(comp[0, CKX] * xw + comp[0, CKY] * yw + comp[0, CEPS])
@@ -606,7 +661,6 @@ def canonical_parameters(
         not_represented=notes,
         stiffness=restoring.c,
     )
-    from hullsim.models.reduction import plan
 
     if plan(wave, reduction)[0]:
         return _along_hull(can, hull, wave, restoring, lin, tables, warn)
@@ -632,8 +686,6 @@ def _along_hull(
     """
     import dataclasses
     import warnings
-
-    from hullsim.models.reduction import wave_tables
 
     if tables is None:
         tables = wave_tables(hull, wave)

@@ -52,8 +52,12 @@ from hullsim.core.reduced import (  # noqa: F401 (re-exported: the columns of in
     reduced_rk4,
 )
 from hullsim.core.table import evaluate
+from hullsim.core.table import evaluate as ev
 from hullsim.core.waves import GE, PHI
+from hullsim.hydrostatics import gz_curve, static_balance
+from hullsim.models import reduction
 from hullsim.models.base import Model, ModelRun, Start, described, outcome
+from hullsim.models.reduction import midship_args
 
 if TYPE_CHECKING:
     from hullsim.models.reduction import WaveTables
@@ -98,8 +102,6 @@ def gz_tables(hull, step_deg: float = 0.25) -> tuple[Table, Table]:
 
     Uses :func:`hullsim.hydrostatics.gz_curve` (the biased curve about the actual G).
     """
-    from hullsim.hydrostatics import gz_curve
-
     n = int(round(360.0 / step_deg))
     th = np.linspace(-math.pi, math.pi, n + 1)
     c = gz_curve(hull, th)
@@ -189,8 +191,6 @@ def initial_row(p: ReducedParams, wave, theta0: float, t0: float = 0.0) -> np.nd
     kin = wave.kinematics(p.x0, p.y0, t0)[0]
     row = np.zeros(R_NCOL)
     if p.waves is not None:
-        from hullsim.core.table import evaluate as ev
-
         wt = p.waves
         psi = wt.psi0 + wt.rate * t0
         cs = _harmonic_row(psi, wt.harmonics)
@@ -240,7 +240,6 @@ def integrate(
     out[0, R_OM] = omega0
     state = np.array([theta0, omega0, 0.0])
     wv, pulse = wave.arrays
-    from hullsim.models.reduction import midship_args
 
     along = p.waves is not None
     wt = midship_args() if p.waves is None else p.waves.kernel_args()
@@ -321,9 +320,6 @@ class ReducedModel(Model):
         balance in the wave along the hull (:mod:`hullsim.models.reduction`); the notes
         say which reduction ran, and why where it fell back to the midship one."""
         import dataclasses
-
-        from hullsim.hydrostatics import static_balance
-        from hullsim.models import reduction
 
         s = setup
         h = s.hull

@@ -51,7 +51,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, stability, waves
+from hullsim.core.table import evaluate
+from hullsim.core.waves import CKX, CWE
+from hullsim.errors import HullsimError
+from hullsim.stability import midship
 
 #: The reductions of ``--reduction`` and what each is.
 REDUCTIONS = {
@@ -82,9 +86,6 @@ def phase_law(hull, wave) -> tuple[float, float]:
     its forward speed: :func:`hullsim.core.waves.phase`), so psi0 = k cos(mu) x_mid and
     rate = -omega_e, the encounter frequency (omega with the ship at rest).
     """
-    from hullsim.core.waves import CKX, CWE
-    from hullsim.stability import midship
-
     comp = wave.arrays[0]
     return float(comp[0, CKX]) * midship(hull), -float(comp[0, CWE])
 
@@ -167,8 +168,6 @@ class WaveTables:
 
     def stiffness_series(self, theta: float) -> np.ndarray:
         """Fourier coefficients in psi of dM/dtheta at theta (m^2/s^2/rad)."""
-        from hullsim.core.table import evaluate
-
         return np.array([evaluate(c, self.theta0, self.h, theta, deriv=True) for c in self.moment])
 
 
@@ -252,8 +251,8 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
         A count out of range, or a static balance that does not exist in this wave
         (:func:`hullsim.stability.balance`).
     """
-    from hullsim import stability
-    from hullsim import waves as waves_mod
+    # (a cycle inside the models: hullsim.models.reduced, which defines Table, imports
+    # this module at its top)
     from hullsim.models.reduced import Table
 
     npsi = limits.REDUCTION_PHASES.check(phases, "phases of the reduced model's wave table")
@@ -282,7 +281,7 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
         zg[j] = c.zg[0]
     psi0, rate = phase_law(hull, wave)
     kin = np.array([wave.kinematics(0.0, 0.0, p / rate)[0] for p in psi])  # psi at x = 0
-    ce, cu = _fourier(kin[:, waves_mod.ETA]), _fourier(kin[:, waves_mod.UY])
+    ce, cu = _fourier(kin[:, waves.ETA]), _fourier(kin[:, waves.UY])
     # the sway of the particle the hull rides at midship's x: its displacement xi_y (the
     # integral of its velocity following the moving point, u_y omega_e / omega under way;
     # the integral of u_y itself at psi's rate would be omega / omega_e too large)
@@ -320,8 +319,6 @@ def wave_tables(hull, wave, phases: int = DEFAULT_PHASES) -> WaveTables:
 def check_reduction(reduction: object, what: str = "reduction") -> str:
     """``reduction`` if it names one of :data:`REDUCTIONS`, else a :class:`HullsimError`
     that names the input as ``what``."""
-    from hullsim.errors import HullsimError
-
     if not isinstance(reduction, str) or reduction not in REDUCTIONS:
         raise HullsimError(f"{what} must be one of {', '.join(REDUCTIONS)}, got {reduction!r}")
     return reduction
@@ -385,6 +382,7 @@ def roll_growth_rate(
     its peaks over the second half of the run (the dominant Floquet mode by then):
     positive where the upright state is parametrically unstable.
     """
+    # (a cycle inside the models: hullsim.models.simulate imports this module at its top)
     from hullsim.models.simulate import simulate
 
     per = 2.0 * math.pi / abs(float(wave.omega_e[0]))  # the period the hull meets
@@ -444,8 +442,6 @@ def onset_height(
     HullsimError
         Where the bracket does not hold the onset.
     """
-    from hullsim import waves
-    from hullsim.errors import HullsimError
 
     def rate(h):  # a capsize counts as growth (bounded, for the secant)
         w = waves.regular(h, period, heading_deg, g=hull.g)
@@ -459,57 +455,3 @@ def onset_height(
             f"{fh:.3g} 1/s)"
         )
     return _regula_falsi(rate, lo, hi, rtol, fl, fh)
-
-
-def mathieu_onset(
-    hull,
-    period: float,
-    heading_deg: float = 180.0,
-    bracket: tuple[float, float] = (0.05, 2.0),
-    rtol: float = 1e-4,
-) -> dict:
-    """The onset height the Ince-Strutt chart predicts for the hull (``hullsim mathieu``).
-
-    At height H the reduced model's stiffness about the upright state is c_mean(H) [1 +
-    G(H) cos(psi - delta) + ...] (:func:`hullsim.models.mapping.along_hull_terms`): its
-    linearisation is the damped Mathieu equation xi'' + beta xi' + xi [1 + G cos(omega t)]
-    = 0 with omega_n^2 = c_mean / (I + a44), beta = b44 / ((I + a44) omega_n) and omega =
-    omega_e / omega_n.  The damping is the linear b44 of the hull: the quadratic term
-    q (I + a44) |theta'| theta' has no linear part at the upright state (its equivalent
-    linear damping, (8 / 3 pi) q (I + a44) omega theta_a, vanishes with the amplitude).
-    The prediction is the H at which G(H) equals the critical G of
-    :func:`hullsim.dynamics.mathieu.critical_G` at that beta and omega.
-
-    Returns
-    -------
-    dict
-        ``height_m``, ``G``, ``G_critical``, ``beta``, ``omega``, ``gm_mean_m``,
-        ``gm_amplitude_m``.
-    """
-    from scipy.optimize import brentq
-
-    from hullsim import waves
-    from hullsim.dynamics.mathieu import critical_G
-    from hullsim.models import mapping
-
-    rest = hull.restoring_fit()
-    lin = hull.linear_coefficients()
-    ia = hull.inertia + lin.a44
-    info: dict = {}
-
-    def gap(h):
-        w = waves.regular(h, period, heading_deg, g=hull.g)
-        t = mapping.along_hull_terms(hull, rest, wave_tables(hull, w))
-        wn = math.sqrt(t["c_mean"] / ia)
-        beta, omega = lin.b44 / (ia * wn), float(w.omega_e[0]) / wn
-        crit = critical_G(beta, omega)
-        gc = math.inf if crit is None else crit.G_critical
-        info.update(
-            height_m=h, G=t["G"], G_critical=gc, beta=beta, omega=omega,
-            gm_mean_m=t["gm_in_waves"]["mean_m"], gm_amplitude_m=t["gm_in_waves"]["amplitude_m"],
-        )  # fmt: skip
-        return t["G"] - gc
-
-    h = brentq(gap, *bracket, rtol=rtol)
-    gap(h)
-    return dict(info)

@@ -45,7 +45,13 @@ from typing import Any
 import numpy as np
 
 from hullsim import limits
+from hullsim.core import canonical
+from hullsim.core.canonical import restoring, restoring_slope
+from hullsim.core.table import evaluate
 from hullsim.errors import HullsimError
+from hullsim.hull import check_hull
+from hullsim.models import mapping
+from hullsim.models.mapping import canonical_parameters
 
 #: Default escape threshold on x (the hilltop of eq. 32 is at x = 1).
 DEFAULT_ESCAPE = 1.5
@@ -145,8 +151,6 @@ class RestoringCurve:
     @property
     def kernel_args(self) -> tuple[int, np.ndarray, float, float, float]:
         """``(kind, coef, x0, h, 1/h)``, as every kernel of :mod:`hullsim.core` takes it."""
-        from hullsim.core import canonical
-
         return getattr(canonical, KINDS[self.kind]), self.coef, self.x0, self.h, 1.0 / self.h
 
     def __call__(self, x: Any) -> Any:
@@ -161,10 +165,7 @@ class RestoringCurve:
         """The kernels' own restoring (:func:`hullsim.core.canonical.restoring`, its slope,
         :func:`hullsim.core.table.evaluate` for a table): each written once, there."""
         if self.kind == "table":
-            from hullsim.core.table import evaluate
-
             return evaluate(self.coef, self.x0, self.h, x, deriv=slope)
-        from hullsim.core.canonical import restoring, restoring_slope
 
         f = restoring_slope if slope else restoring
         args = self.kernel_args
@@ -398,11 +399,9 @@ def hull_equation(
     canonical : hullsim.models.mapping.Canonical
         beta, omega, F, G, theta_v of the mapping (eqs 33-35).
     """
-    from hullsim.models.mapping import canonical_parameters
-
     table, x_hi, x_lo = hull_restoring(hull, step_deg)
-    rest = hull.restoring_fit(step_deg)
-    lin = hull.linear_coefficients(step_deg)
+    rest = mapping.hull_restoring_fit(hull, step_deg)
+    lin = mapping.hull_linear_coefficients(hull, step_deg)
     # the midship mapping (34a)/(35a): the studies scale time by the still-water omega_n and
     # take the still-water restoring R(x), which the along-hull G and omega_n would not
     # match (in beam seas the two mappings are the same)
@@ -444,19 +443,17 @@ def hull_restoring(
     HullsimError
         For a hull with no angle of vanishing stability below 180° (it cannot capsize).
     """
-    from hullsim.hull import check_hull
-
     check_hull(hull)
     step = float(step_deg)
     return hull.derived(("roll_restoring", step), lambda: _hull_restoring(hull, step))
 
 
 def _hull_restoring(hull: Any, step_deg: float) -> tuple[RestoringCurve, float, float]:
-    gz = hull.gz_tables(step_deg)[0]
-    rest = hull.restoring_fit(step_deg)
+    gz = mapping.hull_gz_tables(hull, step_deg)[0]
+    rest = mapping.hull_restoring_fit(hull, step_deg)
     # its checks (hydrodynamics, stable equilibrium) first: an unstable upright has no
     # vanishing angle either, and that is not "it cannot capsize"
-    hull.linear_coefficients(step_deg)
+    mapping.hull_linear_coefficients(hull, step_deg)
     if not math.isfinite(rest.theta_v):
         raise HullsimError(
             "the hull has no angle of vanishing stability below 180°: it cannot "

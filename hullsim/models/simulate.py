@@ -33,8 +33,13 @@ import numpy as np
 
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.models import DEFAULT, MODELS
+from hullsim.hull import check_hull, check_keel, keel_draught
+from hullsim.models import DEFAULT, MODELS, mapping
+from hullsim.models import reduction as red
 from hullsim.models.base import QUANTITIES, Model, ModelRun, Start
+from hullsim.models.reduction import check_reduction
+from hullsim.stability import check_sampling
+from hullsim.waves import Wave, check_heading
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -101,10 +106,8 @@ class Setup:
 
 def _tables_or_note(hull, wave):
     """(tables, None), or (None, the reason) where the balance in the wave fails."""
-    from hullsim.models.reduction import wave_tables
-
     try:
-        return wave_tables(hull, wave), None
+        return red.wave_tables(hull, wave), None
     except HullsimError as exc:
         return None, (
             f"reduction along-hull not possible in this sea ({exc}): the midship reduction is used"
@@ -134,12 +137,10 @@ def prepare(
         (:data:`hullsim.models.reduction.REDUCTIONS`): along the hull, the tables of
         :func:`hullsim.models.reduction.wave_tables` are built once here.
     """
-    from hullsim.models import mapping
-    from hullsim.models import reduction as red
-
-    gz_t, vs_t = hull.gz_tables(0.25)  # cached on the hull, as its fit and coefficients
-    rest = hull.restoring_fit(0.25)
-    lin = hull.linear_coefficients(0.25)
+    # cached on the hull, as its fit and coefficients
+    gz_t, vs_t = mapping.hull_gz_tables(hull, 0.25)
+    rest = mapping.hull_restoring_fit(hull, 0.25)
+    lin = mapping.hull_linear_coefficients(hull, 0.25)
     tables, rnote = _tables_or_note(hull, wave) if red.plan(wave, reduction)[0] else (None, None)
     try:
         can = mapping.canonical_parameters(
@@ -235,8 +236,6 @@ def check_run(
     int
         The number of steps.
     """
-    from hullsim.waves import check_heading
-
     n = _names(names)
     steps = run_steps(duration, dt, n)
     if isinstance(stations, int) and 0 < stations <= limits.STATIONS.maximum:
@@ -249,29 +248,6 @@ def check_run(
         limits.CAPSIZE_ANGLE.check(capsize_angle_deg, n["capsize_angle"])
     limits.INITIAL_HEAVE.check(initial_heave, n["initial_heave"])
     return steps
-
-
-def keel_draught(hull) -> float:
-    """Depth of the hull's lowest point below the still water, upright, m."""
-    return hull.draught - hull.sections.bounds[1]
-
-
-def check_keel(hull, depth: float | None, names: Mapping[str, str] | None = None) -> None:
-    """Refuse a seabed at or above the keel (:data:`hullsim.limits.DEPTH_OVER_DRAUGHT`).
-
-    The models have no seabed (the waves of :mod:`hullsim.waves` feel it, the hull does
-    not): the water depth must exceed the keel's draught.  ``None`` or ``inf`` is deep
-    water.
-    """
-    if depth is None or depth == math.inf:
-        return
-    n = _names(names)
-    depth = limits.WATER_DEPTH.check(depth, n["depth"])
-    keel = keel_draught(hull)
-    if keel > 0:
-        limits.DEPTH_OVER_DRAUGHT.check(
-            depth / keel, f"{n['depth']} {depth:g} m over the keel's draught {keel:.4g} m"
-        )
 
 
 def check_depth(hull, wave, names: Mapping[str, str] | None = None) -> None:
@@ -648,11 +624,6 @@ def prepare_run(
         The setup (with its ``fastest`` motion), the step count, the initial relative
         roll (rad) and heave (m), the models to run and the models skipped (name -> why).
     """
-    from hullsim.hull import check_hull
-    from hullsim.models.reduction import check_reduction
-    from hullsim.stability import check_sampling
-    from hullsim.waves import Wave
-
     n = _names(names)
     check_hull(hull)
     if not isinstance(wave, Wave):

@@ -46,9 +46,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+import hullsim.sweep  # (run_sweep through its module: this module defines a `sweep`)
 from hullsim import limits
 from hullsim.errors import HullsimError
+from hullsim.hull import check_keel, check_overrides, load_hull
 from hullsim.models import DEFAULT
+from hullsim.models.mapping import linear_coefficients
+from hullsim.models.reduction import check_reduction
+from hullsim.models.simulate import model_names, prepare_run, simulate, wave_text
+from hullsim.sweep import Point
+from hullsim.waves import ENCOUNTER_CONVENTION, SEA_NAMES, SPEED_NOTE, sea
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -610,8 +617,6 @@ class Validation:
 
     def text(self) -> str:
         """The report of ``hullsim validate`` (one run)."""
-        from hullsim.models.simulate import wave_text
-
         sim, m = self.sim, self.metrics
         hull, wave = sim.setup.hull, sim.setup.wave
         lines = [
@@ -740,8 +745,6 @@ def validate(
         The simulation and the metrics; ``to_json()`` is ``hullsim validate --json``
         less the provenance block.
     """
-    from hullsim.models.simulate import model_names, simulate
-
     if models is None or isinstance(models, str):  # one name, as for simulate
         given = DEFAULT if models is None else [models]
     else:
@@ -916,8 +919,6 @@ SWEEP_NAMES = {
 
 def _sweep_sea(hull: Hull, height: float, period: float, sea_options: Mapping[str, Any]) -> Wave:
     """The sea of one sweep point: :func:`hullsim.waves.sea` at (height, period)."""
-    from hullsim.waves import sea
-
     return sea(height, period, **sea_options, g=hull.g)
 
 
@@ -952,8 +953,6 @@ def sweep_point(
     dict
         The point's row of the table (:func:`sweep_row`).
     """
-    from hullsim.hull import load_hull
-
     with warnings.catch_warnings():
         # every point was checked, and warned about, before the sweep was submitted
         warnings.simplefilter("ignore")
@@ -992,8 +991,6 @@ def check_sweep(
     step), which is what varies from point to point.  The warnings of the points are
     given once, with the number of points they concern.
     """
-    from hullsim.models.simulate import check_keel, prepare_run
-
     check_keel(hull, sea_options.get("depth"), names)
     for H in heights:
         H = limits.WAVE_HEIGHT.check(H, names["heights"])
@@ -1059,8 +1056,6 @@ class ValidationSweep:
     def to_json(self) -> dict[str, Any]:
         """``sweep`` (the rows), the natural frequencies, the capsize disagreements and
         ``sweep_points``: ``hullsim validate --sweep-* --json`` less the provenance."""
-        from hullsim.waves import ENCOUNTER_CONVENTION, SPEED_NOTE
-
         lin = self.linear
         return {
             "sweep": self.rows,
@@ -1218,11 +1213,6 @@ def validate_sweep(
         The table; ``to_json()`` is ``hullsim validate --sweep-* --json`` less the
         provenance block.
     """
-    from hullsim.hull import check_overrides, load_hull
-    from hullsim.models.mapping import linear_coefficients
-    from hullsim.sweep import Point, run_sweep
-    from hullsim.waves import SEA_NAMES
-
     n = {**SWEEP_NAMES, **(names or {})}
     if not isinstance(hull, str | os.PathLike):
         raise HullsimError(
@@ -1261,7 +1251,6 @@ def validate_sweep(
     for k, v in real.items():  # a Fraction, a numpy number: a float, for the points' keys
         if v is not None and k != "linear" and type(v) not in (int, float):  # (ints stay)
             (run if k in run else sea_options)[k] = limits.real_number(v, n.get(k, k))
-    from hullsim.models.reduction import check_reduction
 
     check_reduction(reduction, n.get("reduction", "reduction"))
     check_sweep(h, heights, periods, {**sea_options, "names": sea_names}, **run, names=n)
@@ -1274,7 +1263,7 @@ def validate_sweep(
         for i, H in enumerate(heights)
         for j, T in enumerate(periods)
     ]
-    res, stats = run_sweep(
+    res, stats = hullsim.sweep.run_sweep(
         points,
         out_dir,
         # the hull's digest: a hull file edited under the same name is another sweep

@@ -14,7 +14,7 @@ import warnings
 from typing import Any
 
 from hullsim import limits
-from hullsim.dynamics.bifurcation import FEIGENBAUM_MIN_LEVELS, HULL_RESTORINGS
+from hullsim.dynamics import FEIGENBAUM_MIN_LEVELS, HULL_RESTORINGS
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
     add_equation_args,

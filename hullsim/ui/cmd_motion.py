@@ -233,7 +233,7 @@ def progress(args: argparse.Namespace, hull, models: list[str]):
 
 def load_sea(args: argparse.Namespace):
     """The hull and the sea of the options (the seabed checked against the keel first)."""
-    from hullsim.models.simulate import check_keel
+    from hullsim.hull import check_keel
 
     hull = load_hull_from_args(args)
     check_keel(hull, args.depth, RUN_OPTIONS)
