@@ -16,8 +16,10 @@ import signal
 import sys
 import warnings
 
-from hullsim import limits
+from hullsim import __version__, limits
 from hullsim.errors import HullsimError
+from hullsim.io import TERMINATING
+from hullsim.ui.common import check_output_paths, warnings_after_checks
 
 #: Command modules, each with ``register(subparsers)``.
 COMMAND_MODULES = [
@@ -115,8 +117,6 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with every registered command."""
-    from hullsim import __version__
-
     parser = _Parser(
         prog="hullsim",
         description="Froude-Krylov ship capsize simulation (Thompson, Rainey & Soliman 1992).",
@@ -139,8 +139,6 @@ def _warning_line(message, category, filename, lineno, file=None, line=None) -> 
 
 
 def _terminate(signum, frame) -> None:
-    from hullsim.io import TERMINATING
-
     TERMINATING.set()
     raise KeyboardInterrupt
 
@@ -202,7 +200,6 @@ def _run(argv: list[str] | None) -> int:
     warnings.showwarning = _warning_line
     # a terminated run unwinds like an interrupted one: files being written are removed
     signal.signal(signal.SIGTERM, _terminate)
-    from hullsim.ui.common import check_output_paths, warnings_after_checks
 
     try:
         with warnings_after_checks():  # a refusal is one line, without the warnings before it

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from typing import TYPE_CHECKING
 
 from hullsim import limits
 from hullsim.errors import HullsimError
@@ -30,6 +31,18 @@ from hullsim.ui.common import (
     range_arg,
     refuse_equation_args,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim.dynamics import basin_study, basins, integrity
+    from hullsim.dynamics import capsize_diagram as capsize_diagram_mod
+    from viz import basin_plots
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    basin_study = lazy_module("hullsim.dynamics.basin_study")
+    basins = lazy_module("hullsim.dynamics.basins")
+    capsize_diagram_mod = lazy_module("hullsim.dynamics.capsize_diagram")
+    integrity = lazy_module("hullsim.dynamics.integrity")
+    basin_plots = lazy_module("viz.basin_plots")
 
 #: The options of the canonical basin, as the library's checks name their inputs
 #: (:data:`hullsim.dynamics.basins.NAMES`).
@@ -233,13 +246,11 @@ def _starts(args: argparse.Namespace) -> dict:
     """The canonical basin's starts and their integration as keywords of the studies (the
     options left at None filled with the library's defaults, so that the provenance
     records them)."""
-    from hullsim.dynamics import basins as b
-
     defaults = {
-        "cycles": b.DEFAULT_CYCLES,
-        "steps": b.DEFAULT_STEPS,
-        "escape": b.DEFAULT_ESCAPE,
-        "window": b.DEFAULT_WINDOW,
+        "cycles": basins.DEFAULT_CYCLES,
+        "steps": basins.DEFAULT_STEPS,
+        "escape": basins.DEFAULT_ESCAPE,
+        "window": basins.DEFAULT_WINDOW,
         "grid": 201,
     }
     for k, v in defaults.items():
@@ -269,20 +280,19 @@ def cmd_basin(args: argparse.Namespace) -> int:
         raise HullsimError("--model applies to a HULL")
     if args.heading != 90.0 or args.speed != 0.0 or hull_overrides(args):
         raise HullsimError("--heading, --speed and the loading overrides apply to a HULL")
-    from hullsim.dynamics.basin_study import safe_basin
 
     beta, omega, psi = equation_args(args)
     F = 0.0 if args.F is None else args.F
     G = 0.0 if args.G is None else args.G
-    res = safe_basin(F, G, beta, omega, psi, **_starts(args), names=BASIN_OPTIONS)
+    res = basin_study.safe_basin(F, G, beta, omega, psi, **_starts(args), names=BASIN_OPTIONS)
     args.rrd_images = {"safe_basin": res.basin.safe}
 
     def plot(path: str) -> None:
-        from viz.basin_plots import basin_portrait
-
         title = f"eq. ({args.eq}) F = {F:g}, G = {G:g}, phase {args.phase:g} deg"
         points = [a.points for a in res.integrity.attractors]
-        basin_portrait(res.basin.safe, args.window, path, title=title, attractors=points)
+        basin_plots.basin_portrait(
+            res.basin.safe, args.window, path, title=title, attractors=points
+        )
 
     return finish(args, res, plot=plot, psi_rad=psi)
 
@@ -306,13 +316,12 @@ def _check_hull_basin_args(args: argparse.Namespace) -> None:
 def _cmd_hull_basin(args: argparse.Namespace) -> int:
     """``hullsim basin HULL``: the hull's reduced (or coupled, or fk) model in a regular wave."""
     _check_hull_basin_args(args)
-    from hullsim.dynamics.basin_study import CoupledBasinStudy, hull_basin
 
     coupled = MODELS[args.model].heave_sway  # the 3-DOF models: coupled, fk
     if args.grid is None:
         args.grid = 21 if coupled else 201
     given = {"cycles": args.cycles, "steps_per_cycle": args.steps}
-    res = hull_basin(
+    res = basin_study.hull_basin(
         load_hull_from_args(args),
         args.wave_height,
         args.wave_period,
@@ -325,7 +334,8 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         speed=args.speed,
         **{k: v for k, v in given.items() if v is not None},
     )
-    if isinstance(res, CoupledBasinStudy):  # the reduced basin beside the 3-DOF model's starts
+    # the reduced basin beside the 3-DOF model's starts
+    if isinstance(res, basin_study.CoupledBasinStudy):
         basin, window = res.reduced.basin, res.reduced.window_deg
         safe, name = res.safe, f"{res.hull_name} ({args.model})"
     else:
@@ -334,15 +344,13 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
         args.rrd_images = {"safe_basin": basin.safe}
 
     def plot(path: str) -> None:
-        from viz.basin_plots import basin_portrait
-
-        basin_portrait(
+        basin_plots.basin_portrait(
             safe,
             window,
             path,
             title=f"{name}: H = {args.wave_height:g} m, T = {args.wave_period:g} s, "
             f"{basin.cycles} waves",
-            attractors=() if isinstance(res, CoupledBasinStudy) else res.attractors_deg,
+            attractors=() if isinstance(res, basin_study.CoupledBasinStudy) else res.attractors_deg,
             xlabel="roll angle at start, deg",
             vlabel="roll rate at start, deg/s",
         )
@@ -352,11 +360,9 @@ def _cmd_hull_basin(args: argparse.Namespace) -> int:
 
 def cmd_integrity(args: argparse.Namespace) -> int:
     """``hullsim integrity``: integrity diagram along a ray, as a resumable sweep."""
-    from hullsim.dynamics.integrity import integrity_diagram
-
     Fs = parse_range(args.F, "--F")
     beta, omega, psi = equation_args(args)
-    res = integrity_diagram(
+    res = integrity.integrity_diagram(
         args.ray,
         Fs,
         beta=beta,
@@ -369,24 +375,20 @@ def cmd_integrity(args: argparse.Namespace) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.basin_plots import integrity_diagram as draw
-
         curve = res.curve(f"G = {args.ray:g}F", lim=not args.no_attractors)
         title = f"eq. ({args.eq}), beta = {args.beta:g}, omega = {args.omega:g}"
-        draw([curve], path, title=title)
+        basin_plots.integrity_diagram([curve], path, title=title)
 
     return finish(args, res, plot=plot)
 
 
 def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     """``hullsim capsize-diagram``: transient capsize diagram and index of capsizability."""
-    from hullsim.dynamics.capsize_diagram import capsize_diagram
-
     periods = None if args.periods is None else parse_range(args.periods, "--periods")
     heights = None if args.heights is None else parse_range(args.heights, "--heights")
     load_hull_from_args(args)  # a bad hull or loading fails here, in one line
     names = {**HULL_OPTIONS, **SWEEP_OPTIONS, "window": "window", "cycles": "--pulse-cycles"}
-    res = capsize_diagram(
+    res = capsize_diagram_mod.capsize_diagram(
         args.hull,
         hull_overrides(args),
         periods=periods,
@@ -403,11 +405,9 @@ def cmd_capsize_diagram(args: argparse.Namespace) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.basin_plots import capsize_diagram as draw
-
         v = res.values
         idx = v["index"]
-        draw(
+        basin_plots.capsize_diagram(
             v["periods_s"],
             v["critical_height_m"],
             path,

@@ -11,7 +11,7 @@ import argparse
 import contextlib
 import math
 import warnings
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hullsim import limits
 from hullsim.dynamics import FEIGENBAUM_MIN_LEVELS, HULL_RESTORINGS
@@ -31,6 +31,18 @@ from hullsim.ui.common import (
     range_arg,
     refuse_equation_args,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim.dynamics import bifurcation
+    from hullsim.dynamics import mathieu as mathieu_mod
+    from hullsim.dynamics import melnikov as melnikov_mod
+    from viz import dynamics_plots
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    bifurcation = lazy_module("hullsim.dynamics.bifurcation")
+    mathieu_mod = lazy_module("hullsim.dynamics.mathieu")
+    melnikov_mod = lazy_module("hullsim.dynamics.melnikov")
+    dynamics_plots = lazy_module("viz.dynamics_plots")
 
 #: The options of the orbit analyses, as the library's checks name their inputs
 #: (:data:`hullsim.dynamics.orbits.NAMES`).
@@ -205,10 +217,8 @@ def _register_mathieu(sub) -> None:
 
 def cmd_melnikov(args: argparse.Namespace) -> int:
     """``hullsim melnikov``: the Melnikov threshold along a ray."""
-    from hullsim.dynamics.melnikov import melnikov
-
     beta, omega, psi = equation_args(args)
-    res = melnikov(beta, omega, psi, args.ray, args.eq)
+    res = melnikov_mod.melnikov(beta, omega, psi, args.ray, args.eq)
     if args.png and not res.tangency:
         raise HullsimError(
             "the ray has no homoclinic tangency (its forcing terms cancel in the Melnikov "
@@ -216,18 +226,14 @@ def cmd_melnikov(args: argparse.Namespace) -> int:
         )
 
     def plot(path: str) -> None:
-        from viz.dynamics_plots import plot_melnikov
-
         title = f"Melnikov threshold, eq. ({args.eq}), beta={beta:g}, omega={omega:g}"
-        plot_melnikov(path, res.curve(), res.point, title=title)
+        dynamics_plots.plot_melnikov(path, res.curve(), res.point, title=title)
 
     return finish(args, res, plot=plot)
 
 
 def cmd_mathieu(args: argparse.Namespace) -> int:
     """``hullsim mathieu``: critical |G| of x = 0 and the Ince-Strutt chart."""
-    from hullsim.dynamics.mathieu import mathieu
-
     beta, omega, psi = equation_args(args)
     # the chart's ranges checked whether drawn or not (a bad range is refused, not ignored)
     omegas = parse_range(args.chart_omega, "--chart-omega")
@@ -235,7 +241,7 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
     chart: dict[str, Any] = {"chart_omegas": omegas, "chart_Gs": Gs} if args.png else {}
     if not args.png and (args.chart_omega, args.chart_G) != CHART_DEFAULTS:
         warnings.warn("--chart-omega and --chart-G apply to the chart (--png FILE)", stacklevel=2)
-    res = mathieu(
+    res = mathieu_mod.mathieu(
         beta,
         omega,
         psi,
@@ -247,12 +253,12 @@ def cmd_mathieu(args: argparse.Namespace) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.dynamics_plots import plot_ince_strutt
-
         crit = res.critical
         point = None if crit is None else (omega, crit.G_critical)
         title = f"Ince-Strutt chart of x = 0, beta = {beta:g}"
-        plot_ince_strutt(path, res.chart_omegas, res.chart_Gs, res.chart, point, title=title)
+        dynamics_plots.plot_ince_strutt(
+            path, res.chart_omegas, res.chart_Gs, res.chart, point, title=title
+        )
 
     return finish(args, res, plot=plot)
 
@@ -288,9 +294,9 @@ def _branch_plot(res, title: str):
     """``--png`` of a ray's analysis: its branch, the points found and the ramps."""
 
     def plot(path: str) -> None:
-        from viz.dynamics_plots import plot_branch
-
-        plot_branch(path, res.run.branch, res.values, res.run.ramp_arrays, title=title)
+        dynamics_plots.plot_branch(
+            path, res.run.branch, res.values, res.run.ramp_arrays, title=title
+        )
 
     return plot
 
@@ -307,11 +313,10 @@ def cmd_bifurcation(args: argparse.Namespace) -> int:
         raise HullsimError("--restoring applies to a HULL (the canonical equation has x(1 - x))")
     if math.isinf(args.ray):
         raise HullsimError("--ray must be finite for bifurcation (the G axis is `hullsim mathieu`)")
-    from hullsim.dynamics.bifurcation import analyse_ray
 
     beta, omega, psi = equation_args(args)
     with _stages("bifurcation") as say:
-        res = analyse_ray(
+        res = bifurcation.analyse_ray(
             args.ray,
             beta,
             omega,
@@ -341,12 +346,11 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
     """``hullsim bifurcation HULL --wave-period T``: the ray is the wave height at fixed T
     (:func:`hullsim.dynamics.bifurcation.hull_bifurcation`)."""
     _check_hull_ray_args(args)
-    from hullsim.dynamics.bifurcation import hull_bifurcation
 
     hull = load_hull_from_args(args)
     args.restoring = args.restoring or "tabulated"
     with _stages("bifurcation") as say:
-        res = hull_bifurcation(
+        res = bifurcation.hull_bifurcation(
             hull,
             args.wave_period,
             heading_deg=args.heading,
@@ -369,12 +373,10 @@ def _bifurcation_hull(args: argparse.Namespace) -> int:
 
 def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
     """``hullsim bifurcation-diagram``: the (F, G) diagram of Fig. 3 / Fig. 7."""
-    from hullsim.dynamics.bifurcation import bifurcation_diagram
-
     beta, omega, psi = equation_args(args)
     bar = progress_bar("rays", args.rays)
     try:
-        res = bifurcation_diagram(
+        res = bifurcation.bifurcation_diagram(
             beta,
             omega,
             psi,
@@ -390,9 +392,7 @@ def cmd_bifurcation_diagram(args: argparse.Namespace) -> int:
         bar.close()
 
     def plot(path: str) -> None:
-        from viz.dynamics_plots import plot_fg_diagram
-
         title = f"eq. ({args.eq}), beta = {beta:g}, omega = {omega:g}"
-        plot_fg_diagram(path, res.diagram, title=title)
+        dynamics_plots.plot_fg_diagram(path, res.diagram, title=title)
 
     return finish(args, res, plot=plot)

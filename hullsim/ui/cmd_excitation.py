@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from hullsim.errors import HullsimError
 from hullsim.ui.common import (
@@ -14,6 +15,14 @@ from hullsim.ui.common import (
     load_hull_from_args,
     parse_range,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim import excitation
+    from viz import excitation_plot
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    excitation = lazy_module("hullsim.excitation")
+    excitation_plot = lazy_module("viz.excitation_plot")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -61,13 +70,11 @@ def _scales(args: argparse.Namespace) -> list[float] | None:
 
 
 def cmd_excitation(args: argparse.Namespace) -> int:
-    from hullsim.excitation import excitation_study
-
     scales = _scales(args)
     periods = _periods(args)
     hull = load_hull_from_args(args)
     period = "--sweep-period" if args.sweep_period else "--wave-period"
-    rep = excitation_study(
+    rep = excitation.excitation_study(
         hull,
         args.wave_height,
         periods,
@@ -79,8 +86,6 @@ def cmd_excitation(args: argparse.Namespace) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.excitation_plot import plot_excitation
-
-        plot_excitation(rep.rows, path, hull.name, rep.sweep.swept)
+        excitation_plot.plot_excitation(rep.rows, path, hull.name, rep.sweep.swept)
 
     return finish(args, rep, hull, plot)

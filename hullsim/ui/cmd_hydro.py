@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from hullsim import limits
+from hullsim.results import gz_report, hydrostatics_report
 from hullsim.ui.common import (
     add_hull_args,
     add_output_args,
@@ -18,6 +20,14 @@ from hullsim.ui.common import (
     parse_range,
     provenance,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim import hull as hull_mod
+    from viz import gz_plot
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    hull_mod = lazy_module("hullsim.hull")
+    gz_plot = lazy_module("viz.gz_plot")
 
 
 def _add_trim_arg(p: argparse.ArgumentParser) -> None:
@@ -93,9 +103,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_hulls(args: argparse.Namespace) -> int:
-    from hullsim.hull import list_hulls
-
-    hulls = list_hulls()
+    hulls = hull_mod.list_hulls()
     width = max(len(n) for n in hulls)
     text = "\n".join(f"{n:<{width}}  {d}" for n, d in hulls.items())
     emit({"hulls": hulls, **provenance(args)}, args, text)
@@ -110,15 +118,11 @@ GZ_OPTIONS = flags(
 
 
 def cmd_hydrostatics(args: argparse.Namespace) -> int:
-    from hullsim.results import hydrostatics_report
-
     hull = load_hull_from_args(args)
     return finish(args, hydrostatics_report(hull, args.heel, args.trim, "--heel"), hull)
 
 
 def cmd_gz(args: argparse.Namespace) -> int:
-    from hullsim.results import gz_report
-
     angles = parse_range(args.angles, "--angles")
     hull = load_hull_from_args(args)
     rep = gz_report(
@@ -137,8 +141,6 @@ def cmd_gz(args: argparse.Namespace) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.gz_plot import plot_gz
-
-        plot_gz(rep.to_json() | provenance(args, hull), path)
+        gz_plot.plot_gz(rep.to_json() | provenance(args, hull), path)
 
     return finish(args, rep, hull, plot)

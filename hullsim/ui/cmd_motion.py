@@ -6,12 +6,14 @@ import argparse
 import math
 import sys
 import warnings
+from typing import TYPE_CHECKING
 
 from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import DEFAULT, MODELS
 from hullsim.ui.common import (
     RUN_OPTIONS,
+    WAVE_OPTIONS,
     add_hull_args,
     add_output_args,
     add_wave_args,
@@ -20,6 +22,20 @@ from hullsim.ui.common import (
     load_hull_from_args,
     progress_bar,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim import hull as hull_mod
+    from hullsim import waves
+    from hullsim.models import fk
+    from hullsim.models import simulate as simulate_mod
+    from viz import recording
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    hull_mod = lazy_module("hullsim.hull")
+    fk = lazy_module("hullsim.models.fk")
+    simulate_mod = lazy_module("hullsim.models.simulate")
+    waves = lazy_module("hullsim.waves")
+    recording = lazy_module("viz.recording")
 
 
 def register(sub) -> None:
@@ -148,10 +164,7 @@ def add_recording_args(p: argparse.ArgumentParser) -> None:
 
 def make_wave(args: argparse.Namespace, g: float):
     """The :class:`hullsim.waves.Wave` the options describe (:func:`hullsim.waves.sea`)."""
-    from hullsim.ui.common import WAVE_OPTIONS
-    from hullsim.waves import sea
-
-    return sea(
+    return waves.sea(
         args.wave_height,
         args.wave_period,
         args.heading,
@@ -173,9 +186,7 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
     frame rate and the number of frames (:data:`hullsim.limits.RECORDING_FRAMES`).
     Returns (initial roll, capsize angle) in rad.
     """
-    from hullsim.models.simulate import check_run
-
-    steps = check_run(
+    steps = simulate_mod.check_run(
         args.duration,
         args.dt,
         heading_deg=args.heading,
@@ -194,10 +205,8 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
         warnings.warn("--fps applies to a recording (--rrd FILE): ignored", stacklevel=2)
     args.fps = fps  # the rate used, 60 by default, as the provenance records it
     if args.rrd:
-        from viz.recording import frame_count
-
         limits.RECORDING_FRAMES.check(
-            frame_count(steps + 1, args.dt, fps),
+            recording.frame_count(steps + 1, args.dt, fps),
             f"--rrd frames ({args.duration:g} s at --fps {fps:g}, at most one a step)",
         )
     theta0 = None if args.initial_roll is None else math.radians(args.initial_roll)
@@ -208,10 +217,8 @@ def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None
 def _models(args: argparse.Namespace) -> list[str]:
     """The models ``--model`` names (all of :data:`hullsim.models.MODELS` for ``all``,
     :data:`hullsim.models.DEFAULT` without it)."""
-    from hullsim.models.simulate import model_names
-
     name = getattr(args, "model", None)  # validate runs the default ones
-    return list(DEFAULT) if name is None else model_names(name)
+    return list(DEFAULT) if name is None else simulate_mod.model_names(name)
 
 
 def progress(args: argparse.Namespace, hull, models: list[str]):
@@ -233,10 +240,8 @@ def progress(args: argparse.Namespace, hull, models: list[str]):
 
 def load_sea(args: argparse.Namespace):
     """The hull and the sea of the options (the seabed checked against the keel first)."""
-    from hullsim.hull import check_keel
-
     hull = load_hull_from_args(args)
-    check_keel(hull, args.depth, RUN_OPTIONS)
+    hull_mod.check_keel(hull, args.depth, RUN_OPTIONS)
     return hull, make_wave(args, hull.g)
 
 
@@ -247,10 +252,9 @@ def fk_model(args: argparse.Namespace) -> dict:
     ext = getattr(args, "fk_extension", None)
     if terms is None and ext is None:
         return {}
-    from hullsim.models.fk import FKModel
 
     return {
-        "fk": FKModel(
+        "fk": fk.FKModel(
             terms if terms is not None else "all",
             ext if ext is not None else "wheeler",
             names={"terms": "--fk-terms", "extension": "--fk-extension"},
@@ -260,8 +264,6 @@ def fk_model(args: argparse.Namespace) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     """Execute ``hullsim simulate`` (warnings given once the inputs passed every check)."""
-    from hullsim.models.simulate import simulate
-
     theta0, cap = check_run_args(args)
     configured = fk_model(args)
     hull, wave = load_sea(args)
@@ -273,7 +275,7 @@ def run(args: argparse.Namespace) -> int:
         )
     bar = progress(args, hull, models)
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
-    sim = simulate(
+    sim = simulate_mod.simulate(
         hull, wave, models, *run, bar, RUN_OPTIONS, reduction=args.reduction, configured=configured
     )
     extra = {"hull_resolved": hull.source, "seed": args.seed, "dt": args.dt}

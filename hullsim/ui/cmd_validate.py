@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from hullsim.errors import HullsimError
 from hullsim.models import DEFAULT
@@ -27,6 +28,14 @@ from hullsim.ui.common import (
     hull_overrides,
     parse_range,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim.models import validate as validate_mod
+    from viz import validate_plots
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    validate_mod = lazy_module("hullsim.models.validate")
+    validate_plots = lazy_module("viz.validate_plots")
 
 
 def register(sub) -> None:
@@ -95,18 +104,16 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_one(args: argparse.Namespace, theta0, cap) -> int:
-    from hullsim.models.validate import validate
-
     hull, wave = load_sea(args)
     bar = progress(args, hull, ["coupled"])
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     models = [*DEFAULT, "fk"] if args.with_fk else None
-    v = validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
+    v = validate_mod.validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
 
     def plot(path: str) -> None:
-        from viz.validate_plots import plot_histories
-
-        plot_histories(v.sim, v.metrics, path, title=f"{hull.name}: coupled vs reduced")
+        validate_plots.plot_histories(
+            v.sim, v.metrics, path, title=f"{hull.name}: coupled vs reduced"
+        )
 
     extra = {"seed": args.seed, "dt": args.dt}
     return finish(args, v, hull, plot, sim=v.sim, rrd={"validate": v.scalars()}, **extra)
@@ -121,8 +128,6 @@ def _sweep_values(text: str | None, single: float | None, option: str, single_op
 
 
 def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
-    from hullsim.models.validate import validate_sweep
-
     periods = _sweep_values(args.sweep_period, args.wave_period, "--sweep-period", "--wave-period")
     heights = _sweep_values(args.sweep_height, args.wave_height, "--sweep-height", "--wave-height")
     names = {
@@ -134,7 +139,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
         "periods": "--sweep-period" if args.sweep_period else "--wave-period",
         "points": "--sweep-height x --sweep-period",
     }
-    res = validate_sweep(
+    res = validate_mod.validate_sweep(
         args.hull,
         hull_overrides(args),
         heights,
@@ -159,11 +164,9 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
     )
 
     def plot(path: str) -> None:
-        from viz.validate_plots import plot_sweep
-
         lin = res.linear
         ratio = lin.omega_heave / lin.omega_roll
         title = f"{res.hull.name}: coupled vs reduced (heave/roll {ratio:.2f})"
-        plot_sweep(res.rows, lin.omega_roll, lin.omega_heave, path, title=title)
+        validate_plots.plot_sweep(res.rows, lin.omega_roll, lin.omega_heave, path, title=title)
 
     return finish(args, res, res.hull, plot, csv="table", seed=args.seed, dt=args.dt)

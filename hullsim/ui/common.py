@@ -10,9 +10,23 @@ import warnings
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
-from hullsim import limits
+from hullsim import __version__, limits, results
 from hullsim.errors import HullsimError
-from hullsim.sweep import parse_range  # noqa: F401  (the commands' START:STOP:STEP)
+from hullsim.io import atomic_path, dumps, write_text
+from hullsim.sweep import (
+    check_scheduler,
+    parse_range,  # noqa: F401  (the commands' START:STOP:STEP)
+)
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim import hull as hull_mod
+    from hullsim.models import canonical
+    from viz import recording
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    hull_mod = lazy_module("hullsim.hull")
+    canonical = lazy_module("hullsim.models.canonical")
+    recording = lazy_module("viz.recording")
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull
@@ -215,9 +229,7 @@ def hull_overrides(args: argparse.Namespace) -> dict[str, Any]:
 
 def load_hull_from_args(args: argparse.Namespace) -> Hull:
     """Load the hull named by ``args.hull`` with the command line's overrides."""
-    from hullsim.hull import load_hull
-
-    return load_hull(args.hull, **hull_overrides(args), names=LOADING_OPTIONS)
+    return hull_mod.load_hull(args.hull, **hull_overrides(args), names=LOADING_OPTIONS)
 
 
 def add_equation_args(p: argparse.ArgumentParser) -> None:
@@ -267,16 +279,16 @@ def refuse_equation_args(args: argparse.Namespace, psi: bool = True) -> None:
 
 def equation_args(args: argparse.Namespace) -> tuple[float, float, float]:
     """(beta, omega, psi) of the canonical equation's options (psi in radians)."""
-    from hullsim.models.canonical import psi_for
-
-    return args.beta, args.omega, psi_for(args.eq, args.psi, {"eq": "--eq", "psi": "--psi"})
+    return (
+        args.beta,
+        args.omega,
+        canonical.psi_for(args.eq, args.psi, {"eq": "--eq", "psi": "--psi"}),
+    )
 
 
 def write_npz(path: str, arrays: dict) -> None:
     """Write ``arrays`` (name -> array) to ``path`` as a compressed .npz, atomically."""
     import numpy as np
-
-    from hullsim.io import atomic_path
 
     with atomic_path(path) as tmp:
         with open(tmp, "wb") as fh:
@@ -349,11 +361,9 @@ def input_files(args: argparse.Namespace) -> dict[tuple[int, int], str]:
     inode), each with a description for the error."""
     import os
 
-    from hullsim.hull import hull_files
-
     hull = getattr(args, "hull", None)
     found: dict[tuple[int, int], str] = {}
-    for i, path in enumerate(hull_files(hull) if isinstance(hull, str) else []):
+    for i, path in enumerate(hull_mod.hull_files(hull) if isinstance(hull, str) else []):
         with contextlib.suppress(OSError, ValueError):
             st = os.stat(path)
             found[(st.st_dev, st.st_ino)] = (
@@ -372,8 +382,6 @@ def add_output_args(p: argparse.ArgumentParser, png: str | None = "write a plot 
 def provenance(args: argparse.Namespace, hull: Hull | None = None, **extra: Any) -> dict[str, Any]:
     """The provenance block every JSON output carries (:func:`hullsim.results.provenance`)
     of the parsed command line ``args``, the ``hull`` and the ``extra`` inputs."""
-    from hullsim import results
-
     skip = ("func", "json", "rrd_images")
     inputs = {k: v for k, v in vars(args).items() if k not in skip}
     return results.provenance(inputs, hull, **extra)
@@ -385,8 +393,6 @@ def emit(result: dict[str, Any], args: argparse.Namespace, text: str) -> None:
     A ``provenance`` block (see :func:`provenance`) is written at the top level, as
     ``hullsim_version`` and ``inputs``, the same in every command's JSON.
     """
-    from hullsim.io import dumps
-
     if "provenance" in result:
         result = {k: v for k, v in result.items() if k != "provenance"} | result["provenance"]
     out = dumps(result) if getattr(args, "json", False) else text.rstrip("\n")
@@ -419,8 +425,6 @@ def finish(
     where the command has the option and it was given; then the JSON (with the further
     ``keys`` and :func:`provenance` of ``args``, ``hull`` and ``extra``) or the text
     (``text``, default ``res.text()``, and a line per file written)."""
-    from hullsim.io import dumps, write_text
-
     prov = provenance(args, hull, **extra)
     result = res.to_json() | prov | (keys or {})
     lines = [res.text() if text is None else text]
@@ -444,22 +448,19 @@ def finish(
 
 
 def write_rrd(args: argparse.Namespace, sim: Any, prov: dict, extra: dict | None = None) -> dict:
-    """Write the recording of the simulation ``sim`` asked for by ``--rrd`` (viz is
-    imported here only)."""
-    from hullsim.io import dumps
-    from viz.recording import record_simulation
-
+    """Write the recording of the simulation ``sim`` asked for by ``--rrd`` (viz loaded
+    here, on first use)."""
     props = {
         "provenance": {"hullsim_version": prov["hullsim_version"], "inputs": dumps(prov["inputs"])}
     }
     props.update(extra or {})
-    return record_simulation(args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn)
+    return recording.record_simulation(
+        args.rrd, sim, fps=args.fps, properties=props, spawn=args.spawn
+    )
 
 
 def _scheduler_arg(text: str) -> str:
     """``--scheduler``'s value, its syntax checked (:func:`hullsim.sweep.check_scheduler`)."""
-    from hullsim.sweep import check_scheduler
-
     return check_scheduler(text, "the address", inproc=False)
 
 
@@ -529,12 +530,8 @@ def study_command(func: Command) -> Command:
         try:
             code = func(args)
             if rrd and code == 0:
-                from hullsim import __version__
-                from hullsim.io import dumps
-                from viz.recording import record_study
-
                 prov = {"hullsim_version": __version__, "inputs": dumps(provenance(args)["inputs"])}
-                record_study(
+                recording.record_study(
                     rrd,
                     args.command,
                     images=getattr(args, "rrd_images", None),
