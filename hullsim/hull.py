@@ -1383,6 +1383,8 @@ def _wigley_geometry(geo: dict[str, Any], where: str) -> geometry.Sections:
 def _clip_upright(sections: geometry.Sections, z: float) -> tuple[float, np.ndarray]:
     """Volume of the hull below the flat plane at height z (upright), and each station's
     submerged area."""
+    # lazy: the compiled clip imports numba, which `hullsim hulls` (list_hulls, this
+    # module) does without
     from hullsim.core import clip
 
     out = np.empty((sections.n_stations, clip.NOUT))
@@ -1407,7 +1409,7 @@ def _volume_below(sections: geometry.Sections, z: float) -> float:
 
 def _draught_for(sections: geometry.Sections, volume: float) -> float:
     """Upright draught at which the hull displaces ``volume`` (bisection on z)."""
-    from hullsim.core import clip
+    from hullsim.core import clip  # lazy: numba (see _clip_upright)
 
     _, zmin, _, zmax = sections.bounds
     out = np.empty((sections.n_stations, clip.NOUT))
