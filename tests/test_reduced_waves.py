@@ -1,11 +1,11 @@
-"""The reduction in waves (issue 13 item 4): the reduced model in a wave along the hull.
+"""The reduction in waves: the reduced model in a wave along the hull.
 
 The generalised reduced model takes its restoring m g_e G_z(theta, psi) from static
 balance in the instantaneous wave along the hull, tabulated over roll and wave phase, and
 its forcing from the stations' mean wave angle (:mod:`hullsim.models.reduction`).  Here:
 its identity with eq. (30a) in long beam seas, its parametric onset against the
-Ince-Strutt chart, the issue's trawler case, the canonical mapping's GM in waves, and the
-option and fall-backs.
+Ince-Strutt chart, the trawler's parametric roll in head seas, the canonical mapping's GM
+in waves, and the option and fall-backs.
 """
 
 from __future__ import annotations
@@ -133,29 +133,33 @@ def test_phase_count_is_a_limit(trawler):
 
 def test_parametric_onset_against_mathieu(trawler):
     """Head seas at omega_e = 2 omega_roll: the wave height at which the reduced model's
-    upright state starts to grow equals, to 5 %, the Ince-Strutt prediction for the same
-    hull's mean GM, GM-in-waves amplitude and linear damping.
+    upright state loses stability (its largest Floquet multiplier leaves the unit circle,
+    :mod:`hullsim.dynamics.onset`) equals, to 0.5 %, the Ince-Strutt prediction for the
+    same hull's mean GM, GM-in-waves amplitude and linear damping.
 
     The trawler with 1 % of critical roll damping and no quadratic term (the quadratic
-    term has no linear part at the upright state, so it does not move the onset; at the
-    hull's own 5 % the onset lies beyond breaking).  Measured: 1.959 m against 1.952 m
-    predicted (0.3 %), where G = 0.198 at beta = 0.019 and omega = 1.90 (the mean GM in
-    waves, 0.794 m against 0.718 m in still water, detunes the ratio from 2)."""
+    term has no linear part at the upright state, so it does not move the onset).
+    Measured: 1.9533 m against 1.9523 m predicted (0.05 %), where G = 0.198 at beta =
+    0.019 and omega = 1.90 (the mean GM in waves, 0.794 m against 0.718 m in still water,
+    detunes the ratio from 2); the prediction keeps only the first harmonic of GM."""
+    from hullsim.dynamics.onset import model_onset
+
     hy = dataclasses.replace(trawler.hydro, roll_damping_ratio=0.01, roll_damping_quadratic=0.0)
     h = dataclasses.replace(trawler, hydro=hy)
     period = mapping.linear_coefficients(h).roll_period / 2
     pred = mathieu_onset(h, period, bracket=(1.7, 2.2), rtol=1e-3)
     assert pred["G"] == pytest.approx(pred["G_critical"], rel=1e-2)  # at the H found
     assert pred["omega"] == pytest.approx(2 * math.sqrt(0.7176 / pred["gm_mean_m"]), rel=1e-3)
-    onset = reduction.onset_height(h, period, bracket=(1.7, 2.2), rtol=5e-3)
-    assert onset == pytest.approx(pred["height_m"], rel=0.05)
+    sea = lambda H: waves.regular(H, period, 180.0, g=h.g)  # noqa: E731
+    onset = model_onset(h, sea, "reduced", 2.5, 64)["onset_height_m"]
+    assert onset == pytest.approx(pred["height_m"], rel=5e-3)
 
 
-# ------------------------------------------------------------------- the issue's trawler
+# ------------------------------------------------------------- the trawler in head seas
 
 
 def test_trawler_head_sea_three_models(trawler):
-    """The issue's case (1.8 m, 3.37 s, heading 180, from 5°), 120 s: the midship reduction
+    """The trawler's case (1.8 m, 3.37 s, heading 180, from 5°), 120 s: the midship reduction
     rolls parametrically (~19°), the along-hull reduction and its canonical mapping decay
     as the coupled model does (tests/test_validate_regime.py: 0.024° at 120 s)."""
     wave = waves.regular(1.8, 3.37, 180.0, g=trawler.g)
