@@ -104,7 +104,7 @@ def hull_model(
     Parameters
     ----------
     hull
-        The hull (its tables cached on it: :meth:`hullsim.hull.Hull.gz_tables`).
+        The hull (its tables cached on it: :func:`hullsim.models.mapping.hull_gz_tables`).
     height, period
         Wave height H (m) and period T (s) of a deep-water regular wave.
     heading_deg

@@ -360,8 +360,8 @@ class RollEquation:
         The restoring is the hull's tabulated biased moment (module docstring,
         :func:`hull_restoring`); beta, F, G and psi those of
         :func:`hullsim.models.mapping.canonical_parameters` with the hull's cached restoring
-        fit and linear coefficients (:meth:`hullsim.hull.Hull.linear_coefficients` on the
-        G_z table of ``step_deg``); ``beta2 = q theta_v``.
+        fit and linear coefficients (:func:`hullsim.models.mapping.hull_linear_coefficients`
+        on the G_z table of ``step_deg``); ``beta2 = q theta_v``.
 
         Parameters
         ----------
@@ -427,9 +427,9 @@ def hull_restoring(
     """A hull's biased righting moment as the restoring ``R(x)`` of eq. (45), cached.
 
     ``R(x) = s M(theta_e + s theta_v x) / (c theta_v)`` on the G_z table of ``step_deg``
-    (:meth:`hullsim.hull.Hull.gz_tables`) with the fit of
-    :meth:`hullsim.hull.Hull.restoring_fit` on that table, resampled on a grid uniform in
-    x; the escape thresholds are the vanishing angles passed by :data:`ESCAPE_MARGIN`
+    (:func:`hullsim.models.mapping.hull_gz_tables`) with the fit of
+    :func:`hullsim.models.mapping.hull_restoring_fit` on that table, resampled on a grid
+    uniform in x; the escape thresholds are the vanishing angles passed by :data:`ESCAPE_MARGIN`
     theta_v (within the table).
 
     Returns
