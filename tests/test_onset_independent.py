@@ -50,7 +50,7 @@ def _largest_multiplier(hull, period: float, height: float) -> float:
     psi = 2.0 * np.pi * np.arange(PHASES) / PHASES
     spec = np.fft.rfft(_stiffness(hull, wave, psi)) / PHASES
     _, rate = reduction.phase_law(hull, wave)
-    lin = hull.linear_coefficients()
+    lin = mapping.hull_linear_coefficients(hull)
     ia = hull.inertia + lin.a44
     harmonics = np.arange(len(spec))
     weight = np.where(harmonics == 0, 1.0, 2.0)

@@ -40,7 +40,7 @@ is the optimum): tripling the step moves the trawler's reduced onset by 6e-8 m.
 
 Beside each onset the Ince-Strutt estimate of the damped Mathieu equation for the reduced
 model's mean and first harmonic of GM in waves and its linear damping
-(:func:`hullsim.models.reduction.mathieu_onset`).
+(:func:`hullsim.dynamics.mathieu.mathieu_onset`).
 """
 
 from __future__ import annotations
@@ -53,8 +53,16 @@ from typing import Any
 
 import numpy as np
 
-from hullsim import limits
+from hullsim import limits, sweep, waves
+from hullsim.dynamics.capsize_diagram import _hull_for
+from hullsim.dynamics.mathieu import mathieu_onset
 from hullsim.errors import HullsimError
+from hullsim.hull import check_hull, check_overrides, load_hull
+from hullsim.hydrostatics import static_balance
+from hullsim.models import MODELS, coupled, mapping, reduced, reduction
+from hullsim.models.simulate import fastest_motion
+from hullsim.sweep import Point
+from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
 #: The models whose onset is found, in the order reported.
 ONSET_MODELS: tuple[str, ...] = ("reduced", "coupled", "fk")
@@ -155,12 +163,9 @@ def _reduced_map(hull: Any, wave: Any, te: float, steps: int) -> PeriodMap:
     """The reduced model's period map in (theta, theta') (eqs 30a/31a)."""
     import dataclasses
 
-    from hullsim.models import reduction
-    from hullsim.models.reduced import OK, R_OM, R_TH, ReducedParams, integrate
-
-    lin = hull.linear_coefficients(0.25)
-    gz, vs = hull.gz_tables(0.25)
-    p = ReducedParams.for_hull(hull, lin, gz, vs, -math.pi, math.pi)
+    lin = mapping.hull_linear_coefficients(hull, 0.25)
+    gz, vs = mapping.hull_gz_tables(hull, 0.25)
+    p = reduced.ReducedParams.for_hull(hull, lin, gz, vs, -math.pi, math.pi)
     along, note = reduction.plan(wave)
     notes = [note] if note else []
     if along:
@@ -168,18 +173,18 @@ def _reduced_map(hull: Any, wave: Any, te: float, steps: int) -> PeriodMap:
         notes.append("reduction along-hull: " + reduction.REDUCTIONS["along-hull"])
 
     def run(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        out, status = integrate(p, wave, float(x[0]), te, te / steps, omega0=float(x[1]))
-        end = out[-1, [R_TH, R_OM]] if status == OK else np.full(2, np.nan)
+        out, status = reduced.integrate(p, wave, float(x[0]), te, te / steps, omega0=float(x[1]))
+        end = out[-1, [reduced.R_TH, reduced.R_OM]] if status == reduced.OK else np.full(2, np.nan)
         return end, out
 
     def summary(x: np.ndarray, out: np.ndarray) -> dict:
         return {
             "roll_deg": math.degrees(x[0]),
             "roll_rate_deg_s": math.degrees(x[1]),
-            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, R_TH]).max())),
+            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, reduced.R_TH]).max())),
         }
 
-    theta_e = float(hull.restoring_fit(0.25).theta_e)
+    theta_e = float(mapping.hull_restoring_fit(hull, 0.25).theta_e)
     return PeriodMap(
         ["roll_rad", "roll_rate_rad_s"],
         np.arange(2),
@@ -193,28 +198,24 @@ def _reduced_map(hull: Any, wave: Any, te: float, steps: int) -> PeriodMap:
 
 def _coupled_map(hull: Any, wave: Any, te: float, steps: int, name: str) -> PeriodMap:
     """The coupled or fk model's period map in (y, z, theta_a, y', z', theta_a')."""
-    from hullsim.hydrostatics import static_balance
-    from hullsim.models import MODELS
-    from hullsim.models.coupled import C_REL, C_Y, C_Z, OK, params_for
-
-    lin = hull.linear_coefficients(0.25)
-    model = MODELS[name].kernel(params_for(hull, lin), wave)  # type: ignore[attr-defined]
-    theta_e = float(hull.restoring_fit(0.25).theta_e)
+    lin = mapping.hull_linear_coefficients(hull, 0.25)
+    model = MODELS[name].kernel(coupled.params_for(hull, lin), wave)  # type: ignore[attr-defined]
+    theta_e = float(mapping.hull_restoring_fit(hull, 0.25).theta_e)
     z_eq = float(static_balance(hull, theta_e))
     x0 = np.asarray(model.initial_state(theta_e, z_eq), float)
 
     def run(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         out, status = model.integrate(x, te, te / steps)
-        end = out[-1, 1:7] if status == OK else np.full(6, np.nan)
+        end = out[-1, 1:7] if status == coupled.OK else np.full(6, np.nan)
         return np.array(end), out
 
     def summary(x: np.ndarray, out: np.ndarray) -> dict:
-        heave = out[:, C_Z] - z_eq
+        heave = out[:, coupled.C_Z] - z_eq
         return {
             "sway_m": float(x[0]),
             "heave_range_m": [float(heave.min()), float(heave.max())],
-            "sway_drift_m_per_period": float(out[-1, C_Y] - out[0, C_Y]),
-            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, C_REL]).max())),
+            "sway_drift_m_per_period": float(out[-1, coupled.C_Y] - out[0, coupled.C_Y]),
+            "roll_amplitude_deg": float(np.degrees(np.abs(out[:, coupled.C_REL]).max())),
             "abs_roll_deg": math.degrees(x[2]),
         }
 
@@ -254,10 +255,8 @@ def period_map(hull: Any, wave: Any, model: str, steps: int = DEFAULT_STEPS) -> 
     -------
     PeriodMap
     """
-    from hullsim.models.simulate import fastest_motion
-
     te = float(wave.encounter_period)
-    fast, _ = fastest_motion(hull, hull.linear_coefficients(0.25), wave, [model])
+    fast, _ = fastest_motion(hull, mapping.hull_linear_coefficients(hull, 0.25), wave, [model])
     steps = max(steps, math.ceil(MIN_STEPS_FASTEST * te / fast))
     if model == "reduced":
         pm = _reduced_map(hull, wave, te, steps)
@@ -363,8 +362,6 @@ def close_orbit(
 
 def breaking_height(period: float, depth: float | None = None, g: float = 9.80665) -> float:
     """Miche's breaking height 0.142 tanh(k d) lambda of a wave of ``period``, m."""
-    from hullsim.waves import BREAKING_STEEPNESS, wavenumber
-
     k = wavenumber(2.0 * math.pi / period, depth, g)
     d = math.inf if depth is None else depth
     return BREAKING_STEEPNESS * (math.tanh(k * d) if math.isfinite(d) else 1.0) * 2 * math.pi / k
@@ -527,10 +524,8 @@ def _mathieu(
     near=None,
     tol: float = HEIGHT_TOL,
 ) -> dict:
-    """The Ince-Strutt estimate (:func:`hullsim.models.reduction.mathieu_onset`), first
+    """The Ince-Strutt estimate (:func:`hullsim.dynamics.mathieu.mathieu_onset`), first
     bracketed within 2 % of ``near`` (the reduced model's onset, which it estimates)."""
-    from hullsim.models.reduction import mathieu_onset
-
     wide = (LOWEST * h_break, h_break * (1 - 1e-9))
     brackets = [wide]
     if near is not None:
@@ -597,8 +592,6 @@ def check_heading(models: Sequence[str], heading_deg: float, names: Mapping[str,
 
 def _check_sea(hull: Any, period: object, heading_deg: object, speed: object, depth, n) -> tuple:
     """The sea's inputs checked: (period, heading, speed, depth, omega_e)."""
-    from hullsim import waves
-
     period = limits.WAVE_PERIOD.check(limits.real_number(period, n["period"]), n["period"])
     heading_deg = limits.real_number(heading_deg, n["heading"])
     speed = limits.SPEED.check(limits.real_number(speed, n["speed"]), n["speed"])
@@ -706,9 +699,6 @@ def onset(
         ``to_json()``: per model ``onset_height_m`` (None with the verdict "no onset
         below breaking"), the multipliers, monodromy and orbit at the onset.
     """
-    from hullsim import waves
-    from hullsim.hull import check_hull
-
     n = {**ONSET_NAMES, **(names or {})}
     check_hull(hull)
     models = check_models(models, n["models"])
@@ -754,8 +744,6 @@ def onset_point(
 ) -> dict:
     """One period of the susceptibility chart: a sweep point (plain JSON, :func:`onset` to
     :data:`CHART_HEIGHT_TOL`)."""
-    from hullsim.dynamics.capsize_diagram import _hull_for
-
     h = _hull_for(hull, tuple(tuple(o) for o in overrides))
     return onset(
         h, period, heading_deg, speed, models, depth, steps, tolerance=CHART_HEIGHT_TOL
@@ -874,9 +862,6 @@ def onset_sweep(
     -------
     OnsetChart
     """
-    from hullsim.hull import check_overrides, load_hull
-    from hullsim.sweep import Point, run_sweep
-
     n = {**ONSET_NAMES, **(names or {})}
     if not isinstance(hull, str | os.PathLike):
         raise HullsimError(
@@ -919,7 +904,7 @@ def onset_sweep(
         Point(f"{axis[0].upper()}{j:03d}", onset_point, {"period": c[0], "speed": c[2], **common})
         for j, c in enumerate(checked_sea)
     ]
-    res, stats = run_sweep(
+    res, stats = sweep.run_sweep(
         points,
         out_dir,
         {"kind": "onset", "hull_digest": h.digest},

@@ -4,6 +4,7 @@ the susceptibility chart (:mod:`hullsim.dynamics.onset`)."""
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from hullsim import limits
 from hullsim.errors import HullsimError
@@ -22,6 +23,14 @@ from hullsim.ui.common import (
     load_hull_from_args,
     parse_range,
 )
+from hullsim.ui.lazy import lazy_module
+
+if TYPE_CHECKING:
+    from hullsim.dynamics import onset as onset_mod
+    from viz import onset_plots
+else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
+    onset_mod = lazy_module("hullsim.dynamics.onset")
+    onset_plots = lazy_module("viz.onset_plots")
 
 #: How :func:`hullsim.dynamics.onset.onset` names its inputs on the command line.
 ONSET_OPTIONS = flags(
@@ -99,10 +108,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_one(args: argparse.Namespace, period: float, speed: float) -> int:
-    from hullsim.dynamics.onset import onset
-
     hull = load_hull_from_args(args)
-    res = onset(
+    res = onset_mod.onset(
         hull, period, args.heading, speed, args.models, args.depth, args.steps,
         names=ONSET_OPTIONS,
     )  # fmt: skip
@@ -110,21 +117,17 @@ def _run_one(args: argparse.Namespace, period: float, speed: float) -> int:
 
 
 def _run_chart(args: argparse.Namespace, periods: list[float], speeds: list[float] | None) -> int:
-    from hullsim.dynamics.onset import onset_sweep
-
     names = {**ONSET_OPTIONS, **SWEEP_OPTIONS, **LOADING_OPTIONS}
     speed = float(parse_range(args.speed, "--speed")[0])
-    res = onset_sweep(
+    res = onset_mod.onset_sweep(
         args.hull, hull_overrides(args), periods, args.heading, speed, args.models,
         args.depth, args.steps, out_dir=args.out, scheduler=args.scheduler,
         workers=args.workers, checked=checks_done, names=names, speeds=speeds,
     )  # fmt: skip
 
     def plot(path: str) -> None:
-        from viz.onset_plots import plot_chart
-
         head, rows = res.table()
         title = f"{res.hull_name}: parametric roll onset"
-        plot_chart(head, rows, res.models, path, title=title, axis=res.axis)
+        onset_plots.plot_chart(head, rows, res.models, path, title=title, axis=res.axis)
 
     return finish(args, res, None, plot, csv="table")
