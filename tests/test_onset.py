@@ -56,7 +56,7 @@ def test_reduced_onset_agrees_with_mathieu_and_is_reproducible(trawler):
 
 
 def _liouville(hull, te: float, model: str) -> float:
-    lin = hull.linear_coefficients(0.25)
+    lin = mapping.hull_linear_coefficients(hull, 0.25)
     rate = lin.b44 / (hull.inertia + lin.a44)
     if model != "reduced":
         rate += lin.b22 / (hull.mass + lin.a22) + lin.b33 / (hull.mass + lin.a33)
@@ -84,7 +84,7 @@ def test_below_the_tongue_the_roll_pair_has_the_damping_modulus(trawler):
     res = onset_mod.onset(trawler, 2.6, 180.0, models=["reduced"])
     r = res.values["models"]["reduced"]
     assert r["verdict"] == "no onset below breaking"
-    lin = trawler.linear_coefficients(0.25)
+    lin = mapping.hull_linear_coefficients(trawler, 0.25)
     expect = math.exp(-lin.b44 * 2.6 / (2 * (trawler.inertia + lin.a44)))
     assert r["highest_scanned"]["largest_multiplier"] == pytest.approx(expect, rel=1e-5)
 
@@ -99,7 +99,7 @@ def test_coupled_onset_against_a_direct_simulation():
     encounter periods (after 60 for the other modes to die away), is ln |mu| to 20 % (the
     peak of a sampled oscillation and the slow modulation by the heave transient)."""
     h = _damped("wigley", stations=16)
-    period = h.linear_coefficients(0.25).roll_period / 2
+    period = mapping.hull_linear_coefficients(h, 0.25).roll_period / 2
     res = onset_mod.onset(h, period, 180.0, models=["coupled"])
     c = res.values["models"]["coupled"]
     hon, te = c["onset_height_m"], res.values["encounter_period_s"]

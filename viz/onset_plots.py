@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from viz import save_png
+from viz import pyplot, save_png
 
 #: Line style of each model's curve.
 STYLES = {"reduced": ("tab:blue", "o"), "coupled": ("tab:green", "s"), "fk": ("tab:red", "^")}
@@ -28,8 +28,6 @@ def plot_chart(head: list[str], rows: list[list[float]], models: list[str], path
     axis
         ``"period"``: against the encounter period; ``"speed"``: against the speed.
     """
-    from viz import pyplot
-
     plt = pyplot()
     a = np.asarray(rows, float).reshape(len(rows), len(head))
     col = {h: a[:, i] for i, h in enumerate(head)}
