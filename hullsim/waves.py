@@ -54,10 +54,12 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
-from typing import Any
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from typing import Any, ClassVar
 
 import numpy as np
+from scipy.integrate import quad
 
 from hullsim import limits
 from hullsim.core.waves import (  # noqa: F401 (re-exported: the columns of Wave's arrays)
@@ -674,45 +676,197 @@ def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
     )
 
 
-def _spectrum_kind(kind: object, what: str = "spectrum") -> str:
-    """``"jonswap"`` or ``"pm"`` (any case), or a :class:`HullsimError` naming ``what``."""
-    name = kind.lower() if isinstance(kind, str) else None
-    if name not in ("jonswap", "pm"):
-        raise HullsimError(f"{what} {kind!r} is not a spectrum: choose jonswap or pm")
-    return name
+@dataclass(frozen=True)
+class Spectrum:
+    """A sea state's spectral density S(omega), m^2 s/rad, with 4 sqrt(m0) = Hs.
+
+    The base of the spectra of :data:`SPECTRA`: a frozen dataclass whose fields are the
+    significant height ``hs`` (m, :data:`hullsim.limits.WAVE_HEIGHT`), the peak period
+    ``tp`` (s, :data:`hullsim.limits.WAVE_PERIOD`) and the spectrum's own parameters, each
+    checked at construction against its range in :attr:`LIMITS`.  A spectrum is its
+    module's class with a :attr:`name`, a :attr:`LIMITS` entry for each parameter and a
+    :meth:`shape` (the density up to a constant factor); :meth:`density` scales the
+    shape so that its integral over [0.2, 20] omega_p is (Hs/4)^2, and registering it is
+    one line of :data:`SPECTRA`.
+
+    Attributes
+    ----------
+    hs
+        Significant wave height Hs, m (0: calm water, no components).
+    tp
+        Peak period Tp, s (omega_p = 2 pi / Tp).
+    """
+
+    hs: float
+    tp: float
+
+    #: The spectrum's name in :data:`SPECTRA`, the JSON and ``--spectrum``.
+    name: ClassVar[str] = ""
+    #: The range of each of the spectrum's own parameters (its fields after hs and tp).
+    LIMITS: ClassVar[dict[str, limits.Range]] = {}
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "hs", limits.WAVE_HEIGHT.check(self.hs, "wave height"))
+        object.__setattr__(self, "tp", limits.WAVE_PERIOD.check(self.tp, "wave period"))
+        for key, limit in self.LIMITS.items():
+            object.__setattr__(self, key, limit.check(getattr(self, key), key))
+
+    @classmethod
+    def parameter_names(cls) -> tuple[str, ...]:
+        """The spectrum's own parameters: its fields after ``hs`` and ``tp``."""
+        return tuple(f.name for f in fields(cls) if f.name not in ("hs", "tp"))
+
+    @property
+    def omega_p(self) -> float:
+        """The peak frequency omega_p = 2 pi / Tp, rad/s."""
+        return 2 * math.pi / self.tp
+
+    def shape(self, omega: np.ndarray) -> np.ndarray:
+        """The density up to a constant factor (each spectrum gives its formula)."""
+        raise NotImplementedError(f"{type(self).__name__} gives no shape")
+
+    def density(self, omega: np.ndarray) -> np.ndarray:
+        """S(omega), m^2 s/rad: :meth:`shape` scaled so that 4 sqrt(m0) = Hs.
+
+        m0 is the shape's integral over [0.2, 20] omega_p (``scipy.integrate.quad``,
+        with a break at omega_p), where every spectrum here holds all but ~1e-5 of it.
+        """
+        wp = self.omega_p
+        m0, _ = quad(self.shape, 0.2 * wp, 20 * wp, points=[wp], limit=200)
+        return (self.hs / 4.0) ** 2 / m0 * self.shape(omega)
+
+    def as_dict(self) -> dict[str, Any]:
+        """Which spectrum and parameters, for the JSON: ``{"spectrum": name, "hs_m": Hs,
+        "tp_s": Tp, <parameter>: value, ...}``."""
+        own = {key: getattr(self, key) for key in self.parameter_names()}
+        return {"spectrum": self.name, "hs_m": self.hs, "tp_s": self.tp, **own}
+
+
+def _jonswap_shape(omega: np.ndarray, wp: float, gamma: float) -> np.ndarray:
+    """omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r (the JONSWAP formula less alpha)."""
+    w = np.asarray(omega, float)
+    sig = np.where(w <= wp, 0.07, 0.09)
+    r = np.exp(-((w - wp) ** 2) / (2 * sig**2 * wp**2))
+    return w**-5.0 * np.exp(-1.25 * (wp / w) ** 4) * gamma**r
+
+
+@dataclass(frozen=True)
+class Jonswap(Spectrum):
+    """The JONSWAP spectrum (Hasselmann et al. 1973; DNV-RP-C205 §3.5.5).
+
+    S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r, r = exp(-(omega -
+    omega_p)^2 / (2 sigma^2 omega_p^2)), sigma = 0.07 below omega_p and 0.09 above;
+    alpha is set so that 4 sqrt(m0) = Hs (:meth:`Spectrum.density`).  The peak is at
+    omega_p for every gamma; gamma = 1 is :class:`PiersonMoskowitz`.
+
+    Attributes
+    ----------
+    gamma
+        Peak enhancement factor (:data:`hullsim.limits.JONSWAP_GAMMA`; 3.3 the mean
+        JONSWAP).
+    """
+
+    gamma: float = 3.3
+
+    name: ClassVar[str] = "jonswap"
+    LIMITS: ClassVar[dict[str, limits.Range]] = {"gamma": limits.JONSWAP_GAMMA}
+
+    def shape(self, omega: np.ndarray) -> np.ndarray:
+        """omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r."""
+        return _jonswap_shape(omega, self.omega_p, self.gamma)
+
+
+@dataclass(frozen=True)
+class PiersonMoskowitz(Spectrum):
+    """The Pierson-Moskowitz spectrum of a fully developed sea (Pierson & Moskowitz 1964;
+    DNV-RP-C205 §3.5.5.1): S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4), alpha
+    set so that 4 sqrt(m0) = Hs (:meth:`Spectrum.density`), the JONSWAP of gamma = 1."""
+
+    name: ClassVar[str] = "pm"
+
+    def shape(self, omega: np.ndarray) -> np.ndarray:
+        """omega^-5 exp(-5/4 (omega_p/omega)^4) (gamma^r with gamma = 1: the same floats)."""
+        return _jonswap_shape(omega, self.omega_p, 1.0)
+
+
+#: Name -> spectrum class, in the order ``--spectrum`` lists them; a spectrum is added by
+#: its class (a :class:`Spectrum`) and one line here.
+SPECTRA: dict[str, type[Spectrum]] = {
+    Jonswap.name: Jonswap,
+    PiersonMoskowitz.name: PiersonMoskowitz,
+}
+
+
+def _choices() -> str:
+    """The names of :data:`SPECTRA` as a sentence: ``jonswap or pm``."""
+    names = list(SPECTRA)
+    return " or ".join(names) if len(names) < 3 else ", ".join(names[:-1]) + " or " + names[-1]
+
+
+def spectrum_of(
+    spec: object, hs: float, tp: float, *, names: dict[str, str] | None = None
+) -> Spectrum:
+    """The :class:`Spectrum` that ``spec`` describes, for a sea of Hs ``hs`` and Tp ``tp``.
+
+    Parameters
+    ----------
+    spec
+        A :class:`Spectrum` (returned as it is), a name of :data:`SPECTRA` (any case; the
+        spectrum's default parameters) or a mapping ``{"spectrum": name, <parameter>:
+        value, ...}`` (the form of :meth:`Spectrum.as_dict`, less Hs and Tp).
+    hs, tp
+        The sea's significant height (m) and peak period (s), for a name or a mapping.
+    names
+        How to name the inputs in the errors (keys of :data:`SEA_NAMES`, and a
+        parameter's own name); the command line passes its options.
+
+    Returns
+    -------
+    Spectrum
+    """
+    if isinstance(spec, Spectrum):
+        return spec
+    n = _names(names)
+    params = dict(spec) if isinstance(spec, Mapping) else {}
+    kind = params.pop("spectrum", None) if isinstance(spec, Mapping) else spec
+    key = kind.lower() if isinstance(kind, str) else None
+    if kind is None and params:
+        given = next(iter(params))
+        owners = [name for name, cls in SPECTRA.items() if given in cls.parameter_names()]
+        raise HullsimError(
+            f"{n.get(given, given)} applies to {n['spectrum']} {' or '.join(owners)} only"
+            if owners
+            else f"{n.get(given, given)} is a parameter of no spectrum"
+        )
+    if key not in SPECTRA:
+        raise HullsimError(f"{n['spectrum']} {kind!r} is not a spectrum: choose {_choices()}")
+    cls = SPECTRA[key]
+    for given in params:
+        if given not in cls.parameter_names():
+            owners = [name for name, c in SPECTRA.items() if given in c.parameter_names()]
+            raise HullsimError(
+                f"{n.get(given, given)} is no parameter of {n['spectrum']} {key}"
+                + (f": it applies to {' or '.join(owners)} only" if owners else "")
+            )
+    return cls(hs, tp, **params)
 
 
 def spectrum(
     omega: np.ndarray, hs: float, tp: float, kind: str = "jonswap", gamma: float = 3.3
 ) -> np.ndarray:
-    """JONSWAP or Pierson-Moskowitz spectral density S(omega), m^2 s/rad, with 4 sqrt(m0) = Hs.
-
-    S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r, r = exp(-(omega -
-    omega_p)^2 / (2 sigma^2 omega_p^2)), sigma = 0.07 below omega_p and 0.09 above;
-    Pierson-Moskowitz is gamma = 1.  alpha is set so that the integral is (Hs/4)^2.
-    """
-    kind = _spectrum_kind(kind)
-    _check_hT(hs, tp)
-    g_ = 1.0 if kind == "pm" else limits.JONSWAP_GAMMA.check(gamma, "gamma")
-    wp = 2 * math.pi / tp
-
-    def shape(w):
-        w = np.asarray(w, float)
-        sig = np.where(w <= wp, 0.07, 0.09)
-        r = np.exp(-((w - wp) ** 2) / (2 * sig**2 * wp**2))
-        return w**-5.0 * np.exp(-1.25 * (wp / w) ** 4) * g_**r
-
-    from scipy.integrate import quad
-
-    m0, _ = quad(shape, 0.2 * wp, 20 * wp, points=[wp], limit=200)
-    return (hs / 4.0) ** 2 / m0 * shape(omega)
+    """The spectral density S(omega) of the spectrum named ``kind``, m^2 s/rad, with
+    4 sqrt(m0) = Hs: :meth:`Spectrum.density` of ``SPECTRA[kind](hs, tp)`` (with
+    ``gamma`` for JONSWAP, whose formula :class:`Jonswap` gives)."""
+    cls = type(spectrum_of(kind, 1.0, 1.0))
+    params = {"gamma": gamma} if "gamma" in cls.parameter_names() else {}
+    return cls(hs, tp, **params).density(omega)
 
 
 def irregular(
-    hs: float,
-    tp: float,
-    seed: int,
-    kind: str = "jonswap",
+    hs: float | Spectrum,
+    tp: float | None = None,
+    seed: int | None = None,
+    kind: str | Mapping[str, Any] = "jonswap",
     heading_deg: float = 90.0,
     depth: float | None = None,
     n_components: int = 120,
@@ -722,7 +876,7 @@ def irregular(
     *,
     names: dict[str, str] | None = None,
 ) -> Wave:
-    """An irregular sea: a sum of ``n_components`` from a JONSWAP or PM spectrum (Hs, Tp).
+    """An irregular sea: a sum of ``n_components`` from a spectrum (:data:`SPECTRA`).
 
     Frequencies are drawn one per band over [0.5, 3.5] omega_p (at a random point
     inside each band, so the record does not repeat), with random phases, both from
@@ -730,20 +884,66 @@ def irregular(
     amplitudes a_j = sqrt(2 S(omega_j) d omega) are rescaled so that sum a_j^2 / 2 =
     (Hs/4)^2 exactly.  With a forward ``speed`` each component is met at its own
     encounter frequency; the sea's (in ``params``) is that of its largest component.
+
+    Parameters
+    ----------
+    hs
+        A :class:`Spectrum` (``Jonswap(2.0, 8.0, gamma=2.0)``: its Hs, Tp and parameters;
+        ``tp`` and ``kind`` then left out), or the significant height Hs, m.
+    tp
+        The peak period Tp, s, with a height ``hs``.
+    seed
+        The random seed (required).
+    kind
+        With a height ``hs``: the spectrum's name in :data:`SPECTRA` (its default
+        parameters) or ``{"spectrum": name, <parameter>: value}`` (:func:`spectrum_of`).
+    heading_deg, depth, g, linear, speed
+        As for :func:`sea`.
+    n_components
+        The number of components (:data:`hullsim.limits.SPECTRUM_COMPONENTS`).
+    names
+        How to name the inputs in the errors (keys of :data:`SEA_NAMES`).
+
+    Returns
+    -------
+    Wave
     """
     n = _names(names)
-    _check_hT(hs, tp, n)
-    kind = _spectrum_kind(kind, n["spectrum"])
+    if isinstance(hs, Spectrum):
+        if tp is not None:
+            raise HullsimError(f"{n['period']} is the spectrum's Tp: leave it out")
+        spec = hs
+    else:
+        # a missing tp is refused by the check (WAVE_PERIOD takes numbers only)
+        _check_hT(hs, tp, n)  # type: ignore[arg-type]
+        spec = spectrum_of(kind, hs, tp, names=n)  # type: ignore[arg-type]
     check_heading(heading_deg, n["heading"])
     g = _check_g(g)
     U = _check_speed(speed, n["speed"])
     d = _check_depth(depth, n)
     n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
-    if hs == 0:
+    if spec.hs == 0:
         return calm(g, U)
     if seed is None:
         raise HullsimError(f"an irregular sea needs a {n['seed']}")
     seed = limits.SEED.check(seed, n["seed"])
+    return _irregular(spec, seed, heading_deg, depth, d, n_components, g, linear, U, n)
+
+
+def _irregular(
+    spec: Spectrum,
+    seed: int,
+    heading_deg: float,
+    depth: float | None,
+    d: float,
+    n_components: int,
+    g: float,
+    linear: bool,
+    U: float,
+    n: dict[str, str],
+) -> Wave:
+    """The components of :func:`irregular` (its inputs checked)."""
+    hs, tp = spec.hs, spec.tp
     kp = wavenumber(2 * math.pi / tp, depth, g)
     _check_steepness(hs, kp, d, "sea (Hs over the peak wavelength)", n)
     _warn_shallow(hs, kp, d, n)
@@ -753,7 +953,7 @@ def irregular(
     dw = np.diff(edges)
     w = edges[:-1] + rng.uniform(0, 1, n_components) * dw
     eps = rng.uniform(0, 2 * math.pi, n_components)
-    s = spectrum(w, hs, tp, kind)
+    s = spec.density(w)
     a = np.sqrt(2 * s * dw)
     a *= (hs / 4.0) / math.sqrt(0.5 * np.sum(a**2))
     k = np.array([wavenumber(wi, depth, g) for wi in w])
@@ -770,9 +970,7 @@ def irregular(
         linear=linear,
         params={
             "kind": "irregular",
-            "spectrum": kind,
-            "hs_m": hs,
-            "tp_s": tp,
+            **spec.as_dict(),
             "seed": int(seed),
             "n_components": n_components,
             "heading_deg": heading_deg,
@@ -790,6 +988,7 @@ SEA_NAMES = {
     "heading": "heading",
     "depth": "depth",
     "spectrum": "spectrum",
+    "gamma": "gamma",
     "seed": "seed",
     "pulse_cycles": "pulse cycles",
     "speed": "speed",
@@ -800,12 +999,12 @@ SEA_NAMES = {
 
 @limits.hooks()
 def sea(
-    height: float,
+    height: float | None = None,
     period: float | None = None,
     heading_deg: float = 90.0,
     depth: float | None = None,
     *,
-    spectrum: str | None = None,
+    spectrum: str | Spectrum | Mapping[str, Any] | None = None,
     seed: int | None = None,
     pulse_cycles: float | None = None,
     linear: bool = False,
@@ -822,16 +1021,22 @@ def sea(
     Parameters
     ----------
     height
-        Wave height H, m (the significant height Hs of a spectrum; 0: calm water).
+        Wave height H, m (the significant height Hs of a spectrum; 0: calm water);
+        left out with a :class:`Spectrum` object, whose Hs it is.
     period
-        Wave period T, s (the peak period Tp of a spectrum); required unless calm.
+        Wave period T, s (the peak period Tp of a spectrum); required unless calm or
+        given by a :class:`Spectrum` object.
     heading_deg
         Direction of travel, deg: 90 beam sea towards port (+y), 270 towards starboard;
         within :data:`hullsim.limits.HEADING_MAGNITUDE`.
     depth
         Water depth, m (None: deep water).
     spectrum
-        ``"jonswap"`` or ``"pm"`` (Pierson-Moskowitz) for an irregular sea.
+        An irregular sea of this spectrum: a :class:`Spectrum` (``Jonswap(2.0, 8.0,
+        gamma=2.0)``, ``PiersonMoskowitz(2.0, 8.0)``), a name of :data:`SPECTRA`
+        (``"jonswap"``, ``"pm"``: the spectrum of ``height`` and ``period`` with its default
+        parameters) or a mapping ``{"spectrum": name, <parameter>: value}``
+        (:func:`spectrum_of`).
     seed
         The irregular sea's random seed (required with ``spectrum``, refused without).
     pulse_cycles
@@ -857,13 +1062,16 @@ def sea(
     n = _names(names)
     U = _check_speed(speed, n["speed"])
     g = _check_g(g)
+    if isinstance(spectrum, Spectrum):
+        height, period = _spectrum_sea(spectrum, height, period, n)
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
         period = limits.WAVE_PERIOD.check(period, n["period"])
     check_heading(heading_deg, n["heading"])
     if depth is not None:
         depth = limits.WATER_DEPTH.check(depth, n["depth"])
-    spectrum = limits.text(spectrum, n["spectrum"])  # its name is checked by irregular
+    if not isinstance(spectrum, Spectrum | Mapping):
+        spectrum = limits.text(spectrum, n["spectrum"])  # its name is checked by irregular
     linear = limits.flag(linear, n["linear"])
     if H == 0:
         if spectrum or pulse_cycles is not None or seed is not None:
@@ -890,9 +1098,9 @@ def sea(
             raise HullsimError(
                 f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
             )
-        return irregular(
-            H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear, speed=U, names=n
-        )
+        spec = spectrum_of(spectrum, H, period, names=n)
+        return irregular(spec, None, seed, heading_deg=heading_deg, depth=depth, g=g,
+                         linear=linear, speed=U, names=n)  # fmt: skip
     if seed is not None:
         raise HullsimError(f"{n['seed']} applies to {n['spectrum']} only")
     if pulse_cycles is not None:
@@ -900,3 +1108,17 @@ def sea(
             H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear, speed=U, names=n
         )
     return regular(H, period, heading_deg, depth, g=g, linear=linear, speed=U, names=n)
+
+
+def _spectrum_sea(
+    spec: Spectrum, height: float | None, period: float | None, n: dict[str, str]
+) -> tuple[float, float]:
+    """The height and period of :func:`sea` with a :class:`Spectrum`: its Hs and Tp, which
+    ``height`` and ``period``, where given, must repeat."""
+    for given, own, key in ((height, spec.hs, "height"), (period, spec.tp, "period")):
+        if given is not None and given != own:
+            raise HullsimError(
+                f"{n[key]} {given!r} is not the spectrum's {'Hs' if key == 'height' else 'Tp'} "
+                f"{own:g}: give it once, to the spectrum"
+            )
+    return spec.hs, spec.tp
