@@ -830,24 +830,18 @@ def spectrum_of(
     params = dict(spec) if isinstance(spec, Mapping) else {}
     kind = params.pop("spectrum", None) if isinstance(spec, Mapping) else spec
     key = kind.lower() if isinstance(kind, str) else None
-    if kind is None and params:
-        given = next(iter(params))
-        owners = [name for name, cls in SPECTRA.items() if given in cls.parameter_names()]
-        raise HullsimError(
-            f"{n.get(given, given)} applies to {n['spectrum']} {' or '.join(owners)} only"
-            if owners
-            else f"{n.get(given, given)} is a parameter of no spectrum"
-        )
-    if key not in SPECTRA:
+    if key not in SPECTRA and not (kind is None and params):
         raise HullsimError(f"{n['spectrum']} {kind!r} is not a spectrum: choose {_choices()}")
-    cls = SPECTRA[key]
+    own = SPECTRA[key].parameter_names() if key in SPECTRA else ()
     for given in params:
-        if given not in cls.parameter_names():
+        if given not in own:  # a parameter of another spectrum, or of none, or no spectrum
             owners = [name for name, c in SPECTRA.items() if given in c.parameter_names()]
             raise HullsimError(
-                f"{n.get(given, given)} is no parameter of {n['spectrum']} {key}"
-                + (f": it applies to {' or '.join(owners)} only" if owners else "")
+                f"{n.get(given, given)} applies to {n['spectrum']} {' or '.join(owners)} only"
+                if owners
+                else f"{n.get(given, given)} is a parameter of no spectrum (of {_choices()})"
             )
+    cls = SPECTRA[str(key)]  # a registered name: the checks above refused any other
     return cls(hs, tp, **params)
 
 
@@ -1092,13 +1086,13 @@ def sea(
     if period is None:
         raise HullsimError(f"{n['period']} is required for a sea")
     if spectrum:
+        spec = spectrum_of(spectrum, H, period, names=n)
         if pulse_cycles:
             raise HullsimError(f"{n['pulse_cycles']} and {n['spectrum']} cannot be combined")
         if seed is None:
             raise HullsimError(
                 f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
             )
-        spec = spectrum_of(spectrum, H, period, names=n)
         return irregular(spec, None, seed, heading_deg=heading_deg, depth=depth, g=g,
                          linear=linear, speed=U, names=n)  # fmt: skip
     if seed is not None:

@@ -191,6 +191,19 @@ RANGES = {
     "pulse zero": (["--pulse-cycles", "0"], ("--pulse-cycles", "outside")),
     "pulse nan": (["--pulse-cycles", "nan"], ("--pulse-cycles", "finite")),
     "seed negative": (["--spectrum", "pm", "--seed=-1"], ("--seed", "at least 0")),
+    "gamma below 1": (
+        ["--spectrum", "jonswap", "--seed", "1", "--gamma", "0.5"],
+        ("--gamma", "[1, 10]"),
+    ),
+    "gamma nan": (
+        ["--spectrum", "jonswap", "--seed", "1", "--gamma", "nan"],
+        ("--gamma", "finite"),
+    ),
+    "gamma of pm": (
+        ["--spectrum", "pm", "--seed", "1", "--gamma", "2"],
+        ("--gamma", "jonswap only"),
+    ),
+    "gamma without a spectrum": (["--gamma", "2"], ("--gamma", "--spectrum jonswap only")),
     "fps negative": (["--rrd", "x.rrd", "--fps=-1"], ("--fps", "outside")),
     "fps nan": (["--rrd", "x.rrd", "--fps", "nan"], ("--fps", "finite")),
     "fps zero without a recording": (["--fps", "0"], ("--fps", "outside")),

@@ -1162,7 +1162,7 @@ def validate_sweep(
     heading_deg: float = 90.0,
     depth: float | None = None,
     *,
-    spectrum: str | None = None,
+    spectrum: str | Mapping[str, Any] | None = None,
     seed: int | None = None,
     pulse_cycles: float | None = None,
     linear: bool = False,
@@ -1194,7 +1194,9 @@ def validate_sweep(
         The family: wave heights (m, positive) and periods (s); rows run heights outer.
     heading_deg, depth, spectrum, seed, pulse_cycles, linear, speed
         The sea of every point, as for :func:`hullsim.sea` (``speed``: the ship's
-        forward speed, m/s; each point is met at its encounter frequency).
+        forward speed, m/s; each point is met at its encounter frequency); ``spectrum``
+        a name of :data:`hullsim.waves.SPECTRA` or ``{"spectrum": name, <parameter>:
+        value}`` (each point's spectrum of its height and period, a plain JSON input).
     duration, dt, initial_roll, initial_heave, capsize_angle, reduction
         As for :func:`validate` (angles in rad).
     out_dir, scheduler

@@ -6,7 +6,8 @@ import argparse
 import math
 import sys
 import warnings
-from typing import TYPE_CHECKING
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
 
 from hullsim import limits
 from hullsim.errors import HullsimError
@@ -21,6 +22,7 @@ from hullsim.ui.common import (
     finish,
     load_hull_from_args,
     progress_bar,
+    range_arg,
 )
 from hullsim.ui.lazy import lazy_module
 
@@ -91,8 +93,16 @@ def add_sea_args(p: argparse.ArgumentParser) -> None:
     )
     w.add_argument(
         "--spectrum",
-        choices=["jonswap", "pm"],
-        help="irregular sea from a JONSWAP or Pierson-Moskowitz spectrum",
+        choices=SpectrumNames(),
+        metavar="NAME",
+        help="irregular sea from a spectrum of Hs --wave-height and Tp --wave-period: "
+        "%(choices)s (jonswap: JONSWAP, pm: Pierson-Moskowitz)",
+    )
+    w.add_argument(
+        "--gamma",
+        type=range_arg(limits.JONSWAP_GAMMA),
+        metavar="G",
+        help="peak enhancement of --spectrum jonswap (default 3.3; 1 is Pierson-Moskowitz)",
     )
     w.add_argument("--seed", type=int, help="random seed of the irregular sea")
     w.add_argument(
@@ -108,6 +118,25 @@ def add_sea_args(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="use the paper's linearised g_e (eqs 22-24) instead of the exact vector",
     )
+
+
+class SpectrumNames:
+    """The names of :data:`hullsim.waves.SPECTRA`, the choices of ``--spectrum``: read when
+    the command line checks or lists them, so that building the parser loads no numba."""
+
+    def __contains__(self, name: object) -> bool:
+        return name in waves.SPECTRA
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(waves.SPECTRA)
+
+
+def sea_spectrum(args: argparse.Namespace) -> str | dict[str, Any] | None:
+    """The ``spectrum`` of :func:`hullsim.waves.sea` that the options give: the name of
+    ``--spectrum``, or with a spectrum's parameter (``--gamma``) the name and the values
+    (:func:`hullsim.waves.spectrum_of` refuses a parameter that the spectrum lacks)."""
+    given = {key: v for key in ("gamma",) if (v := getattr(args, key, None)) is not None}
+    return {"spectrum": args.spectrum, **given} if given else args.spectrum
 
 
 def add_run_args(r) -> None:
@@ -169,7 +198,7 @@ def make_wave(args: argparse.Namespace, g: float):
         args.wave_period,
         args.heading,
         args.depth,
-        spectrum=args.spectrum,
+        spectrum=sea_spectrum(args),
         seed=args.seed,
         pulse_cycles=args.pulse_cycles,
         linear=args.linear_ge,

@@ -14,6 +14,7 @@ from hullsim.ui.cmd_motion import (
     check_run_args,
     load_sea,
     progress,
+    sea_spectrum,
 )
 from hullsim.ui.common import (
     LOADING_OPTIONS,
@@ -146,7 +147,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
         periods,
         args.heading,
         args.depth,
-        spectrum=args.spectrum,
+        spectrum=sea_spectrum(args),
         seed=args.seed,
         pulse_cycles=args.pulse_cycles,
         linear=args.linear_ge,

@@ -43,7 +43,7 @@ def flags(*keys: str, **special: str) -> dict[str, str]:
 
 #: How :func:`hullsim.waves.sea` names its inputs on the command line.
 WAVE_OPTIONS = flags(
-    "heading", "depth", "spectrum", "seed", "pulse_cycles", "speed",
+    "heading", "depth", "spectrum", "gamma", "seed", "pulse_cycles", "speed",
     height="--wave-height", period="--wave-period", linear="--linear-ge",
 )  # fmt: skip
 
