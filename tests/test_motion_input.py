@@ -220,7 +220,9 @@ def test_out_of_range_inputs_name_the_option(capsys, case, tmp_path, monkeypatch
     assert not (tmp_path / "x.rrd").exists()
 
 
-@pytest.mark.parametrize("case", ["period 1e300", "depth huge", "heading nan", "dt tiny"])
+@pytest.mark.parametrize(
+    "case", ["period 1e300", "depth huge", "heading nan", "dt tiny", "gamma below 1", "gamma of pm"]
+)
 def test_validate_takes_the_same_ranges(capsys, case):
     extra, needles = RANGES[case]
     assert_one_line(*run(capsys, validate(*extra))[:2], *needles)
