@@ -683,11 +683,14 @@ class Spectrum:
     The base of the spectra of :data:`SPECTRA`: a frozen dataclass whose fields are the
     significant height ``hs`` (m, :data:`hullsim.limits.WAVE_HEIGHT`), the peak period
     ``tp`` (s, :data:`hullsim.limits.WAVE_PERIOD`) and the spectrum's own parameters, each
-    checked at construction against its range in :attr:`LIMITS`.  A spectrum is its
-    module's class with a :attr:`name`, a :attr:`LIMITS` entry for each parameter and a
-    :meth:`shape` (the density up to a constant factor); :meth:`density` scales the
-    shape so that its integral over [0.2, 20] omega_p is (Hs/4)^2, and registering it is
-    one line of :data:`SPECTRA`.
+    checked at construction against its range in :attr:`LIMITS` (a frozen object,
+    valid by construction: :func:`irregular` draws from it as it is).  A new
+    spectrum is a subclass (a frozen dataclass) with a :attr:`name`, its parameters as
+    fields with defaults, a :attr:`LIMITS` entry for each and a :meth:`shape` (the
+    density up to a constant factor); :meth:`density` scales the shape so that its
+    integral over [0.2, 20] omega_p is (Hs/4)^2, and registering it is one entry of
+    :data:`SPECTRA`.  Irregular seas are not in the paper (its seas are regular waves
+    and pulses); the formulas are those of DNV-RP-C205 §3.5.5.
 
     Attributes
     ----------
@@ -779,7 +782,7 @@ class Jonswap(Spectrum):
 @dataclass(frozen=True)
 class PiersonMoskowitz(Spectrum):
     """The Pierson-Moskowitz spectrum of a fully developed sea (Pierson & Moskowitz 1964;
-    DNV-RP-C205 §3.5.5.1): S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4), alpha
+    DNV-RP-C205 §3.5.5): S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4), alpha
     set so that 4 sqrt(m0) = Hs (:meth:`Spectrum.density`), the JONSWAP of gamma = 1."""
 
     name: ClassVar[str] = "pm"

@@ -50,8 +50,8 @@ def test_four_root_m0_is_the_significant_height(spec):
 
 
 def test_pierson_moskowitz_is_its_closed_form():
-    """S = 5/16 Hs^2 omega_p^4 omega^-5 exp(-5/4 (omega_p/omega)^4) (DNV-RP-C205 eq.
-    3.5.3), whose integral from a to b is (Hs/4)^2 [exp(-B/b^4) - exp(-B/a^4)] with
+    """S = 5/16 Hs^2 omega_p^4 omega^-5 exp(-5/4 (omega_p/omega)^4) (DNV-RP-C205
+    §3.5.5), whose integral from a to b is (Hs/4)^2 [exp(-B/b^4) - exp(-B/a^4)] with
     B = 5/4 omega_p^4: the package normalises over [0.2, 20] omega_p, so its density is
     the closed form over that fraction F (1 - 7.8e-6)."""
     hs, tp = 3.0, 9.0
