@@ -185,6 +185,25 @@ def test_simulate_prints_the_simulation_of_the_python_api(capsys):
     assert set(sim.runs) == {"coupled", "reduced", "canonical"}
 
 
+def test_simulate_in_a_spectrum_prints_the_simulation_of_the_python_api(capsys):
+    """``--spectrum jonswap --gamma G`` is the sea of a :class:`hullsim.waves.Jonswap`
+    object of that gamma: the same JSON, number for number."""
+    from hullsim.io import dumps
+    from hullsim.ui.cli import main
+    from hullsim.waves import Jonswap
+
+    argv = ["simulate", "box-2to1", "--stations", "4", "--wave-height", "1.5", "--wave-period"]
+    argv += ["8", "--spectrum", "jonswap", "--gamma", "2", "--seed", "3", "--model", "reduced"]
+    assert main([*argv, "--duration", "6", "--json"]) == 0
+    cli = json.loads(capsys.readouterr().out)
+    assert cli.pop("seed") == 3
+    cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
+    sea = hullsim.sea(spectrum=Jonswap(1.5, 8.0, gamma=2.0), seed=3)
+    sim = hullsim.simulate(_load("box-2to1", stations=4), sea, "reduced", duration=6.0)
+    assert cli == json.loads(dumps(sim.to_json()))
+    assert sim.to_json()["wave"]["gamma"] == 2.0
+
+
 def test_library_errors_name_inputs_not_options():
     """A study's error says what is wrong in its own terms (no command-line flag); the
     command line's ``names`` put its flags in the same messages."""
@@ -197,6 +216,10 @@ def test_library_errors_name_inputs_not_options():
         (lambda: hullsim.sea(2.0), "wave period is required"),
         (lambda: hullsim.sea(2.0, 8.0, spectrum="pm"), "spectrum needs a seed"),
         (lambda: hullsim.sea(2.0, 8.0, seed=3), "seed applies to spectrum only"),
+        (
+            lambda: hullsim.sea(2.0, 8.0, spectrum={"spectrum": "pm", "gamma": 2.0}, seed=3),
+            "gamma applies to spectrum jonswap only",
+        ),
         (lambda: hullsim.analyse_ray(5.0, cascade=99), "cascade_levels"),
         (lambda: hullsim.mathieu(chart_omegas=[0.5], chart_Gs=[0.0, 1.0]), "chart omegas"),
         (lambda: hullsim.hull_bifurcation(box, 8.0), "give it a bias (a TCG"),
@@ -223,6 +246,7 @@ BAD_SEAS = [
     (["--wave-height", "2"], "--wave-period"),
     (["--wave-height", "2", "--wave-period", "8", "--spectrum", "pm"], "--seed"),
     (["--wave-height", "2", "--wave-period", "8", "--seed", "1"], "--seed"),
+    (["--wave-height", "2", "--wave-period", "8", "--seed", "1", "--gamma", "2"], "--gamma"),
     (["--wave-height", "0", "--pulse-cycles", "2"], "--pulse-cycles"),
     (["--wave-height", "2", "--wave-period", "8", "--depth", "-1"], "--depth"),
 ]

@@ -144,16 +144,6 @@ def test_a_name_an_object_and_a_mapping_give_the_same_sea():
         waves.sea(spectrum=PiersonMoskowitz(0.0, 8.0), seed=1)
 
 
-def test_the_command_line_sets_gamma(capsys):
-    """``--gamma`` reaches the sea, and the JSON says which spectrum and gamma ran."""
-    argv = ["simulate", "box-2to1", "--stations", "4", "--wave-height", "1"]
-    argv += ["--wave-period", "8", "--spectrum", "jonswap", "--seed", "2", "--gamma", "2"]
-    assert main([*argv, "--duration", "2", "--dt", "0.05", "--model", "reduced", "--json"]) == 0
-    out = json.loads(capsys.readouterr().out)
-    text = json.dumps(out)
-    assert '"spectrum": "jonswap"' in text and '"gamma": 2.0' in text
-
-
 # ------------------------------------------------- a spectrum added by this test alone
 
 #: The toy's own parameter's range.
