@@ -191,6 +191,19 @@ RANGES = {
     "pulse zero": (["--pulse-cycles", "0"], ("--pulse-cycles", "outside")),
     "pulse nan": (["--pulse-cycles", "nan"], ("--pulse-cycles", "finite")),
     "seed negative": (["--spectrum", "pm", "--seed=-1"], ("--seed", "at least 0")),
+    "gamma below 1": (
+        ["--spectrum", "jonswap", "--seed", "1", "--gamma", "0.5"],
+        ("--gamma", "[1, 10]"),
+    ),
+    "gamma nan": (
+        ["--spectrum", "jonswap", "--seed", "1", "--gamma", "nan"],
+        ("--gamma", "finite"),
+    ),
+    "gamma of pm": (
+        ["--spectrum", "pm", "--seed", "1", "--gamma", "2"],
+        ("--gamma", "jonswap only"),
+    ),
+    "gamma without a spectrum": (["--gamma", "2"], ("--gamma", "--spectrum jonswap only")),
     "fps negative": (["--rrd", "x.rrd", "--fps=-1"], ("--fps", "outside")),
     "fps nan": (["--rrd", "x.rrd", "--fps", "nan"], ("--fps", "finite")),
     "fps zero without a recording": (["--fps", "0"], ("--fps", "outside")),
@@ -207,7 +220,9 @@ def test_out_of_range_inputs_name_the_option(capsys, case, tmp_path, monkeypatch
     assert not (tmp_path / "x.rrd").exists()
 
 
-@pytest.mark.parametrize("case", ["period 1e300", "depth huge", "heading nan", "dt tiny"])
+@pytest.mark.parametrize(
+    "case", ["period 1e300", "depth huge", "heading nan", "dt tiny", "gamma below 1", "gamma of pm"]
+)
 def test_validate_takes_the_same_ranges(capsys, case):
     extra, needles = RANGES[case]
     assert_one_line(*run(capsys, validate(*extra))[:2], *needles)
