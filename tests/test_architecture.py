@@ -51,8 +51,8 @@ LAYERS: list[tuple[str, str, tuple[str, ...]]] = [
     ),
     (
         "waves",
-        "seas, g_e, forward speed; resumable Dask sweeps",
-        ("hullsim.waves", "hullsim.sweep"),
+        "seas, g_e, forward speed, sea spectra; resumable Dask sweeps",
+        ("hullsim.waves", "hullsim.spectra", "hullsim.sweep"),
     ),
     (
         "hull",
