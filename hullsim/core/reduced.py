@@ -11,6 +11,24 @@ angle phi(psi) from tables over the relative roll and the wave phase psi: each a
 series in psi whose coefficients are cubic tables in theta (:func:`wave_series`).  The
 phase at time t is ``psi0 + rate * t`` (:func:`phase_at`, the one place it is formed).
 In a wave uniform along the hull ``along`` is False and the midship path runs unchanged.
+
+Data layout
+-----------
+:func:`reduced_rk4` takes its scalars in one float vector and its tables as arrays:
+
+``ph``      (P_N,) parameters, indices :data:`P_M` ... :data:`P_ALONG`:
+            m (kg), I, I + a44 (kg m^2), b44 (N m s), the quadratic coefficient q,
+            the wind lever l_w (m) and exponent n, g (m/s^2), the point (x0, y0) where
+            the wave is evaluated, the start and step of the G_z and v_s tables (rad),
+            the capsize limits on the relative roll (rad), and 1.0 where the restoring
+            comes from the tables of the wave along the hull (0.0: the midship path)
+``gzc``     (cells, 4) the G_z table's cubic coefficients (:mod:`hullsim.core.table`)
+``vsc``     (cells, 4) the v_s table's
+``wave``    (components, pulse, linear): the arguments of
+            :func:`hullsim.core.waves.kinematics` and :func:`~hullsim.core.waves.roll_field`
+``wt``      the tables of the wave along the hull, a tuple indexed by :data:`W_MOMENT`
+            ... :data:`W_DRIFT` (:func:`_along_acc`; of the right types but never read on
+            the midship path)
 """
 
 from __future__ import annotations
@@ -28,6 +46,49 @@ R_T, R_TH, R_OM, R_PHI, R_GE, R_GZ, R_ETA, R_SWAY, R_HEAVE = range(9)
 R_NCOL = 9
 
 OK, CAPSIZED, NONFINITE = 0, 1, 2
+
+#: Indices of the parameter vector ``ph`` of :func:`reduced_rk4` (see the module docstring).
+(
+    P_M,
+    P_I,
+    P_IA,
+    P_B44,
+    P_QUAD,
+    P_LW,
+    P_NW,
+    P_G,
+    P_X0,
+    P_Y0,
+    P_GZ0,
+    P_GZH,
+    P_VS0,
+    P_VSH,
+    P_THLO,
+    P_THHI,
+    P_ALONG,
+) = range(17)
+P_N = 17
+
+#: Indices of the tuple ``wt`` of the wave along the hull: the moment g_e G_z and height
+#: of G tables cell by cell (cells, terms, 4), the roll grid's start, step and 1 / step,
+#: the harmonics kept, the phase law (psi0, rate), the Fourier series in psi of phi-bar,
+#: of the mean |g_e|, of eta and of the integral of u_y at midship, and the mean u_y.
+(
+    W_MOMENT,
+    W_HEIGHT,
+    W_X0,
+    W_H,
+    W_IH,
+    W_NH,
+    W_PSI0,
+    W_RATE,
+    W_PHI,
+    W_GE,
+    W_ETA,
+    W_SWAY,
+    W_DRIFT,
+) = range(13)
+W_N = 13
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
@@ -79,13 +140,20 @@ def wave_series(fc, x0, h, ih, th, cs, nterm, cub):
 def _along_acc(t, th, om, coef, wt, scr):
     """Roll acceleration with the restoring and phi of the wave along the hull.
 
-    ``wt`` = (moment table, height table, theta0, step, 1 / step, harmonics, psi0, rate,
-    phi series, lever-g series, eta series, sway series, mean u_y), ``scr`` = (harmonics,
+    ``wt`` the tables of the wave along the hull (indices :data:`W_MOMENT` ...
+    :data:`W_DRIFT`), ``scr`` = (harmonics,
     cubic scratch, their time); returns (acceleration, 0, 0, M = g_e G_z): the loop forms
     phi-bar, |g_e| and G_z of its output rows from the harmonics left in ``scr``.
     """
     m, I, Ia, b44, quad, lw, nw, g = coef
-    mc, zc, x0, h, ih, nh, psi0, rate, phs, ges, _, _, _ = wt
+    mc = wt[W_MOMENT]
+    x0 = wt[W_X0]
+    h = wt[W_H]
+    ih = wt[W_IH]
+    nh = wt[W_NH]
+    psi0 = wt[W_PSI0]
+    rate = wt[W_RATE]
+    phs = wt[W_PHI]
     cs, cub, tl = scr
     if t != tl[0]:  # RK4's stages 2 and 3 share their time
         _harmonics(phase_at(psi0, rate, t), nh, cs)
@@ -150,57 +218,32 @@ def _reduced_acc(t, th, om, coef, gzt, wave, buf):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _rk4_loop(
-    acc,
-    state,
-    t0,
-    dt,
-    nsteps,
-    out,
-    i0,
-    m,
-    I,
-    Ia,
-    b44,
-    quad,
-    lw,
-    nw,
-    g,
-    x0,
-    y0,
-    gzc,
-    gz0,
-    gzh,
-    vsc,
-    vs0,
-    vsh,
-    wv,
-    pulse,
-    lin,
-    th_lo,
-    th_hi,
-    along,
-    wt,
-):
+def _rk4_loop(acc, state, t0, dt, nsteps, out, i0, ph, gzc, vsc, wave, wt):
     """Integrate eq. (30a) with classical RK4; writes rows i0+1 .. into ``out``.
 
     ``state`` = [theta, theta', sway_particle] is updated in place.  Returns
-    (steps done, status) with status OK, CAPSIZED or NONFINITE.  With ``along`` the
-    restoring, phi and the height of G come from the wave tables ``wt`` (see
-    :func:`_along_acc`), and so do eta and the particle's sway at midship (``wt[10]``,
-    ``wt[11]``: Fourier series in psi of eta and of the integral of u_y, ``wt[12]`` the
-    mean u_y): no wave kinematics is evaluated.
+    (steps done, status) with status OK, CAPSIZED or NONFINITE.  ``ph``, ``gzc``, ``vsc``,
+    ``wave`` and ``wt`` are laid out as the module docstring says.  With ``ph[P_ALONG]``
+    the restoring, phi and the height of G come from the wave tables ``wt`` (see
+    :func:`_along_acc`), and so do eta and the particle's sway at midship (``wt[W_ETA]``,
+    ``wt[W_SWAY]``: Fourier series in psi of eta and of the integral of u_y,
+    ``wt[W_DRIFT]`` the mean u_y): no wave kinematics is evaluated.
     """
-    px = np.array([x0])
-    py = np.array([y0])
+    along = ph[P_ALONG] != 0.0
+    th_lo = ph[P_THLO]
+    th_hi = ph[P_THHI]
+    vs0 = ph[P_VS0]
+    vsh = ph[P_VSH]
+    gzh = ph[P_GZH]
+    px = np.array([ph[P_X0]])
+    py = np.array([ph[P_Y0]])
     kin = np.empty((1, NKIN))
     rf = np.empty((1, 6))
-    coef = (m, I, Ia, b44, quad, lw, nw, g)
-    gzt = (gzc, gz0, gzh, 1.0 / gzh)
+    coef = (ph[P_M], ph[P_I], ph[P_IA], ph[P_B44], ph[P_QUAD], ph[P_LW], ph[P_NW], ph[P_G])
+    gzt = (gzc, ph[P_GZ0], gzh, 1.0 / gzh)
     vsi = 1.0 / vsh
-    wave = (wv, pulse, lin)
     buf = (px, py, kin, rf)
-    nh = wt[5]
+    nh = wt[W_NH]
     cs = np.empty(2 * nh + 1)
     cub = np.empty((1, 4))
     scr = (cs, cub, np.full(1, np.nan))
@@ -210,7 +253,7 @@ def _rk4_loop(
     t = t0
     a1, _, _, _ = acc(t, th, om, coef, gzt, wave, buf, wt, scr)
     u1 = kin[0, UY]
-    s_prev = _series(wt[11], cs) if along else 0.0
+    s_prev = _series(wt[W_SWAY], cs) if along else 0.0
     for n in range(nsteps):
         # RK4 stages 2-4 (stage 1 is the evaluation at the current state)
         kth = om
@@ -237,12 +280,12 @@ def _rk4_loop(
         u1 = kin[0, UY]
         eta = kin[0, 0]
         if along:  # phi-bar, |g_e|, G_z = M / |g_e|, eta and the sway at the phase of t
-            phi = _series(wt[8], cs)
-            ge = _series(wt[9], cs)
+            phi = _series(wt[W_PHI], cs)
+            ge = _series(wt[W_GE], cs)
             gzv = gzv / ge
-            eta = _series(wt[10], cs)
-            s_new = _series(wt[11], cs)
-            sw = sw + (s_new - s_prev) + wt[12] * dt
+            eta = _series(wt[W_ETA], cs)
+            s_new = _series(wt[W_SWAY], cs)
+            sw = sw + (s_new - s_prev) + wt[W_DRIFT] * dt
             s_prev = s_new
         else:
             sw = sw + dt / 6.0 * su
@@ -256,7 +299,8 @@ def _rk4_loop(
         out[r, R_ETA] = eta
         out[r, R_SWAY] = sw
         if along:  # the height of G from the balance in the wave along the hull
-            out[r, R_HEAVE] = wave_series(wt[1], wt[2], wt[3], wt[4], th, cs, 2 * nh + 1, cub)
+            zc = wt[W_HEIGHT]
+            out[r, R_HEAVE] = wave_series(zc, wt[W_X0], wt[W_H], wt[W_IH], th, cs, 2 * nh + 1, cub)
         else:
             out[r, R_HEAVE] = kin[0, 0] + table_eval(vsc, vs0, vsh, vsi, th) / math.cos(phi)
         state[0] = th
@@ -270,101 +314,27 @@ def _rk4_loop(
 
 
 @nb.njit(cache=True, nogil=True)
-def reduced_rk4(
-    state,
-    t0,
-    dt,
-    nsteps,
-    out,
-    i0,
-    m,
-    I,
-    Ia,
-    b44,
-    quad,
-    lw,
-    nw,
-    g,
-    x0,
-    y0,
-    gzc,
-    gz0,
-    gzh,
-    vsc,
-    vs0,
-    vsh,
-    wv,
-    pulse,
-    lin,
-    th_lo,
-    th_hi,
-    along,
-    wt,
-):
+def reduced_rk4(state, t0, dt, nsteps, out, i0, ph, gzc, vsc, wave, wt):
     """Integrate eq. (30a) with classical RK4 (:func:`_rk4_loop`): the midship
-    acceleration, or with ``along`` the wave tables' (each path compiled on its own)."""
-    if along:
-        return _rk4_loop(
-            _wave_acc,
-            state,
-            t0,
-            dt,
-            nsteps,
-            out,
-            i0,
-            m,
-            I,
-            Ia,
-            b44,
-            quad,
-            lw,
-            nw,
-            g,
-            x0,
-            y0,
-            gzc,
-            gz0,
-            gzh,
-            vsc,
-            vs0,
-            vsh,
-            wv,
-            pulse,
-            lin,
-            th_lo,
-            th_hi,
-            along,
-            wt,
-        )
-    return _rk4_loop(
-        _midship_acc,
-        state,
-        t0,
-        dt,
-        nsteps,
-        out,
-        i0,
-        m,
-        I,
-        Ia,
-        b44,
-        quad,
-        lw,
-        nw,
-        g,
-        x0,
-        y0,
-        gzc,
-        gz0,
-        gzh,
-        vsc,
-        vs0,
-        vsh,
-        wv,
-        pulse,
-        lin,
-        th_lo,
-        th_hi,
-        along,
-        wt,
-    )
+    acceleration, or with ``ph[P_ALONG]`` the wave tables' (each path compiled on its own).
+
+    Parameters
+    ----------
+    state
+        [theta, theta', sway of the particle], updated in place.
+    t0, dt, nsteps
+        Start time, step (s) and the number of steps.
+    out, i0
+        (n, R_NCOL) output; rows i0+1 .. i0+nsteps are written.
+    ph, gzc, vsc, wave, wt
+        The parameters, the G_z and v_s tables, the wave and the tables of the wave along
+        the hull (the module docstring's layout).
+
+    Returns
+    -------
+    (steps done, status)
+        status OK, CAPSIZED or NONFINITE.
+    """
+    if ph[P_ALONG] != 0.0:
+        return _rk4_loop(_wave_acc, state, t0, dt, nsteps, out, i0, ph, gzc, vsc, wave, wt)
+    return _rk4_loop(_midship_acc, state, t0, dt, nsteps, out, i0, ph, gzc, vsc, wave, wt)

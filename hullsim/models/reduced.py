@@ -39,6 +39,24 @@ from hullsim.core.reduced import (  # noqa: F401 (re-exported: the columns of in
     CAPSIZED,
     NONFINITE,
     OK,
+    P_ALONG,
+    P_B44,
+    P_G,
+    P_GZ0,
+    P_GZH,
+    P_I,
+    P_IA,
+    P_LW,
+    P_M,
+    P_N,
+    P_NW,
+    P_QUAD,
+    P_THHI,
+    P_THLO,
+    P_VS0,
+    P_VSH,
+    P_X0,
+    P_Y0,
     R_ETA,
     R_GE,
     R_GZ,
@@ -148,6 +166,29 @@ class ReducedParams:
     vs: Table
     waves: WaveTables | None = None
 
+    def kernel_vector(self) -> np.ndarray:
+        """The parameter vector ``ph`` of :func:`hullsim.core.reduced.reduced_rk4`
+        (indices ``P_*`` of :mod:`hullsim.core.reduced`)."""
+        ph = np.empty(P_N)
+        ph[P_M] = self.mass
+        ph[P_I] = self.inertia
+        ph[P_IA] = self.inertia + self.added_inertia
+        ph[P_B44] = self.b44
+        ph[P_QUAD] = self.quad
+        ph[P_LW] = self.wind_lever
+        ph[P_NW] = self.wind_exponent
+        ph[P_G] = self.g
+        ph[P_X0] = self.x0
+        ph[P_Y0] = self.y0
+        ph[P_GZ0] = self.gz.theta0
+        ph[P_GZH] = self.gz.h
+        ph[P_VS0] = self.vs.theta0
+        ph[P_VSH] = self.vs.h
+        ph[P_THLO] = self.theta_lo
+        ph[P_THHI] = self.theta_hi
+        ph[P_ALONG] = 0.0 if self.waves is None else 1.0
+        return ph
+
     @classmethod
     def for_hull(
         cls, hull, lin, gz: Table, vs: Table, theta_lo: float, theta_hi: float
@@ -242,44 +283,16 @@ def integrate(
     wv, pulse = wave.arrays
     from hullsim.models.reduction import midship_args
 
-    along = p.waves is not None
+    wv_args = (wv, pulse, wave.linear)
+    ph = p.kernel_vector()
+    gzc, vsc = p.gz.coef, p.vs.coef
     wt = midship_args() if p.waves is None else p.waves.kernel_args()
     done = 0
     chunk = chunk or nsteps
     status = OK
     while done < nsteps and status == OK:
         n = min(chunk, nsteps - done)
-        k, status = reduced_rk4(
-            state,
-            done * dt,
-            dt,
-            n,
-            out,
-            done,
-            p.mass,
-            p.inertia,
-            p.inertia + p.added_inertia,
-            p.b44,
-            p.quad,
-            p.wind_lever,
-            p.wind_exponent,
-            p.g,
-            p.x0,
-            p.y0,
-            p.gz.coef,
-            p.gz.theta0,
-            p.gz.h,
-            p.vs.coef,
-            p.vs.theta0,
-            p.vs.h,
-            wv,
-            pulse,
-            wave.linear,
-            p.theta_lo,
-            p.theta_hi,
-            along,
-            wt,
-        )
+        k, status = reduced_rk4(state, done * dt, dt, n, out, done, ph, gzc, vsc, wv_args, wt)
         done += k
         if progress is not None:
             progress(k)

@@ -52,6 +52,22 @@ from dataclasses import dataclass
 import numpy as np
 
 from hullsim import limits
+from hullsim.core.reduced import (
+    W_DRIFT,
+    W_ETA,
+    W_GE,
+    W_H,
+    W_HEIGHT,
+    W_IH,
+    W_MOMENT,
+    W_N,
+    W_NH,
+    W_PHI,
+    W_PSI0,
+    W_RATE,
+    W_SWAY,
+    W_X0,
+)
 
 #: The reductions of ``--reduction`` and what each is.
 REDUCTIONS = {
@@ -145,21 +161,21 @@ class WaveTables:
 
     @functools.cached_property
     def _kernel_args(self) -> tuple:
-        return (
-            np.ascontiguousarray(self.moment.transpose(1, 0, 2)),
-            np.ascontiguousarray(self.height.transpose(1, 0, 2)),
-            self.theta0,
-            self.h,
-            1.0 / self.h,
-            self.harmonics,
-            self.psi0,
-            self.rate,
-            self.phi,
-            self.lever_g,
-            self.eta,
-            self.sway,
-            self.drift,
-        )
+        wt: list = [None] * W_N
+        wt[W_MOMENT] = np.ascontiguousarray(self.moment.transpose(1, 0, 2))
+        wt[W_HEIGHT] = np.ascontiguousarray(self.height.transpose(1, 0, 2))
+        wt[W_X0] = self.theta0
+        wt[W_H] = self.h
+        wt[W_IH] = 1.0 / self.h
+        wt[W_NH] = self.harmonics
+        wt[W_PSI0] = self.psi0
+        wt[W_RATE] = self.rate
+        wt[W_PHI] = self.phi
+        wt[W_GE] = self.lever_g
+        wt[W_ETA] = self.eta
+        wt[W_SWAY] = self.sway
+        wt[W_DRIFT] = self.drift
+        return tuple(wt)
 
     def series(self, name: str, psi) -> np.ndarray:
         """phi-bar or the mean |g_e| (``"phi"``, ``"lever_g"``) at phases psi."""
@@ -176,7 +192,12 @@ def midship_args() -> tuple:
     """A ``wt`` tuple of the kernel's types for the midship path (never read)."""
     z3 = np.zeros((1, 1, 4))
     z1 = np.zeros(1)
-    return (z3, z3, 0.0, 1.0, 1.0, 0, 0.0, 0.0, z1, z1, z1, z1, 0.0)
+    wt: list = [z1] * W_N
+    wt[W_MOMENT] = wt[W_HEIGHT] = z3
+    wt[W_X0] = wt[W_PSI0] = wt[W_RATE] = wt[W_DRIFT] = 0.0
+    wt[W_H] = wt[W_IH] = 1.0
+    wt[W_NH] = 0
+    return tuple(wt)
 
 
 def _fourier(samples: np.ndarray) -> np.ndarray:
