@@ -468,7 +468,7 @@ def gz_summary(
 class HullForm:
     """The particulars a naval architect compares first, at the upright waterline.
 
-    Positions along x are in hull coordinates, m; :func:`particulars` also gives them
+    Positions along x are in hull coordinates, m; :func:`level_particulars` also gives them
     from the aft end and from the middle of :attr:`x_extent` (midship), positive
     forward.  A coefficient that is undefined (no waterline, no draught above the
     baseline, no waterline at midship) is None.
@@ -826,13 +826,15 @@ def hull_form(hull: Hull, up: Upright | None = None) -> HullForm:
     )
 
 
-def particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict[str, Any]:
-    """Hydrostatic particulars and the balance at a heel, as a JSON-ready dict.
+def level_particulars(hull: Hull, heel_deg: float = 0.0, ge: float = G_STANDARD) -> dict[str, Any]:
+    """Hydrostatic particulars and the balance at a heel at level (fixed) trim, JSON-ready.
 
-    Mirrors ``hullsim hydrostatics HULL --heel DEG``: the upright stability
-    (:func:`upright`), the form particulars (:func:`hull_form`; positions along x
-    from the hull's aft end and from midship, the middle of its x extent, positive
-    forward; an undefined coefficient is None) and the balance at the heel.
+    The upright stability (:func:`upright`), the form particulars (:func:`hull_form`;
+    positions along x from the hull's aft end and from midship, the middle of its x
+    extent, positive forward; an undefined coefficient is None) and the balance at the
+    heel without trim (eqs 10-12).  ``hullsim hydrostatics`` and :func:`hullsim.particulars`
+    (:func:`hullsim.stability.particulars`) add the trim and, at free trim, balance the
+    heel in trim too.
     """
     check_hull(hull)
     from hullsim.limits import HEEL

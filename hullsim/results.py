@@ -99,7 +99,7 @@ class SweepResult:
 
 @dataclass(frozen=True)
 class GZReport:
-    """What ``hullsim gz`` reports (:func:`hullsim.stability.gz_report`), as a result.
+    """What ``hullsim gz`` reports (:func:`hullsim.stability.gz_data`), as a result.
 
     Attributes
     ----------
@@ -196,7 +196,7 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
         ``trim`` (``"free"``, the default, or ``"fixed"``), a wave (``wave_height``,
         ``wave_length`` or ``wave_period``, ``heading_deg``, ``depth``, ``crest_at`` or
         ``phases``, ``pressure``) and ``names`` for the errors
-        (:data:`hullsim.stability.GZ_NAMES`): see :func:`hullsim.stability.gz_report`.
+        (:data:`hullsim.stability.GZ_NAMES`): see :func:`hullsim.stability.gz_data`.
 
     Returns
     -------
@@ -204,7 +204,7 @@ def gz_report(hull: Any, angles_deg: list[float], **options: Any) -> GZReport:
     """
     import inspect
 
-    from hullsim.stability import gz_report as report
+    from hullsim.stability import gz_data as report
 
     allowed = set(inspect.signature(report).parameters) - {"hull", "angles_deg"}
     unknown = sorted(set(options) - allowed)
@@ -352,7 +352,7 @@ class HydrostaticsReport:
 
 
 def form_lines(res: dict) -> list[str]:
-    """Text lines of the form particulars of :func:`hullsim.hydrostatics.particulars`."""
+    """Text lines of the form particulars of :func:`hullsim.hydrostatics.level_particulars`."""
     ends = res["waterline_ends_x_m"]
     aft, fore = res["hull_x_extent_m"]
     return [

@@ -515,7 +515,7 @@ def curves_with_gm(
 
 # ----------------------------------------------------------------------------- the wave
 
-#: How :func:`gz_report` (and the wave functions below) name their inputs in errors: the
+#: How :func:`gz_data` (and the wave functions below) name their inputs in errors: the
 #: library's terms; the command line passes its options (``hullsim gz --crest-at``...).
 GZ_NAMES = {
     "angles": "heel angle",
@@ -751,7 +751,7 @@ def still_water_curve(hull: Hull, angles_deg: ArrayLike, trim: str = "free") -> 
     }
 
 
-def gz_report(
+def gz_data(
     hull: Hull,
     angles_deg: Iterable[float],
     trim: str = "free",
@@ -765,7 +765,8 @@ def gz_report(
     pressure: str = "hydrostatic",
     names: dict[str, str] | None = None,
 ) -> dict:
-    """Everything ``hullsim gz`` reports: the still-water curve, and the curve in a wave.
+    """The data of ``hullsim gz`` (:func:`hullsim.gz_report` wraps it): the still-water
+    curve, and the curve in a wave.
 
     Parameters
     ----------
@@ -792,7 +793,7 @@ def gz_report(
     Returns
     -------
     dict
-        JSON-ready: the upright particulars (:func:`hullsim.hydrostatics.particulars`),
+        JSON-ready: the upright particulars (:func:`hullsim.hydrostatics.level_particulars`),
         ``trim``, ``lcg_m``, ``dynamic_models``, the still-water ``gz_m``, ``heave_m``,
         ``trim_deg`` and figures (max GZ, vanishing angle, areas); with a wave, ``gz_m``,
         ``heave_m``, ``trim_deg`` are the wave's curve (one list, or one per phase), beside
@@ -805,7 +806,7 @@ def gz_report(
         keys (``max_gz_m``...) stay those of the still-water curve.
     """
     check_hull(hull)
-    from hullsim.hydrostatics import particulars, peak_at
+    from hullsim.hydrostatics import level_particulars, peak_at
 
     n = _gz_names(names)
     check_trim(trim, n["trim"])
@@ -822,7 +823,7 @@ def gz_report(
         )
         check_sampling(hull, wave)
 
-    upright = particulars(hull)
+    upright = level_particulars(hull)
     res = {k: v for k, v in upright.items() if k not in ("heel_deg", "ge_m_s2", "at_heel")}
     res["angles_deg"] = angles
     res["trim"] = trim
@@ -905,7 +906,7 @@ def _check_wave_options(
 
 
 def _wave_json(wave: Wave, height: float, heading_deg: float, depth: float | None) -> dict:
-    """The ``wave`` block of :func:`gz_report`."""
+    """The ``wave`` block of :func:`gz_data`."""
     p = wave.params
     return {
         "height_m": height,
@@ -925,14 +926,31 @@ def _finite(v: float) -> float | None:
 
 
 def particulars(hull: Hull, heel_deg: float = 0.0, trim: str = "free") -> dict:
-    """``hullsim hydrostatics``: :func:`hullsim.hydrostatics.particulars` at free or fixed trim.
+    """The particulars of ``hullsim hydrostatics``: upright, and the balance at a heel.
 
-    The upright particulars are those of the level loading; at free trim the balance at
-    the heel (``at_heel``) is the free-trim one, with its trim (positive bow down) and the
-    x of B, and ``trim``, ``lcg_m`` are added.
+    The upright particulars are those of the level loading
+    (:func:`hullsim.hydrostatics.level_particulars`, eqs 10-12); at free trim the balance
+    at the heel (``at_heel``) is the free-trim one, with its trim (positive bow down) and
+    the x of B; ``trim``, ``lcg_m``, ``lcg_from_midship_m`` and ``dynamic_models`` are
+    added.
+
+    Parameters
+    ----------
+    hull
+        The hull (:func:`hullsim.load_hull`).
+    heel_deg
+        The heel of the balance, degrees (:data:`hullsim.limits.HEEL`).
+    trim
+        ``"free"`` (default, balanced in trim about the LCG) or ``"fixed"`` (level, as
+        the dynamic models).
+
+    Returns
+    -------
+    dict
+        JSON-ready: what ``hullsim hydrostatics --json`` prints, without its provenance.
     """
     check_hull(hull)
-    from hullsim.hydrostatics import particulars as level
+    from hullsim.hydrostatics import level_particulars as level
 
     check_trim(trim)
     res = level(hull, heel_deg=heel_deg)

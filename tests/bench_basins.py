@@ -17,8 +17,8 @@ from hullsim.dynamics.basins import (
     DEFAULT_STEPS,
     DEFAULT_WINDOW,
     canonical_model,
+    equation_basin,
     integrate_starts,
-    safe_basin,
 )
 
 pytestmark = pytest.mark.benchmark
@@ -41,8 +41,10 @@ def test_bench_256_basin_time():
     worst = 0.0
     for label, F, G in CASES:
         m = canonical_model(F, G)
-        t = _best_of(lambda m=m: safe_basin(m, grid=256, cycles=16, steps_per_cycle=DEFAULT_STEPS))
-        frac = safe_basin(m, grid=256).safe_fraction
+        t = _best_of(
+            lambda m=m: equation_basin(m, grid=256, cycles=16, steps_per_cycle=DEFAULT_STEPS)
+        )
+        frac = equation_basin(m, grid=256).safe_fraction
         print(
             f"256x256 basin, 16 cycles, {DEFAULT_STEPS} RK4 steps/cycle, {label}: "
             f"{t:.3f} s (safe fraction {frac:.4f})"
@@ -57,7 +59,7 @@ def test_bench_256_basin_time():
     m = replace(
         canonical_model(0.06, 0.30), restoring=RestoringCurve.from_samples(xt, xt * (1 - xt))
     )
-    t = _best_of(lambda: safe_basin(m, grid=256))
+    t = _best_of(lambda: equation_basin(m, grid=256))
     print(f"the same, G = 5F, F = 0.06, restoring x(1 - x) as a 1440-interval table: {t:.3f} s")
     assert worst <= 1.0
 
@@ -128,7 +130,7 @@ def test_bench_convergence_with_step():
     for label, F, G in CASES:
         m = canonical_model(F, G)
         fr = {
-            n: safe_basin(m, grid=256, steps_per_cycle=n).safe_fraction
+            n: equation_basin(m, grid=256, steps_per_cycle=n).safe_fraction
             for n in (50, DEFAULT_STEPS, 200, 400, 800)
         }
         fine = fr[800]

@@ -32,12 +32,12 @@ def test_gz_wave_phases_16_dtmb(dtmb_path):
     t_load = time.perf_counter() - t
     angles = list(np.arange(0.0, 91.0, 5.0))
     wave = dict(wave_height=7.0, wave_length=142.0, phases=16)
-    st.gz_report(hull, angles, **wave)  # compile / load the kernels' cache
-    t_free = _best(lambda: st.gz_report(hull, angles, trim="free", **wave))
-    t_fixed = _best(lambda: st.gz_report(hull, angles, trim="fixed", **wave))
+    st.gz_data(hull, angles, **wave)  # compile / load the kernels' cache
+    t_free = _best(lambda: st.gz_data(hull, angles, trim="free", **wave))
+    t_fixed = _best(lambda: st.gz_data(hull, angles, trim="fixed", **wave))
     water = st.wave_water(hull, st.regular_wave(hull, 7.0, 142.0), 2 * np.pi * np.arange(16) / 16)
     t_family = _best(lambda: st.curves_with_gm(hull, np.radians(angles), water, "free"))
-    t_still = _best(lambda: st.gz_report(hull, angles, trim="free"))
+    t_still = _best(lambda: st.gz_data(hull, angles, trim="free"))
     print(
         f"\nDTMB 5415, {hull.sections.n_stations} stations (mesh load + slice {t_load:.2f} s):"
         f"\n  gz --wave-phases 16, free trim  {t_free * 1e3:.0f} ms (target < 500 ms)"

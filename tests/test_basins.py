@@ -10,10 +10,10 @@ import pytest
 
 from hullsim.dynamics.basins import (
     canonical_model,
+    equation_basin,
     grid_axes,
     homoclinic_interior,
     integrate_starts,
-    safe_basin,
 )
 from hullsim.errors import HullsimError
 from hullsim.models.canonical import psi_for, rk4
@@ -23,7 +23,7 @@ from hullsim.ui.cli import main
 
 def test_homoclinic_basin_cell_for_cell():
     """F = G = beta = 0: the safe basin is the inside of the homoclinic orbit (eq. 42)."""
-    b = safe_basin(canonical_model(0.0, 0.0, beta=0.0), grid=201)
+    b = equation_basin(canonical_model(0.0, 0.0, beta=0.0), grid=201)
     X, V = np.meshgrid(b.xs, b.vs)
     inside = homoclinic_interior(X, V)
     assert 0.25 < inside.mean() < 0.35  # the set is a sizeable part of the window
@@ -31,7 +31,7 @@ def test_homoclinic_basin_cell_for_cell():
 
 
 def test_damped_basin_contains_homoclinic_interior():
-    b = safe_basin(canonical_model(0.0, 0.0, beta=0.1), grid=201)
+    b = equation_basin(canonical_model(0.0, 0.0, beta=0.1), grid=201)
     X, V = np.meshgrid(b.xs, b.vs)
     inside = homoclinic_interior(X, V)
     assert not np.any(inside & ~b.safe)
@@ -74,19 +74,19 @@ def test_tabulated_restoring_reproduces_canonical():
     xt = np.linspace(-2.9, 2.9, 57)
     np.testing.assert_allclose(tab(xt), xt * (1 - xt), atol=1e-12)
     base = canonical_model(0.06, 0.3)
-    a = safe_basin(base, grid=81)
+    a = equation_basin(base, grid=81)
     from dataclasses import replace
 
-    b = safe_basin(replace(base, restoring=tab), grid=81)
+    b = equation_basin(replace(base, restoring=tab), grid=81)
     assert (a.safe != b.safe).sum() <= 2  # only rounding-level differences on the boundary
     assert a.safe.sum() > 1000
 
 
 def test_phase_changes_basin_and_tables_are_periodic():
     m = canonical_model(0.07, 0.35)
-    a = safe_basin(m, grid=61, phase_deg=0.0)
-    b = safe_basin(m, grid=61, phase_deg=360.0)
-    c = safe_basin(m, grid=61, phase_deg=180.0)
+    a = equation_basin(m, grid=61, phase_deg=0.0)
+    b = equation_basin(m, grid=61, phase_deg=360.0)
+    c = equation_basin(m, grid=61, phase_deg=180.0)
     # the 360-degree tables are sin(2 pi + x), an ulp or so from sin(x): a start within
     # rounding of the fractal boundary may flip, on this machine or another (none does
     # here); the phase that matters moves hundreds of the 3721 starts
@@ -111,14 +111,14 @@ def test_grid_axes_cell_centres():
 )
 def test_bad_basin_options(kw, msg):
     with pytest.raises(HullsimError, match=msg):
-        safe_basin(canonical_model(0.0, 0.0), **kw)
+        equation_basin(canonical_model(0.0, 0.0), **kw)
 
 
 def test_bad_model():
     with pytest.raises(HullsimError, match="hilltop"):
-        safe_basin(canonical_model(0.0, 0.0, x_escape=0.9), grid=11)
+        equation_basin(canonical_model(0.0, 0.0, x_escape=0.9), grid=11)
     with pytest.raises(HullsimError, match="omega"):
-        safe_basin(canonical_model(0.0, 0.0, omega=0.0), grid=11)
+        equation_basin(canonical_model(0.0, 0.0, omega=0.0), grid=11)
 
 
 def test_cli_basin_json_png_npz(tmp_path, capsys):
@@ -144,7 +144,7 @@ def test_cli_basin_json_png_npz(tmp_path, capsys):
     d = np.load(npz)
     assert d["safe"].shape == (61, 61)
     assert out["safe_fraction"] == pytest.approx(d["safe"].mean(), abs=1e-15)
-    ref = safe_basin(canonical_model(0.0, 0.0), grid=61).safe_fraction
+    ref = equation_basin(canonical_model(0.0, 0.0), grid=61).safe_fraction
     assert out["integrity"] == pytest.approx(out["safe_fraction"] / ref, rel=1e-12)
     assert 0.8 < out["integrity"] < 1.0
     assert png.stat().st_size > 1000 and png.read_bytes()[:4] == b"\x89PNG"

@@ -12,8 +12,8 @@ from hullsim.dynamics.basins import integrate_starts
 from hullsim.dynamics.capsize_diagram import (
     capsize_diagram,
     critical_height,
-    hull_basin,
     hull_model,
+    pulse_basin,
 )
 from hullsim.errors import HullsimError
 from hullsim.ui.cli import main
@@ -111,7 +111,7 @@ def test_hull_kernel_is_the_reduced_model(box_hull):
 
 
 def test_hull_basin_axes_and_calm_water(box_hull):
-    hb = hull_basin(box_hull, 0.0, 10.0, grid=41)
+    hb = pulse_basin(box_hull, 0.0, 10.0, grid=41)
     r = box_hull.restoring_fit(0.25)
     assert np.all(np.diff(hb.theta_deg) > 0) and np.all(np.diff(hb.rate_deg_s) > 0)
     lo, hi, rlo, rhi = hb.window_deg
@@ -268,14 +268,14 @@ def test_bad_wave():
 def test_coupled_basin_small_grid(box_hull):
     """The coupled model (heave dynamic, eqs 25-28) on a small grid: the equilibrium
     start survives, a start rolling fast towards the heeled side past theta_v capsizes,
-    in both models; the reduced basin of the same call is hull_basin's."""
+    in both models; the reduced basin of the same call is pulse_basin's."""
     from hullsim.dynamics.capsize_diagram import coupled_basin
 
     T = 2 * math.pi / _omega_n(box_hull) / 0.85
     window = (-0.2, 1.2, -0.6, 1.0)
     safe, red = coupled_basin(box_hull, 6.0, T, grid=8, cycles=4, window=window)
     assert safe.shape == red.basin.safe.shape == (8, 8)
-    again = hull_basin(box_hull, 6.0, T, grid=8, pulse_cycles=4, window=window)
+    again = pulse_basin(box_hull, 6.0, T, grid=8, pulse_cycles=4, window=window)
     assert np.array_equal(again.basin.safe, red.basin.safe)
     i = np.argmin(np.abs(red.theta_deg - math.degrees(box_hull.restoring_fit(0.25).theta_e)))
     j = np.argmin(np.abs(red.rate_deg_s))

@@ -179,15 +179,15 @@ def test_counts_have_limits_named_by_their_option(capsys):
     ]:
         one_line(capsys, argv, option, "not a whole number")
     # the library's entry points refuse the same counts (the Python API is protected too)
-    from hullsim.dynamics.basins import canonical_model, grid_axes, integrate_starts, safe_basin
+    from hullsim.dynamics.basins import canonical_model, equation_basin, grid_axes, integrate_starts
     from hullsim.dynamics.mathieu import ince_strutt_chart
     from hullsim.sweep import Point, run_sweep
 
     m = canonical_model(0.0, 0.0)
     for call, what in [
-        (lambda: safe_basin(m, grid=1001), "grid"),
-        (lambda: safe_basin(m, grid=(2, 1001)), "grid"),
-        (lambda: safe_basin(m, grid=11, cycles=10001), "cycles"),
+        (lambda: equation_basin(m, grid=1001), "grid"),
+        (lambda: equation_basin(m, grid=(2, 1001)), "grid"),
+        (lambda: equation_basin(m, grid=11, cycles=10001), "cycles"),
         (lambda: grid_axes(10**9), "grid"),
         (lambda: integrate_starts(m, np.zeros(2), np.zeros(2), cycles=10**9), "cycles"),
         (lambda: ince_strutt_chart(np.ones(1001), np.ones(1000), 0.1), "chart cells"),
@@ -213,7 +213,7 @@ def nothing_runs(monkeypatch):
         (fg_diagram, "ray_summary"),
         (mathieu, "_margin"),
         (mathieu, "multiplier_chart"),
-        (capsize_diagram, "hull_basin"),
+        (capsize_diagram, "pulse_basin"),
         (sweep, "run_sweep"),
         (sweep, "_start_client"),
     ]:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from hullsim.dynamics.basins import canonical_model, homoclinic_interior, safe_basin
+from hullsim.dynamics.basins import canonical_model, equation_basin, homoclinic_interior
 from hullsim.dynamics.integrity import (
     cliff,
     find_attractors,
@@ -65,13 +65,13 @@ def test_melnikov_closed_form_and_rays():
 def test_normalisation_is_one_unforced():
     m = canonical_model(0.0, 0.0)
     ref = reference(m, grid=101)
-    it = measure(safe_basin(m, grid=101), ref)
+    it = measure(equation_basin(m, grid=101), ref)
     assert it.gim == 1.0 and it.if_ == 1.0 and it.lim == [1.0]
 
 
 def test_integrity_factor_of_homoclinic_interior():
     """IF of the undamped unforced basin against the largest disc inside the orbit."""
-    b = safe_basin(canonical_model(0.0, 0.0, beta=0.0), grid=201)
+    b = equation_basin(canonical_model(0.0, 0.0, beta=0.0), grid=201)
     # the homoclinic orbit densely, and the largest disc by brute force over centres
     s = np.linspace(-12, 12, 40001)
     xo = 1 - 1.5 / np.cosh(s / 2) ** 2
@@ -88,7 +88,7 @@ def test_integrity_factor_of_homoclinic_interior():
 
 
 def test_attractor_at_origin_and_lim_unforced():
-    b = safe_basin(canonical_model(0.0, 0.0, beta=0.1), grid=201)
+    b = equation_basin(canonical_model(0.0, 0.0, beta=0.1), grid=201)
     att = find_attractors(b)
     assert len(att) == 1
     a = att[0]
@@ -106,7 +106,7 @@ def test_attractor_at_origin_and_lim_unforced():
 def test_attractors_are_fixed_points_of_the_poincare_map():
     """At G = 5F, F = 0.05 the resonant and non-resonant period-1 orbits coexist."""
     m = canonical_model(0.05, 0.25)
-    b = safe_basin(m, grid=101)
+    b = equation_basin(m, grid=101)
     att = find_attractors(b)
     p1 = [a for a in att if a.period == 1]
     assert len(p1) == 2
@@ -137,7 +137,7 @@ def test_dover_cliff_on_both_rays():
         gim = np.array(
             [
                 measure(
-                    safe_basin(canonical_model(F, alpha * F, BETA, OMEGA), grid=grid),
+                    equation_basin(canonical_model(F, alpha * F, BETA, OMEGA), grid=grid),
                     ref,
                     attractors=False,
                 ).gim
@@ -149,7 +149,7 @@ def test_dover_cliff_on_both_rays():
         assert f_lo - f_hi <= 0.02 + 1e-12
         # erosion after the Melnikov tangency: still above 0.85 at F_M and beyond it
         at_fm = measure(
-            safe_basin(canonical_model(fm, alpha * fm, BETA, OMEGA), grid=grid),
+            equation_basin(canonical_model(fm, alpha * fm, BETA, OMEGA), grid=grid),
             ref,
             attractors=False,
         ).gim
@@ -167,7 +167,7 @@ def test_escape_suppression_under_sin_sin_forcing():
     from hullsim.models.canonical import psi_for
 
     def attractors(eq, alpha, F):
-        b = safe_basin(canonical_model(F, alpha * F, BETA, OMEGA, psi_for(eq)), grid=101)
+        b = equation_basin(canonical_model(F, alpha * F, BETA, OMEGA, psi_for(eq)), grid=101)
         return find_attractors(b)
 
     kept = attractors("46", 5.0, 0.15)

@@ -70,7 +70,7 @@ CASES = {
         None,
     ),
     "crest in beam seas": (
-        lambda box: stability.gz_report(box, [0.0, 10.0], wave_height=1.0, wave_length=20.0,
+        lambda box: stability.gz_data(box, [0.0, 10.0], wave_height=1.0, wave_length=20.0,
                                         heading_deg=90.0, crest_at=3.0),
         ("crest position has no meaning in beam seas", "use wave phases"),
         ["gz", "box-2to1", "--wave-height", "1", "--wave-length", "20", "--heading", "90",
@@ -78,13 +78,13 @@ CASES = {
         ("--crest-at has no meaning in beam seas", "use --wave-phases"),
     ),
     "a wave without a height": (
-        lambda box: stability.gz_report(box, [0.0], crest_at=3.0),
+        lambda box: stability.gz_data(box, [0.0], crest_at=3.0),
         ("crest position", "give wave height with them"),
         ["gz", "box-2to1", "--crest-at", "3"],
         ("--crest-at", "give --wave-height with them"),
     ),
     "length and period disagree": (
-        lambda box: stability.gz_report(box, [0.0], wave_height=1.0, wave_length=20.0,
+        lambda box: stability.gz_data(box, [0.0], wave_height=1.0, wave_length=20.0,
                                         wave_period=9.0),
         ("wave length 20 m and wave period 9 s disagree",),
         ["gz", "box-2to1", "--wave-height", "1", "--wave-length", "20", "--wave-period", "9"],

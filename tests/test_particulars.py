@@ -17,7 +17,7 @@ from shapely.geometry import Polygon
 import hullsim
 from hullsim import geometry
 from hullsim.hull import Hull, _volume_below
-from hullsim.hydrostatics import gz_curve, hull_form, particulars, upright
+from hullsim.hydrostatics import gz_curve, hull_form, level_particulars, upright
 from hullsim.ui.cli import main
 
 RHO = 1025.0
@@ -71,7 +71,7 @@ def box_sections(L, B, D, n, rule, x0=10.0):
 def test_box_particulars_in_closed_form(L, B, T, D, KG, n, rule):
     """Every particular of a box L x B at draught T, exactly, for either station rule."""
     secs, aft = box_sections(L, B, D, n, rule)
-    r = particulars(make(secs, T, KG))
+    r = level_particulars(make(secs, T, KG))
     exact = {
         "volume_m3": L * B * T,
         "lwl_m": L,
@@ -176,7 +176,7 @@ T5415, KG5415 = 6.15, 7.555
 @pytest.fixture(scope="module")
 def dtmb(dtmb_path):
     hull = hullsim.load_hull(str(dtmb_path), draught=T5415, kg=KG5415)
-    return hull, particulars(hull)
+    return hull, level_particulars(hull)
 
 
 def test_dtmb5415_published_particulars(dtmb):
@@ -243,7 +243,7 @@ def test_upright_particulars_do_not_depend_on_tcg(name, frac):
     for f in UPRIGHT_FIELDS:
         assert getattr(b, f) == getattr(a, f), f
     assert b.centre_of_buoyancy == a.centre_of_buoyancy
-    pa, pb = particulars(base), particulars(biased)
+    pa, pb = level_particulars(base), level_particulars(biased)
     for key in pa:
         if key not in ("tcg_m", "at_heel"):
             assert pb[key] == pa[key], key

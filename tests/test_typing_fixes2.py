@@ -11,7 +11,7 @@ import pytest
 import hullsim
 from hullsim import limits
 from hullsim.errors import HullsimError
-from hullsim.stability import gz_report, wave_length_period
+from hullsim.stability import gz_data, wave_length_period
 from hullsim.ui.cli import main
 
 G = 9.80665
@@ -52,10 +52,10 @@ def test_wave_length_and_period_must_agree():
 
 def test_gz_report_still_water_then_wave():
     box = hullsim.load_hull("box-2to1", stations=8)
-    still = gz_report(box, [0.0, 10.0, 20.0], trim="fixed")
+    still = gz_data(box, [0.0, 10.0, 20.0], trim="fixed")
     assert "wave" not in still and "still_water_gz_m" not in still
     assert still["gz_m"][0] == pytest.approx(0.0, abs=1e-9)  # upright, no lever
-    wavy = gz_report(box, [0.0, 10.0, 20.0], trim="fixed", wave_height=1.0, wave_period=8.0)
+    wavy = gz_data(box, [0.0, 10.0, 20.0], trim="fixed", wave_height=1.0, wave_period=8.0)
     assert wavy["wave"]["height_m"] == 1.0
     assert wavy["wave"]["length_m"] == pytest.approx(G * 64.0 / (2.0 * math.pi), rel=1e-9)
     assert wavy["still_water_gz_m"] == pytest.approx(still["gz_m"], abs=1e-12)

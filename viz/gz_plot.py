@@ -10,7 +10,7 @@ from viz import save_png
 
 
 def plot_gz(res: dict, path: str) -> None:
-    """Plot the GZ curve of :func:`hullsim.stability.gz_report` with GM, max and vanishing.
+    """Plot the GZ curve of :func:`hullsim.stability.gz_data` with GM, max and vanishing.
 
     In still water: G_z(theta) with the GM slope, the maximum and the vanishing angle
     marked.  In a wave: the wave's curve (or the family over the wave phases, thin, with
@@ -19,7 +19,7 @@ def plot_gz(res: dict, path: str) -> None:
     Parameters
     ----------
     res
-        The result dict of :func:`hullsim.stability.gz_report`.
+        The result dict of :func:`hullsim.stability.gz_data`.
     path
         PNG file to write (atomically).
     """

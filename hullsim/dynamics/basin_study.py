@@ -8,9 +8,9 @@ to canonical units by (32)-(35) (:mod:`hullsim.dynamics.capsize_diagram`), or, w
 the reduced one.  Each returns a result with ``to_json()`` (what ``hullsim basin --json``
 prints) and ``arrays()`` (what ``--npz`` writes).
 
-These are the studies; :func:`hullsim.dynamics.basins.safe_basin` (a
+These are the studies; :func:`hullsim.dynamics.basins.equation_basin` (a
 :class:`~hullsim.models.roll.RollEquation` on a grid) and
-:func:`hullsim.dynamics.capsize_diagram.hull_basin` (a hull's equation under a pulse)
+:func:`hullsim.dynamics.capsize_diagram.pulse_basin` (a hull's equation under a pulse)
 compute the basins.
 """
 
@@ -134,7 +134,7 @@ def safe_basin(
     model = basins.canonical_model(F, G, beta, omega, psi, x_escape) if roll is None else roll
     run = (grid, cycles, steps_per_cycle, phase_deg, window)
     basins.check_basin_args(model, *run, names=names)
-    b = basins.safe_basin(model, *run)
+    b = basins.equation_basin(model, *run)
     ref = reference(model, *run)
     return BasinStudy(b, measure(b, ref), ref)
 
@@ -144,7 +144,7 @@ def safe_basin(
 
 class _HullRun(TypedDict):
     """The arguments that the reduced and the coupled hull basins share
-    (:func:`hullsim.dynamics.capsize_diagram.hull_basin`, ``coupled_basin``)."""
+    (:func:`hullsim.dynamics.capsize_diagram.pulse_basin`, ``coupled_basin``)."""
 
     grid: int
     steps_per_cycle: int
@@ -400,8 +400,8 @@ def hull_basin(
         study = _coupled(hull, rm, wave_height, wave_period, cycles, kw, model)
         study.sea = sea
         return study
-    hb = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
-    calm = cd.hull_basin(hull, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
+    hb = cd.pulse_basin(hull, wave_height, wave_period, pulse_cycles=cycles, **kw)
+    calm = cd.pulse_basin(hull, wave_height, wave_period, pulse_cycles=cycles, unforced=True, **kw)
     if not calm.basin.safe.any():
         raise HullsimError("no safe starts in calm water in this window")
     ref = Reference(gim=calm.basin.safe_fraction, lim=None, if_=integrity_factor(calm.basin))

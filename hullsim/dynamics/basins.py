@@ -222,7 +222,7 @@ def check_basin_args(
     Parameters
     ----------
     model, grid, cycles, steps_per_cycle, phase_deg, window
-        As for :func:`safe_basin`.
+        As for :func:`equation_basin`.
     names
         How to name the inputs in the errors (keys of :data:`NAMES`); the command line
         passes its options.
@@ -394,7 +394,7 @@ def grid_axes(
     return xmin + dx * (np.arange(nx) + 0.5), vmin + dv * (np.arange(nv) + 0.5)
 
 
-def safe_basin(
+def equation_basin(
     model: RollEquation,
     grid: int | tuple[int, int] = 201,
     cycles: int = DEFAULT_CYCLES,
@@ -439,7 +439,7 @@ def basin_on_axes(
 ) -> Basin:
     """The safe basin on given axes of starts (x(0) along ``xs``, x'(0) along ``vs``).
 
-    The work of :func:`safe_basin`, for callers that order the axes themselves (the
+    The work of :func:`equation_basin`, for callers that order the axes themselves (the
     hull basins put the physical roll angle increasing along ``xs``).
     """
     X, V = np.meshgrid(xs, vs)

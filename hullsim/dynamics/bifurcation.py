@@ -1,7 +1,7 @@
 """Bifurcation studies along a control ray and over the (F, G) plane (paper §3.1, §3.3, Figs 3, 7).
 
 :func:`analyse_ray` follows the periodic orbits of the canonical equation (45) along the
-ray ``G = alpha F`` (:func:`hullsim.dynamics.orbits.analyse_ray`: folds A, B, flips C with
+ray ``G = alpha F`` (:func:`hullsim.dynamics.orbits.analyse_system_ray`: folds A, B, flips C with
 the period-doubling cascade, the crisis E and where each jump ends), labels the cascade's
 Feigenbaum ratios as converged or not (:data:`FEIGENBAUM_MIN_LEVELS`) and adds the
 Melnikov threshold on the ray.  :func:`hull_bifurcation` does the same for a hull at a
@@ -100,7 +100,7 @@ class RayRun:
     Attributes
     ----------
     values
-        :func:`hullsim.dynamics.orbits.analyse_ray`'s results without the arrays, the
+        :func:`hullsim.dynamics.orbits.analyse_system_ray`'s results without the arrays, the
         Feigenbaum ratios labelled, ``branch_stop_reason`` added.
     branch
         The continued branch (``F``, ``G``, ``x``, ``xdot``, ``stable``, ``stop_reason``).
@@ -153,7 +153,7 @@ def _run_ray(
     if ramp_rate is not None:
         ramp_rate = limits.real_number(ramp_rate, n["ramp"])
     orbits.check_ray_args(system, alpha, F_max, cascade, crisis_cycles, ramp_rate, names)
-    res = orbits.analyse_ray(
+    res = orbits.analyse_system_ray(
         system,
         alpha,
         lam_max=F_max,

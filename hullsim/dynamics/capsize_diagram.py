@@ -248,7 +248,7 @@ class HullBasin:
         )
 
 
-def hull_basin(
+def pulse_basin(
     hull: Any,
     height: float,
     period: float,
@@ -330,7 +330,7 @@ def coupled_basin(
 ) -> tuple[np.ndarray, HullBasin]:
     """Safe basin of the coupled heave-sway-roll model (eqs 25-28) on a small grid.
 
-    The same starts as :func:`hull_basin` (roll angle and rate relative to the
+    The same starts as :func:`pulse_basin` (roll angle and rate relative to the
     surface), each with the heave at static balance for its roll and the sway at the
     water particle's velocity (:meth:`hullsim.models.coupled.Coupled.initial_state`),
     in the full (not linearised) regular wave, with the same capsize angles.  One
@@ -339,7 +339,7 @@ def coupled_basin(
     Parameters
     ----------
     hull, height, period, grid, cycles, steps_per_cycle, phase_deg, heading_deg, window
-        As for :func:`hull_basin`.
+        As for :func:`pulse_basin`.
     threads
         Starts integrated at once.
     speed
@@ -362,7 +362,7 @@ def coupled_basin(
     from hullsim.models import coupled as C
 
     grid = limits.COUPLED_GRID.check(grid, "grid")
-    red = hull_basin(
+    red = pulse_basin(
         hull,
         height,
         period,
@@ -453,7 +453,7 @@ def capsize_point(
     from hullsim.dynamics.integrity import integrity_factor
 
     h = _hull_for(hull, tuple(tuple(o) for o in overrides))
-    hb = hull_basin(
+    hb = pulse_basin(
         h,
         height,
         period,
@@ -594,7 +594,7 @@ def capsize_diagram(
     pulse_cycles
         Waves in the pulse.
     grid, steps_per_cycle, phase_deg, heading_deg, window
-        Basin options (:func:`hull_basin`).
+        Basin options (:func:`pulse_basin`).
     measure
         ``"GIM"`` (safe area) or ``"IF"`` (integrity factor) for the critical level.
     out_dir, scheduler, workers, progress

@@ -2,7 +2,7 @@
 
 The loci of the folds A and B, the flip C and the crisis E are traced through the control
 plane by analysing a fan of rays ``(F, G) = r (cos phi, s sin phi)`` from the origin
-(:func:`hullsim.dynamics.orbits.analyse_ray` on each), ``s`` a fixed scale of G against F
+(:func:`hullsim.dynamics.orbits.analyse_system_ray` on each), ``s`` a fixed scale of G against F
 so that the rays are spread evenly over the figure.  On each ray the folds and flips are
 located by pseudo-arclength continuation to ~1e-12 in ``r`` and the crisis by bisection,
 so each ray gives one point of each locus; the loci are the polylines through them.  The
@@ -28,7 +28,6 @@ from hullsim.dynamics.basins import check_resolution
 from hullsim.dynamics.orbits import (
     Line,
     System,
-    analyse_ray,
     check_system,
     jump_outcome,
     main_sequence,
@@ -223,7 +222,7 @@ def fg_diagram(
     }
 
 
-__all__ = ["fg_diagram", "ray_summary", "analyse_ray"]
+__all__ = ["fg_diagram", "ray_summary"]
 
 
 # --------------------------------------------------------------------------------------

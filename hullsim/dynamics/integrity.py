@@ -38,8 +38,8 @@ from hullsim.dynamics.basins import (
     DEFAULT_WINDOW,
     Basin,
     check_window,
+    equation_basin,
     integrate_starts,
-    safe_basin,
 )
 from hullsim.errors import HullsimError
 from hullsim.models.roll import RollEquation
@@ -154,7 +154,7 @@ def find_attractors(
     Parameters
     ----------
     basin
-        A safe basin (:func:`hullsim.dynamics.basins.safe_basin`).
+        A safe basin (:func:`hullsim.dynamics.basins.equation_basin`).
     settle_cycles
         Extra cycles a candidate runs before its points are recorded.
     max_candidates
@@ -290,14 +290,14 @@ def reference(
     model
         The forced model; its damping, frequency and restoring are kept.
     grid, cycles, steps_per_cycle, phase_deg, window
-        As for :func:`hullsim.dynamics.basins.safe_basin`.
+        As for :func:`hullsim.dynamics.basins.equation_basin`.
 
     Returns
     -------
     Reference
         LIM is that of the attractor with the largest basin (None if none is found).
     """
-    b = safe_basin(model.unforced(), grid, cycles, steps_per_cycle, phase_deg, window)
+    b = equation_basin(model.unforced(), grid, cycles, steps_per_cycle, phase_deg, window)
     if not b.safe.any():
         raise HullsimError(
             "the unforced model has no safe starts in the window: "
@@ -426,7 +426,7 @@ def canonical_point(
     roll
         The equation, :meth:`hullsim.models.roll.RollEquation.to_json`.
     grid, cycles, steps_per_cycle, phase_deg, window
-        As for :func:`hullsim.dynamics.basins.safe_basin`.
+        As for :func:`hullsim.dynamics.basins.equation_basin`.
     attractors
         Find the attractors.
 
@@ -437,7 +437,7 @@ def canonical_point(
         basin fraction and raw LIM of each, largest basin first).
     """
     model = RollEquation.from_json(roll)
-    b = safe_basin(model, grid, cycles, steps_per_cycle, phase_deg, check_window(window))
+    b = equation_basin(model, grid, cycles, steps_per_cycle, phase_deg, check_window(window))
     att = find_attractors(b) if attractors else []
     return {
         "safe_fraction": b.safe_fraction,
@@ -517,7 +517,7 @@ def integrity_diagram(
     beta, omega, psi
         Damping, frequency ratio, parametric phase (radians) of eq. (45).
     grid, cycles, steps_per_cycle, phase_deg, x_escape, window
-        Basin options (:func:`hullsim.dynamics.basins.safe_basin`).
+        Basin options (:func:`hullsim.dynamics.basins.equation_basin`).
     roll
         The equation itself (:class:`hullsim.models.roll.RollEquation`, its F and G not
         used), instead of ``beta``, ``omega``, ``psi`` and ``x_escape``: any restoring.

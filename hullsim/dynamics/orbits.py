@@ -858,7 +858,7 @@ def ramp(
     return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
 
 
-#: Members of the ensembles of :func:`analyse_ray`: the crisis's bisection
+#: Members of the ensembles of :func:`analyse_system_ray`: the crisis's bisection
 #: (:func:`locate_crisis`) and the end of each quasi-static sweep (:func:`ramp_escape`)
 #: are repeated from other starts, as another machine's rounding would start them, and
 #: the spread of the members is the uncertainty of the result.  A crisis member costs
@@ -1319,7 +1319,7 @@ def check_ray_args(
     ramp_rate: float | None = 1e-5,
     names: dict[str, str] | None = None,
 ) -> None:
-    """Every check of :func:`analyse_ray`'s inputs, before anything is integrated.
+    """Every check of :func:`analyse_system_ray`'s inputs, before anything is integrated.
 
     The system's ranges, the ray's slope and length, the counts (cascade flips, crisis
     periods and their RK4 steps, the periods of the quasi-static sweep) and the RK4
@@ -1328,7 +1328,7 @@ def check_ray_args(
     Parameters
     ----------
     sys, alpha, lam_max, cascade_levels, crisis_cycles, ramp_rate
-        As for :func:`analyse_ray`.
+        As for :func:`analyse_system_ray`.
     names
         How to name the inputs in the errors (keys of :data:`NAMES`); the command line
         passes its options.
@@ -1352,7 +1352,7 @@ def check_ray_args(
     check_resolution(sys.nsteps, sys.omega, abs(alpha) * lam_max, n["steps"])
 
 
-def analyse_ray(
+def analyse_system_ray(
     sys: System,
     alpha: float,
     *,

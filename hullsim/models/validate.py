@@ -184,17 +184,6 @@ def amplitude_gap(a_ref: float | None, a_other: float | None) -> dict[str, Any]:
     }
 
 
-def encounter_frequency(wave) -> float | None:
-    """Encounter frequency omega_e of a sea, rad/s, signed (:attr:`hullsim.waves.Wave.
-    encounter_omega`).
-
-    omega_e = omega - k U cos(mu) of a regular sea or pulse (the wave frequency omega_f
-    of eq. 17 at zero speed), of the largest component of an irregular one; negative
-    where the ship overtakes the waves; ``None`` in calm water.
-    """
-    return wave.encounter_omega
-
-
 def _fundamental(t: np.ndarray, x: np.ndarray, omega: float) -> complex:
     """Complex amplitude c of x(t) ~ mean + Re(c e^{i omega t}) by least squares."""
     a = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
@@ -286,7 +275,7 @@ def compare(sim) -> dict[str, Any]:
     s = sim.setup
     c, r = runs[REFERENCE], runs[REDUCTION]
     lin = s.lin
-    we = encounter_frequency(s.wave)
+    we = s.wave.encounter_omega  # signed; None in calm water
     # the frequency of the steady motion: |omega_e| (overtaking the waves, omega_e < 0,
     # is the same oscillation); the roll's own in calm water
     wf = abs(we) if we is not None and we != 0.0 else lin.omega_roll

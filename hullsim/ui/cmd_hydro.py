@@ -102,7 +102,7 @@ def cmd_hulls(args: argparse.Namespace) -> int:
     return 0
 
 
-#: How :func:`hullsim.stability.gz_report` names its inputs on the command line.
+#: How :func:`hullsim.stability.gz_data` names its inputs on the command line.
 GZ_OPTIONS = flags(
     "angles", "trim", "wave_height", "wave_length", "wave_period", "heading", "depth",
     "crest_at", phases="--wave-phases", pressure="--wave-pressure",
