@@ -157,6 +157,7 @@ _API = {
     "integrity_diagram": "hullsim.dynamics.integrity",
     "capsize_diagram": "hullsim.dynamics.capsize_diagram",
     "excitation_sweep": "hullsim.excitation",
+    "excitation_study": "hullsim.excitation",
     "a5_table": "hullsim.appendix",
     "RollEquation": "hullsim.models.roll",
 }

@@ -54,7 +54,7 @@ def test_the_check_finds_a_long_function(tmp_path):
 API = [n for n in hullsim.__all__ if n not in ("HullsimError", "__version__")]
 #: Documented in prose, not yet with numpy sections (hull.py, hydrostatics.py, outside this issue's
 #: files); the lead removes this exemption when they get them.
-PROSE_DOCSTRINGS = {"list_hulls", "particulars", "upright"}
+PROSE_DOCSTRINGS = {"list_hulls", "upright"}
 
 
 @pytest.mark.parametrize("name", API)
@@ -103,6 +103,15 @@ def _load(name: str, **kw):
 
 #: command line -> the same study from Python.
 SAME = {
+    "hulls": (["hulls"], lambda: {"hulls": hullsim.list_hulls()}),
+    "hydrostatics": (
+        ["hydrostatics", "trawler", "--heel", "20"],
+        lambda: hullsim.particulars(_load("trawler"), heel_deg=20.0),
+    ),
+    "hydrostatics fixed trim": (
+        ["hydrostatics", "box-2to1", "--tcg=-0.1", "--heel", "10", "--trim", "fixed"],
+        lambda: hullsim.particulars(_load("box-2to1", tcg=-0.1), heel_deg=10.0, trim="fixed"),
+    ),
     "gz": (
         ["gz", "box-2to1", "--angles", "0:40:10"],
         lambda: hullsim.gz_report(_load("box-2to1"), [0.0, 10.0, 20.0, 30.0, 40.0]),
@@ -118,6 +127,13 @@ SAME = {
             _load("box-2to1", tcg=-0.1, stations=4), 2.0, 8.0, grid=11, cycles=4
         ),
     ),
+    "capsize-diagram": (
+        ["capsize-diagram", "box-2to1", "--tcg=-0.1", "--periods", "8", "--heights", "1:2:1"]
+        + ["--grid", "5", "--pulse-cycles", "2"],
+        lambda: hullsim.capsize_diagram(
+            "box-2to1", {"tcg": -0.1}, [8.0], [1.0, 2.0], grid=5, pulse_cycles=2, progress=False
+        ),
+    ),
     "melnikov": (
         ["melnikov", "--eq", "46", "--ray", "5"],
         lambda: hullsim.melnikov(psi=1.5 * math.pi, alpha=5.0),
@@ -127,6 +143,21 @@ SAME = {
         ["bifurcation", "--ray", "5", "--cascade", "1", "--crisis-cycles", "0"]
         + ["--ramp-rate", "1e-3"],
         lambda: hullsim.analyse_ray(5.0, cascade=1, crisis_cycles=0, ramp_rate=1e-3),
+    ),
+    "bifurcation HULL": (
+        ["bifurcation", "box-2to1", "--tcg=-0.1", "--wave-period", "8", "--cascade", "1"]
+        + ["--crisis-cycles", "0", "--ramp-rate", "1e-3"],
+        lambda: hullsim.hull_bifurcation(
+            _load("box-2to1", tcg=-0.1), 8.0, cascade=1, crisis_cycles=0, ramp_rate=1e-3
+        ),
+    ),
+    "bifurcation-diagram": (
+        ["bifurcation-diagram", "--rays", "2", "--steps", "50", "--crisis-cycles", "0"],
+        lambda: hullsim.bifurcation_diagram(rays=2, steps=50, crisis_cycles=0),
+    ),
+    "excitation": (
+        ["excitation", "box-2to1", "--wave-height", "1", "--wave-period", "8"],
+        lambda: hullsim.excitation_study(_load("box-2to1"), 1.0, 8.0),
     ),
     "integrity": (
         ["integrity", "--ray", "5", "--F", "0.05", "--grid", "11", "--cycles", "4"],
@@ -147,10 +178,22 @@ SAME = {
 }
 
 
+def test_the_python_api_covers_every_command():
+    """Each command of ``hullsim`` has a case in :data:`SAME` (``simulate``, whose run
+    draws a seed, has its own test below)."""
+    import argparse
+
+    from hullsim.ui.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    covered = {argv[0] for argv, _ in SAME.values()} | {"simulate"}
+    assert sorted(set(sub.choices) - covered) == []
+
+
 @pytest.mark.parametrize("case", list(SAME))
 def test_the_command_prints_the_study_of_the_python_api(case, capsys):
-    """``hullsim CMD --json`` is the study's ``to_json()`` plus the provenance block, number
-    for number (the same arithmetic: equal, not close)."""
+    """``hullsim CMD --json`` is the study's ``to_json()`` (a dict: itself) plus the
+    provenance block, number for number (the same arithmetic: equal, not close)."""
     from hullsim.io import dumps
     from hullsim.ui.cli import main
 
@@ -159,7 +202,8 @@ def test_the_command_prints_the_study_of_the_python_api(case, capsys):
     cli = json.loads(capsys.readouterr().out)
     assert {"hullsim_version", "inputs"} <= set(cli)
     cli = {k: v for k, v in cli.items() if k not in ("hullsim_version", "inputs")}
-    assert cli == json.loads(dumps(study().to_json()))
+    res = study()
+    assert cli == json.loads(dumps(res if isinstance(res, dict) else res.to_json()))
 
 
 def test_simulate_prints_the_simulation_of_the_python_api(capsys):
