@@ -62,7 +62,7 @@ OK, CAPSIZED, NONFINITE = 0, 1, 2
 
 
 @nb.njit(cache=True, nogil=True)
-def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
+def _rhs(t, st, geo, ph, wave, wk, acc, diag, fk):
     """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[9].
 
     ``fk`` chooses the station force: its mask ``fk[0]`` 0 is the coupled model's (the
@@ -73,9 +73,13 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
     eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
     ``geo`` is the sections (verts, ring_ptr, ring_station, weight, xs), ``wk`` the
-    scratch of :func:`_work`.
+    scratch of :func:`_work`, ``wave`` = (components, pulse, linear, spatial): the
+    arguments of :func:`hullsim.core.waves.kinematics` and
+    :func:`~hullsim.core.waves.roll_field`, and whether the wave varies along the hull
+    (each station at its own x) or is taken at midship.
     """
     verts, ring_ptr, ring_station, weight, xs = geo
+    wv, pulse, lin, spatial = wave
     px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab, zsl = wk
     gy = ph[0]
     gzc = ph[1]
@@ -287,7 +291,7 @@ def _work(ns):
 
 
 @nb.njit(cache=True, nogil=True)
-def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial, fk):
+def rhs_at(t, st, geo, ph, wave, fk):
     """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics.
 
     ``fk``: the station force (:func:`_rhs`; :func:`hullsim.core.fk.fk_args`)."""
@@ -298,19 +302,20 @@ def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial, fk):
     wk[4][0, 0] = ph[15]  # midship
     acc = np.empty(3)
     diag = np.empty(9)
-    f = _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+    f = _rhs(t, st, geo, ph, wave, wk, acc, diag, fk)
     return acc, diag, f
 
 
 @nb.njit(cache=True, nogil=True)
-def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial, fk):
+def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wave, fk):
     """Integrate the coupled model with classical RK4, writing rows i0+1 .. of ``out``.
 
     ``state`` = [y, z, theta_a, y', z', theta_a'] is updated in place.  Returns
     (steps done, status) with status OK, CAPSIZED (relative roll outside
     [ph[16], ph[17]]) or NONFINITE.  ``geo`` is (verts, ring_ptr, ring_station, weight,
-    xs); ``fk`` the station force (:func:`_rhs`: the coupled clip, or the exact
-    Froude-Krylov pressure of the ``fk`` model).
+    xs), ``wave`` (components, pulse, linear, spatial) (:func:`_rhs`); ``fk`` the
+    station force (:func:`_rhs`: the coupled clip, or the exact Froude-Krylov pressure of
+    the ``fk`` model).
     """
     xs = geo[4]
     ns = xs.shape[0]
@@ -326,7 +331,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
     s2 = np.empty(6)
     st = state.copy()
     h = dt
-    _rhs(t0, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+    _rhs(t0, st, geo, ph, wave, wk, acc, diag, fk)
     for n in range(nsteps):
         t = t0 + n * h
         # stage 1 from the evaluation at st; stages 2-4 at the intermediate states;
@@ -347,7 +352,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
                     st[i] = st[i] + h / 6.0 * ksum[i]
                     s2[i] = st[i]
                 tj = t0 + (n + 1) * h
-            _rhs(tj, s2, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+            _rhs(tj, s2, geo, ph, wave, wk, acc, diag, fk)
             if j < 4:
                 for i in range(3):
                     kj[i] = s2[3 + i]

@@ -214,10 +214,7 @@ class Coupled:
         return (
             (p.verts, p.ring_ptr, p.ring_station, p.weight, p.xs),
             self._ph,
-            self._wv,
-            self._pulse,
-            self.wave.linear,
-            self._spatial,
+            (self._wv, self._pulse, self.wave.linear, self._spatial),
             self._fk,
         )
 
