@@ -408,12 +408,21 @@ def balance(
     results = np.zeros((npw, na, NRES))
     code = np.zeros((npw, na), dtype=np.int64)
     balance_family(
-        sec.verts, sec.ring_ptr, sec.ring_station, sec.weight, xi, hull.tcg, hull.kg,
-        np.ascontiguousarray(th[order]), np.ascontiguousarray(water.eta),
-        np.ascontiguousarray(np.cos(water.phi)), np.ascontiguousarray(np.sin(water.phi)),
-        np.ascontiguousarray(water.gradient), target, trim == "free", z0, zlo, zhi, tmax, tol2,
-        zg, tau, results, code,
-    )  # fmt: skip
+        (sec.verts, sec.ring_ptr, sec.ring_station, sec.weight, xi, hull.tcg, hull.kg),
+        np.ascontiguousarray(th[order]),
+        (
+            np.ascontiguousarray(water.eta),
+            np.ascontiguousarray(np.cos(water.phi)),
+            np.ascontiguousarray(np.sin(water.phi)),
+            np.ascontiguousarray(water.gradient),
+        ),
+        target,
+        z0,
+        zlo,
+        zhi,
+        (trim == "free", tmax, tol2),
+        (zg, tau, results, code),
+    )
     bad = np.argwhere(code != OK)
     if len(bad):
         p, i = bad[0]

@@ -21,31 +21,7 @@ LANES = 16
 
 
 @nb.njit(cache=True, parallel=True)
-def basin_kernel(
-    x0s,
-    v0s,
-    sin_tab,
-    cos_tab,
-    nper,
-    ncycles,
-    dt,
-    F,
-    G,
-    beta,
-    beta2,
-    kind,
-    coef,
-    cx0,
-    ch,
-    cih,
-    x_hi,
-    x_lo,
-    nrec,
-    rec,
-    esc,
-    x_end,
-    v_end,
-):
+def basin_kernel(starts, tabs, nper, ncycles, dt, eq, rest, bounds, nrec, outs):
     """RK4 of every start over ``ncycles`` cycles of ``nper`` steps, early exit on escape.
 
     ``sin_tab[k]``, ``cos_tab[k]`` (k < 2 nper) are the forcing at ``t0 + k dt / 2``;
@@ -61,7 +37,32 @@ def basin_kernel(
     escaped or finished takes the next start of the chunk.  Each lane does exactly the
     arithmetic of a one-start RK4 loop, so the results do not depend on the lanes.
     The restoring is ``(kind, coef, cx0, ch, cih)`` of :mod:`hullsim.core.canonical`.
+
+    Parameters
+    ----------
+    starts
+        (x0s, v0s): the starts, (n,) each.
+    tabs
+        (sin_tab, cos_tab), (2 nper,) each.
+    nper, ncycles, dt
+        Steps per cycle, cycles and the step.
+    eq
+        (F, G, beta, beta2) of eq. (45).
+    rest
+        The restoring ``(kind, coef, cx0, ch, cih)``.
+    bounds
+        (x_hi, x_lo): a start escapes when x leaves (x_lo, x_hi).
+    nrec
+        Cycles recorded at the end (0: none).
+    outs
+        (rec, esc, x_end, v_end), filled: (n, nrec, 2), (n,), (n,), (n,).
     """
+    x0s, v0s = starts
+    sin_tab, cos_tab = tabs
+    F, G, beta, beta2 = eq
+    kind, coef, cx0, ch, cih = rest
+    x_hi, x_lo = bounds
+    rec, esc, x_end, v_end = outs
     n = x0s.shape[0]
     nchunk = 64 if n >= 64 * LANES else max(1, n // LANES)
     nsteps = nper * ncycles

@@ -5,6 +5,22 @@ theta, trim tau) and height of G, each under its own straight surface (a wave's 
 elevation and normal, or the trimmed still-water plane), with the heave and trim
 balanced by a safeguarded Newton iteration.  :mod:`hullsim.stability` documents the
 physics and calls them.
+
+Arguments
+---------
+The kernels take their arrays in tuples, each unpacked in one line at the top:
+
+``sec``     (verts, ring_ptr, ring_station, weight, xi, gy, gzc): the sections
+            (:mod:`hullsim.core.clip`), the x of each station's cell centre from G (m),
+            TCG and KG (m)
+``water``   (eta, cphi, sphi, gs): per station the surface elevation, cos and sin of its
+            normal's angle and the pressure gradient per rho along the normal ((Ns,) in the
+            inner kernels, (Np, Ns) over the waters of :func:`balance_family`)
+``wk``      (ny, nz, hh, out, res): the clip's normals, offsets and output (scratch), and
+            the result vector (NRES), left at the last evaluation
+``bracket`` (zlo, zhi, target): the bracket of z_G and the vertical force asked for
+``trim``    (free, tmax, tol2): free trim (else level), the largest |trim| (rad) and the
+            tolerance on the trimming moment
 """
 
 from __future__ import annotations
@@ -28,10 +44,7 @@ OK, NO_HEAVE, NO_TRIM, SINKS = 0, 1, 2, 3
 
 
 @nb.njit(cache=True, nogil=True)
-def _evaluate(
-    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, zg, eta, cphi, sphi, gs,
-    ny, nz, hh, out, res,
-):  # fmt: skip
+def _evaluate(sec, sth, cth, tau, zg, water, wk):
     """Clip every station at the attitude (theta, tau) and height z_G; fill ``res`` (NRES).
 
     res: vertical force F1 = sum g_s w A cos(phi) (per rho), trimming moment F2 = M . e_y,
@@ -40,6 +53,9 @@ def _evaluate(
     station's waterline with tau in oblique seas, second order, is left out), the volume,
     the sum of the chords w L0 and the first moments of the volume about G in hull axes.
     """
+    verts, ring_ptr, ring_station, weight, xi, gy, gzc = sec
+    eta, cphi, sphi, gs = water
+    ny, nz, hh, out, res = wk
     st = math.sin(tau)
     ct = math.cos(tau)
     ns = weight.shape[0]
@@ -105,21 +121,17 @@ def _evaluate(
 
 
 @nb.njit(cache=True, nogil=True)
-def _heave(
-    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z0, zlo, zhi, target,
-    eta, cphi, sphi, gs, ny, nz, hh, out, res,
-):  # fmt: skip
+def _heave(sec, sth, cth, tau, z0, bracket, water, wk):
     """Height z_G at which the vertical force is ``target`` (safeguarded Newton, bisection
     in [zlo, zhi]); ``res`` is left at the returned height.  Returns (z_G, converged)."""
+    zlo, zhi, target = bracket
+    res = wk[4]
     lo = zlo
     hi = zhi
     z = min(max(z0, lo), hi)
     tol = 1e-13 * (hi - lo)
     for _ in range(200):
-        _evaluate(
-            verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, eta, cphi,
-            sphi, gs, ny, nz, hh, out, res,
-        )  # fmt: skip
+        _evaluate(sec, sth, cth, tau, z, water, wk)
         f = res[R_F1] - target
         if abs(f) <= 1e-14 * target:
             return z, True
@@ -132,26 +144,19 @@ def _heave(
         if not (lo < zn < hi):
             zn = 0.5 * (lo + hi)
         if abs(zn - z) < tol or hi - lo < tol:
-            _evaluate(
-                verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, zn, eta,
-                cphi, sphi, gs, ny, nz, hh, out, res,
-            )  # fmt: skip
+            _evaluate(sec, sth, cth, tau, zn, water, wk)
             return zn, True
         z = zn
     return z, False
 
 
 @nb.njit(cache=True, nogil=True)
-def _balance(
-    verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, free, z0, t0, zlo, zhi,
-    target, tmax, tol2, eta, cphi, sphi, gs, ny, nz, hh, out, res,
-):  # fmt: skip
+def _balance(sec, sth, cth, z0, t0, bracket, trim, water, wk):
     """Static balance at one heel: heave (and trim if ``free``).  Returns (z_G, tau, code)."""
+    free, tmax, tol2 = trim
+    res = wk[4]
     tau = t0
-    z, ok = _heave(
-        verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z0, zlo, zhi,
-        target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
-    )  # fmt: skip
+    z, ok = _heave(sec, sth, cth, tau, z0, bracket, water, wk)
     if not ok:
         return z, tau, NO_HEAVE
     if not free:
@@ -191,67 +196,52 @@ def _balance(
                 tn = tmax if tn > 0.0 else -tmax
         if abs(tn - tau) <= 1e-15:
             tau = tn
-            z, ok = _heave(
-                verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, zlo, zhi,
-                target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
-            )  # fmt: skip
+            z, ok = _heave(sec, sth, cth, tau, z, bracket, water, wk)
             return z, tau, OK if ok else NO_HEAVE
         tau = tn
-        z, ok = _heave(
-            verts, ring_ptr, ring_station, weight, xi, gy, gzc, sth, cth, tau, z, zlo, zhi,
-            target, eta, cphi, sphi, gs, ny, nz, hh, out, res,
-        )  # fmt: skip
+        z, ok = _heave(sec, sth, cth, tau, z, bracket, water, wk)
         if not ok:
             return z, tau, NO_HEAVE
     return z, tau, NO_TRIM
 
 
 @nb.njit(cache=True, nogil=True)
-def balance_family(
-    verts, ring_ptr, ring_station, weight, xi, gy, gzc, thetas, eta, cphi, sphi, gs, target,
-    free, z0, zlo, zhi, tmax, tol2, zg, tau, results, code,
-):  # fmt: skip
+def balance_family(sec, thetas, water, target, z0, zlo, zhi, trim, outs):
     """Static balance of every heel in every water (wave phase); the hot loop of this module.
 
     Parameters
     ----------
-    verts, ring_ptr, ring_station, weight
-        The sections (:mod:`hullsim.core.clip`).
-    xi
-        (Ns,) x of each station's cell centre from G, m.
-    gy, gzc
-        TCG and KG, m.
+    sec
+        The sections, the stations' x from G, TCG and KG (the module docstring).
     thetas
         (Na,) heels, rad, in the order of continuation (from upright outwards).
-    eta, cphi, sphi, gs
-        (Np, Ns) per water p and station: surface elevation, cos and sin of its normal's
-        angle, pressure gradient per rho along the normal.
+    water
+        (eta, cphi, sphi, gs), each (Np, Ns): per water p and station the surface
+        elevation, cos and sin of its normal's angle, pressure gradient per rho along the
+        normal.
     target
         (Np,) m g_w / rho: the vertical force the hull's weight asks for.
-    free
-        Free trim (else fixed, level).
     z0, zlo, zhi
         (Np,) start and bracket of z_G.
-    tmax, tol2
-        Largest |trim|, rad, and the tolerance on the trimming moment.
-    zg, tau, results, code
-        Outputs (Np, Na), (Np, Na), (Np, Na, NRES), (Np, Na): z_G, trim, the kernel's
-        result vector at the balance, and the outcome (OK, NO_HEAVE, NO_TRIM, SINKS).
+    trim
+        (free, tmax, tol2): free trim (else fixed, level), the largest |trim|, rad, and
+        the tolerance on the trimming moment.
+    outs
+        (zg, tau, results, code), each filled: (Np, Na), (Np, Na), (Np, Na, NRES),
+        (Np, Na): z_G, trim, the kernel's result vector at the balance, and the outcome
+        (OK, NO_HEAVE, NO_TRIM, SINKS).
     """
+    eta, cphi, sphi, gs = water
+    zg, tau, results, code = outs
     npw = eta.shape[0]
     na = thetas.shape[0]
-    ns = weight.shape[0]
-    ny = np.empty(ns)
-    nz = np.empty(ns)
-    hh = np.empty(ns)
-    out = np.empty((ns, clip.NOUT))
+    ns = sec[3].shape[0]
     res = np.empty(NRES)
+    wk = (np.empty(ns), np.empty(ns), np.empty(ns), np.empty((ns, clip.NOUT)), res)
     for p in range(npw):
+        row = (eta[p], cphi[p], sphi[p], gs[p])
         # with the whole hull under water, can the water bear the weight at all?
-        _evaluate(
-            verts, ring_ptr, ring_station, weight, xi, gy, gzc, 0.0, 1.0, 0.0, zlo[p], eta[p],
-            cphi[p], sphi[p], gs[p], ny, nz, hh, out, res,
-        )  # fmt: skip
+        _evaluate(sec, 0.0, 1.0, 0.0, zlo[p], row, wk)
         if not res[R_F1] > target[p]:
             for i in range(na):
                 code[p, i] = SINKS
@@ -260,11 +250,8 @@ def balance_family(
         t = 0.0
         for i in range(na):
             th = thetas[i]
-            z, t, c = _balance(
-                verts, ring_ptr, ring_station, weight, xi, gy, gzc, math.sin(th), math.cos(th),
-                free, z, t, zlo[p], zhi[p], target[p], tmax, tol2, eta[p], cphi[p], sphi[p],
-                gs[p], ny, nz, hh, out, res,
-            )  # fmt: skip
+            bracket = (zlo[p], zhi[p], target[p])
+            z, t, c = _balance(sec, math.sin(th), math.cos(th), z, t, bracket, trim, row, wk)
             zg[p, i] = z
             tau[p, i] = t
             for j in range(NRES):
