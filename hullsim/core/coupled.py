@@ -155,8 +155,9 @@ def _rhs(t, st, geo, ph, wave, wk, acc, diag, fk):
         ay = kinm[0, AY]
         az = kinm[0, AZ]
     if slaved:
-        zG = _slave_heave(verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
-                          kin, rf, kinm, rfm, ny, nz, hh, clip_out, zG, zsl)  # fmt: skip
+        sec = (verts, ring_ptr, ring_station, weight)
+        field = (kin, rf, kinm, rfm)
+        zG = _slave_heave(sec, (gy, gzc, rho, m), spatial, field, (ny, nz, hh, clip_out), zG, zsl)
     if fk[0] != 0:
         sta = fk[9]
         for s in range(ns):
@@ -219,15 +220,20 @@ def _rhs(t, st, geo, ph, wave, wk, acc, diag, fk):
 
 
 @nb.njit(cache=True, nogil=True)
-def _slave_heave(
-    verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
-    kin, rf, kinm, rfm, ny, nz, hh, clip_out, z0, zsl,
-):  # fmt: skip
+def _slave_heave(sec, body, spatial, field, cut, z0, zsl):
     """Height of G at which the stations' vertical force is m times the stations' mean
     vertical g_e (the static balance of :func:`hullsim.stability.balance` with
     ``pressure="ge"``, the reduced model's heave), at the current roll and wave (``ny``,
     ``nz``, ``hh`` of the state's z0 filled); Newton's method with dF_z/dz_G from the
-    chords, from the previous evaluation's height (``zsl[0]``).  Leaves ``hh`` at it."""
+    chords, from the previous evaluation's height (``zsl[0]``).  Leaves ``hh`` at it.
+
+    ``sec`` = (verts, ring_ptr, ring_station, weight), ``body`` = (TCG, KG, rho, m),
+    ``field`` = (kin, rf, kinm, rfm) the wave at the stations and at midship (:func:`_rhs`),
+    ``cut`` = (ny, nz, hh, clip_out) the clip's normals, offsets and output."""
+    verts, ring_ptr, ring_station, weight = sec
+    gy, gzc, rho, m = body
+    kin, rf, kinm, rfm = field
+    ny, nz, hh, clip_out = cut
     ns = weight.shape[0]
     target = 0.0
     wsum = 0.0
