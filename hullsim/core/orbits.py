@@ -2,8 +2,9 @@
 
 Every loop integrates the one right-hand side of :mod:`hullsim.core.canonical` by its
 RK4 steps, over whole forcing periods from t = 0 (the forcing ``F sin(omega t)``,
-``G cos(omega t + psi)``, no pulse); the restoring and the escape thresholds are passed
-as ``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)``.
+``G cos(omega t + psi)``, no pulse); the quadratic damping, the restoring and the escape
+thresholds are passed as one tuple ``model = (beta2, kind, coef, cx0, ch, cih, xhi, xlo)``
+(:attr:`hullsim.dynamics.orbits.System.kernel_args`), unpacked once per kernel.
 """
 
 from __future__ import annotations
@@ -20,14 +21,13 @@ XESC = 20.0
 
 
 @nb.njit(cache=True, nogil=True)
-def flow_var(
-    x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, beta2, kind, coef, cx0, ch, cih, xhi, xlo
-):
+def flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, model):
     """Integrate state + monodromy + sensitivity over ``nper`` forcing periods from t = 0.
 
     Returns ``[x, v, P11, P12, P21, P22, s1, s2]`` (:func:`hullsim.core.canonical.variational`);
     NaN everywhere on escape (``x`` leaves ``(xlo, xhi)``).
     """
+    beta2, kind, coef, cx0, ch, cih, xhi, xlo = model
     y = np.zeros(8)
     y[0] = x0
     y[1] = v0
@@ -52,15 +52,14 @@ def flow_var(
 @nb.njit(cache=True, nogil=True)
 def flow_var_canonical(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
     """:func:`flow_var` for the canonical eq. (45): ``x(1 - x)``, linear damping, |x| < XESC."""
-    return flow_var(
-        x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG,
-        0.0, QUADRATIC, np.zeros((0, 4)), 0.0, 1.0, 1.0, XESC, -XESC,
-    )  # fmt: skip
+    model = (0.0, QUADRATIC, np.zeros((0, 4)), 0.0, 1.0, 1.0, XESC, -XESC)
+    return flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, model)
 
 
 @nb.njit(cache=True, nogil=True)
-def cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, kind, coef, cx0, ch, cih, xhi, xlo):
+def cycle(x, v, nsteps, beta, omega, F, G, psi, model):
     """One forcing period of the model from t = 0 by RK4 (state only); NaN on escape."""
+    beta2, kind, coef, cx0, ch, cih, xhi, xlo = model
     T = 2.0 * math.pi / omega
     dt = T / nsteps
     for i in range(nsteps):
@@ -75,9 +74,7 @@ def cycle(x, v, nsteps, beta, omega, F, G, psi, beta2, kind, coef, cx0, ch, cih,
 
 
 @nb.njit(cache=True, nogil=True)
-def strobe_ramp(
-    x0, v0, Fs, Gs, nsteps, beta, omega, psi, beta2, kind, coef, cx0, ch, cih, xhi, xlo
-):
+def strobe_ramp(x0, v0, Fs, Gs, nsteps, beta, omega, psi, model):
     """Stroboscopic samples under per-cycle forcing ``Fs[k], Gs[k]``; stops at escape.
 
     Returns ``(samples (n + 1, 2), k_escape)`` with ``k_escape = -1`` if none; samples
@@ -89,9 +86,7 @@ def strobe_ramp(
     out[0, 1] = v0
     x, v = x0, v0
     for k in range(n):
-        x, v = cycle(
-            x, v, nsteps, beta, omega, Fs[k], Gs[k], psi, beta2, kind, coef, cx0, ch, cih, xhi, xlo
-        )
+        x, v = cycle(x, v, nsteps, beta, omega, Fs[k], Gs[k], psi, model)
         if x != x:
             return out, k
         out[k + 1, 0] = x
@@ -100,10 +95,7 @@ def strobe_ramp(
 
 
 @nb.njit(cache=True, nogil=True)
-def cloud(
-    xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi, beta2, kind, coef, cx0, ch, cih,
-    xhi, xlo,
-):  # fmt: skip
+def cloud(xs, vs, ncycles, nkeep, nsteps, beta, omega, F, G, psi, model):
     """Integrate many starts for ``ncycles``; keep the last ``nkeep`` stroboscopic points.
 
     Returns ``(tail (npts, nkeep, 2), escaped (npts,) bool)``.
@@ -114,9 +106,7 @@ def cloud(
     for i in range(npts):
         x, v = xs[i], vs[i]
         for k in range(ncycles):
-            x, v = cycle(
-                x, v, nsteps, beta, omega, F, G, psi, beta2, kind, coef, cx0, ch, cih, xhi, xlo
-            )
+            x, v = cycle(x, v, nsteps, beta, omega, F, G, psi, model)
             if x != x:
                 esc[i] = True
                 break

@@ -124,8 +124,9 @@ class System:
 
     @functools.cached_property
     def kernel_args(self) -> tuple:
-        """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for
-        the kernels of :mod:`hullsim.core.orbits` (the table of :mod:`hullsim.core.table`)."""
+        """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape: the
+        ``model`` argument of the kernels of :mod:`hullsim.core.orbits` (the table of
+        :mod:`hullsim.core.table`)."""
         return (
             self.beta2,
             *self.roll.restoring.kernel_args,
@@ -207,7 +208,7 @@ def period_map(
         sys.psi,
         float(dF),
         float(dG),
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return r[:2].copy(), r[2:6].reshape(2, 2).copy(), r[6:8].copy()
 
@@ -853,7 +854,7 @@ def ramp(
         sys.beta,
         sys.omega,
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
 
@@ -927,7 +928,7 @@ def ramp_escape(
             sys.beta,
             sys.omega,
             sys.psi,
-            *sys.kernel_args,
+            sys.kernel_args,
         )
         esc.append(float(lam[r + ke] if ke >= 0 else lam[-1]))
     e = np.array(esc)
@@ -947,7 +948,7 @@ def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.nda
         sys.beta,
         sys.omega,
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return s
 
@@ -1030,7 +1031,7 @@ def jump_outcome(
         float(F),
         float(G),
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     frac = float(np.mean(esc))
     period = None
