@@ -16,10 +16,11 @@ with the restoring ``r(x)`` one of
 :func:`hullsim.core.waves.pulse_envelope` (1 without a pulse) and ``chi0`` the wave's
 phase at the hull (the time origin of the forcing, 0 in the studies).
 
-The restoring is passed to every kernel as ``(kind, coef, x0, h, ih)``: its kind and
-the table (an empty ``(0, 4)`` array for the polynomials).  The forcing enters
-:func:`accel` and :func:`rk4_step` as its values ``fs = E F sin(...)`` and ``gc = E G
-cos(...)`` at the stage times, so that the basin kernel can take them from periodic
+The restoring is ``(kind, coef, x0, h, ih)``: its kind and the table (an empty ``(0, 4)``
+array for the polynomials), one tuple ``rest`` for the steps and :func:`trajectory`, its
+five values for :func:`restoring`, :func:`restoring_slope` and :func:`restoring_values`.
+The forcing enters :func:`accel` and :func:`rk4_step` as its values ``fs = E F sin(...)``
+and ``gc = E G cos(...)`` at the stage times, so that the basin kernel can take them from periodic
 tables (:mod:`hullsim.core.basins`) and the others from :func:`forcing`.
 
 The functions of the inner loops are compiled into their callers (numba's
@@ -99,12 +100,14 @@ def forcing(t, omega, psi, chi0, F, G, ncyc, ramp, cyc0):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, x0, h, ih):
+def rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest):
     """One classical RK4 step of eq. (45) from (x, v); returns the new (x, v).
 
     ``(f0, g0)``, ``(f1, g1)``, ``(f2, g2)`` are the forcing values of :func:`accel` at
-    the start, the middle and the end of the step.
+    the start, the middle and the end of the step; ``rest`` the restoring
+    ``(kind, coef, x0, h, ih)``.
     """
+    kind, coef, x0, h, ih = rest
     hdt = 0.5 * dt
     a1 = accel(v, restoring(x, kind, coef, x0, h, ih), f0, g0, beta, beta2)
     xa = x + hdt * v
@@ -121,14 +124,15 @@ def rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, x0, h, i
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def variational(y, s, c, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, out):
+def variational(y, s, c, F, G, dF, dG, beta, beta2, rest, out):
     """Eq. (45) with its variational equations and parameter sensitivity (8 states).
 
     ``y = [x, v, P11, P12, P21, P22, s1, s2]``: the state, the monodromy matrix
     ``d(x, v)/d(x0, v0)`` (row-major) and the derivative along ``(dF, dG)`` in the
     (F, G) plane; ``s = sin(omega t)``, ``c = cos(omega t + psi)``.  Fills ``out`` with
-    ``dy/dt``.
+    ``dy/dt``; ``rest`` is the restoring ``(kind, coef, x0, h, ih)``.
     """
+    kind, coef, x0, h, ih = rest
     x = y[0]
     v = y[1]
     r = restoring(x, kind, coef, x0, h, ih)
@@ -146,56 +150,46 @@ def variational(y, s, c, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, out):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def rk4_step_variational(
-    y, t, dt, omega, psi, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k, tmp
-):
+def rk4_step_variational(y, t, dt, drive, beta, beta2, rest, k, tmp):
     """One classical RK4 step of :func:`variational` from time t; updates ``y`` in place.
 
-    ``k`` (4, 8) and ``tmp`` (8) are scratch.  The state ``(x, v)`` takes exactly the
+    ``drive`` = ``(omega, psi, F, G, dF, dG)``: the forcing and the direction of the
+    sensitivity; ``rest`` the restoring ``(kind, coef, x0, h, ih)``; ``k`` (4, 8) and
+    ``tmp`` (8) are scratch.  The state ``(x, v)`` takes exactly the
     arithmetic of :func:`rk4_step`.  The four stages are one loop (one copy of the
     inlined right-hand side, for the compile time).
     """
+    omega, psi, F, G, dF, dG = drive
     n = y.shape[0]
     for st in range(4):
         c = 0.0 if st == 0 else (0.5 if st < 3 else 1.0)
         s, co = forcing(t + c * dt, omega, psi, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0)
         for j in range(n):
             tmp[j] = y[j] + c * dt * k[st - 1, j] if st > 0 else y[j]
-        variational(tmp, s, co, F, G, dF, dG, beta, beta2, kind, coef, x0, h, ih, k[st])
+        variational(tmp, s, co, F, G, dF, dG, beta, beta2, rest, k[st])
     for j in range(n):
         y[j] += dt / 6.0 * (k[0, j] + 2.0 * k[1, j] + 2.0 * k[2, j] + k[3, j])
 
 
 @nb.njit(cache=True, nogil=True)
-def trajectory(
-    x0,
-    v0,
-    t0,
-    dt,
-    nsteps,
-    omega,
-    psi,
-    chi0,
-    F,
-    G,
-    beta,
-    beta2,
-    kind,
-    coef,
-    tx0,
-    th,
-    tih,
-    ncyc,
-    ramp,
-    cyc0,
-    x_lo,
-    x_hi,
-):
+def trajectory(x0, v0, t0, dt, nsteps, wave, beta, beta2, rest, bounds):
     """RK4 trajectory of eq. (45) from (x0, v0) at t0, steps t0 + n dt.
 
-    The restoring is ``(kind, coef, tx0, th, tih)``; the forcing that of :func:`forcing`
-    (``chi0``, the pulse ``ncyc``, ``ramp``, ``cyc0``).  Stops when x leaves ``(x_lo,
-    x_hi)`` or the state is not finite.
+    Parameters
+    ----------
+    x0, v0, t0
+        The start (x, x') and its time.
+    dt, nsteps
+        The step and the number of steps.
+    wave
+        ``(omega, psi, chi0, F, G, ncyc, ramp, cyc0)``: the forcing of :func:`forcing`
+        (the pulse ``ncyc``, ``ramp``, ``cyc0``; ``ncyc`` 0 without one).
+    beta, beta2
+        Linear and quadratic damping.
+    rest
+        The restoring ``(kind, coef, x0, h, ih)`` (the module docstring).
+    bounds
+        ``(x_lo, x_hi)``: the run stops when x leaves them (or the state is not finite).
 
     Returns
     -------
@@ -203,6 +197,8 @@ def trajectory(
         ``out`` (n + 1, 2) rows (x, x') up to and including the last step taken; status
         OK, ESCAPED or NONFINITE.
     """
+    omega, psi, chi0, F, G, ncyc, ramp, cyc0 = wave
+    x_lo, x_hi = bounds
     out = np.empty((nsteps + 1, 2))
     out[0, 0] = x0
     out[0, 1] = v0
@@ -213,7 +209,7 @@ def trajectory(
         f0, g0 = forcing(t, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
         f1, g1 = forcing(t + 0.5 * dt, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
         f2, g2 = forcing(t + dt, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
-        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, tx0, th, tih)
+        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest)
         out[n + 1, 0] = x
         out[n + 1, 1] = v
         if not (math.isfinite(x) and math.isfinite(v)):

@@ -28,6 +28,8 @@ def flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, model):
     NaN everywhere on escape (``x`` leaves ``(xlo, xhi)``).
     """
     beta2, kind, coef, cx0, ch, cih, xhi, xlo = model
+    rest = (kind, coef, cx0, ch, cih)
+    drive = (omega, psi, F, G, dF, dG)
     y = np.zeros(8)
     y[0] = x0
     y[1] = v0
@@ -39,10 +41,7 @@ def flow_var(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG, model):
     dt = T / nsteps
     for _p in range(nper):
         for i in range(nsteps):
-            rk4_step_variational(
-                y, i * dt, dt, omega, psi, F, G, dF, dG, beta, beta2, kind, coef, cx0, ch, cih,
-                k, tmp,
-            )  # fmt: skip
+            rk4_step_variational(y, i * dt, dt, drive, beta, beta2, rest, k, tmp)
             if not (xlo < y[0] < xhi):
                 y[:] = np.nan
                 return y
@@ -60,6 +59,7 @@ def flow_var_canonical(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
 def cycle(x, v, nsteps, beta, omega, F, G, psi, model):
     """One forcing period of the model from t = 0 by RK4 (state only); NaN on escape."""
     beta2, kind, coef, cx0, ch, cih, xhi, xlo = model
+    rest = (kind, coef, cx0, ch, cih)
     T = 2.0 * math.pi / omega
     dt = T / nsteps
     for i in range(nsteps):
@@ -67,7 +67,7 @@ def cycle(x, v, nsteps, beta, omega, F, G, psi, model):
         f0, g0 = forcing(t, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
         f1, g1 = forcing(t + 0.5 * dt, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
         f2, g2 = forcing(t + dt, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
-        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, cx0, ch, cih)
+        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest)
         if not (xlo < x < xhi):
             return np.nan, np.nan
     return x, v

@@ -111,11 +111,21 @@ def rk4(
     Steps at ``t0 + n dt`` (:func:`hullsim.core.canonical.trajectory`); rows after a
     non-finite state are NaN.
     """
+    wave = (float(omega), float(psi), 0.0, float(F), float(G), 0.0, 0.0, 0.0)
+    rest = (QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0)
+    bounds = (-math.inf, math.inf)
     out, _ = trajectory(
-        float(x0), float(v0), float(t0), float(dt), int(nsteps), float(omega), float(psi), 0.0,
-        float(F), float(G), float(beta), 0.0, QUADRATIC, _NO_TABLE, 0.0, 1.0, 1.0,
-        0.0, 0.0, 0.0, -math.inf, math.inf,
-    )  # fmt: skip
+        float(x0),
+        float(v0),
+        float(t0),
+        float(dt),
+        int(nsteps),
+        wave,
+        float(beta),
+        0.0,
+        rest,
+        bounds,
+    )
     if len(out) < nsteps + 1:
         out = np.vstack([out, np.full((nsteps + 1 - len(out), 2), np.nan)])
     return out
@@ -187,10 +197,11 @@ class CanonicalModel(Model):
         # r(x) = x(1 - x) (eq. 36/45) or x(1 - x^2) (symmetric), E the pulse taper at midship
         kind = K.SYMMETRIC if sym else K.QUADRATIC
         none = np.zeros((0, 4))
+        wave = (c.omega, c.psi, chi0, c.F, c.G, ncyc, w.ramp_cycles, cyc0)
+        rest = (kind, none, 0.0, 1.0, 1.0)
         out, status = K.trajectory(
-            x0, 0.0, 0.0, dt * wn, nsteps, c.omega, c.psi, chi0, c.F, c.G, c.beta, 0.0,
-            kind, none, 0.0, 1.0, 1.0, ncyc, w.ramp_cycles, cyc0, x_lo, x_hi,
-        )  # fmt: skip
+            x0, 0.0, 0.0, dt * wn, nsteps, wave, c.beta, 0.0, rest, (x_lo, x_hi)
+        )
         if progress is not None:
             progress(len(out) - 1)
         t = np.arange(len(out)) * dt
