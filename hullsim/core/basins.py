@@ -60,6 +60,7 @@ def basin_kernel(starts, tabs, nper, ncycles, dt, eq, rest, bounds, nrec, outs):
     x0s, v0s = starts
     sin_tab, cos_tab = tabs
     F, G, beta, beta2 = eq
+    kind, coef, cx0, ch, cih = rest
     x_hi, x_lo = bounds
     rec, esc, x_end, v_end = outs
     n = x0s.shape[0]
@@ -95,7 +96,7 @@ def basin_kernel(starts, tabs, nper, ncycles, dt, eq, rest, bounds, nrec, outs):
                 c2 = cos_tab[2 * kn]
                 x[lane], v[lane] = rk4_step(
                     x[lane], v[lane], dt, F * s0, G * c0, F * s1, G * c1, F * s2, G * c2,
-                    beta, beta2, rest,
+                    beta, beta2, kind, coef, cx0, ch, cih,
                 )  # fmt: skip
                 kk[lane] = kn
                 stp[lane] += 1

@@ -17,8 +17,9 @@ with the restoring ``r(x)`` one of
 phase at the hull (the time origin of the forcing, 0 in the studies).
 
 The restoring is ``(kind, coef, x0, h, ih)``: its kind and the table (an empty ``(0, 4)``
-array for the polynomials), one tuple ``rest`` for the steps and :func:`trajectory`, its
-five values for :func:`restoring`, :func:`restoring_slope` and :func:`restoring_values`.
+array for the polynomials), one tuple ``rest`` for :func:`variational`, its RK4 step and
+:func:`trajectory`, its five values for :func:`rk4_step` (in the basin kernel's vectorised
+lane loop), :func:`restoring`, :func:`restoring_slope` and :func:`restoring_values`.
 The forcing enters :func:`accel` and :func:`rk4_step` as its values ``fs = E F sin(...)``
 and ``gc = E G cos(...)`` at the stage times, so that the basin kernel can take them from periodic
 tables (:mod:`hullsim.core.basins`) and the others from :func:`forcing`.
@@ -100,14 +101,15 @@ def forcing(t, omega, psi, chi0, F, G, ncyc, ramp, cyc0):
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest):
+def rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, x0, h, ih):
     """One classical RK4 step of eq. (45) from (x, v); returns the new (x, v).
 
     ``(f0, g0)``, ``(f1, g1)``, ``(f2, g2)`` are the forcing values of :func:`accel` at
-    the start, the middle and the end of the step; ``rest`` the restoring
-    ``(kind, coef, x0, h, ih)``.
+    the start, the middle and the end of the step; ``(kind, coef, x0, h, ih)`` the
+    restoring.  Its 16 arguments stay apart: the basin kernel's lane loop, into which
+    this step is inlined, no longer vectorised with the restoring passed as one tuple
+    (measured 2 times slower).
     """
-    kind, coef, x0, h, ih = rest
     hdt = 0.5 * dt
     a1 = accel(v, restoring(x, kind, coef, x0, h, ih), f0, g0, beta, beta2)
     xa = x + hdt * v
@@ -198,6 +200,7 @@ def trajectory(x0, v0, t0, dt, nsteps, wave, beta, beta2, rest, bounds):
         OK, ESCAPED or NONFINITE.
     """
     omega, psi, chi0, F, G, ncyc, ramp, cyc0 = wave
+    kind, coef, tx0, th, tih = rest
     x_lo, x_hi = bounds
     out = np.empty((nsteps + 1, 2))
     out[0, 0] = x0
@@ -209,7 +212,7 @@ def trajectory(x0, v0, t0, dt, nsteps, wave, beta, beta2, rest, bounds):
         f0, g0 = forcing(t, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
         f1, g1 = forcing(t + 0.5 * dt, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
         f2, g2 = forcing(t + dt, omega, psi, chi0, F, G, ncyc, ramp, cyc0)
-        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest)
+        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, tx0, th, tih)
         out[n + 1, 0] = x
         out[n + 1, 1] = v
         if not (math.isfinite(x) and math.isfinite(v)):

@@ -59,7 +59,6 @@ def flow_var_canonical(x0, v0, nper, nsteps, beta, omega, F, G, psi, dF, dG):
 def cycle(x, v, nsteps, beta, omega, F, G, psi, model):
     """One forcing period of the model from t = 0 by RK4 (state only); NaN on escape."""
     beta2, kind, coef, cx0, ch, cih, xhi, xlo = model
-    rest = (kind, coef, cx0, ch, cih)
     T = 2.0 * math.pi / omega
     dt = T / nsteps
     for i in range(nsteps):
@@ -67,7 +66,7 @@ def cycle(x, v, nsteps, beta, omega, F, G, psi, model):
         f0, g0 = forcing(t, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
         f1, g1 = forcing(t + 0.5 * dt, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
         f2, g2 = forcing(t + dt, omega, psi, 0.0, F, G, 0.0, 0.0, 0.0)
-        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, rest)
+        x, v = rk4_step(x, v, dt, f0, g0, f1, g1, f2, g2, beta, beta2, kind, coef, cx0, ch, cih)
         if not (xlo < x < xhi):
             return np.nan, np.nan
     return x, v
