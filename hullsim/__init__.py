@@ -136,7 +136,7 @@ from hullsim.errors import HullsimError  # noqa: E402
 _API = {
     "load_hull": "hullsim.hull",
     "list_hulls": "hullsim.hull",
-    "particulars": "hullsim.hydrostatics",
+    "particulars": "hullsim.stability",
     "pose": "hullsim.hydrostatics",
     "static_balance": "hullsim.hydrostatics",
     "upright": "hullsim.hydrostatics",
@@ -159,6 +159,7 @@ _API = {
     "onset": "hullsim.dynamics.onset",
     "onset_sweep": "hullsim.dynamics.onset",
     "excitation_sweep": "hullsim.excitation",
+    "excitation_study": "hullsim.excitation",
     "a5_table": "hullsim.appendix",
     "RollEquation": "hullsim.models.roll",
 }

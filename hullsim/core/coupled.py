@@ -62,7 +62,7 @@ OK, CAPSIZED, NONFINITE = 0, 1, 2
 
 
 @nb.njit(cache=True, nogil=True)
-def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
+def _rhs(t, st, geo, ph, wave, wk, acc, diag, fk):
     """Accelerations of the coupled model at time t and state st; fills acc[3] and diag[9].
 
     ``fk`` chooses the station force: its mask ``fk[0]`` 0 is the coupled model's (the
@@ -73,9 +73,13 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
     diag: relative roll, phi (midship), |g_e| (midship), righting lever -M/(m g_e),
     eta (midship), v (height of G above the midship surface), u_p,y, u_p,z, phi'.
     ``geo`` is the sections (verts, ring_ptr, ring_station, weight, xs), ``wk`` the
-    scratch of :func:`_work`.
+    scratch of :func:`_work`, ``wave`` = (components, pulse, linear, spatial): the
+    arguments of :func:`hullsim.core.waves.kinematics` and
+    :func:`~hullsim.core.waves.roll_field`, and whether the wave varies along the hull
+    (each station at its own x) or is taken at midship.
     """
     verts, ring_ptr, ring_station, weight, xs = geo
+    wv, pulse, lin, spatial = wave
     px, py, kin, rf, pm, kinm, rfm, ny, nz, hh, clip_out, lab, zsl = wk
     gy = ph[0]
     gzc = ph[1]
@@ -151,8 +155,9 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
         ay = kinm[0, AY]
         az = kinm[0, AZ]
     if slaved:
-        zG = _slave_heave(verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
-                          kin, rf, kinm, rfm, ny, nz, hh, clip_out, zG, zsl)  # fmt: skip
+        sec = (verts, ring_ptr, ring_station, weight)
+        field = (kin, rf, kinm, rfm)
+        zG = _slave_heave(sec, (gy, gzc, rho, m), spatial, field, (ny, nz, hh, clip_out), zG, zsl)
     if fk[0] != 0:
         sta = fk[9]
         for s in range(ns):
@@ -215,15 +220,20 @@ def _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk):
 
 
 @nb.njit(cache=True, nogil=True)
-def _slave_heave(
-    verts, ring_ptr, ring_station, weight, gy, gzc, rho, m, spatial,
-    kin, rf, kinm, rfm, ny, nz, hh, clip_out, z0, zsl,
-):  # fmt: skip
+def _slave_heave(sec, body, spatial, field, cut, z0, zsl):
     """Height of G at which the stations' vertical force is m times the stations' mean
     vertical g_e (the static balance of :func:`hullsim.stability.balance` with
     ``pressure="ge"``, the reduced model's heave), at the current roll and wave (``ny``,
     ``nz``, ``hh`` of the state's z0 filled); Newton's method with dF_z/dz_G from the
-    chords, from the previous evaluation's height (``zsl[0]``).  Leaves ``hh`` at it."""
+    chords, from the previous evaluation's height (``zsl[0]``).  Leaves ``hh`` at it.
+
+    ``sec`` = (verts, ring_ptr, ring_station, weight), ``body`` = (TCG, KG, rho, m),
+    ``field`` = (kin, rf, kinm, rfm) the wave at the stations and at midship (:func:`_rhs`),
+    ``cut`` = (ny, nz, hh, clip_out) the clip's normals, offsets and output."""
+    verts, ring_ptr, ring_station, weight = sec
+    gy, gzc, rho, m = body
+    kin, rf, kinm, rfm = field
+    ny, nz, hh, clip_out = cut
     ns = weight.shape[0]
     target = 0.0
     wsum = 0.0
@@ -287,7 +297,7 @@ def _work(ns):
 
 
 @nb.njit(cache=True, nogil=True)
-def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial, fk):
+def rhs_at(t, st, geo, ph, wave, fk):
     """One evaluation: returns (acc[3], diag[9], (F_y, F_z, M)) for tests and diagnostics.
 
     ``fk``: the station force (:func:`_rhs`; :func:`hullsim.core.fk.fk_args`)."""
@@ -298,19 +308,20 @@ def rhs_at(t, st, geo, ph, wv, pulse, lin, spatial, fk):
     wk[4][0, 0] = ph[15]  # midship
     acc = np.empty(3)
     diag = np.empty(9)
-    f = _rhs(t, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+    f = _rhs(t, st, geo, ph, wave, wk, acc, diag, fk)
     return acc, diag, f
 
 
 @nb.njit(cache=True, nogil=True)
-def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial, fk):
+def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wave, fk):
     """Integrate the coupled model with classical RK4, writing rows i0+1 .. of ``out``.
 
     ``state`` = [y, z, theta_a, y', z', theta_a'] is updated in place.  Returns
     (steps done, status) with status OK, CAPSIZED (relative roll outside
     [ph[16], ph[17]]) or NONFINITE.  ``geo`` is (verts, ring_ptr, ring_station, weight,
-    xs); ``fk`` the station force (:func:`_rhs`: the coupled clip, or the exact
-    Froude-Krylov pressure of the ``fk`` model).
+    xs), ``wave`` (components, pulse, linear, spatial) (:func:`_rhs`); ``fk`` the
+    station force (:func:`_rhs`: the coupled clip, or the exact Froude-Krylov pressure of
+    the ``fk`` model).
     """
     xs = geo[4]
     ns = xs.shape[0]
@@ -326,7 +337,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
     s2 = np.empty(6)
     st = state.copy()
     h = dt
-    _rhs(t0, st, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+    _rhs(t0, st, geo, ph, wave, wk, acc, diag, fk)
     for n in range(nsteps):
         t = t0 + n * h
         # stage 1 from the evaluation at st; stages 2-4 at the intermediate states;
@@ -347,7 +358,7 @@ def coupled_rk4(state, t0, dt, nsteps, out, i0, geo, ph, wv, pulse, lin, spatial
                     st[i] = st[i] + h / 6.0 * ksum[i]
                     s2[i] = st[i]
                 tj = t0 + (n + 1) * h
-            _rhs(tj, s2, geo, ph, wv, pulse, lin, spatial, wk, acc, diag, fk)
+            _rhs(tj, s2, geo, ph, wave, wk, acc, diag, fk)
             if j < 4:
                 for i in range(3):
                     kj[i] = s2[3 + i]
