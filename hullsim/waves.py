@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -94,6 +95,14 @@ from hullsim.core.waves import (  # noqa: F401 (re-exported: the columns of Wave
     roll_field,
 )
 from hullsim.errors import HullsimError
+from hullsim.spectra import (  # noqa: F401 (re-exported: the spectra of a sea)
+    SPECTRA,
+    Jonswap,
+    PiersonMoskowitz,
+    Spectrum,
+    spectrum,
+    spectrum_of,
+)
 
 G_STANDARD = 9.80665
 
@@ -674,45 +683,11 @@ def container(height: float, period: float, g: float = G_STANDARD) -> Wave:
     )
 
 
-def _spectrum_kind(kind: object, what: str = "spectrum") -> str:
-    """``"jonswap"`` or ``"pm"`` (any case), or a :class:`HullsimError` naming ``what``."""
-    name = kind.lower() if isinstance(kind, str) else None
-    if name not in ("jonswap", "pm"):
-        raise HullsimError(f"{what} {kind!r} is not a spectrum: choose jonswap or pm")
-    return name
-
-
-def spectrum(
-    omega: np.ndarray, hs: float, tp: float, kind: str = "jonswap", gamma: float = 3.3
-) -> np.ndarray:
-    """JONSWAP or Pierson-Moskowitz spectral density S(omega), m^2 s/rad, with 4 sqrt(m0) = Hs.
-
-    S(omega) = alpha omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r, r = exp(-(omega -
-    omega_p)^2 / (2 sigma^2 omega_p^2)), sigma = 0.07 below omega_p and 0.09 above;
-    Pierson-Moskowitz is gamma = 1.  alpha is set so that the integral is (Hs/4)^2.
-    """
-    kind = _spectrum_kind(kind)
-    _check_hT(hs, tp)
-    g_ = 1.0 if kind == "pm" else limits.JONSWAP_GAMMA.check(gamma, "gamma")
-    wp = 2 * math.pi / tp
-
-    def shape(w):
-        w = np.asarray(w, float)
-        sig = np.where(w <= wp, 0.07, 0.09)
-        r = np.exp(-((w - wp) ** 2) / (2 * sig**2 * wp**2))
-        return w**-5.0 * np.exp(-1.25 * (wp / w) ** 4) * g_**r
-
-    from scipy.integrate import quad
-
-    m0, _ = quad(shape, 0.2 * wp, 20 * wp, points=[wp], limit=200)
-    return (hs / 4.0) ** 2 / m0 * shape(omega)
-
-
 def irregular(
-    hs: float,
-    tp: float,
-    seed: int,
-    kind: str = "jonswap",
+    hs: float | Spectrum,
+    tp: float | None = None,
+    seed: int | None = None,
+    kind: str | Mapping[str, Any] = "jonswap",
     heading_deg: float = 90.0,
     depth: float | None = None,
     n_components: int = 120,
@@ -722,7 +697,7 @@ def irregular(
     *,
     names: dict[str, str] | None = None,
 ) -> Wave:
-    """An irregular sea: a sum of ``n_components`` from a JONSWAP or PM spectrum (Hs, Tp).
+    """An irregular sea: a sum of ``n_components`` from a spectrum (:data:`SPECTRA`).
 
     Frequencies are drawn one per band over [0.5, 3.5] omega_p (at a random point
     inside each band, so the record does not repeat), with random phases, both from
@@ -730,20 +705,66 @@ def irregular(
     amplitudes a_j = sqrt(2 S(omega_j) d omega) are rescaled so that sum a_j^2 / 2 =
     (Hs/4)^2 exactly.  With a forward ``speed`` each component is met at its own
     encounter frequency; the sea's (in ``params``) is that of its largest component.
+
+    Parameters
+    ----------
+    hs
+        A :class:`Spectrum` (``Jonswap(2.0, 8.0, gamma=2.0)``: its Hs, Tp and parameters;
+        ``tp`` and ``kind`` then left out), or the significant height Hs, m.
+    tp
+        The peak period Tp, s, with a height ``hs``.
+    seed
+        The random seed (required).
+    kind
+        With a height ``hs``: the spectrum's name in :data:`SPECTRA` (its default
+        parameters) or ``{"spectrum": name, <parameter>: value}`` (:func:`spectrum_of`).
+    heading_deg, depth, g, linear, speed
+        As for :func:`sea`.
+    n_components
+        The number of components (:data:`hullsim.limits.SPECTRUM_COMPONENTS`).
+    names
+        How to name the inputs in the errors (keys of :data:`SEA_NAMES`).
+
+    Returns
+    -------
+    Wave
     """
     n = _names(names)
-    _check_hT(hs, tp, n)
-    kind = _spectrum_kind(kind, n["spectrum"])
+    if isinstance(hs, Spectrum):
+        if tp is not None:
+            raise HullsimError(f"{n['period']} is the spectrum's Tp: leave it out")
+        spec = hs
+    else:
+        # a missing tp is refused by the check (WAVE_PERIOD takes numbers only)
+        _check_hT(hs, tp, n)  # type: ignore[arg-type]
+        spec = spectrum_of(kind, hs, tp, names=n)  # type: ignore[arg-type]
     check_heading(heading_deg, n["heading"])
     g = _check_g(g)
     U = _check_speed(speed, n["speed"])
     d = _check_depth(depth, n)
     n_components = limits.SPECTRUM_COMPONENTS.check(n_components, "n_components")
-    if hs == 0:
+    if spec.hs == 0:
         return calm(g, U)
     if seed is None:
         raise HullsimError(f"an irregular sea needs a {n['seed']}")
     seed = limits.SEED.check(seed, n["seed"])
+    return _irregular(spec, seed, heading_deg, depth, d, n_components, g, linear, U, n)
+
+
+def _irregular(
+    spec: Spectrum,
+    seed: int,
+    heading_deg: float,
+    depth: float | None,
+    d: float,
+    n_components: int,
+    g: float,
+    linear: bool,
+    U: float,
+    n: dict[str, str],
+) -> Wave:
+    """The components of :func:`irregular` (its inputs checked)."""
+    hs, tp = spec.hs, spec.tp
     kp = wavenumber(2 * math.pi / tp, depth, g)
     _check_steepness(hs, kp, d, "sea (Hs over the peak wavelength)", n)
     _warn_shallow(hs, kp, d, n)
@@ -753,7 +774,7 @@ def irregular(
     dw = np.diff(edges)
     w = edges[:-1] + rng.uniform(0, 1, n_components) * dw
     eps = rng.uniform(0, 2 * math.pi, n_components)
-    s = spectrum(w, hs, tp, kind)
+    s = spec.density(w)
     a = np.sqrt(2 * s * dw)
     a *= (hs / 4.0) / math.sqrt(0.5 * np.sum(a**2))
     k = np.array([wavenumber(wi, depth, g) for wi in w])
@@ -770,9 +791,7 @@ def irregular(
         linear=linear,
         params={
             "kind": "irregular",
-            "spectrum": kind,
-            "hs_m": hs,
-            "tp_s": tp,
+            **spec.as_dict(),
             "seed": int(seed),
             "n_components": n_components,
             "heading_deg": heading_deg,
@@ -790,6 +809,7 @@ SEA_NAMES = {
     "heading": "heading",
     "depth": "depth",
     "spectrum": "spectrum",
+    "gamma": "gamma",
     "seed": "seed",
     "pulse_cycles": "pulse cycles",
     "speed": "speed",
@@ -800,12 +820,12 @@ SEA_NAMES = {
 
 @limits.hooks()
 def sea(
-    height: float,
+    height: float | None = None,
     period: float | None = None,
     heading_deg: float = 90.0,
     depth: float | None = None,
     *,
-    spectrum: str | None = None,
+    spectrum: str | Spectrum | Mapping[str, Any] | None = None,  # noqa: F811 (the option's name; the function is spectra.spectrum)
     seed: int | None = None,
     pulse_cycles: float | None = None,
     linear: bool = False,
@@ -822,16 +842,22 @@ def sea(
     Parameters
     ----------
     height
-        Wave height H, m (the significant height Hs of a spectrum; 0: calm water).
+        Wave height H, m (the significant height Hs of a spectrum; 0: calm water);
+        left out with a :class:`Spectrum` object, whose Hs it is.
     period
-        Wave period T, s (the peak period Tp of a spectrum); required unless calm.
+        Wave period T, s (the peak period Tp of a spectrum); required unless calm or
+        given by a :class:`Spectrum` object.
     heading_deg
         Direction of travel, deg: 90 beam sea towards port (+y), 270 towards starboard;
         within :data:`hullsim.limits.HEADING_MAGNITUDE`.
     depth
         Water depth, m (None: deep water).
     spectrum
-        ``"jonswap"`` or ``"pm"`` (Pierson-Moskowitz) for an irregular sea.
+        An irregular sea of this spectrum: a :class:`Spectrum` (``Jonswap(2.0, 8.0,
+        gamma=2.0)``, ``PiersonMoskowitz(2.0, 8.0)``), a name of :data:`SPECTRA`
+        (``"jonswap"``, ``"pm"``: the spectrum of ``height`` and ``period`` with its default
+        parameters) or a mapping ``{"spectrum": name, <parameter>: value}``
+        (:func:`spectrum_of`).
     seed
         The irregular sea's random seed (required with ``spectrum``, refused without).
     pulse_cycles
@@ -857,13 +883,16 @@ def sea(
     n = _names(names)
     U = _check_speed(speed, n["speed"])
     g = _check_g(g)
+    if isinstance(spectrum, Spectrum):
+        height, period = _spectrum_sea(spectrum, height, period, n)
     H = limits.WAVE_HEIGHT.check(height, n["height"])
     if period is not None:
         period = limits.WAVE_PERIOD.check(period, n["period"])
     check_heading(heading_deg, n["heading"])
     if depth is not None:
         depth = limits.WATER_DEPTH.check(depth, n["depth"])
-    spectrum = limits.text(spectrum, n["spectrum"])  # its name is checked by irregular
+    if not isinstance(spectrum, Spectrum | Mapping):
+        spectrum = limits.text(spectrum, n["spectrum"])  # its name is checked by irregular
     linear = limits.flag(linear, n["linear"])
     if H == 0:
         if spectrum or pulse_cycles is not None or seed is not None:
@@ -884,15 +913,15 @@ def sea(
     if period is None:
         raise HullsimError(f"{n['period']} is required for a sea")
     if spectrum:
+        spec = spectrum_of(spectrum, H, period, names=n)
         if pulse_cycles:
             raise HullsimError(f"{n['pulse_cycles']} and {n['spectrum']} cannot be combined")
         if seed is None:
             raise HullsimError(
                 f"{n['spectrum']} needs a {n['seed']} (the sea is reproducible from it)"
             )
-        return irregular(
-            H, period, seed, spectrum, heading_deg, depth, g=g, linear=linear, speed=U, names=n
-        )
+        return irregular(spec, None, seed, heading_deg=heading_deg, depth=depth, g=g,
+                         linear=linear, speed=U, names=n)  # fmt: skip
     if seed is not None:
         raise HullsimError(f"{n['seed']} applies to {n['spectrum']} only")
     if pulse_cycles is not None:
@@ -900,3 +929,17 @@ def sea(
             H, period, pulse_cycles, heading_deg, depth, g=g, linear=linear, speed=U, names=n
         )
     return regular(H, period, heading_deg, depth, g=g, linear=linear, speed=U, names=n)
+
+
+def _spectrum_sea(
+    spec: Spectrum, height: float | None, period: float | None, n: dict[str, str]
+) -> tuple[float, float]:
+    """The height and period of :func:`sea` with a :class:`Spectrum`: its Hs and Tp, which
+    ``height`` and ``period``, where given, must repeat."""
+    for given, own, key in ((height, spec.hs, "height"), (period, spec.tp, "period")):
+        if given is not None and given != own:
+            raise HullsimError(
+                f"{n[key]} {given!r} is not the spectrum's {'Hs' if key == 'height' else 'Tp'} "
+                f"{own:g}: give it once, to the spectrum"
+            )
+    return spec.hs, spec.tp

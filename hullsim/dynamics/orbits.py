@@ -124,8 +124,9 @@ class System:
 
     @functools.cached_property
     def kernel_args(self) -> tuple:
-        """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape, for
-        the kernels of :mod:`hullsim.core.orbits` (the table of :mod:`hullsim.core.table`)."""
+        """``(beta2, kind, coef, cx0, ch, cih, xhi, xlo)`` of the restoring and escape: the
+        ``model`` argument of the kernels of :mod:`hullsim.core.orbits` (the table of
+        :mod:`hullsim.core.table`)."""
         return (
             self.beta2,
             *self.roll.restoring.kernel_args,
@@ -207,7 +208,7 @@ def period_map(
         sys.psi,
         float(dF),
         float(dG),
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return r[:2].copy(), r[2:6].reshape(2, 2).copy(), r[6:8].copy()
 
@@ -853,12 +854,12 @@ def ramp(
         sys.beta,
         sys.omega,
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return lam, samples, (float(lam[kesc]) if kesc >= 0 else None)
 
 
-#: Members of the ensembles of :func:`analyse_ray`: the crisis's bisection
+#: Members of the ensembles of :func:`analyse_system_ray`: the crisis's bisection
 #: (:func:`locate_crisis`) and the end of each quasi-static sweep (:func:`ramp_escape`)
 #: are repeated from other starts, as another machine's rounding would start them, and
 #: the spread of the members is the uncertainty of the result.  A crisis member costs
@@ -927,7 +928,7 @@ def ramp_escape(
             sys.beta,
             sys.omega,
             sys.psi,
-            *sys.kernel_args,
+            sys.kernel_args,
         )
         esc.append(float(lam[r + ke] if ke >= 0 else lam[-1]))
     e = np.array(esc)
@@ -947,7 +948,7 @@ def run_cycles(sys: System, y: np.ndarray, F: float, G: float, n: int) -> np.nda
         sys.beta,
         sys.omega,
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     return s
 
@@ -1030,7 +1031,7 @@ def jump_outcome(
         float(F),
         float(G),
         sys.psi,
-        *sys.kernel_args,
+        sys.kernel_args,
     )
     frac = float(np.mean(esc))
     period = None
@@ -1319,7 +1320,7 @@ def check_ray_args(
     ramp_rate: float | None = 1e-5,
     names: dict[str, str] | None = None,
 ) -> None:
-    """Every check of :func:`analyse_ray`'s inputs, before anything is integrated.
+    """Every check of :func:`analyse_system_ray`'s inputs, before anything is integrated.
 
     The system's ranges, the ray's slope and length, the counts (cascade flips, crisis
     periods and their RK4 steps, the periods of the quasi-static sweep) and the RK4
@@ -1328,7 +1329,7 @@ def check_ray_args(
     Parameters
     ----------
     sys, alpha, lam_max, cascade_levels, crisis_cycles, ramp_rate
-        As for :func:`analyse_ray`.
+        As for :func:`analyse_system_ray`.
     names
         How to name the inputs in the errors (keys of :data:`NAMES`); the command line
         passes its options.
@@ -1352,7 +1353,7 @@ def check_ray_args(
     check_resolution(sys.nsteps, sys.omega, abs(alpha) * lam_max, n["steps"])
 
 
-def analyse_ray(
+def analyse_system_ray(
     sys: System,
     alpha: float,
     *,
