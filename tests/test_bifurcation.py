@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from hullsim.dynamics import crisis
 from hullsim.dynamics import orbits as o
 from hullsim.models import mapping
 from hullsim.models.canonical import rk4
@@ -557,7 +558,7 @@ def test_crisis_uncertainty_holds_another_machines_crisis(seq, monkeypatch):
         assert q.bracket == (q.lam - q.uncertainty, q.lam + q.uncertainty)
         # one bisection's band on this ray: ~1e-5 at 500 periods, far above tol = 1e-6
         assert 5e-6 < q.uncertainty < 2e-4
-    monkeypatch.setattr(o.os, "cpu_count", lambda: 1)
+    monkeypatch.setattr(crisis.os, "cpu_count", lambda: 1)
     assert o.locate_crisis(s, line, ms.C.lam, y, **kw) == a
 
 

@@ -28,9 +28,10 @@ from hullsim.dynamics import (  # (declared there: see it)
     HULL_RESTORINGS,
     orbits,
 )
+from hullsim.dynamics.continuation import System
 from hullsim.dynamics.fg_diagram import check_fg_args, fg_diagram
 from hullsim.dynamics.melnikov import melnikov_threshold
-from hullsim.dynamics.orbits import NAMES, System
+from hullsim.dynamics.orbits import NAMES
 from hullsim.errors import HullsimError
 from hullsim.hull import check_keel
 from hullsim.models import mapping
@@ -40,7 +41,7 @@ from hullsim.models.roll import DEFAULT_STEP_DEG, RollEquation, check_roll, hull
 from hullsim.results import equation_json, json_number, json_rows
 
 if TYPE_CHECKING:
-    from hullsim.dynamics.orbits import System
+    from hullsim.dynamics.continuation import System
     from hullsim.models.roll import RollEquation
 
 #: Newton tolerance of the shooting (:func:`hullsim.dynamics.orbits.shoot`), reported.

@@ -26,18 +26,11 @@ import numpy as np
 from hullsim import limits
 from hullsim.dynamics import orbits
 from hullsim.dynamics.basins import check_resolution
+from hullsim.dynamics.continuation import ConvergenceError, Line, System, period_map
+from hullsim.dynamics.crisis import jump_outcome, locate_crisis, lower_branch
 from hullsim.dynamics.mathieu import critical_G
 from hullsim.dynamics.melnikov import melnikov_curve
-from hullsim.dynamics.orbits import (
-    ConvergenceError,
-    Line,
-    System,
-    check_system,
-    jump_outcome,
-    locate_crisis,
-    lower_branch,
-    period_map,
-)
+from hullsim.dynamics.orbits import check_system
 from hullsim.errors import HullsimError
 from hullsim.models.canonical import rk4
 

@@ -28,7 +28,7 @@ from hullsim import limits, waves
 from hullsim.core.mathieu import multiplier_chart
 from hullsim.core.orbits import flow_var_canonical
 from hullsim.dynamics.basins import check_resolution
-from hullsim.dynamics.orbits import ConvergenceError, Line, System, _residual
+from hullsim.dynamics.continuation import ConvergenceError, Line, System, _residual
 from hullsim.errors import HullsimError
 from hullsim.models import mapping, reduction
 from hullsim.models.canonical import check_equation
