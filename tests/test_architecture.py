@@ -56,8 +56,14 @@ LAYERS: list[tuple[str, str, tuple[str, ...]]] = [
     ),
     (
         "hull",
-        "the Hull, its sections, strict mesh readers",
-        ("hullsim.hull", "hullsim.geometry", "hullsim.meshio"),
+        "the Hull, its hull files and loading checks, its sections, strict mesh readers",
+        (
+            "hullsim.hull",
+            "hullsim.hullfile",
+            "hullsim.loading",
+            "hullsim.geometry",
+            "hullsim.meshio",
+        ),
     ),
     (
         "hydrostatics",
