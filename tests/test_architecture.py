@@ -63,6 +63,7 @@ LAYERS: list[tuple[str, str, tuple[str, ...]]] = [
             "hullsim.loading",
             "hullsim.geometry",
             "hullsim.meshio",
+            "hullsim.meshformats",
         ),
     ),
     (
