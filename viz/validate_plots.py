@@ -33,7 +33,7 @@ def plot_sweep(
     Parameters
     ----------
     rows
-        :func:`hullsim.models.validate.sweep` rows.
+        :func:`hullsim.models.validate_sweep.sweep` rows.
     omega_roll, omega_heave
         Linear natural frequencies (rad/s), marked with half the heave frequency.
     path
@@ -120,7 +120,7 @@ def plot_histories(sim, metrics: dict, path: str, title: str = "") -> None:
     sim
         A :class:`hullsim.models.simulate.Simulation` with coupled and reduced runs.
     metrics
-        :func:`hullsim.models.validate.compare` of it.
+        :func:`hullsim.models.validate_run.compare` of it.
     path
         PNG written atomically.
     title

@@ -32,10 +32,11 @@ from hullsim.ui.common import (
 from hullsim.ui.lazy import lazy_module
 
 if TYPE_CHECKING:
-    from hullsim.models import validate as validate_mod
+    from hullsim.models import validate_run, validate_sweep
     from viz import validate_plots
 else:  # the physics imports numba, the figures matplotlib: loaded when a command runs
-    validate_mod = lazy_module("hullsim.models.validate")
+    validate_run = lazy_module("hullsim.models.validate_run")
+    validate_sweep = lazy_module("hullsim.models.validate_sweep")
     validate_plots = lazy_module("viz.validate_plots")
 
 
@@ -109,7 +110,7 @@ def _run_one(args: argparse.Namespace, theta0, cap) -> int:
     bar = progress(args, hull, ["coupled"])
     run = (args.duration, args.dt, theta0, args.initial_heave, cap)
     models = [*DEFAULT, "fk"] if args.with_fk else None
-    v = validate_mod.validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
+    v = validate_run.validate(hull, wave, *run, models, bar, RUN_OPTIONS, reduction=args.reduction)
 
     def plot(path: str) -> None:
         validate_plots.plot_histories(
@@ -140,7 +141,7 @@ def _run_sweep(args: argparse.Namespace, theta0, cap) -> int:
         "periods": "--sweep-period" if args.sweep_period else "--wave-period",
         "points": "--sweep-height x --sweep-period",
     }
-    res = validate_mod.validate_sweep(
+    res = validate_sweep.validate_sweep(
         args.hull,
         hull_overrides(args),
         heights,
