@@ -60,7 +60,7 @@ from hullsim.errors import HullsimError
 from hullsim.hull import check_hull, check_overrides, load_hull
 from hullsim.hydrostatics import static_balance
 from hullsim.models import MODELS, coupled, mapping, reduced, reduction
-from hullsim.models.simulate import fastest_motion
+from hullsim.models.run_input import fastest_motion
 from hullsim.sweep import Point
 from hullsim.waves import BREAKING_STEEPNESS, wavenumber
 
@@ -249,7 +249,7 @@ def period_map(hull: Any, wave: Any, model: str, steps: int = DEFAULT_STEPS) -> 
     steps
         RK4 steps per encounter period, raised where fewer would give less than
         :data:`MIN_STEPS_FASTEST` steps in the model's fastest motion
-        (:func:`hullsim.models.simulate.fastest_motion`: a long encounter period under way).
+        (:func:`hullsim.models.run_input.fastest_motion`: a long encounter period under way).
 
     Returns
     -------

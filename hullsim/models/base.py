@@ -5,7 +5,7 @@ A model is an object with a name, the output columns it owns and a few capabilit
 whose :meth:`Model.run` integrates one hull in one sea from a :class:`Start` and returns a
 :class:`ModelRun`.  The models are listed in :data:`hullsim.models.MODELS`;
 :func:`hullsim.models.simulate.simulate` prepares what they share (the
-:class:`hullsim.models.simulate.Setup`: GZ tables, restoring fit, canonical mapping, capsize
+:class:`hullsim.models.run_input.Setup`: GZ tables, restoring fit, canonical mapping, capsize
 angles) and runs each of them.
 
 Every model starts from the same state (README, "Comparing the models fairly": the
@@ -28,7 +28,7 @@ from hullsim.errors import HullsimError
 from hullsim.hull import wave_point
 
 if TYPE_CHECKING:
-    from hullsim.models.simulate import Setup
+    from hullsim.models.run_input import Setup
 
 #: The quantities the models report, column name -> "unit: meaning".  A model's
 #: :attr:`Model.columns` takes its descriptions from here (or adds its own).
@@ -202,7 +202,7 @@ def divergence(
     It says which of the state's variables diverged and when, and why: crossing wave
     orbits at the hull (a sea too steep for the linear wave, coupled model), a step that
     is coarse for the run's fastest motion
-    (:func:`hullsim.models.simulate.fastest_motion`; then try a smaller step), or else an
+    (:func:`hullsim.models.run_input.fastest_motion`; then try a smaller step), or else an
     input, since the step resolves every time scale of the run.
 
     Parameters

@@ -197,7 +197,7 @@ class FKModel(CoupledModel):
     # inherited from the coupled model: its columns (the same state and diagnostics), and
     # its HULL basin (``basin HULL --model fk``: one integration per start on a small grid,
     # :func:`hullsim.dynamics.capsize_diagram.coupled_basin`)
-    #: Its station-steps limit (:func:`hullsim.models.simulate.check_work`).
+    #: Its station-steps limit (:func:`hullsim.models.run_input.check_work`).
     work_limit = limits.FK_WORK
 
     def __init__(

@@ -48,7 +48,8 @@ import numpy as np
 from hullsim import limits
 from hullsim.errors import HullsimError
 from hullsim.models import DEFAULT
-from hullsim.models.simulate import model_names, simulate, wave_text
+from hullsim.models.run_input import model_names
+from hullsim.models.simulate import simulate, wave_text
 
 if TYPE_CHECKING:
     from hullsim.hull import Hull

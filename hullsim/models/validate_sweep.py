@@ -25,7 +25,7 @@ from hullsim.hull import check_keel, check_overrides, load_hull
 from hullsim.models import DEFAULT
 from hullsim.models.mapping import linear_coefficients
 from hullsim.models.reduction import check_reduction
-from hullsim.models.simulate import prepare_run
+from hullsim.models.run_input import prepare_run
 from hullsim.models.validate_run import (
     REDUCTION_ABS_TOLERANCE_DEG,
     REDUCTION_TOLERANCE,
@@ -298,7 +298,7 @@ def check_sweep(
     Each height and period within :data:`hullsim.limits.WAVE_HEIGHT` (and positive: no
     calm water) and :data:`hullsim.limits.WAVE_PERIOD`, each point's sea (breaking,
     depth, spectrum: :func:`hullsim.waves.sea`), and the run in the shortest wave among
-    them (:func:`hullsim.models.simulate.prepare_run`: steps, start, work, depth, time
+    them (:func:`hullsim.models.run_input.prepare_run`: steps, start, work, depth, time
     step), which is what varies from point to point.  The warnings of the points are
     given once, with the number of points they concern.
     """
@@ -517,7 +517,7 @@ def validate_sweep(
         Called once every point has been checked, before the first is submitted.
     names
         How to name the inputs in the errors (:data:`SWEEP_NAMES` and the keys of
-        :data:`hullsim.waves.SEA_NAMES` and :data:`hullsim.models.simulate.RUN_NAMES`);
+        :data:`hullsim.waves.SEA_NAMES` and :data:`hullsim.models.run_input.RUN_NAMES`);
         the command line passes its options.
 
     Returns

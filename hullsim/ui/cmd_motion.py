@@ -211,7 +211,7 @@ def make_wave(args: argparse.Namespace, g: float):
 def check_run_args(args: argparse.Namespace) -> tuple[float | None, float | None]:
     """Check the run, heading and recording options before anything is loaded or kept.
 
-    The run's inputs (:func:`hullsim.models.simulate.check_run`) and, with ``--rrd``, the
+    The run's inputs (:func:`hullsim.models.run_input.check_run`) and, with ``--rrd``, the
     frame rate and the number of frames (:data:`hullsim.limits.RECORDING_FRAMES`).
     Returns (initial roll, capsize angle) in rad.
     """

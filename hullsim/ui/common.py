@@ -47,7 +47,7 @@ WAVE_OPTIONS = flags(
     height="--wave-height", period="--wave-period", linear="--linear-ge",
 )  # fmt: skip
 
-#: How the checks of a run (:data:`hullsim.models.simulate.RUN_NAMES`) name its inputs on
+#: How the checks of a run (:data:`hullsim.models.run_input.RUN_NAMES`) name its inputs on
 #: the command line.
 RUN_OPTIONS = flags(
     "duration", "dt", "stations", "depth", "pulse_cycles", "initial_roll", "initial_heave",
