@@ -18,8 +18,8 @@ Conventions
 - GZ is the righting lever about the actual G (TCG included): positive GZ at
   positive heel rights the ship.
 
-The public API mirrors the command line, one function per command (README's "Python
-API" section has a runnable example of each)::
+The public API mirrors the command line, one function per command (docs/python-api.md has
+a runnable example of each)::
 
     import hullsim
     hull = hullsim.load_hull("box-2to1", kg=1.2)    # `hullsim hydrostatics`, `gz`

@@ -8,7 +8,7 @@ whose :meth:`Model.run` integrates one hull in one sea from a :class:`Start` and
 :class:`hullsim.models.run_input.Setup`: GZ tables, restoring fit, canonical mapping, capsize
 angles) and runs each of them.
 
-Every model starts from the same state (README, "Comparing the models fairly": the
+Every model starts from the same state (docs/validation.md, "Comparing the models fairly": the
 relative roll at static balance, with the water particle's velocity), reports the
 relative roll of eq. (28) in ``roll_deg``
 and stops at capsize, the relative roll past ``setup.theta_lo`` / ``setup.theta_hi``.

@@ -227,8 +227,8 @@ class Coupled:
         """State at static balance: relative roll theta0, G at height v above the local surface.
 
         The hull starts at the water particle's velocity with its relative roll rate zero
-        (README, "Comparing the models fairly": the same start); under way, at the velocity
-        of a body riding the surface there, whose rates go with the encounter frequency
+        (docs/validation.md, "Comparing the models fairly": the same start); under way, at
+        the velocity of a body riding the surface there, whose rates go with the encounter frequency
         (:meth:`hullsim.waves.Wave.riding_velocity`), as the reduced model's heave and sway.
         """
         p = self.p

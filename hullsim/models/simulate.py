@@ -14,7 +14,7 @@ model of the registry (:class:`hullsim.models.base.Model`), today
 - fk: the exact Froude-Krylov pressure under the curved surface (Appendix A1-A6),
   :mod:`hullsim.models.fk`, when asked (not in :data:`hullsim.models.DEFAULT`).
 
-All start from the same state (README, "Comparing the models fairly": relative roll
+All start from the same state (docs/validation.md, "Comparing the models fairly": relative roll
 theta0 at static balance, with the water particle's velocity) and report the same
 quantities: relative roll from upright (eq. 28) with the absolute roll beside it, heave
 of G from its calm-water equilibrium height, sway.  A run stops at capsize: relative roll past the

@@ -13,8 +13,8 @@ heave-sway-roll model (eqs 25-28) departs from it, for one hull and sea
 
 Both models come from :func:`hullsim.models.simulate.simulate`: the same wave field, the
 same start (the coupled hull at static balance with the water particle's velocity), the
-same damped quantities, and the same relative roll theta of eq. (28) (README, "Comparing
-the models fairly").
+same damped quantities, and the same relative roll theta of eq. (28) (docs/validation.md,
+"Comparing the models fairly").
 
 Two mechanisms of the roll-induced heave separate them, both of second order in the
 roll amplitude for a symmetric hull (v_s is even in theta, so the slave heave is at twice the roll
