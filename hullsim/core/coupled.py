@@ -245,13 +245,7 @@ def _slave_heave(sec, body, spatial, field, cut, z0, zsl):
     for _it in range(40):
         fz = 0.0
         dfz = 0.0
-        for s in range(ns):
-            if spatial:
-                phs = rf[s, PHI]
-                hh[s] = math.cos(phs) * (kin[s, ETA] - z)
-            else:
-                phs = rfm[0, PHI]
-                hh[s] = math.cos(phs) * (kinm[0, ETA] - z)
+        _surface_offsets(spatial, field, z, hh)
         clip_sections(verts, ring_ptr, ring_station, gy, gzc, ny, nz, hh, clip_out)
         for s in range(ns):
             if spatial:
@@ -269,13 +263,22 @@ def _slave_heave(sec, body, spatial, field, cut, z0, zsl):
         z += dz
         if abs(dz) <= 1e-13 * (1.0 + abs(z)):
             break
-    for s in range(ns):
+    _surface_offsets(spatial, field, z, hh)
+    zsl[0] = z
+    return z
+
+
+@nb.njit(cache=True, nogil=True)
+def _surface_offsets(spatial, field, z, hh):
+    """The clip's offsets ``hh`` of each station's surface line above G at height ``z``:
+    cos(phi) (eta - z), with the stations' own wave or midship's (``field`` as in
+    :func:`_slave_heave`)."""
+    kin, rf, kinm, rfm = field
+    for s in range(hh.shape[0]):
         if spatial:
             hh[s] = math.cos(rf[s, PHI]) * (kin[s, ETA] - z)
         else:
             hh[s] = math.cos(rfm[0, PHI]) * (kinm[0, ETA] - z)
-    zsl[0] = z
-    return z
 
 
 @nb.njit(cache=True, nogil=True)
