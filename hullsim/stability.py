@@ -613,8 +613,6 @@ def regular_wave(
     hullsim.waves.Wave
         Its ``params`` hold the length and period even for calm water (H = 0).
     """
-    import dataclasses
-
     n = _gz_names(names)
     height = limits.WAVE_HEIGHT.check(height, n["wave_height"])
     waves.check_heading(heading_deg, n["heading"])

@@ -10,6 +10,7 @@ import pytest
 
 import hullsim.hydrostatics as hs
 from hullsim import waves
+from hullsim.errors import HullsimError
 from hullsim.hull import load_hull
 from hullsim.models import MODELS, canonical, mapping, reduced, simulate
 from hullsim.models.base import Start, outcome
@@ -259,9 +260,9 @@ def test_capsize_detected_and_reported(box):
     rest = sim.setup.restoring
     last = sim.runs["reduced"].columns["roll_deg"][-1]
     assert last > math.degrees(rest.theta_vanish)
-    with pytest.raises(simulate.HullsimError, match="non-finite"):
+    with pytest.raises(HullsimError, match="non-finite"):
         outcome("coupled", 2, 1.0)
-    with pytest.raises(simulate.HullsimError, match="capsizes the hull in calm water"):
+    with pytest.raises(HullsimError, match="capsizes the hull in calm water"):
         simulate.prepare(box.with_loading(tcg=-0.6), waves.calm())
 
 

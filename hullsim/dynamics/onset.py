@@ -52,6 +52,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from scipy.optimize import brentq
 
 from hullsim import limits, sweep, waves
 from hullsim.dynamics.capsize_diagram import _hull_for
@@ -182,8 +183,6 @@ def _root(f: _Tracker, lo: float, hi: float, tol: float) -> float:
     fewer heights.  Otherwise (a complex pair leaving the circle, or no sign change of
     that determinant) the root of f itself.
     """
-    from scipy.optimize import brentq
-
     mu = complex(f.orbit(hi).multipliers[0])
     g: Callable[[float], float] = f
     if abs(mu.imag) <= 1e-6 * abs(mu):

@@ -10,6 +10,7 @@ which re-exports all of it).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -88,8 +89,6 @@ class PeriodMap:
 
 def _reduced_map(hull: Any, wave: Any, te: float, steps: int) -> PeriodMap:
     """The reduced model's period map in (theta, theta') (eqs 30a/31a)."""
-    import dataclasses
-
     lin = mapping.hull_linear_coefficients(hull, 0.25)
     gz, vs = mapping.hull_gz_tables(hull, 0.25)
     p = reduced.ReducedParams.for_hull(hull, lin, gz, vs, -math.pi, math.pi)

@@ -34,7 +34,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from hullsim import limits
-from hullsim.errors import HullsimError  # noqa: F401 (re-exported: tests name it through here)
 from hullsim.models import DEFAULT, MODELS
 from hullsim.models.base import QUANTITIES, Model, ModelRun, Start
 from hullsim.models.run_input import (  # noqa: F401 (re-exported)
